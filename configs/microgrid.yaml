@@ -1,0 +1,111 @@
+# The solar DC microgrid of the paper (modified IEEE 14-bus), Table I and section II.A.
+# This file is the single description of the grid: the SCL generator, the grid model and the
+# setting derivation all read it. Nothing about the grid is hard-coded elsewhere.
+name: solar-dc-microgrid-14bus
+reference: "Sanati, Azzouz, Awad: An Adaptive Overcurrent Protection for Solar-based DC Microgrids Using IEC 61850"
+
+grounding: TN-S
+pole_voltage_v: 750            # +/-750 VDC everywhere but the 380 V area
+cable:
+  resistance_ohm_per_km: 0.018
+  inductance_mh_per_km: 3.2
+
+buses:                         # nominal pole-to-pole voltage of each bus
+  B1: {nominal_v: 1500}
+  B2: {nominal_v: 1500}
+  B3: {nominal_v: 1500}
+  B4: {nominal_v: 1500}
+  B5: {nominal_v: 1500}
+  B6: {nominal_v: 1500}
+  B7: {nominal_v: 380}
+  B8: {nominal_v: 380}
+  B9: {nominal_v: 1500}
+  B10: {nominal_v: 1500}
+  B11: {nominal_v: 1500}
+  B12: {nominal_v: 1500}
+  B13: {nominal_v: 1500}
+  B14: {nominal_v: 1500}
+
+# The 20 branches of the IEEE 14-bus case. A relay sits at each end of each line:
+# R<from><to> at bus <from> looking towards <to>, and R<to><from> at the other end.
+lines:
+  L12:   {from: B1,  to: B2,  length_km: 5}
+  L15:   {from: B1,  to: B5,  length_km: 5}
+  L23:   {from: B2,  to: B3,  length_km: 5}
+  L24:   {from: B2,  to: B4,  length_km: 5}
+  L25:   {from: B2,  to: B5,  length_km: 5}
+  L34:   {from: B3,  to: B4,  length_km: 5}
+  L45:   {from: B4,  to: B5,  length_km: 5}
+  L47:   {from: B4,  to: B7,  length_km: 2}
+  L49:   {from: B4,  to: B9,  length_km: 5}
+  L56:   {from: B5,  to: B6,  length_km: 5}
+  L611:  {from: B6,  to: B11, length_km: 2}
+  L612:  {from: B6,  to: B12, length_km: 2}
+  L613:  {from: B6,  to: B13, length_km: 2}
+  L78:   {from: B7,  to: B8,  length_km: 2}
+  L79:   {from: B7,  to: B9,  length_km: 2}
+  L910:  {from: B9,  to: B10, length_km: 2}
+  L914:  {from: B9,  to: B14, length_km: 2}
+  L1011: {from: B10, to: B11, length_km: 2}
+  L1213: {from: B12, to: B13, length_km: 2}
+  L1314: {from: B13, to: B14, length_km: 2}
+
+# B7 is the 380 V area's interface: the lines from the 750 V buses (L47, L79) land on a
+# DC/DC stage at B7; L78 runs at 380 V.
+dcdc_stages:
+  DC7: {bus: B7, high_side_v: 1500, low_side_v: 380, rating_kw: 500, current_limit_pu: 2.0}
+
+sources:
+  S1: {bus: B1, kind: grid_vsc, role: slack, rating_kva: 1000, current_limit_pu: 2.0}
+  S2: {bus: B2, kind: pv_boost, rating_kw: 300, current_limit_pu: 1.2}
+  S3: {bus: B3, kind: pv_boost, rating_kw: 400, current_limit_pu: 1.2}
+  S6: {bus: B6, kind: pv_boost, rating_kw: 500, current_limit_pu: 1.2}
+  S8: {bus: B8, kind: generator_converter, rating_kva: 200, current_limit_pu: 2.0}
+
+pv_array: {modules_per_string: 20, module_pmax_w: 200, module_vmpp_v: 29}
+
+loads:
+  LD2:  {bus: B2,  kw: 150}
+  LD3:  {bus: B3,  kw: 150}
+  LD4:  {bus: B4,  kw: 150}
+  LD5:  {bus: B5,  kw: 150}
+  LD9:  {bus: B9,  kw: 130}
+  LD10: {bus: B10, kw: 130}
+  LD11: {bus: B11, kw: 130}
+  LD12: {bus: B12, kw: 110}
+  LD13: {bus: B13, kw: 110}
+  LD14: {bus: B14, kw: 110}
+
+protection:
+  coordination_ms:             # eq. (1): dt = t_TR + t_CBop + t_Arc + t_reset
+    t_trip_relay: 4
+    t_cb_operation: 15
+    t_arc_extinction: 5
+    t_relay_reset: 5
+  setting_group_tolerance: 0.10  # conditions within 10% share a group
+  neighbour_window_ms: 0.5       # how long rule 3 waits for neighbour pickups
+  default_curve: standard inverse/IEC
+  time_multiplier: 0.025
+
+# Addresses for the generated SCD (IEC 61850-8-1 / 9-2 multicast ranges).
+communication:
+  subnetwork: PROCESS_BUS
+  goose:
+    mac_base: "01-0C-CD-01-00-00"  # + index
+    appid_base: 0x1000             # + index
+    vlan_id: 0x00A
+    vlan_priority: 4
+    min_time_ms: 2
+    max_time_ms: 1000
+    conf_rev: 1
+  grid_condition:
+    ied: GRID
+    mac: "01-0C-CD-01-01-00"
+    appid: 0x0100
+  sampled_values:
+    mac_base: "01-0C-CD-04-00-00"  # + bus number
+    appid_base: 0x4000             # + bus number
+    vlan_id: 0x014
+    vlan_priority: 4
+    smp_rate: 4800
+    conf_rev: 1

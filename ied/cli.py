@@ -1,0 +1,48 @@
+"""The `ied` command: a thin dispatcher over each area's own command module.
+
+Each area registers its subcommands in `COMMAND_MODULES`; a module exposes
+`register(subparsers)` and sets `func` on its parsers. A handler returns the exit code.
+Exit codes: 0 ok, 1 a check failed (e.g. --strict), 2 bad input or configuration,
+3 link (network interface) error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+COMMAND_MODULES: tuple[str, ...] = ()
+
+EXIT_OK = 0
+EXIT_CHECK_FAILED = 1
+EXIT_BAD_INPUT = 2
+EXIT_LINK_ERROR = 3
+
+
+class UsageError(Exception):
+    """Bad input from the operator: reported as one line, exit code 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="ied", description=__doc__.splitlines()[0])
+    subparsers = parser.add_subparsers(dest="command", required=True)
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).register(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except UsageError as exc:
+        print(f"ied {args.command}: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
