@@ -1,0 +1,98 @@
+"""GOOSE publisher state machine (sans-I/O): stNum/sqNum, retransmission schedule, TAL.
+
+On a data change stNum += 1, sqNum = 0 and the frame goes out at once; retransmissions follow
+at MinTime, 2*MinTime, 4*MinTime ... up to the MaxTime heartbeat, sqNum += 1 each. Both
+counters wrap to 1, never to 0 (IEC 61850-8-1). Every frame's timeAllowedtoLive is
+`tal_factor` times the interval until the next frame. `t` is the time of the last change.
+The caller passes `now` (monotonic seconds, for the schedule) and `utc` (POSIX seconds, for
+`t`) and sends the bytes it gets back.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from ied.data import Data, UtcTime
+from ied.goose.pdu import GoosePdu, encode_frame
+from ied.goose.stream import GooseStreamConfig
+
+COUNTER_MAX = 0xFFFFFFFF
+
+
+def next_counter(value: int) -> int:
+    return 1 if value >= COUNTER_MAX else value + 1
+
+
+class GoosePublisher:
+    def __init__(
+        self,
+        config: GooseStreamConfig,
+        src_mac: bytes,
+        *,
+        simulation: bool = False,
+        nds_com: bool = False,
+        tal_factor: float = 2.0,
+    ) -> None:
+        if config.min_time <= 0 or config.max_time < config.min_time:
+            raise ValueError("need 0 < MinTime <= MaxTime")
+        self.config = config
+        self.src_mac = src_mac
+        self.tal_factor = tal_factor
+        self._pdu: GoosePdu | None = None
+        self._simulation = simulation
+        self._nds_com = nds_com
+        self._interval = config.min_time
+        self._deadline = float("inf")
+
+    @property
+    def pdu(self) -> GoosePdu | None:
+        """The last PDU sent, or None before the first change."""
+        return self._pdu
+
+    def next_deadline(self) -> float:
+        return self._deadline
+
+    def _tal_ms(self, interval: float) -> int:
+        return max(1, round(self.tal_factor * interval * 1000))
+
+    def _frame(self) -> bytes:
+        assert self._pdu is not None
+        c = self.config
+        return encode_frame(self._pdu, c.dst_mac, self.src_mac, c.appid, c.vlan_id,
+                            c.vlan_priority)
+
+    def change(self, values: tuple[Data, ...], now: float, utc: float) -> bytes:
+        """A new state: the frame to send now. The first call starts at stNum 1."""
+        c = self.config
+        self._interval = c.min_time
+        t = UtcTime.from_timestamp(utc)
+        if self._pdu is None:
+            self._pdu = GoosePdu(
+                gocb_ref=c.gocb_ref, time_allowed_to_live=self._tal_ms(c.min_time),
+                dat_set=c.dat_set, t=t, st_num=1, sq_num=0, conf_rev=c.conf_rev,
+                all_data=tuple(values), go_id=c.go_id, simulation=self._simulation,
+                nds_com=self._nds_com,
+            )
+        else:
+            self._pdu = replace(
+                self._pdu, t=t, st_num=next_counter(self._pdu.st_num), sq_num=0,
+                all_data=tuple(values), time_allowed_to_live=self._tal_ms(c.min_time),
+            )
+        self._deadline = now + c.min_time
+        return self._frame()
+
+    def poll(self, now: float) -> list[bytes]:
+        """Retransmissions due by `now` (usually zero or one)."""
+        frames: list[bytes] = []
+        while self._pdu is not None and now >= self._deadline:
+            self._interval = min(self._interval * 2, self.config.max_time)
+            self._pdu = replace(
+                self._pdu, sq_num=next_counter(self._pdu.sq_num),
+                time_allowed_to_live=self._tal_ms(self._interval),
+            )
+            frames.append(self._frame())
+            # Anchored to the schedule; after a late poll, one frame and not a burst.
+            self._deadline += self._interval
+            if self._deadline <= now:
+                self._deadline = now + self._interval
+        return frames

@@ -1,0 +1,157 @@
+"""GOOSE subscriber (sans-I/O): demultiplexing and per-stream supervision.
+
+A frame belongs to a stream only if dst MAC, APPID and gocbRef all match a configuration.
+Then datSet, confRev and numDatSetEntries are checked, and the stNum/sqNum sequence is
+supervised:
+
+  stNum == last, sqNum == last           duplicate              rejected
+  stNum == last, sqNum < last (no wrap)  out-of-order           rejected
+  stNum == last + 1                      new state              accepted
+  stNum >  last + 1                      missed change(s)       accepted, plus an event
+  stNum <  last, `t` newer               publisher restart      accepted, plus an event
+  stNum <  last, `t` not newer           replay / rollback      rejected
+
+TAL expiry is driven by `poll(now)` at `next_deadline()`, so "stale" is raised by a timer,
+not only when a frame arrives. Simulation frames (S-bit or PDU field) are accepted only by a
+subscriber in simulation mode.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from ied.ber import DecodeError
+from ied.ethernet import parse_header
+from ied.goose.pdu import GooseFrame, decode_pdu
+from ied.goose.publisher import COUNTER_MAX
+from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
+from ied.supervision import Event, EventCounter
+
+
+@dataclass(slots=True)
+class _StreamState:
+    config: GooseStreamConfig
+    st_num: int | None = None
+    sq_num: int = 0
+    t: float = 0.0
+    deadline: float = float("inf")
+    stale: bool = False
+
+
+class GooseSubscriber:
+    def __init__(self, streams: Iterable[GooseStreamConfig], *, simulation_mode: bool = False):
+        self.simulation_mode = simulation_mode
+        self._by_address: dict[tuple[bytes, int], dict[str, _StreamState]] = {}
+        for config in streams:
+            key = (config.dst_mac, config.appid)
+            self._by_address.setdefault(key, {})[config.gocb_ref] = _StreamState(config)
+        self._counter = EventCounter()
+
+    @property
+    def counts(self) -> dict[str, int]:
+        return dict(self._counter.counts)
+
+    def streams(self) -> list[GooseStreamConfig]:
+        return [s.config for group in self._by_address.values() for s in group.values()]
+
+    def is_stale(self, gocb_ref: str) -> bool:
+        return any(s.stale or s.st_num is None for g in self._by_address.values()
+                   for ref, s in g.items() if ref == gocb_ref)
+
+    def next_deadline(self) -> float:
+        return min((s.deadline for g in self._by_address.values() for s in g.values()
+                    if not s.stale), default=float("inf"))
+
+    def poll(self, now: float) -> list[Event]:
+        events: list[Event] = []
+        for group in self._by_address.values():
+            for ref, s in group.items():
+                if not s.stale and now >= s.deadline:
+                    s.stale = True
+                    s.deadline = float("inf")
+                    self._counter.add(events, Event("stale", "tal-expired", ref, now))
+        return events
+
+    def receive(self, frame: bytes, now: float) -> list[Event]:
+        """Feed one Ethernet frame; get the events it causes."""
+        events: list[Event] = []
+        if len(frame) < 14:
+            self._counter.add(events, Event("rejected", "truncated", None, now))
+            return events
+        self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
+        return events
+
+    def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
+                   events: list[Event]) -> None:
+        add = self._counter.add
+        try:
+            header = parse_header(dst, src, rest)
+        except DecodeError as exc:
+            add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            return
+        if header.ethertype != GOOSE_ETHERTYPE:
+            add(events, Event("rejected", "not-goose", None, now))
+            return
+        group = self._by_address.get((header.dst or b"", header.appid))
+        if group is None:
+            add(events, Event("rejected", "not-subscribed", None, now))
+            return
+        try:
+            pdu = decode_pdu(rest, header.apdu_start, header.apdu_stop)
+        except DecodeError as exc:
+            add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            return
+        state = group.get(pdu.gocb_ref)
+        if state is None:
+            add(events, Event("rejected", "not-subscribed", pdu.gocb_ref, now))
+            return
+        ref = pdu.gocb_ref
+        config = state.config
+        if (pdu.simulation or header.simulation_bit) and not self.simulation_mode:
+            add(events, Event("rejected", "simulation", ref, now))
+            return
+        if pdu.dat_set != config.dat_set:
+            add(events, Event("rejected", "dat-set-mismatch", ref, now, pdu.dat_set))
+            return
+        if pdu.conf_rev != config.conf_rev:
+            add(events, Event("rejected", "conf-rev-mismatch", ref, now, str(pdu.conf_rev)))
+            return
+        if config.num_entries is not None and pdu.num_dat_set_entries != config.num_entries:
+            add(events, Event("rejected", "entries-config-mismatch", ref, now,
+                              str(pdu.num_dat_set_entries)))
+            return
+        message = GooseFrame(header, pdu)
+        t = pdu.t.timestamp()
+        st, sq = pdu.st_num, pdu.sq_num
+        last_st = state.st_num
+        if last_st is None:
+            reason = "first"
+        elif st == last_st:
+            if sq == state.sq_num:
+                add(events, Event("rejected", "duplicate", ref, now, f"stNum {st} sqNum {sq}"))
+                return
+            if sq < state.sq_num and not (state.sq_num == COUNTER_MAX and sq == 1):
+                add(events, Event("rejected", "out-of-order", ref, now,
+                                  f"sqNum {sq} after {state.sq_num}"))
+                return
+            reason = "retransmission"
+        elif st == last_st + 1 or (last_st == COUNTER_MAX and st == 1):
+            reason = "new-state"
+        elif st > last_st:
+            add(events, Event("missed-change", "stnum-gap", ref, now,
+                              f"stNum {last_st} -> {st}"))
+            reason = "new-state"
+        elif t > state.t:
+            add(events, Event("restart", "stnum-reset", ref, now, f"stNum {last_st} -> {st}"))
+            reason = "new-state"
+        else:
+            add(events, Event("rejected", "replay", ref, now,
+                              f"stNum {st} after {last_st} with no newer t"))
+            return
+        state.st_num, state.sq_num, state.t = st, sq, t
+        state.deadline = now + pdu.time_allowed_to_live / 1000.0
+        if state.stale:
+            state.stale = False
+            add(events, Event("recovered", "frame-after-stale", ref, now))
+        add(events, Event("accepted", reason, ref, now, message=message))

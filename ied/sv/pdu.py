@@ -1,0 +1,198 @@
+"""Sampled Values (IEC 61850-9-2) savPdu and whole SV frames.
+
+savPdu [APPLICATION 0] { noASDU [0], security [1] OPTIONAL, seqASDU [2] SEQUENCE OF ASDU }.
+ASDU { svID [0], datSet [1] OPT, smpCnt [2] INT16U, confRev [3] INT32U, refrTm [4] OPT,
+smpSynch [5] INT8U, smpRate [6] OPT, sample [7], smpMod [8] OPT }. smpCnt, confRev,
+smpSynch, smpRate and smpMod are fixed-size (9-2 encodes them as their basic types' sizes).
+The sample is 9-2LE style: a sequence of (INT32 value, 32-bit quality) pairs.
+"""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass
+from typing import NamedTuple
+
+from ied.ber import DecodeError, decode_unsigned, encode_length, encode_unsigned, read_header
+from ied.data import UtcTime
+from ied.ethernet import Header, build_header, parse_header, split_ethernet
+from ied.sv.stream import SV_ETHERTYPE
+
+TAG_SAV_PDU = 0x60
+
+_ASDU_FIELDS = {
+    0x80: "svID", 0x81: "datSet", 0x82: "smpCnt", 0x83: "confRev", 0x84: "refrTm",
+    0x85: "smpSynch", 0x86: "smpRate", 0x87: "sample", 0x88: "smpMod",
+}
+_ASDU_ORDER = {tag: i for i, tag in enumerate(_ASDU_FIELDS)}
+_ASDU_REQUIRED = (0x80, 0x82, 0x83, 0x85, 0x87)
+
+
+@dataclass(frozen=True, slots=True)
+class SvAsdu:
+    sv_id: str
+    smp_cnt: int
+    conf_rev: int
+    smp_synch: int
+    samples: tuple[tuple[int, int], ...]   # (value, quality) pairs
+    dat_set: str | None = None
+    refr_tm: UtcTime | None = None
+    smp_rate: int | None = None
+    smp_mod: int | None = None
+
+
+class SvFrame(NamedTuple):
+    header: Header
+    asdus: tuple[SvAsdu, ...]
+    security: bytes | None
+
+
+def _field(tag: int, content: bytes) -> bytes:
+    return bytes((tag,)) + encode_length(len(content)) + content
+
+
+def encode_asdu(asdu: SvAsdu) -> bytes:
+    sample = b"".join(struct.pack(">iI", v, q) for v, q in asdu.samples)
+    parts = [_field(0x80, asdu.sv_id.encode("ascii"))]
+    if asdu.dat_set is not None:
+        parts.append(_field(0x81, asdu.dat_set.encode("ascii")))
+    parts += [
+        b"\x82\x02" + struct.pack(">H", asdu.smp_cnt),
+        b"\x83\x04" + struct.pack(">I", asdu.conf_rev),
+    ]
+    if asdu.refr_tm is not None:
+        parts.append(b"\x84\x08" + asdu.refr_tm.to_bytes())
+    parts.append(b"\x85\x01" + bytes((asdu.smp_synch,)))
+    if asdu.smp_rate is not None:
+        parts.append(b"\x86\x02" + struct.pack(">H", asdu.smp_rate))
+    parts.append(_field(0x87, sample))
+    if asdu.smp_mod is not None:
+        parts.append(b"\x88\x02" + struct.pack(">H", asdu.smp_mod))
+    body = b"".join(parts)
+    return b"\x30" + encode_length(len(body)) + body
+
+
+def encode_pdu(asdus: tuple[SvAsdu, ...], security: bytes | None = None) -> bytes:
+    seq = b"".join(encode_asdu(a) for a in asdus)
+    parts = [b"\x80" + bytes((len(encode_unsigned(len(asdus))),)) + encode_unsigned(len(asdus))]
+    if security is not None:
+        parts.append(_field(0x81, security))
+    parts.append(_field(0xA2, seq))
+    body = b"".join(parts)
+    return b"\x60" + encode_length(len(body)) + body
+
+
+def encode_frame(
+    asdus: tuple[SvAsdu, ...],
+    dst: bytes,
+    src: bytes,
+    appid: int,
+    vlan_id: int | None = None,
+    vlan_priority: int = 4,
+    simulation_bit: bool = False,
+) -> bytes:
+    apdu = encode_pdu(asdus)
+    header = build_header(dst, src, SV_ETHERTYPE, appid, len(apdu), vlan_id, vlan_priority,
+                          0x8000 if simulation_bit else 0)
+    return header + apdu
+
+
+def _decode_asdu(buf: bytes, pos: int, stop: int) -> SvAsdu:
+    fields: dict[int, tuple[int, int]] = {}
+    last = -1
+    while pos < stop:
+        tag, start, end = read_header(buf, pos, stop)
+        order = _ASDU_ORDER.get(tag)
+        if order is None:
+            raise DecodeError("unknown-tag", f"unknown ASDU field tag 0x{tag:02X}", pos)
+        if order <= last:
+            raise DecodeError("misplaced-tag", f"{_ASDU_FIELDS[tag]} out of order", pos)
+        last = order
+        fields[tag] = (start, end)
+        pos = end
+    for tag in _ASDU_REQUIRED:
+        if tag not in fields:
+            raise DecodeError("missing-field", f"ASDU {_ASDU_FIELDS[tag]} is missing", pos)
+
+    def text(tag: int) -> str:
+        start, end = fields[tag]
+        try:
+            return bytes(buf[start:end]).decode("ascii")
+        except UnicodeDecodeError:
+            raise DecodeError("bad-string", f"{_ASDU_FIELDS[tag]} is not ASCII", start) from None
+
+    def uint(tag: int) -> int:
+        """Fixed-size unsigned fields: the octets are the value, top bit included."""
+        start, end = fields[tag]
+        if end <= start:
+            raise DecodeError("zero-length-integer", f"{_ASDU_FIELDS[tag]} is empty", start)
+        return int.from_bytes(buf[start:end], "big")
+
+    s_start, s_stop = fields[0x87]
+    if (s_stop - s_start) % 8:
+        raise DecodeError("bad-sample", "sample is not a whole number of value+quality", s_start)
+    raw = bytes(buf[s_start:s_stop])
+    flat = struct.unpack(">" + "iI" * ((s_stop - s_start) // 8), raw)
+    samples = tuple(zip(flat[0::2], flat[1::2], strict=True))
+    refr = None
+    if 0x84 in fields:
+        r_start, r_stop = fields[0x84]
+        if r_stop - r_start != 8:
+            raise DecodeError("bad-utc-time", "refrTm is not 8 octets", r_start)
+        refr = UtcTime.from_bytes(bytes(buf[r_start:r_stop]))
+    return SvAsdu(
+        sv_id=text(0x80),
+        smp_cnt=uint(0x82),
+        conf_rev=uint(0x83),
+        smp_synch=uint(0x85),
+        samples=samples,
+        dat_set=text(0x81) if 0x81 in fields else None,
+        refr_tm=refr,
+        smp_rate=uint(0x86) if 0x86 in fields else None,
+        smp_mod=uint(0x88) if 0x88 in fields else None,
+    )
+
+
+def decode_pdu(buf: bytes, pos: int, stop: int) -> tuple[tuple[SvAsdu, ...], bytes | None]:
+    tag, start, end = read_header(buf, pos, stop)
+    if tag != TAG_SAV_PDU:
+        raise DecodeError("unknown-tag", f"APDU tag 0x{tag:02X} is not savPdu (0x60)", pos)
+    if end != stop:
+        raise DecodeError("length-mismatch", "savPdu length disagrees with Length", pos)
+    tag, n_start, n_stop = read_header(buf, start, end)
+    if tag != 0x80:
+        raise DecodeError("missing-field", "noASDU is missing", start)
+    no_asdu = decode_unsigned(buf, n_start, n_stop)
+    pos = n_stop
+    security = None
+    tag, s_start, s_stop = read_header(buf, pos, end)
+    if tag == 0x81:
+        security = bytes(buf[s_start:s_stop])
+        tag, s_start, s_stop = read_header(buf, s_stop, end)
+    if tag != 0xA2:
+        raise DecodeError("missing-field", "seqASDU is missing", pos)
+    if s_stop != end:
+        raise DecodeError("unknown-tag", "octets after seqASDU", s_stop)
+    asdus = []
+    pos = s_start
+    while pos < s_stop:
+        tag, a_start, a_stop = read_header(buf, pos, s_stop)
+        if tag != 0x30:
+            raise DecodeError("unknown-tag", f"ASDU tag 0x{tag:02X} is not SEQUENCE", pos)
+        asdus.append(_decode_asdu(buf, a_start, a_stop))
+        pos = a_stop
+    if len(asdus) != no_asdu:
+        raise DecodeError("entries-mismatch", f"noASDU {no_asdu} but {len(asdus)} ASDUs", start)
+    return tuple(asdus), security
+
+
+def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> SvFrame:
+    header = parse_header(dst, src, rest)
+    if header.ethertype != SV_ETHERTYPE:
+        raise DecodeError("not-sv", f"EtherType 0x{header.ethertype:04X}", 12)
+    asdus, security = decode_pdu(rest, header.apdu_start, header.apdu_stop)
+    return SvFrame(header, asdus, security)
+
+
+def decode_frame(frame: bytes) -> SvFrame:
+    return decode_l2(*split_ethernet(frame))

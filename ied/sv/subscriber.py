@@ -1,0 +1,97 @@
+"""Sampled Values subscriber (sans-I/O): demux by dst MAC, APPID and svID; supervises
+smpCnt continuity (gaps, duplicates) and stream loss (no sample for `loss_timeout`)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from ied.ber import DecodeError
+from ied.ethernet import parse_header
+from ied.supervision import Event, EventCounter
+from ied.sv.pdu import SvFrame, decode_pdu
+from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
+
+
+@dataclass(slots=True)
+class _SvState:
+    config: SvStreamConfig
+    loss_timeout: float
+    smp_cnt: int | None = None
+    deadline: float = float("inf")
+    lost: bool = False
+
+
+class SvSubscriber:
+    def __init__(self, streams: Iterable[SvStreamConfig], *, loss_periods: int = 20,
+                 simulation_mode: bool = False) -> None:
+        self.simulation_mode = simulation_mode
+        self._by_address: dict[tuple[bytes, int], dict[str, _SvState]] = {}
+        for c in streams:
+            state = _SvState(c, loss_periods / c.smp_rate)
+            self._by_address.setdefault((c.dst_mac, c.appid), {})[c.sv_id] = state
+        self._counter = EventCounter()
+
+    @property
+    def counts(self) -> dict[str, int]:
+        return dict(self._counter.counts)
+
+    def next_deadline(self) -> float:
+        return min((s.deadline for g in self._by_address.values() for s in g.values()
+                    if not s.lost), default=float("inf"))
+
+    def poll(self, now: float) -> list[Event]:
+        events: list[Event] = []
+        for group in self._by_address.values():
+            for sv_id, s in group.items():
+                if not s.lost and now >= s.deadline:
+                    s.lost, s.deadline = True, float("inf")
+                    self._counter.add(events, Event("stale", "stream-lost", sv_id, now))
+        return events
+
+    def receive(self, frame: bytes, now: float) -> list[Event]:
+        events: list[Event] = []
+        add = self._counter.add
+        try:
+            header = parse_header(frame[0:6], frame[6:12], frame[12:])
+            if header.ethertype != SV_ETHERTYPE:
+                add(events, Event("rejected", "not-sv", None, now))
+                return events
+            group = self._by_address.get((frame[0:6], header.appid))
+            if group is None:
+                add(events, Event("rejected", "not-subscribed", None, now))
+                return events
+            rest = frame[12:]
+            asdus, _ = decode_pdu(rest, header.apdu_start, header.apdu_stop)
+        except DecodeError as exc:
+            add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            return events
+        if header.simulation_bit and not self.simulation_mode:
+            add(events, Event("rejected", "simulation", None, now))
+            return events
+        for asdu in asdus:
+            s = group.get(asdu.sv_id)
+            if s is None:
+                add(events, Event("rejected", "not-subscribed", asdu.sv_id, now))
+                continue
+            c = s.config
+            if asdu.conf_rev != c.conf_rev:
+                add(events, Event("rejected", "conf-rev-mismatch", asdu.sv_id, now))
+                continue
+            if s.smp_cnt is not None:
+                expected = (s.smp_cnt + 1) % c.smp_rate
+                if asdu.smp_cnt == s.smp_cnt:
+                    add(events, Event("rejected", "duplicate", asdu.sv_id, now))
+                    continue
+                if asdu.smp_cnt != expected:
+                    missing = (asdu.smp_cnt - expected) % c.smp_rate
+                    add(events, Event("gap", "smpcnt-gap", asdu.sv_id, now,
+                                      f"{missing} samples missing before {asdu.smp_cnt}"))
+            s.smp_cnt = asdu.smp_cnt
+            s.deadline = now + s.loss_timeout
+            if s.lost:
+                s.lost = False
+                add(events, Event("recovered", "sample-after-loss", asdu.sv_id, now))
+            add(events, Event("accepted", "sample", asdu.sv_id, now,
+                              message=SvFrame(header, (asdu,), None)))
+        return events
