@@ -21,8 +21,20 @@ EXIT_BAD_INPUT = 2
 EXIT_LINK_ERROR = 3
 
 
-class UsageError(Exception):
-    """Bad input from the operator: reported as one line, exit code 2."""
+class CommandError(Exception):
+    """A failure reported to the operator as one line, with the command's exit code."""
+
+    exit_code = EXIT_BAD_INPUT
+
+
+class UsageError(CommandError):
+    """Bad input or configuration from the operator: exit code 2."""
+
+
+class LinkFailure(CommandError):
+    """The network interface could not be opened or used: exit code 3."""
+
+    exit_code = EXIT_LINK_ERROR
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -37,9 +49,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args) or 0)
-    except UsageError as exc:
+    except CommandError as exc:
         print(f"ied {args.command}: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        return exc.exit_code
     except KeyboardInterrupt:
         return 130
 

@@ -44,9 +44,12 @@ class GooseSubscriber:
         self.simulation_mode = simulation_mode
         self._by_address: dict[tuple[bytes, int], dict[str, _StreamState]] = {}
         for config in streams:
-            key = (config.dst_mac, config.appid)
-            self._by_address.setdefault(key, {})[config.gocb_ref] = _StreamState(config)
+            self.add_stream(config)
         self._counter = EventCounter()
+
+    def add_stream(self, config: GooseStreamConfig) -> None:
+        key = (config.dst_mac, config.appid)
+        self._by_address.setdefault(key, {})[config.gocb_ref] = _StreamState(config)
 
     @property
     def counts(self) -> dict[str, int]:

@@ -1,0 +1,49 @@
+"""Helpers the wire commands share: argument types and opening a raw link for the operator."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from ied.cli import LinkFailure
+from ied.ethernet import parse_mac
+from ied.link.base import LinkError
+from ied.link.raw import RawLink
+
+
+def mac_arg(text: str) -> bytes:
+    try:
+        return parse_mac(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def int_arg(text: str) -> int:
+    """Decimal or 0x-prefixed hexadecimal."""
+    try:
+        return int(text, 0)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+
+
+def add_iface_args(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--iface", required=True, help="network interface (inside a netns)")
+    parser.add_argument(
+        "--allow-root-namespace", action="store_true",
+        help="permit a raw socket in the root network namespace (off: refused for safety)",
+    )
+
+
+def open_link(args: argparse.Namespace) -> RawLink:
+    try:
+        return RawLink(args.iface, allow_root_namespace=args.allow_root_namespace)
+    except LinkError as exc:
+        raise LinkFailure(str(exc)) from None
+
+
+def emit(record: dict[str, Any]) -> None:
+    """One JSON line on stdout, flushed so a reader sees it at once."""
+    sys.stdout.write(json.dumps(record, separators=(",", ":")) + "\n")
+    sys.stdout.flush()

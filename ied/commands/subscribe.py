@@ -1,0 +1,102 @@
+"""`ied subscribe`: receive and supervise GOOSE streams on an interface.
+
+Without SCL, a stream is learned from its first frame that passes the filters: its datSet,
+confRev and numDatSetEntries become the expectation every later frame is checked against.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from ied.cli import UsageError
+from ied.commands.common import add_iface_args, emit, int_arg, mac_arg, open_link
+from ied.ethernet import HEADER_LEN
+from ied.goose.pdu import GooseFrame, decode_frame
+from ied.goose.stream import GooseStreamConfig
+from ied.goose.subscriber import GooseSubscriber
+from ied.render import goose_json
+from ied.runtime.logging import configure, get_logger
+from ied.runtime.loop import Loop
+from ied.supervision import Event
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("subscribe", help="receive and supervise GOOSE streams")
+    add_iface_args(p)
+    p.add_argument("--appid", type=int_arg, default=None)
+    p.add_argument("--gocbref", default=None)
+    p.add_argument("--dst", type=mac_arg, default=None)
+    p.add_argument("--simulation", action="store_true", help="accept simulation frames")
+    p.add_argument("--json", action="store_true", help="JSON lines (the only output format)")
+    p.add_argument("--count", type=int, default=None, help="stop after N accepted messages")
+    p.add_argument("--duration", type=float, default=None, help="stop after S seconds")
+    p.set_defaults(func=run)
+
+
+def _event_json(event: Event) -> dict[str, object]:
+    return {"event": event.kind, "reason": event.reason, "stream": event.stream,
+            "detail": event.detail or None}
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.count is not None and args.count < 1:
+        raise UsageError("--count must be at least 1")
+    configure()
+    log = get_logger(command="subscribe")
+    subscriber = GooseSubscriber([], simulation_mode=args.simulation)
+    accepted = 0
+    loop = Loop()
+    loop.install_signal_handlers()
+
+    def wanted(frame: GooseFrame) -> bool:
+        h, pdu = frame.header, frame.pdu
+        return ((args.appid is None or h.appid == args.appid)
+                and (args.gocbref is None or pdu.gocb_ref == args.gocbref)
+                and (args.dst is None or h.dst == args.dst))
+
+    def learn(frame: bytes) -> None:
+        """Add a stream on its first frame, if it passes the filters and decodes."""
+        try:
+            decoded = decode_frame(frame)
+        except ValueError:
+            return  # the subscriber reports the reason
+        if wanted(decoded) and decoded.header.length >= HEADER_LEN:
+            h, pdu = decoded.header, decoded.pdu
+            subscriber.add_stream(GooseStreamConfig(
+                dst_mac=h.dst or b"", appid=h.appid, gocb_ref=pdu.gocb_ref,
+                dat_set=pdu.dat_set, conf_rev=pdu.conf_rev, go_id=pdu.go_id,
+                vlan_id=h.vlan_id, num_entries=pdu.num_dat_set_entries,
+            ))
+            log.info("stream learned", gocbRef=pdu.gocb_ref, appid=h.appid)
+
+    def report(events: list[Event]) -> None:
+        nonlocal accepted
+        for event in events:
+            if event.kind == "accepted":
+                accepted += 1
+                record = goose_json(accepted, event.message)  # type: ignore[arg-type]
+                record.update(event="accepted", reason=event.reason)
+                emit(record)
+                if args.count is not None and accepted >= args.count:
+                    loop.stop()
+            elif event.reason != "not-subscribed":
+                emit(_event_json(event))
+
+    def on_frame(frame: bytes, now: float) -> None:
+        events = subscriber.receive(frame, now)
+        if events and events[0].reason == "not-subscribed":
+            learn(frame)
+            events = subscriber.receive(frame, now)
+        report(events)
+
+    link = open_link(args)
+    loop.add_link(link, on_frame)
+    loop.add_timer(subscriber, lambda now: report(subscriber.poll(now)))
+    log.info("listening", iface=args.iface)
+    try:
+        until = loop.clock() + args.duration if args.duration else float("inf")
+        loop.run(until=until)
+    finally:
+        link.close()
+    log.info("done", accepted=accepted, counts=subscriber.counts)
+    return 0

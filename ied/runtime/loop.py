@@ -1,0 +1,66 @@
+"""The one event loop of every IED process: frames in -> machines -> frames out, plus timers.
+
+Sources are links (readable file descriptors) and timer owners (anything with
+`next_deadline()`); the loop sleeps in epoll until the nearest deadline or a frame, and spins
+instead of sleeping when a deadline is closer than epoll's millisecond resolution. SIGTERM and
+SIGINT stop it cleanly.
+"""
+
+from __future__ import annotations
+
+import selectors
+import signal
+import time
+from collections.abc import Callable
+from typing import Protocol
+
+from ied.link.base import Link
+
+SPIN_BELOW = 0.0015  # seconds: closer deadlines are met by spinning, not by epoll
+
+
+class TimerOwner(Protocol):
+    def next_deadline(self) -> float: ...
+
+
+class Loop:
+    def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
+        self.clock = clock
+        self._selector = selectors.DefaultSelector()
+        self._timers: list[tuple[TimerOwner, Callable[[float], None]]] = []
+        self._running = False
+
+    def add_link(self, link: Link, on_frame: Callable[[bytes, float], None]) -> None:
+        self._selector.register(link.fileno(), selectors.EVENT_READ, (link, on_frame))
+
+    def add_timer(self, owner: TimerOwner, on_due: Callable[[float], None]) -> None:
+        self._timers.append((owner, on_due))
+
+    def stop(self, *_: object) -> None:
+        self._running = False
+
+    def install_signal_handlers(self) -> None:
+        signal.signal(signal.SIGTERM, self.stop)
+        signal.signal(signal.SIGINT, self.stop)
+
+    def run(self, until: float = float("inf")) -> None:
+        """Run until stop() or until the monotonic time `until`."""
+        self._running = True
+        clock = self.clock
+        select = self._selector.select
+        while self._running:
+            now = clock()
+            for owner, on_due in self._timers:
+                if owner.next_deadline() <= now:
+                    on_due(now)
+            deadline = min((owner.next_deadline() for owner, _ in self._timers),
+                           default=float("inf"))
+            deadline = min(deadline, until)
+            if now >= until:
+                break
+            wait = deadline - clock()
+            ready = select(0 if wait < SPIN_BELOW else min(wait, 1.0))
+            for key, _ in ready:
+                link, on_frame = key.data
+                while (frame := link.recv(0)) is not None:
+                    on_frame(frame, clock())
