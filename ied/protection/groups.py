@@ -1,0 +1,258 @@
+"""Setting groups from a table of minimum fault currents per grid condition (section II.A).
+
+The paper's rule: conditions whose minimum fault currents differ by less than 10% share a
+group. For R12 it turns that into fixed-width bins counted down from the highest minimum
+fault current: 10% of 881.5 A is 88.15 A, rounded *down* to a 5 A step gives 85 A, and
+85 A bins from 881.5 A give seven groups for Table III. Rounding down keeps every group
+narrower than the 10% bound. So, generally, for any relay:
+
+    width  = floor(tolerance * Imax / step) * step        (or an explicit width)
+    group g covers (Imax - g*width, Imax - (g-1)*width]   (g = 1 holds Imax itself)
+
+Bins that no condition falls into are dropped and the rest numbered 1..N without gaps, as
+IEC 61850 setting groups (sGroup) must be. Each group's pickup (StrVal) is its lower bound
+times a margin <= 1 (0.5 by default: "half the minimum fault current", section II.A), so it
+stays below every minimum fault current in the group. A condition the table lacks selects
+the most sensitive group (lowest pickup).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from ied.protection.curves import curve as lookup_curve
+from ied.protection.curves import validate_time_multiplier
+
+_SLACK_A = 1e-6  # rounding allowance when bounds read back from a file are checked
+
+
+@dataclass(frozen=True, slots=True)
+class GridCondition:
+    """Lines and sources out of service, as the grid-condition GOOSE delivers them."""
+
+    lines_out: frozenset[str] = frozenset()
+    sources_out: frozenset[str] = frozenset()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "lines_out", frozenset(self.lines_out))
+        object.__setattr__(self, "sources_out", frozenset(self.sources_out))
+
+    @classmethod
+    def of(cls, lines: Iterable[str] = (), sources: Iterable[str] = ()) -> GridCondition:
+        return cls(frozenset(lines), frozenset(sources))
+
+    def __str__(self) -> str:
+        out = sorted(self.lines_out) + sorted(self.sources_out)
+        return " + ".join(f"{name} out" for name in out) or "all in service"
+
+    def to_dict(self) -> dict[str, list[str]]:
+        return {"lines_out": sorted(self.lines_out), "sources_out": sorted(self.sources_out)}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> GridCondition:
+        return cls.of(data.get("lines_out", ()), data.get("sources_out", ()))
+
+
+@dataclass(frozen=True, slots=True)
+class SettingGroup:
+    """One IEC 61850 setting group of a PTOC: sGroup number, StrVal, TmMult, curve."""
+
+    number: int
+    lower_a: float
+    upper_a: float
+    pickup_a: float
+    time_multiplier: float
+    curve: str
+
+    def __post_init__(self) -> None:
+        if self.number < 1:
+            raise ValueError(f"setting group number must be >= 1, got {self.number}")
+        if not self.lower_a < self.upper_a:
+            raise ValueError(f"group {self.number}: lower bound must be below upper bound")
+        if not 0 < self.pickup_a <= self.lower_a:
+            raise ValueError(
+                f"group {self.number}: pickup {self.pickup_a} A must be positive and at most "
+                f"the group's lower bound {self.lower_a} A"
+            )
+        validate_time_multiplier(self.time_multiplier)
+        lookup_curve(self.curve)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "sGroup": self.number,
+            "lower_a": self.lower_a,
+            "upper_a": self.upper_a,
+            "StrVal": self.pickup_a,
+            "TmMult": self.time_multiplier,
+            "curve": self.curve,
+        }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> SettingGroup:
+        return cls(
+            number=int(data["sGroup"]),
+            lower_a=float(data["lower_a"]),
+            upper_a=float(data["upper_a"]),
+            pickup_a=float(data["StrVal"]),
+            time_multiplier=float(data["TmMult"]),
+            curve=str(data["curve"]),
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class SelectionEntry:
+    """One cell of the minimum-fault-current table and the group it selects."""
+
+    condition: GridCondition
+    min_fault_a: float
+    group: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {**self.condition.to_dict(), "min_fault_a": self.min_fault_a, "sGroup": self.group}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> SelectionEntry:
+        return cls(GridCondition.from_dict(data), float(data["min_fault_a"]), int(data["sGroup"]))
+
+
+@dataclass(frozen=True)
+class SettingGroups:
+    """A relay's setting groups and the grid-condition -> group map beside them."""
+
+    relay: str
+    width_a: float
+    groups: tuple[SettingGroup, ...]
+    selection: tuple[SelectionEntry, ...]
+    _by_condition: dict[GridCondition, int] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        numbers = [g.number for g in self.groups]
+        if numbers != list(range(1, len(numbers) + 1)):
+            raise ValueError(f"{self.relay}: setting groups must be numbered 1..N, got {numbers}")
+        by_condition: dict[GridCondition, int] = {}
+        for entry in self.selection:
+            if entry.condition in by_condition:
+                raise ValueError(f"{self.relay}: condition {entry.condition} listed twice")
+            if not 1 <= entry.group <= len(self.groups):
+                raise ValueError(f"{self.relay}: {entry.condition} selects no group {entry.group}")
+            group = self.groups[entry.group - 1]
+            if not group.lower_a - _SLACK_A < entry.min_fault_a <= group.upper_a + _SLACK_A:
+                raise ValueError(
+                    f"{self.relay}: {entry.condition} ({entry.min_fault_a} A) lies outside "
+                    f"group {group.number} ({group.lower_a}, {group.upper_a}] A"
+                )
+            by_condition[entry.condition] = entry.group
+        object.__setattr__(self, "_by_condition", by_condition)
+
+    def group(self, number: int) -> SettingGroup:
+        if not 1 <= number <= len(self.groups):
+            raise ValueError(f"{self.relay}: no setting group {number}")
+        return self.groups[number - 1]
+
+    @property
+    def fallback(self) -> SettingGroup:
+        """The most sensitive group (lowest pickup), for conditions the table lacks."""
+        return min(self.groups, key=lambda g: (g.pickup_a, -g.number))
+
+    def select(self, condition: GridCondition) -> SettingGroup:
+        number = self._by_condition.get(condition)
+        return self.fallback if number is None else self.groups[number - 1]
+
+    def members(self, number: int) -> tuple[SelectionEntry, ...]:
+        return tuple(e for e in self.selection if e.group == number)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "relay": self.relay,
+            "width_a": self.width_a,
+            "groups": [g.to_dict() for g in self.groups],
+            "selection": [e.to_dict() for e in self.selection],
+        }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> SettingGroups:
+        """Inverse of to_dict; malformed data raises ValueError."""
+        try:
+            return cls(
+                relay=str(data["relay"]),
+                width_a=float(data["width_a"]),
+                groups=tuple(SettingGroup.from_dict(g) for g in data["groups"]),
+                selection=tuple(SelectionEntry.from_dict(e) for e in data["selection"]),
+            )
+        except KeyError as exc:
+            raise ValueError(f"setting groups: missing key {exc.args[0]!r}") from None
+        except TypeError as exc:
+            raise ValueError(f"setting groups: {exc}") from None
+
+
+def group_width(highest_min_fault_a: float, tolerance: float, step: float = 5.0) -> float:
+    """tolerance x the highest minimum fault current, rounded down to `step` (881.5 -> 85)."""
+    width = math.floor(tolerance * highest_min_fault_a / step + 1e-9) * step
+    if width <= 0:
+        raise ValueError(
+            f"{tolerance:.0%} of {highest_min_fault_a} A rounds down to no {step} A step; "
+            "give the group width explicitly"
+        )
+    return width
+
+
+def derive_setting_groups(
+    relay: str,
+    min_fault_a: Mapping[GridCondition, float],
+    *,
+    tolerance: float = 0.10,
+    width: float | None = None,
+    step: float = 5.0,
+    margin: float = 0.5,
+    curve: str = "standard inverse/IEC",
+    time_multiplier: float = 0.025,
+) -> SettingGroups:
+    """Bin the table's minimum fault currents into setting groups (module docstring)."""
+    if not min_fault_a:
+        raise ValueError(f"{relay}: no minimum fault currents to derive setting groups from")
+    if not 0 < margin <= 1:
+        raise ValueError(f"pickup margin must be in (0, 1], got {margin!r}")
+    bad = [str(c) for c, v in min_fault_a.items() if not (math.isfinite(v) and v > 0)]
+    if bad:
+        raise ValueError(f"{relay}: minimum fault currents must be positive: {', '.join(bad)}")
+    top = max(min_fault_a.values())
+    width = group_width(top, tolerance, step) if width is None else width
+    if width <= 0:
+        raise ValueError(f"group width must be positive, got {width!r} A")
+
+    bins = {c: math.floor((top - v) / width) + 1 for c, v in min_fault_a.items()}
+    renumber = {b: n for n, b in enumerate(sorted(set(bins.values())), start=1)}
+    groups = []
+    for b, number in renumber.items():
+        lower = top - b * width
+        if lower <= 0:
+            raise ValueError(f"{relay}: a {width} A group reaches 0 A; use a narrower width")
+        upper = top - (b - 1) * width
+        groups.append(SettingGroup(number, lower, upper, margin * lower, time_multiplier, curve))
+    selection = tuple(
+        SelectionEntry(c, v, renumber[bins[c]])
+        for c, v in sorted(min_fault_a.items(), key=lambda item: -item[1])
+    )
+    return SettingGroups(relay, width, tuple(groups), selection)
+
+
+def min_fault_table(data: Mapping[str, Any]) -> dict[GridCondition, float]:
+    """Table III in its YAML shape: `columns` (source out, "none") and `rows` (line out ->
+    one value per column, null for N/D). N/D cells are left out."""
+    try:
+        columns = list(data["columns"])
+        rows = data["rows"]
+    except (KeyError, TypeError):
+        raise ValueError("minimum fault table needs `columns` and `rows`") from None
+    table: dict[GridCondition, float] = {}
+    for line, values in rows.items():
+        if len(values) != len(columns):
+            raise ValueError(f"row {line}: {len(values)} values for {len(columns)} columns")
+        for source, value in zip(columns, values, strict=True):
+            if value is not None:
+                sources = () if source == "none" else (source,)
+                table[GridCondition.of((line,), sources)] = float(value)
+    return table
