@@ -13,7 +13,11 @@ import importlib
 import sys
 from collections.abc import Sequence
 
-COMMAND_MODULES: tuple[str, ...] = ()
+COMMAND_MODULES: tuple[str, ...] = (
+    "ied.commands.decode",
+    "ied.commands.publish",
+    "ied.commands.subscribe",
+)
 
 EXIT_OK = 0
 EXIT_CHECK_FAILED = 1
