@@ -1,0 +1,258 @@
+"""The Fig. 7 relay algorithm as a pure state machine; time is passed in (monotonic s).
+
+A relay picks up on its forward (positive) current above the active group's pickup and then:
+1. opposite adjacent relay picked up -> trip at once (fault on the own line);
+2. a downstream same-direction relay and its partner at the far end of that line picked up
+   -> fault downstream: trip after dt (eq. (1)) unless the current drops first;
+3. neither within the neighbour window after pickup -> protection failure: trip at once.
+
+The window is closed: a neighbour update fed at exactly its end still counts (feed inputs
+of an instant before polling that instant). Rule 1 upgrades an armed rule 2. A neighbour
+never heard from, or whose stream went stale, counts as not picked up. A new setting group
+takes effect only while the relay is not picked up, so a grid-condition change during a
+fault (breakers opening) cannot move the threshold under a running decision.
+
+Transitions are data (`TRANSITIONS`, per state in priority order); after every input the
+machine fires the first row of its state whose guard holds, until none does. The diagram in
+docs/protection.md is drawn from the same rows (ied.protection.diagram).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import Enum
+
+from ied.protection.events import (
+    Drop,
+    Event,
+    GroupChange,
+    Pickup,
+    Rule,
+    Trip,
+    TripDelayed,
+)
+from ied.protection.groups import GridCondition, SettingGroup, SettingGroups
+from ied.protection.roles import NeighbourRoles
+from ied.protection.settings import ProtectionSettings
+
+
+class State(Enum):
+    IDLE = "not picked up"
+    WINDOW = "picked up, waiting for neighbours"
+    DELAYED = "rule 2 armed, waiting dt"
+    TRIPPED = "trip issued, held until the current drops"
+
+
+class Guard(Enum):
+    GROUP_PENDING = "new setting group"
+    ABOVE_PICKUP = "forward current above pickup"
+    BELOW_DROPOFF = "current below drop-off"
+    OPPOSITE_PICKED_UP = "opposite adjacent picked up"
+    DOWNSTREAM_PAIR_PICKED_UP = "downstream pair picked up"
+    WINDOW_EXPIRED = "neighbour window over"
+    DELAY_EXPIRED = "dt over"
+
+
+class Action(Enum):
+    APPLY_GROUP = "GroupChange"
+    PICKUP = "Pickup"
+    DROP = "Drop"
+    ARM_DELAY = "TripDelayed"
+    TRIP_RULE_1 = "Trip rule 1"
+    TRIP_RULE_2 = "Trip rule 2"
+    TRIP_RULE_3 = "Trip rule 3"
+
+
+@dataclass(frozen=True, slots=True)
+class Transition:
+    state: State
+    guard: Guard
+    next_state: State
+    action: Action
+
+
+TRANSITIONS: tuple[Transition, ...] = (
+    Transition(State.IDLE, Guard.GROUP_PENDING, State.IDLE, Action.APPLY_GROUP),
+    Transition(State.IDLE, Guard.ABOVE_PICKUP, State.WINDOW, Action.PICKUP),
+    Transition(State.WINDOW, Guard.BELOW_DROPOFF, State.IDLE, Action.DROP),
+    Transition(State.WINDOW, Guard.OPPOSITE_PICKED_UP, State.TRIPPED, Action.TRIP_RULE_1),
+    Transition(State.WINDOW, Guard.DOWNSTREAM_PAIR_PICKED_UP, State.DELAYED, Action.ARM_DELAY),
+    Transition(State.WINDOW, Guard.WINDOW_EXPIRED, State.TRIPPED, Action.TRIP_RULE_3),
+    Transition(State.DELAYED, Guard.BELOW_DROPOFF, State.IDLE, Action.DROP),
+    Transition(State.DELAYED, Guard.OPPOSITE_PICKED_UP, State.TRIPPED, Action.TRIP_RULE_1),
+    Transition(State.DELAYED, Guard.DELAY_EXPIRED, State.TRIPPED, Action.TRIP_RULE_2),
+    Transition(State.TRIPPED, Guard.BELOW_DROPOFF, State.IDLE, Action.DROP),
+)
+
+INITIAL_STATE = State.IDLE
+
+
+class RelayMachine:
+    """One relay's Fig. 7 logic. Every input returns the events it caused, in order."""
+
+    def __init__(
+        self,
+        name: str,
+        roles: NeighbourRoles,
+        groups: SettingGroups,
+        settings: ProtectionSettings,
+        condition: GridCondition | None = None,
+    ) -> None:
+        self.name = name
+        self.roles = roles
+        self.groups = groups
+        self.delay = settings.coordination.dt
+        self.window = settings.neighbour_window
+        self.dropoff_ratio = settings.dropoff_ratio
+        self._condition = condition if condition is not None else GridCondition()
+        self._group = groups.select(self._condition)
+        self._pending: SettingGroup | None = None
+        self._state = INITIAL_STATE
+        self._now = -math.inf
+        self._current = 0.0
+        self._picked: dict[str, bool] = dict.fromkeys(roles.names, False)
+        self._window_end: float | None = None
+        self._delay_end: float | None = None
+        self._armed_pair: tuple[str, str] | None = None
+        self._rows = {s: [t for t in TRANSITIONS if t.state is s] for s in State}
+        self._guards: dict[Guard, Callable[[], bool]] = {
+            Guard.GROUP_PENDING: lambda: self._pending is not None,
+            Guard.ABOVE_PICKUP: lambda: self._current > self._group.pickup_a,
+            Guard.BELOW_DROPOFF: lambda: self._current < self.dropoff_ratio * self._group.pickup_a,
+            Guard.OPPOSITE_PICKED_UP: lambda: self._picked[roles.opposite_adjacent],
+            Guard.DOWNSTREAM_PAIR_PICKED_UP: lambda: self._picked_pair() is not None,
+            Guard.WINDOW_EXPIRED: lambda: _due(self._window_end, self._now),
+            Guard.DELAY_EXPIRED: lambda: _due(self._delay_end, self._now),
+        }
+        self._actions: dict[Action, Callable[[], Event]] = {
+            Action.APPLY_GROUP: self._apply_group,
+            Action.PICKUP: self._pickup,
+            Action.DROP: self._drop,
+            Action.ARM_DELAY: self._arm_delay,
+            Action.TRIP_RULE_1: lambda: self._trip(Rule.OPPOSITE_ADJACENT,
+                                                   (roles.opposite_adjacent,)),
+            Action.TRIP_RULE_2: lambda: self._trip(Rule.DOWNSTREAM, self._armed_pair or ()),
+            Action.TRIP_RULE_3: lambda: self._trip(Rule.PROTECTION_FAILURE, ()),
+        }
+
+    # -- state seen from outside -------------------------------------------------------
+
+    @property
+    def state(self) -> State:
+        return self._state
+
+    @property
+    def active_group(self) -> SettingGroup:
+        return self._group
+
+    @property
+    def pending_group(self) -> SettingGroup | None:
+        """A group selected by the grid condition but held back while picked up."""
+        return self._pending
+
+    @property
+    def picked_up(self) -> bool:
+        """What the relay publishes as its own pickup status."""
+        return self._state is not State.IDLE
+
+    @property
+    def tripped(self) -> bool:
+        return self._state is State.TRIPPED
+
+    def next_deadline(self) -> float | None:
+        """When `poll` next has something to do, or None."""
+        if self._state is State.WINDOW:
+            return self._window_end
+        if self._state is State.DELAYED:
+            return self._delay_end
+        return None
+
+    # -- inputs ------------------------------------------------------------------------
+
+    def current(self, amps: float, now: float) -> list[Event]:
+        """A measured DC current sample, signed: positive flows into the protected line."""
+        events = self._advance(now)
+        self._current = amps
+        return events + self._run()
+
+    def neighbour(
+        self, name: str, picked_up: bool, now: float, *, healthy: bool = True
+    ) -> list[Event]:
+        """A neighbour's pickup status; `healthy=False` when its stream went stale."""
+        if name not in self._picked:
+            raise ValueError(f"{self.name}: {name!r} is not a configured neighbour")
+        events = self._advance(now)
+        self._picked[name] = picked_up and healthy
+        return events + self._run()
+
+    def grid_condition(self, condition: GridCondition, now: float) -> list[Event]:
+        """The lines and sources out of service, from the grid-condition GOOSE."""
+        events = self._advance(now)
+        self._condition = condition
+        selected = self.groups.select(condition)
+        self._pending = None if selected == self._group else selected
+        return events + self._run()
+
+    def poll(self, now: float) -> list[Event]:
+        """Let timers due by `now` fire."""
+        return self._advance(now) + self._run()
+
+    # -- engine ------------------------------------------------------------------------
+
+    def _advance(self, now: float) -> list[Event]:
+        """Fire deadlines that passed before `now`, each at its own time."""
+        if now < self._now:
+            raise ValueError(f"{self.name}: time went backwards: {now!r} < {self._now!r}")
+        events: list[Event] = []
+        while (deadline := self.next_deadline()) is not None and deadline < now:
+            self._now = deadline
+            events += self._run()
+        self._now = now
+        return events
+
+    def _run(self) -> list[Event]:
+        # Terminates: the only self-loop clears its own guard, and a drop leaves the current
+        # below pickup, so no row can fire twice on unchanged inputs.
+        events: list[Event] = []
+        while True:
+            row = next((t for t in self._rows[self._state] if self._guards[t.guard]()), None)
+            if row is None:
+                return events
+            events.append(self._actions[row.action]())
+            self._state = row.next_state
+
+    def _picked_pair(self) -> tuple[str, str] | None:
+        return next(
+            (pair for pair in self.roles.pairs if self._picked[pair[0]] and self._picked[pair[1]]),
+            None,
+        )
+
+    # -- actions -----------------------------------------------------------------------
+
+    def _apply_group(self) -> Event:
+        assert self._pending is not None
+        previous, self._group, self._pending = self._group, self._pending, None
+        return GroupChange(self._now, previous.number, self._group.number, self._condition)
+
+    def _pickup(self) -> Event:
+        self._window_end = self._now + self.window
+        return Pickup(self._now, self._current, self._group.number)
+
+    def _drop(self) -> Event:
+        self._window_end = self._delay_end = self._armed_pair = None
+        return Drop(self._now, self._current)
+
+    def _arm_delay(self) -> Event:
+        self._armed_pair = self._picked_pair()
+        self._delay_end = self._now + self.delay
+        return TripDelayed(self._now, self._delay_end, self._armed_pair or ())
+
+    def _trip(self, rule: Rule, neighbours: tuple[str, ...]) -> Event:
+        self._window_end = self._delay_end = None
+        return Trip(self._now, rule, self._current, self._group.number, neighbours)
+
+
+def _due(deadline: float | None, now: float) -> bool:
+    return deadline is not None and now >= deadline
