@@ -1,0 +1,233 @@
+from __future__ import annotations
+
+import selectors
+import socket
+import struct
+import sys
+import time
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ied.fleet.lab import Host, Lab
+from ied.link import raw
+from ied.link.base import Link, LinkError
+from ied.link.netns import enter_netns, is_root_netns
+from ied.link.raw import RawLink
+
+GOOSE, SV = 0x88B8, 0x88BA
+GROUP = bytes.fromhex("010ccd010001")
+
+
+def ethernet(
+    src: bytes, ethertype: int, payload: bytes, tag: tuple[int, int] | None = None
+) -> bytes:
+    """A frame as on the wire; tag is (TPID, TCI)."""
+    vlan = b"" if tag is None else struct.pack("!HH", *tag)
+    return GROUP + src + vlan + struct.pack("!H", ethertype) + payload
+
+
+def tci(priority: int, vlan_id: int, dei: int = 0) -> int:
+    return priority << 13 | dei << 12 | vlan_id
+
+
+def pair(lab: Lab, ethertypes: tuple[int, ...] = (GOOSE, SV)) -> tuple[RawLink, RawLink]:
+    a, b = lab.add_host("a"), lab.add_host("b")
+    return a.socket(ethertypes), b.socket(ethertypes)
+
+
+# --- root namespace safety ---------------------------------------------------------------
+
+
+def test_refuses_eth0_in_the_root_namespace_without_creating_a_socket(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    if not is_root_netns():
+        pytest.skip("the suite is not running in the root network namespace")
+    created: list[tuple[object, ...]] = []
+
+    def no_socket(*args: object) -> None:
+        created.append(args)
+        raise AssertionError("RawLink created a socket in the root namespace")
+
+    monkeypatch.setattr(raw.socket, "socket", no_socket)
+    with pytest.raises(LinkError, match="root network namespace"):
+        RawLink("eth0")
+    assert created == []  # no socket, so nothing can have been sent
+
+
+def test_session_guard_stops_a_raw_bind_in_the_root_namespace() -> None:
+    if not is_root_netns():
+        pytest.skip("the suite is not running in the root network namespace")
+    with socket.socket(socket.AF_PACKET, socket.SOCK_RAW, 0) as sock:
+        with pytest.raises(pytest.fail.Exception, match="root network namespace"):
+            sock.bind(("eth0", 0))
+        # Addressed sends raise the same audit events; raise them without a real send.
+        for event in ("socket.sendto", "socket.sendmsg"):
+            with pytest.raises(pytest.fail.Exception, match="root network namespace"):
+                sys.audit(event, sock, ("eth0", GOOSE))
+        sys.audit("socket.sendto", sock, ("lo", GOOSE))  # loopback stays allowed
+
+
+def test_loopback_is_allowed_in_the_root_namespace() -> None:
+    experimental = 0x88B5  # IEEE local experimental: no GOOSE/SV listener on lo takes it
+    with RawLink("lo", (experimental,)) as tx, RawLink("lo", (experimental,)) as rx:
+        assert isinstance(tx, Link)
+        frame = ethernet(tx.mac, experimental, f"lo-{time.monotonic_ns()}".encode().ljust(46))
+        tx.send(frame)
+        deadline = time.monotonic() + 2.0
+        while (got := rx.recv(max(0.0, deadline - time.monotonic()))) not in (frame, None):
+            pass  # frames of other users of lo
+        assert got == frame
+
+
+@pytest.mark.parametrize("name", ["", "x" * 16, "a/b", "a b", "a:b"])
+def test_invalid_interface_names(name: str) -> None:
+    with pytest.raises(LinkError, match="invalid interface name"):
+        RawLink(name)
+
+
+@pytest.mark.parametrize("ethertypes", [(), (0x0800, 0x05FF), (0x10000,)])
+def test_invalid_ethertypes(ethertypes: tuple[int, ...]) -> None:
+    with pytest.raises(ValueError, match="EtherTypes"):
+        RawLink("lo", ethertypes)
+
+
+# --- frames between two lab hosts --------------------------------------------------------
+
+
+@pytest.mark.netns
+def test_missing_interface_in_a_lab_namespace(lab: Lab) -> None:
+    host = lab.add_host("a")
+    with enter_netns(host.netns), pytest.raises(LinkError, match="no interface 'eth1'"):
+        RawLink("eth1")
+
+
+@pytest.mark.netns
+def test_link_knows_its_mac(lab: Lab) -> None:
+    host = lab.add_host("a")
+    with host.socket() as link:
+        assert link.mac == host.mac
+
+
+@pytest.mark.netns
+@pytest.mark.parametrize(
+    "tag",
+    [None, (0x8100, tci(4, 10)), (0x8100, tci(6, 0)), (0x8100, tci(7, 4094, dei=1))],
+    ids=["untagged", "vlan10-prio4", "vlan0-prio6", "vlan4094-dei"],
+)
+def test_frames_arrive_as_sent_with_the_tag_restored(lab: Lab, tag: tuple[int, int] | None) -> None:
+    a, b = pair(lab)
+    frames = [ethernet(a.mac, GOOSE, bytes([n]) * 80, tag) for n in range(5)]
+    frames.append(ethernet(a.mac, SV, b"sv" * 40, tag))
+    for frame in frames:
+        a.send(frame)
+    assert [b.recv(2.0) for _ in frames] == frames
+    assert a.recv(0) is None  # its own frames do not come back to the sender
+
+
+@pytest.mark.netns
+@pytest.mark.parametrize("tag", [None, (0x8100, tci(4, 10))], ids=["untagged", "tagged"])
+def test_unrelated_ethertypes_are_filtered_in_the_kernel(
+    lab: Lab, tag: tuple[int, int] | None
+) -> None:
+    a, b = pair(lab, ethertypes=(GOOSE,))
+    for ethertype in (0x0800, 0x88B9, SV):
+        a.send(ethernet(a.mac, ethertype, b"n" * 50, tag))
+    marker = ethernet(a.mac, GOOSE, b"marker".ljust(50), tag)
+    a.send(marker)
+    assert b.recv(2.0) == marker  # the unrelated frames, sent first, never reached us
+    assert b.recv(0) is None
+
+
+@pytest.mark.netns
+def test_double_tagged_frame_keeps_both_tags(lab: Lab) -> None:
+    a, b = pair(lab)
+    inner = struct.pack("!HH", 0x8100, tci(4, 10))
+    frame = ethernet(a.mac, GOOSE, b"q" * 50, tag=(0x88A8, tci(3, 100)))
+    frame = frame[:16] + inner + frame[16:]
+    a.send(frame)
+    assert b.recv(2.0) == frame
+
+
+@pytest.mark.netns
+def test_recv_timeouts(lab: Lab) -> None:
+    a, b = pair(lab)
+    assert b.recv(0) is None
+    started = time.monotonic()
+    assert b.recv(0.05) is None
+    assert time.monotonic() - started >= 0.05
+    frame = ethernet(a.mac, GOOSE, b"t" * 50)
+    a.send(frame)
+    assert b.recv(None) == frame
+
+
+@pytest.mark.netns
+def test_fileno_becomes_readable_and_recv_many_drains_in_order(lab: Lab) -> None:
+    a, b = pair(lab)
+    frames = [ethernet(a.mac, GOOSE, n.to_bytes(2, "big") * 30) for n in range(20)]
+    with selectors.DefaultSelector() as sel:
+        sel.register(b.fileno(), selectors.EVENT_READ)
+        assert sel.select(0) == []
+        for frame in frames:
+            a.send(frame)
+        assert sel.select(2.0)
+    got: list[bytes] = []
+    while len(got) < len(frames):
+        batch = b.recv_many(8, timeout=2.0)
+        assert 1 <= len(batch) <= 8
+        got += batch
+    assert got == frames
+    assert b.recv_many(8, timeout=0) == []
+
+
+@pytest.mark.netns
+def test_send_and_recv_on_a_closed_link_raise_link_error(lab: Lab) -> None:
+    a, _ = pair(lab)
+    a.close()
+    with pytest.raises(LinkError):
+        a.send(ethernet(GROUP, GOOSE, b"x" * 50))
+    with pytest.raises(LinkError):
+        a.recv(0)
+
+
+@pytest.mark.netns
+def test_send_rejects_a_runt(lab: Lab) -> None:
+    a, _ = pair(lab)
+    with pytest.raises(LinkError, match="send on 'eth0' failed"):
+        a.send(b"\x01\x02")
+
+
+@pytest.fixture
+def hosts(lab: Lab) -> tuple[Host, Host]:
+    return lab.add_host("a"), lab.add_host("b")
+
+
+@pytest.mark.netns
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    tpid=st.sampled_from([None, 0x8100, 0x88A8]),
+    priority=st.integers(0, 7),
+    dei=st.integers(0, 1),
+    vlan_id=st.integers(0, 4095),
+    ethertype=st.sampled_from([GOOSE, SV]),
+    payload=st.binary(min_size=46, max_size=1496),
+)
+def test_any_tag_round_trips(
+    hosts: tuple[Host, Host],
+    tpid: int | None,
+    priority: int,
+    dei: int,
+    vlan_id: int,
+    ethertype: int,
+    payload: bytes,
+) -> None:
+    a, b = (host.socket() for host in hosts)
+    with a, b:
+        tag = None if tpid is None else (tpid, tci(priority, vlan_id, dei))
+        frame = ethernet(hosts[0].mac, ethertype, payload, tag)
+        a.send(frame)
+        assert b.recv(2.0) == frame
