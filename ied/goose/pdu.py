@@ -7,11 +7,12 @@ simulation and ndsCom (as libiec61850 and vendor IEDs do); decoding accepts them
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 from ied.ber import DecodeError, decode_unsigned, encode_length, encode_unsigned, read_header
-from ied.data import Data, UtcTime, decode_data_sequence, encode_data
+from ied.data import BitString, Data, UtcTime, decode_data_sequence, encode_data
 from ied.ethernet import SIMULATION_BIT, Header, build_header, parse_header, split_ethernet
 from ied.goose.stream import GOOSE_ETHERTYPE
 
@@ -51,6 +52,15 @@ class GooseFrame(NamedTuple):
     pdu: GoosePdu
 
 
+try:  # the optional C fast path (ied/_fastgoose.c); this module stays the reference
+    from ied import _fastgoose
+except ImportError:  # pragma: no cover - built wherever a compiler is available
+    _fastgoose = None
+else:
+    _fastgoose.configure(Data, BitString, UtcTime, encode_data, GoosePdu,
+                         tuple(f.name for f in dataclasses.fields(GoosePdu)), Header, GooseFrame)
+
+
 def _text(tag: int, value: str) -> bytes:
     raw = value.encode("ascii")
     return bytes((tag,)) + encode_length(len(raw)) + raw
@@ -62,6 +72,15 @@ def _uint(tag: int, value: int) -> bytes:
 
 
 def encode_pdu(pdu: GoosePdu) -> bytes:
+    if _fastgoose is not None:
+        apdu = _fastgoose.encode_apdu(pdu)
+        if apdu is not None:
+            return apdu
+    return encode_pdu_reference(pdu)
+
+
+def encode_pdu_reference(pdu: GoosePdu) -> bytes:
+    """The pure-Python encoder: what the fast path must reproduce byte for byte."""
     data = b"".join([encode_data(item) for item in pdu.all_data])
     entries = len(pdu.all_data) if pdu.num_dat_set_entries is None else pdu.num_dat_set_entries
     parts = [
@@ -98,8 +117,13 @@ def encode_frame(
     reserved2: int = 0,
 ) -> bytes:
     """A whole Ethernet frame. The S-bit follows `pdu.simulation` unless given."""
-    apdu = encode_pdu(pdu)
     sim = pdu.simulation if simulation_bit is None else simulation_bit
+    if _fastgoose is not None:
+        frame = _fastgoose.encode_frame(pdu, dst, src, appid, -1 if vlan_id is None else vlan_id,
+                                        vlan_priority, SIMULATION_BIT if sim else 0, reserved2)
+        if frame is not None:
+            return frame
+    apdu = encode_pdu(pdu)
     header = build_header(dst, src, GOOSE_ETHERTYPE, appid, len(apdu), vlan_id, vlan_priority,
                           SIMULATION_BIT if sim else 0, reserved2)
     return header + apdu
@@ -114,6 +138,15 @@ def _visible(buf: bytes, start: int, stop: int, tag: int) -> str:
 
 def decode_pdu(buf: bytes, pos: int, stop: int) -> GoosePdu:
     """Decode the APDU that must fill buf[pos:stop] exactly."""
+    if _fastgoose is not None:
+        pdu = _fastgoose.decode_apdu(buf, pos, stop)
+        if pdu is not None:
+            return pdu
+    return decode_pdu_reference(buf, pos, stop)
+
+
+def decode_pdu_reference(buf: bytes, pos: int, stop: int) -> GoosePdu:
+    """The pure-Python decoder: the reference, and the one that names every rejection."""
     tag, start, end = read_header(buf, pos, stop)
     if tag != TAG_GOOSE_PDU:
         raise DecodeError("unknown-tag", f"APDU tag 0x{tag:02X} is not goosePdu (0x61)", pos)
@@ -191,4 +224,8 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> GooseFrame:
 
 
 def decode_frame(frame: bytes) -> GooseFrame:
+    if _fastgoose is not None:
+        decoded = _fastgoose.decode_frame(frame)
+        if decoded is not None:
+            return decoded
     return decode_l2(*split_ethernet(frame))

@@ -1,0 +1,569 @@
+/* Optional C fast path for the GOOSE APDU codec.
+ *
+ * The Python codec (ied/goose/pdu.py, ied/data.py) is the reference and the only place that
+ * explains a rejection. This module handles the common, well-formed case quickly and answers
+ * None whenever anything is unusual (an error, a rare Data type, an odd length form), so the
+ * caller falls back to the reference, which then decodes or names the reason. It must never
+ * accept what the reference rejects; tests check that differentially.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <string.h>
+
+static PyObject *DataType, *BitStringType, *UtcTimeType;
+static PyObject *S_boolean, *S_integer, *S_unsigned, *S_float32, *S_float64, *S_structure,
+    *S_array, *S_bitstring, *S_octet, *S_visible, *S_utc;
+
+#define FALLBACK ((PyObject *)-1)
+
+/* Read tag+length at *pos; content in [*start, *stop). 0 on success, -1 on anything odd. */
+static int read_tlv(const unsigned char *b, Py_ssize_t pos, Py_ssize_t end, int *tag,
+                    Py_ssize_t *start, Py_ssize_t *stop) {
+    if (pos + 2 > end) return -1;
+    *tag = b[pos];
+    if ((*tag & 0x1F) == 0x1F) return -1;
+    Py_ssize_t n = b[pos + 1];
+    pos += 2;
+    if (n & 0x80) {
+        int count = (int)(n & 0x7F);
+        if (count == 0 || count > 4 || pos + count > end) return -1;
+        n = 0;
+        for (int i = 0; i < count; i++) n = (n << 8) | b[pos + i];
+        pos += count;
+    }
+    if (pos + n > end) return -1;
+    *start = pos;
+    *stop = pos + n;
+    return 0;
+}
+
+/* Unsigned INTEGER content as accepted by the reference (padding allowed, no sign bit). */
+static int read_uint(const unsigned char *b, Py_ssize_t s, Py_ssize_t e, unsigned long long *out) {
+    if (e <= s || (b[s] & 0x80)) return -1;
+    while (e - s > 1 && b[s] == 0) s++;  /* zero padding */
+    if (e - s > 8) return -1;
+    unsigned long long v = 0;
+    for (Py_ssize_t i = s; i < e; i++) v = (v << 8) | b[i];
+    *out = v;
+    return 0;
+}
+
+static PyObject *PduType, *PduFields, *HeaderType, *FrameType;
+
+/* An instance of a NamedTuple class, built the way tuple.__new__(cls, items) builds it.
+ * Steals the references to the items; NULL items (a failed conversion) give NULL. */
+static PyObject *named_tuple(PyObject *type, Py_ssize_t n, PyObject **items) {
+    PyObject *obj = NULL;
+    for (Py_ssize_t i = 0; i < n; i++) if (items[i] == NULL) goto fail;
+    obj = ((PyTypeObject *)type)->tp_alloc((PyTypeObject *)type, n);
+    if (obj == NULL) goto fail;
+    for (Py_ssize_t i = 0; i < n; i++) PyTuple_SET_ITEM(obj, i, items[i]);
+    return obj;
+fail:
+    for (Py_ssize_t i = 0; i < n; i++) Py_XDECREF(items[i]);
+    return NULL;
+}
+
+static PyObject *make_data(PyObject *kind, PyObject *value) {
+    Py_INCREF(kind);
+    PyObject *items[2] = {kind, value};
+    return named_tuple(DataType, 2, items);
+}
+
+static PyObject *make_utc(const unsigned char *t) {
+    PyObject *items[3] = {
+        PyLong_FromUnsignedLong(((unsigned long)t[0] << 24) | (t[1] << 16) | (t[2] << 8) | t[3]),
+        PyLong_FromUnsignedLong((t[4] << 16) | (t[5] << 8) | t[6]), PyLong_FromLong(t[7])};
+    return named_tuple(UtcTimeType, 3, items);
+}
+
+static PyObject *decode_data(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop, int depth);
+
+static PyObject *decode_one(const unsigned char *b, int tag, Py_ssize_t s, Py_ssize_t e, int depth) {
+    Py_ssize_t n = e - s;
+    switch (tag) {
+    case 0x83: /* boolean */
+        if (n != 1) return FALLBACK;
+        return make_data(S_boolean, PyBool_FromLong(b[s] != 0));
+    case 0x85: /* integer */
+        if (n < 1 || n > 8) return FALLBACK;
+        {
+            long long v = (signed char)b[s];
+            for (Py_ssize_t i = s + 1; i < e; i++) v = (long long)(((unsigned long long)v << 8) | b[i]);
+            return make_data(S_integer, PyLong_FromLongLong(v));
+        }
+    case 0x86: /* unsigned */
+        {
+            unsigned long long v;
+            if (read_uint(b, s, e, &v)) return FALLBACK;
+            return make_data(S_unsigned, PyLong_FromUnsignedLongLong(v));
+        }
+    case 0x87: /* floating-point */
+        if (n == 5 && b[s] == 8) {
+            unsigned char raw[4] = {b[s + 4], b[s + 3], b[s + 2], b[s + 1]};
+            float f;
+            memcpy(&f, raw, 4);
+            return make_data(S_float32, PyFloat_FromDouble((double)f));
+        }
+        if (n == 9 && b[s] == 11) {
+            unsigned char raw[8];
+            for (int i = 0; i < 8; i++) raw[i] = b[s + 8 - i];
+            double d;
+            memcpy(&d, raw, 8);
+            return make_data(S_float64, PyFloat_FromDouble(d));
+        }
+        return FALLBACK;
+    case 0x84: /* bit-string */
+        {
+            if (n < 1 || n > 9) return FALLBACK;
+            int pad = b[s];
+            if (pad > 7 || (pad && n == 1)) return FALLBACK;
+            if (pad && (b[e - 1] & ((1 << pad) - 1))) return FALLBACK;
+            int nbits = (int)(n - 1) * 8 - pad;
+            char bits[64];
+            for (int i = 0; i < nbits; i++) bits[i] = (b[s + 1 + i / 8] >> (7 - i % 8)) & 1 ? '1' : '0';
+            PyObject *items[1] = {PyUnicode_FromStringAndSize(bits, nbits)};
+            return make_data(S_bitstring, named_tuple(BitStringType, 1, items));
+        }
+    case 0xA1: case 0xA2: /* array, structure */
+        {
+            PyObject *members = decode_data(b, s, e, depth + 1);
+            if (members == NULL || members == FALLBACK) return members;
+            return make_data(tag == 0xA2 ? S_structure : S_array, members);
+        }
+    case 0x89:
+        return make_data(S_octet, PyBytes_FromStringAndSize((const char *)b + s, n));
+    case 0x8A:
+        for (Py_ssize_t i = s; i < e; i++) if (b[i] & 0x80) return FALLBACK;
+        return make_data(S_visible, PyUnicode_DecodeASCII((const char *)b + s, n, NULL));
+    case 0x91:
+        {
+            if (n != 8) return FALLBACK;
+            return make_data(S_utc, make_utc(b + s));
+        }
+    default:
+        return FALLBACK;
+    }
+}
+
+static PyObject *decode_data(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop, int depth) {
+    if (depth > 16) return FALLBACK;
+    PyObject *list = PyList_New(0);
+    if (!list) return NULL;
+    while (pos < stop) {
+        int tag;
+        Py_ssize_t s, e;
+        if (read_tlv(b, pos, stop, &tag, &s, &e)) { Py_DECREF(list); return FALLBACK; }
+        PyObject *item = decode_one(b, tag, s, e, depth);
+        if (item == NULL || item == FALLBACK) { Py_DECREF(list); return item; }
+        int rc = PyList_Append(list, item);
+        Py_DECREF(item);
+        if (rc) { Py_DECREF(list); return NULL; }
+        pos = e;
+    }
+    PyObject *tuple = PyList_AsTuple(list);
+    Py_DECREF(list);
+    return tuple;
+}
+
+/* A GoosePdu (a frozen slots dataclass): allocated, then its slots set the way
+ * object.__setattr__ sets them, in the order of PduFields. Steals the values. */
+static PyObject *make_pdu(PyObject **values, Py_ssize_t n) {
+    PyObject *obj = NULL;
+    for (Py_ssize_t i = 0; i < n; i++) if (values[i] == NULL) goto fail;
+    obj = ((PyTypeObject *)PduType)->tp_alloc((PyTypeObject *)PduType, 0);
+    if (obj == NULL) goto fail;
+    for (Py_ssize_t i = 0; i < n; i++)
+        if (PyObject_GenericSetAttr(obj, PyTuple_GET_ITEM(PduFields, i), values[i])) {
+            Py_CLEAR(obj);
+            goto fail;
+        }
+fail:
+    for (Py_ssize_t i = 0; i < n; i++) Py_XDECREF(values[i]);
+    return obj;
+}
+
+static PyObject *ascii(const unsigned char *b, Py_ssize_t s, Py_ssize_t e) {
+    return PyUnicode_DecodeASCII((const char *)b + s, e - s, NULL);
+}
+
+/* The GoosePdu in b[pos:stop], FALLBACK for the reference to decide, or NULL on error. */
+static PyObject *apdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
+    int tag;
+    Py_ssize_t start, end;
+    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x61 || end != stop) return FALLBACK;
+    Py_ssize_t fs[12], fe[12];
+    int seen = 0, last = -1;
+    pos = start;
+    while (pos < end) {
+        Py_ssize_t s, e;
+        if (read_tlv(b, pos, end, &tag, &s, &e)) return FALLBACK;
+        int idx;
+        if (tag >= 0x80 && tag <= 0x8A) idx = tag - 0x80;
+        else if (tag == 0xAB) idx = 11;
+        else return FALLBACK; /* security or unknown: the reference handles it */
+        if (idx <= last) return FALLBACK;
+        last = idx;
+        fs[idx] = s;
+        fe[idx] = e;
+        seen |= 1 << idx;
+        pos = e;
+    }
+    /* required: gocbRef TAL datSet t stNum sqNum confRev numDatSetEntries allData */
+    const int required = (1 << 0) | (1 << 1) | (1 << 2) | (1 << 4) | (1 << 5) | (1 << 6) |
+                         (1 << 8) | (1 << 10) | (1 << 11);
+    if ((seen & required) != required || fe[4] - fs[4] != 8) return FALLBACK;
+    unsigned long long tal, st, sq, cr, ne;
+    if (read_uint(b, fs[1], fe[1], &tal) || read_uint(b, fs[5], fe[5], &st) ||
+        read_uint(b, fs[6], fe[6], &sq) || read_uint(b, fs[8], fe[8], &cr) ||
+        read_uint(b, fs[10], fe[10], &ne))
+        return FALLBACK;
+    int sim = 0, nds = 0;
+    if (seen & (1 << 7)) { if (fe[7] - fs[7] != 1) return FALLBACK; sim = b[fs[7]] != 0; }
+    if (seen & (1 << 9)) { if (fe[9] - fs[9] != 1) return FALLBACK; nds = b[fs[9]] != 0; }
+    for (int f = 0; f <= 3; f++) {
+        if (f == 1 || !(seen & (1 << f))) continue;
+        for (Py_ssize_t i = fs[f]; i < fe[f]; i++) if (b[i] & 0x80) return FALLBACK;
+    }
+    PyObject *data = decode_data(b, fs[11], fe[11], 0);
+    if (data == NULL || data == FALLBACK) return data;
+    if ((unsigned long long)PyTuple_GET_SIZE(data) != ne) { Py_DECREF(data); return FALLBACK; }
+    PyObject *goid = Py_None;
+    if (seen & (1 << 3)) goid = ascii(b, fs[3], fe[3]);
+    else Py_INCREF(goid);
+    Py_INCREF(sim ? Py_True : Py_False);
+    Py_INCREF(nds ? Py_True : Py_False);
+    Py_INCREF(Py_None);
+    /* the order of GoosePdu's fields */
+    PyObject *values[13] = {
+        ascii(b, fs[0], fe[0]), PyLong_FromUnsignedLongLong(tal), ascii(b, fs[2], fe[2]),
+        make_utc(b + fs[4]), PyLong_FromUnsignedLongLong(st), PyLong_FromUnsignedLongLong(sq),
+        PyLong_FromUnsignedLongLong(cr), data, goid, sim ? Py_True : Py_False,
+        nds ? Py_True : Py_False, PyLong_FromUnsignedLongLong(ne), Py_None};
+    return make_pdu(values, 13);
+}
+
+static PyObject *fallback_or(PyObject *obj) {
+    if (obj == FALLBACK) Py_RETURN_NONE;
+    return obj;
+}
+
+/* decode_apdu(buf, start, stop) -> GoosePdu, or None to use the reference. */
+static PyObject *decode_apdu(PyObject *self, PyObject *args) {
+    Py_buffer view;
+    Py_ssize_t pos, stop;
+    if (!PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
+    PyObject *result = FALLBACK;
+    if (pos >= 0 && stop <= view.len && pos <= stop) result = apdu(view.buf, pos, stop);
+    PyBuffer_Release(&view);
+    return fallback_or(result);
+}
+
+static PyObject *mac(const unsigned char *b) {
+    return PyBytes_FromStringAndSize((const char *)b, 6);
+}
+
+/* decode_frame(frame) -> GooseFrame, or None to use the reference. Offsets in the Header
+ * count from the first EtherType field, as the reference's do. */
+static PyObject *decode_frame(PyObject *self, PyObject *arg) {
+    Py_buffer view;
+    if (PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
+    const unsigned char *b = view.buf;
+    Py_ssize_t len = view.len, p = 12;
+    PyObject *result = FALLBACK;
+    long vid = -1, prio = -1, dei = -1;
+    if (len < 14) goto done;
+    if (b[12] == 0x81 && b[13] == 0x00) {
+        if (len < 16) goto done;
+        prio = b[14] >> 5; dei = (b[14] >> 4) & 1; vid = ((b[14] & 0x0F) << 8) | b[15];
+        p = 16;
+    }
+    if (len < p + 10 || b[p] != 0x88 || b[p + 1] != 0xB8) goto done;
+    Py_ssize_t length = (b[p + 4] << 8) | b[p + 5];
+    Py_ssize_t apdu_start = p + 10, apdu_stop = p + 2 + length;
+    if (length < 8 || apdu_stop > len) goto done;
+    PyObject *pdu = apdu(b, apdu_start, apdu_stop);
+    if (pdu == NULL || pdu == FALLBACK) { result = pdu; goto done; }
+    PyObject *h[12] = {
+        mac(b), mac(b + 6),
+        vid < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(vid),
+        prio < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(prio),
+        dei < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(dei),
+        PyLong_FromLong(0x88B8), PyLong_FromLong((b[p + 2] << 8) | b[p + 3]), PyLong_FromSsize_t(length),
+        PyLong_FromLong((b[p + 6] << 8) | b[p + 7]), PyLong_FromLong((b[p + 8] << 8) | b[p + 9]),
+        PyLong_FromSsize_t(apdu_start - 12), PyLong_FromSsize_t(apdu_stop - 12)};
+    PyObject *frame[2] = {named_tuple(HeaderType, 12, h), pdu};
+    result = named_tuple(FrameType, 2, frame);
+done:
+    PyBuffer_Release(&view);
+    return fallback_or(result);
+}
+
+/* ---- encoding ---------------------------------------------------------------------------- */
+
+typedef struct { unsigned char *p; Py_ssize_t n, cap; } Buf;
+
+static int grow(Buf *w, Py_ssize_t extra) {
+    if (w->n + extra <= w->cap) return 0;
+    Py_ssize_t cap = (w->cap + extra) * 2;
+    unsigned char *p = PyMem_Realloc(w->p, cap);
+    if (!p) { PyErr_NoMemory(); return -1; }
+    w->p = p;
+    w->cap = cap;
+    return 0;
+}
+
+static int put_len(Buf *w, Py_ssize_t n) {
+    if (grow(w, 5)) return -1;
+    if (n < 0x80) { w->p[w->n++] = (unsigned char)n; return 0; }
+    int k = n <= 0xFF ? 1 : n <= 0xFFFF ? 2 : n <= 0xFFFFFF ? 3 : 4;
+    w->p[w->n++] = 0x80 | k;
+    for (int i = k - 1; i >= 0; i--) w->p[w->n++] = (unsigned char)(n >> (8 * i));
+    return 0;
+}
+
+static int put_tlv(Buf *w, int tag, const unsigned char *c, Py_ssize_t n) {
+    if (grow(w, n + 6)) return -1;
+    w->p[w->n++] = (unsigned char)tag;
+    if (put_len(w, n)) return -1;
+    memcpy(w->p + w->n, c, n);
+    w->n += n;
+    return 0;
+}
+
+static int put_uint(Buf *w, int tag, unsigned long long v) {
+    unsigned char c[9];
+    int k = 0;
+    unsigned long long x = v;
+    do { k++; x >>= 8; } while (x);
+    if ((v >> (8 * k - 1)) & 1) k++; /* a leading zero where the top bit is set */
+    for (int i = 0; i < k; i++) c[i] = (unsigned char)(i < k - 8 ? 0 : v >> (8 * (k - 1 - i)));
+    return put_tlv(w, tag, c, k);
+}
+
+static int put_int(Buf *w, int tag, long long v) {
+    unsigned char c[8];
+    int k = 1;
+    while (k < 8) {
+        long long lo = -(1LL << (8 * k - 1)), hi = (1LL << (8 * k - 1)) - 1;
+        if (v >= lo && v <= hi) break;
+        k++;
+    }
+    for (int i = 0; i < k; i++) c[i] = (unsigned char)((unsigned long long)v >> (8 * (k - 1 - i)));
+    return put_tlv(w, tag, c, k);
+}
+
+static PyObject *fallback_encoder; /* ied.data.encode_data, for the rare types */
+
+/* Data.type is usually an interned literal, so identity answers; else compare the text. */
+static int same(PyObject *kind, PyObject *name) {
+    return kind == name || (PyUnicode_Check(kind) && PyUnicode_Compare(kind, name) == 0);
+}
+
+static int put_data(Buf *w, PyObject *item, int depth);
+
+static int put_sequence(Buf *w, int tag, PyObject *members, int depth) {
+    Buf inner = {NULL, 0, 0};
+    PyObject *seq = PySequence_Fast(members, "structure members");
+    if (!seq) return -1;
+    for (Py_ssize_t i = 0; i < PySequence_Fast_GET_SIZE(seq); i++)
+        if (put_data(&inner, PySequence_Fast_GET_ITEM(seq, i), depth + 1)) {
+            Py_DECREF(seq); PyMem_Free(inner.p); return -1;
+        }
+    Py_DECREF(seq);
+    int rc = put_tlv(w, tag, inner.p ? inner.p : (unsigned char *)"", inner.n);
+    PyMem_Free(inner.p);
+    return rc;
+}
+
+static int put_data(Buf *w, PyObject *item, int depth) {
+    if (depth > 16 || !PyTuple_Check(item) || PyTuple_GET_SIZE(item) != 2) goto slow;
+    PyObject *kind = PyTuple_GET_ITEM(item, 0), *value = PyTuple_GET_ITEM(item, 1);
+    if (same(kind, S_boolean) && PyBool_Check(value)) {
+        unsigned char c = value == Py_True ? 0xFF : 0x00;
+        return put_tlv(w, 0x83, &c, 1);
+    }
+    if ((same(kind, S_integer) || same(kind, S_unsigned)) && PyLong_CheckExact(value)) {
+        int overflow = 0;
+        long long v = PyLong_AsLongLongAndOverflow(value, &overflow);
+        if (overflow || (v == -1 && PyErr_Occurred())) { PyErr_Clear(); goto slow; }
+        if (same(kind, S_integer)) return put_int(w, 0x85, v);
+        if (v < 0) goto slow;
+        return put_uint(w, 0x86, (unsigned long long)v);
+    }
+    if (same(kind, S_float32) && PyFloat_Check(value)) {
+        float f = (float)PyFloat_AS_DOUBLE(value);
+        unsigned char raw[4], c[5] = {8};
+        memcpy(raw, &f, 4);
+        for (int i = 0; i < 4; i++) c[1 + i] = raw[3 - i];
+        return put_tlv(w, 0x87, c, 5);
+    }
+    if (same(kind, S_float64) && PyFloat_Check(value)) {
+        double d = PyFloat_AS_DOUBLE(value);
+        unsigned char raw[8], c[9] = {11};
+        memcpy(raw, &d, 8);
+        for (int i = 0; i < 8; i++) c[1 + i] = raw[7 - i];
+        return put_tlv(w, 0x87, c, 9);
+    }
+    if ((same(kind, S_structure) || same(kind, S_array)) && PyTuple_Check(value))
+        return put_sequence(w, same(kind, S_structure) ? 0xA2 : 0xA1, value, depth);
+slow:;
+    PyObject *raw = PyObject_CallOneArg(fallback_encoder, item);
+    if (!raw) return -1;
+    int rc = -1;
+    if (grow(w, PyBytes_GET_SIZE(raw)) == 0) {
+        memcpy(w->p + w->n, PyBytes_AS_STRING(raw), PyBytes_GET_SIZE(raw));
+        w->n += PyBytes_GET_SIZE(raw);
+        rc = 0;
+    }
+    Py_DECREF(raw);
+    return rc;
+}
+
+static int put_ascii(Buf *w, int tag, PyObject *s) {
+    Py_ssize_t n;
+    if (!PyUnicode_Check(s) || !PyUnicode_IS_ASCII(s)) {
+        PyErr_SetString(PyExc_ValueError, "GOOSE strings must be ASCII");
+        return -1;
+    }
+    const char *c = PyUnicode_AsUTF8AndSize(s, &n);
+    return c ? put_tlv(w, tag, (const unsigned char *)c, n) : -1;
+}
+
+/* The goosePdu TLV of a GoosePdu into w; -1 with an exception set on failure, or -2 when
+ * the PDU needs the reference encoder (a security field). */
+static int put_pdu(Buf *w, PyObject *pdu) {
+    PyObject *v[13];
+    int rc = -1;
+    for (int i = 0; i < 13; i++) v[i] = NULL;
+    for (int i = 0; i < 13; i++)
+        if (!(v[i] = PyObject_GetAttr(pdu, PyTuple_GET_ITEM(PduFields, i)))) goto out;
+    /* fields: gocb_ref tal dat_set t st_num sq_num conf_rev all_data go_id simulation nds_com
+     *         num_dat_set_entries security */
+    if (v[12] != Py_None) { rc = -2; goto out; }
+    unsigned long long tal = PyLong_AsUnsignedLongLong(v[1]), st = PyLong_AsUnsignedLongLong(v[4]),
+                       sq = PyLong_AsUnsignedLongLong(v[5]), cr = PyLong_AsUnsignedLongLong(v[6]);
+    unsigned long long ne = v[11] == Py_None ? (unsigned long long)PyObject_Length(v[7])
+                                             : PyLong_AsUnsignedLongLong(v[11]);
+    if (PyErr_Occurred()) goto out;
+    if (!PyTuple_Check(v[3]) || PyTuple_GET_SIZE(v[3]) != 3) {
+        PyErr_SetString(PyExc_TypeError, "t must be a UtcTime");
+        goto out;
+    }
+    unsigned long secs = PyLong_AsUnsignedLong(PyTuple_GET_ITEM(v[3], 0));
+    unsigned long frac = PyLong_AsUnsignedLong(PyTuple_GET_ITEM(v[3], 1));
+    unsigned long qual = PyLong_AsUnsignedLong(PyTuple_GET_ITEM(v[3], 2));
+    if (PyErr_Occurred()) goto out;
+    unsigned char t[8] = {secs >> 24, secs >> 16, secs >> 8, secs, frac >> 16, frac >> 8, frac, qual};
+    int sim = PyObject_IsTrue(v[9]), nds = PyObject_IsTrue(v[10]);
+    unsigned char f = 0xFF, z = 0x00;
+    Buf body = {NULL, 0, 0};
+    if (sim < 0 || nds < 0 || put_ascii(&body, 0x80, v[0]) || put_uint(&body, 0x81, tal) ||
+        put_ascii(&body, 0x82, v[2]) || (v[8] != Py_None && put_ascii(&body, 0x83, v[8])) ||
+        put_tlv(&body, 0x84, t, 8) || put_uint(&body, 0x85, st) || put_uint(&body, 0x86, sq) ||
+        put_tlv(&body, 0x87, sim ? &f : &z, 1) || put_uint(&body, 0x88, cr) ||
+        put_tlv(&body, 0x89, nds ? &f : &z, 1) || put_uint(&body, 0x8A, ne) ||
+        put_sequence(&body, 0xAB, v[7], 0) || put_tlv(w, 0x61, body.p, body.n)) {
+        PyMem_Free(body.p);
+        goto out;
+    }
+    PyMem_Free(body.p);
+    rc = 0;
+out:
+    for (int i = 0; i < 13; i++) Py_XDECREF(v[i]);
+    return rc;
+}
+
+static PyObject *bytes_of(Buf *w, int rc) {
+    PyObject *result = rc == 0 ? PyBytes_FromStringAndSize((const char *)w->p, w->n)
+                       : rc == -2 ? (Py_INCREF(Py_None), Py_None) : NULL;
+    PyMem_Free(w->p);
+    return result;
+}
+
+/* encode_apdu(pdu) -> bytes, or None to use the reference. */
+static PyObject *encode_apdu(PyObject *self, PyObject *pdu) {
+    Buf w = {NULL, 0, 0};
+    return bytes_of(&w, put_pdu(&w, pdu));
+}
+
+/* encode_frame(pdu, dst, src, appid, vlan_id or -1, vlan_priority, reserved1, reserved2)
+ * -> bytes, or None to use the reference. */
+static PyObject *encode_frame(PyObject *self, PyObject *args) {
+    PyObject *pdu;
+    const char *dst, *src;
+    Py_ssize_t dlen, slen;
+    int appid, vid, prio, res1, res2;
+    if (!PyArg_ParseTuple(args, "Oy#y#iiiii", &pdu, &dst, &dlen, &src, &slen, &appid, &vid,
+                          &prio, &res1, &res2))
+        return NULL;
+    if (dlen != 6 || slen != 6) {
+        PyErr_SetString(PyExc_ValueError, "MAC addresses are 6 octets");
+        return NULL;
+    }
+    Buf apdu = {NULL, 0, 0};
+    int rc = put_pdu(&apdu, pdu);
+    if (rc) return bytes_of(&apdu, rc);
+    Py_ssize_t head = vid < 0 ? 22 : 26;
+    PyObject *out = PyBytes_FromStringAndSize(NULL, head + apdu.n);
+    if (out) {
+        unsigned char *o = (unsigned char *)PyBytes_AS_STRING(out);
+        memcpy(o, dst, 6);
+        memcpy(o + 6, src, 6);
+        unsigned char *p = o + 12;
+        if (vid >= 0) {
+            int tci = ((prio & 7) << 13) | (vid & 0x0FFF);
+            *p++ = 0x81; *p++ = 0x00; *p++ = tci >> 8; *p++ = tci;
+        }
+        Py_ssize_t length = apdu.n + 8;
+        unsigned char tail[10] = {0x88, 0xB8, appid >> 8, appid, length >> 8, length,
+                                  res1 >> 8, res1, res2 >> 8, res2};
+        memcpy(p, tail, 10);
+        memcpy(p + 10, apdu.p, apdu.n);
+    }
+    PyMem_Free(apdu.p);
+    return out;
+}
+
+static PyObject *configure(PyObject *self, PyObject *args) {
+    if (!PyArg_ParseTuple(args, "OOOOOO!OO", &DataType, &BitStringType, &UtcTimeType,
+                          &fallback_encoder, &PduType, &PyTuple_Type, &PduFields, &HeaderType,
+                          &FrameType))
+        return NULL;
+    if (PyTuple_GET_SIZE(PduFields) != 13) {
+        PyErr_SetString(PyExc_ValueError, "GoosePdu must have the 13 fields decode_apdu fills");
+        return NULL;
+    }
+    PyObject *all[] = {DataType, BitStringType, UtcTimeType, fallback_encoder, PduType,
+                       PduFields, HeaderType, FrameType};
+    for (size_t i = 0; i < sizeof all / sizeof *all; i++) Py_INCREF(all[i]);
+    Py_RETURN_NONE;
+}
+
+static PyMethodDef methods[] = {
+    {"configure", configure, METH_VARARGS, "Hand over the Python types the results are made of."},
+    {"decode_apdu", decode_apdu, METH_VARARGS, "A GoosePdu, or None to use the reference."},
+    {"decode_frame", decode_frame, METH_O, "A GooseFrame, or None to use the reference."},
+    {"encode_apdu", encode_apdu, METH_O, "The goosePdu TLV, or None to use the reference."},
+    {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_fastgoose", NULL, -1, methods,
+                                    NULL, NULL, NULL, NULL};
+
+PyMODINIT_FUNC PyInit__fastgoose(void) {
+    /* Interned names: Data.type values are compared by identity with these. */
+    S_boolean = PyUnicode_InternFromString("boolean");
+    S_integer = PyUnicode_InternFromString("integer");
+    S_unsigned = PyUnicode_InternFromString("unsigned");
+    S_float32 = PyUnicode_InternFromString("float32");
+    S_float64 = PyUnicode_InternFromString("float64");
+    S_structure = PyUnicode_InternFromString("structure");
+    S_array = PyUnicode_InternFromString("array");
+    S_bitstring = PyUnicode_InternFromString("bit-string");
+    S_octet = PyUnicode_InternFromString("octet-string");
+    S_visible = PyUnicode_InternFromString("visible-string");
+    S_utc = PyUnicode_InternFromString("utc-time");
+    return PyModule_Create(&module);
+}
