@@ -1,5 +1,5 @@
-"""Fixtures for the whole suite: the namespace lab, the interop data folder, and a guard that
-fails any test which would put a raw frame on an interface of the root network namespace."""
+"""Fixtures for the whole suite: the namespace lab, and a guard that fails any test which would
+put a raw frame on an interface of the root network namespace."""
 
 from __future__ import annotations
 
@@ -8,15 +8,12 @@ import shutil
 import socket
 import sys
 from collections.abc import Iterator
-from pathlib import Path
 from typing import Any
 
 import pytest
 
 from ied.fleet.lab import Lab
 from ied.link.netns import root_netns_inode, socket_netns_inode
-
-INTEROP_DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "interop-data"
 
 _GUARDED_EVENTS = frozenset({"socket.bind", "socket.sendto", "socket.sendmsg"})
 
@@ -55,11 +52,3 @@ def lab() -> Iterator[Lab]:
             pytest.skip(f"needs iproute2: {tool!r} is not on PATH")
     with Lab() as network:
         yield network
-
-
-@pytest.fixture(scope="session")
-def interop_data() -> Path:
-    """The third-party captures, SCL and schemas next to the repository."""
-    if not INTEROP_DATA.is_dir():
-        pytest.skip(f"interop data not found at {INTEROP_DATA.resolve()}")
-    return INTEROP_DATA

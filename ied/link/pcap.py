@@ -31,6 +31,9 @@ _PCAP_MAGIC_NS = 0xA1B23C4D
 _PCAPNG_SHB = 0x0A0D0D0A
 _PCAPNG_BOM = 0x1A2B3C4D
 _IDB, _PB, _SPB, _EPB = 1, 2, 3, 6
+# Blocks Wireshark shows as frames of their own although they hold no packet: systemd journal
+# export and custom blocks. They are not yielded but counted, so indexes match Wireshark's.
+_COUNTED_NON_PACKETS = frozenset({0x00000009, 0x00000BAD, 0x40000BAD})
 _OPT_END, _OPT_IF_TSRESOL, _OPT_IF_TSOFFSET = 0, 9, 14
 # The four classic file magics as they appear on disk -> (byte order, timestamp units/s)
 _CLASSIC_MAGICS = {
@@ -100,7 +103,7 @@ class PcapReader:
             self._owned = False
         self._count = 0
         try:
-            magic = self._read(4, "file header", allow_eof=True)
+            magic = self._read(4, "file header")
             if magic == struct.pack("<I", _PCAPNG_SHB):
                 self.format = "pcapng"
                 self._packets = self._pcapng()
@@ -190,6 +193,8 @@ class PcapReader:
                 interfaces.append(self._interface(bo, body))
             elif block_type in (_EPB, _SPB, _PB):
                 yield self._pcapng_packet(bo, block_type, body, interfaces)
+            elif block_type in _COUNTED_NON_PACKETS:
+                self._count += 1
 
     def _section_byte_order(self, length_field: bytes | None = None) -> str:
         """Read the rest of a Section Header Block (the type is already consumed)."""
