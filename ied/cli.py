@@ -15,6 +15,7 @@ from collections.abc import Sequence
 
 COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.decode",
+    "ied.commands.demo",
     "ied.commands.publish",
     "ied.commands.subscribe",
 )
