@@ -1,10 +1,11 @@
 import math
+import re
 
 import pytest
 import yaml
 from hypothesis import given
 from hypothesis import strategies as st
-from protection_paper import PAPER, R12_TABLE, r12_groups
+from protection_paper import PAPER, R12_TABLE, REPO, r12_groups
 
 from ied.protection.groups import (
     GridCondition,
@@ -194,7 +195,7 @@ def test_groups_partition_any_table(table: dict, tolerance: float) -> None:
     except ValueError as exc:  # only a bin reaching 0 A may refuse a valid table
         assert "reaches 0 A" in str(exc)
         return
-    assert g.width_a <= tolerance * top and g.width_a % 5 == 0
+    assert g.width_a <= tolerance * top * (1 + 1e-9) and g.width_a % 5 == 0
     assert sum(len(g.members(x.number)) for x in g.groups) == len(table)
     for x in g.groups:
         values = [e.min_fault_a for e in g.members(x.number)]
@@ -206,3 +207,14 @@ def test_groups_partition_any_table(table: dict, tolerance: float) -> None:
         assert chosen.lower_a < value <= chosen.upper_a + 1e-9
     assert SettingGroups.from_dict(g.to_dict()) == g
     assert math.isclose(g.groups[0].upper_a, top)
+
+
+def test_docs_table_matches_the_derived_groups() -> None:
+    text = (REPO / "docs" / "protection.md").read_text(encoding="utf-8")
+    g = r12_groups()
+    rows = re.findall(r"^\| (\d) \| ([\d.]+) - ([\d.]+) \| ([\d.]+) \| (\d+) \|$", text, re.M)
+    assert [(int(n), float(lo), float(hi), float(p), int(c)) for n, lo, hi, p, c in rows] == [
+        (x.number, round(x.lower_a, 1), round(x.upper_a, 1), round(x.pickup_a, 2),
+         len(g.members(x.number)))
+        for x in g.groups
+    ]
