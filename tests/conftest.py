@@ -43,12 +43,17 @@ def root_namespace_guard() -> None:
 
 
 @pytest.fixture
-def lab() -> Iterator[Lab]:
-    """A fresh bridge + namespaces lab, removed again after the test."""
+def lab_tools() -> None:
+    """Skip unless this machine can build a lab (tests that construct Lab themselves)."""
     if os.geteuid() != 0:
         pytest.skip("needs root: the lab creates network namespaces, veths and a bridge")
     for tool in ("ip", "bridge"):
         if shutil.which(tool) is None:
             pytest.skip(f"needs iproute2: {tool!r} is not on PATH")
+
+
+@pytest.fixture
+def lab(lab_tools: None) -> Iterator[Lab]:
+    """A fresh bridge + namespaces lab, removed again after the test."""
     with Lab() as network:
         yield network

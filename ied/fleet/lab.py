@@ -147,9 +147,24 @@ class Capture:
             lambda: self.packet_count() >= count, f"{count} packets in {self.path}", timeout
         )
 
+    def _drained(self) -> bool:
+        """tcpdump sleeps in poll() only when its ring is empty: libpcap in immediate mode uses
+        TPACKET_V2, whose poll reports every filled slot at once. Frames the kernel already
+        delivered then are in the file; SIGINT before that would discard them."""
+        proc = Path(f"/proc/{self._proc.pid}")
+        try:
+            state = (proc / "stat").read_text().rsplit(")", 1)[1].split()[0]
+            wchan = (proc / "wchan").read_text()
+        except OSError:
+            return True  # already gone
+        return state == "S" and ("poll" in wchan or wchan == "0")  # "0": wchan hidden
+
     def stop(self) -> CaptureStats:
         if self.stats is None:
             if self._proc.poll() is None:
+                # Under traffic that never pauses, stop anyway: later frames are not wanted.
+                with contextlib.suppress(LabError):
+                    _wait_until(self._drained, f"tcpdump on {self.iface} to drain", STOP_TIMEOUT)
                 self._proc.send_signal(signal.SIGINT)
             try:
                 _, rest = self._proc.communicate(timeout=STOP_TIMEOUT)
