@@ -1,0 +1,156 @@
+"""`ied scl inspect|validate|generate|extract`: the SCL tools on the command line.
+
+Bad input (unreadable or malformed files, dangling references, bad config) is reported as
+one line with exit code 2; `validate` exits 1 when it finds errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ied.cli import EXIT_CHECK_FAILED, EXIT_OK, UsageError
+from ied.scl import render
+from ied.scl.errors import ConfigError, SclError
+from ied.scl.extract import extract
+from ied.scl.generate import generate, group_settings_from
+from ied.scl.loader import load
+from ied.scl.resolve import DEFAULT_NOMINAL_FREQUENCY, Resolver
+from ied.scl.validate import default_xsd_dir, validate_bytes
+from ied.scl.writer import write
+
+
+def register(subparsers: Any) -> None:
+    scl = subparsers.add_parser("scl", help="SCL (IEC 61850-6) files: inspect, validate, "
+                                            "generate the microgrid SCD, extract a CID")
+    sub = scl.add_subparsers(dest="scl_command", required=True)
+
+    p = sub.add_parser("inspect", help="control blocks, addresses, members and subscriptions")
+    p.add_argument("file", type=Path)
+    p.add_argument("--ied", help="only this IED")
+    p.add_argument("--json", action="store_true", help="JSON (docs/scl-json.md)")
+    p.add_argument("--frequency", type=float, default=DEFAULT_NOMINAL_FREQUENCY,
+                   help="nominal frequency for SmpPerPeriod sample rates (Hz, default 50)")
+    p.set_defaults(func=_inspect)
+
+    p = sub.add_parser("validate", help="IEC 61850-6 schema and semantic checks")
+    p.add_argument("file", type=Path)
+    p.add_argument("--xsd", type=Path, help="folder with SCL.xsd (default: "
+                                            "../shared/interop-data/xsd/SCL2007B4)")
+    p.add_argument("--json", action="store_true", help="JSON (docs/scl-json.md)")
+    p.set_defaults(func=_validate)
+
+    p = sub.add_parser("generate", help="the microgrid SCD from the grid description")
+    p.add_argument("config", type=Path, help="grid description, e.g. configs/microgrid.yaml")
+    p.add_argument("-o", "--output", type=Path, required=True, help="SCD file to write")
+    p.add_argument("--settings", type=Path,
+                   help="YAML {relay: [{pickup_a, tm_mult, curve}, ...]}: setting groups")
+    p.set_defaults(func=_generate)
+
+    p = sub.add_parser("extract", help="one IED's CID from an SCD")
+    p.add_argument("file", type=Path)
+    p.add_argument("--ied", required=True)
+    p.add_argument("-o", "--output", type=Path, required=True, help="CID file to write")
+    p.set_defaults(func=_extract)
+
+
+def _load(path: Path) -> Any:
+    try:
+        return load(path)
+    except SclError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def _yaml(path: Path) -> Any:
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise UsageError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise UsageError(f"{path}: not valid YAML: {' '.join(str(exc).split())}") from None
+
+
+def _write(doc: Any, path: Path) -> None:
+    try:
+        write(doc, path)
+    except OSError as exc:
+        raise UsageError(f"{path}: cannot write: {exc.strerror or exc}") from None
+
+
+def _inspect(args: argparse.Namespace) -> int:
+    doc = _load(args.file)
+    try:
+        resolver = Resolver(doc, nominal_frequency=args.frequency)
+        names = [args.ied] if args.ied else [ied.name for ied in doc.ieds]
+        configs = tuple(resolver.ied(name) for name in names)
+    except SclError as exc:
+        raise UsageError(str(exc)) from None
+    if args.json:
+        json.dump(render.inspect_json(doc, configs), sys.stdout, indent=2)
+        print()
+    else:
+        print(render.inspect_text(configs))
+    return EXIT_OK
+
+
+def _validate(args: argparse.Namespace) -> int:
+    xsd_dir = args.xsd
+    if xsd_dir is not None and not (xsd_dir / "SCL.xsd").is_file():
+        raise UsageError(f"--xsd {xsd_dir}: no SCL.xsd there")
+    if xsd_dir is None:
+        xsd_dir = default_xsd_dir()
+        if not (xsd_dir / "SCL.xsd").is_file():
+            print(f"ied scl validate: schema folder {xsd_dir} not found: schema validation "
+                  "skipped, semantic checks only (use --xsd DIR)", file=sys.stderr)
+            xsd_dir = None
+    try:
+        data = args.file.read_bytes()
+    except OSError as exc:
+        raise UsageError(f"{args.file}: cannot read: {exc.strerror or exc}") from None
+    try:
+        report = validate_bytes(data, str(args.file), xsd_dir)
+    except SclError as exc:
+        raise UsageError(str(exc)) from None
+    if args.json:
+        json.dump(render.report_json(report, str(args.file)), sys.stdout, indent=2)
+        print()
+    else:
+        for finding in report.findings:
+            print(finding)
+        checked = "schema and semantic checks" if xsd_dir else "semantic checks"
+        print(f"{args.file}: {checked}: {len(report.errors)} errors, "
+              f"{len(report.findings) - len(report.errors)} warnings")
+    return EXIT_CHECK_FAILED if report.errors else EXIT_OK
+
+
+def _generate(args: argparse.Namespace) -> int:
+    config = _yaml(args.config)
+    if not isinstance(config, dict):
+        raise UsageError(f"{args.config}: expected a mapping at the top level")
+    settings = None
+    if args.settings is not None:
+        try:
+            settings = group_settings_from(_yaml(args.settings))
+        except ConfigError as exc:
+            raise UsageError(f"{args.settings}: {exc}") from None
+    try:
+        doc = generate(config, settings)
+    except ConfigError as exc:
+        raise UsageError(f"{args.config}: {exc}") from None
+    _write(doc, args.output)
+    return EXIT_OK
+
+
+def _extract(args: argparse.Namespace) -> int:
+    doc = _load(args.file)
+    try:
+        cid = extract(doc, args.ied)
+    except SclError as exc:
+        raise UsageError(str(exc)) from None
+    _write(cid, args.output)
+    return EXIT_OK
