@@ -19,6 +19,11 @@ class DecodeError(ValueError):
         where = f" at byte {offset}" if offset is not None else ""
         super().__init__(f"{reason}{where}: {detail}" if detail else f"{reason}{where}")
 
+    def shifted(self, by: int) -> DecodeError:
+        """The same error with its offset moved, for a decoder that saw a slice of the input."""
+        return DecodeError(self.reason, self.detail, None if self.offset is None else
+                           self.offset + by)
+
 
 def encode_length(n: int) -> bytes:
     if n < 0x80:
@@ -36,8 +41,13 @@ def tlv(tag: int, content: bytes) -> bytes:
 
 
 def encode_signed(value: int) -> bytes:
-    """Minimal two's-complement content octets of an INTEGER."""
-    return value.to_bytes(value.bit_length() // 8 + 1, "big", signed=True)
+    """Minimal two's-complement content octets of an INTEGER.
+
+    A negative value needs the bits of its one's complement (~value) plus a sign bit, so
+    -128 is one octet (0x80), not two (0xFF 0x80).
+    """
+    return value.to_bytes((value if value >= 0 else ~value).bit_length() // 8 + 1, "big",
+                          signed=True)
 
 
 def encode_unsigned(value: int) -> bytes:
@@ -79,8 +89,10 @@ def read_header(buf: bytes, pos: int, end: int) -> tuple[int, int, int]:
         count = n & 0x7F
         if count == 0:
             raise DecodeError("indefinite-length", "indefinite lengths are not allowed", pos - 1)
-        if count > 4 or pos + count > end:
+        if pos + count > end:
             raise DecodeError("truncated", "long-form length runs past its container", pos - 1)
+        if count > 4:
+            raise DecodeError("bad-length", f"long-form length of {count} octets", pos - 1)
         n = int.from_bytes(buf[pos : pos + count], "big")
         pos += count
     stop = pos + n

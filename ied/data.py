@@ -251,10 +251,13 @@ def _decode_real(buf: bytes, start: int, stop: int) -> float:
             pos += 1
         if exp_len == 0 or pos + exp_len >= stop:
             raise DecodeError("bad-real", "REAL exponent runs past its content", start)
-        exponent = int.from_bytes(buf[pos : pos + exp_len], "big", signed=True)
+        exponent = int.from_bytes(buf[pos : pos + exp_len], "big", signed=True) * bits_per_digit
         mantissa = int.from_bytes(buf[pos + exp_len : stop], "big") << scale
+        # A mantissa wider than a double is cut to 64 bits first, so float() cannot overflow
+        # when a large exponent of the opposite sign brings the value back into range.
+        cut = max(0, mantissa.bit_length() - 64)
         try:
-            value = math.ldexp(float(mantissa), exponent * bits_per_digit)
+            value = math.ldexp(float(mantissa >> cut), exponent + cut)
         except OverflowError:
             value = math.inf
         return -value if first & 0x40 else value

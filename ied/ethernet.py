@@ -12,6 +12,7 @@ from ied.ber import DecodeError
 VLAN_TPID = 0x8100
 SIMULATION_BIT = 0x8000  # Reserved1 bit 15 (IEC 61850-8-1 Ed.2)
 HEADER_LEN = 8           # APPID + Length + Reserved1 + Reserved2
+ETHERNET_REST_OFFSET = 12  # where `rest` (the first EtherType field) starts in a frame
 
 _PACK_61850 = struct.Struct(">HHHHH")  # EtherType, APPID, Length, Reserved1, Reserved2
 
@@ -70,6 +71,7 @@ def parse_header(dst: bytes | None, src: bytes | None, rest: bytes) -> Header:
     """Parse `rest`, which starts at the first EtherType/TPID field (frame[12:] for Ethernet).
 
     Checks that Length fits the bytes present; a longer buffer is a trailer and is ignored.
+    Error offsets count from the start of `rest`, like those of the APDU decoders.
     """
     vlan_id = vlan_priority = vlan_dei = None
     pos = 0
@@ -78,23 +80,24 @@ def parse_header(dst: bytes | None, src: bytes | None, rest: bytes) -> Header:
         vlan_priority, vlan_dei, vlan_id = tci >> 13, (tci >> 12) & 1, tci & 0x0FFF
         pos = 4
     if len(rest) < pos + 10:
-        raise DecodeError("truncated", "frame ends inside the Ethernet/APPID header", 12 + pos)
+        raise DecodeError("truncated", "frame ends inside the Ethernet/APPID header", pos)
     ethertype, appid, length, reserved1, reserved2 = _PACK_61850.unpack_from(rest, pos)
     apdu_start = pos + 10
     if length < HEADER_LEN:
-        raise DecodeError("bad-length", f"Length {length} is shorter than the header", 14 + pos)
+        raise DecodeError("bad-length", f"Length {length} is shorter than the header", pos + 4)
     apdu_stop = pos + 2 + length
     if apdu_stop > len(rest):
         raise DecodeError(
             "truncated",
             f"Length {length} runs past the frame ({len(rest) - pos - 2} octets follow)",
-            14 + pos,
+            pos + 4,
         )
     return Header(dst, src, vlan_id, vlan_priority, vlan_dei, ethertype, appid, length,
                   reserved1, reserved2, apdu_start, apdu_stop)
 
 
 def split_ethernet(frame: bytes) -> tuple[bytes, bytes, bytes]:
+    """(dst, src, rest) of an Ethernet frame; rest starts at ETHERNET_REST_OFFSET."""
     if len(frame) < 14:
         raise DecodeError("truncated", "shorter than an Ethernet header", 0)
-    return frame[0:6], frame[6:12], frame[12:]
+    return frame[0:6], frame[6:12], frame[ETHERNET_REST_OFFSET:]

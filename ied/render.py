@@ -85,6 +85,7 @@ def sv_json(frame_no: int | None, frame: SvFrame) -> dict[str, Any]:
                 "smpSynch": a.smp_synch,
                 "smpRate": a.smp_rate,
                 "smpMod": a.smp_mod,
+                "gmIdentity": a.gm_identity.hex() if a.gm_identity else None,
                 "samples": [{"value": v, "quality": q} for v, q in a.samples],
             }
             for a in frame.asdus

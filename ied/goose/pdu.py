@@ -13,7 +13,15 @@ from typing import NamedTuple
 
 from ied.ber import DecodeError, decode_unsigned, encode_length, encode_unsigned, read_header
 from ied.data import BitString, Data, UtcTime, decode_data_sequence, encode_data
-from ied.ethernet import SIMULATION_BIT, Header, build_header, parse_header, split_ethernet
+from ied.ethernet import (
+    ETHERNET_REST_OFFSET,
+    HEADER_LEN,
+    SIMULATION_BIT,
+    Header,
+    build_header,
+    parse_header,
+    split_ethernet,
+)
 from ied.goose.stream import GOOSE_ETHERTYPE
 
 TAG_GOOSE_PDU = 0x61
@@ -147,7 +155,13 @@ def decode_pdu(buf: bytes, pos: int, stop: int) -> GoosePdu:
 
 def decode_pdu_reference(buf: bytes, pos: int, stop: int) -> GoosePdu:
     """The pure-Python decoder: the reference, and the one that names every rejection."""
-    tag, start, end = read_header(buf, pos, stop)
+    try:
+        tag, start, end = read_header(buf, pos, stop)
+    except DecodeError as exc:
+        if exc.reason != "length-overrun":
+            raise
+        raise DecodeError("length-mismatch", f"goosePdu runs past Length ({exc.detail})",
+                          pos) from None
     if tag != TAG_GOOSE_PDU:
         raise DecodeError("unknown-tag", f"APDU tag 0x{tag:02X} is not goosePdu (0x61)", pos)
     if end != stop:
@@ -219,13 +233,19 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> GooseFrame:
     """Decode from the first EtherType field on (for captures without a full MAC header)."""
     header = parse_header(dst, src, rest)
     if header.ethertype != GOOSE_ETHERTYPE:
-        raise DecodeError("not-goose", f"EtherType 0x{header.ethertype:04X}", 12)
+        raise DecodeError("not-goose", f"EtherType 0x{header.ethertype:04X}",
+                          header.apdu_start - HEADER_LEN - 2)
     return GooseFrame(header, decode_pdu(rest, header.apdu_start, header.apdu_stop))
 
 
 def decode_frame(frame: bytes) -> GooseFrame:
+    """Decode a whole Ethernet frame; error offsets count from the frame's first byte."""
     if _fastgoose is not None:
         decoded = _fastgoose.decode_frame(frame)
         if decoded is not None:
             return decoded
-    return decode_l2(*split_ethernet(frame))
+    dst, src, rest = split_ethernet(frame)
+    try:
+        return decode_l2(dst, src, rest)
+    except DecodeError as exc:
+        raise exc.shifted(ETHERNET_REST_OFFSET) from None

@@ -2,14 +2,19 @@
 
 A frame belongs to a stream only if dst MAC, APPID and gocbRef all match a configuration.
 Then datSet, confRev and numDatSetEntries are checked, and the stNum/sqNum sequence is
-supervised:
+supervised. Counters run 1..2^32-1 and wrap to 1, so "ahead" and "behind" are distances on
+that cycle (ahead: less than half of it forward):
 
-  stNum == last, sqNum == last           duplicate              rejected
-  stNum == last, sqNum < last (no wrap)  out-of-order           rejected
-  stNum == last + 1                      new state              accepted
-  stNum >  last + 1                      missed change(s)       accepted, plus an event
-  stNum <  last, `t` newer               publisher restart      accepted, plus an event
-  stNum <  last, `t` not newer           replay / rollback      rejected
+  stNum         sqNum      t          meaning             outcome
+  same          -          older      replay / rollback   rejected
+  same          ahead      not older  retransmission      accepted
+  same          not ahead  newer      publisher restart   accepted + restart event
+  same          same       same       duplicate           rejected
+  same          behind     same       out of order        rejected
+  last + 1      -          -          new state           accepted
+  ahead by > 1  -          -          missed change(s)    accepted + missed-change event
+  behind        -          newer      publisher restart   accepted + restart event
+  behind        -          not newer  replay / rollback   rejected
 
 TAL expiry is driven by `poll(now)` at `next_deadline()`, so "stale" is raised by a timer,
 not only when a frame arrives. Simulation frames (S-bit or PDU field) are accepted only by a
@@ -27,6 +32,13 @@ from ied.goose.pdu import GooseFrame, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
 from ied.supervision import Event, EventCounter
+
+_HALF_CYCLE = COUNTER_MAX // 2
+
+
+def _ahead(last: int, value: int) -> int:
+    """Steps forward from `last` to `value` on the counter cycle 1..COUNTER_MAX."""
+    return (value - last) % COUNTER_MAX
 
 
 @dataclass(slots=True)
@@ -131,19 +143,27 @@ class GooseSubscriber:
         if last_st is None:
             reason = "first"
         elif st == last_st:
-            if sq == state.sq_num:
+            if t < state.t:
+                add(events, Event("rejected", "replay", ref, now,
+                                  f"stNum {st} sqNum {sq} with older t"))
+                return
+            if 0 < _ahead(state.sq_num, sq) < _HALF_CYCLE:
+                reason = "retransmission"
+            elif t > state.t:
+                add(events, Event("restart", "sqnum-reset", ref, now,
+                                  f"stNum {st} sqNum {state.sq_num} -> {sq} with newer t"))
+                reason = "new-state"
+            elif sq == state.sq_num:
                 add(events, Event("rejected", "duplicate", ref, now, f"stNum {st} sqNum {sq}"))
                 return
-            if sq < state.sq_num and not (state.sq_num == COUNTER_MAX and sq == 1):
+            else:
                 add(events, Event("rejected", "out-of-order", ref, now,
                                   f"sqNum {sq} after {state.sq_num}"))
                 return
-            reason = "retransmission"
-        elif st == last_st + 1 or (last_st == COUNTER_MAX and st == 1):
-            reason = "new-state"
-        elif st > last_st:
-            add(events, Event("missed-change", "stnum-gap", ref, now,
-                              f"stNum {last_st} -> {st}"))
+        elif _ahead(last_st, st) < _HALF_CYCLE:
+            if _ahead(last_st, st) > 1:
+                add(events, Event("missed-change", "stnum-gap", ref, now,
+                                  f"stNum {last_st} -> {st}"))
             reason = "new-state"
         elif t > state.t:
             add(events, Event("restart", "stnum-reset", ref, now, f"stNum {last_st} -> {st}"))

@@ -1,10 +1,11 @@
 """Sampled Values (IEC 61850-9-2) savPdu and whole SV frames.
 
-savPdu [APPLICATION 0] { noASDU [0], security [1] OPTIONAL, seqASDU [2] SEQUENCE OF ASDU }.
-ASDU { svID [0], datSet [1] OPT, smpCnt [2] INT16U, confRev [3] INT32U, refrTm [4] OPT,
-smpSynch [5] INT8U, smpRate [6] OPT, sample [7], smpMod [8] OPT }. smpCnt, confRev,
-smpSynch, smpRate and smpMod are fixed-size (9-2 encodes them as their basic types' sizes).
-The sample is 9-2LE style: a sequence of (INT32 value, 32-bit quality) pairs.
+savPdu [APPLICATION 0] { noASDU [0] (1..65535), security [1] OPTIONAL, seqASDU [2] SEQUENCE
+OF ASDU }. ASDU { svID [0], datSet [1] OPT, smpCnt [2] INT16U, confRev [3] INT32U, refrTm [4]
+OPT, smpSynch [5] INT8U, smpRate [6] OPT, sample [7], smpMod [8] OPT, gmIdentity [9] OPT
+(IEC 61869-9) }. smpCnt, confRev, smpSynch, smpRate, smpMod and gmIdentity are OCTET STRINGs
+of fixed size (2, 4, 1, 2, 2, 8), not BER INTEGERs, so other sizes are rejected. The sample is
+9-2LE style: a sequence of (INT32 value, 32-bit quality) pairs.
 """
 
 from __future__ import annotations
@@ -15,17 +16,28 @@ from typing import NamedTuple
 
 from ied.ber import DecodeError, decode_unsigned, encode_length, encode_unsigned, read_header
 from ied.data import UtcTime
-from ied.ethernet import Header, build_header, parse_header, split_ethernet
+from ied.ethernet import (
+    ETHERNET_REST_OFFSET,
+    HEADER_LEN,
+    SIMULATION_BIT,
+    Header,
+    build_header,
+    parse_header,
+    split_ethernet,
+)
 from ied.sv.stream import SV_ETHERTYPE
 
 TAG_SAV_PDU = 0x60
 
 _ASDU_FIELDS = {
     0x80: "svID", 0x81: "datSet", 0x82: "smpCnt", 0x83: "confRev", 0x84: "refrTm",
-    0x85: "smpSynch", 0x86: "smpRate", 0x87: "sample", 0x88: "smpMod",
+    0x85: "smpSynch", 0x86: "smpRate", 0x87: "sample", 0x88: "smpMod", 0x89: "gmIdentity",
 }
 _ASDU_ORDER = {tag: i for i, tag in enumerate(_ASDU_FIELDS)}
 _ASDU_REQUIRED = (0x80, 0x82, 0x83, 0x85, 0x87)
+_FIXED_SIZE = {0x82: 2, 0x83: 4, 0x84: 8, 0x85: 1, 0x86: 2, 0x88: 2, 0x89: 8}
+_SECURITY_TAGS = (0x81, 0xA1)  # [1] ANY: explicit (constructed) by the ASN.1; some send 0x81
+_SAMPLE = struct.Struct(">iI")
 
 
 @dataclass(frozen=True, slots=True)
@@ -39,6 +51,7 @@ class SvAsdu:
     refr_tm: UtcTime | None = None
     smp_rate: int | None = None
     smp_mod: int | None = None
+    gm_identity: bytes | None = None      # 8 octets, IEC 61869-9
 
 
 class SvFrame(NamedTuple):
@@ -52,7 +65,7 @@ def _field(tag: int, content: bytes) -> bytes:
 
 
 def encode_asdu(asdu: SvAsdu) -> bytes:
-    sample = b"".join(struct.pack(">iI", v, q) for v, q in asdu.samples)
+    sample = b"".join([_SAMPLE.pack(v, q) for v, q in asdu.samples])
     parts = [_field(0x80, asdu.sv_id.encode("ascii"))]
     if asdu.dat_set is not None:
         parts.append(_field(0x81, asdu.dat_set.encode("ascii")))
@@ -68,13 +81,19 @@ def encode_asdu(asdu: SvAsdu) -> bytes:
     parts.append(_field(0x87, sample))
     if asdu.smp_mod is not None:
         parts.append(b"\x88\x02" + struct.pack(">H", asdu.smp_mod))
+    if asdu.gm_identity is not None:
+        if len(asdu.gm_identity) != 8:
+            raise ValueError("gmIdentity must be 8 octets")
+        parts.append(b"\x89\x08" + asdu.gm_identity)
     body = b"".join(parts)
     return b"\x30" + encode_length(len(body)) + body
 
 
 def encode_pdu(asdus: tuple[SvAsdu, ...], security: bytes | None = None) -> bytes:
-    seq = b"".join(encode_asdu(a) for a in asdus)
-    parts = [b"\x80" + bytes((len(encode_unsigned(len(asdus))),)) + encode_unsigned(len(asdus))]
+    if not 1 <= len(asdus) <= 0xFFFF:
+        raise ValueError(f"noASDU must be 1..65535, not {len(asdus)}")
+    seq = b"".join([encode_asdu(a) for a in asdus])
+    parts = [_field(0x80, encode_unsigned(len(asdus)))]
     if security is not None:
         parts.append(_field(0x81, security))
     parts.append(_field(0xA2, seq))
@@ -93,7 +112,7 @@ def encode_frame(
 ) -> bytes:
     apdu = encode_pdu(asdus)
     header = build_header(dst, src, SV_ETHERTYPE, appid, len(apdu), vlan_id, vlan_priority,
-                          0x8000 if simulation_bit else 0)
+                          SIMULATION_BIT if simulation_bit else 0)
     return header + apdu
 
 
@@ -107,70 +126,80 @@ def _decode_asdu(buf: bytes, pos: int, stop: int) -> SvAsdu:
             raise DecodeError("unknown-tag", f"unknown ASDU field tag 0x{tag:02X}", pos)
         if order <= last:
             raise DecodeError("misplaced-tag", f"{_ASDU_FIELDS[tag]} out of order", pos)
+        size = _FIXED_SIZE.get(tag)
+        if size is not None and end - start != size:
+            raise DecodeError("bad-field-size",
+                              f"{_ASDU_FIELDS[tag]} is {end - start} octets, not {size}", pos)
         last = order
         fields[tag] = (start, end)
         pos = end
     for tag in _ASDU_REQUIRED:
         if tag not in fields:
             raise DecodeError("missing-field", f"ASDU {_ASDU_FIELDS[tag]} is missing", pos)
-
-    def text(tag: int) -> str:
-        start, end = fields[tag]
-        try:
-            return bytes(buf[start:end]).decode("ascii")
-        except UnicodeDecodeError:
-            raise DecodeError("bad-string", f"{_ASDU_FIELDS[tag]} is not ASCII", start) from None
-
-    def uint(tag: int) -> int:
-        """Fixed-size unsigned fields: the octets are the value, top bit included."""
-        start, end = fields[tag]
-        if end <= start:
-            raise DecodeError("zero-length-integer", f"{_ASDU_FIELDS[tag]} is empty", start)
-        return int.from_bytes(buf[start:end], "big")
-
     s_start, s_stop = fields[0x87]
     if (s_stop - s_start) % 8:
         raise DecodeError("bad-sample", "sample is not a whole number of value+quality", s_start)
-    raw = bytes(buf[s_start:s_stop])
-    flat = struct.unpack(">" + "iI" * ((s_stop - s_start) // 8), raw)
-    samples = tuple(zip(flat[0::2], flat[1::2], strict=True))
-    refr = None
-    if 0x84 in fields:
-        r_start, r_stop = fields[0x84]
-        if r_stop - r_start != 8:
-            raise DecodeError("bad-utc-time", "refrTm is not 8 octets", r_start)
-        refr = UtcTime.from_bytes(bytes(buf[r_start:r_stop]))
+    opt = fields.get
     return SvAsdu(
-        sv_id=text(0x80),
-        smp_cnt=uint(0x82),
-        conf_rev=uint(0x83),
-        smp_synch=uint(0x85),
-        samples=samples,
-        dat_set=text(0x81) if 0x81 in fields else None,
-        refr_tm=refr,
-        smp_rate=uint(0x86) if 0x86 in fields else None,
-        smp_mod=uint(0x88) if 0x88 in fields else None,
+        sv_id=_text(buf, fields[0x80], "svID"),
+        smp_cnt=_octets_uint(buf, fields[0x82]),
+        conf_rev=_octets_uint(buf, fields[0x83]),
+        smp_synch=buf[fields[0x85][0]],
+        samples=tuple(_SAMPLE.iter_unpack(buf[s_start:s_stop])),
+        dat_set=_text(buf, fields[0x81], "datSet") if 0x81 in fields else None,
+        refr_tm=UtcTime.from_bytes(bytes(buf[slice(*fields[0x84])])) if 0x84 in fields else None,
+        smp_rate=_octets_uint(buf, opt(0x86)),
+        smp_mod=_octets_uint(buf, opt(0x88)),
+        gm_identity=bytes(buf[slice(*fields[0x89])]) if 0x89 in fields else None,
     )
 
 
+def _text(buf: bytes, span: tuple[int, int], name: str) -> str:
+    start, end = span
+    try:
+        return bytes(buf[start:end]).decode("ascii")
+    except UnicodeDecodeError:
+        raise DecodeError("bad-string", f"{name} is not ASCII", start) from None
+
+
+def _octets_uint(buf: bytes, span: tuple[int, int] | None) -> int | None:
+    """A fixed-size unsigned field (its size was checked): the octets are the value."""
+    return None if span is None else int.from_bytes(buf[span[0] : span[1]], "big")
+
+
 def decode_pdu(buf: bytes, pos: int, stop: int) -> tuple[tuple[SvAsdu, ...], bytes | None]:
-    tag, start, end = read_header(buf, pos, stop)
+    """Decode the savPdu that must fill buf[pos:stop] exactly; returns (ASDUs, security)."""
+    try:
+        tag, start, end = read_header(buf, pos, stop)
+    except DecodeError as exc:
+        if exc.reason != "length-overrun":
+            raise
+        raise DecodeError("length-mismatch", "savPdu runs past Length", pos) from None
     if tag != TAG_SAV_PDU:
         raise DecodeError("unknown-tag", f"APDU tag 0x{tag:02X} is not savPdu (0x60)", pos)
     if end != stop:
         raise DecodeError("length-mismatch", "savPdu length disagrees with Length", pos)
+    if start == end:
+        raise DecodeError("missing-field", "noASDU is missing", start)
     tag, n_start, n_stop = read_header(buf, start, end)
     if tag != 0x80:
         raise DecodeError("missing-field", "noASDU is missing", start)
     no_asdu = decode_unsigned(buf, n_start, n_stop)
+    if no_asdu == 0:
+        raise DecodeError("bad-no-asdu", "noASDU is 0 (must be 1..65535)", start)
     pos = n_stop
+    if pos == end:
+        raise DecodeError("missing-field", "seqASDU is missing", pos)
     security = None
     tag, s_start, s_stop = read_header(buf, pos, end)
-    if tag == 0x81:
+    if tag in _SECURITY_TAGS:
         security = bytes(buf[s_start:s_stop])
-        tag, s_start, s_stop = read_header(buf, s_stop, end)
+        pos = s_stop
+        if pos == end:
+            raise DecodeError("missing-field", "seqASDU is missing", pos)
+        tag, s_start, s_stop = read_header(buf, pos, end)
     if tag != 0xA2:
-        raise DecodeError("missing-field", "seqASDU is missing", pos)
+        raise DecodeError("missing-field", f"seqASDU is missing (tag 0x{tag:02X})", pos)
     if s_stop != end:
         raise DecodeError("unknown-tag", "octets after seqASDU", s_stop)
     asdus = []
@@ -189,10 +218,16 @@ def decode_pdu(buf: bytes, pos: int, stop: int) -> tuple[tuple[SvAsdu, ...], byt
 def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> SvFrame:
     header = parse_header(dst, src, rest)
     if header.ethertype != SV_ETHERTYPE:
-        raise DecodeError("not-sv", f"EtherType 0x{header.ethertype:04X}", 12)
+        raise DecodeError("not-sv", f"EtherType 0x{header.ethertype:04X}",
+                          header.apdu_start - HEADER_LEN - 2)
     asdus, security = decode_pdu(rest, header.apdu_start, header.apdu_stop)
     return SvFrame(header, asdus, security)
 
 
 def decode_frame(frame: bytes) -> SvFrame:
-    return decode_l2(*split_ethernet(frame))
+    """Decode a whole Ethernet frame; error offsets count from the frame's first byte."""
+    dst, src, rest = split_ethernet(frame)
+    try:
+        return decode_l2(dst, src, rest)
+    except DecodeError as exc:
+        raise exc.shifted(ETHERNET_REST_OFFSET) from None

@@ -1,5 +1,7 @@
 """Sampled Values subscriber (sans-I/O): demux by dst MAC, APPID and svID; supervises
-smpCnt continuity (gaps, duplicates) and stream loss (no sample for `loss_timeout`)."""
+smpCnt continuity (gaps, duplicates) and stream loss (no frame for `loss_periods` frame
+periods, a frame carrying noASDU samples). After a loss the smpCnt reference is dropped:
+the count may have wrapped any number of times, so the first sample back is no gap."""
 
 from __future__ import annotations
 
@@ -28,7 +30,7 @@ class SvSubscriber:
         self.simulation_mode = simulation_mode
         self._by_address: dict[tuple[bytes, int], dict[str, _SvState]] = {}
         for c in streams:
-            state = _SvState(c, loss_periods / c.smp_rate)
+            state = _SvState(c, loss_periods * max(1, c.no_asdu) / c.smp_rate)
             self._by_address.setdefault((c.dst_mac, c.appid), {})[c.sv_id] = state
         self._counter = EventCounter()
 
@@ -45,30 +47,39 @@ class SvSubscriber:
         for group in self._by_address.values():
             for sv_id, s in group.items():
                 if not s.lost and now >= s.deadline:
-                    s.lost, s.deadline = True, float("inf")
+                    s.lost, s.deadline, s.smp_cnt = True, float("inf"), None
                     self._counter.add(events, Event("stale", "stream-lost", sv_id, now))
         return events
 
     def receive(self, frame: bytes, now: float) -> list[Event]:
+        """Feed one Ethernet frame; get the events it causes (one or more per ASDU)."""
         events: list[Event] = []
+        if len(frame) < 14:
+            self._counter.add(events, Event("rejected", "truncated", None, now))
+            return events
+        self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
+        return events
+
+    def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
+                   events: list[Event]) -> None:
+        """Feed a frame split as (dst, src, rest-from-EtherType), e.g. from a cooked capture."""
         add = self._counter.add
         try:
-            header = parse_header(frame[0:6], frame[6:12], frame[12:])
+            header = parse_header(dst, src, rest)
             if header.ethertype != SV_ETHERTYPE:
                 add(events, Event("rejected", "not-sv", None, now))
-                return events
-            group = self._by_address.get((frame[0:6], header.appid))
+                return
+            group = self._by_address.get((dst or b"", header.appid))
             if group is None:
                 add(events, Event("rejected", "not-subscribed", None, now))
-                return events
-            rest = frame[12:]
+                return
             asdus, _ = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
             add(events, Event("rejected", exc.reason, None, now, str(exc)))
-            return events
+            return
         if header.simulation_bit and not self.simulation_mode:
             add(events, Event("rejected", "simulation", None, now))
-            return events
+            return
         for asdu in asdus:
             s = group.get(asdu.sv_id)
             if s is None:
@@ -76,12 +87,14 @@ class SvSubscriber:
                 continue
             c = s.config
             if asdu.conf_rev != c.conf_rev:
-                add(events, Event("rejected", "conf-rev-mismatch", asdu.sv_id, now))
+                add(events, Event("rejected", "conf-rev-mismatch", asdu.sv_id, now,
+                                  str(asdu.conf_rev)))
                 continue
             if s.smp_cnt is not None:
                 expected = (s.smp_cnt + 1) % c.smp_rate
                 if asdu.smp_cnt == s.smp_cnt:
-                    add(events, Event("rejected", "duplicate", asdu.sv_id, now))
+                    add(events, Event("rejected", "duplicate", asdu.sv_id, now,
+                                      f"smpCnt {asdu.smp_cnt}"))
                     continue
                 if asdu.smp_cnt != expected:
                     missing = (asdu.smp_cnt - expected) % c.smp_rate
@@ -94,4 +107,3 @@ class SvSubscriber:
                 add(events, Event("recovered", "sample-after-loss", asdu.sv_id, now))
             add(events, Event("accepted", "sample", asdu.sv_id, now,
                               message=SvFrame(header, (asdu,), None)))
-        return events
