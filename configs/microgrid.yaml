@@ -109,3 +109,45 @@ communication:
     vlan_priority: 4
     smp_rate: 4800
     conf_rev: 1
+
+# How the grid model (ied/grid, docs/grid.md) represents what Table I leaves open.
+# Capacitances are given as stored energy per rating (ms): C per pole half = S * H / V_half^2.
+model:
+  steps_per_second: 24000        # 41.7 us step, <= 50 us; 5 steps per 4800/s SV sample
+  stray_capacitance_uf: 1.0      # every pole node to ground (busbar, fault point)
+  leakage_resistance_ohm: 1.0e6  # every pole node to ground (insulation)
+  min_fault_resistance_ohm: 0.001  # a "bolted" 0 ohm fault is modelled with this
+  min_segment_km: 0.001          # a fault at 0 % / 100 % keeps 1 m of line to the breaker
+  load_dc_link_energy_ms: 1.0    # input capacitor of each load's converter
+  freewheel_on_ohm: 0.005        # converter diodes that stop a DC link's voltage reversing
+  converters:                    # by source `kind`, plus `dcdc` for the DC/DC stage
+    grid_vsc:                    # S1: PI on its DC link, current-limited; rides through
+      control: voltage
+      dc_link_energy_ms: 4.0
+      bandwidth_hz: 30
+      damping: 0.8
+      uv_block_pu: null
+    pv_boost:                    # MPP power, current-limited, blocks on DC undervoltage
+      control: power
+      dc_link_energy_ms: 2.0
+      power_pu: 1.0              # irradiance: MPP power / rating
+      uv_block_pu: 0.5
+      uv_restore_pu: 0.8
+      restart_ms: 100
+      ov_curtail_pu: [1.10, 1.20]
+    generator_converter:         # S8: dispatched power, current-limited, blocks likewise
+      control: power
+      dc_link_energy_ms: 4.0
+      power_pu: 1.0
+      uv_block_pu: 0.5
+      uv_restore_pu: 0.8
+      restart_ms: 100
+      ov_curtail_pu: [1.10, 1.20]
+    dcdc:                        # holds its low side; the high side carries the same power
+      control: voltage
+      dc_link_energy_ms: 2.0
+      bandwidth_hz: 50
+      damping: 0.8
+      uv_block_pu: 0.5
+      uv_restore_pu: 0.8
+      restart_ms: 100

@@ -1,0 +1,322 @@
+"""The time-domain DC microgrid model: `GridModel.step()` advances model time by one step.
+
+Pure: no clocks, no I/O; time is the step count times dt. A change of switching state
+(breaker, source outage, fault, freewheeling diodes) selects another network, discretised
+once and cached; a step is then the converters' control law and one matrix-vector product
+that gives both the next state and the measurements.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, replace
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ied.grid.circuit import (
+    FAULT_TERMINAL,
+    FROM_SIDE,
+    TO_SIDE,
+    WHOLE,
+    Network,
+    Switching,
+    build_network,
+)
+from ied.grid.converters import Converters
+from ied.grid.discrete import zoh
+from ied.grid.faults import Fault
+from ied.grid.steady import operating_point
+from ied.grid.topology import POLES, Grid
+
+_CACHE_SIZE = 64
+
+FloatArray = NDArray[np.float64]
+
+
+class GridModelError(ValueError):
+    """An unknown breaker, source or line name, or a step that is not a whole multiple."""
+
+
+class GridSample(NamedTuple):
+    """What the measurements read after a step."""
+
+    time_s: float
+    relay_currents: FloatArray  # (relays, 2): forward current on the + and - conductor
+    bus_voltages: FloatArray    # (buses, 2): + and - pole to the earthed midpoint
+
+    @property
+    def relay_current(self) -> FloatArray:
+        """Per relay, the pole current of larger magnitude (sign kept)."""
+        pos, neg = self.relay_currents[:, 0], self.relay_currents[:, 1]
+        return np.where(np.abs(pos) >= np.abs(neg), pos, neg)
+
+
+@dataclass(frozen=True, slots=True)
+class PowerBalance:
+    """Instantaneous powers; in steady state sources = loads + losses."""
+
+    sources_w: dict[str, float]  # per converter, into the network (a DC/DC stage: net)
+    loads_w: dict[str, float]
+    line_losses_w: float
+    shunt_losses_w: float        # insulation leakage and fault resistance
+
+    @property
+    def mismatch_w(self) -> float:
+        return (sum(self.sources_w.values()) - sum(self.loads_w.values())
+                - self.line_losses_w - self.shunt_losses_w)
+
+
+@dataclass(frozen=True, slots=True)
+class _Discrete:
+    network: Network
+    step: FloatArray      # [[Ad, Bd], [C Ad, C Bd]]: [x; u] -> [next x; measurements]
+    outputs: FloatArray   # C: state -> measurements (2 per relay, then 2 per bus)
+    diode_scale: FloatArray  # 1 / nominal voltage at terminal nodes with diodes, else 0
+
+
+class GridModel:
+    """The grid of `grid`, started at its steady operating point for the given outages.
+
+    Line outages open both breakers of the line; a source outage disconnects the
+    converter and its DC-link capacitor.
+    """
+
+    def __init__(self, grid: Grid, *, line_outages: Iterable[str] = (),
+                 source_outages: Iterable[str] = (),
+                 open_breakers: Iterable[str] = ()) -> None:
+        self.grid = grid
+        self.dt = 1.0 / grid.model.steps_per_second
+        self.converters = Converters(grid, self.dt)
+        self.relay_names = tuple(r.name for r in grid.relays)
+        self.bus_names = tuple(b.name for b in grid.buses)
+        self.source_names = tuple(s.name for s in grid.sources)
+        breakers = set(open_breakers)
+        for line in line_outages:
+            breakers |= set(self.line_breakers(line))
+        self._check(breakers, self.relay_names, "breaker")
+        self._check(source_outages, self.source_names, "source")
+        self._switching = Switching(frozenset(breakers), frozenset(source_outages))
+        self._cache: dict[Switching, _Discrete] = {}
+        self._system = self._discrete(self._switching)
+        enabled = self._enabled()
+        x, currents = operating_point(self._system.network, self.converters, enabled)
+        self._control = self.converters.initial_state(currents, enabled)
+        self._ports = self.converters.node
+        self._n_terminal_nodes = 2 * len(grid.terminals())
+        self._n_relay_rows = 2 * len(self.relay_names)
+        self._load_state(x)
+        self._step = 0
+        self._pending: tuple[int, Fault] | None = None
+
+    # --- time -------------------------------------------------------------------------
+
+    @property
+    def time_s(self) -> float:
+        return self._step * self.dt
+
+    def steps_per_sample(self, samples_per_second: float) -> int:
+        """Steps per output sample; the sample period must be a whole number of steps."""
+        ratio = self.grid.model.steps_per_second / samples_per_second
+        if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
+            raise GridModelError(f"{samples_per_second:g} samples/s is not a whole divisor "
+                                 f"of {self.grid.model.steps_per_second} steps/s")
+        return round(ratio)
+
+    def step(self) -> GridSample:
+        """Advance by dt and return the measurements at the new time."""
+        if self._pending is not None and self._step >= self._pending[0]:
+            fault = self._pending[1]
+            self._pending = None
+            self.apply_fault(fault)
+        z, n = self._z, self._n
+        z[n:] = self.converters.step(self._control, z[self._ports])
+        w = self._system.step.dot(z)
+        z[:n] = w[:n]
+        self._step += 1
+        reversed_ = w[: self._n_terminal_nodes] * self._system.diode_scale < 0.0
+        if np.count_nonzero(reversed_ != self._freewheeling):
+            self._set_freewheeling(reversed_)
+        return self._sample(w[n:])
+
+    def sample(self) -> GridSample:
+        """The measurements at the present time, without stepping."""
+        return self._sample(self._system.outputs.dot(self._z[: self._n]))
+
+    def _sample(self, y: FloatArray) -> GridSample:
+        n = self._n_relay_rows
+        return GridSample(self._step * self.dt, y[:n].reshape(-1, 2), y[n:].reshape(-1, 2))
+
+    # --- switching --------------------------------------------------------------------
+
+    @property
+    def fault(self) -> Fault | None:
+        return self._switching.fault
+
+    def apply_fault(self, fault: Fault) -> None:
+        """Fault inception now (replacing any fault present)."""
+        self._switch(replace(self._switching, fault=fault))
+
+    def schedule_fault(self, fault: Fault, at_s: float) -> None:
+        """Fault inception at model time `at_s` (on the first step at or after it)."""
+        self._pending = (max(self._step, int(np.ceil(at_s / self.dt - 1e-9))), fault)
+
+    def clear_fault(self) -> None:
+        self._switch(replace(self._switching, fault=None))
+
+    def line_breakers(self, line: str) -> tuple[str, str]:
+        """The breakers (relay names) at the `from` and `to` ends of a line."""
+        names = tuple(r.name for r in self.grid.relays if r.line == line)
+        if len(names) != 2:
+            raise GridModelError(f"unknown line {line!r}")
+        return names[0], names[1]
+
+    def breaker_closed(self, name: str) -> bool:
+        self._check([name], self.relay_names, "breaker")
+        return name not in self._switching.open_breakers
+
+    @property
+    def breakers(self) -> dict[str, bool]:
+        """Breaker positions in relay order: True = closed."""
+        return {n: n not in self._switching.open_breakers for n in self.relay_names}
+
+    def open_breaker(self, name: str) -> None:
+        """Open the breaker at relay `name`'s end of its line: its segment stops conducting."""
+        self._check([name], self.relay_names, "breaker")
+        s = self._switching
+        self._switch(replace(s, open_breakers=s.open_breakers | {name}))
+
+    def close_breaker(self, name: str) -> None:
+        self._check([name], self.relay_names, "breaker")
+        s = self._switching
+        self._switch(replace(s, open_breakers=s.open_breakers - {name}))
+
+    @property
+    def sources_in_service(self) -> dict[str, bool]:
+        return {n: n not in self._switching.sources_out for n in self.source_names}
+
+    def disconnect_source(self, name: str) -> None:
+        self._check([name], self.source_names, "source")
+        s = self._switching
+        self._switch(replace(s, sources_out=s.sources_out | {name}))
+
+    def connect_source(self, name: str) -> None:
+        self._check([name], self.source_names, "source")
+        s = self._switching
+        self._switch(replace(s, sources_out=s.sources_out - {name}))
+
+    # --- inspection -------------------------------------------------------------------
+
+    def converter_status(self) -> dict[str, str]:
+        """Per converter: "running", "blocked" (self-protection) or "out"."""
+        c = self._control
+        return {name: "out" if not c.enabled[k] else "blocked" if c.blocked[k] else "running"
+                for k, name in enumerate(self.converters.names)}
+
+    def power_balance(self) -> PowerBalance:
+        net = self._system.network
+        n = net.n_nodes
+        v, i = self._z[:n], self._z[n: self._n]
+        port_power = v[self._ports] * self._control.current
+        sources = {name: float(port_power[self.converters.conv == k].sum())
+                   for k, name in enumerate(self.converters.names)}
+        index = {label: k for k, label in enumerate(net.node_labels)}
+        loads = {}
+        for load in self.grid.loads:
+            half = self.grid.bus(load.bus).nominal_v / 2.0
+            loads[load.name] = sum(float(v[index[f"{load.bus}{p}"]]) ** 2 for p in POLES) \
+                * load.power_w / 2.0 / half**2
+        shunt = float(v @ net.conductance @ v) - sum(loads.values())
+        return PowerBalance(sources, loads, float(net.resistance @ i**2), shunt)
+
+    def branch_currents(self) -> dict[tuple[str, str, str], float]:
+        """Per conducting segment (line, pole, segment), current from its `from` side."""
+        net = self._system.network
+        return dict(zip(net.branch_labels, self._z[net.n_nodes: self._n].tolist(),
+                        strict=True))
+
+    # --- internals --------------------------------------------------------------------
+
+    def _enabled(self) -> NDArray[np.bool_]:
+        return np.array([n not in self._switching.sources_out for n in self.converters.names])
+
+    def _discrete(self, switching: Switching) -> _Discrete:
+        cached = self._cache.get(switching)
+        if cached is not None:
+            return cached
+        net = build_network(self.grid, self.converters, switching)
+        ad, bd = zoh(*net.state_space(), self.dt)
+        outputs = np.zeros((2 * len(self.relay_names) + 2 * len(self.bus_names), ad.shape[0]))
+        outputs[: net.relay_taps.shape[0], net.n_nodes:] = net.relay_taps
+        row = net.relay_taps.shape[0]
+        for bus in self.bus_names:
+            for pole in POLES:
+                outputs[row, net.node_labels.index(f"{bus}{pole}")] = 1.0
+                row += 1
+        step = np.vstack([np.hstack([ad, bd]), outputs @ np.hstack([ad, bd])])
+        terminal = slice(0, 2 * len(self.grid.terminals()))
+        diode_scale = np.where(net.freewheel[terminal], 1.0 / net.nominal_v[terminal], 0.0)
+        if len(self._cache) >= _CACHE_SIZE:
+            self._cache.pop(next(iter(self._cache)))
+        self._cache[switching] = system = _Discrete(net, step, outputs, diode_scale)
+        return system
+
+    def _load_state(self, x: FloatArray) -> None:
+        self._n = len(x)
+        self._z = np.concatenate([x, self._control.current])
+        labels = self._system.network.node_labels
+        self._freewheeling = np.array([labels[k] in self._switching.freewheeling
+                                       for k in range(self._n_terminal_nodes)])
+
+    def _set_freewheeling(self, conducting: NDArray[np.bool_]) -> None:
+        labels = self._system.network.node_labels
+        nodes = frozenset(labels[k] for k in np.flatnonzero(conducting))
+        self._switch(replace(self._switching, freewheeling=nodes))
+
+    def _switch(self, switching: Switching) -> None:
+        if switching == self._switching:
+            return
+        old = self._system.network
+        new_system = self._discrete(switching)
+        x = self._z[: self._n]
+        if new_system.network.node_labels != old.node_labels or \
+                new_system.network.branch_labels != old.branch_labels:
+            x = _carry_state(old, x, new_system.network, switching.fault, self.grid)
+        self._switching, self._system = switching, new_system
+        self.converters.set_enabled(self._control, self._enabled())
+        self._load_state(x)
+
+    @staticmethod
+    def _check(names: Iterable[str], known: tuple[str, ...], what: str) -> None:
+        for name in names:
+            if name not in known:
+                raise GridModelError(f"unknown {what} {name!r}")
+
+
+def _carry_state(old: Network, x: FloatArray, new: Network, fault: Fault | None,
+                 grid: Grid) -> FloatArray:
+    """Map the state onto a new network by label.
+
+    A fault point starts at the voltage interpolated along its line; a split segment
+    carries the current of the whole line, a rejoined line that of its first segment;
+    a segment that starts to conduct starts from zero.
+    """
+    volts = dict(zip(old.node_labels, x[: old.n_nodes], strict=True))
+    amps = dict(zip(old.branch_labels, x[old.n_nodes:], strict=True))
+    out = np.zeros(new.n_nodes + len(new.branch_labels))
+    for k, label in enumerate(new.node_labels):
+        if label in volts:
+            out[k] = volts[label]
+        elif fault is not None and label.startswith(FAULT_TERMINAL):
+            line, pole = grid.line(fault.line), label[len(FAULT_TERMINAL):]
+            va = volts[f"{grid.line_terminal(line, line.from_bus)}{pole}"]
+            vb = volts[f"{grid.line_terminal(line, line.to_bus)}{pole}"]
+            out[k] = va + fault.position_pct / 100.0 * (vb - va)
+    for k, (line_name, pole, seg) in enumerate(new.branch_labels, start=new.n_nodes):
+        if seg == WHOLE:
+            candidates = [(line_name, pole, s) for s in (WHOLE, FROM_SIDE, TO_SIDE)]
+        else:
+            candidates = [(line_name, pole, seg), (line_name, pole, WHOLE)]
+        out[k] = next((amps[c] for c in candidates if c in amps), 0.0)
+    return out
