@@ -18,6 +18,8 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.demo",
     "ied.commands.publish",
     "ied.commands.subscribe",
+    "ied.commands.relay",
+    "ied.commands.status",
 )
 
 EXIT_OK = 0

@@ -31,7 +31,15 @@ class Loop:
         self._running = False
 
     def add_link(self, link: Link, on_frame: Callable[[bytes, float], None]) -> None:
-        self._selector.register(link.fileno(), selectors.EVENT_READ, (link, on_frame))
+        def drain(now: float) -> None:
+            while (frame := link.recv(0)) is not None:
+                on_frame(frame, self.clock())
+
+        self.add_reader(link.fileno(), drain)
+
+    def add_reader(self, fd: int, on_ready: Callable[[float], None]) -> None:
+        """Call on_ready(now) whenever fd is readable (a link, a listening socket)."""
+        self._selector.register(fd, selectors.EVENT_READ, on_ready)
 
     def add_timer(self, owner: TimerOwner, on_due: Callable[[float], None]) -> None:
         self._timers.append((owner, on_due))
@@ -61,6 +69,4 @@ class Loop:
             wait = deadline - clock()
             ready = select(0 if wait < SPIN_BELOW else min(wait, 1.0))
             for key, _ in ready:
-                link, on_frame = key.data
-                while (frame := link.recv(0)) is not None:
-                    on_frame(frame, clock())
+                key.data(clock())

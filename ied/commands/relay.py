@@ -1,0 +1,161 @@
+"""`ied relay`: one relay IED as a process, configured from SCL.
+
+    ied relay --scl scl/microgrid.scd --ied R12 --iface eth0 [--settings FILE] [--simulation]
+
+It publishes its status GOOSE, subscribes to what its ExtRefs name, runs the Fig. 7 machine
+and logs every decision as a JSON line. SIGTERM stops it cleanly. A read-only status query
+is served on a Unix socket (`ied status R12`). Exit codes: 2 configuration, 3 link.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import os
+import socket
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ied.cli import UsageError
+from ied.commands.common import add_iface_args, open_link
+from ied.protection.groups import SettingGroups
+from ied.protection.settings import ProtectionSettings
+from ied.relay.node import Output, RelayNode
+from ied.relay.wiring import relay_wiring
+from ied.runtime.logging import configure, get_logger
+from ied.runtime.loop import Loop
+from ied.scl.errors import SclError
+from ied.scl.loader import load
+from ied.scl.resolve import resolve_ied
+
+STATUS_DIR = Path(os.environ.get("IED_RUN_DIR", "/run/ied"))
+DEFAULT_CONFIG = Path("configs/microgrid.yaml")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("relay", help="run one relay IED from SCL")
+    p.add_argument("--scl", type=Path, required=True, help="SCD or CID file")
+    p.add_argument("--ied", required=True, help="IED name, e.g. R12")
+    add_iface_args(p)
+    p.add_argument("--settings", type=Path, default=None,
+                   help="setting groups and selection map (YAML); default: "
+                        "<scl stem>.settings.yaml beside the SCL file")
+    p.add_argument("--config", type=Path, default=DEFAULT_CONFIG,
+                   help="microgrid description with the protection section")
+    p.add_argument("--simulation", action="store_true",
+                   help="simulation mode: send and accept simulation frames")
+    p.add_argument("--status-socket", type=Path, default=None,
+                   help=f"Unix socket for `ied status` (default {STATUS_DIR}/<IED>.sock)")
+    p.set_defaults(func=run)
+
+
+def settings_path(scl: Path) -> Path:
+    return scl.with_name(f"{scl.stem.split('.')[0]}.settings.yaml")
+
+
+def load_groups(path: Path, relay: str) -> SettingGroups:
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise UsageError(f"{path}: no such settings file (run `ied settings derive`)") from None
+    except yaml.YAMLError as exc:
+        raise UsageError(f"{path}: not valid YAML ({exc.__class__.__name__})") from None
+    relays = (data or {}).get("relays") or {}
+    if relay not in relays:
+        raise UsageError(f"{path}: no setting groups for {relay}")
+    try:
+        return SettingGroups.from_dict(relays[relay])
+    except ValueError as exc:
+        raise UsageError(f"{path}: {exc}") from None
+
+
+def load_protection(path: Path) -> ProtectionSettings:
+    try:
+        data = yaml.safe_load(path.read_text())
+        return ProtectionSettings.from_mapping(data["protection"])
+    except FileNotFoundError:
+        raise UsageError(f"{path}: no such file") from None
+    except (yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"{path}: protection section unusable: {exc}") from None
+
+
+def decision_record(event: Any) -> dict[str, Any]:
+    record = {"decision": type(event).__name__, **asdict(event)}
+    if "rule" in record:
+        record["rule"] = int(record["rule"])
+    if "condition" in record:
+        record["condition"] = event.condition.to_dict()
+    return record
+
+
+class StatusServer:
+    """Answers every connection with one JSON status object, then closes it."""
+
+    def __init__(self, path: Path, node: RelayNode) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with contextlib.suppress(FileNotFoundError):
+            path.unlink()
+        self.path = path
+        self.node = node
+        self.sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        self.sock.bind(str(path))
+        self.sock.listen(4)
+        self.sock.setblocking(False)
+
+    def serve(self, now: float) -> None:
+        with contextlib.suppress(BlockingIOError):
+            conn, _ = self.sock.accept()
+            with conn:
+                conn.setblocking(True)
+                conn.sendall(json.dumps(self.node.status()).encode() + b"\n")
+
+    def close(self) -> None:
+        self.sock.close()
+        with contextlib.suppress(FileNotFoundError):
+            self.path.unlink()
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        doc = load(args.scl)
+        wiring = relay_wiring(resolve_ied(doc, args.ied))
+    except (SclError, OSError) as exc:
+        raise UsageError(f"{args.scl}: {exc}") from None
+    groups = load_groups(args.settings or settings_path(args.scl), args.ied)
+    protection = load_protection(args.config)
+    configure()
+    log = get_logger(ied=args.ied)
+    link = open_link(args)
+    node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation)
+    loop = Loop()
+    loop.install_signal_handlers()
+    server = StatusServer(args.status_socket or STATUS_DIR / f"{args.ied}.sock", node)
+
+    def emit(out: Output) -> None:
+        for frame in out.frames:
+            link.send(frame)
+        for event in out.decisions:
+            log.info("decision", **decision_record(event))
+        for wire in out.wire:
+            level = log.debug if wire.kind == "rejected" else log.info
+            level("supervision", event=wire.kind, reason=wire.reason, stream=wire.stream,
+                  detail=wire.detail or None)
+
+    loop.add_link(link, lambda frame, now: emit(node.receive(frame, now, time.time())))
+    loop.add_reader(server.sock.fileno(), server.serve)
+    loop.add_timer(node, lambda now: emit(node.poll(now, time.time())))
+    emit(node.start(loop.clock(), time.time()))
+    log.info("relay running", iface=args.iface, neighbours=sorted(wiring.roles.names),
+             group=node.machine.active_group.number, status_socket=str(server.path))
+    try:
+        loop.run()
+    finally:
+        server.close()
+        link.close()
+        log.info("relay stopped", counters=node.status()["counters"])
+    return 0

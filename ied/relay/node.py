@@ -1,0 +1,185 @@
+"""One relay IED without I/O: frames in, frames and decisions out.
+
+It joins the pieces the SCL wiring names: a GOOSE subscriber for the neighbours' status and
+the grid condition, an SV subscriber for its own current, the Fig. 7 machine, and a GOOSE
+publisher for its own status (pickup, direction, trip, active group, health). Every status
+change is published at once; a trip is one of them. Time comes in as `now` (monotonic, for
+timers) and `utc` (POSIX, for GOOSE `t`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from ied.data import Data
+from ied.goose.pdu import GooseFrame
+from ied.goose.publisher import GoosePublisher
+from ied.goose.stream import GOOSE_ETHERTYPE
+from ied.goose.subscriber import GooseSubscriber
+from ied.protection import events as pe
+from ied.protection.groups import GridCondition, SettingGroups
+from ied.protection.machine import RelayMachine
+from ied.protection.settings import ProtectionSettings
+from ied.relay.wiring import MILLIAMPS, RelayWiring
+from ied.supervision import Event as WireEvent
+from ied.sv.pdu import SvFrame
+from ied.sv.stream import SV_ETHERTYPE
+from ied.sv.subscriber import SvSubscriber
+
+DIRECTION_UNKNOWN, DIRECTION_FORWARD, DIRECTION_BACKWARD = 0, 1, 2
+HEALTH_OK, HEALTH_WARNING, HEALTH_ALARM = 1, 2, 3
+QUALITY_VALIDITY_MASK = 0x3  # 9-2LE quality bits 0-1: 00 good
+
+
+@dataclass(slots=True)
+class Output:
+    """What one input produced: frames to send, protection decisions, wire events."""
+
+    frames: list[bytes] = field(default_factory=list)
+    decisions: list[pe.Event] = field(default_factory=list)
+    wire: list[WireEvent] = field(default_factory=list)
+
+
+def ethertype(frame: bytes) -> int:
+    offset = 16 if frame[12:14] == b"\x81\x00" else 12
+    return int.from_bytes(frame[offset : offset + 2], "big")
+
+
+class RelayNode:
+    def __init__(self, wiring: RelayWiring, groups: SettingGroups,
+                 settings: ProtectionSettings, src_mac: bytes, *,
+                 simulation: bool = False) -> None:
+        self.wiring = wiring
+        self.machine = RelayMachine(wiring.name, wiring.roles, groups, settings)
+        self._neighbours = {n.stream.gocb_ref: n for n in wiring.neighbours}
+        streams = [n.stream for n in wiring.neighbours]
+        if wiring.grid is not None:
+            streams.append(wiring.grid.stream)
+        self.goose_in = GooseSubscriber(streams, simulation_mode=simulation)
+        self.sv_in = SvSubscriber([wiring.measurement.stream], simulation_mode=simulation)
+        self.publisher = GoosePublisher(wiring.status, src_mac, simulation=simulation)
+        self._stale: set[str] = set()
+        self._current_lost = True
+        self._current = 0.0
+        self._published: tuple[Data, ...] | None = None
+
+    # -- what the relay shows ---------------------------------------------------------
+
+    def health(self) -> int:
+        if self._current_lost:
+            return HEALTH_ALARM
+        return HEALTH_WARNING if self._stale else HEALTH_OK
+
+    def status_values(self) -> tuple[Data, ...]:
+        m = self.machine
+        direction = DIRECTION_UNKNOWN
+        if m.picked_up:
+            direction = DIRECTION_FORWARD if self._current > 0 else DIRECTION_BACKWARD
+        return (Data("boolean", m.picked_up), Data("integer", direction),
+                Data("boolean", m.tripped), Data("integer", m.active_group.number),
+                Data("integer", self.health()))
+
+    def status(self) -> dict[str, Any]:
+        """A read-only snapshot for the local status query."""
+        m = self.machine
+        return {
+            "relay": self.wiring.name, "state": m.state.name, "picked_up": m.picked_up,
+            "tripped": m.tripped, "active_group": m.active_group.number,
+            "pickup_a": m.active_group.pickup_a, "current_a": self._current,
+            "health": self.health(), "stale_streams": sorted(self._stale),
+            "stNum": self.publisher.pdu.st_num if self.publisher.pdu else None,
+            "counters": {"goose": self.goose_in.counts, "sv": self.sv_in.counts},
+        }
+
+    # -- inputs -----------------------------------------------------------------------
+
+    def start(self, now: float, utc: float) -> Output:
+        out = Output()
+        self._publish(out, now, utc)
+        return out
+
+    def next_deadline(self) -> float:
+        machine = self.machine.next_deadline()
+        return min(self.publisher.next_deadline(), self.goose_in.next_deadline(),
+                   self.sv_in.next_deadline(), float("inf") if machine is None else machine)
+
+    def receive(self, frame: bytes, now: float, utc: float) -> Output:
+        out = Output()
+        if len(frame) < 18:
+            return out
+        kind = ethertype(frame)
+        if kind == SV_ETHERTYPE:
+            for event in self.sv_in.receive(frame, now):
+                self._on_sv(event, now, out)
+        elif kind == GOOSE_ETHERTYPE:
+            for event in self.goose_in.receive(frame, now):
+                self._on_goose(event, now, out)
+        self._publish(out, now, utc)
+        return out
+
+    def poll(self, now: float, utc: float) -> Output:
+        out = Output()
+        for event in self.goose_in.poll(now):
+            self._on_goose(event, now, out)
+        for event in self.sv_in.poll(now):
+            self._on_sv(event, now, out)
+        out.decisions += self.machine.poll(now)
+        out.frames += self.publisher.poll(now)
+        self._publish(out, now, utc)
+        return out
+
+    # -- internals --------------------------------------------------------------------
+
+    def _on_sv(self, event: WireEvent, now: float, out: Output) -> None:
+        if event.kind != "accepted":
+            out.wire.append(event)
+            if event.kind == "stale":
+                self._current_lost = True
+            return
+        asdu = event.message.asdus[0] if isinstance(event.message, SvFrame) else None
+        if asdu is None or len(asdu.samples) <= self.wiring.measurement.channel:
+            return
+        value, quality = asdu.samples[self.wiring.measurement.channel]
+        if quality & QUALITY_VALIDITY_MASK:
+            return  # invalid or questionable: a relay does not act on it
+        self._current_lost = False
+        self._current = value * MILLIAMPS
+        out.decisions += self.machine.current(self._current, now)
+
+    def _on_goose(self, event: WireEvent, now: float, out: Output) -> None:
+        if event.kind != "accepted":
+            if event.reason != "not-subscribed":
+                out.wire.append(event)
+            if event.kind == "stale" and event.stream is not None:
+                self._stale.add(event.stream)
+                neighbour = self._neighbours.get(event.stream)
+                if neighbour is not None:
+                    out.decisions += self.machine.neighbour(neighbour.name, False, now,
+                                                            healthy=False)
+            return
+        frame = event.message
+        assert isinstance(frame, GooseFrame)
+        ref = frame.pdu.gocb_ref
+        self._stale.discard(ref)
+        values = frame.pdu.all_data
+        neighbour = self._neighbours.get(ref)
+        if neighbour is not None:
+            if neighbour.pickup_entry < len(values):
+                picked = bool(values[neighbour.pickup_entry].value)
+                out.decisions += self.machine.neighbour(neighbour.name, picked, now)
+            return
+        grid = self.wiring.grid
+        if grid is not None and ref == grid.stream.gocb_ref and event.reason != "retransmission":
+            def off(entry: int) -> bool:
+                return entry < len(values) and values[entry].value is False
+            condition = GridCondition.of(
+                {line for entry, line in grid.breakers if off(entry)},
+                {source for entry, source in grid.sources if off(entry)})
+            out.decisions += self.machine.grid_condition(condition, now)
+
+    def _publish(self, out: Output, now: float, utc: float) -> None:
+        values = self.status_values()
+        if values != self._published:
+            self._published = values
+            out.frames.append(self.publisher.change(values, now, utc))

@@ -1,0 +1,106 @@
+"""R12 as a whole IED without I/O: real frames in (its neighbours' GOOSE, its merging unit's
+SV), decisions and its own status GOOSE out."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from ied.goose.pdu import decode_frame
+from ied.protection.events import Trip, TripDelayed
+from ied.relay.node import HEALTH_ALARM, HEALTH_OK, RelayNode
+from tests.relay.peers import PROTECTION, Peers, r12_groups, wiring_of
+
+SAMPLE = 1 / 4800
+
+
+@pytest.fixture
+def r12(scd: Any) -> tuple[RelayNode, Peers]:
+    wiring = wiring_of(scd, "R12")
+    return RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012")), \
+        Peers(scd, wiring)
+
+
+def feed(node: RelayNode, frames: list[bytes], now: float) -> tuple[list[Any], list[bytes]]:
+    decisions, sent = [], []
+    for frame in frames:
+        out = node.receive(frame, now, 1.7e9 + now)
+        decisions += out.decisions
+        sent += out.frames
+    out = node.poll(now, 1.7e9 + now)
+    return decisions + out.decisions, sent + out.frames
+
+
+def published(frames: list[bytes]) -> list[tuple[bool, bool]]:
+    """(pickup, trip) of every status frame the node sent."""
+    return [(f.pdu.all_data[0].value, f.pdu.all_data[2].value)
+            for f in map(decode_frame, frames)]
+
+
+def test_status_goose_comes_from_scl_and_reports_health(r12: tuple[RelayNode, Peers]) -> None:
+    node, peers = r12
+    frame = decode_frame(node.start(0.0, 1.7e9).frames[0])
+    assert frame.pdu.gocb_ref == node.wiring.status.gocb_ref
+    assert frame.header.appid == node.wiring.status.appid
+    assert frame.header.vlan_id == node.wiring.status.vlan_id
+    assert frame.pdu.all_data[4].value == HEALTH_ALARM  # no current measured yet
+    _, sent = feed(node, [peers.current(10.0)], SAMPLE)
+    assert decode_frame(sent[-1]).pdu.all_data[4].value == HEALTH_OK
+
+
+def test_own_line_fault_trips_by_rule_1_over_goose(r12: tuple[RelayNode, Peers]) -> None:
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    pickup = node.machine.active_group.pickup_a
+    decisions, sent = feed(node, [peers.current(2 * pickup)], 0.010)
+    assert published(sent) == [(True, False)]
+    decisions, sent = feed(node, [peers.neighbour("R21", True, 0.0102)], 0.0102)
+    trips = [d for d in decisions if isinstance(d, Trip)]
+    assert [t.rule for t in trips] == [1]
+    assert published(sent) == [(True, True)]
+
+
+def test_downstream_fault_with_healthy_r23_leaves_the_trip_to_it(
+        r12: tuple[RelayNode, Peers]) -> None:
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    pickup = node.machine.active_group.pickup_a
+    feed(node, [peers.current(2 * pickup)], 0.010)
+    decisions, _ = feed(node, [peers.neighbour("R23", True, 0.0101),
+                               peers.neighbour("R32", True, 0.0101)], 0.0101)
+    assert any(isinstance(d, TripDelayed) for d in decisions)
+    # R23 clears L23 within dt: R12's current falls before its delayed trip is due.
+    decisions, sent = feed(node, [peers.current(0.0)], 0.010 + 0.024)
+    decisions += feed(node, [], 0.010 + 0.040)[0]
+    assert not any(isinstance(d, Trip) for d in decisions)
+    assert published(sent)[-1] == (False, False)
+
+
+def test_downstream_fault_with_r23_silent_trips_by_rule_3(r12: tuple[RelayNode, Peers]) -> None:
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    pickup = node.machine.active_group.pickup_a
+    feed(node, [peers.current(2 * pickup)], 0.010)
+    decisions, _ = feed(node, [peers.neighbour("R32", True, 0.0101)], 0.0101)
+    assert not any(isinstance(d, Trip) for d in decisions)
+    decisions, sent = feed(node, [], 0.010 + PROTECTION.neighbour_window)
+    assert [d.rule for d in decisions if isinstance(d, Trip)] == [3]
+    assert published(sent) == [(True, True)]
+
+
+def test_reverse_current_does_not_pick_up(r12: tuple[RelayNode, Peers]) -> None:
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    decisions, sent = feed(node, [peers.current(-3 * node.machine.active_group.pickup_a)], 0.01)
+    assert decisions == [] and published(sent) == [(False, False)]
+
+
+def test_a_stale_neighbour_counts_as_failed(r12: tuple[RelayNode, Peers]) -> None:
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    feed(node, [peers.neighbour("R21", False, 0.0)], 0.0)
+    tal = decode_frame(peers.neighbour("R21", False, 0.001)).pdu.time_allowed_to_live / 1000
+    out = node.poll(0.001 + tal + 0.001, 1.7e9)
+    assert any(w.kind == "stale" for w in out.wire)
+    assert node.status()["stale_streams"] == [node.wiring.neighbours[0].stream.gocb_ref]
