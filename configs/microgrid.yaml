@@ -83,7 +83,10 @@ protection:
     t_arc_extinction: 5
     t_relay_reset: 5
   setting_group_tolerance: 0.10  # conditions within 10% share a group
-  neighbour_window_ms: 0.5       # how long rule 3 waits for neighbour pickups
+  neighbour_window_ms: 3.0       # how long rule 3 waits for neighbour pickups: one GOOSE
+                                 # transfer (IEC 61850-5 TT6, 3 ms) plus pickup skew
+  pickup_margin: 0.5             # group pickup = margin x group lower bound (section II.A)
+  dropoff_ratio: 0.95            # pickup hysteresis
   default_curve: standard inverse/IEC
   time_multiplier: 0.025
 

@@ -16,7 +16,8 @@ def test_project_config_gives_eq1_times() -> None:
     assert s.coordination.clearing == pytest.approx(
         (paper["t_trip_relay"] + paper["t_cb_operation"] + paper["t_arc_extinction"]) / 1000
     )
-    assert s.neighbour_window == pytest.approx(0.0005)
+    assert s.neighbour_window == pytest.approx(
+        MICROGRID["protection"]["neighbour_window_ms"] / 1000)
     assert s.setting_group_tolerance == pytest.approx(0.10)
 
 

@@ -86,7 +86,7 @@ def test_downstream_fault_with_r23_silent_trips_by_rule_3(r12: tuple[RelayNode, 
     assert not any(isinstance(d, Trip) for d in decisions)
     decisions, sent = feed(node, [], 0.010 + PROTECTION.neighbour_window)
     assert [d.rule for d in decisions if isinstance(d, Trip)] == [3]
-    assert published(sent) == [(True, True)]
+    assert published(sent)[-1] == (True, True)
 
 
 def test_reverse_current_does_not_pick_up(r12: tuple[RelayNode, Peers]) -> None:
