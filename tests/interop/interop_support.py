@@ -5,13 +5,15 @@ from __future__ import annotations
 
 import subprocess
 import sys
+import time
 from datetime import datetime
 from pathlib import Path
 from typing import Any
 
-from ied.fleet.lab import Host
+from ied.fleet.lab import Capture, Host
 from ied.goose.stream import GOOSE_ETHERTYPE
-from ied.link.pcap import read_pcap
+from ied.link.pcap import PcapError, read_pcap
+from ied.sv.stream import SV_ETHERTYPE
 
 REPO = Path(__file__).resolve().parents[2]
 TIMEOUT = 20.0  # s for any one step; generous for a loaded 2-core machine
@@ -52,12 +54,31 @@ def values_with_ms(values: list[dict[str, Any]]) -> list[dict[str, Any]]:
             for v in values]
 
 
-def goose_frames(capture: Path) -> list[bytes]:
-    """The GOOSE frames of a capture, tagged or not, in order."""
+def frames_of(capture: Path, ethertypes: tuple[int, ...] = (GOOSE_ETHERTYPE,)) -> list[bytes]:
+    """The frames of a capture with one of these EtherTypes, tagged or not, in order (the
+    bridge adds the odd IGMP report of its own)."""
     out = []
     for packet in read_pcap(capture):
         data = packet.data
         offset = 16 if data[12:14] == b"\x81\x00" else 12
-        if int.from_bytes(data[offset : offset + 2], "big") == GOOSE_ETHERTYPE:
+        if int.from_bytes(data[offset : offset + 2], "big") in ethertypes:
             out.append(data)
     return out
+
+
+def stop_after(capture: Capture, count: int,
+               ethertypes: tuple[int, ...] = (GOOSE_ETHERTYPE, SV_ETHERTYPE)) -> list[bytes]:
+    """Stop the capture once its file holds `count` GOOSE/SV frames (the lab's wait_for
+    counts every packet, IGMP included); return those frames."""
+    deadline = time.monotonic() + TIMEOUT
+    while True:
+        try:
+            if len(frames_of(capture.path, ethertypes)) >= count:
+                break
+        except PcapError:
+            pass  # the last record is still being written
+        assert time.monotonic() < deadline, f"fewer than {count} frames on the bridge"
+        time.sleep(0.01)  # polling a file: nothing to wait on
+    stats = capture.stop()
+    assert stats.captured == stats.received, f"tcpdump lost frames at stop: {stats}"
+    return frames_of(capture.path, ethertypes)

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from interop_support import ALL_VALUES, TIMEOUT, finish, goose_frames, ied, iso_ms, values_with_ms
+from interop_support import ALL_VALUES, TIMEOUT, finish, ied, iso_ms, stop_after, values_with_ms
 
 from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Host, Lab
@@ -62,9 +62,7 @@ def test_ied_publish_reaches_libiec61850_subscriber(lab: Lab, tmp_path: Path) ->
         assert theirs["t_ms"] == iso_ms(ours["t"])
         assert not theirs["test"] and not theirs["ndsCom"]
 
-    capture.wait_for(len(sent))
-    capture.stop()
-    wire = goose_frames(capture.path)
+    wire = stop_after(capture, len(sent))
     assert len(wire) == len(sent), "the bridge saw a different number of frames than were sent"
     # libiec61850's live receiver never sees the tag (the kernel strips it), so its own parser
     # reads the tagged frames from the bridge capture.
@@ -119,6 +117,4 @@ def test_libiec61850_publisher_reaches_ied_subscribe(lab: Lab, tmp_path: Path) -
     ordered = [next(iter(times[st])) for st in sorted(times)]
     assert ordered == sorted(ordered)
 
-    capture.wait_for(count)
-    capture.stop()
-    assert len(goose_frames(capture.path)) == count
+    assert len(stop_after(capture, count)) == count
