@@ -1,0 +1,8 @@
+"""SCL (IEC 61850-6): the typed model of SCL files and what the relays and the grid-state
+publisher configure themselves from.
+
+  loader.load / loads        file -> model (SclDocument)      writer.to_xml   model -> XML
+  resolve.resolve_ied        one IED's publications and subscriptions as stream configs
+  validate.validate_bytes    schema and semantic findings     extract.extract  SCD -> CID
+  generate.generate          configs/microgrid.yaml -> the microgrid SCD model
+"""

@@ -227,9 +227,7 @@ def _stream(comm: Mapping[str, Any], key: str) -> _Stream:
 def _default_group(config: Mapping[str, Any]) -> GroupSetting:
     """Group 1 when no settings are given: the protection section's curve and multiplier."""
     protection = config.get("protection") or {}
-    tm = protection.get("time_multiplier")
-    return GroupSetting(tm_mult=_positive(protection, "time_multiplier", "protection")
-                        if tm is not None else None,
+    return GroupSetting(tm_mult=_positive(protection, "time_multiplier", "protection"),
                         curve=_curve(protection.get("default_curve"), "protection"))
 
 

@@ -66,8 +66,11 @@ def member_json(m: Member) -> dict[str, Any]:
     return {"index": m.index, "ref": m.ref, "fc": m.fc, "type": type_json(m.type)}
 
 
-def _ms(seconds: float | None) -> float | None:
-    return None if seconds is None else float(addr.format_ms(seconds))
+def _ms(seconds: float | None) -> float | int | None:
+    if seconds is None:
+        return None
+    ms = float(addr.format_ms(seconds))
+    return int(ms) if ms.is_integer() else ms
 
 
 def goose_json(p: GoosePublication) -> dict[str, Any]:

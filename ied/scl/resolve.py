@@ -18,7 +18,9 @@ set or address gives a publication with `stream` None and the reason in `issues`
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import TypeVar
 
 from ied.goose.stream import GooseStreamConfig
 from ied.scl.errors import SclError
@@ -43,6 +45,8 @@ from ied.scl.roles import (
 )
 from ied.scl.types import TypeNode, TypeResolver
 from ied.sv.stream import SvStreamConfig
+
+_T = TypeVar("_T")
 
 DEFAULT_NOMINAL_FREQUENCY = 50.0  # Hz, for SmpPerPeriod sample rates
 DEFAULT_VLAN_PRIORITY = 4
@@ -185,8 +189,8 @@ class Neighbours:
     downstream_opposite: tuple[str, ...]
 
 
-def _distinct(items: object) -> tuple:  # type: ignore[type-arg]
-    return tuple(dict.fromkeys(items))  # type: ignore[call-overload]
+def _distinct(items: Iterable[_T]) -> tuple[_T, ...]:
+    return tuple(dict.fromkeys(items))
 
 
 def resolve_ied(doc: SclDocument, name: str, *,
@@ -219,7 +223,8 @@ class Resolver:
     def ied(self, name: str) -> IedConfiguration:
         ied = self.index.ieds.get(name)
         if ied is None:
-            known = ", ".join(i.name for i in self.index.doc.ieds) or "none"
+            names = [i.name for i in self.index.doc.ieds]
+            known = ", ".join(names[:8]) + (", ..." if len(names) > 8 else "") or "none"
             raise SclError(f"no IED {name!r} in this file (IEDs: {known})",
                            file=self.index.doc.source)
         goose, sv = self.publications(ied)
@@ -231,8 +236,10 @@ class Resolver:
                     ln_ref = f"{ld.inst}/{ln.name}"
                     for ext in ln.inputs:
                         bound = self.bind(ext, ln_ref)
-                        (subs if isinstance(bound, Subscription) else unbound).append(
-                            bound)  # type: ignore[arg-type]
+                        if isinstance(bound, Subscription):
+                            subs.append(bound)
+                        else:
+                            unbound.append(bound)
         return IedConfiguration(name, goose, sv, tuple(subs), tuple(unbound))
 
     # --- publications ----------------------------------------------------------------------

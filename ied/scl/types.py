@@ -62,6 +62,7 @@ class TypeResolver:
     def __init__(self, index: SclIndex) -> None:
         self.index = index
         self._do_cache: dict[tuple[str, str, str], TypeNode | None] = {}
+        self._active: set[tuple[str, str]] = set()
 
     def fcda_type(self, ied: str, fcda: Fcda) -> TypeNode:
         """The type of one FCDA of a data set of IED `ied`; SclError if it does not resolve."""
@@ -114,8 +115,10 @@ class TypeResolver:
     def _do_node(self, name: str, do_type_id: str, fc: str) -> TypeNode | None:
         """All attributes of FC `fc` below a DO/SDO, as a structure; None if there are none."""
         key = (name, do_type_id, fc)
+        if (do_type_id, fc) in self._active:  # a DOType that contains itself
+            return None
         if key not in self._do_cache:
-            self._do_cache[key] = None  # guards against a DOType that contains itself
+            self._active.add((do_type_id, fc))
             dt = self.index.do_types.get(do_type_id)
             children: list[TypeNode] = []
             for child in () if dt is None else dt.children:
@@ -125,6 +128,7 @@ class TypeResolver:
                         children.append(node)
                 elif child.fc == fc:
                     children.append(self._da_node(child))
+            self._active.discard((do_type_id, fc))
             self._do_cache[key] = (TypeNode(name, "Struct", "structure", do_type_id,
                                             tuple(children)) if children else None)
         return self._do_cache[key]

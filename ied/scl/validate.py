@@ -213,6 +213,10 @@ class _Checker:
                             try:
                                 self.resolver.bind(ext, f"{ld.inst}/{ln.name}")
                             except SclError as exc:
+                                if exc.line != ext.line:  # the source is broken, not the ExtRef
+                                    exc = SclError(f"source {ext.ied_name}/{ext.src_cb_name or '?'}"
+                                                   f" does not resolve: {exc.message}",
+                                                   line=ext.line, element="ExtRef")
                                 self.add_error(exc, "dangling-reference")
 
     def logical_node(self, ied: str, ld_inst: str, ln: LogicalNode) -> None:
