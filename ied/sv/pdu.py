@@ -116,9 +116,10 @@ def encode_frame(
     return header + apdu
 
 
-def _decode_asdu(buf: bytes, pos: int, stop: int) -> SvAsdu:
+def _decode_asdu(buf: bytes, first: int, stop: int) -> SvAsdu:
     fields: dict[int, tuple[int, int]] = {}
     last = -1
+    pos = first
     while pos < stop:
         tag, start, end = read_header(buf, pos, stop)
         order = _ASDU_ORDER.get(tag)
@@ -135,7 +136,7 @@ def _decode_asdu(buf: bytes, pos: int, stop: int) -> SvAsdu:
         pos = end
     for tag in _ASDU_REQUIRED:
         if tag not in fields:
-            raise DecodeError("missing-field", f"ASDU {_ASDU_FIELDS[tag]} is missing", pos)
+            raise DecodeError("missing-field", f"ASDU {_ASDU_FIELDS[tag]} is missing", first)
     s_start, s_stop = fields[0x87]
     if (s_stop - s_start) % 8:
         raise DecodeError("bad-sample", "sample is not a whole number of value+quality", s_start)

@@ -1,0 +1,227 @@
+"""The GOOSE subscriber: demultiplexing on dst MAC + APPID + gocbRef, configuration checks,
+stNum/sqNum supervision (duplicate, out of order, replay, restart, missed change, wrap),
+TAL expiry from a timer, simulation, and an event with a counted reason for every frame."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from ied.data import Data, UtcTime
+from ied.goose.pdu import GoosePdu, encode_frame
+from ied.goose.publisher import COUNTER_MAX, GoosePublisher
+from ied.goose.stream import GooseStreamConfig
+from ied.goose.subscriber import GooseSubscriber
+from ied.supervision import Event
+
+DST = bytes.fromhex("010ccd010001")
+SRC = bytes.fromhex("020000000001")
+CONFIG = GooseStreamConfig(DST, 0x1001, "R21PROT/LLN0$GO$gcb", "R21PROT/LLN0$ds", conf_rev=2,
+                           num_entries=1)
+T0 = 1_765_500_000.0
+PDU = GoosePdu(
+    gocb_ref=CONFIG.gocb_ref, time_allowed_to_live=1000, dat_set=CONFIG.dat_set,
+    t=UtcTime.from_timestamp(T0), st_num=1, sq_num=0, conf_rev=2,
+    all_data=(Data("boolean", True),),
+)
+
+
+def frame(st: int = 1, sq: int = 0, t: float = T0, dst: bytes = DST, appid: int = 0x1001,
+          sbit: bool = False, **changes: object) -> bytes:
+    pdu = replace(PDU, st_num=st, sq_num=sq, t=UtcTime.from_timestamp(t), **changes)
+    return encode_frame(pdu, dst, SRC, appid, simulation_bit=sbit)
+
+
+def kinds(events: list[Event]) -> list[tuple[str, str]]:
+    return [(e.kind, e.reason) for e in events]
+
+
+@pytest.fixture
+def sub() -> GooseSubscriber:
+    return GooseSubscriber([CONFIG])
+
+
+def test_first_frame_is_accepted_with_the_decoded_message(sub: GooseSubscriber) -> None:
+    (event,) = sub.receive(frame(), now=1.0)
+    assert (event.kind, event.reason, event.stream, event.time) == (
+        "accepted", "first", CONFIG.gocb_ref, 1.0)
+    assert event.message.pdu.all_data == PDU.all_data  # type: ignore[attr-defined]
+    assert sub.counts == {"accepted:first": 1}
+
+
+@pytest.mark.parametrize("wrong", [
+    {"dst": bytes.fromhex("010ccd010002")},
+    {"appid": 0x1002},
+    {"gocb_ref": "R21PROT/LLN0$GO$other"},
+])
+def test_all_of_dst_appid_and_gocb_ref_must_match(sub: GooseSubscriber,
+                                                  wrong: dict[str, object]) -> None:
+    assert kinds(sub.receive(frame(**wrong), 1.0)) == [("rejected", "not-subscribed")]
+
+
+def test_streams_sharing_an_address_are_supervised_apart() -> None:
+    other = replace(CONFIG, gocb_ref="R21PROT/LLN0$GO$gcb2")
+    sub = GooseSubscriber([CONFIG, other])
+    assert kinds(sub.receive(frame(st=5), 1.0)) == [("accepted", "first")]
+    assert kinds(sub.receive(frame(st=1, gocb_ref=other.gocb_ref), 1.0)) == [
+        ("accepted", "first")]
+    assert kinds(sub.receive(frame(st=6), 1.1)) == [("accepted", "new-state")]
+    assert {s.gocb_ref for s in sub.streams()} == {CONFIG.gocb_ref, other.gocb_ref}
+
+
+@pytest.mark.parametrize(("second", "expected"), [
+    (dict(st=1, sq=5), [("accepted", "retransmission")]),
+    (dict(st=1, sq=9), [("accepted", "retransmission")]),          # lost retransmissions
+    (dict(st=1, sq=4), [("rejected", "duplicate")]),
+    (dict(st=1, sq=3), [("rejected", "out-of-order")]),
+    (dict(st=2, sq=0, t=T0 + 1), [("accepted", "new-state")]),
+    (dict(st=5, sq=0, t=T0 + 1), [("missed-change", "stnum-gap"), ("accepted", "new-state")]),
+    (dict(st=1, sq=0, t=T0 + 60), [("restart", "sqnum-reset"), ("accepted", "new-state")]),
+    (dict(st=1, sq=5, t=T0 - 60), [("rejected", "replay")]),       # same state, older t
+])
+def test_sequence_after_st1_sq4(sub: GooseSubscriber, second: dict[str, float],
+                                expected: list[tuple[str, str]]) -> None:
+    sub.receive(frame(st=1, sq=4), 1.0)
+    assert kinds(sub.receive(frame(**second), 1.1)) == expected  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(("second", "expected"), [
+    (dict(st=3, sq=0, t=T0 + 60), [("restart", "stnum-reset"), ("accepted", "new-state")]),
+    (dict(st=3, sq=0, t=T0 - 60), [("rejected", "replay")]),
+    (dict(st=3, sq=0, t=T0), [("rejected", "replay")]),             # t not newer
+])
+def test_lower_st_num_is_a_restart_only_with_a_newer_t(sub: GooseSubscriber,
+                                                       second: dict[str, float],
+                                                       expected: list[tuple[str, str]]) -> None:
+    sub.receive(frame(st=10), 1.0)
+    assert kinds(sub.receive(frame(**second), 1.1)) == expected  # type: ignore[arg-type]
+
+
+def test_a_rejected_frame_does_not_move_the_reference(sub: GooseSubscriber) -> None:
+    sub.receive(frame(st=10), 1.0)
+    sub.receive(frame(st=3, t=T0 - 60), 1.1)             # replay: rejected
+    assert kinds(sub.receive(frame(st=10, sq=1), 1.2)) == [("accepted", "retransmission")]
+    assert kinds(sub.receive(frame(st=4, t=T0 - 50), 1.3)) == [("rejected", "replay")]
+
+
+@pytest.mark.parametrize(("first", "second", "expected"), [
+    (dict(st=COUNTER_MAX), dict(st=1, t=T0 + 1), [("accepted", "new-state")]),
+    (dict(st=COUNTER_MAX - 1), dict(st=2, t=T0 + 1),
+     [("missed-change", "stnum-gap"), ("accepted", "new-state")]),
+    (dict(st=7, sq=COUNTER_MAX), dict(st=7, sq=1), [("accepted", "retransmission")]),
+    (dict(st=7, sq=1), dict(st=7, sq=COUNTER_MAX), [("rejected", "out-of-order")]),  # behind
+])
+def test_counters_wrap(sub: GooseSubscriber, first: dict[str, int], second: dict[str, float],
+                       expected: list[tuple[str, str]]) -> None:
+    sub.receive(frame(**first), 1.0)  # type: ignore[arg-type]
+    assert kinds(sub.receive(frame(**second), 1.1)) == expected  # type: ignore[arg-type]
+
+
+def test_tal_expiry_is_raised_by_the_timer(sub: GooseSubscriber) -> None:
+    assert sub.next_deadline() == float("inf")
+    assert sub.is_stale(CONFIG.gocb_ref)                 # nothing received yet
+    sub.receive(frame(time_allowed_to_live=40), now=5.0)
+    assert not sub.is_stale(CONFIG.gocb_ref)
+    assert sub.next_deadline() == pytest.approx(5.04)
+    assert sub.poll(5.039) == []
+    (event,) = sub.poll(5.04)
+    assert (event.kind, event.reason, event.stream) == ("stale", "tal-expired", CONFIG.gocb_ref)
+    assert sub.is_stale(CONFIG.gocb_ref)
+    assert sub.next_deadline() == float("inf")
+    assert sub.poll(9.0) == []                           # reported once
+    assert kinds(sub.receive(frame(sq=1), 9.5)) == [
+        ("recovered", "frame-after-stale"), ("accepted", "retransmission")]
+    assert sub.next_deadline() == pytest.approx(10.5)   # TAL 1000 ms of the new frame
+
+
+def test_each_frame_extends_the_deadline_by_its_own_tal(sub: GooseSubscriber) -> None:
+    sub.receive(frame(time_allowed_to_live=40), 1.0)
+    sub.receive(frame(sq=1, time_allowed_to_live=2000), 1.02)
+    assert sub.next_deadline() == pytest.approx(3.02)
+    assert sub.poll(1.05) == []
+
+
+@pytest.mark.parametrize(("changes", "reason"), [
+    ({"dat_set": "R21PROT/LLN0$other"}, "dat-set-mismatch"),
+    ({"conf_rev": 3}, "conf-rev-mismatch"),
+    ({"all_data": (Data("boolean", True), Data("boolean", False))}, "entries-config-mismatch"),
+])
+def test_configuration_mismatches(sub: GooseSubscriber, changes: dict[str, object],
+                                  reason: str) -> None:
+    (event,) = sub.receive(frame(**changes), 1.0)
+    assert (event.kind, event.reason, event.stream) == ("rejected", reason, CONFIG.gocb_ref)
+    assert sub.is_stale(CONFIG.gocb_ref)
+
+
+def test_entry_count_is_not_checked_when_not_configured() -> None:
+    sub = GooseSubscriber([replace(CONFIG, num_entries=None)])
+    extra = (Data("boolean", True), Data("integer", 1))
+    assert kinds(sub.receive(frame(all_data=extra), 1.0)) == [("accepted", "first")]
+
+
+@pytest.mark.parametrize("sim", [{"sbit": True}, {"simulation": True}])
+def test_simulation_frames_need_simulation_mode(sim: dict[str, bool]) -> None:
+    assert kinds(GooseSubscriber([CONFIG]).receive(frame(**sim), 1.0)) == [
+        ("rejected", "simulation")]
+    assert kinds(GooseSubscriber([CONFIG], simulation_mode=True).receive(frame(**sim), 1.0)) == [
+        ("accepted", "first")]
+
+
+@pytest.mark.parametrize(("raw", "reason"), [
+    (b"\x01\x0c", "truncated"),
+    (frame()[:40], "truncated"),
+    (frame()[:12] + b"\x08\x00" + frame()[14:], "not-goose"),
+    (frame()[:-1], "truncated"),
+])
+def test_undecodable_frames_are_rejected_with_the_decoder_reason(sub: GooseSubscriber,
+                                                                 raw: bytes, reason: str) -> None:
+    (event,) = sub.receive(raw, 1.0)
+    assert (event.kind, event.reason) == ("rejected", reason)
+    assert sub.counts == {f"rejected:{reason}": 1}
+
+
+def test_bad_pdu_of_a_subscribed_address_names_the_reason(sub: GooseSubscriber) -> None:
+    good = frame()
+    bad = good[:-3] + b"\x83\x02\xff"  # boolean of 2 octets (runs past allData)
+    (event,) = sub.receive(bad, 1.0)
+    assert (event.kind, event.reason) == ("rejected", "length-overrun")
+    assert "length-overrun" in event.detail
+
+
+def test_counts_every_outcome(sub: GooseSubscriber) -> None:
+    for raw in (frame(), frame(), frame(sq=1), frame(appid=7), frame(st=3, t=T0 + 1)):
+        sub.receive(raw, 1.0)
+    assert sub.counts == {"accepted:first": 1, "rejected:duplicate": 1,
+                          "accepted:retransmission": 1, "rejected:not-subscribed": 1,
+                          "missed-change:stnum-gap": 1, "accepted:new-state": 1}
+
+
+def test_receive_l2_without_destination_matches_an_empty_address() -> None:
+    sub = GooseSubscriber([replace(CONFIG, dst_mac=b"")])
+    raw = frame()
+    events: list[Event] = []
+    sub.receive_l2(None, raw[6:12], raw[12:], 1.0, events)
+    assert kinds(events) == [("accepted", "first")]
+
+
+def test_publisher_to_subscriber_and_stale_when_it_stops() -> None:
+    config = replace(CONFIG, min_time=0.004, max_time=0.064, num_entries=1)
+    pub = GoosePublisher(config, SRC)
+    sub = GooseSubscriber([config])
+    events = sub.receive(pub.change((Data("boolean", False),), 0.0, T0), 0.0)
+    now = 0.0
+    while now < 0.5:
+        now = pub.next_deadline()
+        for raw in pub.poll(now):
+            events += sub.receive(raw, now)
+        events += sub.poll(now)
+    events += sub.receive(pub.change((Data("boolean", True),), 0.5, T0 + 0.5), 0.5)
+    assert {e.kind for e in events} == {"accepted"}
+    assert [e.reason for e in events][:2] == ["first", "retransmission"]
+    assert events[-1].reason == "new-state"
+    # the publisher goes silent: stale one TAL after its last frame, not before
+    last_tal = 2 * 0.004
+    assert sub.next_deadline() == pytest.approx(0.5 + last_tal)
+    assert sub.poll(0.5 + last_tal - 1e-6) == []
+    assert kinds(sub.poll(sub.next_deadline())) == [("stale", "tal-expired")]

@@ -1,0 +1,77 @@
+"""The SV publisher: smpCnt numbering and its wrap at smpRate, the nominal sample schedule,
+noASDU batching, qualities and the simulation bit."""
+
+from __future__ import annotations
+
+import pytest
+
+from ied.sv.pdu import decode_frame
+from ied.sv.publisher import SvPublisher
+from ied.sv.stream import SvStreamConfig
+
+SRC = bytes.fromhex("020000000004")
+CONFIG = SvStreamConfig(dst_mac=bytes.fromhex("010ccd040001"), appid=0x4001, sv_id="MU01",
+                        conf_rev=7, smp_rate=4000, vlan_id=1, vlan_priority=4)
+VALUES = (1, -2, 3, -4, 5, -6, 7, -8)
+
+
+def test_one_asdu_per_frame_with_the_stream_identity() -> None:
+    pub = SvPublisher(CONFIG, SRC, smp_synch=2)
+    raw = pub.sample(VALUES)
+    assert raw is not None
+    frame = decode_frame(raw)
+    h = frame.header
+    assert (h.dst, h.src, h.appid, h.vlan_id, h.vlan_priority, h.simulation_bit) == (
+        CONFIG.dst_mac, SRC, 0x4001, 1, 4, False)
+    (asdu,) = frame.asdus
+    assert (asdu.sv_id, asdu.smp_cnt, asdu.conf_rev, asdu.smp_synch, asdu.dat_set) == (
+        "MU01", 0, 7, 2, None)
+    assert asdu.samples == tuple((v, 0) for v in VALUES)
+
+
+def test_smp_cnt_counts_and_wraps_each_second() -> None:
+    pub = SvPublisher(CONFIG, SRC)
+    counts = []
+    for _ in range(CONFIG.smp_rate + 3):
+        raw = pub.sample(VALUES)
+        assert raw is not None
+        counts.append(decode_frame(raw).asdus[0].smp_cnt)
+    assert counts == [*range(CONFIG.smp_rate), 0, 1, 2]
+    assert pub.smp_cnt == 3
+
+
+def test_next_deadline_follows_the_nominal_rate_from_start() -> None:
+    pub = SvPublisher(CONFIG, SRC, start=100.0)
+    assert pub.next_deadline() == 100.0
+    for _ in range(10):
+        pub.sample(VALUES)
+    assert pub.next_deadline() == pytest.approx(100.0 + 10 / 4000)
+
+
+def test_no_asdu_batches_samples_into_one_frame() -> None:
+    config = SvStreamConfig(CONFIG.dst_mac, 0x4001, "MU01", dat_set="MU/LLN0$ds",
+                            smp_rate=4800, no_asdu=3)
+    pub = SvPublisher(config, SRC)
+    assert pub.sample(VALUES) is None
+    assert pub.sample(VALUES) is None
+    raw = pub.sample(VALUES)
+    assert raw is not None
+    frame = decode_frame(raw)
+    assert [a.smp_cnt for a in frame.asdus] == [0, 1, 2]
+    assert {a.dat_set for a in frame.asdus} == {"MU/LLN0$ds"}
+    assert frame.header.vlan_id is None
+
+
+def test_qualities_and_simulation() -> None:
+    pub = SvPublisher(CONFIG, SRC, simulation=True)
+    qualities = (0, 1, 2, 0x2000, 0, 0, 0, 0x800)
+    raw = pub.sample(VALUES, qualities)
+    assert raw is not None
+    frame = decode_frame(raw)
+    assert frame.header.simulation_bit
+    assert frame.asdus[0].samples == tuple(zip(VALUES, qualities, strict=True))
+
+
+def test_quality_count_must_match() -> None:
+    with pytest.raises(ValueError):
+        SvPublisher(CONFIG, SRC).sample(VALUES, (0,))
