@@ -143,7 +143,7 @@ def run(args: argparse.Namespace) -> int:
             log.info("decision", **decision_record(event))
         for wire in out.wire:
             level = log.debug if wire.kind == "rejected" else log.info
-            level("supervision", event=wire.kind, reason=wire.reason, stream=wire.stream,
+            level("supervision", kind=wire.kind, reason=wire.reason, stream=wire.stream,
                   detail=wire.detail or None)
 
     loop.add_link(link, lambda frame, now: emit(node.receive(frame, now, time.time())))

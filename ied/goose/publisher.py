@@ -3,7 +3,9 @@
 On a data change stNum += 1, sqNum = 0 and the frame goes out at once; retransmissions follow
 at MinTime, 2*MinTime, 4*MinTime ... up to the MaxTime heartbeat, sqNum += 1 each. Both
 counters wrap to 1, never to 0 (IEC 61850-8-1). Every frame's timeAllowedtoLive is
-`tal_factor` times the interval until the next frame. `t` is the time of the last change.
+`tal_factor` times the interval until the next frame, and never below `min_tal` (a
+floor for receivers that are scheduled late, as processes on a busy host are). `t` is
+the time of the last change.
 The caller passes `now` (monotonic seconds, for the schedule) and `utc` (POSIX seconds, for
 `t`) and sends the bytes it gets back.
 """
@@ -32,12 +34,14 @@ class GoosePublisher:
         simulation: bool = False,
         nds_com: bool = False,
         tal_factor: float = 2.0,
+        min_tal: float = 0.0,
     ) -> None:
         if config.min_time <= 0 or config.max_time < config.min_time:
             raise ValueError("need 0 < MinTime <= MaxTime")
         self.config = config
         self.src_mac = src_mac
         self.tal_factor = tal_factor
+        self.min_tal = min_tal
         self._pdu: GoosePdu | None = None
         self._simulation = simulation
         self._nds_com = nds_com
@@ -53,7 +57,7 @@ class GoosePublisher:
         return self._deadline
 
     def _tal_ms(self, interval: float) -> int:
-        return max(1, round(self.tal_factor * interval * 1000))
+        return max(1, round(max(self.tal_factor * interval, self.min_tal) * 1000))
 
     def _frame(self) -> bytes:
         assert self._pdu is not None

@@ -30,6 +30,11 @@ from ied.sv.subscriber import SvSubscriber
 DIRECTION_UNKNOWN, DIRECTION_FORWARD, DIRECTION_BACKWARD = 0, 1, 2
 HEALTH_OK, HEALTH_WARNING, HEALTH_ALARM = 1, 2, 3
 QUALITY_VALIDITY_MASK = 0x3  # 9-2LE quality bits 0-1: 00 good
+# Supervision floors for IEDs that are processes on a shared host, where a few milliseconds
+# of scheduling delay are normal: a status GOOSE lives at least MIN_TAL, and the current is
+# lost only after SV_LOSS_TIMEOUT without a sample.
+MIN_TAL = 0.050
+SV_LOSS_TIMEOUT = 0.050
 
 
 @dataclass(slots=True)
@@ -57,8 +62,10 @@ class RelayNode:
         if wiring.grid is not None:
             streams.append(wiring.grid.stream)
         self.goose_in = GooseSubscriber(streams, simulation_mode=simulation)
-        self.sv_in = SvSubscriber([wiring.measurement.stream], simulation_mode=simulation)
-        self.publisher = GoosePublisher(wiring.status, src_mac, simulation=simulation)
+        self.sv_in = SvSubscriber([wiring.measurement.stream], simulation_mode=simulation,
+                                  min_loss_timeout=SV_LOSS_TIMEOUT)
+        self.publisher = GoosePublisher(wiring.status, src_mac, simulation=simulation,
+                                        min_tal=MIN_TAL)
         self._stale: set[str] = set()
         self._current_lost = True
         self._current = 0.0
@@ -133,7 +140,8 @@ class RelayNode:
 
     def _on_sv(self, event: WireEvent, now: float, out: Output) -> None:
         if event.kind != "accepted":
-            out.wire.append(event)
+            if event.reason != "not-subscribed":
+                out.wire.append(event)
             if event.kind == "stale":
                 self._current_lost = True
             return

@@ -50,6 +50,15 @@ class RelayWiring:
     grid: GridInput | None
     measurement: MeasurementInput
 
+    def multicast_groups(self) -> frozenset[bytes]:
+        """Every destination MAC this relay listens to: what a managed switch (or the lab's
+        static multicast entries) forwards to its port."""
+        groups = {n.stream.dst_mac for n in self.neighbours}
+        groups.add(self.measurement.stream.dst_mac)
+        if self.grid is not None:
+            groups.add(self.grid.stream.dst_mac)
+        return frozenset(groups)
+
 
 def _goose_stream(stream: object, what: str) -> GooseStreamConfig:
     if not isinstance(stream, GooseStreamConfig):

@@ -26,11 +26,12 @@ class _SvState:
 
 class SvSubscriber:
     def __init__(self, streams: Iterable[SvStreamConfig], *, loss_periods: int = 20,
-                 simulation_mode: bool = False) -> None:
+                 min_loss_timeout: float = 0.0, simulation_mode: bool = False) -> None:
         self.simulation_mode = simulation_mode
         self._by_address: dict[tuple[bytes, int], dict[str, _SvState]] = {}
         for c in streams:
-            state = _SvState(c, loss_periods * max(1, c.no_asdu) / c.smp_rate)
+            timeout = max(loss_periods * max(1, c.no_asdu) / c.smp_rate, min_loss_timeout)
+            state = _SvState(c, timeout)
             self._by_address.setdefault((c.dst_mac, c.appid), {})[c.sv_id] = state
         self._counter = EventCounter()
 
