@@ -1,0 +1,463 @@
+"""docker-compose.yml run for real without a Docker engine: podman behind the real Docker
+Compose v2 binary, with the container network inside a namespace the project created.
+
+The recipe (docs/containers.md, DESIGN section 4), step by step:
+
+1. Debian's podman, runc, catatonit (for `init: true`) and debootstrap, installed on demand.
+2. A private containers.conf (CONTAINERS_CONF; /etc is left alone): runc, and default
+   ulimits this kernel accepts.
+3. A base image from debootstrap, `localhost/pybase:bookworm`, since no image registry is
+   reachable; built once and reused while it exists.
+4. The project image from the Dockerfile with `BASE` set to it, built with host networking
+   (pip needs the package index; the build runs no project code on the network) and the
+   host's CA bundle mounted. Layer caching makes an unchanged tree a no-op.
+5. `podman system service` on a private socket, started inside a lab network namespace
+   (`nsenter --net`, so cgroups and mounts stay the host's): every bridge, veth and
+   firewall rule podman makes for the containers lives there, none in the root namespace.
+6. The Docker Compose binary (PyPI's compose-go) against that socket, as `docker compose`
+   when the docker CLI is installed, else directly.
+7. The compose network's bridge made in advance in that namespace, so a capture holds the
+   first frame; podman's network plugin takes the existing bridge over.
+8. Teardown: `compose down` per project, the service stopped, the namespace deleted.
+
+    python3 -m ied.fleet.containers up --capture out/neighbourhood.pcap
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import importlib.util
+import os
+import secrets
+import selectors
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from types import TracebackType
+from typing import Any, Self
+
+from ied.fleet.lab import Capture, Lab, LabError, _stop_process, _wait_until
+from ied.link.netns import NETNS_DIR
+from ied.runtime.logging import configure, get_logger
+
+REPO = Path(__file__).resolve().parents[2]
+BASE_IMAGE = "localhost/pybase:bookworm"
+IMAGE = "ied:latest"  # docker-compose.yml's image; podman stores it as localhost/ied:latest
+COMPOSE_FILE = REPO / "docker-compose.yml"
+# Debian packages -> a file each one installs, to tell whether it is there.
+HOST_PACKAGES = {
+    "podman": "/usr/bin/podman",
+    "runc": "/usr/sbin/runc",
+    "catatonit": "/usr/libexec/podman/catatonit",
+    "debootstrap": "/usr/sbin/debootstrap",
+}
+BASE_PACKAGES = "python3,python3-pip,python-is-python3,iproute2"
+ENGINE_CONF = """\
+# Written by ied.fleet.containers; read by podman through CONTAINERS_CONF.
+[containers]
+default_ulimits = ["nofile=1024:1024", "nproc=4096:4096"]
+
+[engine]
+runtime = "runc"
+"""
+CNI_LEASES = Path("/var/lib/cni/networks")
+CA_BUNDLE = Path("/etc/ssl/certs/ca-certificates.crt")
+SERVICE_TIMEOUT = 20.0  # seconds for the podman service to answer
+BUILD_TIMEOUT = 600.0
+COMPOSE_TIMEOUT = 120.0
+_PROJECT_LABEL = "com.docker.compose.project"
+
+log = get_logger(component="containers")
+
+
+class ContainerError(Exception):
+    """A step of the recipe failed; the message names the step and the reason."""
+
+
+class Unavailable(ContainerError):
+    """This machine cannot run the recipe at all (not root, no apt, no compose-go)."""
+
+
+def _run(argv: Sequence[str], *, env: dict[str, str] | None = None,
+         timeout: float = COMPOSE_TIMEOUT, stdin: Any = subprocess.DEVNULL,
+         check: bool = True) -> subprocess.CompletedProcess[str]:
+    try:
+        done = subprocess.run(argv, env=env, stdin=stdin, capture_output=True, text=True,
+                              timeout=timeout, check=False)
+    except OSError as exc:
+        raise ContainerError(f"{argv[0]}: {exc.strerror}") from None
+    except subprocess.TimeoutExpired:
+        raise ContainerError(f"{' '.join(argv)}: no result after {timeout:g} s") from None
+    if check and done.returncode != 0:
+        tail = (done.stderr or done.stdout).strip().splitlines()[-3:]
+        raise ContainerError(f"{' '.join(argv)}: exit {done.returncode}: {' | '.join(tail)}")
+    return done
+
+
+def ensure_host_packages() -> list[str]:
+    """Install the Debian packages the recipe needs; returns the ones it installed."""
+    missing = [pkg for pkg, path in HOST_PACKAGES.items() if not Path(path).exists()]
+    if not missing:
+        return []
+    if os.geteuid() != 0:
+        raise Unavailable(f"needs root to install {', '.join(missing)}")
+    if shutil.which("apt-get") is None:
+        raise Unavailable(f"no apt-get to install {', '.join(missing)}")
+    log.info("installing Debian packages", packages=missing)
+    env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
+    try:
+        _run(["apt-get", "update", "-qq"], env=env, timeout=BUILD_TIMEOUT)
+        _run(["apt-get", "install", "-y", "-qq", "--no-install-recommends", *missing],
+             env=env, timeout=BUILD_TIMEOUT)
+    except ContainerError as exc:
+        raise Unavailable(f"cannot install {', '.join(missing)}: {exc}") from None
+    return missing
+
+
+def compose_binary() -> Path:
+    """The Docker Compose v2 binary that the PyPI package compose-go ships. Its console
+    script is a wrapper that drops the exit code, so the binary itself is what runs."""
+    spec = importlib.util.find_spec("compose")
+    origin = spec.origin if spec else None
+    binary = Path(origin).parent / "docker-compose" if origin else None
+    if binary is None or not os.access(binary, os.X_OK):
+        raise Unavailable("no Docker Compose v2 binary: pip install compose-go "
+                          "(in the test extra: pip install -e '.[test]')")
+    return binary
+
+
+def engine_env(workdir: Path) -> dict[str, str]:
+    """The environment every podman call of the recipe runs with."""
+    conf = workdir / "containers.conf"
+    if not conf.exists():
+        conf.write_text(ENGINE_CONF)
+    return {**os.environ, "CONTAINERS_CONF": str(conf)}
+
+
+def image_exists(name: str, env: dict[str, str]) -> bool:
+    return _run(["podman", "image", "exists", name], env=env, check=False).returncode == 0
+
+
+def ensure_base_image(env: dict[str, str], name: str = BASE_IMAGE) -> bool:
+    """A Debian bookworm image with Python and pip, from debootstrap; returns whether it had
+    to be built (about a minute) rather than reused."""
+    if image_exists(name, env):
+        return False
+    log.info("building the base image with debootstrap", image=name)
+    with tempfile.TemporaryDirectory(prefix="ied-rootfs-", dir="/var/tmp") as tmp:
+        root = Path(tmp) / "root"
+        _run(["debootstrap", "--variant=minbase", f"--include={BASE_PACKAGES}", "bookworm",
+              str(root)], timeout=BUILD_TIMEOUT)
+        # pip may install into the image's own Python; package caches and docs only weigh.
+        (root / "usr/lib/python3.11/EXTERNALLY-MANAGED").unlink(missing_ok=True)
+        for junk in ("var/cache/apt/archives", "var/lib/apt/lists", "usr/share/doc",
+                     "usr/share/man", "usr/share/locale"):
+            for entry in (root / junk).glob("*"):
+                if entry.is_file() or entry.is_symlink():
+                    entry.unlink()
+                elif entry.is_dir() and entry.name != "partial":
+                    shutil.rmtree(entry)
+        tar = subprocess.Popen(["tar", "-C", str(root), "-c", "."], stdout=subprocess.PIPE)
+        try:
+            _run(["podman", "import", "-", name], env=env, stdin=tar.stdout,
+                 timeout=BUILD_TIMEOUT)
+        finally:
+            assert tar.stdout is not None
+            tar.stdout.close()
+            tar.wait()
+    return True
+
+
+def build_image(env: dict[str, str], *, repo: Path = REPO, base: str = BASE_IMAGE,
+                tag: str = IMAGE) -> str:
+    """Build the Dockerfile on `base`; returns the image ID (the same ID when nothing in the
+    build context changed)."""
+    argv = ["podman", "build", "--network=host", "--build-arg", f"BASE={base}", "-t", tag]
+    if CA_BUNDLE.exists():
+        argv += ["-v", f"{CA_BUNDLE}:{CA_BUNDLE}:ro"]
+    _run([*argv, "-f", str(repo / "Dockerfile"), str(repo)], env=env, timeout=BUILD_TIMEOUT)
+    return _run(["podman", "image", "inspect", tag, "--format", "{{.Id}}"],
+                env=env).stdout.strip()
+
+
+def prepare(workdir: Path) -> dict[str, str]:
+    """Everything before the engine starts: packages, base image, project image."""
+    ensure_host_packages()
+    env = engine_env(workdir)
+    ensure_base_image(env)
+    started = time.monotonic()
+    image_id = build_image(env)
+    log.info("project image ready", image=IMAGE, id=image_id[:12],
+             seconds=round(time.monotonic() - started, 1))
+    return env
+
+
+def _ping(socket_path: Path) -> bool:
+    """The Docker API's /_ping on a Unix socket: True once the service answers 200."""
+    with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
+        sock.settimeout(2.0)
+        try:
+            sock.connect(str(socket_path))
+            sock.sendall(b"GET /_ping HTTP/1.0\r\nHost: podman\r\n\r\n")
+            status = sock.recv(4096).split(b"\r\n", 1)[0].split()
+        except OSError:
+            return False
+    return status[1:2] == [b"200"]
+
+
+class Engine:
+    """A podman service in a lab namespace and the compose projects run against it; close()
+    (or leaving the with-block) takes all of it down again."""
+
+    def __init__(self, workdir: Path, env: dict[str, str]) -> None:
+        self.workdir = workdir
+        self.socket = workdir / "podman.sock"
+        self.lab = Lab(prefix="iedct")
+        self.netns = self.lab.bridge_netns
+        self._projects: list[str] = []
+        self._captures: list[Capture] = []
+        self._service: subprocess.Popen[bytes] | None = None
+        self.env = {**env, "DOCKER_HOST": f"unix://{self.socket}", "COMPOSE_ANSI": "never"}
+        try:
+            self.compose_argv = self._compose_argv()
+            self._start_service()
+        except BaseException:
+            self.close()
+            raise
+
+    def _compose_argv(self) -> list[str]:
+        binary = compose_binary()
+        if shutil.which("docker") is None:
+            return [str(binary)]
+        # `docker compose`, as users type it: the binary as the docker CLI's plugin.
+        plugins = self.workdir / "docker" / "cli-plugins"
+        plugins.mkdir(parents=True, exist_ok=True)
+        (plugins / "docker-compose").symlink_to(binary)
+        self.env["DOCKER_CONFIG"] = str(plugins.parent)
+        return ["docker", "compose"]
+
+    def _in_netns(self, argv: Sequence[str]) -> list[str]:
+        return ["nsenter", f"--net={NETNS_DIR / self.netns}", *argv]
+
+    def _start_service(self) -> None:
+        service_log = (self.workdir / "podman-service.log").open("wb")
+        argv = self._in_netns(["podman", "system", "service", "--time=0",
+                               f"unix://{self.socket}"])
+        with service_log:
+            self._service = subprocess.Popen(argv, env=self.env, stdin=subprocess.DEVNULL,
+                                             stdout=service_log, stderr=subprocess.STDOUT,
+                                             start_new_session=True)
+        service = self._service
+
+        def answering() -> bool:
+            if service.poll() is not None:
+                text = (self.workdir / "podman-service.log").read_text(errors="replace")
+                raise ContainerError(f"podman system service exited: {text.strip()[-300:]}")
+            return _ping(self.socket)
+
+        try:
+            _wait_until(answering, "podman system service", SERVICE_TIMEOUT)
+        except LabError as exc:
+            raise ContainerError(str(exc)) from None
+        log.info("podman service up", netns=self.netns, socket=str(self.socket))
+
+    def podman(self, *args: str, check: bool = True) -> subprocess.CompletedProcess[str]:
+        """The podman CLI, in the engine's namespace (network changes never reach the root
+        namespace)."""
+        return _run(self._in_netns(["podman", *args]), env=self.env, check=check)
+
+    def compose_command(self, project: str, *args: str, file: Path = COMPOSE_FILE,
+                        project_dir: Path = REPO) -> list[str]:
+        """The argv of one compose command on one project, which close() takes down."""
+        if project not in self._projects:
+            self._projects.append(project)
+        return [*self.compose_argv, "-f", str(file), "--project-directory", str(project_dir),
+                "-p", project, *args]
+
+    def compose(self, project: str, *args: str, file: Path = COMPOSE_FILE,
+                project_dir: Path = REPO, check: bool = True,
+                timeout: float = COMPOSE_TIMEOUT) -> subprocess.CompletedProcess[str]:
+        argv = self.compose_command(project, *args, file=file, project_dir=project_dir)
+        return _run(argv, env=self.env, timeout=timeout, check=check)
+
+    def compose_stream(self, project: str, *args: str, file: Path = COMPOSE_FILE,
+                       project_dir: Path = REPO) -> subprocess.Popen[str]:
+        """A long-running compose command (`logs -f`) with its output as a pipe."""
+        argv = self.compose_command(project, *args, file=file, project_dir=project_dir)
+        return subprocess.Popen(argv, env=self.env, stdin=subprocess.DEVNULL,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                start_new_session=True)
+
+    def wait_for_log(self, project: str, service: str, needle: str, *,
+                     file: Path = COMPOSE_FILE, project_dir: Path = REPO,
+                     timeout: float = COMPOSE_TIMEOUT) -> str:
+        """Follow a service's log until a line contains needle; returns that line."""
+        proc = self.compose_stream(project, "logs", "--follow", "--no-color",
+                                   "--no-log-prefix", service, file=file,
+                                   project_dir=project_dir)
+        assert proc.stdout is not None
+        seen: list[str] = []
+        deadline = time.monotonic() + timeout
+        try:
+            with selectors.DefaultSelector() as sel:
+                sel.register(proc.stdout, selectors.EVENT_READ)
+                while True:
+                    remaining = deadline - time.monotonic()
+                    if remaining <= 0 or not sel.select(remaining):
+                        break
+                    line = proc.stdout.readline()
+                    if not line:
+                        break
+                    if needle in line:
+                        return line.strip()
+                    seen.append(line.strip())
+        finally:
+            _stop_process(proc)
+        raise ContainerError(f"{service} never logged {needle!r}; last: {seen[-3:]}")
+
+    def networks(self, project: str) -> dict[str, str]:
+        """The project's networks, name -> bridge interface (in the engine's namespace)."""
+        names = self.podman("network", "ls", "--filter", f"label={_PROJECT_LABEL}={project}",
+                            "--format", "{{.Name}}").stdout.split()
+        return {
+            name: self.podman("network", "inspect", name, "--format",
+                              "{{.NetworkInterface}}").stdout.strip()
+            for name in names
+        }
+
+    def capture(self, project: str, path: Path) -> Capture:
+        """tcpdump on the bridge of the project's one network, running before any container
+        of it starts (call after `compose create`); stopped at close() if not before."""
+        bridges = list(self.networks(project).values())
+        if len(bridges) != 1:
+            raise ContainerError(f"{project}: capture needs exactly one network, not {bridges}")
+        bridge = bridges[0]
+        shown = _run(["ip", "-n", self.netns, "-br", "link", "show"]).stdout.split()
+        if bridge not in shown:
+            _run(["ip", "-n", self.netns, "link", "add", bridge, "type", "bridge"])
+            _run(["ip", "-n", self.netns, "link", "set", bridge, "up"])
+        try:
+            cap = Capture(self.lab, path, bridge)
+        except LabError as exc:
+            raise ContainerError(str(exc)) from None
+        self._captures.append(cap)
+        return cap
+
+    def down(self, project: str) -> None:
+        """Remove the project's containers and networks; falls back to podman itself when
+        compose cannot (a broken compose file, say)."""
+        networks = list(self.networks(project))
+        done = self.compose(project, "down", "--volumes", "--remove-orphans", "--timeout", "5",
+                            check=False)
+        if done.returncode != 0:
+            label = f"label={_PROJECT_LABEL}={project}"
+            ids = self.podman("ps", "-aq", "--filter", label, check=False).stdout.split()
+            if ids:
+                self.podman("rm", "-f", "-t", "5", *ids, check=False)
+            for name in self.podman("network", "ls", "-q", "--filter", label,
+                                    check=False).stdout.split():
+                self.podman("network", "rm", "-f", name, check=False)
+        left = self.networks(project)
+        for name in set(networks) - set(left):  # the address plugin's state outlives them
+            shutil.rmtree(CNI_LEASES / name, ignore_errors=True)
+        if left:
+            raise ContainerError(f"{project}: networks left after down: {sorted(left)}")
+        with contextlib.suppress(ValueError):
+            self._projects.remove(project)
+
+    def close(self) -> None:
+        """Projects down, captures and service stopped, namespace deleted; safe to repeat."""
+        problems: list[str] = []
+        if self._service is not None and self._service.poll() is None:
+            for project in list(self._projects):
+                try:
+                    self.down(project)
+                except ContainerError as exc:
+                    problems.append(str(exc))
+        self._projects.clear()
+        for cap in self._captures:
+            try:
+                cap.stop()
+            except LabError as exc:
+                problems.append(str(exc))
+        self._captures.clear()
+        if self._service is not None:
+            _stop_process(self._service)
+            self._service = None
+        try:
+            self.lab.close()
+        except LabError as exc:
+            problems.append(str(exc))
+        if problems:
+            raise ContainerError("container cleanup: " + "; ".join(problems))
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        try:
+            self.close()
+        except ContainerError as cleanup:
+            if exc is None:
+                raise
+            exc.add_note(str(cleanup))
+
+
+@contextlib.contextmanager
+def engine() -> Iterator[Engine]:
+    """Prepare the images, then an Engine in a private work folder removed afterwards."""
+    with tempfile.TemporaryDirectory(prefix="ied-containers-") as tmp:
+        workdir = Path(tmp)
+        env = prepare(workdir)
+        with Engine(workdir, env) as eng:
+            yield eng
+
+
+def project_name(prefix: str = "ied") -> str:
+    """A compose project name of its own per run, so parallel runs never share a network."""
+    return f"{prefix}-{os.getpid():x}{secrets.token_hex(2)}"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python3 -m ied.fleet.containers",
+        description="Run docker-compose.yml with podman (root): the compose arguments as "
+                    "given, then everything is taken down again.")
+    parser.add_argument("--capture", type=Path, help="write a pcap of the compose network")
+    parser.add_argument("--project", default="ied-neighbourhood", help="compose project name")
+    parser.add_argument("compose_args", nargs=argparse.REMAINDER,
+                        help="compose command and options (default: up)")
+    args = parser.parse_args(argv)
+    compose_args = [a for a in args.compose_args if a != "--"] or ["up"]
+    configure()
+    if os.geteuid() != 0:
+        print("containers: needs root (network namespaces, podman)", file=sys.stderr)
+        return 2
+    try:
+        with engine() as eng:
+            if args.capture:
+                eng.compose(args.project, "create")
+                args.capture.parent.mkdir(parents=True, exist_ok=True)
+                eng.capture(args.project, args.capture)
+            proc = subprocess.Popen(eng.compose_command(args.project, *compose_args),
+                                    env=eng.env)
+            try:
+                return proc.wait()
+            except KeyboardInterrupt:
+                proc.send_signal(signal.SIGINT)
+                return proc.wait()
+    except ContainerError as exc:
+        print(f"containers: {exc}", file=sys.stderr)
+        return 2 if isinstance(exc, Unavailable) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

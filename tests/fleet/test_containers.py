@@ -1,0 +1,180 @@
+"""docker-compose.yml and the podman recipe, for real: the compose file validates and says
+what issue 5 asks for; a publisher and a subscriber container from the same service template
+exchange GOOSE on the internal bridge, seen in the subscriber's log and in a capture of the
+bridge, and everything is gone again afterwards.
+
+The first run on a machine installs podman & co. and builds the base image (about a minute);
+later runs reuse both, and the project image's layers while the tree is unchanged."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from ied.fleet import containers
+from ied.fleet.containers import COMPOSE_FILE, REPO, Engine, Unavailable
+from ied.link.netns import NETNS_DIR
+
+pytestmark = pytest.mark.netns
+
+NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
+GOCBREF = "PROBE/LLN0$GO$gcbProbe"
+CHANGES = 5  # state changes the publisher makes
+HEARD = 12  # messages the subscriber takes before it exits: fewer than the publisher sends
+
+
+def compose_config(binary: Path) -> dict[str, Any]:
+    """docker-compose.yml as Compose itself resolves it (anchors, interpolation, defaults)."""
+    done = subprocess.run([str(binary), "-f", str(COMPOSE_FILE), "config", "--format", "json"],
+                          capture_output=True, text=True, check=False, env=os.environ)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+@pytest.fixture(scope="module")
+def compose_bin() -> Path:
+    try:
+        return containers.compose_binary()
+    except Unavailable as exc:
+        pytest.skip(str(exc))
+
+
+def test_compose_file_matches_the_compose_specification() -> None:
+    tool = shutil.which("check-jsonschema")
+    if tool is None:
+        pytest.skip("check-jsonschema is not installed (test extra: pip install -e '.[test]')")
+    done = subprocess.run([tool, "--builtin-schema", "vendor.compose-spec", str(COMPOSE_FILE)],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_compose_file_is_the_neighbourhood_from_one_scd(compose_bin: Path) -> None:
+    config = compose_config(compose_bin)
+    services = config["services"]
+    assert set(services) == {"grid"} | {name.lower() for name in NEIGHBOURHOOD}
+    for name, service in services.items():
+        command = service["command"]
+        assert command[command.index("--scl") + 1] == "scl/microgrid.scd", name
+        assert command[command.index("--iface") + 1] == "eth0", name
+        assert service["init"] is True and {"NET_RAW", "NET_ADMIN"} <= set(service["cap_add"])
+        assert "network_mode" not in service and list(service["networks"]) == ["substation"]
+        mounts = {(m["source"], m["target"]) for m in service["volumes"]}
+        assert (str(REPO / "scl"), "/opt/ied/scl") in mounts, name
+        if name != "grid":
+            assert command[:1] == ["relay"] and command[command.index("--ied") + 1] == \
+                name.upper()
+    assert services["grid"]["command"][0] == "grid" and "--scenario" in services["grid"][
+        "command"]
+    assert set(services["grid"]["depends_on"]) == set(services) - {"grid"}
+    assert config["networks"]["substation"]["internal"] is True
+
+
+@pytest.fixture(scope="session")
+def engine() -> Iterator[Engine]:
+    if os.geteuid() != 0:
+        pytest.skip("needs root: podman and a network namespace")
+    try:
+        containers.compose_binary()
+        with containers.engine() as eng:
+            yield eng
+    except Unavailable as exc:
+        pytest.skip(f"containers unavailable here: {exc}")
+
+
+def probe_compose(path: Path) -> None:
+    """docker-compose.yml with its services swapped for a GOOSE publisher and a subscriber
+    built from the same template (x-ied) and on the same network, until `ied relay` and
+    `ied grid` can run the neighbourhood itself."""
+    source = yaml.safe_load(COMPOSE_FILE.read_text())
+    template = {k: v for k, v in source["x-ied"].items() if k != "build"}
+    iface = ["--iface", "eth0", "--allow-root-namespace"]
+    services = {
+        "sub": {**template, "command": ["subscribe", *iface, "--json", "--count", str(HEARD),
+                                        "--gocbref", GOCBREF]},
+        "pub": {**template, "command": ["publish", *iface, "--gocbref", GOCBREF,
+                                        "--count", str(CHANGES), "--change-every", "300",
+                                        "--min-time", "10", "--max-time", "80",
+                                        "--values", "bool:false,int:0", "--vary", "--json"]},
+    }
+    for service in services.values():  # a literal $ is $$ in a compose file
+        service["command"] = [arg.replace("$", "$$") for arg in service["command"]]
+    path.write_text(yaml.safe_dump({"services": services, "networks": source["networks"]}))
+
+
+def json_lines(text: str) -> list[dict[str, Any]]:
+    return [json.loads(line) for line in text.splitlines() if line.startswith("{")]
+
+
+def test_goose_crosses_the_compose_network(engine: Engine, tmp_path: Path) -> None:
+    file = tmp_path / "probe.yml"
+    probe_compose(file)
+    project = containers.project_name("iedprobe")
+    kw: dict[str, Any] = {"file": file, "project_dir": REPO}
+    engine.compose(project, "create", **kw)
+    capture = engine.capture(project, tmp_path / "probe.pcap")
+    engine.compose(project, "start", "sub", **kw)
+    engine.wait_for_log(project, "sub", '"listening"', **kw)
+    engine.compose(project, "start", "pub", **kw)
+    waited = engine.compose(project, "wait", "sub", "pub", check=False, **kw)
+    assert waited.returncode == 0, waited.stdout + waited.stderr
+    heard, said = (
+        json_lines(engine.compose(project, "logs", "--no-color", "--no-log-prefix", name,
+                                  **kw).stdout)
+        for name in ("sub", "pub")
+    )
+    engine.down(project)
+    assert not engine.networks(project), "compose down left the network behind"
+    stats = capture.stop()
+    assert stats.captured == stats.received
+
+    sent = [f for f in said if f.get("protocol") == "goose"]
+    assert len({f["src"] for f in sent}) == 1 and {f["gocbRef"] for f in sent} == {GOCBREF}
+    pub_mac = sent[0]["src"]
+    accepted = [m for m in heard if m.get("event") == "accepted"]
+    assert len(accepted) == HEARD
+    assert {m["src"] for m in accepted} == {pub_mac}
+    decoded = subprocess.run([sys.executable, "-m", "ied", "decode", "--json", "--strict",
+                              str(capture.path)], capture_output=True, text=True, check=False)
+    assert decoded.returncode == 0, decoded.stderr
+    on_wire = [f for f in json_lines(decoded.stdout)
+               if f["protocol"] == "goose" and f["gocbRef"] == GOCBREF]
+    assert {f["src"] for f in on_wire} == {pub_mac}
+    # The capture ran before the publisher started and the subscriber listened: the bridge
+    # carried every frame the publisher sent, and the subscriber heard the first ones, in
+    # order.
+    def key(frame: dict[str, Any]) -> tuple[int, int, Any]:
+        return frame["stNum"], frame["sqNum"], frame["allData"]
+
+    assert [key(f) for f in on_wire] == [key(f) for f in sent]
+    assert [key(m) for m in accepted] == [key(f) for f in on_wire[:HEARD]]
+    assert sorted({f["stNum"] for f in on_wire}) == list(range(1, CHANGES + 1))
+    assert [m["reason"] for m in accepted][:1] == ["first"]
+
+
+def test_engine_leaves_nothing_behind(tmp_path: Path) -> None:
+    if os.geteuid() != 0:
+        pytest.skip("needs root: podman and a network namespace")
+    try:
+        containers.compose_binary()
+        containers.ensure_host_packages()
+    except Unavailable as exc:
+        pytest.skip(f"containers unavailable here: {exc}")
+    env = containers.engine_env(tmp_path)
+    with Engine(tmp_path, env) as eng:
+        netns, service_socket = eng.netns, eng.socket
+        assert eng._service is not None
+        service = Path(f"/proc/{eng._service.pid}")
+        assert (NETNS_DIR / netns).exists() and service_socket.is_socket() and service.exists()
+        version = eng.compose(containers.project_name(), "version").stdout
+        assert "Docker Compose version v2" in version
+    assert not (NETNS_DIR / netns).exists() and not service.exists()
+    assert not service_socket.exists() or not containers._ping(service_socket)
