@@ -233,3 +233,17 @@ def test_no_traceback_from_a_real_process(tmp_path: Path) -> None:
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
     assert proc.stderr.startswith("ied scl: ") and "not well-formed XML" in proc.stderr
+
+
+@pytest.mark.parametrize(("content", "message"), [
+    (b"<SCL><IED", "not well-formed XML"),
+    (SCL_HEAD + b"<IED/></SCL>", "<IED> missing required attribute 'name'"),
+])
+def test_validate_cannot_read_is_exit_2(run_cli: Run, tmp_path: Path, content: bytes,
+                                        message: str) -> None:
+    path = tmp_path / "bad.scd"
+    path.write_bytes(content)
+    result = run_cli("validate", path)
+    assert result.code == 2 and result.out == ""
+    assert result.err.splitlines()[-1].startswith(f"ied scl: {path}:1: ")
+    assert message in result.err

@@ -8,8 +8,11 @@ import pytest
 
 from ied.protection.curves import CURVES
 from ied.scl.errors import ConfigError
+from ied.scl.extract import extract
 from ied.scl.generate import GroupSetting, generate, group_settings_from
+from ied.scl.loader import load
 from ied.scl.model import Ied, LogicalNode, SclDocument
+from ied.scl.resolve import resolve_all
 from ied.scl.validate import validate_bytes
 from ied.scl.writer import to_xml
 
@@ -143,3 +146,31 @@ def test_nothing_about_the_grid_is_hard_coded(microgrid_config: dict[str, Any]) 
     assert [i.name for i in doc.ieds] == ["R12", "R21", "R23", "R32", "PLANT", "MU1", "MU2",
                                           "MU3"]
     assert validate_bytes(to_xml(doc), "small.scd", None).findings == ()
+
+
+def their_streams(scl: Any, path: Path) -> dict[str, tuple[object, ...]]:
+    out: dict[str, tuple[object, ...]] = {}
+    for ied in scl.load_ieds(path):
+        for g in ied.goose_controls:
+            out[g.gocb_ref] = (g.address, g.data_set_reference, g.conf_rev)
+        for v in ied.sv_controls:
+            out[f"{v.domain}/{v.reference.item}"] = (v.address, f"{v.domain}/LLN0${v.dat_set}",
+                                                     v.conf_rev)
+    return {ref: ((bytes.fromhex(a.mac.replace(":", "")), a.app_id, a.vlan_id,
+                   a.vlan_priority), ds, rev) for ref, (a, ds, rev) in out.items()}
+
+
+@pytest.mark.interop
+def test_another_scl_reader_sees_the_same_streams(tmp_path: Path,
+                                                  microgrid: SclDocument) -> None:
+    """open61850's SCL reader (a third-party implementation) on our SCD and a CID."""
+    scl = pytest.importorskip("open61850.scl")
+    cid = tmp_path / "R12.cid"
+    cid.write_bytes(to_xml(extract(microgrid, "R12")))
+    for path in (MICROGRID_SCD, cid):
+        ours = {p.cb_ref: ((s.dst_mac, s.appid, s.vlan_id, s.vlan_priority), s.dat_set,
+                           s.conf_rev)
+                for c in resolve_all(load(path)) for p in (*c.goose, *c.sv)
+                if (s := p.stream) is not None}
+        assert len(ours) == (55 if path == MICROGRID_SCD else 10)
+        assert their_streams(scl, path) == ours
