@@ -19,6 +19,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.publish",
     "ied.commands.subscribe",
     "ied.commands.relay",
+    "ied.commands.grid",
     "ied.commands.status",
 )
 

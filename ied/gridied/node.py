@@ -1,0 +1,144 @@
+"""The grid-state publisher without I/O: the grid model on the wire, closing the loop.
+
+Each sample it steps the model by one sample period and sends one SV frame per merging
+unit; it publishes the grid condition (breakers, sources) as GOOSE on change and as a
+heartbeat; it listens to every relay's status GOOSE and opens a relay's breaker `clearing`
+model seconds (t_TR + t_CBop + t_Arc, eq. (1)) after that relay's trip arrives. Model time
+advances only by samples, so a late host slows the simulation down but never skips one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from ied.data import Data
+from ied.goose.pdu import GooseFrame
+from ied.goose.publisher import GoosePublisher
+from ied.goose.subscriber import GooseSubscriber
+from ied.grid.model import GridModel
+from ied.gridied.wiring import GridWiring
+from ied.sv.publisher import SvPublisher
+
+MILLIAMPS_PER_AMP = 1000
+INT32_MAX = 2**31 - 1
+
+
+@dataclass(slots=True)
+class GridOutput:
+    frames: list[bytes] = field(default_factory=list)
+    events: list[dict[str, Any]] = field(default_factory=list)  # for the log
+
+
+class GridNode:
+    def __init__(self, wiring: GridWiring, model: GridModel, src_mac: bytes, *,
+                 sample_rate: float, clearing: float, start: float,
+                 silent: frozenset[str] = frozenset(), simulation: bool = False) -> None:
+        self.wiring = wiring
+        self.model = model
+        self.rate = sample_rate
+        self.clearing = clearing
+        self.silent = silent
+        self.steps = model.steps_per_sample(sample_rate)
+        index = {name: i for i, name in enumerate(model.relay_names)}
+        self._channels = [(SvPublisher(mu.stream, src_mac, simulation=simulation),
+                           [index[r] for r in mu.relays]) for mu in wiring.merging_units]
+        self.condition = GoosePublisher(wiring.condition, src_mac, simulation=simulation)
+        self.trips_in = GooseSubscriber([t.stream for t in wiring.trips],
+                                        simulation_mode=simulation)
+        self._trip_of = {t.stream.gocb_ref: t for t in wiring.trips}
+        self._start = start
+        self._samples = 0
+        self._openings: dict[str, float] = {}   # relay -> model time its breaker opens
+        self._published: tuple[Data, ...] | None = None
+
+    # -- schedule -----------------------------------------------------------------------
+
+    def next_sample(self) -> float:
+        return self._start + self._samples / self.rate
+
+    def next_deadline(self) -> float:
+        return min(self.next_sample(), self.condition.next_deadline(),
+                   self.trips_in.next_deadline())
+
+    def rebase(self, now: float) -> float:
+        """Shift the schedule so the next sample is due now; returns the time given up."""
+        lag = now - self.next_sample()
+        if lag > 0:
+            self._start += lag
+        return max(lag, 0.0)
+
+    # -- what it shows -------------------------------------------------------------------
+
+    def condition_values(self) -> tuple[Data, ...]:
+        closed = self.model.breakers
+        sources = self.model.sources_in_service
+        return (tuple(Data("boolean", closed[b]) for b in self.wiring.breakers)
+                + tuple(Data("boolean", sources[s]) for s in self.wiring.sources))
+
+    # -- inputs --------------------------------------------------------------------------
+
+    def start(self, now: float, utc: float) -> GridOutput:
+        out = GridOutput()
+        self._publish(out, now, utc)
+        return out
+
+    def sample(self, now: float, utc: float) -> GridOutput:
+        """Advance the model by one sample period and send the merging units' frames."""
+        out = GridOutput()
+        model = self.model
+        fault_before = model.fault
+        for _ in range(self.steps):
+            measured = model.step()
+        if fault_before is None and model.fault is not None:
+            out.events.append({"event": "fault inception", "model_time_s": model.time_s,
+                               "fault": str(model.fault)})
+        due = [r for r, at in self._openings.items() if at <= model.time_s]
+        for relay in due:
+            del self._openings[relay]
+            model.open_breaker(relay)
+            out.events.append({"event": "breaker open", "relay": relay,
+                               "model_time_s": model.time_s})
+        currents = measured.relay_current
+        for publisher, indices in self._channels:
+            values = tuple(max(-INT32_MAX, min(INT32_MAX, round(currents[i] * MILLIAMPS_PER_AMP)))
+                           for i in indices)  # 9-2LE INT32 channels saturate, never wrap
+            frame = publisher.sample(values)
+            if frame is not None:
+                out.frames.append(frame)
+        self._samples += 1
+        if due:
+            self._publish(out, now, utc)
+        return out
+
+    def poll(self, now: float, utc: float) -> GridOutput:
+        out = GridOutput()
+        self.trips_in.poll(now)  # relays' staleness is theirs to report
+        out.frames += self.condition.poll(now)
+        return out
+
+    def receive(self, frame: bytes, now: float) -> GridOutput:
+        out = GridOutput()
+        for event in self.trips_in.receive(frame, now):
+            if event.kind != "accepted" or not isinstance(event.message, GooseFrame):
+                continue
+            trip = self._trip_of[event.message.pdu.gocb_ref]
+            values = event.message.pdu.all_data
+            if trip.trip_entry >= len(values) or not values[trip.trip_entry].value:
+                continue
+            relay = trip.relay
+            if relay in self.silent or relay in self._openings:
+                continue
+            if not self.model.breaker_closed(relay):
+                continue
+            opens_at = self.model.time_s + self.clearing
+            self._openings[relay] = opens_at
+            out.events.append({"event": "trip received", "relay": relay,
+                               "model_time_s": self.model.time_s, "opens_at_s": opens_at})
+        return out
+
+    def _publish(self, out: GridOutput, now: float, utc: float) -> None:
+        values = self.condition_values()
+        if values != self._published:
+            self._published = values
+            out.frames.append(self.condition.change(values, now, utc))
