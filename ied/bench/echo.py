@@ -1,0 +1,65 @@
+"""The far end of the latency bench, run inside a lab namespace:
+`python -m ied.bench.echo --iface eth0`.
+
+Two kinds of frame come in on one socket, both the 121-byte bench frame:
+- APPID ECHO_APPID: sent straight back, bytes unchanged (the bare AF_PACKET echo);
+- the measurer's GOOSE stream: through our GooseSubscriber, and each new state republished
+  by our GoosePublisher on the peer's own stream (GOOSE subscriber -> republish).
+Both wait in the same blocking recv(), so the two round trips differ only by our stack.
+Prints {"event": "ready"} once the socket is open; SIGTERM ends it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from dataclasses import replace
+
+from ied.bench.codec import APPID, DST, bench_pdu
+from ied.goose.publisher import GoosePublisher
+from ied.goose.stream import GooseStreamConfig
+from ied.goose.subscriber import GooseSubscriber
+from ied.link.raw import RawLink
+
+ECHO_APPID = 0x3FF0
+PEER_APPID = 0x0013  # the peer republishes on this APPID, same gocbRef and size
+
+MEASURER_STREAM = GooseStreamConfig(dst_mac=DST, appid=APPID, gocb_ref=bench_pdu().gocb_ref,
+                                    dat_set=bench_pdu().dat_set, go_id=bench_pdu().go_id)
+PEER_STREAM = replace(MEASURER_STREAM, appid=PEER_APPID)
+
+
+def serve(link: RawLink) -> None:
+    subscriber = GooseSubscriber([MEASURER_STREAM])
+    publisher = GoosePublisher(PEER_STREAM, link.mac)
+    echo_appid = ECHO_APPID.to_bytes(2, "big")
+    recv, send = link.recv, link.send
+    while True:
+        frame = recv()
+        if frame is None:
+            continue
+        if frame[14:16] == echo_appid:
+            send(frame)
+            continue
+        now = time.monotonic()
+        for event in subscriber.receive(frame, now):
+            if event.kind == "accepted" and event.reason in ("first", "new-state"):
+                pdu = event.message.pdu  # type: ignore[attr-defined]
+                send(publisher.change(pdu.all_data, now, time.time()))
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--iface", required=True)
+    args = parser.parse_args()
+    with RawLink(args.iface) as link:
+        sys.stdout.write(json.dumps({"event": "ready", "mac": link.mac.hex(":")}) + "\n")
+        sys.stdout.flush()
+        serve(link)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,147 @@
+"""Publisher-to-subscriber latency over veth between two lab namespaces, against a bare
+AF_PACKET echo measured in the same run, like with like:
+
+- echo round trip: send the 121-byte bench frame, the peer process sends it back unchanged,
+  receive it;
+- GOOSE round trip: our GoosePublisher makes a state change and sends it, the peer's
+  GooseSubscriber accepts it and its GoosePublisher republishes the values as a new state on
+  its own stream, our GooseSubscriber accepts that.
+
+Both cross the same bridge twice between the same two processes, which wait in the same
+blocking recv(); the difference is our codec and state machines, twice on each side. Rounds
+of the two kinds alternate in batches, so machine load hits both alike; an idle gap between
+rounds makes each one a sporadic event, as a trip is (the processes sleep in recv).
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from ied.bench.codec import DST, bench_pdu
+from ied.bench.echo import ECHO_APPID, MEASURER_STREAM, PEER_STREAM
+from ied.bench.figures import Figure
+from ied.bench.process import LineReader, has_event
+from ied.fleet.lab import Lab
+from ied.goose.pdu import encode_frame
+from ied.goose.publisher import GoosePublisher
+from ied.goose.subscriber import GooseSubscriber
+from ied.link.raw import RawLink
+
+ANSWER_TIMEOUT = 2.0  # s for the peer to answer one round
+READY_TIMEOUT = 15.0  # s for the peer process to start
+TARGET = 1.3
+_PACKAGE_ROOT = Path(__file__).resolve().parents[2]  # so the peer imports this same ied
+
+
+class BenchError(RuntimeError):
+    """The latency bench could not run (peer silent, lab failure)."""
+
+
+def percentile(samples: list[float], q: float) -> float:
+    """The q-th percentile (0..100), nearest rank."""
+    ordered = sorted(samples)
+    rank = max(1, round(q / 100 * len(ordered)))
+    return ordered[rank - 1]
+
+
+class _Rounds:
+    """The measuring end: one RawLink in the lab, our publisher and subscriber."""
+
+    def __init__(self, link: RawLink) -> None:
+        self.link = link
+        self.echo_frame = encode_frame(bench_pdu(), DST, link.mac, ECHO_APPID)
+        self.echo_appid = self.echo_frame[14:16]
+        self.publisher = GoosePublisher(MEASURER_STREAM, link.mac)
+        self.subscriber = GooseSubscriber([PEER_STREAM])
+        self.values = bench_pdu().all_data
+
+    def _recv(self) -> bytes:
+        frame = self.link.recv(ANSWER_TIMEOUT)
+        if frame is None:
+            raise BenchError(f"the echo peer did not answer within {ANSWER_TIMEOUT:g} s")
+        return frame
+
+    def echo(self) -> float:
+        """One bare echo round trip, us."""
+        start = time.perf_counter_ns()
+        self.link.send(self.echo_frame)
+        while self._recv()[14:16] != self.echo_appid:
+            pass
+        return (time.perf_counter_ns() - start) / 1000
+
+    def goose(self) -> float:
+        """One GOOSE state change out and the peer's republished state back, us."""
+        start = time.perf_counter_ns()
+        self.link.send(self.publisher.change(self.values, time.monotonic(), time.time()))
+        while True:
+            events = self.subscriber.receive(self._recv(), time.monotonic())
+            if any(e.kind == "accepted" for e in events):
+                return (time.perf_counter_ns() - start) / 1000
+
+
+def measure(rounds: int, gap: float, batch: int = 50,
+            progress: Callable[[str], None] = lambda _: None) -> tuple[list[float], list[float]]:
+    """(echo, goose) round-trip samples in us, `rounds` of each, in a lab made for it."""
+    with Lab("bench") as lab:
+        here, there = lab.add_host("meas"), lab.add_host("echo")
+        peer = there.popen([sys.executable, "-m", "ied.bench.echo", "--iface", there.iface],
+                           cwd=_PACKAGE_ROOT, stdout=subprocess.PIPE,
+                           stderr=subprocess.DEVNULL)
+        LineReader(peer.stdout, "echo peer").expect(has_event("ready"), READY_TIMEOUT)
+        measurer = _Rounds(here.socket())
+        for _ in range(20):  # warm-up: caches, the peer's first-frame paths
+            measurer.echo()
+            measurer.goose()
+        echo: list[float] = []
+        goose: list[float] = []
+        kinds = [(measurer.echo, echo), (measurer.goose, goose)]
+        while len(goose) < rounds:
+            for run, samples in kinds:
+                for _ in range(min(batch, rounds - len(samples))):
+                    samples.append(run())
+                    time.sleep(gap)  # pacing: each round a sporadic event
+            kinds.reverse()
+            progress(f"latency: {len(goose)}/{rounds} rounds of each")
+        return echo, goose
+
+
+NAMES = ("GOOSE round trip p50", "GOOSE round trip p99")
+
+
+def figures(echo: list[float], goose: list[float], gap: float) -> list[Figure]:
+    """p50 and p99 of the GOOSE round trips against the echo's, each with the 1.3x target."""
+    detail = (f"{len(goose)} GOOSE and {len(echo)} echo rounds, alternating batches, "
+              f"{gap * 1000:g} ms idle between rounds, 121-byte frames over veth+bridge between "
+              "two namespaces; round trip = send -> peer process -> back, blocking recv on "
+              f"both ends; means: echo {statistics.fmean(echo):.1f} us, "
+              f"GOOSE {statistics.fmean(goose):.1f} us")
+    out = []
+    for name, q in zip(NAMES, (50, 99), strict=True):
+        ours, ref = percentile(goose, q), percentile(echo, q)
+        out.append(Figure(
+            name=name, value=ours, unit="us", reference=f"bare AF_PACKET echo round trip p{q}",
+            reference_value=ref, ratio=ours / ref, target=f"<= {TARGET:g}x the echo",
+            met=ours / ref <= TARGET, detail=detail))
+    return out
+
+
+def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
+    rounds, gap = (300, 0.0005) if quick else (3000, 0.001)
+    why = ""
+    if os.geteuid() != 0:
+        why = "needs root to build the lab namespaces"
+    elif shutil.which("ip") is None:
+        why = "needs iproute2 (ip)"
+    if why:
+        return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
+                       target=f"<= {TARGET:g}x the echo", detail=f"not measured: {why}")
+                for name in NAMES]
+    echo, goose = measure(rounds, gap, progress=progress)
+    return figures(echo, goose, gap)

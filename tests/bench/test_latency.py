@@ -1,0 +1,42 @@
+"""The latency bench: percentiles, the verdict against the echo, and a short real run in a
+lab (both kinds of round trip complete through the echo peer process)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from ied.bench import latency
+
+
+@given(st.lists(st.floats(0, 1e6), min_size=1, max_size=200))
+def test_percentile_is_a_sample_with_the_right_rank(samples: list[float]) -> None:
+    ordered = sorted(samples)
+    for q in (1, 50, 99, 100):
+        value = latency.percentile(samples, q)
+        assert value in samples
+        below = sum(s < value for s in ordered)
+        assert below <= q / 100 * len(samples) + 0.5
+    assert latency.percentile(samples, 100) == ordered[-1]
+
+
+def test_figures_compare_goose_with_echo_at_the_same_percentile() -> None:
+    echo = [float(x) for x in range(1, 101)]  # p50 50, p99 99
+    goose = [x * 1.3 for x in echo[:50]] + [x * 1.31 for x in echo[50:]]
+    p50, p99 = latency.figures(echo, goose, gap=0.001)
+    assert (p50.value, p50.reference_value) == (50 * 1.3, 50.0) and p50.met
+    assert p99.reference_value == 99.0 and p99.ratio == pytest.approx(1.31) and not p99.met
+    assert "100 GOOSE and 100 echo rounds" in p50.detail
+
+
+@pytest.mark.netns
+@pytest.mark.skipif(os.geteuid() != 0 or shutil.which("ip") is None,
+                    reason="needs root and iproute2 for the lab namespaces")
+def test_short_run_in_a_lab_gives_round_trips_of_both_kinds() -> None:
+    echo, goose = latency.measure(rounds=30, gap=0.0, batch=10)
+    assert len(echo) == len(goose) == 30
+    assert all(0 < x < latency.ANSWER_TIMEOUT * 1e6 for x in echo + goose)
