@@ -20,6 +20,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.subscribe",
     "ied.commands.relay",
     "ied.commands.grid",
+    "ied.scl.command",
     "ied.commands.status",
 )
 
@@ -62,6 +63,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return exc.exit_code
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # output piped into e.g. `head`, which stopped reading
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":
