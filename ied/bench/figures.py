@@ -59,13 +59,18 @@ def speedup(name: str, ours: Timing, reference: str, theirs: Timing, target: flo
     )
 
 
+def _amount(value: float, unit: str) -> str:
+    """Microseconds to the nanosecond, counts (frames/s, KiB) whole."""
+    return f"{value:,.3f} {unit}" if unit.startswith("us") else f"{value:,.0f} {unit}"
+
+
 def render_text(figures: list[Figure]) -> str:
     lines = []
     for f in figures:
-        value = "n/a" if f.value is None else f"{f.value:,.3f} {f.unit}"
+        value = "n/a" if f.value is None else _amount(f.value, f.unit)
         line = f"{f.name}: {value}"
         if f.reference_value is not None:
-            line += f" | {f.reference}: {f.reference_value:,.3f} {f.unit}"
+            line += f" | {f.reference}: {_amount(f.reference_value, f.unit)}"
         elif f.reference:
             line += f" | {f.reference}"
         if f.ratio is not None:

@@ -1,67 +1,62 @@
-"""Fuzz throughput and memory flatness of the GOOSE decoder, through ied.goose.fuzz
-(`fuzz(frames, count, seed) -> FuzzStats`): frames/s on a short run, then one long run
-(1,000,000 frames unless --quick) that must neither crash nor grow the process's RSS."""
+"""Fuzz throughput and memory flatness of the GOOSE/SV decoders and subscribers, through
+ied.goose.fuzz (`fuzz(frames, count, seed) -> FuzzStats`): one long run (1,000,000 inputs
+unless --quick) that must not crash and must not grow the process's RSS."""
 
 from __future__ import annotations
 
 import importlib
-import time
 from collections.abc import Callable
-from pathlib import Path
 
 from ied.bench.codec import DST, SRC, bench_frame, bench_pdu
 from ied.bench.figures import Figure
 from ied.goose.pdu import encode_frame
+from ied.sv.pdu import SvAsdu
+from ied.sv.pdu import encode_frame as encode_sv_frame
 
 LONG_RUN = 1_000_000
 QUICK_RUN = 20_000
-RSS_GROWTH_LIMIT_KIB = 2048  # "flat": allocator noise, not a per-frame leak (0.002 B/frame)
+WARM_UP = 5_000  # first: imports, caches, allocator arenas, so growth means a leak
+RSS_GROWTH_LIMIT_KIB = 2048  # flat: allocator noise, not a per-input leak (2 B/input at 1 M)
 SEED = 61850
-
-
-def rss_kib() -> int:
-    """Resident set size of this process (VmRSS), KiB."""
-    for line in Path("/proc/self/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1])
-    raise RuntimeError("no VmRSS in /proc/self/status")
+NAMES = ("GOOSE/SV fuzz throughput", "GOOSE/SV fuzz run, memory")
 
 
 def seed_frames() -> list[bytes]:
-    """The bench frame, and the same message tagged and with more Data, as mutation seeds."""
+    """The bench frame, the same message tagged (VID 0x105 and priority-tagged VID 0) with
+    other counters, and a Sampled Values frame, as mutation seeds."""
     pdu = bench_pdu()
+    sv_asdu = SvAsdu("MU01", smp_cnt=7, conf_rev=1, smp_synch=1,
+                     samples=tuple((1000 * i, 0) for i in range(8)), dat_set="MU01LD/LLN0$PhsMeas1")
     return [bench_frame(), encode_frame(pdu, DST, SRC, 0x0012, vlan_id=0x105, vlan_priority=4),
-            encode_frame(pdu.with_state(70000, 3), DST, SRC, 0x3FFF, vlan_id=0)]
+            encode_frame(pdu.with_state(70000, 3), DST, SRC, 0x3FFF, vlan_id=0),
+            encode_sv_frame((sv_asdu,), bytes.fromhex("010ccd040001"), SRC, 0x4000)]
 
 
 def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
-    names = ("GOOSE fuzz throughput", "GOOSE fuzz run, memory")
     try:
         fuzz = importlib.import_module("ied.goose.fuzz").fuzz
     except (ImportError, AttributeError) as exc:
-        return [Figure(name, None, unit, detail=f"not measured: ied.goose.fuzz.fuzz is "
-                                               f"not available ({exc})")
-                for name, unit in zip(names, ("frames/s", "KiB"), strict=True)]
+        why = f"not measured: ied.goose.fuzz.fuzz is not available ({exc})"
+        return [Figure(NAMES[0], None, "frames/s", target="no crash", detail=why),
+                Figure(NAMES[1], None, "KiB", detail=why)]
     seeds = seed_frames()
     count = QUICK_RUN if quick else LONG_RUN
-    warm = max(count // 50, 1000)
-    fuzz(seeds, warm, SEED)  # warm-up: imports, caches, allocator arenas
-    before = rss_kib()
-    progress(f"fuzz: {count:,} frames")
-    start = time.perf_counter()
-    try:
-        stats = fuzz(seeds, count, SEED + 1)
-    except Exception as exc:  # a crash is the finding, reported as a figure
-        return [Figure(names[0], None, "frames/s", target="no crash", met=False,
-                       detail=f"crashed: {type(exc).__name__}: {exc}")]
-    elapsed = time.perf_counter() - start
-    growth = rss_kib() - before
+    fuzz(seeds, WARM_UP, SEED)
+    progress(f"fuzz: {count:,} inputs")
+    stats = fuzz(seeds, count, SEED + 1)
+    crash = (f"; first crash {stats.first_crash_error} on {stats.first_crash.hex()}"
+             if stats.crashes else "")
+    growth = stats.rss_after_kb - stats.rss_before_kb
     return [
-        Figure(names[0], count / elapsed, "frames/s", target="no crash", met=True,
-               detail=f"{count:,} mutated frames from {len(seeds)} seeds in {elapsed:.1f} s; "
-                      f"{stats}"),
-        Figure(names[1], float(growth), "KiB", reference=f"RSS before the run {before:,} KiB",
-               reference_value=float(before), target=f"growth <= {RSS_GROWTH_LIMIT_KIB} KiB",
-               met=growth <= RSS_GROWTH_LIMIT_KIB,
-               detail=f"RSS after {count:,} frames: {before + growth:,} KiB"),
+        Figure(NAMES[0], stats.frames_per_s, "frames/s", target="no crash",
+               met=stats.crashes == 0,
+               detail=(f"{stats.cases:,} inputs mutated from {len(seeds)} seeds in "
+                       f"{stats.seconds:.1f} s, each through both decoders and both subscribers:"
+                       f" {stats.decoded:,} decoded, {stats.rejected:,} DecodeErrors, "
+                       f"{stats.crashes} crashes{crash}")),
+        Figure(NAMES[1], float(growth), "KiB", reference="RSS before the run",
+               reference_value=float(stats.rss_before_kb),
+               target=f"growth <= {RSS_GROWTH_LIMIT_KIB} KiB", met=growth <= RSS_GROWTH_LIMIT_KIB,
+               detail=(f"RSS {stats.rss_before_kb:,} KiB before and {stats.rss_after_kb:,} KiB "
+                       f"after {stats.cases:,} inputs (after a {WARM_UP:,}-input warm-up)")),
     ]

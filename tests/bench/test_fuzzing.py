@@ -1,72 +1,68 @@
-"""The fuzz bench around ied.goose.fuzz: throughput and RSS growth figures, a crash reported
-as a failed target, and a clear "not measured" when the fuzzer is absent."""
+"""The fuzz bench around ied.goose.fuzz: throughput and RSS growth figures from its FuzzStats,
+a crash or a leak reported as a failed target, and "not measured" when the fuzzer is absent."""
 
 from __future__ import annotations
 
 import sys
 import types
-from collections.abc import Callable
+from dataclasses import replace
 
 import pytest
 
 from ied.bench import fuzzing
-from ied.goose.pdu import decode_frame
+from ied.goose import pdu as goose
+from ied.goose.fuzz import FuzzStats
+from ied.sv import pdu as sv
+
+_CLEAN = FuzzStats(cases=fuzzing.QUICK_RUN, seconds=2.0, frames_per_s=10_000.0, decoded=5,
+                   rejected=39_995, crashes=0, first_crash=None, first_crash_error=None,
+                   rss_before_kb=50_000, rss_after_kb=50_100)
 
 
-def _fake_fuzzer(monkeypatch: pytest.MonkeyPatch, fuzz: Callable[..., object]) -> list[tuple]:
-    calls: list[tuple] = []
+def _fake_fuzzer(monkeypatch: pytest.MonkeyPatch, stats: FuzzStats) -> list[tuple[int, int]]:
+    calls: list[tuple[int, int]] = []
 
-    def recording(frames: list[bytes], count: int, seed: int) -> object:
-        calls.append((len(frames), count, seed))
-        return fuzz(frames, count, seed)
+    def fake(frames: list[bytes], count: int, seed: int) -> FuzzStats:
+        calls.append((count, seed))
+        return stats
 
     module = types.ModuleType("ied.goose.fuzz")
-    module.fuzz = recording  # type: ignore[attr-defined]
+    module.fuzz = fake  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "ied.goose.fuzz", module)
     return calls
 
 
-def test_seed_frames_are_valid_goose() -> None:
-    frames = fuzzing.seed_frames()
-    assert len({decode_frame(f).header.vlan_id for f in frames}) == 3  # untagged, 0x105, 0
+def test_seeds_are_valid_goose_and_sv() -> None:
+    *goose_seeds, sv_seed = fuzzing.seed_frames()
+    assert {goose.decode_frame(f).header.vlan_id for f in goose_seeds} == {None, 0x105, 0}
+    assert sv.decode_frame(sv_seed).asdus[0].sv_id == "MU01"
 
 
-def test_rss_is_read_from_proc() -> None:
-    before = fuzzing.rss_kib()
-    ballast = bytearray(64 * 1024 * 1024)
-    ballast[:: 4096] = b"\x01" * len(ballast[:: 4096])  # touch every page
-    assert fuzzing.rss_kib() - before >= 60 * 1024
-    del ballast
-
-
-def test_quick_run_reports_rate_and_growth(monkeypatch: pytest.MonkeyPatch) -> None:
-    calls = _fake_fuzzer(monkeypatch, lambda frames, count, seed: f"{count} done")
+def test_quick_run_with_the_real_fuzzer_gives_sane_figures() -> None:
     rate, memory = fuzzing.run(quick=True)
-    assert [c[1] for c in calls] == [1000, fuzzing.QUICK_RUN]  # warm-up, then the run
-    assert rate.value > 0 and rate.met and f"{fuzzing.QUICK_RUN} done" in rate.detail
-    assert memory.unit == "KiB" and memory.met == (memory.value <= fuzzing.RSS_GROWTH_LIMIT_KIB)
+    assert rate.value > 0 and rate.unit == "frames/s" and rate.met is not None
+    assert f"{fuzzing.QUICK_RUN:,} inputs" in rate.detail
+    assert memory.unit == "KiB" and memory.reference_value > 0
+    assert memory.met == (memory.value <= fuzzing.RSS_GROWTH_LIMIT_KIB)
 
 
-def test_leak_fails_the_memory_target(monkeypatch: pytest.MonkeyPatch) -> None:
-    kept: list[bytearray] = []
-
-    def leaky(frames: list[bytes], count: int, seed: int) -> None:
-        if count == fuzzing.QUICK_RUN:
-            kept.append(bytearray(b"\x01" * (8 * 1024 * 1024)))
-
-    _fake_fuzzer(monkeypatch, leaky)
-    _, memory = fuzzing.run(quick=True)
-    assert memory.value >= 8 * 1024 - 64 and memory.met is False
+def test_figures_come_from_the_stats(monkeypatch: pytest.MonkeyPatch) -> None:
+    calls = _fake_fuzzer(monkeypatch, _CLEAN)
+    rate, memory = fuzzing.run(quick=True)
+    assert [count for count, _ in calls] == [fuzzing.WARM_UP, fuzzing.QUICK_RUN]
+    assert calls[0][1] != calls[1][1]  # the measured run is not the warm-up replayed
+    assert (rate.value, rate.met) == (10_000.0, True)
+    assert "0 crashes" in rate.detail and "39,995 DecodeErrors" in rate.detail
+    assert (memory.value, memory.reference_value, memory.met) == (100.0, 50_000.0, True)
 
 
-def test_crash_is_a_failed_figure(monkeypatch: pytest.MonkeyPatch) -> None:
-    def crashing(frames: list[bytes], count: int, seed: int) -> None:
-        if count == fuzzing.QUICK_RUN:
-            raise IndexError("decoder read past the buffer")
-
-    _fake_fuzzer(monkeypatch, crashing)
-    (figure,) = fuzzing.run(quick=True)
-    assert figure.met is False and "IndexError: decoder read past the buffer" in figure.detail
+def test_crash_and_leak_fail_their_targets(monkeypatch: pytest.MonkeyPatch) -> None:
+    bad = replace(_CLEAN, crashes=2, first_crash=b"\x01\x02", first_crash_error="IndexError: x",
+                  rss_after_kb=_CLEAN.rss_before_kb + fuzzing.RSS_GROWTH_LIMIT_KIB + 1)
+    _fake_fuzzer(monkeypatch, bad)
+    rate, memory = fuzzing.run(quick=True)
+    assert rate.met is False and "first crash IndexError: x on 0102" in rate.detail
+    assert memory.met is False
 
 
 def test_absent_fuzzer_is_not_measured(monkeypatch: pytest.MonkeyPatch) -> None:
