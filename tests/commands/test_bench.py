@@ -45,7 +45,7 @@ def test_text_output_and_lab_cleanup(capsys: pytest.CaptureFixture[str]) -> None
     out, err = capsys.readouterr()
     assert "GOOSE round trip p50: " in out and "bare AF_PACKET echo round trip p50: " in out
     assert "target <= 1.3x the echo: " in out
-    assert "GOOSE fuzz throughput: " in out
+    assert "GOOSE/SV fuzz throughput: " in out and "fuzz: 20,000 inputs" in err
     assert "latency: 300/300 rounds of each" in err
     ours = f"bench-{os.getpid():x}"  # the Lab names its namespaces after our pid
     assert not {ns for ns in _namespaces() - before if ns.startswith(ours)}
