@@ -4,7 +4,6 @@ dissection, and libiec61850's C parse as the floor."""
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable
 from datetime import UTC, datetime
 from typing import Any
@@ -61,14 +60,15 @@ def _open61850() -> tuple[Callable[[], bytes], Callable[[bytes], object]]:
 
 
 def _scapy_dissect() -> Callable[[bytes], Any]:
-    """scapy's Ether() with GOOSE layers bound by ied.scapy_layers (scapy ships none)."""
-    importlib.import_module("ied.scapy_layers")
+    """scapy's Ether() with the GOOSE layer of ied.bench.scapy_goose bound (ImportError
+    without scapy); checked to dissect the whole bench frame."""
     from scapy.layers.l2 import Ether
-    from scapy.packet import Raw
+
+    from ied.bench.scapy_goose import GoosePdu
 
     probe = Ether(bench_frame())
-    if probe.haslayer(Raw) or len(probe.layers()) < 2:
-        raise ImportError("ied.scapy_layers does not bind a GOOSE layer to Ether")
+    if len(probe[GoosePdu].allData) != 2 or probe[GoosePdu].stNum.val != 1:
+        raise AssertionError("scapy did not dissect the bench frame")
     return Ether
 
 
@@ -106,10 +106,10 @@ def run(quick: bool) -> list[Figure]:
         dissect = _scapy_dissect()
     except ImportError as exc:
         figures.append(_skipped("GOOSE decode vs scapy", "scapy Ether() dissection",
-                                ">= 25x faster", f"no scapy GOOSE layer ({exc})"))
+                                ">= 25x faster", f"scapy not installed ({exc})"))
     else:
         figures.append(speedup("GOOSE decode vs scapy, 121-byte frame", dec_ours,
-                               "scapy Ether() dissection with ied.scapy_layers",
+                               "scapy Ether() dissection (ASN1_Packet GOOSE layer)",
                                timed(lambda: dissect(frame)), 25))
     figures.append(_libiec_floor(frame, dec_ours, timed))
     return figures
