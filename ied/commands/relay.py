@@ -35,6 +35,7 @@ from ied.scl.resolve import resolve_ied
 
 STATUS_DIR = Path(os.environ.get("IED_RUN_DIR", "/run/ied"))
 DEFAULT_CONFIG = Path("configs/microgrid.yaml")
+DEFAULT_SETTINGS = Path("configs/settings.yaml")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -42,9 +43,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--scl", type=Path, required=True, help="SCD or CID file")
     p.add_argument("--ied", required=True, help="IED name, e.g. R12")
     add_iface_args(p)
-    p.add_argument("--settings", type=Path, default=None,
-                   help="setting groups and selection map (YAML); default: "
-                        "<scl stem>.settings.yaml beside the SCL file")
+    p.add_argument("--settings", type=Path, default=DEFAULT_SETTINGS,
+                   help="setting groups and selection map, as `ied settings derive` writes "
+                        "them (default: %(default)s)")
     p.add_argument("--config", type=Path, default=DEFAULT_CONFIG,
                    help="microgrid description with the protection section")
     p.add_argument("--simulation", action="store_true",
@@ -52,10 +53,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--status-socket", type=Path, default=None,
                    help=f"Unix socket for `ied status` (default {STATUS_DIR}/<IED>.sock)")
     p.set_defaults(func=run)
-
-
-def settings_path(scl: Path) -> Path:
-    return scl.with_name(f"{scl.stem.split('.')[0]}.settings.yaml")
 
 
 def load_groups(path: Path, relay: str) -> SettingGroups:
@@ -126,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
         wiring = relay_wiring(resolve_ied(doc, args.ied))
     except (SclError, OSError) as exc:
         raise UsageError(f"{args.scl}: {exc}") from None
-    groups = load_groups(args.settings or settings_path(args.scl), args.ied)
+    groups = load_groups(args.settings, args.ied)
     protection = load_protection(args.config)
     configure()
     log = get_logger(ied=args.ied)

@@ -49,7 +49,8 @@ def register(subparsers: Any) -> None:
     p.add_argument("config", type=Path, help="grid description, e.g. configs/microgrid.yaml")
     p.add_argument("-o", "--output", type=Path, required=True, help="SCD file to write")
     p.add_argument("--settings", type=Path,
-                   help="YAML {relay: [{pickup_a, tm_mult, curve}, ...]}: setting groups")
+                   help="setting groups per relay, as `ied settings derive` writes them "
+                        "(configs/settings.yaml)")
     p.set_defaults(func=_generate)
 
     p = sub.add_parser("extract", help="one IED's CID from an SCD")

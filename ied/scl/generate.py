@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ied.protection.curves import CURVES
+from ied.protection.groups import SettingGroups
 from ied.scl import address as addr
 from ied.scl.errors import ConfigError
 from ied.scl.model import (
@@ -147,26 +148,20 @@ def generate(config: Mapping[str, Any],
 
 
 def group_settings_from(data: Any) -> dict[str, tuple[GroupSetting, ...]]:
-    """Parse a settings file: {relay: [{pickup_a, tm_mult, curve}, ...]} (group 1 first)."""
-    if not isinstance(data, Mapping):
-        raise ConfigError("settings: expected a mapping of relay name to a list of groups")
+    """The PTOC settings of each relay's groups from the settings file `ied settings derive`
+    writes: {relays: {R12: {groups: [{sGroup, StrVal, TmMult, curve, ...}], ...}}}."""
+    if not isinstance(data, Mapping) or not isinstance(data.get("relays"), Mapping):
+        raise ConfigError("settings: expected a mapping with `relays: {name: groups}`")
     out: dict[str, tuple[GroupSetting, ...]] = {}
-    for relay, groups in data.items():
-        if not isinstance(groups, Sequence) or isinstance(groups, str) or not groups:
-            raise ConfigError(f"settings.{relay}: expected a non-empty list of groups")
-        parsed = []
-        for n, group in enumerate(groups, 1):
-            where = f"settings.{relay}[{n}]"
-            if not isinstance(group, Mapping):
-                raise ConfigError(f"{where}: expected a mapping")
-            extra = sorted(set(group) - {"pickup_a", "tm_mult", "curve"})
-            if extra:
-                raise ConfigError(f"{where}: unknown keys {', '.join(map(str, extra))}")
-            parsed.append(GroupSetting(
-                pickup_a=_positive(group, "pickup_a", where),
-                tm_mult=_positive(group, "tm_mult", where),
-                curve=_curve(group.get("curve"), where)))
-        out[str(relay)] = tuple(parsed)
+    for relay, spec in data["relays"].items():
+        try:
+            groups = SettingGroups.from_dict(spec)
+        except (ValueError, AttributeError) as exc:
+            raise ConfigError(f"settings.relays.{relay}: {exc}") from None
+        out[str(relay)] = tuple(
+            GroupSetting(pickup_a=g.pickup_a, tm_mult=g.time_multiplier,
+                         curve=_curve(g.curve, f"settings.relays.{relay}"))
+            for g in groups.groups)
     return out
 
 

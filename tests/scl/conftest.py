@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 import ied.cli
-from ied.scl.generate import generate
+from ied.scl.generate import generate, group_settings_from
 from ied.scl.model import SclDocument
 
 REPO = Path(__file__).resolve().parents[2]
@@ -49,7 +49,11 @@ def microgrid_config() -> dict[str, Any]:
 
 @pytest.fixture(scope="session")
 def microgrid(microgrid_config: dict[str, Any]) -> SclDocument:
-    return generate(microgrid_config)
+    """The SCD as committed: the grid description plus the derived setting groups."""
+    settings = REPO / "configs" / "settings.yaml"
+    groups = group_settings_from(yaml.safe_load(settings.read_text())) if settings.exists() \
+        else None
+    return generate(microgrid_config, groups)
 
 
 class CliResult:

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 
 from ied.scl import command as scl_command
 from ied.scl.loader import load
@@ -163,11 +164,17 @@ def test_validate_without_schema_folder(run_cli: Run, monkeypatch: pytest.Monkey
 
 def test_generate_and_extract(run_cli: Run, tmp_path: Path, xsd_dir: Path) -> None:
     scd = tmp_path / "m.scd"
-    assert run_cli("generate", MICROGRID_YAML, "-o", scd).code == 0
+    derived = MICROGRID_YAML.parent / "settings.yaml"
+    committed = ("--settings", derived) if derived.exists() else ()
+    assert run_cli("generate", MICROGRID_YAML, "-o", scd, *committed).code == 0
     assert scd.read_bytes() == MICROGRID_SCD.read_bytes()
     settings = tmp_path / "settings.yaml"
-    settings.write_text("R12:\n  - {pickup_a: 440, tm_mult: 0.05, curve: very inverse/IEC}\n"
-                        "  - {pickup_a: 355}\n")
+    settings.write_text(yaml.safe_dump({"relays": {"R12": {
+        "relay": "R12", "width_a": 85.0, "selection": [], "groups": [
+            {"sGroup": 1, "lower_a": 880, "upper_a": 965, "StrVal": 440, "TmMult": 0.05,
+             "curve": "very inverse/IEC"},
+            {"sGroup": 2, "lower_a": 710, "upper_a": 795, "StrVal": 355, "TmMult": 0.05,
+             "curve": "very inverse/IEC"}]}}}))
     with_groups = tmp_path / "g.scd"
     assert run_cli("generate", MICROGRID_YAML, "-o", with_groups, "--settings", settings).code == 0
     r12 = load(with_groups).ied("R12")

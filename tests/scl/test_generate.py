@@ -21,12 +21,13 @@ from .conftest import MICROGRID_SCD, Grid
 
 def test_committed_scd_is_what_generate_writes(microgrid_xml: bytes) -> None:
     assert MICROGRID_SCD.read_bytes() == microgrid_xml, (
-        "scl/microgrid.scd is stale: run "
-        "`ied scl generate configs/microgrid.yaml -o scl/microgrid.scd`")
+        "scl/microgrid.scd is stale: run `ied scl generate configs/microgrid.yaml "
+        "--settings configs/settings.yaml -o scl/microgrid.scd`")
 
 
-def test_deterministic(microgrid_config: dict[str, Any], microgrid_xml: bytes) -> None:
-    assert to_xml(generate(copy.deepcopy(microgrid_config))) == microgrid_xml
+def test_deterministic(microgrid_config: dict[str, Any]) -> None:
+    assert to_xml(generate(copy.deepcopy(microgrid_config))) == to_xml(
+        generate(copy.deepcopy(microgrid_config)))
 
 
 def test_one_ied_per_relay_plus_grid_and_merging_units(microgrid: SclDocument,
@@ -71,32 +72,45 @@ def test_default_setting_group_from_the_protection_section(
         (str(microgrid_config["protection"]["time_multiplier"]), 1)]
 
 
+def _groups(relay: str, pickups: list[float], curves: list[str], tms: list[float]
+            ) -> dict[str, Any]:
+    """A settings-file entry, in the shape SettingGroups.to_dict writes."""
+    return {"relay": relay, "width_a": 85.0, "selection": [], "groups": [
+        {"sGroup": n, "lower_a": 2 * p, "upper_a": 2 * p + 85, "StrVal": p, "TmMult": tm,
+         "curve": curve} for n, (p, curve, tm) in enumerate(zip(pickups, curves, tms,
+                                                                   strict=True), 1)]}
+
+
 def test_group_settings_fill_every_group(microgrid_config: dict[str, Any],
                                          xsd_dir: Path) -> None:
     curves = list(CURVES)
-    groups = {"R12": [{"pickup_a": 881 - 85 * n, "tm_mult": 0.025 * (n + 1),
-                       "curve": curves[n % len(curves)]} for n in range(7)],
-              "R21": [{"pickup_a": 400.5}]}
-    doc = generate(microgrid_config, group_settings_from(groups))
+    pickups = [400.0 - 40 * n for n in range(7)]
+    data = {"relays": {
+        "R12": _groups("R12", pickups, [curves[n % len(curves)] for n in range(7)],
+                       [0.025 * (n + 1) for n in range(7)]),
+        "R21": _groups("R21", [400.5], [curves[0]], [0.025])}}
+    doc = generate(microgrid_config, group_settings_from(data))
     r12 = doc.ied("R12")
     assert r12 is not None
     assert ln(r12, "LLN0").setting_control.num_of_sgs == 7  # type: ignore[union-attr]
     dois = {d.name: d for d in ln(r12, "PTOC1").dois}
     str_val = dois["StrVal"].children[0].children[0]  # type: ignore[union-attr]
     assert [(float(v.text), v.s_group) for v in str_val.vals] == [  # type: ignore[union-attr]
-        (881 - 85 * n, n + 1) for n in range(7)]
+        (p, n + 1) for n, p in enumerate(pickups)]
     crv = dois["TmACrv"].children[0]
     assert [v.text for v in crv.vals] == [curves[n % len(curves)] for n in range(7)]  # type: ignore[union-attr]
     r21 = doc.ied("R21")
-    assert r21 is not None and [d.name for d in ln(r21, "PTOC1").dois] == ["StrVal"]
+    assert r21 is not None and ln(r21, "LLN0").setting_control.num_of_sgs == 1  # type: ignore[union-attr]
     assert validate_bytes(to_xml(doc), "s.scd", xsd_dir).findings == ()
 
 
 @pytest.mark.parametrize(("data", "match"), [
-    ({"R12": [{"curve": "sideways/NONE"}]}, "unknown curve 'sideways/NONE'"),
-    ({"R12": [{"pickup": 5}]}, r"settings.R12\[1\]: unknown keys pickup"),
-    ({"R12": [{"tm_mult": 0}]}, "tm_mult must be a positive number"),
-    ({"R12": []}, "non-empty list"),
+    ({"relays": {"R12": _groups("R12", [100.0], ["sideways/NONE"], [0.025])}},
+     "unknown IDMT curve 'sideways/NONE'"),
+    ({"relays": {"R12": {"groups": []}}}, "missing key 'relay'"),
+    ({"relays": {"R12": _groups("R12", [100.0], [next(iter(CURVES))], [0.0])}},
+     "time multiplier"),
+    ({"R12": []}, "expected a mapping with `relays"),
     (["R12"], "expected a mapping"),
 ])
 def test_bad_group_settings(data: Any, match: str) -> None:

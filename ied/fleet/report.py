@@ -1,0 +1,149 @@
+"""The report of a fleet run: what each relay decided and when, what the grid did, whether
+the fault was cleared, and what crossed the wire; plus a picture of the currents.
+
+Times are taken from the processes' own log timestamps (one host clock) relative to the
+grid's "fault inception" record, and from the capture for the wire view.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+from ied.commands.decode import decode_packet
+from ied.fleet.plot import Series, svg_plot
+from ied.fleet.run import FleetRun, read_log
+from ied.gridied.wiring import GridWiring
+from ied.link.pcap import PcapReader
+
+
+def _stamp(record: dict[str, Any]) -> float:
+    return datetime.fromisoformat(record["timestamp"].replace("Z", "+00:00")).timestamp()
+
+
+@dataclass(frozen=True, slots=True)
+class WireView:
+    frames: Counter[str]
+    malformed: int
+    currents: dict[str, list[tuple[float, float]]]   # relay -> (capture time, amps)
+    first_trip_frame: dict[str, float]                # relay -> capture time
+
+
+def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireView:
+    """Decode the capture: frame counts, the watched relays' currents and trip frames."""
+    channel = {(mu.stream.sv_id, i): relay for mu in wiring.merging_units
+               for i, relay in enumerate(mu.relays) if relay in watch}
+    frames: Counter[str] = Counter()
+    malformed = 0
+    currents: dict[str, list[tuple[float, float]]] = {r: [] for r in watch}
+    trips: dict[str, float] = {}
+    with PcapReader(capture) as reader:
+        for packet in reader:
+            record = decode_packet(packet.index, *packet.l2())
+            if record is None:
+                frames["other"] += 1
+                continue
+            if "error" in record:
+                malformed += 1
+                continue
+            frames[record["protocol"]] += 1
+            if record["protocol"] == "sv":
+                for asdu in record["asdus"]:
+                    for i, sample in enumerate(asdu["samples"]):
+                        relay = channel.get((asdu["svID"], i))
+                        if relay is not None:
+                            currents[relay].append((packet.timestamp, sample["value"] / 1000))
+            elif record["gocbRef"].endswith("$GO$gcbStatus") and record["allData"][2]["value"]:
+                relay = record["gocbRef"].split("PROT/")[0]
+                trips.setdefault(relay, packet.timestamp)
+    return WireView(frames, malformed, currents, trips)
+
+
+def tshark_summary(capture: Path) -> str:
+    if shutil.which("tshark") is None:
+        return "tshark is not installed: no second opinion on the capture"
+    done = subprocess.run(["tshark", "-r", str(capture), "-q", "-z", "expert"],
+                          capture_output=True, text=True, check=False)
+    return done.stdout.strip() or "tshark: no expert information (no warnings, no errors)"
+
+
+def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
+                 fault_line_relays: Sequence[str]) -> Path:
+    grid_log = read_log(run.logs[wiring.name])
+    inception = next((r for r in grid_log if r.get("event") == "fault inception"), None)
+    t0 = _stamp(inception) if inception else None
+
+    def rel(record: dict[str, Any]) -> str:
+        return f"{(_stamp(record) - t0) * 1000:.2f} ms" if t0 is not None else "-"
+
+    lines = [f"# Fleet run: {scenario}", ""]
+    started = next((r for r in grid_log if r.get("event") == "grid running"), {})
+    stopped = next((r for r in grid_log if r.get("event") == "grid stopped"), {})
+    lines += [
+        f"- IEDs: {len(run.logs) - 1} relays and the grid-state publisher, one process and "
+        "one network namespace each",
+        f"- Sampled Values: {started.get('rate')} samples/s per merging unit, "
+        f"{started.get('merging_units')} merging units",
+        f"- Fault: {inception['fault'] if inception else 'none'}"
+        + (f" at model time {inception['model_time_s'] * 1000:.2f} ms" if inception else ""),
+        f"- Model time {stopped.get('model_time_s')} s in {stopped.get('wall_time_s')} s "
+        f"wall time (real-time factor {stopped.get('real_time_factor')}; "
+        f"{stopped.get('seconds_given_up')} s given up to keep pace)",
+        f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
+        "",
+        "## Protection decisions", "",
+        "Times from fault inception, from each relay's own log.", "",
+        "| relay | picked up | rule 2 armed | tripped | rule | neighbours that decided |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, path in sorted(run.logs.items()):
+        if name == wiring.name:
+            continue
+        records = [r for r in read_log(path) if "decision" in r]
+        pickup = next((r for r in records if r["decision"] == "Pickup"), None)
+        armed = next((r for r in records if r["decision"] == "TripDelayed"), None)
+        trip = next((r for r in records if r["decision"] == "Trip"), None)
+        if pickup is None and trip is None:
+            continue
+        lines.append(
+            f"| {name} | {rel(pickup) if pickup else '-'} | {rel(armed) if armed else '-'} | "
+            f"{rel(trip) if trip else '-'} | {trip['rule'] if trip else '-'} | "
+            f"{', '.join(trip['neighbours']) if trip else '-'} |")
+    lines += ["", "## Breaker operations (grid-state publisher)", "",
+              "| relay | trip GOOSE received | breaker open (model time) |", "|---|---|---|"]
+    received = {r["relay"]: r for r in grid_log if r.get("event") == "trip received"}
+    opened = {r["relay"]: r for r in grid_log if r.get("event") == "breaker open"}
+    for relay in sorted(received):
+        done = opened.get(relay)
+        lines.append(f"| {relay} | {rel(received[relay])} | "
+                     f"{done['model_time_s'] * 1000:.2f} ms |" if done else
+                     f"| {relay} | {rel(received[relay])} | not yet |")
+    view = wire_view(run.capture, wiring, fault_line_relays)
+    lines += ["", "## Was the fault cleared?", ""]
+    for relay in fault_line_relays:
+        samples = view.currents.get(relay, [])
+        if samples:
+            peak = max(abs(a) for _, a in samples)
+            lines.append(f"- {relay}: peak {peak:.0f} A, last sample {samples[-1][1]:.1f} A")
+    lines += ["", "![currents](currents.svg)", "",
+              "## On the wire", "",
+              f"- Capture `{run.capture.name}`: {run.captured} frames captured, "
+              f"{run.dropped} dropped by the kernel",
+              f"- GOOSE frames: {view.frames['goose']}, SV frames: {view.frames['sv']}, "
+              f"other: {view.frames['other']}, malformed: {view.malformed}",
+              "", "```", tshark_summary(run.capture), "```", ""]
+    t_ref = min((t for s in view.currents.values() for t, _ in s), default=0.0)
+    series = [Series(relay, [(t - t_ref, a) for t, a in view.currents[relay]])
+              for relay in fault_line_relays if view.currents.get(relay)]
+    marks = [(f"{relay} trip", t - t_ref) for relay, t in sorted(view.first_trip_frame.items())
+             if relay in fault_line_relays]
+    (out / "currents.svg").write_text(svg_plot(series, marks, title=scenario))
+    report = out / "report.md"
+    report.write_text("\n".join(lines))
+    return report

@@ -1,0 +1,107 @@
+"""Run a fleet: the grid-state publisher and relay IEDs, each a process in its own network
+namespace on one lab bridge, through one scenario; capture the bridge and keep every log.
+
+The bridge gets static multicast entries derived from SCL, as a managed substation switch
+would have: each relay's port receives only the streams its ExtRefs name, the grid's port
+only the relays' status streams. Everything is removed again at the end, also on errors.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import IO, Any
+
+from ied.fleet.lab import Lab, LabError
+from ied.relay.wiring import relay_wiring
+from ied.scl.loader import load
+from ied.scl.resolve import resolve_ied
+
+START_TIMEOUT = 60.0  # seconds for every relay to come up (41 Python processes on 2 cores)
+
+
+@dataclass(frozen=True, slots=True)
+class FleetRun:
+    capture: Path
+    logs: dict[str, Path]          # IED name -> its JSON-lines log
+    captured: int
+    dropped: int
+
+
+def read_log(path: Path) -> list[dict[str, Any]]:
+    records = []
+    for line in path.read_text(errors="replace").splitlines():
+        try:
+            records.append(json.loads(line))
+        except ValueError:
+            records.append({"event": "non-JSON output", "text": line})
+    return records
+
+
+def _wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
+                    deadline: float) -> None:
+    while time.monotonic() < deadline:
+        if any(r.get("event") == event for r in read_log(path)):
+            return
+        if proc.poll() is not None:
+            tail = path.read_text(errors="replace").strip().splitlines()[-3:]
+            raise LabError(f"{path.stem} exited with code {proc.returncode}: {' | '.join(tail)}")
+        time.sleep(0.1)
+    raise LabError(f"{path.stem} did not log {event!r} within {START_TIMEOUT:.0f} s")
+
+
+def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
+              relay_argv: Callable[[str], list[str]], out: Path,
+              progress: Callable[[str], None], grid_name: str = "GRID") -> FleetRun:
+    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does)."""
+    doc = load(scl)
+    wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
+    log_dir = out / "logs"
+    log_dir.mkdir(parents=True, exist_ok=True)
+    logs = {name: log_dir / f"{name}.jsonl" for name in (grid_name, *relays)}
+    me = [sys.executable, "-m", "ied"]
+    files: list[IO[bytes]] = []
+    with Lab("fleet") as lab:
+        progress(f"building the lab: a bridge and {len(relays) + 1} namespaces")
+        grid_host = lab.add_host(grid_name)
+        hosts = {name: lab.add_host(name) for name in relays}
+        for name, wiring in wirings.items():
+            for group in wiring.multicast_groups():
+                lab.add_mdb(hosts[name], group)
+            lab.add_mdb(grid_host, wiring.status.dst_mac)
+        capture_path = (out / "capture.pcap").resolve()
+        capture = lab.capture(capture_path)
+        progress(f"capturing the bridge to {capture_path}")
+        try:
+            procs = {}
+            for name in relays:
+                files.append(logs[name].open("wb"))
+                procs[name] = hosts[name].popen([*me, *relay_argv(name)],
+                                                stdout=subprocess.DEVNULL, stderr=files[-1])
+            deadline = time.monotonic() + START_TIMEOUT
+            for n, name in enumerate(relays, 1):
+                _wait_for_event(logs[name], "relay running", procs[name], deadline)
+                if n % 10 == 0 or n == len(relays):
+                    progress(f"{n}/{len(relays)} relays running")
+            files.append(logs[grid_name].open("wb"))
+            progress("starting the grid-state publisher; the scenario runs")
+            grid = grid_host.popen([*me, *grid_argv], stdout=subprocess.DEVNULL,
+                                   stderr=files[-1])
+            if grid.wait() != 0:
+                tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
+                raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
+            progress("scenario over; stopping the relays")
+            for proc in procs.values():
+                proc.terminate()
+            for proc in procs.values():
+                proc.wait(timeout=10)
+        finally:
+            for f in files:
+                f.close()
+        stats = capture.stop()
+    return FleetRun(capture_path, logs, stats.captured, stats.dropped)
