@@ -102,13 +102,15 @@ def measure(rounds: int, gap: float, batch: int = 50,
         echo: list[float] = []
         goose: list[float] = []
         kinds = [(measurer.echo, echo), (measurer.goose, goose)]
+        report_every = max(batch, rounds // 5)
         while len(goose) < rounds:
             for run, samples in kinds:
                 for _ in range(min(batch, rounds - len(samples))):
                     samples.append(run())
                     time.sleep(gap)  # pacing: each round a sporadic event
             kinds.reverse()
-            progress(f"latency: {len(goose)}/{rounds} rounds of each")
+            if len(goose) % report_every < batch or len(goose) == rounds:
+                progress(f"latency: {len(goose)}/{rounds} rounds of each")
         return echo, goose
 
 
