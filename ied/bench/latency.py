@@ -26,7 +26,7 @@ from pathlib import Path
 
 from ied.bench.codec import DST, bench_pdu
 from ied.bench.echo import ECHO_APPID, MEASURER_STREAM, PEER_STREAM
-from ied.bench.figures import Figure
+from ied.bench.figures import Figure, Timing, time_call
 from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Lab
 from ied.goose.pdu import encode_frame
@@ -117,13 +117,28 @@ def measure(rounds: int, gap: float, batch: int = 50,
 NAMES = ("GOOSE round trip p50", "GOOSE round trip p99")
 
 
-def figures(echo: list[float], goose: list[float], gap: float) -> list[Figure]:
+def hop_cost(quick: bool) -> Timing:
+    """CPU time of one GOOSE hop in-process, no I/O: GoosePublisher.change() of the bench
+    message and GooseSubscriber.receive() of the frame; a round trip makes two hops."""
+    publisher = GoosePublisher(MEASURER_STREAM, bytes.fromhex("020000000099"))
+    subscriber = GooseSubscriber([MEASURER_STREAM])
+    values = bench_pdu().all_data
+
+    def hop() -> object:
+        now = time.monotonic()
+        return subscriber.receive(publisher.change(values, now, time.time()), now)
+
+    return time_call(hop, 0.01 if quick else 0.2, 3 if quick else 7)
+
+
+def figures(echo: list[float], goose: list[float], gap: float, hop: Timing) -> list[Figure]:
     """p50 and p99 of the GOOSE round trips against the echo's, each with the 1.3x target."""
     detail = (f"{len(goose)} GOOSE and {len(echo)} echo rounds, alternating batches, "
               f"{gap * 1000:g} ms idle between rounds, 121-byte frames over veth+bridge between "
               "two namespaces; round trip = send -> peer process -> back, blocking recv on "
               f"both ends; means: echo {statistics.fmean(echo):.1f} us, "
-              f"GOOSE {statistics.fmean(goose):.1f} us")
+              f"GOOSE {statistics.fmean(goose):.1f} us; our stack per hop (publisher.change + "
+              f"subscriber.receive, in-process, two hops per round trip): {hop.text()}")
     out = []
     for name, q in zip(NAMES, (50, 99), strict=True):
         ours, ref = percentile(goose, q), percentile(echo, q)
@@ -146,4 +161,4 @@ def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[F
                        target=f"<= {TARGET:g}x the echo", detail=f"not measured: {why}")
                 for name in NAMES]
     echo, goose = measure(rounds, gap, progress=progress)
-    return figures(echo, goose, gap)
+    return figures(echo, goose, gap, hop_cost(quick))

@@ -11,6 +11,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from ied.bench import latency
+from ied.bench.figures import Timing
 
 
 @given(st.lists(st.floats(0, 1e6), min_size=1, max_size=200))
@@ -27,10 +28,16 @@ def test_percentile_is_a_sample_with_the_right_rank(samples: list[float]) -> Non
 def test_figures_compare_goose_with_echo_at_the_same_percentile() -> None:
     echo = [float(x) for x in range(1, 101)]  # p50 50, p99 99
     goose = [x * 1.3 for x in echo[:50]] + [x * 1.31 for x in echo[50:]]
-    p50, p99 = latency.figures(echo, goose, gap=0.001)
+    hop = Timing(median_us=20.0, min_us=18.0, calls=100, repeats=3)
+    p50, p99 = latency.figures(echo, goose, gap=0.001, hop=hop)
     assert (p50.value, p50.reference_value) == (50 * 1.3, 50.0) and p50.met
     assert p99.reference_value == 99.0 and p99.ratio == pytest.approx(1.31) and not p99.met
-    assert "100 GOOSE and 100 echo rounds" in p50.detail
+    assert "100 GOOSE and 100 echo rounds" in p50.detail and hop.text() in p50.detail
+
+
+def test_hop_cost_is_a_positive_timing() -> None:
+    hop = latency.hop_cost(quick=True)
+    assert 0 < hop.min_us <= hop.median_us and hop.repeats == 3
 
 
 @pytest.mark.netns
