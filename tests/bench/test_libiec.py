@@ -11,6 +11,7 @@ from ied.bench import libiec
 from ied.bench.codec import APPID, DST, SRC, bench_frame, bench_pdu
 from ied.goose.pdu import encode_frame
 
+pytestmark = pytest.mark.interop
 pytest.importorskip("pyiec61850.pyiec61850", reason="pyiec61850-ng not installed")
 
 
