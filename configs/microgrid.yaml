@@ -125,12 +125,12 @@ model:
   min_fault_resistance_ohm: 0.001  # a "bolted" 0 ohm fault is modelled with this
   min_segment_km: 0.001          # a fault at 0 % / 100 % keeps 1 m of line to the breaker
   load_dc_link_energy_ms: 1.0    # input capacitor of each load's converter
-  freewheel_on_ohm: 0.005        # converter diodes that stop a DC link's voltage reversing
+  surge_clamp_pu: 1.6            # surge arrester level of every DC link (pole voltage)
   converters:                    # by source `kind`, plus `dcdc` for the DC/DC stage
     grid_vsc:                    # S1: PI on its DC link, current-limited; rides through
       control: voltage
       dc_link_energy_ms: 4.0
-      bandwidth_hz: 30
+      bandwidth_hz: 50
       damping: 0.8
       uv_block_pu: null
     pv_boost:                    # MPP power, current-limited, blocks on DC undervoltage
@@ -140,6 +140,7 @@ model:
       uv_block_pu: 0.5
       uv_restore_pu: 0.8
       restart_ms: 100
+      restart_ramp_ms: 100
       ov_curtail_pu: [1.10, 1.20]
     generator_converter:         # S8: dispatched power, current-limited, blocks likewise
       control: power
@@ -148,6 +149,7 @@ model:
       uv_block_pu: 0.5
       uv_restore_pu: 0.8
       restart_ms: 100
+      restart_ramp_ms: 100
       ov_curtail_pu: [1.10, 1.20]
     dcdc:                        # holds its low side; the high side carries the same power
       control: voltage
@@ -157,3 +159,4 @@ model:
       uv_block_pu: 0.5
       uv_restore_pu: 0.8
       restart_ms: 100
+      restart_ramp_ms: 100

@@ -11,10 +11,8 @@ A fault splits its line at the fault point (nodes F+ and F-). A line segment con
 while the breaker at its bus end is closed: an opened breaker forces its current to zero
 (ideal DC breaker; see docs/grid.md).
 
-Every node with a DC link (a converter or a load) has the freewheeling path of its
-converter's diodes: once that pole's voltage reverses, the diodes conduct (a small on
-resistance to the midpoint) until it comes back, so a DC link discharges into a fault but
-does not ring through zero. The model switches them as part of the switching state.
+Every node with a DC link (a converter or a load) is marked: its converter's diodes keep
+that pole's voltage from reversing (the model clamps it; see model.py).
 """
 
 from __future__ import annotations
@@ -39,7 +37,6 @@ class Switching:
     open_breakers: frozenset[str] = field(default_factory=frozenset)
     sources_out: frozenset[str] = field(default_factory=frozenset)
     fault: Fault | None = None
-    freewheeling: frozenset[str] = field(default_factory=frozenset)  # node labels
 
 
 @dataclass(frozen=True, slots=True)
@@ -93,13 +90,13 @@ def build_network(grid: Grid, converters: Converters, switching: Switching) -> N
     fault = switching.fault
     if fault is not None and fault.line not in {line.name for line in grid.lines}:
         raise FaultError(f"fault on unknown line {fault.line!r}")
-    labels = [f"{t}{p}" for t in grid.terminals() for p in POLES]
+    labels = [f"{t}{p}" for t in grid.terminals for p in POLES]
     if fault is not None:
         labels += [f"{FAULT_TERMINAL}{p}" for p in POLES]
     index = {label: k for k, label in enumerate(labels)}
     n = len(labels)
     nominal = np.zeros(n)
-    for t in grid.terminals():
+    for t in grid.terminals:
         for pole in POLES:
             nominal[index[f"{t}{pole}"]] = grid.terminal_voltage(t) / (2.0 if pole == "+" else -2.0)
     model = grid.model
@@ -119,9 +116,6 @@ def build_network(grid: Grid, converters: Converters, switching: Switching) -> N
             cap[converters.node[k]] += port.dc_link_f
             injection[converters.node[k], k] = 1.0
             freewheel[converters.node[k]] = True
-    for label in switching.freewheeling:
-        if freewheel[index[label]]:
-            shunt[index[label]] += 1.0 / model.freewheel_on_ohm
     conductance = np.diag(shunt)
     if fault is not None:
         _stamp_fault(conductance, index, fault, model.min_fault_resistance_ohm)

@@ -11,9 +11,12 @@ once per step from the sampled DC-link voltage:
   curtailed linearly across `ov_curtail_pu` so an islanded source cannot drive its bus up.
 - The DC/DC stage's high side carries the power its low side took in the previous step
   (lossless), as a "power" port whose set-point mirrors the low side.
-- Blocking: a converter whose DC voltage on any of its ports falls below `uv_block_pu`
-  stops switching (zero current; its DC-link capacitor stays on the bus). It restarts once
-  all its ports have been above `uv_restore_pu` for `restart_ms`. A converter with no
+- Blocking, per pole: a bipolar converter is one unit per pole (the DC/DC stage's unit
+  spans both its sides). A unit whose DC voltage falls below `uv_block_pu` on any of its
+  ports stops switching (zero current; its DC-link capacitor stays on the bus), so a
+  pole-ground fault leaves the healthy pole running. It restarts once its ports have been
+  above `uv_restore_pu` for `restart_ms`; its current limit then ramps up from zero over
+  `restart_ramp_ms` (soft start). A converter with no
   `uv_block_pu` (the grid VSC) rides through in current limit.
 """
 
@@ -94,13 +97,25 @@ class ControlState:
     integral: FloatArray         # (ports) PI integrator, amperes
     current: FloatArray          # (ports) the current applied during the last step
     enabled: NDArray[np.bool_]   # (converters) in service
-    blocked: NDArray[np.bool_]   # (converters)
-    healthy_s: FloatArray        # (converters) time all ports have been above restore
+    blocked: NDArray[np.bool_]   # (units) a unit is one pole of one converter
+    healthy_s: FloatArray        # (units) time all its ports have been above restore
     running: FloatArray          # (ports) 1.0 where the port's converter switches
     voltage_running: FloatArray  # running, on voltage-controlled ports only
     uv_armed: FloatArray         # uv_block on running ports; -inf elsewhere
+    i_limit: FloatArray          # (ports) current limit, ramped after a restart
+    neg_i_limit: FloatArray
+    ramp_s: FloatArray           # (units) time since restart
     any_blocked: bool = False
+    ramping: bool = False
     countdown: int = 0           # steps to the next restart check
+
+    def copy(self) -> ControlState:
+        return ControlState(self.integral.copy(), self.current.copy(), self.enabled.copy(),
+                            self.blocked.copy(), self.healthy_s.copy(), self.running.copy(),
+                            self.voltage_running.copy(), self.uv_armed.copy(),
+                            self.i_limit.copy(), self.neg_i_limit.copy(),
+                            self.ramp_s.copy(), self.any_blocked,
+                            self.ramping, self.countdown)
 
 
 class Converters:
@@ -117,9 +132,11 @@ class Converters:
         ports = self.ports
         self.node = np.array([grid.node_index(p.terminal, p.pole) for p in ports])
         self.conv = np.array([self.names.index(p.converter) for p in ports])
-        self.membership = np.zeros((len(ports), len(self.names)))
-        self.membership[np.arange(len(ports)), self.conv] = 1.0
-        self.ports_per_converter = self.membership.sum(axis=0)
+        self.units = tuple(dict.fromkeys((p.converter, p.pole) for p in ports))
+        self.unit = np.array([self.units.index((p.converter, p.pole)) for p in ports])
+        self.membership = np.zeros((len(ports), len(self.units)))
+        self.membership[np.arange(len(ports)), self.unit] = 1.0
+        self.ports_per_unit = self.membership.sum(axis=0)
         self.v_nom = np.array([p.v_nom for p in ports])
         self.inv_v_nom = 1.0 / self.v_nom
         self.is_voltage = np.array([float(p.control == "voltage") for p in ports])
@@ -145,14 +162,17 @@ class Converters:
                                   else p.params.uv_block_pu for p in ports])
         self.uv_restore = np.array([p.params.uv_restore_pu for p in ports])
         params = {p.converter: p.params for p in ports}
-        self.restart_s = np.array([params[n].restart_ms * 1e-3 for n in self.names])
+        self.restart_s = np.array([params[c].restart_ms * 1e-3 for c, _ in self.units])
+        self.ramp_total_s = np.array([params[c].restart_ramp_ms * 1e-3 for c, _ in self.units])
 
     def initial_state(self, currents: FloatArray, enabled: NDArray[np.bool_]) -> ControlState:
         """Controllers in equilibrium delivering `currents` (a steady operating point)."""
+        units = len(self.units)
         state = ControlState(self.is_voltage * currents, currents.copy(), enabled.copy(),
-                             np.zeros_like(enabled), np.zeros(enabled.shape),
+                             np.zeros(units, dtype=bool), np.zeros(units),
                              np.zeros(currents.shape), np.zeros(currents.shape),
-                             np.zeros(currents.shape))
+                             np.zeros(currents.shape), self.i_limit.copy(),
+                             self.neg_i_limit.copy(), np.full(units, np.inf))
         self._refresh_running(state)
         state.current *= state.running
         return state
@@ -161,18 +181,25 @@ class Converters:
         state.enabled = enabled.copy()
         self._refresh_running(state)
 
-    def power_current(self, v: FloatArray, current: FloatArray) -> FloatArray:
+    def power_current(self, v: FloatArray, current: FloatArray,
+                      share_floor: float = 0.0) -> FloatArray:
         """Currents of the power ports at voltages v (`current`: the ports' last currents,
-        which set the DC/DC high sides); curtailed on overvoltage and limited."""
+        which set the DC/DC high sides); curtailed on overvoltage and limited.
+
+        `share_floor` below 0 continues the curtailment ramp past zero power; only for a
+        Newton slope that does not vanish beyond the ramp.
+        """
         r = v * self.inv_v_nom
-        i = self._power_term(v, r, current)
+        i = self._power_term(v, r, current, share_floor)
         return np.minimum(np.maximum(i, self.neg_i_limit), self.i_limit)
 
-    def _power_term(self, v: FloatArray, r: FloatArray, current: FloatArray) -> FloatArray:
+    def _power_term(self, v: FloatArray, r: FloatArray, current: FloatArray,
+                    share_floor: float = 0.0) -> FloatArray:
         i_power = self.i_power
         if self.has_mirror:
             i_power = i_power + (v * current).dot(self.mirror)
-        share = np.minimum(np.maximum(self.curtail_c0 - self.curtail_slope * r, 0.0), 1.0)
+        share = np.minimum(np.maximum(self.curtail_c0 - self.curtail_slope * r, share_floor),
+                           1.0)
         return i_power * share / np.maximum(r, _VMIN_PU)
 
     def step(self, state: ControlState, v: FloatArray) -> FloatArray:
@@ -181,13 +208,13 @@ class Converters:
         low = r < state.uv_armed
         if np.count_nonzero(low):
             self._block(state, low)
-        if state.any_blocked:
-            self._count_restart(state, r)
+        if state.any_blocked or state.ramping:
+            self._supervise(state, r)
         error = self.v_ref - v
         state.integral += self.ki_dt * error
         kp_error = self.kp * error
         raw = kp_error + state.integral + self._power_term(v, r, state.current)
-        i = np.minimum(np.maximum(raw, self.neg_i_limit), self.i_limit)
+        i = np.minimum(np.maximum(raw, state.neg_i_limit), state.i_limit)
         i *= state.running
         state.integral = (i - kp_error) * state.voltage_running  # tracks the limit
         state.current = i
@@ -199,26 +226,33 @@ class Converters:
         state.healthy_s[new] = 0.0
         self._refresh_running(state)
 
-    def _count_restart(self, state: ControlState, r: FloatArray) -> None:
-        """Restart converters whose ports have all been above restore for restart_ms.
+    def _supervise(self, state: ControlState, r: FloatArray) -> None:
+        """Restart converters whose ports have all been above restore for restart_ms, and
+        ramp the current limits of restarted ones up.
 
-        Checked once per RESTART_CHECK_STEPS steps; blocking itself acts at every step.
+        Runs once per RESTART_CHECK_STEPS steps; blocking itself acts at every step.
         """
         state.countdown -= 1
         if state.countdown > 0:
             return
         state.countdown = RESTART_CHECK_STEPS
-        healthy = (r >= self.uv_restore).dot(self.membership) >= self.ports_per_converter
         period = RESTART_CHECK_STEPS * self.dt
+        healthy = (r >= self.uv_restore).dot(self.membership) >= self.ports_per_unit
         state.healthy_s = np.where(state.blocked & healthy, state.healthy_s + period, 0.0)
         restart = state.healthy_s >= self.restart_s - 1e-12
         if restart.any():
             state.blocked &= ~restart
             state.healthy_s[restart] = 0.0
+            state.ramp_s[restart] = 0.0
             self._refresh_running(state)
+        state.ramp_s += period
+        scale = np.minimum(state.ramp_s / np.maximum(self.ramp_total_s, 1e-12), 1.0)
+        state.i_limit = self.i_limit * scale[self.unit]
+        state.neg_i_limit = -state.i_limit
+        state.ramping = bool((scale < 1.0).any())
 
     def _refresh_running(self, state: ControlState) -> None:
-        state.running = (state.enabled & ~state.blocked)[self.conv].astype(float)
+        state.running = (state.enabled[self.conv] & ~state.blocked[self.unit]).astype(float)
         state.voltage_running = state.running * self.is_voltage
         state.uv_armed = np.where(state.running > 0, self.uv_block, -_NEVER)
         state.any_blocked = bool(state.blocked.any())

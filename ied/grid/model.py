@@ -1,9 +1,16 @@
 """The time-domain DC microgrid model: `GridModel.step()` advances model time by one step.
 
 Pure: no clocks, no I/O; time is the step count times dt. A change of switching state
-(breaker, source outage, fault, freewheeling diodes) selects another network, discretised
-once and cached; a step is then the converters' control law and one matrix-vector product
-that gives both the next state and the measurements.
+(breaker, source outage, fault) selects another network, discretised once and cached; a
+step is then the converters' control law and one matrix-vector product that gives both
+the next state and the relay currents.
+
+DC-link limits: a converter's DC link cannot reverse its polarity, because the converter's
+diodes then conduct. After each step a pole voltage of a node with a DC link that has
+crossed zero is set back to zero: the diodes took the current that would have reversed it
+(its inductors keep their current, which now freewheels). Likewise a DC link does not rise
+above `model.surge_clamp_pu`: its surge arrester takes the current (an ideal breaker that
+chops a line current would otherwise ring the bus up without bound).
 """
 
 from __future__ import annotations
@@ -24,7 +31,7 @@ from ied.grid.circuit import (
     Switching,
     build_network,
 )
-from ied.grid.converters import Converters
+from ied.grid.converters import ControlState, Converters
 from ied.grid.discrete import zoh
 from ied.grid.faults import Fault
 from ied.grid.steady import operating_point
@@ -69,11 +76,24 @@ class PowerBalance:
 
 
 @dataclass(frozen=True, slots=True)
+class ModelSnapshot:
+    """Everything `GridModel.restore` needs to go back to a moment (opaque)."""
+
+    switching: Switching
+    z: FloatArray
+    n: int
+    control: ControlState
+    step: int
+    pending: tuple[int, Fault] | None
+
+
+@dataclass(frozen=True, slots=True)
 class _Discrete:
     network: Network
-    step: FloatArray      # [[Ad, Bd], [C Ad, C Bd]]: [x; u] -> [next x; measurements]
-    outputs: FloatArray   # C: state -> measurements (2 per relay, then 2 per bus)
-    diode_scale: FloatArray  # 1 / nominal voltage at terminal nodes with diodes, else 0
+    step: FloatArray      # [[Ad, Bd], [C Ad, C Bd]]: [x; u] -> [next x; relay currents]
+    outputs: FloatArray   # C: state -> relay currents (2 per relay)
+    clamp_floor: FloatArray  # per terminal node: 0 where diodes hold the polarity, else -inf
+    clamp_ceiling: FloatArray  # per terminal node: the surge arrester's level, else inf
 
 
 class GridModel:
@@ -99,13 +119,14 @@ class GridModel:
         self._check(source_outages, self.source_names, "source")
         self._switching = Switching(frozenset(breakers), frozenset(source_outages))
         self._cache: dict[Switching, _Discrete] = {}
+        self._n_terminal_nodes = 2 * len(grid.terminals)
+        self._pole_sign = np.tile([1.0, -1.0], len(grid.terminals))
+        self._n_bus_nodes = 2 * len(self.bus_names)  # the buses' nodes come first
         self._system = self._discrete(self._switching)
         enabled = self._enabled()
         x, currents = operating_point(self._system.network, self.converters, enabled)
         self._control = self.converters.initial_state(currents, enabled)
         self._ports = self.converters.node
-        self._n_terminal_nodes = 2 * len(grid.terminals())
-        self._n_relay_rows = 2 * len(self.relay_names)
         self._load_state(x)
         self._step = 0
         self._pending: tuple[int, Fault] | None = None
@@ -134,19 +155,21 @@ class GridModel:
         z[n:] = self.converters.step(self._control, z[self._ports])
         w = self._system.step.dot(z)
         z[:n] = w[:n]
+        poles = z[: self._n_terminal_nodes]
+        magnitude = poles * self._pole_sign
+        np.maximum(magnitude, self._system.clamp_floor, out=magnitude)
+        np.minimum(magnitude, self._system.clamp_ceiling, out=magnitude)
+        np.multiply(magnitude, self._pole_sign, out=poles)
         self._step += 1
-        reversed_ = w[: self._n_terminal_nodes] * self._system.diode_scale < 0.0
-        if np.count_nonzero(reversed_ != self._freewheeling):
-            self._set_freewheeling(reversed_)
         return self._sample(w[n:])
 
     def sample(self) -> GridSample:
         """The measurements at the present time, without stepping."""
         return self._sample(self._system.outputs.dot(self._z[: self._n]))
 
-    def _sample(self, y: FloatArray) -> GridSample:
-        n = self._n_relay_rows
-        return GridSample(self._step * self.dt, y[:n].reshape(-1, 2), y[n:].reshape(-1, 2))
+    def _sample(self, relay_rows: FloatArray) -> GridSample:
+        return GridSample(self._step * self.dt, relay_rows.reshape(-1, 2),
+                          self._z[: self._n_bus_nodes].reshape(-1, 2).copy())
 
     # --- switching --------------------------------------------------------------------
 
@@ -206,13 +229,31 @@ class GridModel:
         s = self._switching
         self._switch(replace(s, sources_out=s.sources_out - {name}))
 
+    def snapshot(self) -> ModelSnapshot:
+        return ModelSnapshot(self._switching, self._z.copy(), self._n, self._control.copy(),
+                             self._step, self._pending)
+
+    def restore(self, snap: ModelSnapshot) -> None:
+        """Return to a snapshot of this model (what-if runs from one operating point)."""
+        self._switching, self._system = snap.switching, self._discrete(snap.switching)
+        self._control = snap.control.copy()
+        self._load_state(snap.z[: snap.n])
+        self._step, self._pending = snap.step, snap.pending
+
     # --- inspection -------------------------------------------------------------------
 
     def converter_status(self) -> dict[str, str]:
-        """Per converter: "running", "blocked" (self-protection) or "out"."""
+        """Per converter: "running", "out", "blocked" (self-protection, both poles) or
+        "blocked +" / "blocked -" (one pole)."""
         c = self._control
-        return {name: "out" if not c.enabled[k] else "blocked" if c.blocked[k] else "running"
-                for k, name in enumerate(self.converters.names)}
+        status = {}
+        for k, name in enumerate(self.converters.names):
+            poles = [pole for u, (conv, pole) in enumerate(self.converters.units)
+                     if conv == name and c.blocked[u]]
+            status[name] = ("out" if not c.enabled[k] else "running" if not poles
+                            else "blocked" if len(poles) == len(POLES)
+                            else f"blocked {poles[0]}")
+        return status
 
     def power_balance(self) -> PowerBalance:
         net = self._system.network
@@ -247,32 +288,22 @@ class GridModel:
             return cached
         net = build_network(self.grid, self.converters, switching)
         ad, bd = zoh(*net.state_space(), self.dt)
-        outputs = np.zeros((2 * len(self.relay_names) + 2 * len(self.bus_names), ad.shape[0]))
-        outputs[: net.relay_taps.shape[0], net.n_nodes:] = net.relay_taps
-        row = net.relay_taps.shape[0]
-        for bus in self.bus_names:
-            for pole in POLES:
-                outputs[row, net.node_labels.index(f"{bus}{pole}")] = 1.0
-                row += 1
+        outputs = np.zeros((net.relay_taps.shape[0], ad.shape[0]))
+        outputs[:, net.n_nodes:] = net.relay_taps
         step = np.vstack([np.hstack([ad, bd]), outputs @ np.hstack([ad, bd])])
-        terminal = slice(0, 2 * len(self.grid.terminals()))
-        diode_scale = np.where(net.freewheel[terminal], 1.0 / net.nominal_v[terminal], 0.0)
+        terminal = slice(0, self._n_terminal_nodes)
+        floor = np.where(net.freewheel[terminal], 0.0, -np.inf)
+        ceiling = np.where(net.freewheel[terminal],
+                           self.grid.model.surge_clamp_pu * np.abs(net.nominal_v[terminal]),
+                           np.inf)
         if len(self._cache) >= _CACHE_SIZE:
             self._cache.pop(next(iter(self._cache)))
-        self._cache[switching] = system = _Discrete(net, step, outputs, diode_scale)
+        self._cache[switching] = system = _Discrete(net, step, outputs, floor, ceiling)
         return system
 
     def _load_state(self, x: FloatArray) -> None:
         self._n = len(x)
         self._z = np.concatenate([x, self._control.current])
-        labels = self._system.network.node_labels
-        self._freewheeling = np.array([labels[k] in self._switching.freewheeling
-                                       for k in range(self._n_terminal_nodes)])
-
-    def _set_freewheeling(self, conducting: NDArray[np.bool_]) -> None:
-        labels = self._system.network.node_labels
-        nodes = frozenset(labels[k] for k in np.flatnonzero(conducting))
-        self._switch(replace(self._switching, freewheeling=nodes))
 
     def _switch(self, switching: Switching) -> None:
         if switching == self._switching:

@@ -2,8 +2,8 @@
 
 In steady state the lines are resistances and the capacitors carry no current. The nodes
 held by voltage-controlled ports sit at their references; the rest follow from Newton's
-method on the nodal equations with the power ports' P / v currents. The DC/DC stage's
-high side takes the power of its low side, found by an outer fixed point.
+method (steps limited) on the nodal equations with the power ports' P / v currents. The
+DC/DC stage's high side takes the power of its low side, found by an outer fixed point.
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ from ied.grid.circuit import Network
 from ied.grid.converters import Converters
 
 _TOL_V = 1e-9
-_MAX_ITER = 100
+_MAX_ITER = 200
+_MAX_STEP_PU = 0.05  # Newton steps are limited: the curtailment knee stops plain Newton
 
 
 class OperatingPointError(RuntimeError):
@@ -35,15 +36,16 @@ def operating_point(network: Network, converters: Converters, enabled: NDArray[n
     free = np.ones(network.n_nodes, dtype=bool)
     free[converters.node[held]] = False
     currents = np.zeros(len(converters.ports))
+    max_step = _MAX_STEP_PU * np.maximum(np.abs(network.nominal_v[free]), 1.0)
     for _ in range(_MAX_ITER):
         v_port = v[converters.node]
         i_power = converters.power_current(v_port, currents) * power_ports
         step = 1e-6 * np.abs(converters.v_nom)
-        slope = (converters.power_current(v_port + step, currents) * power_ports
-                 - i_power) / step
+        slope = (converters.power_current(v_port + step, currents, -np.inf)
+                 - converters.power_current(v_port, currents, -np.inf)) * power_ports / step
         residual = g @ v - inj @ i_power
         jac = g[np.ix_(free, free)] - (inj[free] * slope) @ inj[free].T
-        dv = np.linalg.solve(jac, -residual[free])
+        dv = np.clip(np.linalg.solve(jac, -residual[free]), -max_step, max_step)
         v[free] += dv
         new = np.where(held, (g @ v - inj @ i_power)[converters.node], i_power)
         settled = np.abs(dv).max(initial=0.0) < _TOL_V * np.abs(v).max()

@@ -95,6 +95,7 @@ class ConverterParams:
     uv_block_pu: float | None      # blocks below this DC voltage; None: rides through
     uv_restore_pu: float
     restart_ms: float
+    restart_ramp_ms: float         # soft start of a power set-point after a restart
     ov_curtail_pu: tuple[float, float] | None  # power falls from full to zero across this band
 
 
@@ -106,7 +107,7 @@ class ModelParams:
     min_fault_resistance_ohm: float
     min_segment_km: float
     load_dc_link_energy_ms: float
-    freewheel_on_ohm: float
+    surge_clamp_pu: float
     converters: Mapping[str, ConverterParams]
 
 
@@ -122,17 +123,8 @@ class Grid:
     inductance_h_per_km: float
     coordination_ms: Mapping[str, float]
     model: ModelParams
-
-    @property
-    def relays(self) -> tuple[Relay, ...]:
-        """The stable relay order: per line in file order, its from-end then its to-end relay."""
-        out: list[Relay] = []
-        for line in self.lines:
-            out.append(Relay(relay_name(line.from_bus, line.to_bus), line.name,
-                             line.from_bus, line.to_bus, True))
-            out.append(Relay(relay_name(line.to_bus, line.from_bus), line.name,
-                             line.to_bus, line.from_bus, False))
-        return tuple(out)
+    relays: tuple[Relay, ...]    # the stable relay order (see `derive_relays`)
+    terminals: tuple[str, ...]   # every place with its own pole voltages (see below)
 
     def bus(self, name: str) -> Bus:
         return _named(self.buses, name, "bus")
@@ -146,14 +138,9 @@ class Grid:
     def relay(self, name: str) -> Relay:
         return _named(self.relays, name, "relay")
 
-    def terminals(self) -> tuple[str, ...]:
-        """Every place with its own pole voltages: the buses, then each DC/DC high side."""
-        return (*(b.name for b in self.buses),
-                *(f"{s.bus}.{HIGH_SIDE}" for s in self.dcdc_stages))
-
     def node_index(self, terminal: str, pole: str) -> int:
-        """Index of a pole node: terminals in `terminals()` order, + before -."""
-        return 2 * self.terminals().index(terminal) + POLES.index(pole)
+        """Index of a pole node: terminals in `terminals` order, + before -."""
+        return 2 * self.terminals.index(terminal) + POLES.index(pole)
 
     def terminal_voltage(self, terminal: str) -> float:
         bus, _, side = terminal.partition(".")
@@ -178,6 +165,17 @@ class Grid:
             return bus
         raise GridConfigError(
             f"line {line.name}: joins {own_v:g} V and {other_v:g} V with no DC/DC stage")
+
+
+def derive_relays(lines: tuple[Line, ...]) -> tuple[Relay, ...]:
+    """Per line in file order, its from-end relay, then its to-end relay."""
+    out: list[Relay] = []
+    for line in lines:
+        out.append(Relay(relay_name(line.from_bus, line.to_bus), line.name,
+                         line.from_bus, line.to_bus, True))
+        out.append(Relay(relay_name(line.to_bus, line.from_bus), line.name,
+                         line.to_bus, line.from_bus, False))
+    return tuple(out)
 
 
 def relay_name(bus: str, remote_bus: str) -> str:
@@ -221,6 +219,12 @@ def grid_from_mapping(data: Mapping[str, Any]) -> Grid:
 def _parse(data: Mapping[str, Any]) -> Grid:
     cable = data["cable"]
     model = data["model"]
+    buses = tuple(Bus(n, float(b["nominal_v"])) for n, b in data["buses"].items())
+    lines = tuple(Line(n, str(v["from"]), str(v["to"]), float(v["length_km"]))
+                  for n, v in data["lines"].items())
+    stages = tuple(DcDcStage(n, str(v["bus"]), float(v["high_side_v"]), float(v["low_side_v"]),
+                             1e3 * float(v["rating_kw"]), float(v["current_limit_pu"]))
+                   for n, v in data.get("dcdc_stages", {}).items())
     converters = {
         kind: ConverterParams(
             control=str(p["control"]),
@@ -231,6 +235,7 @@ def _parse(data: Mapping[str, Any]) -> Grid:
             uv_block_pu=None if p.get("uv_block_pu") is None else float(p["uv_block_pu"]),
             uv_restore_pu=float(p.get("uv_restore_pu", 0.0)),
             restart_ms=float(p.get("restart_ms", 0.0)),
+            restart_ramp_ms=float(p.get("restart_ramp_ms", 0.0)),
             ov_curtail_pu=(None if p.get("ov_curtail_pu") is None
                            else (float(p["ov_curtail_pu"][0]), float(p["ov_curtail_pu"][1]))),
         )
@@ -238,18 +243,14 @@ def _parse(data: Mapping[str, Any]) -> Grid:
     }
     return Grid(
         name=str(data["name"]),
-        buses=tuple(Bus(n, float(b["nominal_v"])) for n, b in data["buses"].items()),
-        lines=tuple(Line(n, str(v["from"]), str(v["to"]), float(v["length_km"]))
-                    for n, v in data["lines"].items()),
+        buses=buses,
+        lines=lines,
         sources=tuple(
             Source(n, str(v["bus"]), str(v["kind"]),
                    1e3 * float(v.get("rating_kw", v.get("rating_kva"))),
                    float(v["current_limit_pu"]))
             for n, v in data["sources"].items()),
-        dcdc_stages=tuple(
-            DcDcStage(n, str(v["bus"]), float(v["high_side_v"]), float(v["low_side_v"]),
-                      1e3 * float(v["rating_kw"]), float(v["current_limit_pu"]))
-            for n, v in data.get("dcdc_stages", {}).items()),
+        dcdc_stages=stages,
         loads=tuple(Load(n, str(v["bus"]), 1e3 * float(v["kw"]))
                     for n, v in data["loads"].items()),
         resistance_ohm_per_km=float(cable["resistance_ohm_per_km"]),
@@ -263,9 +264,12 @@ def _parse(data: Mapping[str, Any]) -> Grid:
             min_fault_resistance_ohm=float(model["min_fault_resistance_ohm"]),
             min_segment_km=float(model["min_segment_km"]),
             load_dc_link_energy_ms=float(model["load_dc_link_energy_ms"]),
-            freewheel_on_ohm=float(model["freewheel_on_ohm"]),
+            surge_clamp_pu=float(model["surge_clamp_pu"]),
             converters=converters,
         ),
+        relays=derive_relays(lines),
+        # The buses, then the high side of each DC/DC stage (where L47, L79 land).
+        terminals=(*(b.name for b in buses), *(f"{s.bus}.{HIGH_SIDE}" for s in stages)),
     )
 
 

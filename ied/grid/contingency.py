@@ -1,0 +1,162 @@
+"""Minimum fault currents per relay and grid condition, in the shape of Table III.
+
+For relay Rij the fault is placed at the end of its primary zone: the far end of its own
+line (at bus j, still on the line side of Rji's breaker). The paper's Fig. 4 draws the
+primary zone as the relay's line with a small overlap; the far end of the line is where
+the current is smallest. The value is the peak of the relay's forward current (larger of
+the two pole currents) from inception until the breakers would have interrupted it
+(t_TR + t_CBop + t_Arc of eq. (1), 24 ms): "the minimum fault current is the fault current
+peak value". Rows are line outages (plus "none"), columns source outages (plus "none"),
+so each cell is a single or a double contingency; the relay's own line out is N/D.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ied.grid.faults import Fault, FaultKind
+from ied.grid.model import GridModel
+from ied.grid.topology import Grid
+
+NONE = "none"
+MapFn = Callable[[Callable[["_Condition"], list[float]], Iterable["_Condition"]],
+                 Iterator[list[float]]]
+BREAKING_TIME_KEYS = ("t_trip_relay", "t_cb_operation", "t_arc_extinction")
+
+
+@dataclass(frozen=True, slots=True)
+class FaultCurrentTable:
+    relay: str
+    rows: tuple[str, ...]      # line out: "none", then every line
+    columns: tuple[str, ...]   # source out: "none", then every source
+    values: NDArray[np.float64]  # (rows, columns) peak amperes; NaN = N/D
+
+    def value(self, row: str, column: str) -> float | None:
+        v = float(self.values[self.rows.index(row), self.columns.index(column)])
+        return None if np.isnan(v) else v
+
+    def minimum(self) -> float:
+        """The traditional single setting: the smallest value in the table."""
+        return float(np.nanmin(self.values))
+
+
+def breaking_time_s(grid: Grid) -> float:
+    """From fault inception to interruption: t_TR + t_CBop + t_Arc (eq. (1) less t_reset)."""
+    return sum(grid.coordination_ms[k] for k in BREAKING_TIME_KEYS) / 1e3
+
+
+def zone_end_fault(grid: Grid, relay: str, kind: FaultKind = FaultKind.POLE_POLE,
+                   resistance_ohm: float = 0.0, pole: str = "+") -> Fault:
+    """The fault at the far end of the relay's line."""
+    r = grid.relay(relay)
+    return Fault(kind, r.line, 100.0 if r.at_from_end else 0.0, resistance_ohm, pole)
+
+
+def peak_forward_current(model: GridModel, relay: str, fault: Fault, window_s: float) -> float:
+    """Apply `fault` now and return the peak forward current the relay sees in the window."""
+    k = model.relay_names.index(relay)
+    model.apply_fault(fault)
+    peak = -np.inf
+    for _ in range(round(window_s / model.dt)):
+        peak = max(peak, float(model.step().relay_currents[k].max()))
+    return peak
+
+
+def fault_current_tables(grid: Grid, relays: Iterable[str] | None = None, *,
+                         kind: FaultKind = FaultKind.POLE_POLE, resistance_ohm: float = 0.0,
+                         window_s: float | None = None,
+                         rows: Sequence[str] | None = None,
+                         columns: Sequence[str] | None = None,
+                         map_fn: MapFn = map) -> dict[str, FaultCurrentTable]:
+    """Sweep the contingencies for each relay (all 40 by default).
+
+    `rows` / `columns` narrow the sweep to some line / source outages ("none" included).
+    Each grid condition is brought to its steady state once; every relay's fault runs
+    from a snapshot of it. Conditions are independent: pass an executor's `map` as
+    `map_fn` to spread them over processes.
+    """
+    names = tuple(relays) if relays is not None else tuple(r.name for r in grid.relays)
+    row_names = tuple(rows) if rows is not None else (NONE, *(ln.name for ln in grid.lines))
+    col_names = tuple(columns) if columns is not None else (NONE,
+                                                            *(s.name for s in grid.sources))
+    window = breaking_time_s(grid) if window_s is None else window_s
+    tasks = [_Condition(grid, line_out, source_out, names, kind, resistance_ohm, window)
+             for line_out in row_names for source_out in col_names]
+    peaks = np.array(list(map_fn(_condition_peaks, tasks))).reshape(
+        len(row_names), len(col_names), len(names))
+    return {name: FaultCurrentTable(name, row_names, col_names, peaks[:, :, k])
+            for k, name in enumerate(names)}
+
+
+@dataclass(frozen=True, slots=True)
+class _Condition:
+    grid: Grid
+    line_out: str
+    source_out: str
+    relays: tuple[str, ...]
+    kind: FaultKind
+    resistance_ohm: float
+    window_s: float
+
+
+def _condition_peaks(task: _Condition) -> list[float]:
+    """Peak forward current of each relay for its zone-end fault under one condition."""
+    grid = task.grid
+    model = GridModel(grid, line_outages=() if task.line_out == NONE else (task.line_out,),
+                      source_outages=() if task.source_out == NONE else (task.source_out,))
+    rest = model.snapshot()
+    out = []
+    for name in task.relays:
+        if grid.relay(name).line == task.line_out:
+            out.append(float("nan"))
+            continue
+        model.restore(rest)
+        fault = zone_end_fault(grid, name, task.kind, task.resistance_ohm)
+        out.append(peak_forward_current(model, name, fault, task.window_s))
+    return out
+
+
+def paper_table(tables: Mapping[str, Any], relay: str = "R12") -> FaultCurrentTable:
+    """The paper's Table III from configs/paper_tables.yaml (`R12_min_fault_current_a`)."""
+    spec = tables[f"{relay}_min_fault_current_a"]
+    rows = tuple(spec["rows"])
+    values = np.array([[np.nan if v is None else float(v) for v in spec["rows"][r]]
+                       for r in rows])
+    return FaultCurrentTable(relay, rows, tuple(spec["columns"]), values)
+
+
+def format_comparison(model: FaultCurrentTable, paper: FaultCurrentTable) -> str:
+    """Model beside paper, cell by cell ("model / paper"), over the rows both have.
+
+    The numbers are not expected to agree: the paper's converters are thyristor bridges
+    with their own protection, the model's are averaged current-limited converters.
+    """
+    columns = [c for c in paper.columns if c in model.columns]
+    rows = [r for r in paper.rows if r in model.rows]
+    width = 15
+    lines = [f"{model.relay} minimum fault current (A, peak): model / paper (Table III)",
+             "line out".ljust(8) + "".join(c.rjust(width) for c in columns)]
+    for row in rows:
+        cells = []
+        for col in columns:
+            m, p = model.value(row, col), paper.value(row, col)
+            cells.append(f"{_cell(m)} / {_cell(p)}".rjust(width))
+        lines.append(row.ljust(8) + "".join(cells))
+    ratios = model.values[[model.rows.index(r) for r in rows]][
+        :, [model.columns.index(c) for c in columns]] / paper.values[
+        [paper.rows.index(r) for r in rows]][:, [paper.columns.index(c) for c in columns]]
+    finite = ratios[np.isfinite(ratios)]
+    if finite.size:
+        lines.append(f"model / paper: median {np.median(finite):.2f}, "
+                     f"range {finite.min():.2f} .. {finite.max():.2f} over {finite.size} cells")
+    lines.append(f"smallest: model {model.minimum():.1f} A, paper {paper.minimum():.1f} A")
+    return "\n".join(lines)
+
+
+def _cell(value: float | None) -> str:
+    return "N/D" if value is None else f"{value:.0f}"
