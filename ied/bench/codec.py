@@ -60,14 +60,15 @@ def _open61850() -> tuple[Callable[[], bytes], Callable[[bytes], object]]:
 
 
 def _scapy_dissect() -> Callable[[bytes], Any]:
-    """scapy's Ether() with the GOOSE layer of ied.bench.scapy_goose bound (ImportError
-    without scapy); checked to dissect the whole bench frame."""
+    """scapy's Ether() with the project's GOOSE layers bound (ied.scapy_layers: scapy's own
+    ASN.1 engine; scapy ships none); ImportError without scapy. Checked to dissect the whole
+    bench frame."""
     from scapy.layers.l2 import Ether
 
-    from ied.bench.scapy_goose import GoosePdu
+    from ied.scapy_layers import GOOSEPDU
 
     probe = Ether(bench_frame())
-    if len(probe[GoosePdu].allData) != 2 or probe[GoosePdu].stNum.val != 1:
+    if len(probe[GOOSEPDU].allData) != 2 or probe[GOOSEPDU].stNum.val != 1:
         raise AssertionError("scapy did not dissect the bench frame")
     return Ether
 
@@ -109,7 +110,7 @@ def run(quick: bool) -> list[Figure]:
                                 ">= 25x faster", f"scapy not installed ({exc})"))
     else:
         figures.append(speedup("GOOSE decode vs scapy, 121-byte frame", dec_ours,
-                               "scapy Ether() dissection (ASN1_Packet GOOSE layer)",
+                               "scapy Ether() dissection (ied.scapy_layers)",
                                timed(lambda: dissect(frame)), 25))
     figures.append(_libiec_floor(frame, dec_ours, timed))
     return figures
