@@ -57,13 +57,14 @@ def zone_end_fault(grid: Grid, relay: str, kind: FaultKind = FaultKind.POLE_POLE
     return Fault(kind, r.line, 100.0 if r.at_from_end else 0.0, resistance_ohm, pole)
 
 
-def peak_forward_current(model: GridModel, relay: str, fault: Fault, window_s: float) -> float:
-    """Apply `fault` now and return the peak forward current the relay sees in the window."""
-    k = model.relay_names.index(relay)
-    model.apply_fault(fault)
-    peak = -np.inf
+def peak_forward_currents(model: GridModel, faults: Sequence[Fault], relays: Sequence[str],
+                          window_s: float) -> NDArray[np.float64]:
+    """Peak forward current (larger pole) relay k sees for fault k, each applied now to a
+    what-if copy of the model, over the window."""
+    batch = model.what_if(faults, relays)
+    peak = np.full(len(faults), -np.inf)
     for _ in range(round(window_s / model.dt)):
-        peak = max(peak, float(model.step().relay_currents[k].max()))
+        np.maximum(peak, batch.step().max(axis=1), out=peak)
     return peak
 
 
@@ -76,8 +77,8 @@ def fault_current_tables(grid: Grid, relays: Iterable[str] | None = None, *,
     """Sweep the contingencies for each relay (all 40 by default).
 
     `rows` / `columns` narrow the sweep to some line / source outages ("none" included).
-    Each grid condition is brought to its steady state once; every relay's fault runs
-    from a snapshot of it. Conditions are independent: pass an executor's `map` as
+    Each grid condition is brought to its steady state once; the relays' faults then run
+    side by side from it. Conditions are independent: pass an executor's `map` as
     `map_fn` to spread them over processes.
     """
     names = tuple(relays) if relays is not None else tuple(r.name for r in grid.relays)
@@ -109,16 +110,13 @@ def _condition_peaks(task: _Condition) -> list[float]:
     grid = task.grid
     model = GridModel(grid, line_outages=() if task.line_out == NONE else (task.line_out,),
                       source_outages=() if task.source_out == NONE else (task.source_out,))
-    rest = model.snapshot()
-    out = []
-    for name in task.relays:
-        if grid.relay(name).line == task.line_out:
-            out.append(float("nan"))
-            continue
-        model.restore(rest)
-        fault = zone_end_fault(grid, name, task.kind, task.resistance_ohm)
-        out.append(peak_forward_current(model, name, fault, task.window_s))
-    return out
+    live = [name for name in task.relays if grid.relay(name).line != task.line_out]
+    peaks = dict.fromkeys(task.relays, float("nan"))
+    if live:
+        faults = [zone_end_fault(grid, name, task.kind, task.resistance_ohm) for name in live]
+        found = peak_forward_currents(model, faults, live, task.window_s)
+        peaks.update(zip(live, found.tolist(), strict=True))
+    return [peaks[name] for name in task.relays]
 
 
 def paper_table(tables: Mapping[str, Any], relay: str = "R12") -> FaultCurrentTable:

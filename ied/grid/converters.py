@@ -16,8 +16,10 @@ once per step from the sampled DC-link voltage:
   ports stops switching (zero current; its DC-link capacitor stays on the bus), so a
   pole-ground fault leaves the healthy pole running. It restarts once its ports have been
   above `uv_restore_pu` for `restart_ms`; its current limit then ramps up from zero over
-  `restart_ramp_ms` (soft start). A converter with no
-  `uv_block_pu` (the grid VSC) rides through in current limit.
+  `restart_ramp_ms` (soft start). A converter with no `uv_block_pu` (the grid VSC) rides
+  through in current limit.
+
+The state arrays may carry a leading batch dimension: several what-if runs step together.
 """
 
 from __future__ import annotations
@@ -247,12 +249,13 @@ class Converters:
             self._refresh_running(state)
         state.ramp_s += period
         scale = np.minimum(state.ramp_s / np.maximum(self.ramp_total_s, 1e-12), 1.0)
-        state.i_limit = self.i_limit * scale[self.unit]
+        state.i_limit = self.i_limit * scale[..., self.unit]
         state.neg_i_limit = -state.i_limit
         state.ramping = bool((scale < 1.0).any())
 
     def _refresh_running(self, state: ControlState) -> None:
-        state.running = (state.enabled[self.conv] & ~state.blocked[self.unit]).astype(float)
+        state.running = (state.enabled[..., self.conv]
+                         & ~state.blocked[..., self.unit]).astype(float)
         state.voltage_running = state.running * self.is_voltage
         state.uv_armed = np.where(state.running > 0, self.uv_block, -_NEVER)
         state.any_blocked = bool(state.blocked.any())

@@ -15,7 +15,7 @@ chops a line current would otherwise ring the bus up without bound).
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
@@ -155,11 +155,7 @@ class GridModel:
         z[n:] = self.converters.step(self._control, z[self._ports])
         w = self._system.step.dot(z)
         z[:n] = w[:n]
-        poles = z[: self._n_terminal_nodes]
-        magnitude = poles * self._pole_sign
-        np.maximum(magnitude, self._system.clamp_floor, out=magnitude)
-        np.minimum(magnitude, self._system.clamp_ceiling, out=magnitude)
-        np.multiply(magnitude, self._pole_sign, out=poles)
+        _clamp_dc_links(z[: self._n_terminal_nodes], self._pole_sign, self._system)
         self._step += 1
         return self._sample(w[n:])
 
@@ -228,6 +224,13 @@ class GridModel:
         self._check([name], self.source_names, "source")
         s = self._switching
         self._switch(replace(s, sources_out=s.sources_out - {name}))
+
+    def what_if(self, faults: Sequence[Fault], relays: Sequence[str]) -> FaultBatch:
+        """Run several faults from the present state side by side (the model is unchanged).
+
+        Member k watches relay `relays[k]`. For sweeps: one step serves every member.
+        """
+        return FaultBatch(self, faults, relays)
 
     def snapshot(self) -> ModelSnapshot:
         return ModelSnapshot(self._switching, self._z.copy(), self._n, self._control.copy(),
@@ -323,6 +326,57 @@ class GridModel:
         for name in names:
             if name not in known:
                 raise GridModelError(f"unknown {what} {name!r}")
+
+
+def _clamp_dc_links(poles: FloatArray, sign: FloatArray, system: _Discrete) -> None:
+    """Hold the DC-link pole voltages between zero (diodes) and the arrester level."""
+    magnitude = poles * sign
+    np.maximum(magnitude, system.clamp_floor, out=magnitude)
+    np.minimum(magnitude, system.clamp_ceiling, out=magnitude)
+    np.multiply(magnitude, sign, out=poles)
+
+
+class FaultBatch:
+    """What-if faults stepped in lockstep; see `GridModel.what_if`.
+
+    All members share the model's outages and breakers, so their networks have the same
+    size; each keeps its own discretised network and watches one relay.
+    """
+
+    def __init__(self, model: GridModel, faults: Sequence[Fault], relays: Sequence[str]) -> None:
+        if len(faults) != len(relays) or not faults:
+            raise GridModelError("a what-if batch needs one relay per fault, and a fault")
+        model._check(relays, model.relay_names, "relay")
+        old = model._system.network
+        x = model._z[: model._n]
+        systems = [model._discrete(replace(model._switching, fault=f)) for f in faults]
+        n = len(systems[0].network.node_labels) + len(systems[0].network.branch_labels)
+        rows = []
+        states = []
+        for fault, relay, system in zip(faults, relays, systems, strict=True):
+            k = 2 * model.relay_names.index(relay)
+            rows.append(np.vstack([system.step[:n], system.step[n + k: n + k + 2]]))
+            states.append(_carry_state(old, x, system.network, fault, model.grid))
+        self._model = model
+        self._n = n
+        self._matrices = np.stack(rows)
+        control = model._control
+        batch = len(faults)
+        self._control = replace(control, **{
+            name: np.repeat(getattr(control, name)[None], batch, axis=0)
+            for name in ("integral", "current", "enabled", "blocked", "healthy_s", "running",
+                         "voltage_running", "uv_armed", "i_limit", "neg_i_limit", "ramp_s")})
+        self._z = np.hstack([np.stack(states), self._control.current])
+        self._system = systems[0]  # the DC-link limits are the same for every member
+
+    def step(self) -> FloatArray:
+        """Advance every member by dt; (members, 2) forward currents of their relays."""
+        model, z, n = self._model, self._z, self._n
+        z[:, n:] = model.converters.step(self._control, z[:, model._ports])
+        w = np.matmul(self._matrices, z[:, :, None])[:, :, 0]
+        z[:, :n] = w[:, :n]
+        _clamp_dc_links(z[:, : model._n_terminal_nodes], model._pole_sign, self._system)
+        return w[:, n:]
 
 
 def _carry_state(old: Network, x: FloatArray, new: Network, fault: Fault | None,
