@@ -22,6 +22,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from ied.bench.codec import DST, bench_pdu
@@ -51,6 +52,17 @@ def percentile(samples: list[float], q: float) -> float:
     return ordered[rank - 1]
 
 
+@dataclass
+class Samples:
+    """Round trips in us; for the GOOSE ones also the time our own end spent in
+    publisher.change() (publish) and in the subscriber.receive() that accepted (accept)."""
+
+    echo: list[float] = field(default_factory=list)
+    goose: list[float] = field(default_factory=list)
+    publish: list[float] = field(default_factory=list)
+    accept: list[float] = field(default_factory=list)
+
+
 class _Rounds:
     """The measuring end: one RawLink in the lab, our publisher and subscriber."""
 
@@ -76,19 +88,27 @@ class _Rounds:
             pass
         return (time.perf_counter_ns() - start) / 1000
 
-    def goose(self) -> float:
-        """One GOOSE state change out and the peer's republished state back, us."""
+    def goose(self, samples: Samples) -> None:
+        """One GOOSE state change out and the peer's republished state back."""
         start = time.perf_counter_ns()
-        self.link.send(self.publisher.change(self.values, time.monotonic(), time.time()))
+        frame = self.publisher.change(self.values, time.monotonic(), time.time())
+        published = time.perf_counter_ns()
+        self.link.send(frame)
         while True:
-            events = self.subscriber.receive(self._recv(), time.monotonic())
+            frame = self._recv()
+            received = time.perf_counter_ns()
+            events = self.subscriber.receive(frame, time.monotonic())
             if any(e.kind == "accepted" for e in events):
-                return (time.perf_counter_ns() - start) / 1000
+                end = time.perf_counter_ns()
+                samples.goose.append((end - start) / 1000)
+                samples.publish.append((published - start) / 1000)
+                samples.accept.append((end - received) / 1000)
+                return
 
 
 def measure(rounds: int, gap: float, batch: int = 50,
-            progress: Callable[[str], None] = lambda _: None) -> tuple[list[float], list[float]]:
-    """(echo, goose) round-trip samples in us, `rounds` of each, in a lab made for it."""
+            progress: Callable[[str], None] = lambda _: None) -> Samples:
+    """`rounds` round trips of each kind, in a lab made for it."""
     with Lab("bench") as lab:
         here, there = lab.add_host("meas"), lab.add_host("echo")
         peer = there.popen([sys.executable, "-m", "ied.bench.echo", "--iface", there.iface],
@@ -98,20 +118,23 @@ def measure(rounds: int, gap: float, batch: int = 50,
         measurer = _Rounds(here.socket())
         for _ in range(20):  # warm-up: caches, the peer's first-frame paths
             measurer.echo()
-            measurer.goose()
-        echo: list[float] = []
-        goose: list[float] = []
-        kinds = [(measurer.echo, echo), (measurer.goose, goose)]
+            measurer.goose(Samples())
+        samples = Samples()
+
+        def echo_round() -> None:
+            samples.echo.append(measurer.echo())
+
+        kinds = [(echo_round, samples.echo), (lambda: measurer.goose(samples), samples.goose)]
         report_every = max(batch, rounds // 5)
-        while len(goose) < rounds:
-            for run, samples in kinds:
-                for _ in range(min(batch, rounds - len(samples))):
-                    samples.append(run())
+        while len(samples.goose) < rounds:
+            for run, done in kinds:
+                for _ in range(min(batch, rounds - len(done))):
+                    run()
                     time.sleep(gap)  # pacing: each round a sporadic event
             kinds.reverse()
-            if len(goose) % report_every < batch or len(goose) == rounds:
-                progress(f"latency: {len(goose)}/{rounds} rounds of each")
-        return echo, goose
+            if len(samples.goose) % report_every < batch or len(samples.goose) == rounds:
+                progress(f"latency: {len(samples.goose)}/{rounds} rounds of each")
+        return samples
 
 
 NAMES = ("GOOSE round trip p50", "GOOSE round trip p99")
@@ -131,14 +154,18 @@ def hop_cost(quick: bool) -> Timing:
     return time_call(hop, 0.01 if quick else 0.2, 3 if quick else 7)
 
 
-def figures(echo: list[float], goose: list[float], gap: float, hop: Timing) -> list[Figure]:
+def figures(samples: Samples, gap: float, hop: Timing) -> list[Figure]:
     """p50 and p99 of the GOOSE round trips against the echo's, each with the 1.3x target."""
+    echo, goose = samples.echo, samples.goose
     detail = (f"{len(goose)} GOOSE and {len(echo)} echo rounds, alternating batches, "
               f"{gap * 1000:g} ms idle between rounds, 121-byte frames over veth+bridge between "
               "two namespaces; round trip = send -> peer process -> back, blocking recv on "
               f"both ends; means: echo {statistics.fmean(echo):.1f} us, "
-              f"GOOSE {statistics.fmean(goose):.1f} us; our stack per hop (publisher.change + "
-              f"subscriber.receive, in-process, two hops per round trip): {hop.text()}")
+              f"GOOSE {statistics.fmean(goose):.1f} us; medians of our end's share of a GOOSE "
+              f"round trip: publisher.change {statistics.median(samples.publish):.1f} us, "
+              f"accepting subscriber.receive {statistics.median(samples.accept):.1f} us; "
+              "the same hop (change + receive) in a hot in-process loop, no I/O: "
+              f"{hop.text()}")
     out = []
     for name, q in zip(NAMES, (50, 99), strict=True):
         ours, ref = percentile(goose, q), percentile(echo, q)
@@ -160,5 +187,4 @@ def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[F
         return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
                        target=f"<= {TARGET:g}x the echo", detail=f"not measured: {why}")
                 for name in NAMES]
-    echo, goose = measure(rounds, gap, progress=progress)
-    return figures(echo, goose, gap, hop_cost(quick))
+    return figures(measure(rounds, gap, progress=progress), gap, hop_cost(quick))

@@ -29,10 +29,12 @@ def test_figures_compare_goose_with_echo_at_the_same_percentile() -> None:
     echo = [float(x) for x in range(1, 101)]  # p50 50, p99 99
     goose = [x * 1.3 for x in echo[:50]] + [x * 1.31 for x in echo[50:]]
     hop = Timing(median_us=20.0, min_us=18.0, calls=100, repeats=3)
-    p50, p99 = latency.figures(echo, goose, gap=0.001, hop=hop)
+    samples = latency.Samples(echo, goose, publish=[5.0] * 100, accept=[7.0] * 100)
+    p50, p99 = latency.figures(samples, gap=0.001, hop=hop)
     assert (p50.value, p50.reference_value) == (50 * 1.3, 50.0) and p50.met
     assert p99.reference_value == 99.0 and p99.ratio == pytest.approx(1.31) and not p99.met
     assert "100 GOOSE and 100 echo rounds" in p50.detail and hop.text() in p50.detail
+    assert "publisher.change 5.0 us, accepting subscriber.receive 7.0 us" in p50.detail
 
 
 def test_hop_cost_is_a_positive_timing() -> None:
@@ -44,6 +46,9 @@ def test_hop_cost_is_a_positive_timing() -> None:
 @pytest.mark.skipif(os.geteuid() != 0 or shutil.which("ip") is None,
                     reason="needs root and iproute2 for the lab namespaces")
 def test_short_run_in_a_lab_gives_round_trips_of_both_kinds() -> None:
-    echo, goose = latency.measure(rounds=30, gap=0.0, batch=10)
-    assert len(echo) == len(goose) == 30
-    assert all(0 < x < latency.ANSWER_TIMEOUT * 1e6 for x in echo + goose)
+    samples = latency.measure(rounds=30, gap=0.0, batch=10)
+    assert len(samples.echo) == len(samples.goose) == len(samples.publish) == 30
+    assert all(0 < x < latency.ANSWER_TIMEOUT * 1e6 for x in samples.echo + samples.goose)
+    for total, publish, accept in zip(samples.goose, samples.publish, samples.accept,
+                                      strict=True):
+        assert 0 < publish + accept < total
