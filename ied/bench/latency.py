@@ -15,6 +15,7 @@ rounds makes each one a sporadic event, as a trip is (the processes sleep in rec
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import statistics
@@ -46,9 +47,10 @@ class BenchError(RuntimeError):
 
 
 def percentile(samples: list[float], q: float) -> float:
-    """The q-th percentile (0..100), nearest rank."""
+    """The q-th percentile (0..100) by nearest rank: the smallest sample with at least q% of
+    the samples at or below it."""
     ordered = sorted(samples)
-    rank = max(1, round(q / 100 * len(ordered)))
+    rank = max(1, math.ceil(q / 100 * len(ordered)))
     return ordered[rank - 1]
 
 

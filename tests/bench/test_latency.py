@@ -19,9 +19,8 @@ def test_percentile_is_a_sample_with_the_right_rank(samples: list[float]) -> Non
     ordered = sorted(samples)
     for q in (1, 50, 99, 100):
         value = latency.percentile(samples, q)
-        assert value in samples
-        below = sum(s < value for s in ordered)
-        assert below <= q / 100 * len(samples) + 0.5
+        assert sum(s <= value for s in samples) >= q / 100 * len(samples)
+        assert sum(s < value for s in samples) < q / 100 * len(samples)
     assert latency.percentile(samples, 100) == ordered[-1]
 
 
