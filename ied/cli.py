@@ -20,6 +20,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.subscribe",
     "ied.commands.relay",
     "ied.commands.grid",
+    "ied.commands.fleet",
     "ied.commands.settings",
     "ied.scl.command",
     "ied.commands.status",

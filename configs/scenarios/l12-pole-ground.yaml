@@ -1,0 +1,5 @@
+# The paper's Fig. 13 case: positive pole to ground on L12 (TN-S), no outage.
+name: pole-ground fault on L12 at 50 %
+duration_ms: 250
+fault: {type: pole_ground, line: L12, position_pct: 50, resistance_ohm: 0.01, pole: "+",
+        inception_ms: 100}

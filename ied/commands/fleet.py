@@ -1,0 +1,92 @@
+"""`ied fleet`: the main job. The 14-bus microgrid's relays and the grid-state publisher as
+processes in network namespaces, one fault scenario, a capture and a report.
+
+    ied fleet [--scenario configs/scenarios/l12-pole-pole.yaml] [--relays R12,R21,...]
+
+Silenced relays of the scenario are not started, so their neighbours hear nothing from
+them. Output: out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.svg.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ied.cli import UsageError
+from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS
+from ied.fleet.lab import LabError
+from ied.fleet.report import write_report
+from ied.fleet.run import run_fleet
+from ied.grid.scenario import ScenarioError, load_scenario
+from ied.grid.topology import GridConfigError, load_grid
+from ied.gridied.wiring import grid_wiring
+from ied.scl.errors import SclError
+from ied.scl.loader import load
+
+DEFAULT_SCENARIO = Path("configs/scenarios/l12-pole-pole.yaml")
+DEFAULT_SCL = Path("scl/microgrid.scd")
+RELAY_TYPE = "relay"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("fleet", help="run the relay fleet through a fault scenario")
+    p.add_argument("--scl", type=Path, default=DEFAULT_SCL)
+    p.add_argument("--settings", type=Path, default=DEFAULT_SETTINGS)
+    p.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
+    p.add_argument("--scenario", type=Path, default=DEFAULT_SCENARIO)
+    p.add_argument("--relays", default=None,
+                   help="comma-separated relays to run (default: every relay in the SCL)")
+    p.add_argument("--rate", type=float, default=1000.0,
+                   help="SV samples/s per merging unit (default %(default)s: what 40 relay "
+                        "processes and the simulator hold on 2 cores)")
+    p.add_argument("--out", type=Path, default=Path("out"))
+    p.set_defaults(func=run)
+
+
+def _progress(text: str) -> None:
+    print(f"fleet: {text}", file=sys.stderr, flush=True)
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        doc = load(args.scl)
+        grid = load_grid(args.config)
+        scenario = load_scenario(args.scenario, grid)
+        wiring = grid_wiring(doc, "GRID")
+    except (SclError, GridConfigError, ScenarioError, OSError) as exc:
+        raise UsageError(str(exc)) from None
+    if not args.settings.exists():
+        raise UsageError(f"{args.settings}: no such settings file (run `ied settings derive`)")
+    known = [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
+    relays = known if args.relays is None else [r.strip() for r in args.relays.split(",")]
+    unknown = sorted(set(relays) - set(known))
+    if unknown:
+        raise UsageError(f"not relays of {args.scl}: {', '.join(unknown)}")
+    running = [r for r in relays if r not in scenario.silenced_relays]
+    if scenario.fault is not None:
+        watch = [r.name for r in grid.relays if r.line == scenario.fault.line]
+    else:
+        watch = running[:2]
+    args.out.mkdir(parents=True, exist_ok=True)
+    common = ["--scl", str(args.scl.resolve()), "--iface", "eth0"]
+    _progress(f"scenario: {scenario.name}; {len(running)} relays"
+              + (f" ({', '.join(scenario.silenced_relays)} silent)"
+                 if scenario.silenced_relays else ""))
+    try:
+        result = run_fleet(
+            scl=args.scl, relays=running, out=args.out, progress=_progress,
+            grid_argv=["grid", *common, "--scenario", str(args.scenario.resolve()),
+                       "--config", str(args.config.resolve()), "--rate", str(args.rate)],
+            relay_argv=lambda name: ["relay", *common, "--ied", name,
+                                     "--settings", str(args.settings.resolve()),
+                                     "--config", str(args.config.resolve()),
+                                     "--status-socket", str((args.out / "run" /
+                                                             f"{name}.sock").resolve())])
+    except LabError as exc:
+        raise UsageError(f"lab: {exc}") from None
+    report = write_report(result, wiring, scenario.name, args.out, watch)
+    print(report.read_text())
+    _progress(f"report: {report}, picture: {args.out / 'currents.svg'}, "
+              f"capture: {result.capture}")
+    return 0
