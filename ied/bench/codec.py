@@ -8,7 +8,7 @@ from collections.abc import Callable
 from datetime import UTC, datetime
 from typing import Any
 
-from ied.bench.figures import Figure, Timing, speedup, time_call
+from ied.bench.figures import Figure, Timing, speedup, time_call, time_pair
 from ied.bench.libiec import LibiecParser, LibiecUnavailable
 from ied.data import BitString, Data, UtcTime
 from ied.goose.pdu import GoosePdu, decode_frame, encode_frame
@@ -73,55 +73,67 @@ def _scapy_dissect() -> Callable[[bytes], Any]:
     return Ether
 
 
+ENCODE = "GOOSE encode, 121-byte frame"
+DECODE = "GOOSE decode, 121-byte frame"
+DECODE_SCAPY = "GOOSE decode vs scapy, 121-byte frame"
+C_FLOOR = "libiec61850 C parse (floor)"
+
+
 def _skipped(name: str, reference: str, target: str, why: str) -> Figure:
     return Figure(name=name, value=None, unit="us/frame", reference=reference, target=target,
                   detail=f"not measured: {why}")
 
 
 def run(quick: bool) -> list[Figure]:
+    """The codec figures; ours and each reference are timed in alternating repeats."""
     budget, repeat = (0.01, 3) if quick else (0.2, 7)
     frame = bench_frame()
     pdu = bench_pdu()
+
+    def encode_ours() -> bytes:
+        return encode_frame(pdu, DST, SRC, APPID)
+
+    def decode_ours() -> object:
+        return decode_frame(frame)
+
+    def versus(name: str, ours: Callable[[], object], reference: str,
+               theirs: Callable[[], object], target: float) -> Figure:
+        mine, other = time_pair(ours, theirs, budget, repeat)
+        return speedup(name, mine, reference, other, target)
+
     figures: list[Figure] = []
-
-    def timed(func: Callable[[], object]) -> Timing:
-        return time_call(func, budget, repeat)
-
-    enc_ours = timed(lambda: encode_frame(pdu, DST, SRC, APPID))
-    dec_ours = timed(lambda: decode_frame(frame))
     try:
         encode_theirs, decode_theirs = _open61850()
     except ImportError as exc:
         why = f"open61850 not installed ({exc})"
-        figures += [_skipped("GOOSE encode", "open61850", ">= 10x faster", why),
-                    _skipped("GOOSE decode", "open61850", ">= 8x faster", why)]
+        figures += [_skipped(ENCODE, "open61850", ">= 10x faster", why),
+                    _skipped(DECODE, "open61850", ">= 8x faster", why)]
     else:
         if encode_theirs() != frame:
             raise AssertionError("open61850 encodes the bench message to other bytes")
-        figures.append(speedup("GOOSE encode, 121-byte frame", enc_ours,
-                               "open61850 encode_goose_frame", timed(encode_theirs), 10))
-        figures.append(speedup("GOOSE decode, 121-byte frame", dec_ours,
-                               "open61850 decode_goose_frame (lenient default)",
-                               timed(lambda: decode_theirs(frame)), 8))
+        figures.append(versus(ENCODE, encode_ours, "open61850 encode_goose_frame",
+                              encode_theirs, 10))
+        figures.append(versus(DECODE, decode_ours,
+                              "open61850 decode_goose_frame (lenient default)",
+                              lambda: decode_theirs(frame), 8))
     try:
         dissect = _scapy_dissect()
     except ImportError as exc:
-        figures.append(_skipped("GOOSE decode vs scapy", "scapy Ether() dissection",
-                                ">= 25x faster", f"scapy not installed ({exc})"))
+        figures.append(_skipped(DECODE_SCAPY, "scapy Ether() dissection", ">= 25x faster",
+                                f"scapy not installed ({exc})"))
     else:
-        figures.append(speedup("GOOSE decode vs scapy, 121-byte frame", dec_ours,
-                               "scapy Ether() dissection (ied.scapy_layers)",
-                               timed(lambda: dissect(frame)), 25))
-    figures.append(_libiec_floor(frame, dec_ours, timed))
+        figures.append(versus(DECODE_SCAPY, decode_ours,
+                              "scapy Ether() dissection (ied.scapy_layers)",
+                              lambda: dissect(frame), 25))
+    figures.append(_libiec_floor(frame, time_call(decode_ours, budget, repeat), budget, repeat))
     return figures
 
 
-def _libiec_floor(frame: bytes, ours: Timing, timed: Callable[[Callable[[], object]], Timing]
-                  ) -> Figure:
+def _libiec_floor(frame: bytes, ours: Timing, budget: float, repeat: int) -> Figure:
     """libiec61850's parse of the frame through ctypes, less the cost of a ctypes call that
     returns at once (a 0-byte frame): the C floor, for reference, no target. Minima, not
     medians: the difference of two sub-microsecond medians drowns in scheduling noise."""
-    name = "libiec61850 C parse (floor)"
+    name = C_FLOOR
     try:
         parser = LibiecParser(bench_pdu().gocb_ref, APPID)
     except LibiecUnavailable as exc:
@@ -131,8 +143,8 @@ def _libiec_floor(frame: bytes, ours: Timing, timed: Callable[[Callable[[], obje
         if parser.view().st_num != 1:
             raise AssertionError("libiec61850 did not accept the bench frame")
         handle, receiver, size = parser.handle_message, parser.receiver, len(frame)
-        full = timed(lambda: handle(receiver, frame, size))
-        empty = timed(lambda: handle(receiver, frame, 0))
+        full, empty = time_pair(lambda: handle(receiver, frame, size),
+                                lambda: handle(receiver, frame, 0), budget, repeat)
     floor = max(full.min_us - empty.min_us, 0.0)
     return Figure(
         name=name, value=floor, unit="us/frame", reference="our decode (min)",

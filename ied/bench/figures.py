@@ -39,13 +39,35 @@ class Timing:
                 f"({self.repeats} repeats of {self.calls} calls)")
 
 
-def time_call(func: Callable[[], object], budget: float, repeat: int) -> Timing:
-    """timeit with repeats: each repeat runs as many calls as fit about `budget` seconds."""
+def _calibrated(func: Callable[[], object], budget: float) -> tuple[timeit.Timer, int]:
+    """A timer and the number of calls that fill about `budget` seconds (at least 10)."""
     timer = timeit.Timer(func)
     probe = timer.timeit(10) / 10
-    number = max(10, int(budget / max(probe, 1e-9)))
-    runs = [t / number * 1e6 for t in timer.repeat(repeat=repeat, number=number)]
-    return Timing(statistics.median(runs), min(runs), number, repeat)
+    return timer, max(10, int(budget / max(probe, 1e-9)))
+
+
+def _timing(runs: list[float], number: int) -> Timing:
+    per_call = [t / number * 1e6 for t in runs]
+    return Timing(statistics.median(per_call), min(per_call), number, len(runs))
+
+
+def time_call(func: Callable[[], object], budget: float, repeat: int) -> Timing:
+    """timeit with repeats: each repeat runs as many calls as fit about `budget` seconds."""
+    timer, number = _calibrated(func, budget)
+    return _timing(timer.repeat(repeat=repeat, number=number), number)
+
+
+def time_pair(first: Callable[[], object], second: Callable[[], object], budget: float,
+              repeat: int) -> tuple[Timing, Timing]:
+    """Two functions timed like time_call, their repeats alternating, so that a change of
+    machine load during the measurement hits both alike."""
+    (timer_a, number_a), (timer_b, number_b) = _calibrated(first, budget), _calibrated(
+        second, budget)
+    runs_a, runs_b = [], []
+    for _ in range(repeat):
+        runs_a.append(timer_a.timeit(number_a))
+        runs_b.append(timer_b.timeit(number_b))
+    return _timing(runs_a, number_a), _timing(runs_b, number_b)
 
 
 def speedup(name: str, ours: Timing, reference: str, theirs: Timing, target: float) -> Figure:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from ied.bench.figures import Figure, Timing, render_text, speedup, time_call
+from ied.bench.figures import Figure, Timing, render_text, speedup, time_call, time_pair
 
 
 def test_time_call_reports_per_call_microseconds_over_repeats() -> None:
@@ -13,6 +13,17 @@ def test_time_call_reports_per_call_microseconds_over_repeats() -> None:
     assert timing.repeats == 3 and timing.calls >= 10
     assert len(calls) == 10 + 3 * timing.calls  # the probe, then every repeat
     assert 0 < timing.min_us <= timing.median_us
+
+
+def test_time_pair_times_both_in_alternating_repeats() -> None:
+    order: list[str] = []
+    first, second = time_pair(lambda: order.append("a"), lambda: order.append("b"),
+                              budget=0.001, repeat=3)
+    assert (first.repeats, second.repeats) == (3, 3)
+    runs = [kind for i, kind in enumerate(order) if i == 0 or order[i - 1] != kind]
+    assert runs == ["a", "b"] + ["a", "b"] * 3  # the two probes, then alternating repeats
+    assert order.count("a") == 10 + 3 * first.calls
+    assert order.count("b") == 10 + 3 * second.calls
 
 
 def test_speedup_is_met_only_at_the_target_ratio() -> None:
