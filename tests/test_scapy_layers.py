@@ -8,7 +8,7 @@ import random
 from collections import Counter
 from dataclasses import replace
 
-from hypothesis import given
+from hypothesis import given, settings
 from scapy.layers.l2 import Dot1Q, Ether
 from scapy.packet import Padding, fuzz
 
@@ -29,9 +29,8 @@ from ied.scapy_layers import (
 )
 from ied.sv.pdu import decode_frame as decode_sv
 from ied.sv.subscriber import SvSubscriber
-from tests.goose.test_pdu import G1, G1_PDU, G2, G2_PDU, G3
+from tests.golden import G1, G1_PDU, G2, G2_PDU, G3, S1, S1_ASDU, S2
 from tests.strategies import data_values, goose_pdus
-from tests.sv.test_pdu import S1, S1_ASDU, S2
 
 DST, SRC = G1[:6], G1[6:12]
 
@@ -90,6 +89,7 @@ def test_data_agrees_both_ways(item: Data) -> None:
     assert from_scapy(MMSData(bytes(to_scapy(item)))) == item
 
 
+@settings(max_examples=50)  # scapy dissects slowly
 @given(goose_pdus)
 def test_our_frames_dissect_the_same_in_scapy(pdu: GoosePdu) -> None:
     p = Ether(encode_frame(pdu, DST, SRC, 0x1001, vlan_id=3))[GOOSEPDU]
@@ -100,6 +100,7 @@ def test_our_frames_dissect_the_same_in_scapy(pdu: GoosePdu) -> None:
     assert tuple(from_scapy(d) for d in p.allData) == pdu.all_data
 
 
+@settings(max_examples=50)
 @given(goose_pdus)
 def test_scapy_frames_decode_the_same_in_ours(pdu: GoosePdu) -> None:
     frame = Ether(dst=DST, src=SRC) / GOOSE(appid=1) / GOOSEPDU(

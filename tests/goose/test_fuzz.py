@@ -20,8 +20,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.link.pcap import read_pcap
 from ied.sv.pdu import decode_frame as decode_sv
 from ied.sv.subscriber import SvSubscriber
-from tests.goose.test_pdu import G1, G2, G3
-from tests.sv.test_pdu import S1, S2
+from tests.golden import G1, G2, G3, S1, S2
 
 GOLDEN = [G1, G2, G3, S1, S2]
 CAPTURES = Path(__file__).resolve().parents[2] / ".." / "shared" / "interop-data" / "pcap"

@@ -32,8 +32,7 @@ from ied.goose.pdu import decode_l2 as decode_goose
 from ied.link.pcap import PcapWriter, read_pcap
 from ied.sv.pdu import SvFrame
 from ied.sv.pdu import decode_l2 as decode_sv
-from tests.goose.test_pdu import G1, G2, G3
-from tests.sv.test_pdu import S1, S2
+from tests.golden import G1, G2, G3, S1, S2
 
 CAPTURES = Path(__file__).resolve().parents[2] / ".." / "shared" / "interop-data" / "pcap"
 GOOSE, SV = b"\x88\xb8", b"\x88\xba"

@@ -10,64 +10,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from ied.ber import DecodeError
-from ied.data import UtcTime
 from ied.sv.pdu import SvAsdu, decode_frame, decode_pdu, encode_frame, encode_pdu
+from tests.golden import S1, S1_ASDU, S2, S2_ASDUS
 from tests.strategies import macs, sv_asdus
-
-
-def hexbytes(*parts: str) -> bytes:
-    return bytes.fromhex("".join(parts))
-
-
-# Written from 9-2 / 9-2LE, not produced by our encoder; checked once with tshark 4.0.17
-# (`tshark -r F -V`, and `-o sv.decode_data_as_phsmeas:TRUE -T json` for the values and
-# qualities): every field decodes to the values expected here.
-
-# S1: one 9-2LE ASDU, priority-tagged (VID 0), 8 channels of INT32 value + quality.
-S1 = hexbytes(
-    "010ccd040001", "001a2b3c4d5f",
-    "8100", "8000",                               # 802.1Q: PCP 4, VID 0
-    "88ba", "4000", "0066", "0000", "0000",       # APPID 0x4000, Length 102 = 8 + 94
-    "605c",                                       # savPdu [APPLICATION 0], 92 octets
-    "800101",                                     # noASDU 1
-    "a257",                                       # seqASDU [2]
-    "3055",                                       # ASDU (SEQUENCE), 85 octets
-    "8004", b"MU01".hex(),                        # svID
-    "82020bb8",                                   # smpCnt 3000 (2 octets, fixed)
-    "830400000001",                               # confRev 1 (4 octets, fixed)
-    "850102",                                     # smpSynch 2: global
-    "8740",                                       # sample, 64 octets = 8 x (value, quality)
-    "000003e8", "00000000",                       # IA 1000
-    "fffffc18", "00000000",                       # IB -1000
-    "00000000", "00000000",                       # IC 0
-    "00000000", "00002000",                       # IN 0, derived
-    "000186a0", "00000000",                       # VA 100000
-    "fffe7960", "00000000",                       # VB -100000
-    "00000000", "00000001",                       # VC 0, validity invalid
-    "00000000", "00002000",                       # VN 0, derived
-)
-S1_ASDU = SvAsdu(
-    sv_id="MU01", smp_cnt=3000, conf_rev=1, smp_synch=2,
-    samples=((1000, 0), (-1000, 0), (0, 0), (0, 0x2000), (100000, 0), (-100000, 0), (0, 1),
-             (0, 0x2000)),
-)
-
-# S2: untagged, noASDU 2, every optional ASDU field (datSet, refrTm, smpRate, smpMod).
-_S2_ASDU = ("302f", "800141", "810144", "8202{cnt}", "830400000002",
-            "8408", "5f5e1000", "000000", "0a",   # refrTm
-            "850100", "86020050",                 # smpSynch none, smpRate 80
-            "8708", "{value}", "00000000",        # one channel
-            "88020000")                           # smpMod 0: samples per nominal period
-S2 = hexbytes(
-    "010ccd040002", "001a2b3c4d5f", "88ba",
-    "4001", "0071", "0000", "0000",              # Length 113 = 8 + 105
-    "6067", "800102", "a262",
-    *(p.format(cnt="0000", value="0000000a") for p in _S2_ASDU),
-    *(p.format(cnt="0001", value="0000000b") for p in _S2_ASDU),
-)
-_S2_BASE = SvAsdu(sv_id="A", smp_cnt=0, conf_rev=2, smp_synch=0, samples=((10, 0),),
-                  dat_set="D", refr_tm=UtcTime(1600000000, 0, 0x0A), smp_rate=80, smp_mod=0)
-S2_ASDUS = (_S2_BASE, replace(_S2_BASE, smp_cnt=1, samples=((11, 0),)))
 
 
 def test_golden_9_2le_frame() -> None:
