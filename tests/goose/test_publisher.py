@@ -153,3 +153,10 @@ def test_bad_timing_is_refused(min_time: float, max_time: float) -> None:
                                max_time=max_time)
     with pytest.raises(ValueError):
         GoosePublisher(config, SRC)
+
+
+def test_min_tal_is_a_floor_for_late_receivers() -> None:
+    pub = GoosePublisher(CONFIG, SRC, min_tal=0.05)
+    assert decoded(pub.change(ON, 0.0, UTC)).pdu.time_allowed_to_live == 50   # not 4
+    tal = [f.pdu.time_allowed_to_live for _, f in run(pub, until=0.2)]
+    assert tal[:5] == [50, 50, 50, 64, 64]  # 2 x 32 ms heartbeat is above the floor

@@ -120,3 +120,11 @@ def test_receive_l2_for_cooked_captures() -> None:
     events: list[Event] = []
     sub.receive_l2(None, raw[6:12], raw[12:], 0.0, events)
     assert kinds(events) == [("accepted", "sample")]
+
+
+def test_min_loss_timeout_is_a_floor() -> None:
+    sub = SvSubscriber([CONFIG], min_loss_timeout=0.5)
+    sub.receive(frame(0), 1.0)
+    assert sub.next_deadline() == pytest.approx(1.5)
+    assert sub.poll(1.49) == []
+    assert kinds(sub.poll(1.5)) == [("stale", "stream-lost")]
