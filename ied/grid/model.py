@@ -92,8 +92,8 @@ class _Discrete:
     network: Network
     step: FloatArray      # [[Ad, Bd], [C Ad, C Bd]]: [x; u] -> [next x; relay currents]
     outputs: FloatArray   # C: state -> relay currents (2 per relay)
-    clamp_floor: FloatArray  # per terminal node: 0 where diodes hold the polarity, else -inf
-    clamp_ceiling: FloatArray  # per terminal node: the surge arrester's level, else inf
+    clamp_low: FloatArray    # per terminal node, signed: the DC-link limits of its pole
+    clamp_high: FloatArray   # (0 and the arrester level); +-inf where there is no DC link
 
 
 class GridModel:
@@ -120,7 +120,6 @@ class GridModel:
         self._switching = Switching(frozenset(breakers), frozenset(source_outages))
         self._cache: dict[Switching, _Discrete] = {}
         self._n_terminal_nodes = 2 * len(grid.terminals)
-        self._pole_sign = np.tile([1.0, -1.0], len(grid.terminals))
         self._n_bus_nodes = 2 * len(self.bus_names)  # the buses' nodes come first
         self._system = self._discrete(self._switching)
         enabled = self._enabled()
@@ -155,7 +154,7 @@ class GridModel:
         z[n:] = self.converters.step(self._control, z[self._ports])
         w = self._system.step.dot(z)
         z[:n] = w[:n]
-        _clamp_dc_links(z[: self._n_terminal_nodes], self._pole_sign, self._system)
+        _clamp_dc_links(z[: self._n_terminal_nodes], self._system)
         self._step += 1
         return self._sample(w[n:])
 
@@ -295,13 +294,13 @@ class GridModel:
         outputs[:, net.n_nodes:] = net.relay_taps
         step = np.vstack([np.hstack([ad, bd]), outputs @ np.hstack([ad, bd])])
         terminal = slice(0, self._n_terminal_nodes)
-        floor = np.where(net.freewheel[terminal], 0.0, -np.inf)
-        ceiling = np.where(net.freewheel[terminal],
-                           self.grid.model.surge_clamp_pu * np.abs(net.nominal_v[terminal]),
-                           np.inf)
+        arrester = self.grid.model.surge_clamp_pu * net.nominal_v[terminal]
+        dc_link = net.freewheel[terminal]
+        low = np.where(dc_link, np.minimum(arrester, 0.0), -np.inf)
+        high = np.where(dc_link, np.maximum(arrester, 0.0), np.inf)
         if len(self._cache) >= _CACHE_SIZE:
             self._cache.pop(next(iter(self._cache)))
-        self._cache[switching] = system = _Discrete(net, step, outputs, floor, ceiling)
+        self._cache[switching] = system = _Discrete(net, step, outputs, low, high)
         return system
 
     def _load_state(self, x: FloatArray) -> None:
@@ -328,12 +327,10 @@ class GridModel:
                 raise GridModelError(f"unknown {what} {name!r}")
 
 
-def _clamp_dc_links(poles: FloatArray, sign: FloatArray, system: _Discrete) -> None:
+def _clamp_dc_links(poles: FloatArray, system: _Discrete) -> None:
     """Hold the DC-link pole voltages between zero (diodes) and the arrester level."""
-    magnitude = poles * sign
-    np.maximum(magnitude, system.clamp_floor, out=magnitude)
-    np.minimum(magnitude, system.clamp_ceiling, out=magnitude)
-    np.multiply(magnitude, sign, out=poles)
+    np.maximum(poles, system.clamp_low, out=poles)
+    np.minimum(poles, system.clamp_high, out=poles)
 
 
 class FaultBatch:
@@ -375,7 +372,7 @@ class FaultBatch:
         z[:, n:] = model.converters.step(self._control, z[:, model._ports])
         w = np.matmul(self._matrices, z[:, :, None])[:, :, 0]
         z[:, :n] = w[:, :n]
-        _clamp_dc_links(z[:, : model._n_terminal_nodes], model._pole_sign, self._system)
+        _clamp_dc_links(z[:, : model._n_terminal_nodes], self._system)
         return w[:, n:]
 
 
