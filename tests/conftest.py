@@ -12,7 +12,7 @@ from typing import Any
 
 import pytest
 
-from ied.fleet.lab import Lab
+from ied.fleet.lab import Lab, remove_stale_labs
 from ied.link.netns import root_netns_inode, socket_netns_inode
 
 _GUARDED_EVENTS = frozenset({"socket.bind", "socket.sendto", "socket.sendmsg"})
@@ -42,14 +42,16 @@ def root_namespace_guard() -> None:
     sys.addaudithook(_root_namespace_guard)
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def lab_tools() -> None:
-    """Skip unless this machine can build a lab (tests that construct Lab themselves)."""
+    """Skip unless this machine can build a lab (tests that construct Lab themselves); once
+    per session, remove labs that killed test runs left behind."""
     if os.geteuid() != 0:
         pytest.skip("needs root: the lab creates network namespaces, veths and a bridge")
     for tool in ("ip", "bridge"):
         if shutil.which(tool) is None:
             pytest.skip(f"needs iproute2: {tool!r} is not on PATH")
+    remove_stale_labs()
 
 
 @pytest.fixture

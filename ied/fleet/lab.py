@@ -28,7 +28,7 @@ from typing import Any, Self
 from ied.link.base import LinkError
 from ied.link.netns import enter_netns
 from ied.link.pcap import PcapError, PcapReader
-from ied.link.raw import DEFAULT_ETHERTYPES, RawLink
+from ied.link.raw import DEFAULT_ETHERTYPES, DEFAULT_RING_BYTES, RawLink
 
 BRIDGE = "br0"
 HOST_IFACE = "eth0"
@@ -43,6 +43,29 @@ _RING = ("-s", "4096", "-B", "16384")
 
 class LabError(Exception):
     """Setting up or tearing down the lab failed; the message names the command and why."""
+
+
+def remove_stale_labs(prefix: str = "ied") -> list[str]:
+    """Delete the namespaces of labs whose process is gone (killed before it could clean up:
+    SIGKILL, or SIGTERM without a handler) and return their names. Lab names carry the pid
+    of their creator, so a live lab is never touched."""
+    pattern = re.compile(rf"{re.escape(prefix)}-(\d+)-[0-9a-f]{{4}}(?:-.+)?")
+    removed = []
+    for line in _run(["ip", "netns", "list"]).splitlines():
+        name = line.split(" ", 1)[0]
+        found = pattern.fullmatch(name)
+        if found is None:
+            continue
+        try:
+            os.kill(int(found.group(1)), 0)
+            continue  # its creator still runs
+        except ProcessLookupError:
+            pass
+        except PermissionError:
+            continue  # alive, owned by someone else
+        _run(["ip", "netns", "del", name])
+        removed.append(name)
+    return removed
 
 
 def _run(argv: Sequence[str]) -> str:
@@ -209,11 +232,15 @@ class Host:
         """Start a process inside this host's namespace; the lab stops it on exit."""
         return self._lab.popen(self.netns, argv, **kw)
 
-    def socket(self, ethertypes: tuple[int, ...] = DEFAULT_ETHERTYPES, **kw: Any) -> RawLink:
+    def socket(
+        self,
+        ethertypes: tuple[int, ...] = DEFAULT_ETHERTYPES,
+        ring_bytes: int = DEFAULT_RING_BYTES,
+    ) -> RawLink:
         """A RawLink on this host's eth0, opened from the calling thread; the lab closes it on
         exit if the caller has not."""
         with enter_netns(self.netns):
-            link = RawLink(self.iface, ethertypes, **kw)
+            link = RawLink(self.iface, ethertypes, ring_bytes=ring_bytes)
         self._lab._links.append(link)
         return link
 
@@ -228,7 +255,7 @@ class Lab:
     def __init__(self, prefix: str = "ied") -> None:
         if not _NAME.fullmatch(prefix):
             raise ValueError(f"invalid lab prefix {prefix!r}")
-        self.token = f"{os.getpid():x}{secrets.token_hex(2)}"
+        self.token = f"{os.getpid()}-{secrets.token_hex(2)}"  # see remove_stale_labs()
         self.bridge_netns = f"{prefix}-{self.token}"
         self.bridge = BRIDGE
         self.hosts: dict[str, Host] = {}

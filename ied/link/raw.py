@@ -1,13 +1,14 @@
 """Raw Ethernet frames on a Linux interface through one AF_PACKET socket.
 
 Why it is built this way:
-- The kernel strips the 802.1Q tag before a packet socket sees a received frame; the tag
-  comes back through PACKET_AUXDATA and is re-inserted, so callers see the wire bytes (VLAN 0,
-  priority-tagged, included).
+- Frames are received through a TPACKET_V2 ring (PACKET_MMAP): a frame already queued costs
+  no syscall, and the ring header carries the 802.1Q tag that the kernel strips before a
+  packet socket sees a frame. The tag is re-inserted, so callers see the wire bytes (VLAN 0,
+  priority-tagged, included). recvmsg() with PACKET_AUXDATA would cost a syscall, a control
+  message and, in CPython, an interface-name ioctl for the address on every frame.
+- V2 rather than V3: V3 hands over whole blocks, which delays single frames.
 - A classic BPF filter keeps every other EtherType in the kernel, and our own outgoing copies
   are dropped there too, so the process wakes only for frames it wants.
-- The socket stays blocking; polls use MSG_DONTWAIT per call. A blocking recv is then one
-  syscall and a poll is one syscall, which keeps the hot path close to a bare socket.
 - It refuses to open in the root network namespace: test and lab frames must never reach the
   machine's real network unless the operator asked for it.
 """
@@ -17,36 +18,69 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import fcntl
+import mmap
+import os
+import platform
 import select
 import socket
 import struct
+import sys
+import threading
 import time
+from collections.abc import Callable
 
 from ied.link.base import Link, LinkError
 from ied.link.netns import is_root_netns
 
 DEFAULT_ETHERTYPES = (0x88B8, 0x88BA)  # GOOSE, Sampled Values
+DEFAULT_RING_BYTES = 1 << 20  # 512 frames of 2 KiB: 100 ms of one 4800/s SV stream
 
 _ETH_P_ALL = 0x0003
 _SOL_PACKET = 263
 _PACKET_ADD_MEMBERSHIP = 1
 _PACKET_MR_ALLMULTI = 2
-_PACKET_AUXDATA = 8
+_PACKET_RX_RING = 5
+_PACKET_VERSION = 10
 _PACKET_IGNORE_OUTGOING = 23
+_TPACKET_V2 = 1
 _SO_ATTACH_FILTER = 26
 _SIOCGIFINDEX = 0x8933
 _SIOCGIFMTU = 0x8921
+_TP_STATUS_USER = 0x01
 _TP_STATUS_VLAN_VALID = 0x10
 _TP_STATUS_VLAN_TPID_VALID = 0x40
 _VLAN_TPIDS = (0x8100, 0x88A8)
 _IFNAMSIZ = 16
 _MAX_ETHERTYPES = 100  # BPF jump offsets are one byte
+_POLL_FAILED = select.POLLERR | select.POLLHUP | select.POLLNVAL
 
-# struct tpacket_auxdata: tp_status, tp_len, tp_snaplen, tp_mac, tp_net, tp_vlan_tci, tp_vlan_tpid
-_AUXDATA = struct.Struct("=I12xHH")
-_ANC_SPACE = socket.CMSG_SPACE(20)
+# struct tpacket2_hdr: tp_status, tp_len, tp_snaplen, tp_mac, (tp_net, tp_sec, tp_nsec),
+# tp_vlan_tci, tp_vlan_tpid, (padding)
+_TPACKET2_HDR = struct.Struct("=IIIH2x8xHH4x")
+_TPACKET_REQ = struct.Struct("=IIII")  # block size, block count, frame size, frame count
+_STATUS_LOW_BYTE = 0 if sys.byteorder == "little" else 3  # holds TP_STATUS_USER
+_KERNEL_OWNS = bytes(4)  # TP_STATUS_KERNEL: hand a ring slot back
+_FRAME_HEADROOM = 128  # ring slot bytes in front of the frame (header, sockaddr_ll, align)
+_MIN_SLOT, _MAX_SLOT, _BLOCK = 2048, 1 << 16, 1 << 16
 _TAG = struct.Struct("!HH")
 _IFREQ_INT = struct.Struct(f"={_IFNAMSIZ}si20x")
+
+# On x86 (TSO) reading the slot status and then its data in program order is enough. Weakly
+# ordered CPUs need an acquire between the two, which Python lacks; a lock release followed
+# by an acquire is ordered (RCsc) on arm64, so that stands in for it there.
+_FENCE_LOCK = threading.Lock()
+
+
+def _lock_fence() -> None:
+    _FENCE_LOCK.acquire()
+    _FENCE_LOCK.release()
+    _FENCE_LOCK.acquire()
+    _FENCE_LOCK.release()
+
+
+_READ_FENCE: Callable[[], None] | None = (
+    None if platform.machine().lower() in {"x86_64", "amd64", "i386", "i686"} else _lock_fence
+)
 
 # Classic BPF opcodes (linux/filter.h)
 _LD_W_ABS = 0x20
@@ -111,7 +145,7 @@ class RawLink(Link):
         iface: str,
         ethertypes: tuple[int, ...] = DEFAULT_ETHERTYPES,
         allow_root_namespace: bool = False,
-        rcvbuf: int | None = None,
+        ring_bytes: int = DEFAULT_RING_BYTES,
     ) -> None:
         name = _check_iface_name(iface)
         if not 0 < len(ethertypes) <= _MAX_ETHERTYPES or any(
@@ -132,17 +166,20 @@ class RawLink(Link):
             raise LinkError("raw sockets need CAP_NET_RAW (run as root)") from None
         except OSError as exc:
             raise LinkError(f"cannot create a raw socket: {exc.strerror}") from None
+        self._sock = sock
         try:
-            self._setup(sock, name, rcvbuf)
+            self._setup(name, ring_bytes)
         except BaseException:
             sock.close()
             raise
-        self._sock = sock
         self._fd = sock.fileno()
         self._poller = select.poll()
         self._poller.register(self._fd, select.POLLIN)
+        self._fence = _READ_FENCE
+        self._slot = 0  # byte offset of the next ring slot to read
 
-    def _setup(self, sock: socket.socket, name: bytes, rcvbuf: int | None) -> None:
+    def _setup(self, name: bytes, ring_bytes: int) -> None:
+        sock = self._sock
         try:
             ifindex = _ifreq_int(sock, _SIOCGIFINDEX, name)
         except OSError as exc:
@@ -152,7 +189,6 @@ class RawLink(Link):
         try:
             mtu = _ifreq_int(sock, _SIOCGIFMTU, name)
             _attach_filter(sock, bpf_program(self.ethertypes))
-            sock.setsockopt(_SOL_PACKET, _PACKET_AUXDATA, 1)
             # Our own transmissions are not for us: do not even queue them (Linux >= 4.20).
             # On older kernels the BPF filter drops them instead.
             with contextlib.suppress(OSError):
@@ -163,15 +199,28 @@ class RawLink(Link):
                 _PACKET_ADD_MEMBERSHIP,
                 struct.pack("=iHH8s", ifindex, _PACKET_MR_ALLMULTI, 0, b""),
             )
-            if rcvbuf is not None:
-                sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUFFORCE, rcvbuf)
+            self._map_ring(mtu, ring_bytes)
             # Only ETH_P_ALL taps see the VLAN tag: the kernel clears it (and marks VID != 0
             # as PACKET_OTHERHOST) before delivering to sockets bound to one EtherType.
             sock.bind((self.iface, _ETH_P_ALL))
         except OSError as exc:
             raise LinkError(f"cannot open raw link on {self.iface!r}: {exc.strerror}") from None
         self.mac: bytes = sock.getsockname()[4]
-        self._bufsize = mtu + 18  # Ethernet header, plus one inner tag the kernel leaves in place
+
+    def _map_ring(self, mtu: int, ring_bytes: int) -> None:
+        """Slots hold a whole frame plus one tag (loopback's 64 KiB MTU is capped: longer
+        frames arrive truncated and are skipped); slots tile the blocks exactly."""
+        slot = _MIN_SLOT
+        while slot < _FRAME_HEADROOM + mtu + 18 and slot < _MAX_SLOT:
+            slot *= 2
+        blocks = max(1, ring_bytes // _BLOCK)
+        per_block = _BLOCK // slot
+        self._sock.setsockopt(_SOL_PACKET, _PACKET_VERSION, _TPACKET_V2)
+        request = _TPACKET_REQ.pack(_BLOCK, blocks, slot, blocks * per_block)
+        self._sock.setsockopt(_SOL_PACKET, _PACKET_RX_RING, request)
+        self._ring = mmap.mmap(self._sock.fileno(), _BLOCK * blocks)
+        self._slot_size = slot
+        self._ring_size = _BLOCK * blocks
 
     def fileno(self) -> int:
         return self._fd
@@ -183,32 +232,52 @@ class RawLink(Link):
             raise LinkError(f"send on {self.iface!r} failed: {exc.strerror}") from None
 
     def recv(self, timeout: float | None = None) -> bytes | None:
-        sock = self._sock
-        wait_flag = 0 if timeout is None else socket.MSG_DONTWAIT
+        ring = self._ring
         deadline: float | None = None
         while True:
+            slot = self._slot
             try:
-                data, anc, flags, _ = sock.recvmsg(self._bufsize, _ANC_SPACE, wait_flag)
-            except BlockingIOError:
-                now = time.monotonic()
-                if deadline is None:
-                    deadline = now + (timeout or 0.0)
-                if now >= deadline or not self._poller.poll((deadline - now) * 1000.0):
-                    return None
+                ready = ring[slot + _STATUS_LOW_BYTE] & _TP_STATUS_USER
+            except ValueError:  # the ring is unmapped
+                raise LinkError(f"recv on closed link {self.iface!r}") from None
+            if ready:
+                if self._fence is not None:
+                    self._fence()
+                status, length, snaplen, mac, tci, tpid = _TPACKET2_HDR.unpack_from(ring, slot)
+                start = slot + mac
+                if status & _TP_STATUS_VLAN_VALID:
+                    if not status & _TP_STATUS_VLAN_TPID_VALID:
+                        tpid = 0x8100
+                    tag = _TAG.pack(tpid, tci)
+                    frame = ring[start : start + 12] + tag + ring[start + 12 : start + snaplen]
+                else:
+                    frame = ring[start : start + snaplen]
+                ring[slot : slot + 4] = _KERNEL_OWNS
+                slot += self._slot_size
+                self._slot = 0 if slot == self._ring_size else slot
+                if snaplen == length:
+                    return frame
+                continue  # longer than a ring slot: not a frame we can use
+            if timeout is None:
+                self._wait(-1.0)
                 continue
-            except OSError as exc:
-                raise LinkError(f"recv on {self.iface!r} failed: {exc.strerror}") from None
-            if flags & socket.MSG_TRUNC:
-                continue  # longer than the interface MTU allows: not a frame we can use
-            # PACKET_AUXDATA is the only control message enabled, so it is anc[0].
-            status, tci, tpid = _AUXDATA.unpack_from(anc[0][2])
-            if status & _TP_STATUS_VLAN_VALID:
-                if not status & _TP_STATUS_VLAN_TPID_VALID:
-                    tpid = 0x8100
-                return data[:12] + _TAG.pack(tpid, tci) + data[12:]
-            return data
+            now = time.monotonic()
+            if deadline is None:
+                deadline = now + timeout
+            if now >= deadline or not self._wait((deadline - now) * 1000.0):
+                return None
+
+    def _wait(self, milliseconds: float) -> bool:
+        """Sleep until the kernel hands over a slot; False on timeout."""
+        events = self._poller.poll(milliseconds)
+        if events and events[0][1] & _POLL_FAILED:
+            code = self._sock.getsockopt(socket.SOL_SOCKET, socket.SO_ERROR)
+            reason = os.strerror(code) if code else "socket closed"
+            raise LinkError(f"recv on {self.iface!r} failed: {reason}")
+        return bool(events)
 
     def close(self) -> None:
+        self._ring.close()
         self._sock.close()
 
     def __repr__(self) -> str:

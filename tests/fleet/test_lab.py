@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from ied.fleet.lab import Lab
+from ied.fleet.lab import Lab, remove_stale_labs
 from ied.link.base import LinkError
 from ied.link.netns import NETNS_DIR
 from ied.link.pcap import read_pcap
@@ -162,3 +162,22 @@ def test_a_forgotten_lab_is_removed_at_interpreter_exit() -> None:
     assert not set(names) & listed_namespaces()
     with pytest.raises(ProcessLookupError):
         os.kill(int(pid), 0)
+
+
+def test_labs_of_killed_processes_are_removed_and_live_ones_kept(lab: Lab) -> None:
+    lab.add_host("a")
+    script = textwrap.dedent("""
+        import os, signal
+        from ied.fleet.lab import Lab
+        lab = Lab()
+        lab.add_host("a")
+        print(" ".join(lab.namespaces), flush=True)
+        os.kill(os.getpid(), signal.SIGKILL)  # no cleanup of any kind runs
+    """)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == -9, done.stderr
+    orphans = set(done.stdout.split())
+    assert len(orphans) == 2 and orphans <= listed_namespaces()
+    assert orphans <= set(remove_stale_labs())
+    assert not orphans & listed_namespaces()
+    assert set(lab.namespaces) <= listed_namespaces()

@@ -3,6 +3,7 @@ from __future__ import annotations
 import selectors
 import socket
 import struct
+import subprocess
 import sys
 import time
 
@@ -231,3 +232,59 @@ def test_any_tag_round_trips(
         frame = ethernet(hosts[0].mac, ethertype, payload, tag)
         a.send(frame)
         assert b.recv(2.0) == frame
+
+
+# --- the receive ring ----------------------------------------------------------------------
+
+
+@pytest.mark.netns
+def test_ring_wraps_around_and_a_burst_beyond_it_loses_only_the_excess(lab: Lab) -> None:
+    a, b = lab.add_host("a"), lab.add_host("b")
+    tx, rx = a.socket(), b.socket(ring_bytes=1 << 16)  # one block: 32 slots of 2 KiB
+    slots = 32
+    for burst in range(3):  # three times round the ring
+        frames = [ethernet(a.mac, GOOSE, bytes([burst, n]) * 30) for n in range(slots)]
+        for frame in frames:
+            tx.send(frame)
+        assert [rx.recv(2.0) for _ in frames] == frames
+    overflow = [ethernet(a.mac, GOOSE, n.to_bytes(2, "big") * 30) for n in range(slots + 10)]
+    for frame in overflow:
+        tx.send(frame)
+    assert rx.recv_many(100, timeout=2.0) == overflow[:slots]
+    after = ethernet(a.mac, GOOSE, b"after the overflow".ljust(50))
+    tx.send(after)
+    assert rx.recv(2.0) == after
+
+
+@pytest.mark.netns
+def test_a_frame_longer_than_a_ring_slot_is_skipped(lab: Lab) -> None:
+    a, b = lab.add_host("a"), lab.add_host("b")
+    tx, small = a.socket(), b.socket()  # 2 KiB slots for the 1500-byte MTU
+    devices = [(lab.bridge_netns, dev) for dev in (a.port, b.port, lab.bridge)]
+    for netns, dev in [*devices, (a.netns, "eth0"), (b.netns, "eth0")]:
+        subprocess.run(["ip", "-n", netns, "link", "set", dev, "mtu", "9000"], check=True)
+    large = b.socket()  # opened after the change: slots sized for 9000
+    jumbo = ethernet(a.mac, GOOSE, b"j" * 4000)
+    normal = ethernet(a.mac, GOOSE, b"n" * 50)
+    tx.send(jumbo)
+    tx.send(normal)
+    assert large.recv(2.0) == jumbo  # it did reach host b
+    assert small.recv(2.0) == normal
+
+
+@pytest.mark.netns
+def test_interface_going_down_is_a_link_error(lab: Lab) -> None:
+    host = lab.add_host("a")
+    link = host.socket()
+    subprocess.run(["ip", "-n", host.netns, "link", "set", "eth0", "down"], check=True)
+    with pytest.raises(LinkError, match="Network is down"):
+        link.recv(2.0)
+
+
+@pytest.mark.netns
+def test_weakly_ordered_cpu_read_fence_path(lab: Lab) -> None:
+    a, b = pair(lab)
+    b._fence = raw._lock_fence  # what non-x86 machines use; exercised here on any CPU
+    frame = ethernet(a.mac, GOOSE, b"fenced".ljust(50), (0x8100, tci(4, 10)))
+    a.send(frame)
+    assert b.recv(2.0) == frame
