@@ -140,7 +140,6 @@ def _decode_asdu(buf: bytes, first: int, stop: int) -> SvAsdu:
     s_start, s_stop = fields[0x87]
     if (s_stop - s_start) % 8:
         raise DecodeError("bad-sample", "sample is not a whole number of value+quality", s_start)
-    opt = fields.get
     return SvAsdu(
         sv_id=_text(buf, fields[0x80], "svID"),
         smp_cnt=_octets_uint(buf, fields[0x82]),
@@ -149,8 +148,8 @@ def _decode_asdu(buf: bytes, first: int, stop: int) -> SvAsdu:
         samples=tuple(_SAMPLE.iter_unpack(buf[s_start:s_stop])),
         dat_set=_text(buf, fields[0x81], "datSet") if 0x81 in fields else None,
         refr_tm=UtcTime.from_bytes(bytes(buf[slice(*fields[0x84])])) if 0x84 in fields else None,
-        smp_rate=_octets_uint(buf, opt(0x86)),
-        smp_mod=_octets_uint(buf, opt(0x88)),
+        smp_rate=_octets_uint(buf, fields[0x86]) if 0x86 in fields else None,
+        smp_mod=_octets_uint(buf, fields[0x88]) if 0x88 in fields else None,
         gm_identity=bytes(buf[slice(*fields[0x89])]) if 0x89 in fields else None,
     )
 
@@ -163,9 +162,9 @@ def _text(buf: bytes, span: tuple[int, int], name: str) -> str:
         raise DecodeError("bad-string", f"{name} is not ASCII", start) from None
 
 
-def _octets_uint(buf: bytes, span: tuple[int, int] | None) -> int | None:
+def _octets_uint(buf: bytes, span: tuple[int, int]) -> int:
     """A fixed-size unsigned field (its size was checked): the octets are the value."""
-    return None if span is None else int.from_bytes(buf[span[0] : span[1]], "big")
+    return int.from_bytes(buf[span[0] : span[1]], "big")
 
 
 def decode_pdu(buf: bytes, pos: int, stop: int) -> tuple[tuple[SvAsdu, ...], bytes | None]:

@@ -25,8 +25,9 @@ from typing import Any
 
 import pytest
 
-from ied.ber import DecodeError
-from ied.data import BitString, Data, UtcTime
+from ied.ber import DecodeError, read_header
+from ied.data import BitString, Data, UtcTime, decode_data_sequence
+from ied.ethernet import parse_header
 from ied.goose.pdu import GooseFrame
 from ied.goose.pdu import decode_l2 as decode_goose
 from ied.link.pcap import PcapWriter, read_pcap
@@ -220,6 +221,21 @@ def compare_value(out: Mismatches, at: str, item: Data, leaf: Pairs) -> None:
         out.check(at, value, first(leaf, name))
 
 
+def compare_all_data(rest: bytes, element: Pairs) -> Mismatches:
+    """allData alone, for a frame rejected for its entry count only (Wireshark decodes it)."""
+    header = parse_header(None, None, rest)
+    _, start, end = read_header(rest, header.apdu_start, header.apdu_stop)
+    while True:
+        tag, field_start, field_end = read_header(rest, start, end)
+        if tag == 0xAB:
+            break
+        start = field_end
+    out = Mismatches()
+    compare_data(out, "allData", decode_data_sequence(rest, field_start, field_end),
+                 first(element, "goose.allData_tree", []))
+    return out
+
+
 def compare_header(out: Mismatches, frame: GooseFrame | SvFrame, layers: Pairs) -> None:
     h = frame.header
     eth, sll, vlan = first(layers, "eth"), first(layers, "sll"), first(layers, "vlan")
@@ -321,6 +337,9 @@ def disagreements(capture: Capture) -> list[str]:
             if expected != exc.reason:
                 problems.append(f"frame {number}: rejected as {exc.reason!r} ({exc}), "
                                 f"expected {expected!r}")
+            elif exc.reason == "entries-mismatch":  # the values themselves must still agree
+                element = first(first(capture.goose[number], "goose"), "goose.goosePdu_element")
+                problems += [f"frame {number}: {m}" for m in compare_all_data(rest, element)]
             continue
         if (name, number) in REJECTED:
             problems.append(f"frame {number}: accepted, expected {REJECTED[(name, number)]!r}")
