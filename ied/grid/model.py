@@ -315,7 +315,8 @@ class GridModel:
         x = self._z[: self._n]
         if new_system.network.node_labels != old.node_labels or \
                 new_system.network.branch_labels != old.branch_labels:
-            x = _carry_state(old, x, new_system.network, switching.fault, self.grid)
+            x = _carry_state(old, x, new_system.network, switching.fault, self.grid,
+                             fault_moved=switching.fault != self._switching.fault)
         self._switching, self._system = switching, new_system
         self.converters.set_enabled(self._control, self._enabled())
         self._load_state(x)
@@ -353,7 +354,8 @@ class FaultBatch:
         for fault, relay, system in zip(faults, relays, systems, strict=True):
             k = 2 * model.relay_names.index(relay)
             rows.append(np.vstack([system.step[:n], system.step[n + k: n + k + 2]]))
-            states.append(_carry_state(old, x, system.network, fault, model.grid))
+            states.append(_carry_state(old, x, system.network, fault, model.grid,
+                                       fault_moved=fault != model.fault))
         self._model = model
         self._n = n
         self._matrices = np.stack(rows)
@@ -377,10 +379,10 @@ class FaultBatch:
 
 
 def _carry_state(old: Network, x: FloatArray, new: Network, fault: Fault | None,
-                 grid: Grid) -> FloatArray:
+                 grid: Grid, fault_moved: bool) -> FloatArray:
     """Map the state onto a new network by label.
 
-    A fault point starts at the voltage interpolated along its line; a split segment
+    A new fault point starts at the voltage interpolated along its line; a split segment
     carries the current of the whole line, a rejoined line that of its first segment;
     a segment that starts to conduct starts from zero.
     """
@@ -388,9 +390,10 @@ def _carry_state(old: Network, x: FloatArray, new: Network, fault: Fault | None,
     amps = dict(zip(old.branch_labels, x[old.n_nodes:], strict=True))
     out = np.zeros(new.n_nodes + len(new.branch_labels))
     for k, label in enumerate(new.node_labels):
-        if label in volts:
+        is_fault_point = label.startswith(FAULT_TERMINAL)
+        if label in volts and not (is_fault_point and fault_moved):
             out[k] = volts[label]
-        elif fault is not None and label.startswith(FAULT_TERMINAL):
+        elif fault is not None and is_fault_point:
             line, pole = grid.line(fault.line), label[len(FAULT_TERMINAL):]
             va = volts[f"{grid.line_terminal(line, line.from_bus)}{pole}"]
             vb = volts[f"{grid.line_terminal(line, line.to_bus)}{pole}"]

@@ -286,12 +286,16 @@ def _validate(grid: Grid) -> None:
     for item in (*grid.sources, *grid.loads, *grid.dcdc_stages):
         if item.bus not in buses:
             raise GridConfigError(f"{item.name}: unknown bus {item.bus}")
-    kinds = {s.kind for s in grid.sources} | {"dcdc"}
+    kinds = {s.kind for s in grid.sources} | ({"dcdc"} if grid.dcdc_stages else set())
     for kind in kinds - set(grid.model.converters):
         raise GridConfigError(f"model.converters: no parameters for converter kind {kind!r}")
     for kind, params in grid.model.converters.items():
         if params.control not in ("voltage", "power"):
             raise GridConfigError(f"model.converters.{kind}.control: {params.control!r}")
+    for stage in grid.dcdc_stages:
+        if stage.low_side_v != grid.bus(stage.bus).nominal_v:
+            raise GridConfigError(f"{stage.name}: low_side_v {stage.low_side_v:g} V is not "
+                                  f"the nominal voltage of {stage.bus}")
     if grid.dcdc_stages and grid.model.converters["dcdc"].control != "voltage":
         raise GridConfigError("model.converters.dcdc.control: a DC/DC stage holds its low "
                               "side voltage; it must be 'voltage'")

@@ -156,6 +156,17 @@ def test_scheduled_fault_starts_at_its_inception(grid: Grid) -> None:
     assert model.fault is not None and model.fault.line == "L12"
 
 
+def test_a_moved_fault_starts_from_its_new_place(grid: Grid) -> None:
+    model = GridModel(grid)
+    model.apply_fault(Fault(FaultKind.POLE_GROUND, "L12", 50.0, 0.0))
+    _run(model, 5e-3)
+    model.apply_fault(Fault(FaultKind.POLE_GROUND, "L613", 50.0, 100.0))
+    point = model.power_balance()  # the fault point sits on L613 between B6 and B13
+    assert point.shunt_losses_w > 1e3  # 100 ohm across about 750 V: several kW at once
+    after = _run(model, 1e-3)[-1]
+    assert np.isfinite(after.relay_currents).all()
+
+
 def test_line_outage_opens_its_breakers_and_removes_its_current(grid: Grid) -> None:
     model = GridModel(grid, line_outages=["L25"])
     sample = model.sample()

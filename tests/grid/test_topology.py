@@ -91,3 +91,10 @@ def test_unreadable_file_is_a_config_error(tmp_path: Path) -> None:
     bad.write_text("buses: [\n")
     with pytest.raises(GridConfigError, match="not valid YAML"):
         load_grid(bad)
+
+
+def test_dcdc_low_side_must_match_its_bus() -> None:
+    data = _config()
+    data["dcdc_stages"]["DC7"]["low_side_v"] = 400
+    with pytest.raises(GridConfigError, match="DC7"):
+        grid_from_mapping(data)
