@@ -146,6 +146,17 @@ class GridModel:
 
     def step(self) -> GridSample:
         """Advance by dt and return the measurements at the new time."""
+        return self._sample(self._advance())
+
+    def advance(self, steps: int) -> GridSample:
+        """Advance by `steps` steps (each one integrated) and return the measurements after
+        the last: one sample period of the publisher in one call."""
+        relay_rows = self._advance()
+        for _ in range(steps - 1):
+            relay_rows = self._advance()
+        return self._sample(relay_rows)
+
+    def _advance(self) -> FloatArray:
         if self._pending is not None and self._step >= self._pending[0]:
             fault = self._pending[1]
             self._pending = None
@@ -156,7 +167,7 @@ class GridModel:
         z[:n] = w[:n]
         _clamp_dc_links(z[: self._n_terminal_nodes], self._system)
         self._step += 1
-        return self._sample(w[n:])
+        return w[n:]
 
     def sample(self) -> GridSample:
         """The measurements at the present time, without stepping."""

@@ -242,6 +242,18 @@ def test_snapshot_restore_replays_the_same_run(grid: Grid) -> None:
     assert np.array_equal(np.array(first), np.array(second))
 
 
+def test_advance_is_steps_in_one_call(grid: Grid) -> None:
+    stepped, advanced = GridModel(grid), GridModel(grid)
+    for model in (stepped, advanced):
+        model.schedule_fault(Fault(FaultKind.POLE_POLE, "L45", 30.0), 1e-3)
+    for _ in range(8):
+        last = [stepped.step() for _ in range(5)][-1]
+        sample = advanced.advance(5)
+        assert sample.time_s == pytest.approx(last.time_s)
+        assert np.array_equal(sample.relay_currents, last.relay_currents)
+        assert np.array_equal(sample.bus_voltages, last.bus_voltages)
+
+
 def test_steps_per_sample_must_divide_evenly(grid: Grid) -> None:
     model = GridModel(grid)
     assert model.steps_per_sample(4800) * 4800 == grid.model.steps_per_second
