@@ -3,10 +3,14 @@
 # official one, CI here builds on a debootstrap image (ied/fleet/containers.py).
 ARG BASE=python:3.12-slim
 FROM ${BASE}
+LABEL org.opencontainers.image.title="ied" \
+      org.opencontainers.image.description="IEC 61850 GOOSE/SV relay IED emulator"
 
 WORKDIR /opt/ied
-ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1 \
-    PIP_DISABLE_PIP_VERSION_CHECK=1 PIP_ROOT_USER_ACTION=ignore
+# No PYTHONUNBUFFERED: unbuffered, print() writes a line and its newline apart, and the
+# container log then splices stdout into stderr lines; ied flushes its own output per line.
+ENV PYTHONDONTWRITEBYTECODE=1 PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    PIP_ROOT_USER_ACTION=ignore
 
 # Dependencies and the build backend first, read from pyproject.toml: this layer is reused
 # until pyproject.toml changes, so editing the code rebuilds in seconds and offline.

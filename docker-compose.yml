@@ -35,7 +35,7 @@ services:
     <<: *ied
     command: >-
       grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace
-      --scenario ${IED_SCENARIO:-configs/scenarios/l12_fault.yaml}
+      --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml}
     depends_on: [r12, r21, r23, r24, r25, r32, r42, r52]
   r12:
     <<: *ied

@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib.util
+import json
 import os
 import secrets
 import selectors
@@ -50,6 +51,7 @@ from ied.runtime.logging import configure, get_logger
 REPO = Path(__file__).resolve().parents[2]
 BASE_IMAGE = "localhost/pybase:bookworm"
 IMAGE = "ied:latest"  # docker-compose.yml's image; podman stores it as localhost/ied:latest
+IMAGE_LABEL = "org.opencontainers.image.title=ied"  # the Dockerfile's
 COMPOSE_FILE = REPO / "docker-compose.yml"
 # Debian packages -> a file each one installs, to tell whether it is there.
 HOST_PACKAGES = {
@@ -183,6 +185,8 @@ def build_image(env: dict[str, str], *, repo: Path = REPO, base: str = BASE_IMAG
     if CA_BUNDLE.exists():
         argv += ["-v", f"{CA_BUNDLE}:{CA_BUNDLE}:ro"]
     _run([*argv, "-f", str(repo / "Dockerfile"), str(repo)], env=env, timeout=BUILD_TIMEOUT)
+    # Earlier builds' layers nothing refers to any more; the current build's cache stays.
+    _run(["podman", "image", "prune", "-f", "--filter", f"label={IMAGE_LABEL}"], env=env)
     return _run(["podman", "image", "inspect", tag, "--format", "{{.Id}}"],
                 env=env).stdout.strip()
 
@@ -221,7 +225,7 @@ class Engine:
         self.socket = workdir / "podman.sock"
         self.lab = Lab(prefix="iedct")
         self.netns = self.lab.bridge_netns
-        self._projects: list[str] = []
+        self._projects: dict[str, tuple[Path, Path]] = {}  # -> compose file, project dir
         self._captures: list[Capture] = []
         self._service: subprocess.Popen[bytes] | None = None
         self.env = {**env, "DOCKER_HOST": f"unix://{self.socket}", "COMPOSE_ANSI": "never"}
@@ -276,8 +280,7 @@ class Engine:
     def compose_command(self, project: str, *args: str, file: Path = COMPOSE_FILE,
                         project_dir: Path = REPO) -> list[str]:
         """The argv of one compose command on one project, which close() takes down."""
-        if project not in self._projects:
-            self._projects.append(project)
+        self._projects[project] = (file, project_dir)
         return [*self.compose_argv, "-f", str(file), "--project-directory", str(project_dir),
                 "-p", project, *args]
 
@@ -322,6 +325,17 @@ class Engine:
             _stop_process(proc)
         raise ContainerError(f"{service} never logged {needle!r}; last: {seen[-3:]}")
 
+    def exit_codes(self, project: str, *, file: Path = COMPOSE_FILE,
+                   project_dir: Path = REPO) -> dict[str, int | None]:
+        """Service -> exit code of its container (None while it runs). `compose wait` blocks
+        until containers stop, but its own exit code is only the last one's."""
+        out = self.compose(project, "ps", "--all", "--format", "json", file=file,
+                           project_dir=project_dir).stdout
+        rows = [json.loads(line) for line in out.splitlines() if line.strip()]
+        flat = [row for item in rows for row in (item if isinstance(item, list) else [item])]
+        return {row["Service"]: row["ExitCode"] if row["State"] == "exited" else None
+                for row in flat}
+
     def networks(self, project: str) -> dict[str, str]:
         """The project's networks, name -> bridge interface (in the engine's namespace)."""
         names = self.podman("network", "ls", "--filter", f"label={_PROJECT_LABEL}={project}",
@@ -351,26 +365,24 @@ class Engine:
         return cap
 
     def down(self, project: str) -> None:
-        """Remove the project's containers and networks; falls back to podman itself when
-        compose cannot (a broken compose file, say)."""
+        """Remove the project's containers and networks: `compose down` with the file it was
+        run with, then podman itself for whatever that left (a broken file, say)."""
+        file, project_dir = self._projects.get(project, (COMPOSE_FILE, REPO))
         networks = list(self.networks(project))
-        done = self.compose(project, "down", "--volumes", "--remove-orphans", "--timeout", "5",
-                            check=False)
-        if done.returncode != 0:
-            label = f"label={_PROJECT_LABEL}={project}"
-            ids = self.podman("ps", "-aq", "--filter", label, check=False).stdout.split()
-            if ids:
-                self.podman("rm", "-f", "-t", "5", *ids, check=False)
-            for name in self.podman("network", "ls", "-q", "--filter", label,
-                                    check=False).stdout.split():
-                self.podman("network", "rm", "-f", name, check=False)
+        self.compose(project, "down", "--volumes", "--remove-orphans", "--timeout", "5",
+                     file=file, project_dir=project_dir, check=False)
+        label = f"label={_PROJECT_LABEL}={project}"
+        ids = self.podman("ps", "-aq", "--filter", label, check=False).stdout.split()
+        if ids:
+            self.podman("rm", "-f", "-t", "5", *ids, check=False)
+        for name in self.networks(project):
+            self.podman("network", "rm", "-f", name, check=False)
         left = self.networks(project)
         for name in set(networks) - set(left):  # the address plugin's state outlives them
             shutil.rmtree(CNI_LEASES / name, ignore_errors=True)
+        self._projects.pop(project, None)
         if left:
             raise ContainerError(f"{project}: networks left after down: {sorted(left)}")
-        with contextlib.suppress(ValueError):
-            self._projects.remove(project)
 
     def close(self) -> None:
         """Projects down, captures and service stopped, namespace deleted; safe to repeat."""
@@ -438,8 +450,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     compose_args = [a for a in args.compose_args if a != "--"] or ["up"]
     configure()
+    problem = None
     if os.geteuid() != 0:
-        print("containers: needs root (network namespaces, podman)", file=sys.stderr)
+        problem = "needs root (network namespaces, podman)"
+    elif {"-d", "--detach"} & set(compose_args):
+        problem = "no --detach: everything is taken down as soon as compose returns"
+    if problem:
+        print(f"containers: {problem}", file=sys.stderr)
         return 2
     try:
         with engine() as eng:

@@ -101,7 +101,7 @@ def probe_compose(path: Path) -> None:
         "sub": {**template, "command": ["subscribe", *iface, "--json", "--count", str(HEARD),
                                         "--gocbref", GOCBREF]},
         "pub": {**template, "command": ["publish", *iface, "--gocbref", GOCBREF,
-                                        "--count", str(CHANGES), "--change-every", "300",
+                                        "--count", str(CHANGES), "--change-every", "200",
                                         "--min-time", "10", "--max-time", "80",
                                         "--values", "bool:false,int:0", "--vary", "--json"]},
     }
@@ -124,14 +124,13 @@ def test_goose_crosses_the_compose_network(engine: Engine, tmp_path: Path) -> No
     engine.compose(project, "start", "sub", **kw)
     engine.wait_for_log(project, "sub", '"listening"', **kw)
     engine.compose(project, "start", "pub", **kw)
-    waited = engine.compose(project, "wait", "sub", "pub", check=False, **kw)
-    assert waited.returncode == 0, waited.stdout + waited.stderr
-    heard, said = (
-        json_lines(engine.compose(project, "logs", "--no-color", "--no-log-prefix", name,
-                                  **kw).stdout)
-        for name in ("sub", "pub")
-    )
+    engine.compose(project, "wait", "sub", "pub", check=False, **kw)
+    codes = engine.exit_codes(project, **kw)
+    logs = {name: engine.compose(project, "logs", "--no-color", "--no-log-prefix", name,
+                                 **kw).stdout for name in ("sub", "pub")}
     engine.down(project)
+    assert codes == {"sub": 0, "pub": 0}, logs
+    heard, said = json_lines(logs["sub"]), json_lines(logs["pub"])
     assert not engine.networks(project), "compose down left the network behind"
     stats = capture.stop()
     assert stats.captured == stats.received
@@ -160,21 +159,32 @@ def test_goose_crosses_the_compose_network(engine: Engine, tmp_path: Path) -> No
     assert [m["reason"] for m in accepted][:1] == ["first"]
 
 
-def test_engine_leaves_nothing_behind(tmp_path: Path) -> None:
-    if os.geteuid() != 0:
-        pytest.skip("needs root: podman and a network namespace")
-    try:
-        containers.compose_binary()
-        containers.ensure_host_packages()
-    except Unavailable as exc:
-        pytest.skip(f"containers unavailable here: {exc}")
-    env = containers.engine_env(tmp_path)
-    with Engine(tmp_path, env) as eng:
-        netns, service_socket = eng.netns, eng.socket
+def test_engine_close_takes_everything_down(engine: Engine, tmp_path: Path) -> None:
+    """A project left running, from a file of its own with a network of its own name: close()
+    removes its containers and network, stops the service and deletes the namespace."""
+    file = tmp_path / "idle.yml"
+    idle = {"image": containers.IMAGE, "init": True, "networks": ["other"],
+            "command": ["subscribe", "--iface", "eth0", "--allow-root-namespace", "--json"]}
+    file.write_text(yaml.safe_dump({"services": {"idle": idle},
+                                    "networks": {"other": {"internal": True}}}))
+    project = containers.project_name("iedidle")
+    kw: dict[str, Any] = {"file": file, "project_dir": tmp_path}
+    workdir = tmp_path / "engine"
+    workdir.mkdir()
+    with Engine(workdir, containers.engine_env(workdir)) as eng:
+        eng.compose(project, "up", "--detach", **kw)
+        eng.wait_for_log(project, "idle", '"listening"', **kw)
+        assert eng.exit_codes(project, **kw) == {"idle": None}  # still running
+        (network,) = eng.networks(project)
         assert eng._service is not None
         service = Path(f"/proc/{eng._service.pid}")
-        assert (NETNS_DIR / netns).exists() and service_socket.is_socket() and service.exists()
-        version = eng.compose(containers.project_name(), "version").stdout
-        assert "Docker Compose version v2" in version
-    assert not (NETNS_DIR / netns).exists() and not service.exists()
-    assert not service_socket.exists() or not containers._ping(service_socket)
+        netns = NETNS_DIR / eng.netns
+        assert netns.exists() and service.exists() and eng.socket.is_socket()
+    label = f"label=com.docker.compose.project={project}"
+    left = subprocess.run(["podman", "ps", "-aq", "--filter", label], capture_output=True,
+                          text=True, check=True, env=engine.env).stdout
+    nets = subprocess.run(["podman", "network", "ls", "-q"], capture_output=True, text=True,
+                          check=True, env=engine.env).stdout.split()
+    assert not left and network not in nets
+    assert not netns.exists() and not service.exists()
+    assert not (containers.CNI_LEASES / network).exists()
