@@ -24,7 +24,7 @@ The state arrays may carry a leading batch dimension: several what-if runs step 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -110,6 +110,12 @@ class ControlState:
     any_blocked: bool = False
     ramping: bool = False
     countdown: int = 0           # steps to the next restart check
+
+    def repeat(self, batch: int) -> ControlState:
+        """`batch` copies side by side, along a new leading axis."""
+        return replace(self, **{f.name: np.repeat(getattr(self, f.name)[None], batch, axis=0)
+                                for f in fields(self)
+                                if isinstance(getattr(self, f.name), np.ndarray)})
 
     def copy(self) -> ControlState:
         return ControlState(self.integral.copy(), self.current.copy(), self.enabled.copy(),

@@ -112,6 +112,7 @@ class GridModel:
         self.relay_names = tuple(r.name for r in grid.relays)
         self.bus_names = tuple(b.name for b in grid.buses)
         self.source_names = tuple(s.name for s in grid.sources)
+        source_outages = tuple(source_outages)
         breakers = set(open_breakers)
         for line in line_outages:
             breakers |= set(self.line_breakers(line))
@@ -359,7 +360,11 @@ class FaultBatch:
         old = model._system.network
         x = model._z[: model._n]
         systems = [model._discrete(replace(model._switching, fault=f)) for f in faults]
-        n = len(systems[0].network.node_labels) + len(systems[0].network.branch_labels)
+        sizes = {s.network.n_nodes + len(s.network.branch_labels) for s in systems}
+        if len(sizes) != 1:
+            raise GridModelError("what-if faults must all lie on lines that conduct at "
+                                 "both ends")
+        n = sizes.pop()
         rows = []
         states = []
         for fault, relay, system in zip(faults, relays, systems, strict=True):
@@ -370,12 +375,7 @@ class FaultBatch:
         self._model = model
         self._n = n
         self._matrices = np.stack(rows)
-        control = model._control
-        batch = len(faults)
-        self._control = replace(control, **{
-            name: np.repeat(getattr(control, name)[None], batch, axis=0)
-            for name in ("integral", "current", "enabled", "blocked", "healthy_s", "running",
-                         "voltage_running", "uv_armed", "i_limit", "neg_i_limit", "ramp_s")})
+        self._control = model._control.repeat(len(faults))
         self._z = np.hstack([np.stack(states), self._control.current])
         self._system = systems[0]  # the DC-link limits are the same for every member
 

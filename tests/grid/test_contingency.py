@@ -16,7 +16,7 @@ from ied.grid.contingency import (
     zone_end_fault,
 )
 from ied.grid.faults import FaultKind
-from ied.grid.model import GridModel
+from ied.grid.model import GridModel, GridModelError
 from ied.grid.topology import Grid
 
 PAPER_TABLES = Path(__file__).resolve().parents[2] / "configs" / "paper_tables.yaml"
@@ -42,6 +42,13 @@ def test_batched_what_if_matches_a_single_run(grid: Grid) -> None:
         k = model.relay_names.index(relay)
         single = max(model.step().relay_currents[k].max() for _ in range(round(0.01 / model.dt)))
         assert peak == pytest.approx(single, rel=1e-9)
+
+
+def test_what_if_faults_must_share_a_network_size(grid: Grid) -> None:
+    model = GridModel(grid, line_outages=["L23"])
+    faults = [zone_end_fault(grid, "R12"), zone_end_fault(grid, "R23")]
+    with pytest.raises(GridModelError, match="conduct"):
+        model.what_if(faults, ["R12", "R23"])
 
 
 @pytest.fixture(scope="module")
