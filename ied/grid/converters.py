@@ -118,12 +118,8 @@ class ControlState:
                                 if isinstance(getattr(self, f.name), np.ndarray)})
 
     def copy(self) -> ControlState:
-        return ControlState(self.integral.copy(), self.current.copy(), self.enabled.copy(),
-                            self.blocked.copy(), self.healthy_s.copy(), self.running.copy(),
-                            self.voltage_running.copy(), self.uv_armed.copy(),
-                            self.i_limit.copy(), self.neg_i_limit.copy(),
-                            self.ramp_s.copy(), self.any_blocked,
-                            self.ramping, self.countdown)
+        return replace(self, **{f.name: getattr(self, f.name).copy() for f in fields(self)
+                                if isinstance(getattr(self, f.name), np.ndarray)})
 
 
 class Converters:
