@@ -8,6 +8,9 @@ the two pole currents) from inception until the breakers would have interrupted 
 (t_TR + t_CBop + t_Arc of eq. (1), 24 ms): "the minimum fault current is the fault current
 peak value". Rows are line outages (plus "none"), columns source outages (plus "none"),
 so each cell is a single or a double contingency; the relay's own line out is N/D.
+Beside each value the table keeps the relay's load current in that condition before the
+fault (the floor of the pickup rule, "twice the nominal line load"): a cell whose fault
+current is not well above it is a condition in which the relay has no infeed.
 """
 
 from __future__ import annotations
@@ -24,8 +27,8 @@ from ied.grid.model import GridModel
 from ied.grid.topology import Grid
 
 NONE = "none"
-MapFn = Callable[[Callable[["_Condition"], list[float]], Iterable["_Condition"]],
-                 Iterator[list[float]]]
+_Result = tuple[list[float], list[float]]
+MapFn = Callable[[Callable[["_Condition"], _Result], Iterable["_Condition"]], Iterator[_Result]]
 BREAKING_TIME_KEYS = ("t_trip_relay", "t_cb_operation", "t_arc_extinction")
 
 
@@ -35,6 +38,7 @@ class FaultCurrentTable:
     rows: tuple[str, ...]      # line out: "none", then every line
     columns: tuple[str, ...]   # source out: "none", then every source
     values: NDArray[np.float64]  # (rows, columns) peak amperes; NaN = N/D
+    load_a: NDArray[np.float64]  # (rows, columns) prefault |forward current|; NaN = N/D
 
     def value(self, row: str, column: str) -> float | None:
         v = float(self.values[self.rows.index(row), self.columns.index(column)])
@@ -88,9 +92,10 @@ def fault_current_tables(grid: Grid, relays: Iterable[str] | None = None, *,
     window = breaking_time_s(grid) if window_s is None else window_s
     tasks = [_Condition(grid, line_out, source_out, names, kind, resistance_ohm, window)
              for line_out in row_names for source_out in col_names]
-    peaks = np.array(list(map_fn(_condition_peaks, tasks))).reshape(
-        len(row_names), len(col_names), len(names))
-    return {name: FaultCurrentTable(name, row_names, col_names, peaks[:, :, k])
+    found = np.array(list(map_fn(_condition_peaks, tasks))).reshape(
+        len(row_names), len(col_names), 2, len(names))
+    return {name: FaultCurrentTable(name, row_names, col_names, found[:, :, 0, k],
+                                    found[:, :, 1, k])
             for k, name in enumerate(names)}
 
 
@@ -105,18 +110,22 @@ class _Condition:
     window_s: float
 
 
-def _condition_peaks(task: _Condition) -> list[float]:
-    """Peak forward current of each relay for its zone-end fault under one condition."""
+def _condition_peaks(task: _Condition) -> tuple[list[float], list[float]]:
+    """Per relay, under one condition: the peak forward current for its zone-end fault,
+    and its load current before the fault."""
     grid = task.grid
     model = GridModel(grid, line_outages=() if task.line_out == NONE else (task.line_out,),
                       source_outages=() if task.source_out == NONE else (task.source_out,))
     live = [name for name in task.relays if grid.relay(name).line != task.line_out]
     peaks = dict.fromkeys(task.relays, float("nan"))
+    loads = dict.fromkeys(task.relays, float("nan"))
     if live:
+        prefault = np.abs(model.sample().relay_currents).max(axis=1)
+        loads.update((name, float(prefault[model.relay_names.index(name)])) for name in live)
         faults = [zone_end_fault(grid, name, task.kind, task.resistance_ohm) for name in live]
         found = peak_forward_currents(model, faults, live, task.window_s)
         peaks.update(zip(live, found.tolist(), strict=True))
-    return [peaks[name] for name in task.relays]
+    return [peaks[n] for n in task.relays], [loads[n] for n in task.relays]
 
 
 def paper_table(tables: Mapping[str, Any], relay: str = "R12") -> FaultCurrentTable:
@@ -125,7 +134,8 @@ def paper_table(tables: Mapping[str, Any], relay: str = "R12") -> FaultCurrentTa
     rows = tuple(spec["rows"])
     values = np.array([[np.nan if v is None else float(v) for v in spec["rows"][r]]
                        for r in rows])
-    return FaultCurrentTable(relay, rows, tuple(spec["columns"]), values)
+    return FaultCurrentTable(relay, rows, tuple(spec["columns"]), values,
+                             np.full(values.shape, np.nan))  # the paper gives no loads
 
 
 def format_comparison(model: FaultCurrentTable, paper: FaultCurrentTable) -> str:

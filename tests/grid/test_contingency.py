@@ -76,6 +76,16 @@ def test_fault_currents_exceed_the_load_currents(grid: Grid,
     assert r12_table["R12"].value(NONE, NONE) > 5 * load
 
 
+def test_table_keeps_the_prefault_load_current(grid: Grid,
+                                               r12_table) -> None:  # type: ignore[no-untyped-def]
+    table = r12_table["R21"]
+    model = GridModel(grid, line_outages=["L25"], source_outages=["S2"])
+    expected = np.abs(model.sample().relay_currents[model.relay_names.index("R21")]).max()
+    assert table.load_a[table.rows.index("L25"), table.columns.index("S2")] == \
+        pytest.approx(expected)
+    assert np.isnan(table.load_a[table.rows.index("L12")]).all()
+
+
 def test_losing_the_slack_behind_r12_lowers_its_fault_current(
         r12_table) -> None:  # type: ignore[no-untyped-def]
     table = r12_table["R12"]
