@@ -9,8 +9,8 @@ The recipe (docs/containers.md, DESIGN section 4), step by step:
 3. A base image from debootstrap, `localhost/pybase:bookworm`, since no image registry is
    reachable; built once and reused while it exists.
 4. The project image from the Dockerfile with `BASE` set to it, built with host networking
-   (pip needs the package index; the build runs no project code on the network) and the
-   host's CA bundle mounted. Layer caching makes an unchanged tree a no-op.
+   (only pip talks to the network there: the package index) and the host's CA bundle
+   mounted. Layer caching makes an unchanged tree a no-op.
 5. `podman system service` on a private socket, started inside a lab network namespace
    (`nsenter --net`, so cgroups and mounts stay the host's): every bridge, veth and
    firewall rule podman makes for the containers lives there, none in the root namespace.
@@ -20,7 +20,7 @@ The recipe (docs/containers.md, DESIGN section 4), step by step:
    first frame; podman's network plugin takes the existing bridge over.
 8. Teardown: `compose down` per project, the service stopped, the namespace deleted.
 
-    python3 -m ied.fleet.containers up --capture out/neighbourhood.pcap
+    python3 -m ied.fleet.containers --capture out/neighbourhood.pcap up
 """
 
 from __future__ import annotations
@@ -33,7 +33,6 @@ import os
 import secrets
 import selectors
 import shutil
-import signal
 import socket
 import subprocess
 import sys
@@ -166,14 +165,9 @@ def ensure_base_image(env: dict[str, str], name: str = BASE_IMAGE) -> bool:
                     entry.unlink()
                 elif entry.is_dir() and entry.name != "partial":
                     shutil.rmtree(entry)
-        tar = subprocess.Popen(["tar", "-C", str(root), "-c", "."], stdout=subprocess.PIPE)
-        try:
-            _run(["podman", "import", "-", name], env=env, stdin=tar.stdout,
-                 timeout=BUILD_TIMEOUT)
-        finally:
-            assert tar.stdout is not None
-            tar.stdout.close()
-            tar.wait()
+        rootfs = Path(tmp) / "rootfs.tar"
+        _run(["tar", "-C", str(root), "-cf", str(rootfs), "."], timeout=BUILD_TIMEOUT)
+        _run(["podman", "import", str(rootfs), name], env=env, timeout=BUILD_TIMEOUT)
     return True
 
 
@@ -448,7 +442,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("compose_args", nargs=argparse.REMAINDER,
                         help="compose command and options (default: up)")
     args = parser.parse_args(argv)
-    compose_args = [a for a in args.compose_args if a != "--"] or ["up"]
+    compose_args = args.compose_args[1:] if args.compose_args[:1] == ["--"] else \
+        args.compose_args
+    compose_args = compose_args or ["up"]
     configure()
     problem = None
     if os.geteuid() != 0:
@@ -463,14 +459,17 @@ def main(argv: Sequence[str] | None = None) -> int:
             if args.capture:
                 eng.compose(args.project, "create")
                 args.capture.parent.mkdir(parents=True, exist_ok=True)
-                eng.capture(args.project, args.capture)
+                eng.capture(args.project, args.capture.resolve())
             proc = subprocess.Popen(eng.compose_command(args.project, *compose_args),
                                     env=eng.env)
             try:
                 return proc.wait()
-            except KeyboardInterrupt:
-                proc.send_signal(signal.SIGINT)
-                return proc.wait()
+            except KeyboardInterrupt:  # compose had the terminal's SIGINT too: it is stopping
+                try:
+                    return proc.wait(COMPOSE_TIMEOUT)
+                except subprocess.TimeoutExpired:
+                    proc.terminate()
+                    return proc.wait()
     except ContainerError as exc:
         print(f"containers: {exc}", file=sys.stderr)
         return 2 if isinstance(exc, Unavailable) else 1

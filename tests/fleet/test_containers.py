@@ -57,6 +57,14 @@ def test_compose_file_matches_the_compose_specification() -> None:
     assert done.returncode == 0, done.stdout + done.stderr
 
 
+@pytest.mark.parametrize("args", [["up", "--detach"], ["--", "up", "-d"]])
+def test_runner_refuses_detached_runs(args: list[str]) -> None:
+    done = subprocess.run([sys.executable, "-m", "ied.fleet.containers", *args],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 2
+    assert done.stderr.startswith("containers: ") and len(done.stderr.splitlines()) == 1
+
+
 def test_compose_file_is_the_neighbourhood_from_one_scd(compose_bin: Path) -> None:
     config = compose_config(compose_bin)
     services = config["services"]
@@ -78,7 +86,7 @@ def test_compose_file_is_the_neighbourhood_from_one_scd(compose_bin: Path) -> No
     assert config["networks"]["substation"]["internal"] is True
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def engine() -> Iterator[Engine]:
     if os.geteuid() != 0:
         pytest.skip("needs root: podman and a network namespace")
@@ -110,6 +118,12 @@ def probe_compose(path: Path) -> None:
     path.write_text(yaml.safe_dump({"services": services, "networks": source["networks"]}))
 
 
+def link_names(netns: str | None = None) -> set[str]:
+    argv = ["ip", *(["-n", netns] if netns else []), "-j", "link", "show"]
+    shown = subprocess.run(argv, capture_output=True, text=True, check=True).stdout
+    return {link["ifname"] for link in json.loads(shown)}
+
+
 def json_lines(text: str) -> list[dict[str, Any]]:
     return [json.loads(line) for line in text.splitlines() if line.startswith("{")]
 
@@ -124,6 +138,9 @@ def test_goose_crosses_the_compose_network(engine: Engine, tmp_path: Path) -> No
     engine.compose(project, "start", "sub", **kw)
     engine.wait_for_log(project, "sub", '"listening"', **kw)
     engine.compose(project, "start", "pub", **kw)
+    # podman's bridge and the containers' veths are in the engine's namespace, not the root
+    assert capture.iface in link_names(engine.netns)
+    assert not {n for n in link_names() if n.startswith(("cni-", "veth"))}
     engine.compose(project, "wait", "sub", "pub", check=False, **kw)
     codes = engine.exit_codes(project, **kw)
     logs = {name: engine.compose(project, "logs", "--no-color", "--no-log-prefix", name,
