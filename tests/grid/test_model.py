@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from ied.grid.faults import Fault, FaultKind
 from ied.grid.model import GridModel, GridModelError, GridSample
-from ied.grid.topology import Grid
+from ied.grid.topology import Grid, load_grid
 
 
 def _run(model: GridModel, seconds: float) -> list[GridSample]:
@@ -275,3 +277,23 @@ def test_unknown_names_are_refused(grid: Grid, call) -> None:  # type: ignore[no
 def test_outage_of_an_unknown_line_is_refused(grid: Grid) -> None:
     with pytest.raises(GridModelError, match="L99"):
         GridModel(grid, line_outages=["L99"])
+
+
+LINES = [line.name for line in load_grid().lines]
+
+
+@settings(max_examples=25, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(line=st.sampled_from(LINES), kind=st.sampled_from(list(FaultKind)),
+       pole=st.sampled_from(["+", "-"]), position=st.floats(0.0, 100.0),
+       resistance=st.floats(0.0, 50.0))
+def test_any_fault_keeps_the_dc_links_within_their_limits(
+        grid: Grid, line: str, kind: FaultKind, pole: str, position: float,
+        resistance: float) -> None:
+    model = GridModel(grid)
+    model.apply_fault(Fault(kind, line, position, resistance, pole))
+    half = np.array([[b.nominal_v / 2] for b in grid.buses])
+    for s in _run(model, 3e-3):
+        assert np.isfinite(s.relay_currents).all()
+        assert (s.bus_voltages[:, 0] >= 0).all() and (s.bus_voltages[:, 1] <= 0).all()
+        assert (np.abs(s.bus_voltages) <= grid.model.surge_clamp_pu * half + 1e-9).all()
