@@ -45,6 +45,17 @@ class LabError(Exception):
     """Setting up or tearing down the lab failed; the message names the command and why."""
 
 
+def _run(argv: Sequence[str]) -> str:
+    try:
+        done = subprocess.run(argv, capture_output=True, text=True, check=False)
+    except OSError as exc:
+        raise LabError(f"{argv[0]}: {exc.strerror}") from None
+    if done.returncode != 0:
+        reason = done.stderr.strip().splitlines()
+        raise LabError(f"{' '.join(argv)}: {reason[0] if reason else f'exit {done.returncode}'}")
+    return done.stdout
+
+
 def remove_stale_labs(prefix: str = "ied") -> list[str]:
     """Delete the namespaces of labs whose process is gone (killed before it could clean up:
     SIGKILL, or SIGTERM without a handler) and return their names. Lab names carry the pid
@@ -66,17 +77,6 @@ def remove_stale_labs(prefix: str = "ied") -> list[str]:
         _run(["ip", "netns", "del", name])
         removed.append(name)
     return removed
-
-
-def _run(argv: Sequence[str]) -> str:
-    try:
-        done = subprocess.run(argv, capture_output=True, text=True, check=False)
-    except OSError as exc:
-        raise LabError(f"{argv[0]}: {exc.strerror}") from None
-    if done.returncode != 0:
-        reason = done.stderr.strip().splitlines()
-        raise LabError(f"{' '.join(argv)}: {reason[0] if reason else f'exit {done.returncode}'}")
-    return done.stdout
 
 
 def _wait_until(ready: Callable[[], bool], what: str, timeout: float = READY_TIMEOUT) -> None:
