@@ -4,7 +4,7 @@
 # own eth0, plugged into one internal bridge, as the IEDs of a substation LAN would.
 #
 #   docker compose up                          # then Ctrl-C, or `docker compose down`
-#   IED_SCENARIO=configs/scenarios/other.yaml docker compose up
+#   IED_SCENARIO=configs/scenarios/l23-r23-silent.yaml docker compose up
 #
 # Without a Docker engine, ied/fleet/containers.py runs this same file with podman
 # (docs/containers.md). --allow-root-namespace: inside a container the container's own
@@ -33,9 +33,10 @@ x-ied: &ied
 services:
   grid:
     <<: *ied
+    # 1000 SV samples/s per merging unit, as `ied fleet` runs: what Python holds on 2 cores.
     command: >-
       grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace
-      --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml}
+      --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml} --rate ${IED_RATE:-1000}
     depends_on: [r12, r21, r23, r24, r25, r32, r42, r52]
   r12:
     <<: *ied

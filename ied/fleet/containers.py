@@ -26,6 +26,7 @@ The recipe (docs/containers.md, DESIGN section 4), step by step:
 from __future__ import annotations
 
 import argparse
+import atexit
 import contextlib
 import importlib.util
 import json
@@ -223,6 +224,7 @@ class Engine:
         self._captures: list[Capture] = []
         self._service: subprocess.Popen[bytes] | None = None
         self.env = {**env, "DOCKER_HOST": f"unix://{self.socket}", "COMPOSE_ANSI": "never"}
+        atexit.register(self.close)
         try:
             self.compose_argv = self._compose_argv()
             self._start_service()
@@ -380,6 +382,7 @@ class Engine:
 
     def close(self) -> None:
         """Projects down, captures and service stopped, namespace deleted; safe to repeat."""
+        atexit.unregister(self.close)
         problems: list[str] = []
         if self._service is not None and self._service.poll() is None:
             for project in list(self._projects):

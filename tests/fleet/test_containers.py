@@ -22,7 +22,10 @@ import yaml
 
 from ied.fleet import containers
 from ied.fleet.containers import COMPOSE_FILE, REPO, Engine, Unavailable
+from ied.fleet.report import wire_view
+from ied.gridied.wiring import grid_wiring
 from ied.link.netns import NETNS_DIR
+from ied.scl.loader import load
 
 pytestmark = pytest.mark.netns
 
@@ -205,3 +208,41 @@ def test_engine_close_takes_everything_down(engine: Engine, tmp_path: Path) -> N
     assert not left and network not in nets
     assert not netns.exists() and not service.exists()
     assert not (containers.CNI_LEASES / network).exists()
+
+
+def test_neighbourhood_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> None:
+    """docker-compose.yml itself on its default scenario (pole-pole fault on L12): R12 and
+    R21 trip, no other relay does, the grid opens exactly their breakers, and their trip
+    GOOSE is on the bridge. The relays start first and the grid once every relay says it
+    runs, as `ied fleet` does (healthchecks, which would order this in compose, need systemd
+    under podman)."""
+    if not (REPO / "configs" / "settings.yaml").exists():
+        pytest.skip("the relays need configs/settings.yaml (`ied settings derive`)")
+    project = containers.project_name("iednb")
+    relays = [name.lower() for name in NEIGHBOURHOOD]
+    engine.compose(project, "create")
+    capture = engine.capture(project, tmp_path / "neighbourhood.pcap")
+    engine.compose(project, "start", *relays)
+    for relay in relays:
+        engine.wait_for_log(project, relay, '"relay running"')
+    engine.compose(project, "start", "grid")
+    engine.compose(project, "wait", "grid", check=False)
+    codes = engine.exit_codes(project)
+    text = {svc: engine.compose(project, "logs", "--no-color", "--no-log-prefix", svc).stdout
+            for svc in ("grid", *relays)}
+    engine.down(project)
+    capture.stop()
+
+    assert codes["grid"] == 0, text["grid"][-2000:]
+    assert all(codes[r] is None for r in relays), codes  # ran until taken down
+    logs = {svc: json_lines(out) for svc, out in text.items()}
+    tripped = {r.upper() for r in relays if any(x.get("decision") == "Trip" for x in logs[r])}
+    assert tripped == {"R12", "R21"}
+    stopped = [x for x in logs["grid"] if x.get("event") == "grid stopped"]
+    assert [sorted(x["breakers_open"]) for x in stopped] == [["R12", "R21"]]
+    decoded = subprocess.run([sys.executable, "-m", "ied", "decode", "--strict",
+                              str(capture.path)], capture_output=True, text=True, check=False)
+    assert decoded.returncode == 0, decoded.stderr
+    wiring = grid_wiring(load(REPO / "scl" / "microgrid.scd"), "GRID")
+    view = wire_view(capture.path, wiring, NEIGHBOURHOOD)
+    assert set(view.first_trip_frame) == {"R12", "R21"}
