@@ -699,20 +699,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R12PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">534.6306119152955</Val>
+									<Val sGroup="2">477.1306119152955</Val>
+									<Val sGroup="3">452.01674913967054</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -793,20 +806,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R21PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B1" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">452.01674913967054</Val>
+									<Val sGroup="2">452.01674913967054</Val>
+									<Val sGroup="3">452.01674913967054</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -883,20 +909,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R15PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">542.0353924457291</Val>
+									<Val sGroup="2">485.7758230803534</Val>
+									<Val sGroup="3">485.7758230803534</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -977,20 +1016,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R51PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B1" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">485.7758230803534</Val>
+									<Val sGroup="2">485.7758230803534</Val>
+									<Val sGroup="3">485.7758230803534</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1067,20 +1119,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R23PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B3" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">366.15070136019904</Val>
+									<Val sGroup="2">326.15070136019904</Val>
+									<Val sGroup="3">324.66787752148826</Val>
+									<Val sGroup="4">324.66787752148826</Val>
+									<Val sGroup="5">324.66787752148826</Val>
+									<Val sGroup="6">324.66787752148826</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1157,20 +1231,30 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R32PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="2" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">324.66787752148826</Val>
+									<Val sGroup="2">320.3752802071161</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1251,20 +1335,36 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R24PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="4" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">385.03396558088906</Val>
+									<Val sGroup="2">385.03396558088906</Val>
+									<Val sGroup="3">385.03396558088906</Val>
+									<Val sGroup="4">385.03396558088906</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1347,20 +1447,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R42PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">385.03396558088906</Val>
+									<Val sGroup="2">385.03396558088906</Val>
+									<Val sGroup="3">364.92692467527866</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1441,20 +1554,36 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R25PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="4" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">379.3092911820344</Val>
+									<Val sGroup="2">379.3092911820344</Val>
+									<Val sGroup="3">379.3092911820344</Val>
+									<Val sGroup="4">379.3092911820344</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1535,20 +1664,36 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R52PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="4" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">379.3092911820344</Val>
+									<Val sGroup="2">379.3092911820344</Val>
+									<Val sGroup="3">379.3092911820344</Val>
+									<Val sGroup="4">362.9303011756343</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1629,20 +1774,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R34PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">372.8119345650132</Val>
+									<Val sGroup="2">372.8119345650132</Val>
+									<Val sGroup="3">333.6419713498692</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1725,20 +1883,39 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R43PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B3" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">372.8119345650132</Val>
+									<Val sGroup="2">372.8119345650132</Val>
+									<Val sGroup="3">372.8119345650132</Val>
+									<Val sGroup="4">372.8119345650132</Val>
+									<Val sGroup="5">343.70403588888223</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1815,20 +1992,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R45PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">253.51120433767147</Val>
+									<Val sGroup="2">226.01120433767147</Val>
+									<Val sGroup="3">205.58405576365305</Val>
+									<Val sGroup="4">205.58405576365305</Val>
+									<Val sGroup="5">205.58405576365305</Val>
+									<Val sGroup="6">205.58405576365305</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1909,20 +2108,45 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R54PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">256.90396285636547</Val>
+									<Val sGroup="2">229.40396285636547</Val>
+									<Val sGroup="3">205.58405576365305</Val>
+									<Val sGroup="4">205.58405576365305</Val>
+									<Val sGroup="5">205.58405576365305</Val>
+									<Val sGroup="6">205.58405576365305</Val>
+									<Val sGroup="7">183.80792571273093</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2005,20 +2229,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R47PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B7" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">452.1756225044002</Val>
+									<Val sGroup="2">402.1756225044002</Val>
+									<Val sGroup="3">352.1756225044002</Val>
+									<Val sGroup="4">303.4010438286651</Val>
+									<Val sGroup="5">303.4010438286651</Val>
+									<Val sGroup="6">303.4010438286651</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2097,20 +2343,36 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R74PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="4" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">303.4010438286651</Val>
+									<Val sGroup="2">303.4010438286651</Val>
+									<Val sGroup="3">303.4010438286651</Val>
+									<Val sGroup="4">283.6444665297091</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2193,20 +2455,36 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R49PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="4" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">472.1639835618463</Val>
+									<Val sGroup="2">472.1639835618463</Val>
+									<Val sGroup="3">472.1639835618463</Val>
+									<Val sGroup="4">472.1639835618463</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2291,6 +2569,13 @@
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">472.1639835618463</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
@@ -2383,20 +2668,39 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R56PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">438.48886683762584</Val>
+									<Val sGroup="2">438.48886683762584</Val>
+									<Val sGroup="3">438.48886683762584</Val>
+									<Val sGroup="4">438.48886683762584</Val>
+									<Val sGroup="5">435.4560512350088</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2481,6 +2785,13 @@
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">438.48886683762584</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
@@ -2571,20 +2882,39 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R611PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B11" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">451.8363416706821</Val>
+									<Val sGroup="2">401.8363416706821</Val>
+									<Val sGroup="3">355.5926351555362</Val>
+									<Val sGroup="4">355.5926351555362</Val>
+									<Val sGroup="5">355.5926351555362</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2661,20 +2991,36 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R116PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="4" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">355.5926351555362</Val>
+									<Val sGroup="2">355.5926351555362</Val>
+									<Val sGroup="3">355.5926351555362</Val>
+									<Val sGroup="4">320.7224705374624</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2755,20 +3101,39 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R612PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B12" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">455.2737527853467</Val>
+									<Val sGroup="2">355.2737527853467</Val>
+									<Val sGroup="3">334.2305163056065</Val>
+									<Val sGroup="4">334.2305163056065</Val>
+									<Val sGroup="5">334.2305163056065</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2849,6 +3214,13 @@
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">334.2305163056065</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
@@ -2939,20 +3311,39 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R613PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">373.1725653527305</Val>
+									<Val sGroup="2">373.1725653527305</Val>
+									<Val sGroup="3">373.1725653527305</Val>
+									<Val sGroup="4">373.1725653527305</Val>
+									<Val sGroup="5">373.1725653527305</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3035,6 +3426,13 @@
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">373.1725653527305</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
@@ -3129,6 +3527,13 @@
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B8" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">964.5010212742734</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
@@ -3217,6 +3622,13 @@
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B7" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">964.5010212742734</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
@@ -3305,20 +3717,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R79PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">557.2475870473379</Val>
+									<Val sGroup="2">557.2475870473379</Val>
+									<Val sGroup="3">504.0374210184359</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3399,20 +3824,30 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R97PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="2" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B7" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">557.2475870473379</Val>
+									<Val sGroup="2">557.2475870473379</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3491,20 +3926,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R910PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B10" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">497.00786322755664</Val>
+									<Val sGroup="2">442.00786322755664</Val>
+									<Val sGroup="3">387.00786322755664</Val>
+									<Val sGroup="4">368.2129977637235</Val>
+									<Val sGroup="5">368.2129977637235</Val>
+									<Val sGroup="6">368.2129977637235</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3581,20 +4038,30 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R109PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="2" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">368.2129977637235</Val>
+									<Val sGroup="2">357.6010783888602</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3675,20 +4142,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R914PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B14" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">475.40313647759297</Val>
+									<Val sGroup="2">422.90313647759297</Val>
+									<Val sGroup="3">370.40313647759297</Val>
+									<Val sGroup="4">368.7695991532994</Val>
+									<Val sGroup="5">368.7695991532994</Val>
+									<Val sGroup="6">368.7695991532994</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3765,20 +4254,33 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R149PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="3" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">368.7695991532994</Val>
+									<Val sGroup="2">368.7695991532994</Val>
+									<Val sGroup="3">355.50372797718717</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3859,20 +4361,39 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1011PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B11" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">408.2942183215613</Val>
+									<Val sGroup="2">273.2942183215613</Val>
+									<Val sGroup="3">228.2942183215613</Val>
+									<Val sGroup="4">205.22033460935697</Val>
+									<Val sGroup="5">205.22033460935697</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3949,20 +4470,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1110PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B10" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">342.7647340816771</Val>
+									<Val sGroup="2">267.7647340816771</Val>
+									<Val sGroup="3">230.2647340816771</Val>
+									<Val sGroup="4">205.22033460935697</Val>
+									<Val sGroup="5">205.22033460935697</Val>
+									<Val sGroup="6">205.22033460935697</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4039,20 +4582,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1213PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">220.93487495319258</Val>
+									<Val sGroup="2">189.77649943985855</Val>
+									<Val sGroup="3">189.77649943985855</Val>
+									<Val sGroup="4">189.77649943985855</Val>
+									<Val sGroup="5">189.77649943985855</Val>
+									<Val sGroup="6">171.86974990638515</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4131,20 +4696,45 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1312PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B12" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">423.96334451042577</Val>
+									<Val sGroup="2">333.96334451042577</Val>
+									<Val sGroup="3">288.96334451042577</Val>
+									<Val sGroup="4">243.96334451042577</Val>
+									<Val sGroup="5">198.96334451042577</Val>
+									<Val sGroup="6">189.77649943985855</Val>
+									<Val sGroup="7">189.77649943985855</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4221,20 +4811,42 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1314PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B14" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">360.93767688136114</Val>
+									<Val sGroup="2">302.03944152740786</Val>
+									<Val sGroup="3">302.03944152740786</Val>
+									<Val sGroup="4">302.03944152740786</Val>
+									<Val sGroup="5">302.03944152740786</Val>
+									<Val sGroup="6">241.87535376272228</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4311,20 +4923,39 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1413PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
+						<DOI name="StrVal">
+							<SDI name="setMag">
+								<DAI name="f">
+									<Val sGroup="1">302.03944152740786</Val>
+									<Val sGroup="2">302.03944152740786</Val>
+									<Val sGroup="3">302.03944152740786</Val>
+									<Val sGroup="4">302.03944152740786</Val>
+									<Val sGroup="5">286.7724399855657</Val>
+								</DAI>
+							</SDI>
+						</DOI>
 						<DOI name="TmMult">
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>

@@ -11,6 +11,7 @@ the settings YAML the relays read. It prints R12's table beside the paper's Tabl
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -30,7 +31,12 @@ from ied.grid.contingency import (
     paper_table,
 )
 from ied.grid.topology import GridConfigError, load_grid
-from ied.protection.groups import GridCondition, SettingGroups, derive_setting_groups
+from ied.protection.groups import (
+    GridCondition,
+    SettingGroup,
+    SettingGroups,
+    derive_setting_groups,
+)
 from ied.protection.settings import ProtectionSettings
 from ied.scl.generate import GroupSetting, generate
 from ied.scl.writer import to_xml
@@ -49,23 +55,46 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     d.set_defaults(func=run)
 
 
+LOAD_MARGIN = 2.0  # pickup at least twice the load current (section II.A)
+
+
+def max_load(table: FaultCurrentTable) -> float:
+    return float(np.nanmax(np.abs(table.load_a)))
+
+
 def table_to_conditions(table: FaultCurrentTable) -> dict[GridCondition, float]:
+    """The table's cells as conditions, leaving out (like N/D) every cell whose fault current
+    does not exceed twice the relay's largest load current: no pickup can see it without
+    tripping on load."""
+    floor = LOAD_MARGIN * max_load(table)
     out = {}
     for i, line in enumerate(table.rows):
         for j, source in enumerate(table.columns):
             value = float(table.values[i, j])
-            if np.isfinite(value) and value > 0:
+            if np.isfinite(value) and value > floor:
                 out[GridCondition.of(() if line == NONE else (line,),
                                      () if source == NONE else (source,))] = value
     return out
 
 
-def groups_for(tables: dict[str, FaultCurrentTable], settings: ProtectionSettings
-               ) -> dict[str, SettingGroups]:
-    return {relay: derive_setting_groups(
-        relay, table_to_conditions(table), tolerance=settings.setting_group_tolerance,
+def groups_for(table: FaultCurrentTable, settings: ProtectionSettings) -> SettingGroups:
+    """Groups by the 10% rule, every pickup raised to twice the load where the 0.5 x lower
+    bound would sit below it. A relay whose fault currents never clear twice its load gets
+    one group at that floor (it cannot see those faults; `derive` says so)."""
+    floor = LOAD_MARGIN * max_load(table)
+    conditions = table_to_conditions(table)
+    if not conditions:
+        width = max(5.0, settings.setting_group_tolerance * floor)
+        only = SettingGroup(1, floor, floor + width, floor, settings.time_multiplier,
+                            settings.default_curve)
+        return SettingGroups(table.relay, width, (only,), ())
+    groups = derive_setting_groups(
+        table.relay, conditions, tolerance=settings.setting_group_tolerance,
         margin=settings.pickup_margin, curve=settings.default_curve,
-        time_multiplier=settings.time_multiplier) for relay, table in tables.items()}
+        time_multiplier=settings.time_multiplier)
+    return dataclasses.replace(groups, groups=tuple(
+        dataclasses.replace(g, pickup_a=min(g.lower_a, max(g.pickup_a, floor)))
+        for g in groups.groups))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -88,9 +117,14 @@ def run(args: argparse.Namespace) -> int:
         tables = fault_current_tables(grid, relays, map_fn=pool.map)
     print(f"settings: sweep done in {time.monotonic() - started:.0f} s", file=sys.stderr)
     try:
-        derived = groups_for(tables, protection)
+        derived = {relay: groups_for(table, protection) for relay, table in tables.items()}
     except ValueError as exc:
         raise UsageError(f"cannot form setting groups: {exc}") from None
+    for relay, table in sorted(tables.items()):
+        if not derived[relay].selection:
+            print(f"settings: warning: {relay} never sees a fault current above twice its "
+                  f"load ({max_load(table):.0f} A); one group at {LOAD_MARGIN:g} x load",
+                  file=sys.stderr)
     previous: dict[str, Any] = {}
     if args.settings_out.exists():
         previous = (yaml.safe_load(args.settings_out.read_text()) or {}).get("relays", {})

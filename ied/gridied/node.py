@@ -88,8 +88,7 @@ class GridNode:
         out = GridOutput()
         model = self.model
         fault_before = model.fault
-        for _ in range(self.steps):
-            measured = model.step()
+        measured = model.advance(self.steps)
         if fault_before is None and model.fault is not None:
             out.events.append({"event": "fault inception", "model_time_s": model.time_s,
                                "fault": str(model.fault)})

@@ -227,10 +227,10 @@ def derive_setting_groups(
     renumber = {b: n for n, b in enumerate(sorted(set(bins.values())), start=1)}
     groups = []
     for b, number in renumber.items():
-        lower = top - b * width
-        if lower <= 0:
-            raise ValueError(f"{relay}: a {width} A group reaches 0 A; use a narrower width")
         upper = top - (b - 1) * width
+        lower = top - b * width
+        if lower <= 0:  # the last bin reaches 0 A: it ends below its own smallest member
+            lower = (1 - tolerance) * min(v for c, v in min_fault_a.items() if bins[c] == b)
         groups.append(SettingGroup(number, lower, upper, margin * lower, time_multiplier, curve))
     selection = tuple(
         SelectionEntry(c, v, renumber[bins[c]])

@@ -32,9 +32,20 @@ from tests.relay.peers import PROTECTION, SCD, r12_groups, wiring_of
 pytestmark = [pytest.mark.netns]
 
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
+# The paper leaves t_reset = 5 ms between R23's breaker opening (24 ms) and R12's delayed trip
+# (29 ms). Processes on a loaded 2-core host lose more than that to scheduling, so these
+# tests widen t_reset; the pure machine tests hold the paper's exact timing.
+RELAY_RESET_MS = 30
 RATE = 1000          # samples/s the stand-in sends per merging unit
 TIMEOUT = 20.0       # seconds any expected event may take on a loaded machine
 SETTINGS: ProtectionSettings = PROTECTION
+
+
+def write_config(path: Path) -> Path:
+    config = yaml.safe_load((SCD.parents[1] / "configs" / "microgrid.yaml").read_text())
+    config["protection"]["coordination_ms"]["t_relay_reset"] = RELAY_RESET_MS
+    path.write_text(yaml.safe_dump(config))
+    return path
 
 
 def write_settings(path: Path) -> dict[str, float]:
@@ -53,14 +64,15 @@ def write_settings(path: Path) -> dict[str, float]:
 class Daemon:
     """One `ied relay` process and the JSON lines it logs."""
 
-    def __init__(self, host: Host, name: str, settings: Path, run_dir: Path) -> None:
+    def __init__(self, host: Host, name: str, settings: Path, config: Path,
+                 run_dir: Path) -> None:
         self.name = name
         self.socket = run_dir / f"{name}.sock"
         self.lines: list[dict[str, Any]] = []
         self.changed = threading.Condition()
         self.proc = host.popen(
             [sys.executable, "-m", "ied", "relay", "--scl", str(SCD), "--ied", name,
-             "--iface", host.iface, "--settings", str(settings),
+             "--iface", host.iface, "--settings", str(settings), "--config", str(config),
              "--status-socket", str(self.socket)],
             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         threading.Thread(target=self._read, daemon=True).start()
@@ -175,7 +187,8 @@ def neighbourhood(lab: Lab, tmp_path: Path) -> Iterator[tuple[dict[str, Daemon],
             lab.add_mdb(hosts[name], group)
         lab.add_mdb(grid_host, wiring.status.dst_mac)
     with GridStandIn(grid_host, wirings) as grid:
-        daemons = {name: Daemon(hosts[name], name, tmp_path / "settings.yaml", tmp_path)
+        config = write_config(tmp_path / "microgrid.yaml")
+        daemons = {name: Daemon(hosts[name], name, tmp_path / "settings.yaml", config, tmp_path)
                    for name in NEIGHBOURHOOD}
         for daemon in daemons.values():
             daemon.wait_for(lambda r: r.get("event") == "relay running", "start-up")

@@ -108,7 +108,6 @@ def test_empty_bins_are_dropped_and_numbering_closes_up() -> None:
         ({}, {}, "no minimum fault currents"),
         ({"margin": 1.5}, R12_TABLE, "margin"),
         ({"width": -1.0}, R12_TABLE, "width"),
-        ({"width": 500.0}, R12_TABLE, "reaches 0 A"),
         ({}, {GridCondition(): 30.0}, "give the group width"),
         ({}, {GridCondition(): -3.0}, "positive"),
         ({"time_multiplier": 2.0}, R12_TABLE, "time multiplier"),
@@ -190,11 +189,7 @@ tables = st.dictionaries(
 @given(tables, st.floats(0.05, 0.3))
 def test_groups_partition_any_table(table: dict, tolerance: float) -> None:
     top = max(table.values())
-    try:
-        g = derive_setting_groups("Rx", table, tolerance=tolerance)
-    except ValueError as exc:  # only a bin reaching 0 A may refuse a valid table
-        assert "reaches 0 A" in str(exc)
-        return
+    g = derive_setting_groups("Rx", table, tolerance=tolerance)
     assert g.width_a <= tolerance * top * (1 + 1e-9) and g.width_a % 5 == 0
     assert sum(len(g.members(x.number)) for x in g.groups) == len(table)
     for x in g.groups:
@@ -207,6 +202,13 @@ def test_groups_partition_any_table(table: dict, tolerance: float) -> None:
         assert chosen.lower_a < value <= chosen.upper_a + 1e-9
     assert SettingGroups.from_dict(g.to_dict()) == g
     assert math.isclose(g.groups[0].upper_a, top)
+
+
+def test_a_bin_reaching_0_a_ends_below_its_smallest_member() -> None:
+    g = derive_setting_groups("R12", R12_TABLE, width=500.0)
+    last = g.groups[-1]
+    smallest = min(e.min_fault_a for e in g.members(last.number))
+    assert 0 < last.lower_a < smallest and last.pickup_a < smallest
 
 
 def test_docs_table_matches_the_derived_groups() -> None:

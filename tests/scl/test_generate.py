@@ -5,6 +5,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 
 from ied.protection.curves import CURVES
 from ied.scl.errors import ConfigError
@@ -60,8 +61,8 @@ def ln(ied: Ied, name: str) -> LogicalNode:
 
 
 def test_default_setting_group_from_the_protection_section(
-        microgrid: SclDocument, microgrid_config: dict[str, Any]) -> None:
-    r12 = microgrid.ied("R12")
+        microgrid_config: dict[str, Any]) -> None:
+    r12 = generate(microgrid_config).ied("R12")  # no derived settings given
     assert r12 is not None
     sgcb = ln(r12, "LLN0").setting_control
     assert sgcb is not None and (sgcb.num_of_sgs, sgcb.act_sg) == (1, 1)
@@ -188,3 +189,16 @@ def test_another_scl_reader_sees_the_same_streams(tmp_path: Path,
                 if (s := p.stream) is not None}
         assert len(ours) == (55 if path == MICROGRID_SCD else 10)
         assert their_streams(scl, path) == ours
+
+
+def test_the_committed_scd_holds_the_derived_setting_groups(microgrid: SclDocument) -> None:
+    settings = yaml.safe_load((MICROGRID_SCD.parents[1] / "configs" / "settings.yaml")
+                              .read_text())
+    for relay, spec in settings["relays"].items():
+        ied = microgrid.ied(relay)
+        assert ied is not None
+        sgcb = ln(ied, "LLN0").setting_control
+        assert sgcb is not None and sgcb.num_of_sgs == len(spec["groups"]), relay
+        str_val = {d.name: d for d in ln(ied, "PTOC1").dois}["StrVal"].children[0].children[0]
+        assert [float(v.text) for v in str_val.vals] == [  # type: ignore[union-attr]
+            pytest.approx(g["StrVal"]) for g in spec["groups"]], relay
