@@ -8,6 +8,7 @@
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include <stdint.h>
 #include <string.h>
 
 static PyObject *DataType, *BitStringType, *UtcTimeType;
@@ -49,6 +50,7 @@ static int read_uint(const unsigned char *b, Py_ssize_t s, Py_ssize_t e, unsigne
 }
 
 static PyObject *PduType, *PduFields, *HeaderType, *FrameType;
+static PyObject *AsduType, *AsduFields;
 
 /* An instance of a NamedTuple class, built the way tuple.__new__(cls, items) builds it.
  * Steals the references to the items; NULL items (a failed conversion) give NULL. */
@@ -166,15 +168,15 @@ static PyObject *decode_data(const unsigned char *b, Py_ssize_t pos, Py_ssize_t 
     return tuple;
 }
 
-/* A GoosePdu (a frozen slots dataclass): allocated, then its slots set the way
- * object.__setattr__ sets them, in the order of PduFields. Steals the values. */
-static PyObject *make_pdu(PyObject **values, Py_ssize_t n) {
+/* An instance of a frozen slots dataclass (GoosePdu, SvAsdu): allocated, then its slots
+ * set the way object.__setattr__ sets them, in the order of `names`. Steals the values. */
+static PyObject *make_slots(PyObject *type, PyObject *names, PyObject **values, Py_ssize_t n) {
     PyObject *obj = NULL;
     for (Py_ssize_t i = 0; i < n; i++) if (values[i] == NULL) goto fail;
-    obj = ((PyTypeObject *)PduType)->tp_alloc((PyTypeObject *)PduType, 0);
+    obj = ((PyTypeObject *)type)->tp_alloc((PyTypeObject *)type, 0);
     if (obj == NULL) goto fail;
     for (Py_ssize_t i = 0; i < n; i++)
-        if (PyObject_GenericSetAttr(obj, PyTuple_GET_ITEM(PduFields, i), values[i])) {
+        if (PyObject_GenericSetAttr(obj, PyTuple_GET_ITEM(names, i), values[i])) {
             Py_CLEAR(obj);
             goto fail;
         }
@@ -240,7 +242,7 @@ static PyObject *apdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
         make_utc(b + fs[4]), PyLong_FromUnsignedLongLong(st), PyLong_FromUnsignedLongLong(sq),
         PyLong_FromUnsignedLongLong(cr), data, goid, sim ? Py_True : Py_False,
         nds ? Py_True : Py_False, PyLong_FromUnsignedLongLong(ne), Py_None};
-    return make_pdu(values, 13);
+    return make_slots(PduType, PduFields, values, 13);
 }
 
 static PyObject *fallback_or(PyObject *obj) {
@@ -525,6 +527,116 @@ static PyObject *encode_frame(PyObject *self, PyObject *args) {
     return out;
 }
 
+
+/* ---- Sampled Values ------------------------------------------------------------------- */
+
+static unsigned long fixed(const unsigned char *b, Py_ssize_t s, Py_ssize_t n) {
+    unsigned long v = 0;
+    for (Py_ssize_t i = 0; i < n; i++) v = (v << 8) | b[s + i];
+    return v;
+}
+
+/* One ASDU in b[pos:stop] as an SvAsdu, FALLBACK, or NULL on error. Fields of the sizes
+ * 9-2 gives them; refrTm, gmIdentity and anything odd go to the reference. */
+static PyObject *sv_asdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
+    static const int sizes[10] = {-1, -1, 2, 4, -2, 1, 2, -1, 2, -2}; /* -2: fallback */
+    Py_ssize_t fs[10], fe[10];
+    int seen = 0, last = -1, tag;
+    while (pos < stop) {
+        Py_ssize_t s, e;
+        if (read_tlv(b, pos, stop, &tag, &s, &e) || tag < 0x80 || tag > 0x89) return FALLBACK;
+        int idx = tag - 0x80;
+        if (idx <= last || sizes[idx] == -2 || (sizes[idx] > 0 && e - s != sizes[idx]))
+            return FALLBACK;
+        last = idx;
+        fs[idx] = s;
+        fe[idx] = e;
+        seen |= 1 << idx;
+        pos = e;
+    }
+    const int required = (1 << 0) | (1 << 2) | (1 << 3) | (1 << 5) | (1 << 7);
+    if ((seen & required) != required || (fe[7] - fs[7]) % 8) return FALLBACK;
+    for (int f = 0; f <= 1; f++) {
+        if (!(seen & (1 << f))) continue;
+        for (Py_ssize_t i = fs[f]; i < fe[f]; i++) if (b[i] & 0x80) return FALLBACK;
+    }
+    Py_ssize_t pairs = (fe[7] - fs[7]) / 8;
+    PyObject *samples = PyTuple_New(pairs);
+    if (samples == NULL) return NULL;
+    for (Py_ssize_t k = 0; k < pairs; k++) {
+        const unsigned char *q = b + fs[7] + 8 * k;
+        int32_t value = (int32_t)(((uint32_t)q[0] << 24) | (q[1] << 16) | (q[2] << 8) | q[3]);
+        PyObject *pair[2] = {PyLong_FromLong(value), PyLong_FromUnsignedLong(fixed(q, 4, 4))};
+        PyObject *t = NULL;
+        if (pair[0] && pair[1]) t = PyTuple_Pack(2, pair[0], pair[1]);
+        Py_XDECREF(pair[0]);
+        Py_XDECREF(pair[1]);
+        if (t == NULL) { Py_DECREF(samples); return NULL; }
+        PyTuple_SET_ITEM(samples, k, t);
+    }
+    PyObject *none[4] = {Py_None, Py_None, Py_None, Py_None};
+    for (int i = 0; i < 4; i++) Py_INCREF(Py_None);
+    /* the order of SvAsdu's fields */
+    PyObject *values[10] = {
+        ascii(b, fs[0], fe[0]), PyLong_FromUnsignedLong(fixed(b, fs[2], 2)),
+        PyLong_FromUnsignedLong(fixed(b, fs[3], 4)), PyLong_FromUnsignedLong(fixed(b, fs[5], 1)),
+        samples,
+        (seen & (1 << 1)) ? (Py_DECREF(none[0]), ascii(b, fs[1], fe[1])) : none[0],
+        none[1],
+        (seen & (1 << 6)) ? (Py_DECREF(none[2]), PyLong_FromUnsignedLong(fixed(b, fs[6], 2)))
+                          : none[2],
+        (seen & (1 << 8)) ? (Py_DECREF(none[3]), PyLong_FromUnsignedLong(fixed(b, fs[8], 2)))
+                          : none[3],
+        (Py_INCREF(Py_None), Py_None)};
+    return make_slots(AsduType, AsduFields, values, 10);
+}
+
+/* decode_sv_apdu(buf, start, stop) -> tuple of SvAsdu, or None to use the reference. */
+static PyObject *decode_sv_apdu(PyObject *self, PyObject *args) {
+    Py_buffer view;
+    Py_ssize_t pos, stop;
+    if (!PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
+    const unsigned char *b = view.buf;
+    PyObject *result = FALLBACK, *list = NULL;
+    int tag;
+    Py_ssize_t start, end, s, e;
+    unsigned long long count;
+    if (pos < 0 || stop > view.len || pos > stop || AsduType == NULL) goto done;
+    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x60 || end != stop) goto done;
+    if (read_tlv(b, start, end, &tag, &s, &e) || tag != 0x80 || read_uint(b, s, e, &count) ||
+        count == 0)
+        goto done;
+    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) goto done;
+    list = PyList_New(0);
+    if (list == NULL) { result = NULL; goto done; }
+    for (pos = s; pos < e;) {
+        Py_ssize_t as, ae;
+        if (read_tlv(b, pos, e, &tag, &as, &ae) || tag != 0x30) goto done;
+        PyObject *asdu = sv_asdu(b, as, ae);
+        if (asdu == NULL || asdu == FALLBACK) { result = asdu; goto done; }
+        int rc = PyList_Append(list, asdu);
+        Py_DECREF(asdu);
+        if (rc) { result = NULL; goto done; }
+        pos = ae;
+    }
+    if ((unsigned long long)PyList_GET_SIZE(list) == count) result = PyList_AsTuple(list);
+done:
+    Py_XDECREF(list);
+    PyBuffer_Release(&view);
+    return fallback_or(result);
+}
+
+static PyObject *configure_sv(PyObject *self, PyObject *args) {
+    if (!PyArg_ParseTuple(args, "OO!", &AsduType, &PyTuple_Type, &AsduFields)) return NULL;
+    if (PyTuple_GET_SIZE(AsduFields) != 10) {
+        PyErr_SetString(PyExc_ValueError, "SvAsdu must have the 10 fields decode_sv_apdu fills");
+        return NULL;
+    }
+    Py_INCREF(AsduType);
+    Py_INCREF(AsduFields);
+    Py_RETURN_NONE;
+}
+
 static PyObject *configure(PyObject *self, PyObject *args) {
     if (!PyArg_ParseTuple(args, "OOOOOO!OO", &DataType, &BitStringType, &UtcTimeType,
                           &fallback_encoder, &PduType, &PyTuple_Type, &PduFields, &HeaderType,
@@ -545,6 +657,8 @@ static PyMethodDef methods[] = {
     {"decode_apdu", decode_apdu, METH_VARARGS, "A GoosePdu, or None to use the reference."},
     {"decode_frame", decode_frame, METH_O, "A GooseFrame, or None to use the reference."},
     {"encode_apdu", encode_apdu, METH_O, "The goosePdu TLV, or None to use the reference."},
+    {"configure_sv", configure_sv, METH_VARARGS, "Hand over SvAsdu and its field names."},
+    {"decode_sv_apdu", decode_sv_apdu, METH_VARARGS, "SvAsdus, or None to use the reference."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
     {NULL, NULL, 0, NULL},
 };

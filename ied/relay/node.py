@@ -69,7 +69,7 @@ class RelayNode:
         self._stale: set[str] = set()
         self._current_lost = True
         self._current = 0.0
-        self._published: tuple[Data, ...] | None = None
+        self._published: tuple[bool, int, bool, int, int] | None = None
 
     # -- what the relay shows ---------------------------------------------------------
 
@@ -78,14 +78,18 @@ class RelayNode:
             return HEALTH_ALARM
         return HEALTH_WARNING if self._stale else HEALTH_OK
 
-    def status_values(self) -> tuple[Data, ...]:
+    def _status_key(self) -> tuple[bool, int, bool, int, int]:
+        """(pickup, direction, trip, active group, health): cheap to compare per sample."""
         m = self.machine
         direction = DIRECTION_UNKNOWN
         if m.picked_up:
             direction = DIRECTION_FORWARD if self._current > 0 else DIRECTION_BACKWARD
-        return (Data("boolean", m.picked_up), Data("integer", direction),
-                Data("boolean", m.tripped), Data("integer", m.active_group.number),
-                Data("integer", self.health()))
+        return m.picked_up, direction, m.tripped, m.active_group.number, self.health()
+
+    def status_values(self) -> tuple[Data, ...]:
+        pickup, direction, trip, group, health = self._status_key()
+        return (Data("boolean", pickup), Data("integer", direction), Data("boolean", trip),
+                Data("integer", group), Data("integer", health))
 
     def status(self) -> dict[str, Any]:
         """A read-only snapshot for the local status query."""
@@ -187,7 +191,7 @@ class RelayNode:
             out.decisions += self.machine.grid_condition(condition, now)
 
     def _publish(self, out: Output, now: float, utc: float) -> None:
-        values = self.status_values()
-        if values != self._published:
-            self._published = values
-            out.frames.append(self.publisher.change(values, now, utc))
+        key = self._status_key()
+        if key != self._published:
+            self._published = key
+            out.frames.append(self.publisher.change(self.status_values(), now, utc))

@@ -10,6 +10,7 @@ of fixed size (2, 4, 1, 2, 2, 8), not BER INTEGERs, so other sizes are rejected.
 
 from __future__ import annotations
 
+import dataclasses
 import struct
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -52,6 +53,14 @@ class SvAsdu:
     smp_rate: int | None = None
     smp_mod: int | None = None
     gm_identity: bytes | None = None      # 8 octets, IEC 61869-9
+
+
+try:  # the optional C fast path (ied/_fastgoose.c); this module stays the reference
+    from ied import _fastgoose
+except ImportError:  # pragma: no cover - built wherever a compiler is available
+    _fastgoose = None
+else:
+    _fastgoose.configure_sv(SvAsdu, tuple(f.name for f in dataclasses.fields(SvAsdu)))
 
 
 class SvFrame(NamedTuple):
@@ -169,6 +178,16 @@ def _octets_uint(buf: bytes, span: tuple[int, int]) -> int:
 
 def decode_pdu(buf: bytes, pos: int, stop: int) -> tuple[tuple[SvAsdu, ...], bytes | None]:
     """Decode the savPdu that must fill buf[pos:stop] exactly; returns (ASDUs, security)."""
+    if _fastgoose is not None:
+        asdus = _fastgoose.decode_sv_apdu(buf, pos, stop)
+        if asdus is not None:
+            return asdus, None
+    return decode_pdu_reference(buf, pos, stop)
+
+
+def decode_pdu_reference(buf: bytes, pos: int, stop: int
+                         ) -> tuple[tuple[SvAsdu, ...], bytes | None]:
+    """The pure-Python decoder: the reference, and the one that names every rejection."""
     try:
         tag, start, end = read_header(buf, pos, stop)
     except DecodeError as exc:
