@@ -56,8 +56,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def load_groups(path: Path, relay: str) -> SettingGroups:
-    try:
-        data = yaml.safe_load(path.read_text())
+    try:  # libyaml where present: the file holds every relay's selection map
+        data = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except FileNotFoundError:
         raise UsageError(f"{path}: no such settings file (run `ied settings derive`)") from None
     except yaml.YAMLError as exc:

@@ -23,6 +23,10 @@ from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
 START_TIMEOUT = 60.0  # seconds for every relay to come up (41 Python processes on 2 cores)
+# The simulator must keep the wall clock's pace while 40 relay processes compete for two
+# cores; a fair share (1/41) is far too little, so it runs at a higher priority, as a
+# real-time simulator would.
+SIMULATOR_NICE = "-15"
 
 
 @dataclass(frozen=True, slots=True)
@@ -90,8 +94,8 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                     progress(f"{n}/{len(relays)} relays running")
             files.append(logs[grid_name].open("wb"))
             progress("starting the grid-state publisher; the scenario runs")
-            grid = grid_host.popen([*me, *grid_argv], stdout=subprocess.DEVNULL,
-                                   stderr=files[-1])
+            grid = grid_host.popen(["nice", "-n", SIMULATOR_NICE, *me, *grid_argv],
+                                   stdout=subprocess.DEVNULL, stderr=files[-1])
             if grid.wait() != 0:
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
