@@ -29,14 +29,29 @@ x-ied: &ied
     # so editing them needs no rebuild.
     - ./scl:/opt/ied/scl:ro
     - ./configs:/opt/ied/configs:ro
+    # The relays' status sockets (`ied status R12`), seen by every container of the LAN.
+    - run:/run/ied
 
 services:
   grid:
     <<: *ied
+    # The scenario starts once every relay answers on its status socket (compose's own
+    # `service_healthy` would need healthchecks, which podman runs only under systemd); then
     # 1000 SV samples/s per merging unit, as `ied fleet` runs: what Python holds on 2 cores.
-    command: >-
-      grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace
-      --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml} --rate ${IED_RATE:-1000}
+    entrypoint: [sh, -ec]
+    command:
+      - |
+        for relay in R12 R21 R23 R24 R25 R32 R42 R52; do
+          tries=0
+          until ied status "$$relay" >/dev/null 2>&1; do
+            tries=$$((tries + 1))
+            [ "$$tries" -le 600 ] || { echo "grid: $$relay did not come up" >&2; exit 2; }
+            sleep 0.1
+          done
+        done
+        exec ied grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace \
+          --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml} \
+          --rate ${IED_RATE:-1000}
     depends_on: [r12, r21, r23, r24, r25, r32, r42, r52]
   r12:
     <<: *ied
@@ -66,3 +81,7 @@ services:
 networks:
   substation:
     internal: true
+
+volumes:
+  run:  # tmpfs: no socket outlives a run
+    driver_opts: {type: tmpfs, device: tmpfs}

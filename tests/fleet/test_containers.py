@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import json
 import os
+import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -68,12 +70,26 @@ def test_runner_refuses_detached_runs(args: list[str]) -> None:
     assert done.stderr.startswith("containers: ") and len(done.stderr.splitlines()) == 1
 
 
+def grid_script(service: dict[str, Any]) -> tuple[list[str], list[str]]:
+    """The grid's shell entry: the relays it waits for, and the ied command it then runs."""
+    assert service["entrypoint"] == ["sh", "-ec"]
+    script = service["command"][0].replace("\\\n", " ")
+    waits = re.search(r"^for relay in ([^;]+);", script, re.M)
+    runs = re.search(r"^\s*exec ied (.+)$", script, re.M)
+    assert waits and runs, script
+    return waits.group(1).split(), shlex.split(runs.group(1))
+
+
 def test_compose_file_is_the_neighbourhood_from_one_scd(compose_bin: Path) -> None:
     config = compose_config(compose_bin)
     services = config["services"]
-    assert set(services) == {"grid"} | {name.lower() for name in NEIGHBOURHOOD}
+    relays = {name.lower() for name in NEIGHBOURHOOD}
+    assert set(services) == {"grid"} | relays
+    awaited, grid_command = grid_script(services["grid"])
+    assert awaited == list(NEIGHBOURHOOD)
     for name, service in services.items():
-        command = service["command"]
+        command = grid_command if name == "grid" else service["command"]
+        assert command[0] == ("grid" if name == "grid" else "relay"), name
         assert command[command.index("--scl") + 1] == "scl/microgrid.scd", name
         assert command[command.index("--iface") + 1] == "eth0", name
         assert service["init"] is True and {"NET_RAW", "NET_ADMIN"} <= set(service["cap_add"])
@@ -81,11 +97,9 @@ def test_compose_file_is_the_neighbourhood_from_one_scd(compose_bin: Path) -> No
         mounts = {(m["source"], m["target"]) for m in service["volumes"]}
         assert (str(REPO / "scl"), "/opt/ied/scl") in mounts, name
         if name != "grid":
-            assert command[:1] == ["relay"] and command[command.index("--ied") + 1] == \
-                name.upper()
-    assert services["grid"]["command"][0] == "grid" and "--scenario" in services["grid"][
-        "command"]
-    assert set(services["grid"]["depends_on"]) == set(services) - {"grid"}
+            assert command[command.index("--ied") + 1] == name.upper()
+    assert grid_command[grid_command.index("--scenario") + 1].startswith("configs/scenarios/")
+    assert set(services["grid"]["depends_on"]) == relays
     assert config["networks"]["substation"]["internal"] is True
 
 
@@ -118,7 +132,8 @@ def probe_compose(path: Path) -> None:
     }
     for service in services.values():  # a literal $ is $$ in a compose file
         service["command"] = [arg.replace("$", "$$") for arg in service["command"]]
-    path.write_text(yaml.safe_dump({"services": services, "networks": source["networks"]}))
+    path.write_text(yaml.safe_dump({"services": services, "networks": source["networks"],
+                                    "volumes": source["volumes"]}))
 
 
 def link_names(netns: str | None = None) -> set[str]:
@@ -211,30 +226,23 @@ def test_engine_close_takes_everything_down(engine: Engine, tmp_path: Path) -> N
 
 
 def test_neighbourhood_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> None:
-    """docker-compose.yml itself on its default scenario (pole-pole fault on L12): R12 and
-    R21 trip, no other relay does, the grid opens exactly their breakers, and their trip
-    GOOSE is on the bridge. The relays start first and the grid once every relay says it
-    runs, as `ied fleet` does (healthchecks, which would order this in compose, need systemd
-    under podman)."""
+    """`docker compose up` of docker-compose.yml itself, on its default scenario (pole-pole
+    fault on L12): R12 and R21 trip, no other relay does, the grid opens exactly their
+    breakers, and their trip GOOSE is in a capture of the bridge."""
     if not (REPO / "configs" / "settings.yaml").exists():
         pytest.skip("the relays need configs/settings.yaml (`ied settings derive`)")
     project = containers.project_name("iednb")
     relays = [name.lower() for name in NEIGHBOURHOOD]
-    engine.compose(project, "create")
+    engine.compose(project, "create")  # so that the capture runs before the first frame
     capture = engine.capture(project, tmp_path / "neighbourhood.pcap")
-    engine.compose(project, "start", *relays)
-    for relay in relays:
-        engine.wait_for_log(project, relay, '"relay running"')
-    engine.compose(project, "start", "grid")
-    engine.compose(project, "wait", "grid", check=False)
-    codes = engine.exit_codes(project)
+    up = engine.compose(project, "up", "--abort-on-container-exit", "--exit-code-from", "grid",
+                        check=False, timeout=300)
     text = {svc: engine.compose(project, "logs", "--no-color", "--no-log-prefix", svc).stdout
             for svc in ("grid", *relays)}
     engine.down(project)
     capture.stop()
 
-    assert codes["grid"] == 0, text["grid"][-2000:]
-    assert all(codes[r] is None for r in relays), codes  # ran until taken down
+    assert up.returncode == 0, text["grid"][-2000:]
     logs = {svc: json_lines(out) for svc, out in text.items()}
     tripped = {r.upper() for r in relays if any(x.get("decision") == "Trip" for x in logs[r])}
     assert tripped == {"R12", "R21"}
