@@ -70,6 +70,8 @@ def run(args: argparse.Namespace) -> int:
         watch = running[:2]
     args.out.mkdir(parents=True, exist_ok=True)
     common = ["--scl", str(args.scl.resolve()), "--iface", "eth0"]
+    # Only the merging units someone listens to: a subset of relays needs fewer SV streams.
+    units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
     _progress(f"scenario: {scenario.name}; {len(running)} relays"
               + (f" ({', '.join(scenario.silenced_relays)} silent)"
                  if scenario.silenced_relays else ""))
@@ -77,7 +79,8 @@ def run(args: argparse.Namespace) -> int:
         result = run_fleet(
             scl=args.scl, relays=running, out=args.out, progress=_progress,
             grid_argv=["grid", *common, "--scenario", str(args.scenario.resolve()),
-                       "--config", str(args.config.resolve()), "--rate", str(args.rate)],
+                       "--config", str(args.config.resolve()), "--rate", str(args.rate),
+                       "--merging-units", ",".join(units)],
             relay_argv=lambda name: ["relay", *common, "--ied", name,
                                      "--settings", str(args.settings.resolve()),
                                      "--config", str(args.config.resolve()),

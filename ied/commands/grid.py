@@ -44,6 +44,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="samples/s (default: the merging units' smpRate from SCL)")
     p.add_argument("--duration", type=float, default=None,
                    help="seconds of model time (default: the scenario's, else forever)")
+    p.add_argument("--merging-units", default=None,
+                   help="comma-separated merging units to send (default: all)")
     p.add_argument("--simulation", action="store_true")
     p.set_defaults(func=run)
 
@@ -59,6 +61,12 @@ def run(args: argparse.Namespace) -> int:
     except (GridConfigError, ScenarioError, SclError, OSError, KeyError, ValueError) as exc:
         raise UsageError(str(exc)) from None
     rate = args.rate or wiring.merging_units[0].stream.smp_rate
+    units = None
+    if args.merging_units is not None:
+        units = frozenset(u.strip() for u in args.merging_units.split(","))
+        unknown = sorted(units - {mu.name for mu in wiring.merging_units})
+        if unknown:
+            raise UsageError(f"unknown merging units: {', '.join(unknown)}")
     duration = args.duration if args.duration is not None else scenario.duration_s
     configure()
     log = get_logger(ied=args.ied, scenario=scenario.name)
@@ -68,7 +76,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         node = GridNode(wiring, scenario.build_model(grid), link.mac, sample_rate=rate,
                         clearing=protection.coordination.clearing, start=loop.clock(),
-                        silent=frozenset(scenario.silenced_relays), simulation=args.simulation)
+                        silent=frozenset(scenario.silenced_relays), simulation=args.simulation,
+                        merging_units=units)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     given_up = 0.0
@@ -101,7 +110,8 @@ def run(args: argparse.Namespace) -> int:
     loop.add_timer(node, on_timer)
     emit(node.start(loop.clock(), time.time()))
     log.info("grid running", iface=args.iface, rate=rate, steps_per_sample=node.steps,
-             merging_units=len(wiring.merging_units), outages={
+             merging_units=len(units) if units is not None else len(wiring.merging_units),
+             outages={
                  "lines": list(scenario.line_outages), "sources": list(scenario.source_outages)},
              fault=str(scenario.fault) if scenario.fault else None,
              fault_inception_s=scenario.fault_inception_s if scenario.fault else None)

@@ -33,7 +33,9 @@ class GridOutput:
 class GridNode:
     def __init__(self, wiring: GridWiring, model: GridModel, src_mac: bytes, *,
                  sample_rate: float, clearing: float, start: float,
-                 silent: frozenset[str] = frozenset(), simulation: bool = False) -> None:
+                 silent: frozenset[str] = frozenset(), simulation: bool = False,
+                 merging_units: frozenset[str] | None = None) -> None:
+        """`merging_units` limits the SV streams sent to those named (None: all of them)."""
         self.wiring = wiring
         self.model = model
         self.rate = sample_rate
@@ -42,7 +44,8 @@ class GridNode:
         self.steps = model.steps_per_sample(sample_rate)
         index = {name: i for i, name in enumerate(model.relay_names)}
         self._channels = [(SvPublisher(mu.stream, src_mac, simulation=simulation),
-                           [index[r] for r in mu.relays]) for mu in wiring.merging_units]
+                           [index[r] for r in mu.relays]) for mu in wiring.merging_units
+                          if merging_units is None or mu.name in merging_units]
         self.condition = GoosePublisher(wiring.condition, src_mac, simulation=simulation)
         self.trips_in = GooseSubscriber([t.stream for t in wiring.trips],
                                         simulation_mode=simulation)

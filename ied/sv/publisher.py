@@ -2,14 +2,29 @@
 
 smpCnt counts 0 .. smpRate-1 and wraps each second (9-2LE). The caller decides when a sample
 is due (`next_deadline()` follows the nominal rate from `start`) and passes the channel values.
+
+Every field of a 9-2 ASDU has a fixed size, so once a frame of a given shape (one ASDU, so
+many channels) has been encoded, the next ones differ only in smpCnt and the sample: they
+are made by patching a copy of that frame, which the encoder's own output defines.
 """
 
 from __future__ import annotations
 
-from ied.sv.pdu import SvAsdu, encode_frame
+import struct
+from typing import NamedTuple
+
+from ied.sv.pdu import SvAsdu, decode_frame, encode_frame
 from ied.sv.stream import SvStreamConfig
 
 QUALITY_GOOD = 0
+
+
+class _Template(NamedTuple):
+    channels: int
+    frame: bytes
+    smp_cnt_at: int
+    sample_at: int
+    layout: struct.Struct
 
 
 class SvPublisher:
@@ -22,6 +37,7 @@ class SvPublisher:
         self._start = start
         self._sent = 0
         self._pending: list[SvAsdu] = []
+        self._template: _Template | None = None
 
     @property
     def smp_cnt(self) -> int:
@@ -31,11 +47,41 @@ class SvPublisher:
     def next_deadline(self) -> float:
         return self._start + self._sent / self.config.smp_rate
 
+    def _patched(self, values: tuple[int, ...], qualities: tuple[int, ...]) -> bytes | None:
+        """The next frame made by patching the template; None when no template fits."""
+        template = self._template
+        if template is None or template.channels != len(values):
+            return None
+        out = bytearray(template.frame)
+        struct.pack_into(">H", out, template.smp_cnt_at, self.smp_cnt)
+        template.layout.pack_into(out, template.sample_at,
+                                  *[x for pair in zip(values, qualities, strict=True)
+                                    for x in pair])
+        return bytes(out)
+
+    def _learn(self, frame: bytes, channels: int) -> None:
+        """Where smpCnt and the sample sit in a frame the encoder made (one ASDU, without
+        refrTm/smpRate): after svID [datSet] come smpCnt, confRev, smpSynch, sample."""
+        asdu = decode_frame(frame).asdus[0]
+        tail = (b"\x82\x02" + struct.pack(">H", asdu.smp_cnt) + b"\x83\x04"
+                + struct.pack(">I", asdu.conf_rev) + b"\x85\x01" + bytes((asdu.smp_synch,)))
+        at = frame.find(tail)
+        sample_at = at + len(tail)
+        if (at < 0 or 8 * channels >= 0x80
+                or frame[sample_at : sample_at + 2] != bytes((0x87, 8 * channels))):
+            return
+        self._template = _Template(channels, bytes(frame), at + 2, sample_at + 2,
+                                   struct.Struct(">" + "iI" * channels))
+
     def sample(self, values: tuple[int, ...], qualities: tuple[int, ...] | None = None
                ) -> bytes | None:
         """Add one sample of every channel; returns a frame once noASDU samples are in."""
         c = self.config
         q = qualities or (QUALITY_GOOD,) * len(values)
+        fast = self._patched(values, q) if c.no_asdu == 1 else None
+        if fast is not None:
+            self._sent += 1
+            return fast
         self._pending.append(SvAsdu(
             sv_id=c.sv_id, smp_cnt=self.smp_cnt, conf_rev=c.conf_rev, smp_synch=self.smp_synch,
             samples=tuple(zip(values, q, strict=True)), dat_set=c.dat_set,
@@ -44,5 +90,8 @@ class SvPublisher:
         if len(self._pending) < c.no_asdu:
             return None
         asdus, self._pending = tuple(self._pending), []
-        return encode_frame(asdus, c.dst_mac, self.src_mac, c.appid, c.vlan_id,
-                            c.vlan_priority, self.simulation)
+        frame = encode_frame(asdus, c.dst_mac, self.src_mac, c.appid, c.vlan_id,
+                             c.vlan_priority, self.simulation)
+        if c.no_asdu == 1 and self._template is None:
+            self._learn(frame, len(values))
+        return frame

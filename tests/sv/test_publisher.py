@@ -4,8 +4,10 @@ noASDU batching, qualities and the simulation bit."""
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from ied.sv.pdu import decode_frame
+from ied.sv.pdu import SvAsdu, decode_frame, encode_frame
 from ied.sv.publisher import SvPublisher
 from ied.sv.stream import SvStreamConfig
 
@@ -75,3 +77,25 @@ def test_qualities_and_simulation() -> None:
 def test_quality_count_must_match() -> None:
     with pytest.raises(ValueError):
         SvPublisher(CONFIG, SRC).sample(VALUES, (0,))
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.integers(1, 8), st.none() | st.just("MU1MU/LLN0$dsMeas"),
+       st.lists(st.integers(-(2**31), 2**31 - 1), min_size=8, max_size=8))
+def test_frames_after_the_first_equal_a_full_encode(channels: int, dat_set: str | None,
+                                                    seed_values: list[int]) -> None:
+    """The patched template (smpCnt and sample only) must be byte for byte the encoder's."""
+    config = SvStreamConfig(dst_mac=bytes.fromhex("010ccd040001"), appid=0x4001,
+                            sv_id="MU1MU/smvMeas", dat_set=dat_set, vlan_id=20, smp_rate=50,
+                            num_channels=channels)
+    publisher = SvPublisher(config, bytes(6))
+    for k in range(120):  # wraps smpCnt at 50 twice
+        values = tuple(seed_values[(i + k) % 8] for i in range(channels))
+        qualities = tuple((k * 7 + i) % 4 for i in range(channels))
+        count = publisher.smp_cnt
+        frame = publisher.sample(values, qualities)
+        expected = encode_frame(
+            (SvAsdu(sv_id=config.sv_id, smp_cnt=count, conf_rev=1, smp_synch=1,
+                    samples=tuple(zip(values, qualities, strict=True)), dat_set=dat_set),),
+            config.dst_mac, bytes(6), config.appid, 20, 4, False)
+        assert frame == expected, k
