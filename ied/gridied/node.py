@@ -61,8 +61,8 @@ class GridNode:
         return self._start + self._samples / self.rate
 
     def next_deadline(self) -> float:
-        return min(self.next_sample(), self.condition.next_deadline(),
-                   self.trips_in.next_deadline())
+        """The relays' staleness is theirs to report: no TAL timers here."""
+        return min(self.next_sample(), self.condition.next_deadline())
 
     def rebase(self, now: float) -> float:
         """Shift the schedule so the next sample is due now; returns the time given up."""
@@ -115,7 +115,6 @@ class GridNode:
 
     def poll(self, now: float, utc: float) -> GridOutput:
         out = GridOutput()
-        self.trips_in.poll(now)  # relays' staleness is theirs to report
         out.frames += self.condition.poll(now)
         return out
 
