@@ -4,7 +4,7 @@
 # own eth0, plugged into one internal bridge, as the IEDs of a substation LAN would.
 #
 #   docker compose up                          # then Ctrl-C, or `docker compose down`
-#   IED_SCENARIO=configs/scenarios/l23-r23-silent.yaml docker compose up
+#   IED_SCENARIO=configs/scenarios/l12-pole-ground.yaml docker compose up
 #
 # Without a Docker engine, ied/fleet/containers.py runs this same file with podman
 # (docs/containers.md). --allow-root-namespace: inside a container the container's own
