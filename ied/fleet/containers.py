@@ -454,6 +454,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         problem = "needs root (network namespaces, podman)"
     elif {"-d", "--detach"} & set(compose_args):
         problem = "no --detach: everything is taken down as soon as compose returns"
+    elif "--build" in compose_args or compose_args[:1] == ["build"]:
+        problem = "no compose build here: the image is built before compose runs"
     if problem:
         print(f"containers: {problem}", file=sys.stderr)
         return 2

@@ -62,8 +62,9 @@ def test_compose_file_matches_the_compose_specification() -> None:
     assert done.returncode == 0, done.stdout + done.stderr
 
 
-@pytest.mark.parametrize("args", [["up", "--detach"], ["--", "up", "-d"]])
-def test_runner_refuses_detached_runs(args: list[str]) -> None:
+@pytest.mark.parametrize("args", [["up", "--detach"], ["--", "up", "-d"], ["up", "--build"],
+                                  ["build"]])
+def test_runner_refuses_what_it_cannot_do(args: list[str]) -> None:
     done = subprocess.run([sys.executable, "-m", "ied.fleet.containers", *args],
                           capture_output=True, text=True, check=False)
     assert done.returncode == 2
