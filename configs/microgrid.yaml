@@ -120,6 +120,8 @@ communication:
 # Capacitances are given as stored energy per rating (ms): C per pole half = S * H / V_half^2.
 model:
   steps_per_second: 24000        # 41.7 us step, <= 50 us; 5 steps per 4800/s SV sample
+  control_steps: 5               # converter control law every 5 steps (4.8 kHz, its own
+                                 # sample time); the network is integrated at every step
   stray_capacitance_uf: 1.0      # every pole node to ground (busbar, fault point)
   leakage_resistance_ohm: 1.0e6  # every pole node to ground (insulation)
   min_fault_resistance_ohm: 0.001  # a "bolted" 0 ohm fault is modelled with this

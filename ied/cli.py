@@ -16,6 +16,7 @@ from collections.abc import Sequence
 COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.decode",
     "ied.commands.demo",
+    "ied.commands.bench",
     "ied.commands.publish",
     "ied.commands.subscribe",
     "ied.commands.relay",

@@ -706,8 +706,8 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">534.6306119152955</Val>
-									<Val sGroup="2">477.1306119152955</Val>
+									<Val sGroup="1">534.6521219821294</Val>
+									<Val sGroup="2">477.1521219821294</Val>
 									<Val sGroup="3">452.01674913967054</Val>
 								</DAI>
 							</SDI>
@@ -806,7 +806,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R21PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="2" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B1" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -815,7 +815,6 @@
 								<DAI name="f">
 									<Val sGroup="1">452.01674913967054</Val>
 									<Val sGroup="2">452.01674913967054</Val>
-									<Val sGroup="3">452.01674913967054</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -824,7 +823,6 @@
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
-									<Val sGroup="3">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -832,7 +830,6 @@
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
-								<Val sGroup="3">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -916,7 +913,7 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">542.0353924457291</Val>
+									<Val sGroup="1">542.0566178347985</Val>
 									<Val sGroup="2">485.7758230803534</Val>
 									<Val sGroup="3">485.7758230803534</Val>
 								</DAI>
@@ -1126,8 +1123,8 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">366.15070136019904</Val>
-									<Val sGroup="2">326.15070136019904</Val>
+									<Val sGroup="1">366.10381113540495</Val>
+									<Val sGroup="2">326.10381113540495</Val>
 									<Val sGroup="3">324.66787752148826</Val>
 									<Val sGroup="4">324.66787752148826</Val>
 									<Val sGroup="5">324.66787752148826</Val>
@@ -1239,7 +1236,7 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">324.66787752148826</Val>
-									<Val sGroup="2">320.3752802071161</Val>
+									<Val sGroup="2">321.4958527134547</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1456,7 +1453,7 @@
 								<DAI name="f">
 									<Val sGroup="1">385.03396558088906</Val>
 									<Val sGroup="2">385.03396558088906</Val>
-									<Val sGroup="3">364.92692467527866</Val>
+									<Val sGroup="3">364.8510801512965</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1674,7 +1671,7 @@
 									<Val sGroup="1">379.3092911820344</Val>
 									<Val sGroup="2">379.3092911820344</Val>
 									<Val sGroup="3">379.3092911820344</Val>
-									<Val sGroup="4">362.9303011756343</Val>
+									<Val sGroup="4">363.7972621580549</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1783,7 +1780,7 @@
 								<DAI name="f">
 									<Val sGroup="1">372.8119345650132</Val>
 									<Val sGroup="2">372.8119345650132</Val>
-									<Val sGroup="3">333.6419713498692</Val>
+									<Val sGroup="3">335.6813148143024</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1894,7 +1891,7 @@
 									<Val sGroup="2">372.8119345650132</Val>
 									<Val sGroup="3">372.8119345650132</Val>
 									<Val sGroup="4">372.8119345650132</Val>
-									<Val sGroup="5">343.70403588888223</Val>
+									<Val sGroup="5">343.54917300432635</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1999,8 +1996,8 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">253.51120433767147</Val>
-									<Val sGroup="2">226.01120433767147</Val>
+									<Val sGroup="1">254.49203191764866</Val>
+									<Val sGroup="2">226.99203191764866</Val>
 									<Val sGroup="3">205.58405576365305</Val>
 									<Val sGroup="4">205.58405576365305</Val>
 									<Val sGroup="5">205.58405576365305</Val>
@@ -2115,13 +2112,13 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">256.90396285636547</Val>
-									<Val sGroup="2">229.40396285636547</Val>
+									<Val sGroup="1">256.91225077488247</Val>
+									<Val sGroup="2">229.41225077488247</Val>
 									<Val sGroup="3">205.58405576365305</Val>
 									<Val sGroup="4">205.58405576365305</Val>
 									<Val sGroup="5">205.58405576365305</Val>
 									<Val sGroup="6">205.58405576365305</Val>
-									<Val sGroup="7">183.80792571273093</Val>
+									<Val sGroup="7">183.82450154976493</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2236,10 +2233,10 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">452.1756225044002</Val>
-									<Val sGroup="2">402.1756225044002</Val>
-									<Val sGroup="3">352.1756225044002</Val>
-									<Val sGroup="4">303.4010438286651</Val>
+									<Val sGroup="1">454.06560921862825</Val>
+									<Val sGroup="2">404.06560921862825</Val>
+									<Val sGroup="3">354.06560921862825</Val>
+									<Val sGroup="4">304.06560921862825</Val>
 									<Val sGroup="5">303.4010438286651</Val>
 									<Val sGroup="6">303.4010438286651</Val>
 								</DAI>
@@ -2353,7 +2350,7 @@
 									<Val sGroup="1">303.4010438286651</Val>
 									<Val sGroup="2">303.4010438286651</Val>
 									<Val sGroup="3">303.4010438286651</Val>
-									<Val sGroup="4">283.6444665297091</Val>
+									<Val sGroup="4">281.0978055766851</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2455,7 +2452,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R49PROT/gcbStatus"/>
-						<SettingControl numOfSGs="4" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -2466,6 +2463,7 @@
 									<Val sGroup="2">472.1639835618463</Val>
 									<Val sGroup="3">472.1639835618463</Val>
 									<Val sGroup="4">472.1639835618463</Val>
+									<Val sGroup="5">405.50959560833917</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2476,6 +2474,7 @@
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2485,6 +2484,7 @@
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2679,7 +2679,7 @@
 									<Val sGroup="2">438.48886683762584</Val>
 									<Val sGroup="3">438.48886683762584</Val>
 									<Val sGroup="4">438.48886683762584</Val>
-									<Val sGroup="5">435.4560512350088</Val>
+									<Val sGroup="5">435.2756025599424</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2889,8 +2889,8 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">451.8363416706821</Val>
-									<Val sGroup="2">401.8363416706821</Val>
+									<Val sGroup="1">451.7243979958945</Val>
+									<Val sGroup="2">401.7243979958945</Val>
 									<Val sGroup="3">355.5926351555362</Val>
 									<Val sGroup="4">355.5926351555362</Val>
 									<Val sGroup="5">355.5926351555362</Val>
@@ -3001,7 +3001,7 @@
 									<Val sGroup="1">355.5926351555362</Val>
 									<Val sGroup="2">355.5926351555362</Val>
 									<Val sGroup="3">355.5926351555362</Val>
-									<Val sGroup="4">320.7224705374624</Val>
+									<Val sGroup="4">321.6376778092018</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3108,8 +3108,8 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">455.2737527853467</Val>
-									<Val sGroup="2">355.2737527853467</Val>
+									<Val sGroup="1">455.14211630268966</Val>
+									<Val sGroup="2">355.14211630268966</Val>
 									<Val sGroup="3">334.2305163056065</Val>
 									<Val sGroup="4">334.2305163056065</Val>
 									<Val sGroup="5">334.2305163056065</Val>
@@ -3726,7 +3726,7 @@
 								<DAI name="f">
 									<Val sGroup="1">557.2475870473379</Val>
 									<Val sGroup="2">557.2475870473379</Val>
-									<Val sGroup="3">504.0374210184359</Val>
+									<Val sGroup="3">507.1568431793281</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3933,9 +3933,9 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">497.00786322755664</Val>
-									<Val sGroup="2">442.00786322755664</Val>
-									<Val sGroup="3">387.00786322755664</Val>
+									<Val sGroup="1">497.4594617562533</Val>
+									<Val sGroup="2">442.4594617562533</Val>
+									<Val sGroup="3">387.4594617562533</Val>
 									<Val sGroup="4">368.2129977637235</Val>
 									<Val sGroup="5">368.2129977637235</Val>
 									<Val sGroup="6">368.2129977637235</Val>
@@ -4046,7 +4046,7 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">368.2129977637235</Val>
-									<Val sGroup="2">357.6010783888602</Val>
+									<Val sGroup="2">358.6745439106834</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4149,9 +4149,9 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">475.40313647759297</Val>
-									<Val sGroup="2">422.90313647759297</Val>
-									<Val sGroup="3">370.40313647759297</Val>
+									<Val sGroup="1">475.59738099100593</Val>
+									<Val sGroup="2">423.09738099100593</Val>
+									<Val sGroup="3">370.59738099100593</Val>
 									<Val sGroup="4">368.7695991532994</Val>
 									<Val sGroup="5">368.7695991532994</Val>
 									<Val sGroup="6">368.7695991532994</Val>
@@ -4263,7 +4263,7 @@
 								<DAI name="f">
 									<Val sGroup="1">368.7695991532994</Val>
 									<Val sGroup="2">368.7695991532994</Val>
-									<Val sGroup="3">355.50372797718717</Val>
+									<Val sGroup="3">355.46523690213024</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4368,9 +4368,9 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">408.2942183215613</Val>
-									<Val sGroup="2">273.2942183215613</Val>
-									<Val sGroup="3">228.2942183215613</Val>
+									<Val sGroup="1">408.09892410724837</Val>
+									<Val sGroup="2">273.09892410724837</Val>
+									<Val sGroup="3">228.09892410724837</Val>
 									<Val sGroup="4">205.22033460935697</Val>
 									<Val sGroup="5">205.22033460935697</Val>
 								</DAI>
@@ -4477,9 +4477,9 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">342.7647340816771</Val>
-									<Val sGroup="2">267.7647340816771</Val>
-									<Val sGroup="3">230.2647340816771</Val>
+									<Val sGroup="1">342.6940011555539</Val>
+									<Val sGroup="2">267.6940011555539</Val>
+									<Val sGroup="3">230.1940011555539</Val>
 									<Val sGroup="4">205.22033460935697</Val>
 									<Val sGroup="5">205.22033460935697</Val>
 									<Val sGroup="6">205.22033460935697</Val>
@@ -4589,12 +4589,12 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">220.93487495319258</Val>
+									<Val sGroup="1">221.22567501840322</Val>
 									<Val sGroup="2">189.77649943985855</Val>
 									<Val sGroup="3">189.77649943985855</Val>
 									<Val sGroup="4">189.77649943985855</Val>
 									<Val sGroup="5">189.77649943985855</Val>
-									<Val sGroup="6">171.86974990638515</Val>
+									<Val sGroup="6">172.45135003680645</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4703,11 +4703,11 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">423.96334451042577</Val>
-									<Val sGroup="2">333.96334451042577</Val>
-									<Val sGroup="3">288.96334451042577</Val>
-									<Val sGroup="4">243.96334451042577</Val>
-									<Val sGroup="5">198.96334451042577</Val>
+									<Val sGroup="1">423.84830198362465</Val>
+									<Val sGroup="2">333.84830198362465</Val>
+									<Val sGroup="3">288.84830198362465</Val>
+									<Val sGroup="4">243.84830198362465</Val>
+									<Val sGroup="5">198.84830198362465</Val>
 									<Val sGroup="6">189.77649943985855</Val>
 									<Val sGroup="7">189.77649943985855</Val>
 								</DAI>
@@ -4818,12 +4818,12 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">360.93767688136114</Val>
+									<Val sGroup="1">360.8576032065026</Val>
 									<Val sGroup="2">302.03944152740786</Val>
 									<Val sGroup="3">302.03944152740786</Val>
 									<Val sGroup="4">302.03944152740786</Val>
 									<Val sGroup="5">302.03944152740786</Val>
-									<Val sGroup="6">241.87535376272228</Val>
+									<Val sGroup="6">241.71520641300515</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4934,7 +4934,7 @@
 									<Val sGroup="2">302.03944152740786</Val>
 									<Val sGroup="3">302.03944152740786</Val>
 									<Val sGroup="4">302.03944152740786</Val>
-									<Val sGroup="5">286.7724399855657</Val>
+									<Val sGroup="5">287.00347523765004</Val>
 								</DAI>
 							</SDI>
 						</DOI>

@@ -283,6 +283,9 @@ class Lab:
         self._namespaces.append(name)
         try:
             with enter_netns(name):
+                # The bridge joins 224.0.0.106 when it comes up and reports it with IGMP;
+                # no reports for link-local groups keeps captures to the test's traffic.
+                Path("/proc/sys/net/ipv4/igmp_link_local_mcast_reports").write_text("0")
                 for scope in ("all", "default"):
                     Path(f"/proc/sys/net/ipv6/conf/{scope}/disable_ipv6").write_text("1")
         except FileNotFoundError:

@@ -108,7 +108,11 @@ class GridModel:
                  open_breakers: Iterable[str] = ()) -> None:
         self.grid = grid
         self.dt = 1.0 / grid.model.steps_per_second
-        self.converters = Converters(grid, self.dt)
+        # The converters' control law runs every `control_steps` network steps (its own
+        # sample time); the network is integrated exactly at every step in between.
+        self.control_steps = grid.model.control_steps
+        self.converters = Converters(grid, self.dt * self.control_steps)
+        self._held: dict[tuple[int, int], tuple[_Discrete, FloatArray]] = {}
         self.relay_names = tuple(r.name for r in grid.relays)
         self.bus_names = tuple(b.name for b in grid.buses)
         self.source_names = tuple(s.name for s in grid.sources)
@@ -151,10 +155,22 @@ class GridModel:
 
     def advance(self, steps: int) -> GridSample:
         """Advance by `steps` steps (each one integrated) and return the measurements after
-        the last: one sample period of the publisher in one call."""
-        relay_rows = self._advance()
-        for _ in range(steps - 1):
-            relay_rows = self._advance()
+        the last: one sample period of the publisher in one call. The steps between two
+        control updates are taken as one product of the held-input propagator."""
+        relay_rows = None
+        remaining = steps
+        while remaining:
+            phase = self._step % self.control_steps
+            chunk = min(remaining, self.control_steps - phase)
+            if self._pending is not None:
+                chunk = min(chunk, max(1, self._pending[0] - self._step))
+            if phase == 0 or chunk == 1:
+                relay_rows = self._advance()
+                remaining -= 1
+            else:
+                relay_rows = self._advance_held(chunk)
+                remaining -= chunk
+        assert relay_rows is not None, "advance() needs at least one step"
         return self._sample(relay_rows)
 
     def _advance(self) -> FloatArray:
@@ -163,11 +179,33 @@ class GridModel:
             self._pending = None
             self.apply_fault(fault)
         z, n = self._z, self._n
-        z[n:] = self.converters.step(self._control, z[self._ports])
+        if self._step % self.control_steps == 0:
+            z[n:] = self.converters.step(self._control, z[self._ports])
         w = self._system.step.dot(z)
         z[:n] = w[:n]
         _clamp_dc_links(z[: self._n_terminal_nodes], self._system)
         self._step += 1
+        return w[n:]
+
+    def _advance_held(self, steps: int) -> FloatArray:
+        """`steps` network steps with the converter currents held, as one product."""
+        key = (id(self._system), steps)
+        cached = self._held.get(key)
+        if cached is None or cached[0] is not self._system:
+            s, n = self._system.step, self._n
+            ad, bd = s[:n, :n], s[:n, n:]
+            power, inputs = np.eye(n), np.zeros_like(bd)
+            for _ in range(steps):
+                inputs = ad @ inputs + bd
+                power = ad @ power
+            top = np.hstack([power, inputs])
+            cached = (self._system, np.vstack([top, self._system.outputs @ top]))
+            self._held[key] = cached
+        z, n = self._z, self._n
+        w = cached[1].dot(z)
+        z[:n] = w[:n]
+        _clamp_dc_links(z[: self._n_terminal_nodes], self._system)
+        self._step += steps
         return w[n:]
 
     def sample(self) -> GridSample:
@@ -378,11 +416,14 @@ class FaultBatch:
         self._control = model._control.repeat(len(faults))
         self._z = np.hstack([np.stack(states), self._control.current])
         self._system = systems[0]  # the DC-link limits are the same for every member
+        self._step = model._step      # the control law keeps the model's schedule
 
     def step(self) -> FloatArray:
         """Advance every member by dt; (members, 2) forward currents of their relays."""
         model, z, n = self._model, self._z, self._n
-        z[:, n:] = model.converters.step(self._control, z[:, model._ports])
+        if self._step % model.control_steps == 0:
+            z[:, n:] = model.converters.step(self._control, z[:, model._ports])
+        self._step += 1
         w = np.matmul(self._matrices, z[:, :, None])[:, :, 0]
         z[:, :n] = w[:, :n]
         _clamp_dc_links(z[:, : model._n_terminal_nodes], self._system)

@@ -109,6 +109,7 @@ class ModelParams:
     load_dc_link_energy_ms: float
     surge_clamp_pu: float
     converters: Mapping[str, ConverterParams]
+    control_steps: int = 1         # network steps per converter control update
 
 
 @dataclass(frozen=True, slots=True)
@@ -266,6 +267,7 @@ def _parse(data: Mapping[str, Any]) -> Grid:
             load_dc_link_energy_ms=float(model["load_dc_link_energy_ms"]),
             surge_clamp_pu=float(model["surge_clamp_pu"]),
             converters=converters,
+            control_steps=int(model.get("control_steps", 1)),
         ),
         relays=derive_relays(lines),
         # The buses, then the high side of each DC/DC stage (where L47, L79 land).
@@ -304,3 +306,5 @@ def _validate(grid: Grid) -> None:
         raise GridConfigError("relay names are not unique")
     if 1.0 / grid.model.steps_per_second > 50e-6:
         raise GridConfigError("model.steps_per_second: the step must be 50 us or less")
+    if grid.model.control_steps < 1:
+        raise GridConfigError("model.control_steps: at least one network step per update")

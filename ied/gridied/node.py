@@ -9,7 +9,7 @@ advances only by samples, so a late host slows the simulation down but never ski
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from ied.data import Data
@@ -43,7 +43,8 @@ class GridNode:
         self.silent = silent
         self.steps = model.steps_per_sample(sample_rate)
         index = {name: i for i, name in enumerate(model.relay_names)}
-        self._channels = [(SvPublisher(mu.stream, src_mac, simulation=simulation),
+        self._channels = [(SvPublisher(replace(mu.stream, smp_rate=round(sample_rate)), src_mac,
+                                       simulation=simulation, announce_rate=True),
                            [index[r] for r in mu.relays]) for mu in wiring.merging_units
                           if merging_units is None or mu.name in merging_units]
         self.condition = GoosePublisher(wiring.condition, src_mac, simulation=simulation)

@@ -3,8 +3,13 @@
 It joins the pieces the SCL wiring names: a GOOSE subscriber for the neighbours' status and
 the grid condition, an SV subscriber for its own current, the Fig. 7 machine, and a GOOSE
 publisher for its own status (pickup, direction, trip, active group, health). Every status
-change is published at once; a trip is one of them. Time comes in as `now` (monotonic, for
-timers) and `utc` (POSIX, for GOOSE `t`).
+change is published at once; a trip is one of them.
+
+Two clocks: the communication runs on `now` (monotonic, for retransmissions and TAL) and
+`utc` (POSIX, for GOOSE `t`); the protection runs on the sample clock of its merging unit
+(smpCnt at the announced or configured rate), as a sample-synchronous relay does. The
+neighbour window and dt then elapse in the grid's time, so a simulator that falls behind the
+wall clock slows the protection down with it instead of breaking its selectivity.
 """
 
 from __future__ import annotations
@@ -69,6 +74,9 @@ class RelayNode:
         self._stale: set[str] = set()
         self._current_lost = True
         self._current = 0.0
+        self._samples = 0                  # samples since the first, gaps included
+        self._last_smp_cnt: int | None = None
+        self._sample_time = 0.0            # the protection's clock, seconds
         self._published: tuple[bool, int, bool, int, int] | None = None
 
     # -- what the relay shows ---------------------------------------------------------
@@ -98,6 +106,7 @@ class RelayNode:
             "relay": self.wiring.name, "state": m.state.name, "picked_up": m.picked_up,
             "tripped": m.tripped, "active_group": m.active_group.number,
             "pickup_a": m.active_group.pickup_a, "current_a": self._current,
+            "sample_time_s": self._sample_time,
             "health": self.health(), "stale_streams": sorted(self._stale),
             "stNum": self.publisher.pdu.st_num if self.publisher.pdu else None,
             "counters": {"goose": self.goose_in.counts, "sv": self.sv_in.counts},
@@ -111,9 +120,9 @@ class RelayNode:
         return out
 
     def next_deadline(self) -> float:
-        machine = self.machine.next_deadline()
+        """Wall-clock deadlines only: the machine's timers run on samples."""
         return min(self.publisher.next_deadline(), self.goose_in.next_deadline(),
-                   self.sv_in.next_deadline(), float("inf") if machine is None else machine)
+                   self.sv_in.next_deadline())
 
     def receive(self, frame: bytes, now: float, utc: float) -> Output:
         out = Output()
@@ -135,7 +144,6 @@ class RelayNode:
             self._on_goose(event, now, out)
         for event in self.sv_in.poll(now):
             self._on_sv(event, now, out)
-        out.decisions += self.machine.poll(now)
         out.frames += self.publisher.poll(now)
         self._publish(out, now, utc)
         return out
@@ -152,12 +160,18 @@ class RelayNode:
         asdu = event.message.asdus[0] if isinstance(event.message, SvFrame) else None
         if asdu is None or len(asdu.samples) <= self.wiring.measurement.channel:
             return
+        rate = asdu.smp_rate or self.wiring.measurement.stream.smp_rate
+        if self._last_smp_cnt is not None:
+            self._samples += (asdu.smp_cnt - self._last_smp_cnt) % rate or rate
+        self._last_smp_cnt = asdu.smp_cnt
+        self._sample_time = self._samples / rate
         value, quality = asdu.samples[self.wiring.measurement.channel]
         if quality & QUALITY_VALIDITY_MASK:
+            out.decisions += self.machine.poll(self._sample_time)
             return  # invalid or questionable: a relay does not act on it
         self._current_lost = False
         self._current = value * MILLIAMPS
-        out.decisions += self.machine.current(self._current, now)
+        out.decisions += self.machine.current(self._current, self._sample_time)
 
     def _on_goose(self, event: WireEvent, now: float, out: Output) -> None:
         if event.kind != "accepted":
@@ -167,8 +181,8 @@ class RelayNode:
                 self._stale.add(event.stream)
                 neighbour = self._neighbours.get(event.stream)
                 if neighbour is not None:
-                    out.decisions += self.machine.neighbour(neighbour.name, False, now,
-                                                            healthy=False)
+                    out.decisions += self.machine.neighbour(neighbour.name, False,
+                                                            self._sample_time, healthy=False)
             return
         frame = event.message
         assert isinstance(frame, GooseFrame)
@@ -179,7 +193,8 @@ class RelayNode:
         if neighbour is not None:
             if neighbour.pickup_entry < len(values):
                 picked = bool(values[neighbour.pickup_entry].value)
-                out.decisions += self.machine.neighbour(neighbour.name, picked, now)
+                out.decisions += self.machine.neighbour(neighbour.name, picked,
+                                                        self._sample_time)
             return
         grid = self.wiring.grid
         if grid is not None and ref == grid.stream.gocb_ref and event.reason != "retransmission":
@@ -188,7 +203,7 @@ class RelayNode:
             condition = GridCondition.of(
                 {line for entry, line in grid.breakers if off(entry)},
                 {source for entry, source in grid.sources if off(entry)})
-            out.decisions += self.machine.grid_condition(condition, now)
+            out.decisions += self.machine.grid_condition(condition, self._sample_time)
 
     def _publish(self, out: Output, now: float, utc: float) -> None:
         key = self._status_key()

@@ -1,9 +1,10 @@
 """The one event loop of every IED process: frames in -> machines -> frames out, plus timers.
 
 Sources are links (readable file descriptors) and timer owners (anything with
-`next_deadline()`); the loop sleeps in epoll until the nearest deadline or a frame, and spins
-instead of sleeping when a deadline is closer than epoll's millisecond resolution. SIGTERM and
-SIGINT stop it cleanly.
+`next_deadline()`); the loop sleeps in select() until the nearest deadline or a frame.
+select() takes microsecond timeouts (epoll only milliseconds), so a 4800/s sample schedule
+is kept by sleeping, not by spinning a core; only deadlines closer than the host's timer
+slack are met by polling. SIGTERM and SIGINT stop it cleanly.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from typing import Protocol
 
 from ied.link.base import Link
 
-SPIN_BELOW = 0.0015  # seconds: closer deadlines are met by spinning, not by epoll
+SPIN_BELOW = 0.0001  # seconds: closer deadlines are met by polling, not by sleeping
 
 
 class TimerOwner(Protocol):
@@ -26,7 +27,7 @@ class TimerOwner(Protocol):
 class Loop:
     def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
         self.clock = clock
-        self._selector = selectors.DefaultSelector()
+        self._selector = selectors.SelectSelector()  # a few descriptors, microsecond timeouts
         self._timers: list[tuple[TimerOwner, Callable[[float], None]]] = []
         self._running = False
 

@@ -29,8 +29,12 @@ class _Template(NamedTuple):
 
 class SvPublisher:
     def __init__(self, config: SvStreamConfig, src_mac: bytes, *, start: float = 0.0,
-                 smp_synch: int = 1, simulation: bool = False) -> None:
+                 smp_synch: int = 1, simulation: bool = False,
+                 announce_rate: bool = False) -> None:
+        """`announce_rate` sends the optional smpRate field (samples per second), so a
+        subscriber learns the rate actually used when it differs from the SCL's."""
         self.config = config
+        self.announce_rate = announce_rate
         self.src_mac = src_mac
         self.smp_synch = smp_synch
         self.simulation = simulation
@@ -61,10 +65,12 @@ class SvPublisher:
 
     def _learn(self, frame: bytes, channels: int) -> None:
         """Where smpCnt and the sample sit in a frame the encoder made (one ASDU, without
-        refrTm/smpRate): after svID [datSet] come smpCnt, confRev, smpSynch, sample."""
+        refrTm): after svID [datSet] come smpCnt, confRev, smpSynch, [smpRate], sample."""
         asdu = decode_frame(frame).asdus[0]
         tail = (b"\x82\x02" + struct.pack(">H", asdu.smp_cnt) + b"\x83\x04"
                 + struct.pack(">I", asdu.conf_rev) + b"\x85\x01" + bytes((asdu.smp_synch,)))
+        if asdu.smp_rate is not None:
+            tail += b"\x86\x02" + struct.pack(">H", asdu.smp_rate)
         at = frame.find(tail)
         sample_at = at + len(tail)
         if (at < 0 or 8 * channels >= 0x80
@@ -85,6 +91,7 @@ class SvPublisher:
         self._pending.append(SvAsdu(
             sv_id=c.sv_id, smp_cnt=self.smp_cnt, conf_rev=c.conf_rev, smp_synch=self.smp_synch,
             samples=tuple(zip(values, q, strict=True)), dat_set=c.dat_set,
+            smp_rate=c.smp_rate if self.announce_rate else None,
         ))
         self._sent += 1
         if len(self._pending) < c.no_asdu:

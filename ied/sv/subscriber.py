@@ -92,13 +92,14 @@ class SvSubscriber:
                                   str(asdu.conf_rev)))
                 continue
             if s.smp_cnt is not None:
-                expected = (s.smp_cnt + 1) % c.smp_rate
+                rate = asdu.smp_rate or c.smp_rate  # the announced rate wins over SCL's
+                expected = (s.smp_cnt + 1) % rate
                 if asdu.smp_cnt == s.smp_cnt:
                     add(events, Event("rejected", "duplicate", asdu.sv_id, now,
                                       f"smpCnt {asdu.smp_cnt}"))
                     continue
                 if asdu.smp_cnt != expected:
-                    missing = (asdu.smp_cnt - expected) % c.smp_rate
+                    missing = (asdu.smp_cnt - expected) % rate
                     add(events, Event("gap", "smpcnt-gap", asdu.sv_id, now,
                                       f"{missing} samples missing before {asdu.smp_cnt}"))
             s.smp_cnt = asdu.smp_cnt

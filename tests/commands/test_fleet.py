@@ -20,7 +20,7 @@ pytestmark = [pytest.mark.netns]
 REPO = Path(__file__).resolve().parents[2]
 NEIGHBOURHOOD = "R12,R21,R23,R24,R25,R32,R42,R52"
 # As in test_relay.py: the paper's 5 ms between a downstream breaker opening (24 ms) and the
-# delayed trip (29 ms) is less than processes on a loaded 2-core host lose to scheduling.
+# delayed trip (29 ms) must also hold the trip GOOSE's way through a loaded 2-core host.
 RELAY_RESET_MS = 30
 
 

@@ -11,6 +11,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -33,8 +34,9 @@ pytestmark = [pytest.mark.netns]
 
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
 # The paper leaves t_reset = 5 ms between R23's breaker opening (24 ms) and R12's delayed trip
-# (29 ms). Processes on a loaded 2-core host lose more than that to scheduling, so these
-# tests widen t_reset; the pure machine tests hold the paper's exact timing.
+# (29 ms). Relays time on their SV sample clock, but the trip GOOSE still crosses processes
+# that a loaded 2-core host schedules late, so these tests widen t_reset; the pure machine
+# tests hold the paper's exact timing.
 RELAY_RESET_MS = 30
 RATE = 1000          # samples/s the stand-in sends per merging unit
 TIMEOUT = 20.0       # seconds any expected event may take on a loaded machine
@@ -118,7 +120,8 @@ class GridStandIn:
         self.trips: dict[str, float] = {}
         self.lock = threading.Lock()
         streams = {w.measurement.stream.sv_id: w.measurement.stream for w in wirings.values()}
-        self.mus = {sv_id: SvPublisher(s, host.mac) for sv_id, s in streams.items()}
+        self.mus = {sv_id: SvPublisher(replace(s, smp_rate=RATE), host.mac, announce_rate=True)
+                    for sv_id, s in streams.items()}
         grid = next(iter(wirings.values())).grid
         assert grid is not None
         self.grid_entries = len(grid.breakers) + len(grid.sources)

@@ -1,5 +1,6 @@
 """R12 as a whole IED without I/O: real frames in (its neighbours' GOOSE, its merging unit's
-SV), decisions and its own status GOOSE out."""
+SV), decisions and its own status GOOSE out. Protection time is the SV sample clock: one
+sample is 1/4800 s, whatever the wall clock does."""
 
 from __future__ import annotations
 
@@ -30,6 +31,12 @@ def feed(node: RelayNode, frames: list[bytes], now: float) -> tuple[list[Any], l
         sent += out.frames
     out = node.poll(now, 1.7e9 + now)
     return decisions + out.decisions, sent + out.frames
+
+
+def samples(node: RelayNode, peers: Peers, amps: float, seconds: float, now: float
+            ) -> tuple[list[Any], list[bytes]]:
+    """Feed `seconds` worth of samples of one current."""
+    return feed(node, [peers.current(amps) for _ in range(round(seconds / SAMPLE))], now)
 
 
 def published(frames: list[bytes]) -> list[tuple[bool, bool]]:
@@ -71,10 +78,11 @@ def test_downstream_fault_with_healthy_r23_leaves_the_trip_to_it(
                                peers.neighbour("R32", True, 0.0101)], 0.0101)
     assert any(isinstance(d, TripDelayed) for d in decisions)
     # R23 clears L23 within dt: R12's current falls before its delayed trip is due.
-    decisions, sent = feed(node, [peers.current(0.0)], 0.010 + 0.024)
-    decisions += feed(node, [], 0.010 + 0.040)[0]
+    decisions, sent = samples(node, peers, 2 * pickup, PROTECTION.coordination.clearing, 0.02)
+    decisions += samples(node, peers, 0.0, 2 * PROTECTION.coordination.dt, 0.03)[0]
     assert not any(isinstance(d, Trip) for d in decisions)
-    assert published(sent)[-1] == (False, False)
+    assert published(sent)[-1] == (True, False)
+    assert not node.machine.picked_up
 
 
 def test_downstream_fault_with_r23_silent_trips_by_rule_3(r12: tuple[RelayNode, Peers]) -> None:
@@ -84,9 +92,27 @@ def test_downstream_fault_with_r23_silent_trips_by_rule_3(r12: tuple[RelayNode, 
     feed(node, [peers.current(2 * pickup)], 0.010)
     decisions, _ = feed(node, [peers.neighbour("R32", True, 0.0101)], 0.0101)
     assert not any(isinstance(d, Trip) for d in decisions)
-    decisions, sent = feed(node, [], 0.010 + PROTECTION.neighbour_window)
+    # Just short of the window nothing happens; the sample that ends it trips.
+    almost, _ = samples(node, peers, 2 * pickup, PROTECTION.neighbour_window - 2 * SAMPLE, 0.02)
+    assert not any(isinstance(d, Trip) for d in almost)
+    decisions, sent = samples(node, peers, 2 * pickup, 3 * SAMPLE, 0.03)
     assert [d.rule for d in decisions if isinstance(d, Trip)] == [3]
     assert published(sent)[-1] == (True, True)
+
+
+def test_the_protection_clock_is_the_sample_clock(r12: tuple[RelayNode, Peers]) -> None:
+    """However late the samples arrive on the wall clock, a window of N samples is N/4800 s."""
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    pickup = node.machine.active_group.pickup_a
+    decisions, _ = feed(node, [peers.current(2 * pickup)], 100.0)
+    start = next(d.time for d in decisions if not isinstance(d, Trip))
+    decisions = []
+    for k in range(round(PROTECTION.neighbour_window / SAMPLE) + 2):
+        decisions += feed(node, [peers.current(2 * pickup)], 100.0 + 10.0 * k)[0]
+    trip = next(d for d in decisions if isinstance(d, Trip))
+    assert trip.rule == 3
+    assert trip.time - start == pytest.approx(PROTECTION.neighbour_window, abs=SAMPLE)
 
 
 def test_reverse_current_does_not_pick_up(r12: tuple[RelayNode, Peers]) -> None:
