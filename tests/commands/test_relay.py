@@ -118,6 +118,7 @@ class GridStandIn:
         self.amps: dict[str, float] = dict.fromkeys(wirings, 0.0)
         self.fed_through: dict[str, set[str]] = {}
         self.trips: dict[str, float] = {}
+        self.first_status: dict[str, Any] = {}  # relay -> its first status frame on the wire
         self.lock = threading.Lock()
         streams = {w.measurement.stream.sv_id: w.measurement.stream for w in wirings.values()}
         self.mus = {sv_id: SvPublisher(replace(s, smp_rate=RATE), host.mac, announce_rate=True)
@@ -161,6 +162,10 @@ class GridStandIn:
             while (frame := self.link.recv(0)) is not None:
                 for event in self.statuses.receive(frame, time.monotonic()):
                     message = event.message
+                    if event.kind == "accepted":
+                        name = self.by_ref[message.pdu.gocb_ref]  # type: ignore[union-attr]
+                        with self.lock:
+                            self.first_status.setdefault(name, message)
                     if event.kind == "accepted" and message.pdu.all_data[2].value:  # type: ignore[union-attr]
                         name = self.by_ref[message.pdu.gocb_ref]  # type: ignore[union-attr]
                         with self.lock:
@@ -248,3 +253,22 @@ def test_downstream_fault_with_r23_silent_trips_r12_by_rule_3(neighbourhood: Any
                {"R12": {"R12"}, "R32": {"R32"}})
     trip = daemons["R12"].wait_for(lambda r: r.get("decision") == "Trip", "a backup trip")
     assert trip["rule"] == 3, trip
+
+
+def test_status_frames_on_the_wire_carry_what_the_scl_says(neighbourhood: Any) -> None:
+    """Every daemon's status GOOSE, as received over the bridge, has the gocbRef, datSet,
+    APPID, destination MAC, VLAN and confRev of its control block in the SCD."""
+    _, grid, _ = neighbourhood
+    scd = load(SCD)
+    deadline = time.monotonic() + TIMEOUT
+    while len(grid.first_status) < len(NEIGHBOURHOOD) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert set(grid.first_status) == set(NEIGHBOURHOOD)
+    for name, frame in grid.first_status.items():
+        expected = wiring_of(scd, name).status
+        header, pdu = frame.header, frame.pdu
+        assert (pdu.gocb_ref, pdu.dat_set, pdu.conf_rev, pdu.go_id) == (
+            expected.gocb_ref, expected.dat_set, expected.conf_rev, expected.go_id), name
+        assert (header.dst, header.appid, header.vlan_id, header.vlan_priority) == (
+            expected.dst_mac, expected.appid, expected.vlan_id, expected.vlan_priority), name
+        assert pdu.num_dat_set_entries == expected.num_entries, name
