@@ -13,14 +13,14 @@ import platform
 import sys
 from collections.abc import Callable
 
-from ied.bench import codec, fuzzing, latency
+from ied.bench import codec, fuzzing, latency, relay
 from ied.bench.figures import Figure, render_text
 from ied.cli import LinkFailure
 from ied.commands.common import emit
 from ied.fleet.lab import LabError
 from ied.link.base import LinkError
 
-PARTS = ("codec", "latency", "fuzz")
+PARTS = ("codec", "latency", "fuzz", "relay")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -30,6 +30,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--quick", action="store_true", help="a short run (smoke tests, CI)")
     p.add_argument("--only", choices=PARTS, action="append",
                    help="run only this part (repeatable); default: all")
+    p.add_argument("part", nargs="?", choices=PARTS,
+                   help="one part, e.g. `ied bench relay` (the same as --only relay)")
     p.set_defaults(func=run)
 
 
@@ -45,9 +47,10 @@ def run(args: argparse.Namespace) -> int:
         "codec": lambda: codec.run(args.quick),
         "latency": lambda: latency.run(args.quick, _progress),
         "fuzz": lambda: fuzzing.run(args.quick, _progress),
+        "relay": lambda: relay.run(args.quick, _progress),
     }
     figures: list[Figure] = []
-    for name in dict.fromkeys(args.only or PARTS):
+    for name in dict.fromkeys(args.only or ([args.part] if args.part else PARTS)):
         _progress(f"{name} ...")
         try:
             figures += parts[name]()

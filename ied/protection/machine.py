@@ -158,6 +158,11 @@ class RelayMachine:
         return self._state is not State.IDLE
 
     @property
+    def neighbours_picked_up(self) -> tuple[str, ...]:
+        """The neighbours this relay counts as picked up now (heard, healthy, pickup set)."""
+        return tuple(sorted(name for name, picked in self._picked.items() if picked))
+
+    @property
     def tripped(self) -> bool:
         return self._state is State.TRIPPED
 

@@ -1,0 +1,216 @@
+"""Relay decision latency on the wire: from the frame that makes R12's trip possible to the
+first trip GOOSE frame leaving R12, against a bare AF_PACKET echo in the same run.
+
+R12 and its seven neighbours run as `ied relay` daemons in lab namespaces, configured from
+the SCD and the derived settings. A measuring process stands in for the merging units:
+it keeps R21's current above pickup, so R21 stays picked up; then, round after round, it
+sends R12 one sample above pickup (the trigger: R12 picks up with its opposite adjacent
+already picked up, rule 1) and times until R12's status GOOSE with trip set arrives; a
+sample of zero current resets R12 before the next round. The echo reference is the same
+measuring process sending a frame to `ied.bench.echo` in another namespace and back.
+Both are round trips from the measurer's socket: like with like.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import yaml
+
+from ied.bench.codec import bench_pdu
+from ied.bench.echo import ECHO_APPID
+from ied.bench.figures import Figure
+from ied.bench.latency import BenchError, percentile
+from ied.bench.process import LineReader, has_event
+from ied.commands.status import query
+from ied.fleet.lab import Lab
+from ied.fleet.run import read_log
+from ied.goose.pdu import decode_frame, encode_frame
+from ied.protection.groups import SettingGroups
+from ied.relay.wiring import RelayWiring, relay_wiring
+from ied.scl.loader import load
+from ied.scl.resolve import resolve_ied
+from ied.sv.publisher import SvPublisher
+
+ROOT = Path(__file__).resolve().parents[2]
+SCD = ROOT / "scl" / "microgrid.scd"
+SETTINGS = ROOT / "configs" / "settings.yaml"
+NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
+ANSWER_TIMEOUT = 2.0
+START_TIMEOUT = 60.0
+P50_TARGET = 1.5       # x the echo
+ECHO_DST = bytes.fromhex("010ccd0101ff")
+P999_LIMIT_US = 1000.0
+NAMES = ("relay decision p50", "relay decision p99", "relay decision p99.9")
+
+
+class _Measurer:
+    def __init__(self, lab: Lab, wirings: dict[str, RelayWiring],
+                 pickups: dict[str, float]) -> None:
+        host = lab.add_host("meas")
+        lab.add_mdb(host, wirings["R12"].status.dst_mac)  # the switch lets R12's status here
+        self.link = host.socket()
+        self.wirings = wirings
+        self.pickups = pickups
+        streams = {w.measurement.stream.sv_id: w.measurement.stream for w in wirings.values()}
+        self.mus = {sv_id: SvPublisher(s, self.link.mac) for sv_id, s in streams.items()}
+        self.r12 = wirings["R12"]
+        # A group no static entry restricts, so the switch floods it to the echo peer.
+        self.echo_frame = encode_frame(bench_pdu(), ECHO_DST, self.link.mac, ECHO_APPID)
+        self.status_ref = self.r12.status.gocb_ref.encode()
+
+    def samples(self, amps: dict[str, float]) -> list[bytes]:
+        """One sample of every merging unit; R21 is always kept above its pickup."""
+        amps = {"R21": 2 * self.pickups["R21"], **amps}
+        frames = []
+        for sv_id, mu in self.mus.items():
+            values = [0] * mu.config.num_channels
+            for name, w in self.wirings.items():
+                if w.measurement.stream.sv_id == sv_id:
+                    values[w.measurement.channel] = round(amps.get(name, 0.0) * 1000)
+            frame = mu.sample(tuple(values))
+            if frame is not None:
+                frames.append(frame)
+        return frames
+
+    def _r12_status(self, trip: bool) -> None:
+        deadline = time.monotonic() + ANSWER_TIMEOUT
+        while time.monotonic() < deadline:
+            frame = self.link.recv(ANSWER_TIMEOUT)
+            if frame is None or self.status_ref not in frame:
+                continue
+            if decode_frame(frame).pdu.all_data[2].value == trip:
+                return
+        raise BenchError(f"R12 did not publish trip={trip} within {ANSWER_TIMEOUT:g} s")
+
+    def decision(self) -> float:
+        """One round: us from sending R12's trigger sample to its trip GOOSE."""
+        frames = self.samples({"R12": 2 * self.pickups["R12"]})
+        trigger = next(f for f in frames if self.r12.measurement.stream.dst_mac == f[:6])
+        for frame in frames:
+            if frame is not trigger:
+                self.link.send(frame)
+        start = time.perf_counter_ns()
+        self.link.send(trigger)
+        self._r12_status(trip=True)
+        elapsed = (time.perf_counter_ns() - start) / 1000
+        for frame in self.samples({"R12": 0.0}):
+            self.link.send(frame)
+        self._r12_status(trip=False)
+        return elapsed
+
+    def echo(self) -> float:
+        start = time.perf_counter_ns()
+        self.link.send(self.echo_frame)
+        deadline = time.monotonic() + ANSWER_TIMEOUT
+        while time.monotonic() < deadline:
+            frame = self.link.recv(ANSWER_TIMEOUT)
+            if frame is not None and frame[14:16] == self.echo_frame[14:16]:
+                return (time.perf_counter_ns() - start) / 1000
+        raise BenchError("the echo peer did not answer")
+
+
+def measure(rounds: int, gap: float, progress: Callable[[str], None]
+            ) -> tuple[list[float], list[float]]:
+    doc = load(SCD)
+    wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in NEIGHBOURHOOD}
+    groups = yaml.load(SETTINGS.read_text(), Loader=getattr(yaml, "CSafeLoader",
+                                                            yaml.SafeLoader))["relays"]
+    pickups = {n: max(g.pickup_a for g in SettingGroups.from_dict(groups[n]).groups)
+               for n in NEIGHBOURHOOD}
+    with Lab("benchrly") as lab:
+        measurer = _Measurer(lab, wirings, pickups)
+        echo_host = lab.add_host("echo")
+        echo = echo_host.popen([sys.executable, "-m", "ied.bench.echo", "--iface", "eth0"],
+                               cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        LineReader(echo.stdout, "echo peer").expect(has_event("ready"), START_TIMEOUT)
+        r12_socket = Path(f"/tmp/ied-bench-{lab.token}-R12.sock")
+        logs = Path(tempfile.mkdtemp(prefix="ied-bench-relay-"))
+        for name in NEIGHBOURHOOD:
+            host = lab.add_host(name)
+            for group in wirings[name].multicast_groups():
+                lab.add_mdb(host, group)
+            with (logs / f"{name}.jsonl").open("wb") as log:  # a file: logs never block
+                host.popen(
+                    [sys.executable, "-m", "ied", "relay", "--scl", str(SCD), "--ied", name,
+                     "--iface", "eth0", "--settings", str(SETTINGS),
+                     "--status-socket", f"/tmp/ied-bench-{lab.token}-{name}.sock"],
+                    cwd=ROOT, stdout=subprocess.DEVNULL, stderr=log)
+        deadline = time.monotonic() + START_TIMEOUT
+        for name in NEIGHBOURHOOD:
+            while not any(r.get("event") == "relay running"
+                          for r in read_log(logs / f"{name}.jsonl")):
+                if time.monotonic() > deadline:
+                    raise BenchError(f"{name} did not start; see {logs}")
+                time.sleep(0.05)
+        progress(f"relay: {len(NEIGHBOURHOOD)} daemons running (logs in {logs})")
+        deadline = time.monotonic() + START_TIMEOUT
+        while "R21" not in query(r12_socket)["neighbours_picked_up"]:  # type: ignore[operator]
+            if time.monotonic() > deadline:
+                raise BenchError("R12 never saw R21 picked up")
+            for frame in measurer.samples({}):  # R21 picks up on these and stays picked up
+                measurer.link.send(frame)
+            time.sleep(0.001)  # samples at about 1 kHz while R21's GOOSE travels
+        for _ in range(10):  # warm-up rounds
+            measurer.decision()
+            measurer.echo()
+        decisions, echoes = [], []
+        while len(decisions) < rounds:
+            for _ in range(50):
+                decisions.append(measurer.decision())
+                time.sleep(gap)
+            for _ in range(50):
+                echoes.append(measurer.echo())
+                time.sleep(gap)
+            if len(decisions) % max(50, rounds // 5) < 50:
+                progress(f"relay: {len(decisions)}/{rounds} rounds")
+        return decisions, echoes
+
+
+def figures(decisions: list[float], echoes: list[float], gap: float) -> list[Figure]:
+    detail = (f"{len(decisions)} decisions and {len(echoes)} echoes in alternating batches, "
+              f"{gap * 1000:g} ms idle between rounds; decision = measurer sends R12's "
+              "trigger sample -> R12 (SV in, Fig. 7 rule 1 with R21 picked up, status GOOSE "
+              "out) -> measurer receives the trip frame, while R21 and six more daemons run; "
+              f"means: decision {statistics.fmean(decisions):.1f} us, echo "
+              f"{statistics.fmean(echoes):.1f} us")
+    out = []
+    for name, q in zip(NAMES, (50, 99, 99.9), strict=True):
+        ours, ref = percentile(decisions, q), percentile(echoes, q)
+        if q == 50:
+            target, met = f"<= {P50_TARGET:g}x the echo", ours / ref <= P50_TARGET
+        elif q == 99.9:
+            target, met = f"< {P999_LIMIT_US:g} us", ours < P999_LIMIT_US
+        else:
+            target, met = "", None
+        out.append(Figure(name=name, value=ours, unit="us",
+                          reference=f"bare AF_PACKET echo round trip p{q:g}",
+                          reference_value=ref, ratio=ours / ref, target=target, met=met,
+                          detail=detail))
+    return out
+
+
+def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
+    rounds, gap = (200, 0.001) if quick else (2000, 0.002)
+    why = ""
+    if os.geteuid() != 0:
+        why = "needs root to build the lab namespaces"
+    elif shutil.which("ip") is None:
+        why = "needs iproute2 (ip)"
+    elif not SETTINGS.exists():
+        why = f"{SETTINGS} is missing (run `ied settings derive`)"
+    if why:
+        return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
+                       detail=f"not measured: {why}") for name in NAMES]
+    decisions, echoes = measure(rounds, gap, progress)
+    return figures(decisions, echoes, gap)
+
+
