@@ -60,6 +60,6 @@ def svg_plot(series: list[Series], marks: list[tuple[str, float]], title: str) -
         out.append(f'<line x1="{x(t):.1f}" y1="{MARGIN}" x2="{x(t):.1f}" '
                    f'y2="{HEIGHT - MARGIN}" stroke="#555" stroke-dasharray="4 3"/>'
                    f'<text x="{x(t) + 3:.1f}" y="{MARGIN + 12 + 14 * i}">{escape(label)}</text>')
-    out += [f'<text x="{WIDTH / 2}" y="{HEIGHT - 14}" text-anchor="middle">time in the '
-            'capture</text>', "</svg>"]
+    out += [f'<text x="{WIDTH / 2}" y="{HEIGHT - 14}" text-anchor="middle">model time '
+            '(merging units\' sample counter)</text>', "</svg>"]
     return "\n".join(out)

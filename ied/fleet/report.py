@@ -1,8 +1,8 @@
 """The report of a fleet run: what each relay decided and when, what the grid did, whether
 the fault was cleared, and what crossed the wire; plus a picture of the currents.
 
-Times are taken from the processes' own log timestamps (one host clock) relative to the
-grid's "fault inception" record, and from the capture for the wire view.
+Times are model time from the grid's "fault inception": the grid logs model time, the
+relays decide on their merging unit's sample clock, and the picture counts samples.
 """
 
 from __future__ import annotations
@@ -12,7 +12,6 @@ import subprocess
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
-from datetime import datetime
 from pathlib import Path
 from typing import Any
 
@@ -23,26 +22,26 @@ from ied.gridied.wiring import GridWiring
 from ied.link.pcap import PcapReader
 
 
-def _stamp(record: dict[str, Any]) -> float:
-    return datetime.fromisoformat(record["timestamp"].replace("Z", "+00:00")).timestamp()
-
-
 @dataclass(frozen=True, slots=True)
 class WireView:
     frames: Counter[str]
     malformed: int
-    currents: dict[str, list[tuple[float, float]]]   # relay -> (capture time, amps)
-    first_trip_frame: dict[str, float]                # relay -> capture time
+    currents: dict[str, list[tuple[float, float]]]   # relay -> (model time, amps)
+    first_trip_frame: dict[str, float]                # relay -> model time it was seen at
 
 
 def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireView:
-    """Decode the capture: frame counts, the watched relays' currents and trip frames."""
+    """Decode the capture: frame counts, the watched relays' currents and trip frames, on
+    the model's time axis (each merging unit's sample counter at its announced rate), so a
+    simulation that ran behind the wall clock still plots as the grid lived it."""
     channel = {(mu.stream.sv_id, i): relay for mu in wiring.merging_units
                for i, relay in enumerate(mu.relays) if relay in watch}
     frames: Counter[str] = Counter()
     malformed = 0
     currents: dict[str, list[tuple[float, float]]] = {r: [] for r in watch}
     trips: dict[str, float] = {}
+    counted: dict[str, tuple[int, int]] = {}   # svID -> (samples so far, last smpCnt)
+    now = 0.0                                  # model time of the latest sample seen
     with PcapReader(capture) as reader:
         for packet in reader:
             record = decode_packet(packet.index, *packet.l2())
@@ -55,13 +54,18 @@ def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireVi
             frames[record["protocol"]] += 1
             if record["protocol"] == "sv":
                 for asdu in record["asdus"]:
+                    rate = asdu["smpRate"] or 4800
+                    total, last = counted.get(asdu["svID"], (0, asdu["smpCnt"]))
+                    total += (asdu["smpCnt"] - last) % rate
+                    counted[asdu["svID"]] = (total, asdu["smpCnt"])
+                    now = max(now, total / rate)
                     for i, sample in enumerate(asdu["samples"]):
                         relay = channel.get((asdu["svID"], i))
                         if relay is not None:
-                            currents[relay].append((packet.timestamp, sample["value"] / 1000))
+                            currents[relay].append((total / rate, sample["value"] / 1000))
             elif record["gocbRef"].endswith("$GO$gcbStatus") and record["allData"][2]["value"]:
                 relay = record["gocbRef"].split("PROT/")[0]
-                trips.setdefault(relay, packet.timestamp)
+                trips.setdefault(relay, now)
     return WireView(frames, malformed, currents, trips)
 
 
@@ -77,10 +81,13 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
                  fault_line_relays: Sequence[str]) -> Path:
     grid_log = read_log(run.logs[wiring.name])
     inception = next((r for r in grid_log if r.get("event") == "fault inception"), None)
-    t0 = _stamp(inception) if inception else None
+    t0 = inception["model_time_s"] if inception else None
 
     def rel(record: dict[str, Any]) -> str:
-        return f"{(_stamp(record) - t0) * 1000:.2f} ms" if t0 is not None else "-"
+        """Model time from fault inception: relays time decisions on their merging unit's
+        sample clock (from the grid's first sample), the grid logs model time."""
+        t = record.get("model_time_s", record.get("time"))
+        return f"{(t - t0) * 1000:.2f} ms" if t0 is not None and t is not None else "-"
 
     lines = [f"# Fleet run: {scenario}", ""]
     started = next((r for r in grid_log if r.get("event") == "grid running"), {})
@@ -98,7 +105,8 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
         "",
         "## Protection decisions", "",
-        "Times from fault inception, from each relay's own log.", "",
+        "Model time from fault inception: each relay's decision on its merging unit's sample "
+        "clock, from its own log.", "",
         "| relay | picked up | rule 2 armed | tripped | rule | neighbours that decided |",
         "|---|---|---|---|---|---|",
     ]
@@ -116,13 +124,12 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
             f"{rel(trip) if trip else '-'} | {trip['rule'] if trip else '-'} | "
             f"{', '.join(trip['neighbours']) if trip else '-'} |")
     lines += ["", "## Breaker operations (grid-state publisher)", "",
-              "| relay | trip GOOSE received | breaker open (model time) |", "|---|---|---|"]
+              "| relay | trip GOOSE received | breaker open |", "|---|---|---|"]
     received = {r["relay"]: r for r in grid_log if r.get("event") == "trip received"}
     opened = {r["relay"]: r for r in grid_log if r.get("event") == "breaker open"}
     for relay in sorted(received):
         done = opened.get(relay)
-        lines.append(f"| {relay} | {rel(received[relay])} | "
-                     f"{done['model_time_s'] * 1000:.2f} ms |" if done else
+        lines.append(f"| {relay} | {rel(received[relay])} | {rel(done)} |" if done else
                      f"| {relay} | {rel(received[relay])} | not yet |")
     view = wire_view(run.capture, wiring, fault_line_relays)
     lines += ["", "## Was the fault cleared?", ""]
@@ -138,10 +145,9 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
               f"- GOOSE frames: {view.frames['goose']}, SV frames: {view.frames['sv']}, "
               f"other: {view.frames['other']}, malformed: {view.malformed}",
               "", "```", tshark_summary(run.capture), "```", ""]
-    t_ref = min((t for s in view.currents.values() for t, _ in s), default=0.0)
-    series = [Series(relay, [(t - t_ref, a) for t, a in view.currents[relay]])
+    series = [Series(relay, view.currents[relay])
               for relay in fault_line_relays if view.currents.get(relay)]
-    marks = [(f"{relay} trip", t - t_ref) for relay, t in sorted(view.first_trip_frame.items())
+    marks = [(f"{relay} trip frame", t) for relay, t in sorted(view.first_trip_frame.items())
              if relay in fault_line_relays]
     (out / "currents.svg").write_text(svg_plot(series, marks, title=scenario))
     report = out / "report.md"

@@ -44,6 +44,11 @@ class Fault:
         if self.pole not in POLES:
             raise FaultError(f"fault pole {self.pole!r}: expected '+' or '-'")
 
+    def __str__(self) -> str:
+        kind = "pole-pole" if self.kind is FaultKind.POLE_POLE else f"pole({self.pole})-ground"
+        return (f"{kind} fault on {self.line} at {self.position_pct:g} % through "
+                f"{self.resistance_ohm:g} ohm")
+
     def segment_lengths(self, length_km: float, min_km: float) -> tuple[float, float]:
         """Lengths of segments a and b; neither shorter than `min_km`."""
         a = length_km * self.position_pct / 100.0
