@@ -27,3 +27,29 @@ class EventCounter:
     def add(self, events: list[Event], event: Event) -> None:
         self.counts[f"{event.kind}:{event.reason}"] += 1
         events.append(event)
+
+
+class FrameSubscriber:
+    """What the GOOSE and SV subscribers share: counting, and cutting a whole Ethernet frame
+    into (dst, src, rest) for their `receive_l2`, which also takes captures without a
+    destination (Linux cooked)."""
+
+    def __init__(self) -> None:
+        self._counter = EventCounter()
+
+    @property
+    def counts(self) -> dict[str, int]:
+        return dict(self._counter.counts)
+
+    def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
+                   events: list[Event]) -> None:
+        raise NotImplementedError
+
+    def receive(self, frame: bytes, now: float) -> list[Event]:
+        """Feed one Ethernet frame; get the events it causes."""
+        events: list[Event] = []
+        if len(frame) < 14:
+            self._counter.add(events, Event("rejected", "truncated", None, now))
+            return events
+        self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
+        return events

@@ -31,7 +31,7 @@ from ied.ethernet import parse_header
 from ied.goose.pdu import GooseFrame, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
-from ied.supervision import Event, EventCounter
+from ied.supervision import Event, FrameSubscriber
 
 _HALF_CYCLE = COUNTER_MAX // 2
 
@@ -51,21 +51,18 @@ class _StreamState:
     stale: bool = False
 
 
-class GooseSubscriber:
+class GooseSubscriber(FrameSubscriber):
     def __init__(self, streams: Iterable[GooseStreamConfig], *, simulation_mode: bool = False):
+        super().__init__()
         self.simulation_mode = simulation_mode
         self._by_address: dict[tuple[bytes, int], dict[str, _StreamState]] = {}
         for config in streams:
             self.add_stream(config)
-        self._counter = EventCounter()
 
     def add_stream(self, config: GooseStreamConfig) -> None:
         key = (config.dst_mac, config.appid)
         self._by_address.setdefault(key, {})[config.gocb_ref] = _StreamState(config)
 
-    @property
-    def counts(self) -> dict[str, int]:
-        return dict(self._counter.counts)
 
     def streams(self) -> list[GooseStreamConfig]:
         return [s.config for group in self._by_address.values() for s in group.values()]
@@ -86,15 +83,6 @@ class GooseSubscriber:
                     s.stale = True
                     s.deadline = float("inf")
                     self._counter.add(events, Event("stale", "tal-expired", ref, now))
-        return events
-
-    def receive(self, frame: bytes, now: float) -> list[Event]:
-        """Feed one Ethernet frame; get the events it causes."""
-        events: list[Event] = []
-        if len(frame) < 14:
-            self._counter.add(events, Event("rejected", "truncated", None, now))
-            return events
-        self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
         return events
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 from ied.ber import DecodeError
 from ied.ethernet import parse_header
-from ied.supervision import Event, EventCounter
+from ied.supervision import Event, FrameSubscriber
 from ied.sv.pdu import SvFrame, decode_pdu
 from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
 
@@ -24,20 +24,17 @@ class _SvState:
     lost: bool = False
 
 
-class SvSubscriber:
+class SvSubscriber(FrameSubscriber):
     def __init__(self, streams: Iterable[SvStreamConfig], *, loss_periods: int = 20,
                  min_loss_timeout: float = 0.0, simulation_mode: bool = False) -> None:
+        super().__init__()
         self.simulation_mode = simulation_mode
         self._by_address: dict[tuple[bytes, int], dict[str, _SvState]] = {}
         for c in streams:
             timeout = max(loss_periods * max(1, c.no_asdu) / c.smp_rate, min_loss_timeout)
             state = _SvState(c, timeout)
             self._by_address.setdefault((c.dst_mac, c.appid), {})[c.sv_id] = state
-        self._counter = EventCounter()
 
-    @property
-    def counts(self) -> dict[str, int]:
-        return dict(self._counter.counts)
 
     def next_deadline(self) -> float:
         return min((s.deadline for g in self._by_address.values() for s in g.values()
@@ -50,15 +47,6 @@ class SvSubscriber:
                 if not s.lost and now >= s.deadline:
                     s.lost, s.deadline, s.smp_cnt = True, float("inf"), None
                     self._counter.add(events, Event("stale", "stream-lost", sv_id, now))
-        return events
-
-    def receive(self, frame: bytes, now: float) -> list[Event]:
-        """Feed one Ethernet frame; get the events it causes (one or more per ASDU)."""
-        events: list[Event] = []
-        if len(frame) < 14:
-            self._counter.add(events, Event("rejected", "truncated", None, now))
-            return events
-        self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
         return events
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
