@@ -70,6 +70,10 @@ def run(args: argparse.Namespace) -> int:
         watch = running[:2]
     args.out.mkdir(parents=True, exist_ok=True)
     common = ["--scl", str(args.scl.resolve()), "--iface", "eth0"]
+
+    def socket(name: str) -> Path:
+        return (args.out / "run" / f"{name}.sock").resolve()
+
     # Only the merging units someone listens to: a subset of relays needs fewer SV streams.
     units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
     _progress(f"scenario: {scenario.name}; {len(running)} relays"
@@ -84,8 +88,8 @@ def run(args: argparse.Namespace) -> int:
             relay_argv=lambda name: ["relay", *common, "--ied", name,
                                      "--settings", str(args.settings.resolve()),
                                      "--config", str(args.config.resolve()),
-                                     "--status-socket", str((args.out / "run" /
-                                                             f"{name}.sock").resolve())])
+                                     "--status-socket", str(socket(name))],
+            status_socket=socket)
     except LabError as exc:
         raise UsageError(f"lab: {exc}") from None
     report = write_report(result, wiring, scenario.name, args.out, watch)

@@ -17,8 +17,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
+from ied.commands.status import query
 from ied.fleet.lab import Lab, LabError
-from ied.relay.wiring import relay_wiring
+from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
@@ -59,9 +60,28 @@ def _wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
     raise LabError(f"{path.stem} did not log {event!r} within {START_TIMEOUT:.0f} s")
 
 
+def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],
+                      deadline: float) -> None:
+    """Until every relay has heard each running neighbour: started one after the other, a
+    relay misses the first bursts of those started before it, and hears their heartbeat."""
+    running = {w.status.gocb_ref for w in wirings.values()}
+    waiting = set(wirings)
+    while waiting:
+        for name in sorted(waiting):
+            try:
+                unheard = set(query(sockets(name))["unheard_streams"])  # type: ignore[arg-type]
+            except (OSError, ValueError):
+                continue
+            if not unheard & running:
+                waiting.discard(name)
+        if time.monotonic() > deadline:
+            raise LabError(f"relays that never heard all their neighbours: {sorted(waiting)}")
+        time.sleep(0.1)
+
+
 def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
-              relay_argv: Callable[[str], list[str]], out: Path,
-              progress: Callable[[str], None], grid_name: str = "GRID") -> FleetRun:
+              relay_argv: Callable[[str], list[str]], status_socket: Callable[[str], Path],
+              out: Path, progress: Callable[[str], None], grid_name: str = "GRID") -> FleetRun:
     """Start the relays, then the grid with `grid_argv` (it ends when its scenario does)."""
     doc = load(scl)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
@@ -92,6 +112,8 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                 _wait_for_event(logs[name], "relay running", procs[name], deadline)
                 if n % 10 == 0 or n == len(relays):
                     progress(f"{n}/{len(relays)} relays running")
+            _wait_until_heard(wirings, status_socket, time.monotonic() + START_TIMEOUT)
+            progress("every relay hears its neighbours")
             files.append(logs[grid_name].open("wb"))
             progress("starting the grid-state publisher; the scenario runs")
             grid = grid_host.popen(["nice", "-n", SIMULATOR_NICE, *me, *grid_argv],

@@ -67,6 +67,11 @@ class GooseSubscriber(FrameSubscriber):
     def streams(self) -> list[GooseStreamConfig]:
         return [s.config for group in self._by_address.values() for s in group.values()]
 
+    def unheard(self) -> list[str]:
+        """The subscribed streams no frame has been accepted from yet."""
+        return sorted(ref for g in self._by_address.values() for ref, s in g.items()
+                      if s.st_num is None)
+
     def is_stale(self, gocb_ref: str) -> bool:
         return any(s.stale or s.st_num is None for g in self._by_address.values()
                    for ref, s in g.items() if ref == gocb_ref)

@@ -108,6 +108,7 @@ class RelayNode:
             "pickup_a": m.active_group.pickup_a, "current_a": self._current,
             "sample_time_s": self._sample_time,
             "health": self.health(), "stale_streams": sorted(self._stale),
+            "unheard_streams": self.goose_in.unheard(),
             "neighbours_picked_up": list(m.neighbours_picked_up),
             "stNum": self.publisher.pdu.st_num if self.publisher.pdu else None,
             "counters": {"goose": self.goose_in.counts, "sv": self.sv_in.counts},

@@ -200,6 +200,9 @@ def neighbourhood(lab: Lab, tmp_path: Path) -> Iterator[tuple[dict[str, Daemon],
                    for name in NEIGHBOURHOOD}
         for daemon in daemons.values():
             daemon.wait_for(lambda r: r.get("event") == "relay running", "start-up")
+        # Started in parallel, a relay may miss a neighbour's first burst; the heartbeat
+        # brings it. Each case starts once R12 has heard every stream it subscribes to.
+        wait_healthy(daemons["R12"], lambda s: not s["unheard_streams"], "every stream heard")
         yield daemons, grid, pickups
 
 
