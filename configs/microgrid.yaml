@@ -83,11 +83,11 @@ protection:
     t_arc_extinction: 5
     t_relay_reset: 5
   setting_group_tolerance: 0.10  # conditions within 10% share a group
-  neighbour_window_ms: 10.0      # how long rule 3 waits for neighbour pickups: GOOSE
-                                 # transfer (IEC 61850-5 TT6, 3 ms) plus pickup skew, which
-                                 # for relays that are processes on a shared 2-core host is
-                                 # mostly scheduling delay (seen: 4 ms). On dedicated IEDs
-                                 # 0.5-1 ms gives the paper's Table V backup times.
+  neighbour_window_ms: 20.0      # how long rule 3 waits for neighbour pickups: the pickup
+                                 # skew between relays plus the GOOSE transfer. Through
+                                 # Table I's 3.2 mH/km the far end of a faulted line reaches
+                                 # pickup up to ~8 ms after the near end in the model; on a
+                                 # fast-rising grid 0.5-1 ms gives the paper's Table V times.
   pickup_margin: 0.5             # group pickup = margin x group lower bound (section II.A)
   dropoff_ratio: 0.95            # pickup hysteresis
   default_curve: standard inverse/IEC

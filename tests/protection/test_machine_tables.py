@@ -26,7 +26,8 @@ TRANSFER = PAPER["goose_transfer_delay_ms"]["without_security"] / 1000
 WITH_SECURITY = PAPER["goose_transfer_delay_ms"]["with_security_up_to"] / 1000
 SAMPLE = 1 / 4800
 INCEPTION = 200.0
-END = INCEPTION + 0.05
+# Long enough for the window, a rule-2 delay and the drop-off after the breakers open.
+END = INCEPTION + SETTINGS.neighbour_window + 2 * SETTINGS.coordination.dt + 0.01
 LOAD = 80.0
 # Neighbours pick up within +-0.1 ms of R12 (pickup skew).
 SKEW = {"R21": 30e-6, "R23": -20e-6, "R32": 60e-6, "R24": 10e-6, "R42": 80e-6,
