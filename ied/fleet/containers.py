@@ -44,7 +44,7 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any, Self
 
-from ied.fleet.lab import Capture, Lab, LabError, _stop_process, _wait_until
+from ied.fleet.lab import Capture, Lab, LabError, stop_process, wait_until
 from ied.link.netns import NETNS_DIR
 from ied.runtime.logging import configure, get_logger
 
@@ -263,7 +263,7 @@ class Engine:
             return _ping(self.socket)
 
         try:
-            _wait_until(answering, "podman system service", SERVICE_TIMEOUT)
+            wait_until(answering, "podman system service", SERVICE_TIMEOUT)
         except LabError as exc:
             raise ContainerError(str(exc)) from None
         log.info("podman service up", netns=self.netns, socket=str(self.socket))
@@ -318,7 +318,7 @@ class Engine:
                         return line.strip()
                     seen.append(line.strip())
         finally:
-            _stop_process(proc)
+            stop_process(proc)
         raise ContainerError(f"{service} never logged {needle!r}; last: {seen[-3:]}")
 
     def exit_codes(self, project: str, *, file: Path = COMPOSE_FILE,
@@ -398,7 +398,7 @@ class Engine:
                 problems.append(str(exc))
         self._captures.clear()
         if self._service is not None:
-            _stop_process(self._service)
+            stop_process(self._service)
             self._service = None
         try:
             self.lab.close()

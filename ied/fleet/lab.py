@@ -79,7 +79,7 @@ def remove_stale_labs(prefix: str = "ied") -> list[str]:
     return removed
 
 
-def _wait_until(ready: Callable[[], bool], what: str, timeout: float = READY_TIMEOUT) -> None:
+def wait_until(ready: Callable[[], bool], what: str, timeout: float = READY_TIMEOUT) -> None:
     """Poll a kernel state that has no event to wait on (link readiness), up to a deadline."""
     deadline = time.monotonic() + timeout
     while not ready():
@@ -88,7 +88,7 @@ def _wait_until(ready: Callable[[], bool], what: str, timeout: float = READY_TIM
         time.sleep(0.005)
 
 
-def _stop_process(proc: subprocess.Popen[Any], sig: int = signal.SIGTERM) -> None:
+def stop_process(proc: subprocess.Popen[Any], sig: int = signal.SIGTERM) -> None:
     """Signal a process we started (its whole session when it has one) and reap it."""
     if proc.poll() is not None:
         return
@@ -144,7 +144,7 @@ class Capture:
             while b"listening on" not in seen:
                 remaining = deadline - time.monotonic()
                 if remaining <= 0 or not sel.select(remaining):
-                    _stop_process(self._proc, signal.SIGINT)
+                    stop_process(self._proc, signal.SIGINT)
                     raise LabError(f"tcpdump on {self.iface} did not start: {seen.decode()!r}")
                 chunk = os.read(stderr.fileno(), 4096)
                 if not chunk:
@@ -166,7 +166,7 @@ class Capture:
 
     def wait_for(self, count: int, timeout: float = READY_TIMEOUT) -> None:
         """Block until the file holds at least count packets, so stop() loses none of them."""
-        _wait_until(
+        wait_until(
             lambda: self.packet_count() >= count, f"{count} packets in {self.path}", timeout
         )
 
@@ -187,12 +187,12 @@ class Capture:
             if self._proc.poll() is None:
                 # Under traffic that never pauses, stop anyway: later frames are not wanted.
                 with contextlib.suppress(LabError):
-                    _wait_until(self._drained, f"tcpdump on {self.iface} to drain", STOP_TIMEOUT)
+                    wait_until(self._drained, f"tcpdump on {self.iface} to drain", STOP_TIMEOUT)
                 self._proc.send_signal(signal.SIGINT)
             try:
                 _, rest = self._proc.communicate(timeout=STOP_TIMEOUT)
             except subprocess.TimeoutExpired:
-                _stop_process(self._proc, signal.SIGKILL)
+                stop_process(self._proc, signal.SIGKILL)
                 raise LabError(f"tcpdump on {self.iface} did not stop on SIGINT") from None
             text = (self._stderr + (rest or b"")).decode(errors="replace")
 
@@ -318,8 +318,8 @@ class Lab:
             shown = json.loads(_run(["bridge", "-n", self.bridge_netns, "-j", "link", "show"]))
             return any(p.get("ifname") == port and p.get("state") == "forwarding" for p in shown)
 
-        _wait_until(host_up, f"{netns} {HOST_IFACE}")
-        _wait_until(port_forwarding, f"bridge port {port}")
+        wait_until(host_up, f"{netns} {HOST_IFACE}")
+        wait_until(port_forwarding, f"bridge port {port}")
         host = Host(self, name, netns, port, bytes.fromhex(info["address"].replace(":", "")))
         self.hosts[name] = host
         return host
@@ -367,7 +367,7 @@ class Lab:
                 problems.append(str(exc))
         self._captures.clear()
         for proc in self._processes:
-            _stop_process(proc)
+            stop_process(proc)
         self._processes.clear()
         for link in self._links:
             link.close()
