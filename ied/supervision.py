@@ -8,7 +8,7 @@ counted by `kind:reason`, so nothing is dropped silently.
 from __future__ import annotations
 
 from collections import Counter
-from typing import NamedTuple
+from typing import Any, NamedTuple, Protocol
 
 
 class Event(NamedTuple):
@@ -29,13 +29,40 @@ class EventCounter:
         events.append(event)
 
 
+class SupervisedStream(Protocol):
+    deadline: float   # when the stream goes stale without another frame
+    stale: bool
+
+
 class FrameSubscriber:
-    """What the GOOSE and SV subscribers share: counting, and cutting a whole Ethernet frame
-    into (dst, src, rest) for their `receive_l2`, which also takes captures without a
-    destination (Linux cooked)."""
+    """What the GOOSE and SV subscribers share: counting; cutting a whole Ethernet frame into
+    (dst, src, rest) for their `receive_l2`, which also takes captures without a destination
+    (Linux cooked); and the timer that declares a stream stale when its deadline passes
+    (TAL for GOOSE, stream loss for SV), whatever the next frame does."""
+
+    STALE_REASON = "deadline"
+    _by_address: dict[tuple[bytes, int], dict[str, SupervisedStream]]  # by (dst, APPID)
 
     def __init__(self) -> None:
         self._counter = EventCounter()
+        self._by_address = {}
+
+    def next_deadline(self) -> float:
+        return min((s.deadline for g in self._by_address.values() for s in g.values()
+                    if not s.stale), default=float("inf"))
+
+    def poll(self, now: float) -> list[Event]:
+        events: list[Event] = []
+        for group in self._by_address.values():
+            for name, state in group.items():
+                if not state.stale and now >= state.deadline:
+                    state.stale, state.deadline = True, float("inf")
+                    self._went_stale(state)
+                    self._counter.add(events, Event("stale", self.STALE_REASON, name, now))
+        return events
+
+    def _went_stale(self, state: Any) -> None:
+        """What a stream forgets when it goes stale (nothing by default)."""
 
     @property
     def counts(self) -> dict[str, int]:

@@ -52,10 +52,12 @@ class _StreamState:
 
 
 class GooseSubscriber(FrameSubscriber):
+    STALE_REASON = "tal-expired"
+    _by_address: dict[tuple[bytes, int], dict[str, _StreamState]]
+
     def __init__(self, streams: Iterable[GooseStreamConfig], *, simulation_mode: bool = False):
         super().__init__()
         self.simulation_mode = simulation_mode
-        self._by_address: dict[tuple[bytes, int], dict[str, _StreamState]] = {}
         for config in streams:
             self.add_stream(config)
 
@@ -75,20 +77,6 @@ class GooseSubscriber(FrameSubscriber):
     def is_stale(self, gocb_ref: str) -> bool:
         return any(s.stale or s.st_num is None for g in self._by_address.values()
                    for ref, s in g.items() if ref == gocb_ref)
-
-    def next_deadline(self) -> float:
-        return min((s.deadline for g in self._by_address.values() for s in g.values()
-                    if not s.stale), default=float("inf"))
-
-    def poll(self, now: float) -> list[Event]:
-        events: list[Event] = []
-        for group in self._by_address.values():
-            for ref, s in group.items():
-                if not s.stale and now >= s.deadline:
-                    s.stale = True
-                    s.deadline = float("inf")
-                    self._counter.add(events, Event("stale", "tal-expired", ref, now))
-        return events
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
                    events: list[Event]) -> None:

@@ -21,33 +21,25 @@ class _SvState:
     loss_timeout: float
     smp_cnt: int | None = None
     deadline: float = float("inf")
-    lost: bool = False
+    stale: bool = False    # lost: no sample for the loss timeout
 
 
 class SvSubscriber(FrameSubscriber):
+    STALE_REASON = "stream-lost"
+    _by_address: dict[tuple[bytes, int], dict[str, _SvState]]
+
     def __init__(self, streams: Iterable[SvStreamConfig], *, loss_periods: int = 20,
                  min_loss_timeout: float = 0.0, simulation_mode: bool = False) -> None:
         super().__init__()
         self.simulation_mode = simulation_mode
-        self._by_address: dict[tuple[bytes, int], dict[str, _SvState]] = {}
         for c in streams:
             timeout = max(loss_periods * max(1, c.no_asdu) / c.smp_rate, min_loss_timeout)
             state = _SvState(c, timeout)
             self._by_address.setdefault((c.dst_mac, c.appid), {})[c.sv_id] = state
 
 
-    def next_deadline(self) -> float:
-        return min((s.deadline for g in self._by_address.values() for s in g.values()
-                    if not s.lost), default=float("inf"))
-
-    def poll(self, now: float) -> list[Event]:
-        events: list[Event] = []
-        for group in self._by_address.values():
-            for sv_id, s in group.items():
-                if not s.lost and now >= s.deadline:
-                    s.lost, s.deadline, s.smp_cnt = True, float("inf"), None
-                    self._counter.add(events, Event("stale", "stream-lost", sv_id, now))
-        return events
+    def _went_stale(self, state: _SvState) -> None:
+        state.smp_cnt = None  # the next sample starts a new count: no bogus gap
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
                    events: list[Event]) -> None:
@@ -92,8 +84,8 @@ class SvSubscriber(FrameSubscriber):
                                       f"{missing} samples missing before {asdu.smp_cnt}"))
             s.smp_cnt = asdu.smp_cnt
             s.deadline = now + s.loss_timeout
-            if s.lost:
-                s.lost = False
+            if s.stale:
+                s.stale = False
                 add(events, Event("recovered", "sample-after-loss", asdu.sv_id, now))
             add(events, Event("accepted", "sample", asdu.sv_id, now,
                               message=SvFrame(header, (asdu,), None)))
