@@ -32,7 +32,7 @@ from ied.bench.latency import BenchError, percentile
 from ied.bench.process import LineReader, has_event
 from ied.commands.status import query
 from ied.fleet.lab import Lab
-from ied.fleet.run import read_log
+from ied.fleet.run import wait_for_event
 from ied.goose.pdu import decode_frame, encode_frame
 from ied.protection.groups import SettingGroups
 from ied.relay.wiring import RelayWiring, relay_wiring
@@ -134,23 +134,19 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]
         LineReader(echo.stdout, "echo peer").expect(has_event("ready"), START_TIMEOUT)
         r12_socket = Path(f"/tmp/ied-bench-{lab.token}-R12.sock")
         logs = Path(tempfile.mkdtemp(prefix="ied-bench-relay-"))
+        procs = {}
         for name in NEIGHBOURHOOD:
             host = lab.add_host(name)
             for group in wirings[name].multicast_groups():
                 lab.add_mdb(host, group)
             with (logs / f"{name}.jsonl").open("wb") as log:  # a file: logs never block
-                host.popen(
+                procs[name] = host.popen(
                     [sys.executable, "-m", "ied", "relay", "--scl", str(SCD), "--ied", name,
                      "--iface", "eth0", "--settings", str(SETTINGS),
                      "--status-socket", f"/tmp/ied-bench-{lab.token}-{name}.sock"],
                     cwd=ROOT, stdout=subprocess.DEVNULL, stderr=log)
-        deadline = time.monotonic() + START_TIMEOUT
         for name in NEIGHBOURHOOD:
-            while not any(r.get("event") == "relay running"
-                          for r in read_log(logs / f"{name}.jsonl")):
-                if time.monotonic() > deadline:
-                    raise BenchError(f"{name} did not start; see {logs}")
-                time.sleep(0.05)
+            wait_for_event(logs / f"{name}.jsonl", "relay running", procs[name], START_TIMEOUT)
         progress(f"relay: {len(NEIGHBOURHOOD)} daemons running (logs in {logs})")
         deadline = time.monotonic() + START_TIMEOUT
         while "R21" not in query(r12_socket)["neighbours_picked_up"]:  # type: ignore[operator]

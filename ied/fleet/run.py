@@ -11,14 +11,13 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
 from ied.commands.status import query
-from ied.fleet.lab import Lab, LabError
+from ied.fleet.lab import Lab, LabError, wait_until
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -48,25 +47,28 @@ def read_log(path: Path) -> list[dict[str, Any]]:
     return records
 
 
-def _wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
-                    deadline: float) -> None:
-    while time.monotonic() < deadline:
+def wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
+                   timeout: float = START_TIMEOUT) -> None:
+    """Until the process's JSON-lines log at `path` holds `event`; LabError if it exits."""
+    def ready() -> bool:
         if any(r.get("event") == event for r in read_log(path)):
-            return
+            return True
         if proc.poll() is not None:
             tail = path.read_text(errors="replace").strip().splitlines()[-3:]
             raise LabError(f"{path.stem} exited with code {proc.returncode}: {' | '.join(tail)}")
-        time.sleep(0.1)
-    raise LabError(f"{path.stem} did not log {event!r} within {START_TIMEOUT:.0f} s")
+        return False
+
+    wait_until(ready, f"{path.stem} logging {event!r}", timeout)
 
 
 def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],
-                      deadline: float) -> None:
+                      timeout: float) -> None:
     """Until every relay has heard each running neighbour: started one after the other, a
     relay misses the first bursts of those started before it, and hears their heartbeat."""
     running = {w.status.gocb_ref for w in wirings.values()}
     waiting = set(wirings)
-    while waiting:
+
+    def ready() -> bool:
         for name in sorted(waiting):
             try:
                 unheard = set(query(sockets(name))["unheard_streams"])  # type: ignore[arg-type]
@@ -74,9 +76,9 @@ def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], 
                 continue
             if not unheard & running:
                 waiting.discard(name)
-        if time.monotonic() > deadline:
-            raise LabError(f"relays that never heard all their neighbours: {sorted(waiting)}")
-        time.sleep(0.1)
+        return not waiting
+
+    wait_until(ready, "every relay hearing its running neighbours", timeout)
 
 
 def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
@@ -107,12 +109,11 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                 files.append(logs[name].open("wb"))
                 procs[name] = hosts[name].popen([*me, *relay_argv(name)],
                                                 stdout=subprocess.DEVNULL, stderr=files[-1])
-            deadline = time.monotonic() + START_TIMEOUT
             for n, name in enumerate(relays, 1):
-                _wait_for_event(logs[name], "relay running", procs[name], deadline)
+                wait_for_event(logs[name], "relay running", procs[name])
                 if n % 10 == 0 or n == len(relays):
                     progress(f"{n}/{len(relays)} relays running")
-            _wait_until_heard(wirings, status_socket, time.monotonic() + START_TIMEOUT)
+            _wait_until_heard(wirings, status_socket, START_TIMEOUT)
             progress("every relay hears its neighbours")
             files.append(logs[grid_name].open("wb"))
             progress("starting the grid-state publisher; the scenario runs")
