@@ -1,5 +1,5 @@
 """Fuzz throughput and memory flatness of the GOOSE/SV decoders and subscribers, through
-ied.goose.fuzz (`fuzz(frames, count, seed) -> FuzzStats`): one long run (1,000,000 inputs
+ied.bench.fuzz (`fuzz(frames, count, seed) -> FuzzStats`): one long run (1,000,000 inputs
 unless --quick) that must not crash and must not grow the process's RSS."""
 
 from __future__ import annotations
@@ -34,9 +34,9 @@ def seed_frames() -> list[bytes]:
 
 def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
     try:
-        fuzz = importlib.import_module("ied.goose.fuzz").fuzz
+        fuzz = importlib.import_module("ied.bench.fuzz").fuzz
     except (ImportError, AttributeError) as exc:
-        why = f"not measured: ied.goose.fuzz.fuzz is not available ({exc})"
+        why = f"not measured: ied.bench.fuzz.fuzz is not available ({exc})"
         return [Figure(NAMES[0], None, "frames/s", target="no crash", detail=why),
                 Figure(NAMES[1], None, "KiB", detail=why)]
     seeds = seed_frames()

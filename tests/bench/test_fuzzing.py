@@ -1,4 +1,4 @@
-"""The fuzz bench around ied.goose.fuzz: throughput and RSS growth figures from its FuzzStats,
+"""The fuzz bench around ied.bench.fuzz: throughput and RSS growth figures from its FuzzStats,
 a crash or a leak reported as a failed target, and "not measured" when the fuzzer is absent."""
 
 from __future__ import annotations
@@ -10,8 +10,8 @@ from dataclasses import replace
 import pytest
 
 from ied.bench import fuzzing
+from ied.bench.fuzz import FuzzStats
 from ied.goose import pdu as goose
-from ied.goose.fuzz import FuzzStats
 from ied.sv import pdu as sv
 
 _CLEAN = FuzzStats(cases=fuzzing.QUICK_RUN, seconds=2.0, frames_per_s=10_000.0, decoded=5,
@@ -26,9 +26,9 @@ def _fake_fuzzer(monkeypatch: pytest.MonkeyPatch, stats: FuzzStats) -> list[tupl
         calls.append((count, seed))
         return stats
 
-    module = types.ModuleType("ied.goose.fuzz")
+    module = types.ModuleType("ied.bench.fuzz")
     module.fuzz = fake  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "ied.goose.fuzz", module)
+    monkeypatch.setitem(sys.modules, "ied.bench.fuzz", module)
     return calls
 
 
@@ -66,7 +66,7 @@ def test_crash_and_leak_fail_their_targets(monkeypatch: pytest.MonkeyPatch) -> N
 
 
 def test_absent_fuzzer_is_not_measured(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setitem(sys.modules, "ied.goose.fuzz", None)  # import raises ImportError
+    monkeypatch.setitem(sys.modules, "ied.bench.fuzz", None)  # import raises ImportError
     figures = fuzzing.run(quick=True)
     assert [f.value for f in figures] == [None, None]
-    assert all(f.detail.startswith("not measured: ied.goose.fuzz") for f in figures)
+    assert all(f.detail.startswith("not measured: ied.bench.fuzz") for f in figures)

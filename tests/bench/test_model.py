@@ -2,8 +2,13 @@ from __future__ import annotations
 
 import pytest
 
-from ied.grid.benchmark import steps_per_second
-from ied.grid.topology import Grid
+from ied.bench.model import steps_per_second
+from ied.grid.topology import Grid, load_grid
+
+
+@pytest.fixture(scope="module")
+def grid() -> Grid:
+    return load_grid()
 
 
 def test_steps_per_second_divides_steps_by_clock_time(grid: Grid) -> None:

@@ -12,9 +12,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ied.bench import fuzz as fuzz_module
+from ied.bench.fuzz import FuzzStats, fuzz, mutate
 from ied.ber import DecodeError
-from ied.goose import fuzz as fuzz_module
-from ied.goose.fuzz import FuzzStats, fuzz, mutate
 from ied.goose.pdu import decode_frame
 from ied.goose.subscriber import GooseSubscriber
 from ied.link.pcap import read_pcap

@@ -1,6 +1,6 @@
 """How fast the grid model steps, for pacing the grid publisher against the wall clock.
 
-The only module of ied.grid that reads a clock, and only the one it is given.
+Kept out of ied.grid, which reads no clock; it uses only the clock it is given.
 """
 
 from __future__ import annotations
