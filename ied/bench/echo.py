@@ -22,6 +22,7 @@ from ied.goose.publisher import GoosePublisher
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
 from ied.link.raw import RawLink
+from ied.runtime.heap import settle_heap
 
 ECHO_APPID = 0x3FF0
 PEER_APPID = 0x0013  # the peer republishes on this APPID, same gocbRef and size
@@ -36,6 +37,7 @@ def serve(link: RawLink) -> None:
     publisher = GoosePublisher(PEER_STREAM, link.mac)
     echo_appid = ECHO_APPID.to_bytes(2, "big")
     recv, send = link.recv, link.send
+    settle_heap()
     while True:
         frame = recv()
         if frame is None:

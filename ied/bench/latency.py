@@ -35,6 +35,7 @@ from ied.goose.pdu import encode_frame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.link.raw import RawLink
+from ied.runtime.heap import settle_heap
 
 ANSWER_TIMEOUT = 2.0  # s for the peer to answer one round
 READY_TIMEOUT = 15.0  # s for the peer process to start
@@ -121,6 +122,7 @@ def measure(rounds: int, gap: float, batch: int = 50,
         for _ in range(20):  # warm-up: caches, the peer's first-frame paths
             measurer.echo()
             measurer.goose(Samples())
+        settle_heap()
         samples = Samples()
 
         def echo_round() -> None:

@@ -36,6 +36,7 @@ from ied.fleet.run import wait_for_event
 from ied.goose.pdu import decode_frame, encode_frame
 from ied.protection.groups import SettingGroups
 from ied.relay.wiring import RelayWiring, relay_wiring
+from ied.runtime.heap import settle_heap
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.sv.publisher import SvPublisher
@@ -57,13 +58,13 @@ class _Measurer:
                  pickups: dict[str, float]) -> None:
         host = lab.add_host("meas")
         lab.add_mdb(host, wirings["R12"].status.dst_mac)  # the switch lets R12's status here
+        lab.add_mdb(host, ECHO_DST)  # and the echo back, to no daemon
         self.link = host.socket()
         self.wirings = wirings
         self.pickups = pickups
         streams = {w.measurement.stream.sv_id: w.measurement.stream for w in wirings.values()}
         self.mus = {sv_id: SvPublisher(s, self.link.mac) for sv_id, s in streams.items()}
         self.r12 = wirings["R12"]
-        # A group no static entry restricts, so the switch floods it to the echo peer.
         self.echo_frame = encode_frame(bench_pdu(), ECHO_DST, self.link.mac, ECHO_APPID)
         self.status_ref = self.r12.status.gocb_ref.encode()
 
@@ -81,6 +82,24 @@ class _Measurer:
                 frames.append(frame)
         return frames
 
+    def _others_then_r12(self, amps: dict[str, float]) -> bytes:
+        """Send this sample of every merging unit but R12's, and return R12's: both kinds of
+        round start with the same burst, so the daemons woken by it compete with the
+        measured frame for the CPUs alike (merging units sample together)."""
+        frames = self.samples(amps)
+        r12 = next(f for f in frames if self.r12.measurement.stream.dst_mac == f[:6])
+        for frame in frames:
+            if frame is not r12:
+                self.link.send(frame)
+        return r12
+
+    def keep_streams_alive(self) -> None:
+        """One sample of every merging unit at rest (R21 still picked up): real merging
+        units never fall silent, and a stream that did would go stale in every daemon at
+        once, a burst of status changes that belongs to no decision."""
+        for frame in self.samples({}):
+            self.link.send(frame)
+
     def _r12_status(self, trip: bool) -> None:
         deadline = time.monotonic() + ANSWER_TIMEOUT
         while time.monotonic() < deadline:
@@ -93,11 +112,7 @@ class _Measurer:
 
     def decision(self) -> float:
         """One round: us from sending R12's trigger sample to its trip GOOSE."""
-        frames = self.samples({"R12": 2 * self.pickups["R12"]})
-        trigger = next(f for f in frames if self.r12.measurement.stream.dst_mac == f[:6])
-        for frame in frames:
-            if frame is not trigger:
-                self.link.send(frame)
+        trigger = self._others_then_r12({"R12": 2 * self.pickups["R12"]})
         start = time.perf_counter_ns()
         self.link.send(trigger)
         self._r12_status(trip=True)
@@ -108,13 +123,18 @@ class _Measurer:
         return elapsed
 
     def echo(self) -> float:
+        """One round: us from sending the echo frame to its return, after the same burst;
+        R12's sample at rest follows, so its stream stays alive."""
+        r12_at_rest = self._others_then_r12({})
         start = time.perf_counter_ns()
         self.link.send(self.echo_frame)
         deadline = time.monotonic() + ANSWER_TIMEOUT
         while time.monotonic() < deadline:
             frame = self.link.recv(ANSWER_TIMEOUT)
             if frame is not None and frame[14:16] == self.echo_frame[14:16]:
-                return (time.perf_counter_ns() - start) / 1000
+                elapsed = (time.perf_counter_ns() - start) / 1000
+                self.link.send(r12_at_rest)
+                return elapsed
         raise BenchError("the echo peer did not answer")
 
 
@@ -129,6 +149,7 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]
     with Lab("benchrly") as lab:
         measurer = _Measurer(lab, wirings, pickups)
         echo_host = lab.add_host("echo")
+        lab.add_mdb(echo_host, ECHO_DST)
         echo = echo_host.popen([sys.executable, "-m", "ied.bench.echo", "--iface", "eth0"],
                                cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
         LineReader(echo.stdout, "echo peer").expect(has_event("ready"), START_TIMEOUT)
@@ -152,12 +173,12 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]
         while "R21" not in query(r12_socket)["neighbours_picked_up"]:  # type: ignore[operator]
             if time.monotonic() > deadline:
                 raise BenchError("R12 never saw R21 picked up")
-            for frame in measurer.samples({}):  # R21 picks up on these and stays picked up
-                measurer.link.send(frame)
+            measurer.keep_streams_alive()  # R21 picks up on these and stays picked up
             time.sleep(0.001)  # samples at about 1 kHz while R21's GOOSE travels
         for _ in range(10):  # warm-up rounds
             measurer.decision()
             measurer.echo()
+        settle_heap()
         decisions, echoes = [], []
         while len(decisions) < rounds:
             for _ in range(50):

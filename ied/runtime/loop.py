@@ -16,6 +16,7 @@ from collections.abc import Callable
 from typing import Protocol
 
 from ied.link.base import Link
+from ied.runtime.heap import settle_heap
 
 SPIN_BELOW = 0.0001  # seconds: closer deadlines are met by polling, not by sleeping
 
@@ -53,7 +54,9 @@ class Loop:
         signal.signal(signal.SIGINT, self.stop)
 
     def run(self, until: float = float("inf")) -> None:
-        """Run until stop() or until the monotonic time `until`."""
+        """Run until stop() or until the monotonic time `until`. Start-up is over by now,
+        so the heap built so far is frozen out of the collector's way."""
+        settle_heap()
         self._running = True
         clock = self.clock
         select = self._selector.select
