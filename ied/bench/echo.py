@@ -1,11 +1,13 @@
 """The far end of the latency bench, run inside a lab namespace:
 `python -m ied.bench.echo --iface eth0`.
 
-Two kinds of frame come in on one socket, both the 121-byte bench frame:
+Three kinds of frame come in on one socket, all the 121-byte bench frame:
 - APPID ECHO_APPID: sent straight back, bytes unchanged (the bare AF_PACKET echo);
+- APPID CODEC_APPID: decoded and encoded again by our codec alone, sent back on
+  CODEC_REPLY_APPID (the least a GOOSE hop in a Python process can do);
 - the measurer's GOOSE stream: through our GooseSubscriber, and each new state republished
   by our GoosePublisher on the peer's own stream (GOOSE subscriber -> republish).
-Both wait in the same blocking recv(), so the two round trips differ only by our stack.
+All wait in the same blocking recv(), so the round trips differ only by our stack.
 Prints {"event": "ready"} once the socket is open; SIGTERM ends it.
 """
 
@@ -18,6 +20,7 @@ import time
 from dataclasses import replace
 
 from ied.bench.codec import APPID, DST, bench_pdu
+from ied.goose.pdu import decode_frame, encode_frame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
@@ -26,6 +29,7 @@ from ied.runtime.heap import settle_heap
 
 ECHO_APPID = 0x3FF0
 PEER_APPID = 0x0013  # the peer republishes on this APPID, same gocbRef and size
+CODEC_APPID, CODEC_REPLY_APPID = 0x3FF1, 0x3FF2
 
 MEASURER_STREAM = GooseStreamConfig(dst_mac=DST, appid=APPID, gocb_ref=bench_pdu().gocb_ref,
                                     dat_set=bench_pdu().dat_set, go_id=bench_pdu().go_id)
@@ -36,14 +40,20 @@ def serve(link: RawLink) -> None:
     subscriber = GooseSubscriber([MEASURER_STREAM])
     publisher = GoosePublisher(PEER_STREAM, link.mac)
     echo_appid = ECHO_APPID.to_bytes(2, "big")
+    codec_appid = CODEC_APPID.to_bytes(2, "big")
     recv, send = link.recv, link.send
     settle_heap()
     while True:
         frame = recv()
         if frame is None:
             continue
-        if frame[14:16] == echo_appid:
+        appid = frame[14:16]
+        if appid == echo_appid:
             send(frame)
+            continue
+        if appid == codec_appid:
+            decoded = decode_frame(frame)
+            send(encode_frame(decoded.pdu, DST, link.mac, CODEC_REPLY_APPID))
             continue
         now = time.monotonic()
         for event in subscriber.receive(frame, now):

@@ -5,11 +5,14 @@ AF_PACKET echo measured in the same run, like with like:
   receive it;
 - GOOSE round trip: our GoosePublisher makes a state change and sends it, the peer's
   GooseSubscriber accepts it and its GoosePublisher republishes the values as a new state on
-  its own stream, our GooseSubscriber accepts that.
+  its own stream, our GooseSubscriber accepts that;
+- codec-only round trip, the floor: each end only encodes and decodes with our codec (the C
+  fast path), no publisher or subscriber state: the least work a GOOSE hop driven from Python
+  can do, so the state machines' share is the difference to the GOOSE round trip.
 
-Both cross the same bridge twice between the same two processes, which wait in the same
+All cross the same bridge twice between the same two processes, which wait in the same
 blocking recv(); the difference is our codec and state machines, twice on each side. Rounds
-of the two kinds alternate in batches, so machine load hits both alike; an idle gap between
+of the kinds alternate in batches, so machine load hits all alike; an idle gap between
 rounds makes each one a sporadic event, as a trip is (the processes sleep in recv).
 """
 
@@ -27,11 +30,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ied.bench.codec import DST, bench_pdu
-from ied.bench.echo import ECHO_APPID, MEASURER_STREAM, PEER_STREAM
+from ied.bench.echo import (
+    CODEC_APPID,
+    CODEC_REPLY_APPID,
+    ECHO_APPID,
+    MEASURER_STREAM,
+    PEER_STREAM,
+)
 from ied.bench.figures import Figure, Timing, time_call
 from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Lab
-from ied.goose.pdu import encode_frame
+from ied.goose.pdu import decode_frame, encode_frame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.link.raw import RawLink
@@ -62,6 +71,7 @@ class Samples:
 
     echo: list[float] = field(default_factory=list)
     goose: list[float] = field(default_factory=list)
+    codec: list[float] = field(default_factory=list)
     publish: list[float] = field(default_factory=list)
     accept: list[float] = field(default_factory=list)
 
@@ -73,6 +83,8 @@ class _Rounds:
         self.link = link
         self.echo_frame = encode_frame(bench_pdu(), DST, link.mac, ECHO_APPID)
         self.echo_appid = self.echo_frame[14:16]
+        self.codec_reply_appid = CODEC_REPLY_APPID.to_bytes(2, "big")
+        self.bench_pdu = bench_pdu()
         self.publisher = GoosePublisher(MEASURER_STREAM, link.mac)
         self.subscriber = GooseSubscriber([PEER_STREAM])
         self.values = bench_pdu().all_data
@@ -89,6 +101,15 @@ class _Rounds:
         self.link.send(self.echo_frame)
         while self._recv()[14:16] != self.echo_appid:
             pass
+        return (time.perf_counter_ns() - start) / 1000
+
+    def codec(self) -> float:
+        """One codec-only round trip, us: encode, the peer decodes and encodes, decode."""
+        start = time.perf_counter_ns()
+        self.link.send(encode_frame(self.bench_pdu, DST, self.link.mac, CODEC_APPID))
+        while (frame := self._recv())[14:16] != self.codec_reply_appid:
+            pass
+        decode_frame(frame)
         return (time.perf_counter_ns() - start) / 1000
 
     def goose(self, samples: Samples) -> None:
@@ -121,6 +142,7 @@ def measure(rounds: int, gap: float, batch: int = 50,
         measurer = _Rounds(here.socket())
         for _ in range(20):  # warm-up: caches, the peer's first-frame paths
             measurer.echo()
+            measurer.codec()
             measurer.goose(Samples())
         settle_heap()
         samples = Samples()
@@ -128,20 +150,25 @@ def measure(rounds: int, gap: float, batch: int = 50,
         def echo_round() -> None:
             samples.echo.append(measurer.echo())
 
-        kinds = [(echo_round, samples.echo), (lambda: measurer.goose(samples), samples.goose)]
+        def codec_round() -> None:
+            samples.codec.append(measurer.codec())
+
+        kinds = [(echo_round, samples.echo), (codec_round, samples.codec),
+                 (lambda: measurer.goose(samples), samples.goose)]
         report_every = max(batch, rounds // 5)
         while len(samples.goose) < rounds:
             for run, done in kinds:
                 for _ in range(min(batch, rounds - len(done))):
                     run()
                     time.sleep(gap)  # pacing: each round a sporadic event
-            kinds.reverse()
+            kinds.append(kinds.pop(0))
             if len(samples.goose) % report_every < batch or len(samples.goose) == rounds:
                 progress(f"latency: {len(samples.goose)}/{rounds} rounds of each")
         return samples
 
 
 NAMES = ("GOOSE round trip p50", "GOOSE round trip p99")
+FLOOR_NAMES = ("GOOSE codec-only round trip (floor) p50", "GOOSE codec-only round trip (floor) p99")
 
 
 def hop_cost(quick: bool) -> Timing:
@@ -159,8 +186,10 @@ def hop_cost(quick: bool) -> Timing:
 
 
 def figures(samples: Samples, gap: float, hop: Timing) -> list[Figure]:
-    """p50 and p99 of the GOOSE round trips against the echo's, each with the 1.3x target."""
-    echo, goose = samples.echo, samples.goose
+    """p50 and p99 of the GOOSE round trips against the echo's, each with the 1.3x target;
+    then the codec-only floor against the same echo, which no GOOSE stack in a Python process
+    can beat: if the floor misses 1.3x, so must any stack."""
+    echo, goose, codec = samples.echo, samples.goose, samples.codec
     detail = (f"{len(goose)} GOOSE and {len(echo)} echo rounds, alternating batches, "
               f"{gap * 1000:g} ms idle between rounds, 121-byte frames over veth+bridge between "
               "two namespaces; round trip = send -> peer process -> back, blocking recv on "
@@ -170,6 +199,10 @@ def figures(samples: Samples, gap: float, hop: Timing) -> list[Figure]:
               f"accepting subscriber.receive {statistics.median(samples.accept):.1f} us; "
               "the same hop (change + receive) in a hot in-process loop, no I/O: "
               f"{hop.text()}")
+    floor_detail = (f"{len(codec)} codec-only rounds in the same batches: each end only "
+                    "encodes (encode_frame) and decodes (decode_frame) the bench frame with our "
+                    "codec's C fast path, no publisher or subscriber state; the least a GOOSE "
+                    f"hop driven from Python can do; mean {statistics.fmean(codec):.1f} us")
     out = []
     for name, q in zip(NAMES, (50, 99), strict=True):
         ours, ref = percentile(goose, q), percentile(echo, q)
@@ -177,6 +210,11 @@ def figures(samples: Samples, gap: float, hop: Timing) -> list[Figure]:
             name=name, value=ours, unit="us", reference=f"bare AF_PACKET echo round trip p{q}",
             reference_value=ref, ratio=ours / ref, target=f"<= {TARGET:g}x the echo",
             met=ours / ref <= TARGET, detail=detail))
+    for name, q in zip(FLOOR_NAMES, (50, 99), strict=True):
+        floor, ref = percentile(codec, q), percentile(echo, q)
+        out.append(Figure(
+            name=name, value=floor, unit="us", reference=f"bare AF_PACKET echo round trip p{q}",
+            reference_value=ref, ratio=floor / ref, detail=floor_detail))
     return out
 
 
@@ -190,5 +228,5 @@ def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[F
     if why:
         return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
                        target=f"<= {TARGET:g}x the echo", detail=f"not measured: {why}")
-                for name in NAMES]
+                for name in NAMES + FLOOR_NAMES]
     return figures(measure(rounds, gap, progress=progress), gap, hop_cost(quick))
