@@ -16,6 +16,7 @@ import os
 import socket
 import time
 from dataclasses import asdict
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -27,11 +28,12 @@ from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
 from ied.relay.node import Output, RelayNode
 from ied.relay.wiring import relay_wiring
-from ied.runtime.logging import configure, get_logger
+from ied.runtime.logging import DeferredRecords, configure, get_logger
 from ied.runtime.loop import Loop
 from ied.scl.errors import SclError
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
+from ied.supervision import Event as WireEvent
 
 STATUS_DIR = Path(os.environ.get("IED_RUN_DIR", "/run/ied"))
 DEFAULT_CONFIG = Path("configs/microgrid.yaml")
@@ -90,6 +92,11 @@ def decision_record(event: Any) -> dict[str, Any]:
     return record
 
 
+def supervision_record(event: WireEvent) -> dict[str, Any]:
+    return {"kind": event.kind, "reason": event.reason, "stream": event.stream,
+            "detail": event.detail or None}
+
+
 class StatusServer:
     """Answers every connection with one JSON status object, then closes it."""
 
@@ -133,25 +140,28 @@ def run(args: argparse.Namespace) -> int:
     loop.install_signal_handlers()
     server = StatusServer(args.status_socket or STATUS_DIR / f"{args.ied}.sock", node)
 
+    records = DeferredRecords(log)
+
     def emit(out: Output) -> None:
-        for frame in out.frames:
+        for frame in out.frames:  # the frames first: a trip never waits for its log line
             link.send(frame)
         for event in out.decisions:
-            log.info("decision", **decision_record(event))
+            records.add("info", "decision", partial(decision_record, event))
         for wire in out.wire:
-            level = log.debug if wire.kind == "rejected" else log.info
-            level("supervision", kind=wire.kind, reason=wire.reason, stream=wire.stream,
-                  detail=wire.detail or None)
+            records.add("debug" if wire.kind == "rejected" else "info", "supervision",
+                        partial(supervision_record, wire))
 
     loop.add_link(link, lambda frame, now: emit(node.receive(frame, now, time.time())))
     loop.add_reader(server.sock.fileno(), server.serve)
     loop.add_timer(node, lambda now: emit(node.poll(now, time.time())))
+    loop.add_timer(records, records.flush)
     emit(node.start(loop.clock(), time.time()))
     log.info("relay running", iface=args.iface, neighbours=sorted(wiring.roles.names),
              group=node.machine.active_group.number, status_socket=str(server.path))
     try:
         loop.run()
     finally:
+        records.flush()
         server.close()
         link.close()
         log.info("relay stopped", counters=node.status()["counters"])
