@@ -50,7 +50,7 @@ static int read_uint(const unsigned char *b, Py_ssize_t s, Py_ssize_t e, unsigne
 }
 
 static PyObject *PduType, *PduFields, *HeaderType, *FrameType;
-static PyObject *AsduType, *AsduFields;
+static PyObject *AsduType, *AsduFields, *SvFrameType;
 
 /* An instance of a NamedTuple class, built the way tuple.__new__(cls, items) builds it.
  * Steals the references to the items; NULL items (a failed conversion) give NULL. */
@@ -265,38 +265,47 @@ static PyObject *mac(const unsigned char *b) {
     return PyBytes_FromStringAndSize((const char *)b, 6);
 }
 
-/* decode_frame(frame) -> GooseFrame, or None to use the reference. Offsets in the Header
+/* The Header of a whole frame whose EtherType is `ethertype`, FALLBACK, or NULL on error; the
+ * APDU's place in *apdu_start, *apdu_stop (from the frame's first byte). Offsets in the Header
  * count from the first EtherType field, as the reference's do. */
-static PyObject *decode_frame(PyObject *self, PyObject *arg) {
-    Py_buffer view;
-    if (PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
-    const unsigned char *b = view.buf;
-    Py_ssize_t len = view.len, p = 12;
-    PyObject *result = FALLBACK;
+static PyObject *frame_header(const unsigned char *b, Py_ssize_t len, int ethertype,
+                              Py_ssize_t *apdu_start, Py_ssize_t *apdu_stop) {
+    Py_ssize_t p = 12;
     long vid = -1, prio = -1, dei = -1;
-    if (len < 14) goto done;
+    if (len < 14) return FALLBACK;
     if (b[12] == 0x81 && b[13] == 0x00) {
-        if (len < 16) goto done;
+        if (len < 16) return FALLBACK;
         prio = b[14] >> 5; dei = (b[14] >> 4) & 1; vid = ((b[14] & 0x0F) << 8) | b[15];
         p = 16;
     }
-    if (len < p + 10 || b[p] != 0x88 || b[p + 1] != 0xB8) goto done;
+    if (len < p + 10 || ((b[p] << 8) | b[p + 1]) != ethertype) return FALLBACK;
     Py_ssize_t length = (b[p + 4] << 8) | b[p + 5];
-    Py_ssize_t apdu_start = p + 10, apdu_stop = p + 2 + length;
-    if (length < 8 || apdu_stop > len) goto done;
-    PyObject *pdu = apdu(b, apdu_start, apdu_stop);
-    if (pdu == NULL || pdu == FALLBACK) { result = pdu; goto done; }
+    *apdu_start = p + 10;
+    *apdu_stop = p + 2 + length;
+    if (length < 8 || *apdu_stop > len) return FALLBACK;
     PyObject *h[12] = {
         mac(b), mac(b + 6),
         vid < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(vid),
         prio < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(prio),
         dei < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(dei),
-        PyLong_FromLong(0x88B8), PyLong_FromLong((b[p + 2] << 8) | b[p + 3]), PyLong_FromSsize_t(length),
+        PyLong_FromLong(ethertype), PyLong_FromLong((b[p + 2] << 8) | b[p + 3]),
+        PyLong_FromSsize_t(length),
         PyLong_FromLong((b[p + 6] << 8) | b[p + 7]), PyLong_FromLong((b[p + 8] << 8) | b[p + 9]),
-        PyLong_FromSsize_t(apdu_start - 12), PyLong_FromSsize_t(apdu_stop - 12)};
-    PyObject *frame[2] = {named_tuple(HeaderType, 12, h), pdu};
-    result = named_tuple(FrameType, 2, frame);
-done:
+        PyLong_FromSsize_t(*apdu_start - 12), PyLong_FromSsize_t(*apdu_stop - 12)};
+    return named_tuple(HeaderType, 12, h);
+}
+
+/* decode_frame(frame) -> GooseFrame, or None to use the reference. */
+static PyObject *decode_frame(PyObject *self, PyObject *arg) {
+    Py_buffer view;
+    if (PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
+    Py_ssize_t start, stop;
+    PyObject *result = frame_header(view.buf, view.len, 0x88B8, &start, &stop);
+    if (result != NULL && result != FALLBACK) {
+        PyObject *frame[2] = {result, apdu(view.buf, start, stop)};
+        if (frame[1] == FALLBACK) { Py_DECREF(result); result = FALLBACK; }
+        else result = named_tuple(FrameType, 2, frame);
+    }
     PyBuffer_Release(&view);
     return fallback_or(result);
 }
@@ -591,24 +600,20 @@ static PyObject *sv_asdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop
     return make_slots(AsduType, AsduFields, values, 10);
 }
 
-/* decode_sv_apdu(buf, start, stop) -> tuple of SvAsdu, or None to use the reference. */
-static PyObject *decode_sv_apdu(PyObject *self, PyObject *args) {
-    Py_buffer view;
-    Py_ssize_t pos, stop;
-    if (!PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
-    const unsigned char *b = view.buf;
+/* The ASDUs of the savPdu in b[pos:stop] as a tuple, FALLBACK, or NULL on error. */
+static PyObject *sv_apdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
     PyObject *result = FALLBACK, *list = NULL;
     int tag;
     Py_ssize_t start, end, s, e;
     unsigned long long count;
-    if (pos < 0 || stop > view.len || pos > stop || AsduType == NULL) goto done;
-    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x60 || end != stop) goto done;
+    if (AsduType == NULL) return FALLBACK;
+    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x60 || end != stop) return FALLBACK;
     if (read_tlv(b, start, end, &tag, &s, &e) || tag != 0x80 || read_uint(b, s, e, &count) ||
         count == 0)
-        goto done;
-    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) goto done;
+        return FALLBACK;
+    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) return FALLBACK;
     list = PyList_New(0);
-    if (list == NULL) { result = NULL; goto done; }
+    if (list == NULL) return NULL;
     for (pos = s; pos < e;) {
         Py_ssize_t as, ae;
         if (read_tlv(b, pos, e, &tag, &as, &ae) || tag != 0x30) goto done;
@@ -621,19 +626,52 @@ static PyObject *decode_sv_apdu(PyObject *self, PyObject *args) {
     }
     if ((unsigned long long)PyList_GET_SIZE(list) == count) result = PyList_AsTuple(list);
 done:
-    Py_XDECREF(list);
+    Py_DECREF(list);
+    return result;
+}
+
+/* decode_sv_apdu(buf, start, stop) -> tuple of SvAsdu, or None to use the reference. */
+static PyObject *decode_sv_apdu(PyObject *self, PyObject *args) {
+    Py_buffer view;
+    Py_ssize_t pos, stop;
+    if (!PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
+    PyObject *result = FALLBACK;
+    if (pos >= 0 && stop <= view.len && pos <= stop) result = sv_apdu(view.buf, pos, stop);
+    PyBuffer_Release(&view);
+    return fallback_or(result);
+}
+
+/* decode_sv_frame(frame) -> SvFrame, or None to use the reference. */
+static PyObject *decode_sv_frame(PyObject *self, PyObject *arg) {
+    Py_buffer view;
+    if (PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
+    Py_ssize_t start, stop;
+    PyObject *result = SvFrameType == NULL ? FALLBACK
+                                           : frame_header(view.buf, view.len, 0x88BA, &start, &stop);
+    if (result != NULL && result != FALLBACK) {
+        PyObject *asdus = sv_apdu(view.buf, start, stop);
+        if (asdus == FALLBACK) { Py_DECREF(result); result = FALLBACK; }
+        else {
+            PyObject *frame[3] = {result, asdus, (Py_INCREF(Py_None), Py_None)};
+            result = named_tuple(SvFrameType, 3, frame);
+        }
+    }
     PyBuffer_Release(&view);
     return fallback_or(result);
 }
 
 static PyObject *configure_sv(PyObject *self, PyObject *args) {
-    if (!PyArg_ParseTuple(args, "OO!", &AsduType, &PyTuple_Type, &AsduFields)) return NULL;
+    if (!PyArg_ParseTuple(args, "OO!OO", &AsduType, &PyTuple_Type, &AsduFields, &HeaderType,
+                          &SvFrameType))
+        return NULL;
     if (PyTuple_GET_SIZE(AsduFields) != 10) {
         PyErr_SetString(PyExc_ValueError, "SvAsdu must have the 10 fields decode_sv_apdu fills");
         return NULL;
     }
     Py_INCREF(AsduType);
     Py_INCREF(AsduFields);
+    Py_INCREF(HeaderType);
+    Py_INCREF(SvFrameType);
     Py_RETURN_NONE;
 }
 
@@ -659,6 +697,7 @@ static PyMethodDef methods[] = {
     {"encode_apdu", encode_apdu, METH_O, "The goosePdu TLV, or None to use the reference."},
     {"configure_sv", configure_sv, METH_VARARGS, "Hand over SvAsdu and its field names."},
     {"decode_sv_apdu", decode_sv_apdu, METH_VARARGS, "SvAsdus, or None to use the reference."},
+    {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
     {NULL, NULL, 0, NULL},
 };

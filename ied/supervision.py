@@ -8,6 +8,7 @@ counted by `kind:reason`, so nothing is dropped silently.
 from __future__ import annotations
 
 from collections import Counter
+from operator import attrgetter
 from typing import Any, NamedTuple, Protocol
 
 
@@ -30,7 +31,7 @@ class EventCounter:
 
 
 class SupervisedStream(Protocol):
-    deadline: float   # when the stream goes stale without another frame
+    deadline: float   # when the stream goes stale without another frame; inf once stale
     stale: bool
 
 
@@ -46,10 +47,20 @@ class FrameSubscriber:
     def __init__(self) -> None:
         self._counter = EventCounter()
         self._by_address = {}
+        self._deadlines = attrgetter("deadline")
+        self._states: list[SupervisedStream] = []
+
+    def _register(self, address: tuple[bytes, int], name: str, state: SupervisedStream) -> None:
+        group = self._by_address.setdefault(address, {})
+        if name in group:  # configured again: the new state replaces the old one
+            self._states.remove(group[name])
+        group[name] = state
+        self._states.append(state)
 
     def next_deadline(self) -> float:
-        return min((s.deadline for g in self._by_address.values() for s in g.values()
-                    if not s.stale), default=float("inf"))
+        """The earliest stream deadline (a stale or unheard stream's is infinite). The event
+        loop asks before every sleep, so this is one C-level pass."""
+        return min(map(self._deadlines, self._states), default=float("inf"))
 
     def poll(self, now: float) -> list[Event]:
         events: list[Event] = []
@@ -68,15 +79,29 @@ class FrameSubscriber:
     def counts(self) -> dict[str, int]:
         return dict(self._counter.counts)
 
+    @staticmethod
+    def decode_fast(frame: bytes) -> Any:
+        """The codec's C fast path for a whole frame, or None: not built, or declined."""
+        return None
+
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
                    events: list[Event]) -> None:
+        """Decode with the reference codec, which names every rejection, then supervise."""
+        raise NotImplementedError
+
+    def supervise(self, message: Any, now: float, events: list[Event]) -> None:
+        """Demultiplex and supervise one decoded frame."""
         raise NotImplementedError
 
     def receive(self, frame: bytes, now: float) -> list[Event]:
-        """Feed one Ethernet frame; get the events it causes."""
+        """Feed one Ethernet frame; get the events it causes. A well-formed frame is decoded
+        in one C call; anything the fast path declines goes the reference way."""
         events: list[Event] = []
-        if len(frame) < 14:
+        decoded = self.decode_fast(frame)
+        if decoded is not None:
+            self.supervise(decoded, now, events)
+        elif len(frame) < 14:
             self._counter.add(events, Event("rejected", "truncated", None, now))
-            return events
-        self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
+        else:
+            self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
         return events

@@ -238,6 +238,12 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> GooseFrame:
     return GooseFrame(header, decode_pdu(rest, header.apdu_start, header.apdu_stop))
 
 
+def decode_frame_fast(frame: bytes) -> GooseFrame | None:
+    """The C fast path alone: None when it is not built or declines the frame (then only
+    the reference can say what is wrong with it)."""
+    return None if _fastgoose is None else _fastgoose.decode_frame(frame)
+
+
 def decode_frame(frame: bytes) -> GooseFrame:
     """Decode a whole Ethernet frame; error offsets count from the frame's first byte."""
     if _fastgoose is not None:

@@ -12,8 +12,6 @@ The caller passes `now` (monotonic seconds, for the schedule) and `utc` (POSIX s
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from ied.data import Data, UtcTime
 from ied.goose.pdu import GoosePdu, encode_frame
 from ied.goose.stream import GooseStreamConfig
@@ -65,23 +63,21 @@ class GoosePublisher:
         return encode_frame(self._pdu, c.dst_mac, self.src_mac, c.appid, c.vlan_id,
                             c.vlan_priority)
 
+    def _state(self, t: UtcTime, st_num: int, sq_num: int, values: tuple[Data, ...],
+               interval: float) -> GoosePdu:
+        """The PDU of one frame, built field by field (dataclasses.replace would look the
+        fields up on every frame: the publisher is on the trip path)."""
+        c = self.config
+        return GoosePdu(c.gocb_ref, self._tal_ms(interval), c.dat_set, t, st_num, sq_num,
+                        c.conf_rev, values, c.go_id, self._simulation, self._nds_com)
+
     def change(self, values: tuple[Data, ...], now: float, utc: float) -> bytes:
         """A new state: the frame to send now. The first call starts at stNum 1."""
         c = self.config
         self._interval = c.min_time
-        t = UtcTime.from_timestamp(utc)
-        if self._pdu is None:
-            self._pdu = GoosePdu(
-                gocb_ref=c.gocb_ref, time_allowed_to_live=self._tal_ms(c.min_time),
-                dat_set=c.dat_set, t=t, st_num=1, sq_num=0, conf_rev=c.conf_rev,
-                all_data=tuple(values), go_id=c.go_id, simulation=self._simulation,
-                nds_com=self._nds_com,
-            )
-        else:
-            self._pdu = replace(
-                self._pdu, t=t, st_num=next_counter(self._pdu.st_num), sq_num=0,
-                all_data=tuple(values), time_allowed_to_live=self._tal_ms(c.min_time),
-            )
+        st_num = 1 if self._pdu is None else next_counter(self._pdu.st_num)
+        self._pdu = self._state(UtcTime.from_timestamp(utc), st_num, 0, tuple(values),
+                                c.min_time)
         self._deadline = now + c.min_time
         return self._frame()
 
@@ -90,10 +86,9 @@ class GoosePublisher:
         frames: list[bytes] = []
         while self._pdu is not None and now >= self._deadline:
             self._interval = min(self._interval * 2, self.config.max_time)
-            self._pdu = replace(
-                self._pdu, sq_num=next_counter(self._pdu.sq_num),
-                time_allowed_to_live=self._tal_ms(self._interval),
-            )
+            pdu = self._pdu
+            self._pdu = self._state(pdu.t, pdu.st_num, next_counter(pdu.sq_num), pdu.all_data,
+                                    self._interval)
             frames.append(self._frame())
             # Anchored to the schedule; after a late poll, one frame and not a burst.
             self._deadline += self._interval

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 from ied.ber import DecodeError
 from ied.ethernet import parse_header
-from ied.goose.pdu import GooseFrame, decode_pdu
+from ied.goose.pdu import GooseFrame, decode_frame_fast, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
 from ied.supervision import Event, FrameSubscriber
@@ -62,8 +62,7 @@ class GooseSubscriber(FrameSubscriber):
             self.add_stream(config)
 
     def add_stream(self, config: GooseStreamConfig) -> None:
-        key = (config.dst_mac, config.appid)
-        self._by_address.setdefault(key, {})[config.gocb_ref] = _StreamState(config)
+        self._register((config.dst_mac, config.appid), config.gocb_ref, _StreamState(config))
 
 
     def streams(self) -> list[GooseStreamConfig]:
@@ -78,6 +77,8 @@ class GooseSubscriber(FrameSubscriber):
         return any(s.stale or s.st_num is None for g in self._by_address.values()
                    for ref, s in g.items() if ref == gocb_ref)
 
+    decode_fast = staticmethod(decode_frame_fast)
+
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
                    events: list[Event]) -> None:
         add = self._counter.add
@@ -89,14 +90,22 @@ class GooseSubscriber(FrameSubscriber):
         if header.ethertype != GOOSE_ETHERTYPE:
             add(events, Event("rejected", "not-goose", None, now))
             return
-        group = self._by_address.get((header.dst or b"", header.appid))
-        if group is None:
+        if (header.dst or b"", header.appid) not in self._by_address:
             add(events, Event("rejected", "not-subscribed", None, now))
             return
         try:
             pdu = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
             add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            return
+        self.supervise(GooseFrame(header, pdu), now, events)
+
+    def supervise(self, message: GooseFrame, now: float, events: list[Event]) -> None:
+        add = self._counter.add
+        header, pdu = message
+        group = self._by_address.get((header.dst or b"", header.appid))
+        if group is None:
+            add(events, Event("rejected", "not-subscribed", None, now))
             return
         state = group.get(pdu.gocb_ref)
         if state is None:
@@ -117,7 +126,6 @@ class GooseSubscriber(FrameSubscriber):
             add(events, Event("rejected", "entries-config-mismatch", ref, now,
                               str(pdu.num_dat_set_entries)))
             return
-        message = GooseFrame(header, pdu)
         t = pdu.t.timestamp()
         st, sq = pdu.st_num, pdu.sq_num
         last_st = state.st_num

@@ -116,8 +116,7 @@ class RelayMachine:
         self._window_end: float | None = None
         self._delay_end: float | None = None
         self._armed_pair: tuple[str, str] | None = None
-        self._rows = {s: [t for t in TRANSITIONS if t.state is s] for s in State}
-        self._guards: dict[Guard, Callable[[], bool]] = {
+        guards: dict[Guard, Callable[[], bool]] = {
             Guard.GROUP_PENDING: lambda: self._pending is not None,
             Guard.ABOVE_PICKUP: lambda: self._current > self._group.pickup_a,
             Guard.BELOW_DROPOFF: lambda: self._current < self.dropoff_ratio * self._group.pickup_a,
@@ -126,7 +125,7 @@ class RelayMachine:
             Guard.WINDOW_EXPIRED: lambda: _due(self._window_end, self._now),
             Guard.DELAY_EXPIRED: lambda: _due(self._delay_end, self._now),
         }
-        self._actions: dict[Action, Callable[[], Event]] = {
+        actions: dict[Action, Callable[[], Event]] = {
             Action.APPLY_GROUP: self._apply_group,
             Action.PICKUP: self._pickup,
             Action.DROP: self._drop,
@@ -136,6 +135,15 @@ class RelayMachine:
             Action.TRIP_RULE_2: lambda: self._trip(Rule.DOWNSTREAM, self._armed_pair or ()),
             Action.TRIP_RULE_3: lambda: self._trip(Rule.PROTECTION_FAILURE, ()),
         }
+        # TRANSITIONS bound to this relay once, per state: a sample then costs a few calls,
+        # not a lookup per guard (this runs for every sample of the merging unit).
+        self._rows: dict[State, tuple[tuple[Callable[[], bool], Callable[[], Event], State],
+                                      ...]] = {
+            s: tuple((guards[t.guard], actions[t.action], t.next_state)
+                     for t in TRANSITIONS if t.state is s)
+            for s in State
+        }
+        self._state_rows = self._rows[self._state]
 
     # -- state seen from outside -------------------------------------------------------
 
@@ -222,11 +230,14 @@ class RelayMachine:
         # below pickup, so no row can fire twice on unchanged inputs.
         events: list[Event] = []
         while True:
-            row = next((t for t in self._rows[self._state] if self._guards[t.guard]()), None)
-            if row is None:
+            for row in self._state_rows:
+                if row[0]():  # the guard
+                    break
+            else:
                 return events
-            events.append(self._actions[row.action]())
-            self._state = row.next_state
+            _, action, next_state = row
+            events.append(action())
+            self._state, self._state_rows = next_state, self._rows[next_state]
 
     def _picked_pair(self) -> tuple[str, str] | None:
         return next(

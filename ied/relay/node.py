@@ -51,6 +51,13 @@ class Output:
     wire: list[WireEvent] = field(default_factory=list)
 
 
+def _status_data(key: tuple[bool, int, bool, int, int]) -> tuple[Data, ...]:
+    """The status dataset's entries: pickup, direction, trip, active group, health."""
+    pickup, direction, trip, group, health = key
+    return (Data("boolean", pickup), Data("integer", direction), Data("boolean", trip),
+            Data("integer", group), Data("integer", health))
+
+
 def ethertype(frame: bytes) -> int:
     offset = 16 if frame[12:14] == b"\x81\x00" else 12
     return int.from_bytes(frame[offset : offset + 2], "big")
@@ -93,11 +100,6 @@ class RelayNode:
         if m.picked_up:
             direction = DIRECTION_FORWARD if self._current > 0 else DIRECTION_BACKWARD
         return m.picked_up, direction, m.tripped, m.active_group.number, self.health()
-
-    def status_values(self) -> tuple[Data, ...]:
-        pickup, direction, trip, group, health = self._status_key()
-        return (Data("boolean", pickup), Data("integer", direction), Data("boolean", trip),
-                Data("integer", group), Data("integer", health))
 
     def status(self) -> dict[str, Any]:
         """A read-only snapshot for the local status query."""
@@ -211,4 +213,4 @@ class RelayNode:
         key = self._status_key()
         if key != self._published:
             self._published = key
-            out.frames.append(self.publisher.change(self.status_values(), now, utc))
+            out.frames.append(self.publisher.change(_status_data(key), now, utc))

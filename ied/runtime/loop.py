@@ -60,13 +60,16 @@ class Loop:
         self._running = True
         clock = self.clock
         select = self._selector.select
+        timers = self._timers
         while self._running:
             now = clock()
-            for owner, on_due in self._timers:
-                if owner.next_deadline() <= now:
-                    on_due(now)
-            deadline = min((owner.next_deadline() for owner, _ in self._timers),
-                           default=float("inf"))
+            deadlines = [owner.next_deadline() for owner, _ in timers]
+            if any(d <= now for d in deadlines):
+                for owner, on_due in timers:
+                    if owner.next_deadline() <= now:
+                        on_due(now)
+                deadlines = [owner.next_deadline() for owner, _ in timers]
+            deadline = min(deadlines, default=until)
             deadline = min(deadline, until)
             if now >= until:
                 break

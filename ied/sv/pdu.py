@@ -55,18 +55,19 @@ class SvAsdu:
     gm_identity: bytes | None = None      # 8 octets, IEC 61869-9
 
 
+class SvFrame(NamedTuple):
+    header: Header
+    asdus: tuple[SvAsdu, ...]
+    security: bytes | None
+
+
 try:  # the optional C fast path (ied/_fastgoose.c); this module stays the reference
     from ied import _fastgoose
 except ImportError:  # pragma: no cover - built wherever a compiler is available
     _fastgoose = None
 else:
-    _fastgoose.configure_sv(SvAsdu, tuple(f.name for f in dataclasses.fields(SvAsdu)))
-
-
-class SvFrame(NamedTuple):
-    header: Header
-    asdus: tuple[SvAsdu, ...]
-    security: bytes | None
+    _fastgoose.configure_sv(SvAsdu, tuple(f.name for f in dataclasses.fields(SvAsdu)), Header,
+                            SvFrame)
 
 
 def _field(tag: int, content: bytes) -> bytes:
@@ -243,8 +244,18 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> SvFrame:
     return SvFrame(header, asdus, security)
 
 
+def decode_frame_fast(frame: bytes) -> SvFrame | None:
+    """The C fast path alone: None when it is not built or declines the frame (then only
+    the reference can say what is wrong with it)."""
+    return None if _fastgoose is None else _fastgoose.decode_sv_frame(frame)
+
+
 def decode_frame(frame: bytes) -> SvFrame:
     """Decode a whole Ethernet frame; error offsets count from the frame's first byte."""
+    if _fastgoose is not None:
+        decoded = _fastgoose.decode_sv_frame(frame)
+        if decoded is not None:
+            return decoded
     dst, src, rest = split_ethernet(frame)
     try:
         return decode_l2(dst, src, rest)

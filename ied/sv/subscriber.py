@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from ied.ber import DecodeError
 from ied.ethernet import parse_header
 from ied.supervision import Event, FrameSubscriber
-from ied.sv.pdu import SvFrame, decode_pdu
+from ied.sv.pdu import SvFrame, decode_frame_fast, decode_pdu
 from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
 
 
@@ -34,12 +34,13 @@ class SvSubscriber(FrameSubscriber):
         self.simulation_mode = simulation_mode
         for c in streams:
             timeout = max(loss_periods * max(1, c.no_asdu) / c.smp_rate, min_loss_timeout)
-            state = _SvState(c, timeout)
-            self._by_address.setdefault((c.dst_mac, c.appid), {})[c.sv_id] = state
+            self._register((c.dst_mac, c.appid), c.sv_id, _SvState(c, timeout))
 
 
     def _went_stale(self, state: _SvState) -> None:
         state.smp_cnt = None  # the next sample starts a new count: no bogus gap
+
+    decode_fast = staticmethod(decode_frame_fast)
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
                    events: list[Event]) -> None:
@@ -50,13 +51,21 @@ class SvSubscriber(FrameSubscriber):
             if header.ethertype != SV_ETHERTYPE:
                 add(events, Event("rejected", "not-sv", None, now))
                 return
-            group = self._by_address.get((dst or b"", header.appid))
-            if group is None:
+            if (dst or b"", header.appid) not in self._by_address:
                 add(events, Event("rejected", "not-subscribed", None, now))
                 return
-            asdus, _ = decode_pdu(rest, header.apdu_start, header.apdu_stop)
+            asdus, security = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
             add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            return
+        self.supervise(SvFrame(header, asdus, security), now, events)
+
+    def supervise(self, message: SvFrame, now: float, events: list[Event]) -> None:
+        add = self._counter.add
+        header, asdus, _ = message
+        group = self._by_address.get((header.dst or b"", header.appid))
+        if group is None:
+            add(events, Event("rejected", "not-subscribed", None, now))
             return
         if header.simulation_bit and not self.simulation_mode:
             add(events, Event("rejected", "simulation", None, now))

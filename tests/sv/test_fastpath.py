@@ -27,7 +27,20 @@ asdus = st.builds(
     smp_mod=st.none() | st.integers(0, 65535))
 
 
+def check_frame_agreement(frame: bytes) -> None:
+    """The whole-frame fast path (header and savPdu in one call) against the reference."""
+    try:
+        expected = sv.decode_l2(frame[:6], frame[6:12], frame[12:])
+    except DecodeError as exc:
+        assert fast.decode_sv_frame(frame) is None, exc
+        return
+    answer = fast.decode_sv_frame(frame)
+    if answer is not None:
+        assert answer == expected and type(answer.header) is type(expected.header)
+
+
 def check_agreement(frame: bytes) -> None:
+    check_frame_agreement(frame)
     rest = frame[12:]
     try:
         header = parse_header(None, None, rest)
@@ -50,6 +63,7 @@ def test_decoders_agree_on_frames_and_mutations(frames: tuple[sv.SvAsdu, ...],
                                                 draw: st.DataObject) -> None:
     frame = sv.encode_frame(frames, DST, SRC, 0x4001, 20)
     assert sv.decode_frame(frame).asdus == frames
+    assert fast.decode_sv_frame(frame) is not None  # the common case takes the fast path
     check_agreement(frame)
     mutated = bytearray(frame)
     for _ in range(draw.draw(st.integers(1, 4))):
