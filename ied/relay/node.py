@@ -15,6 +15,7 @@ wall clock slows the protection down with it instead of breaking its selectivity
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cache
 from typing import Any
 
 from ied.data import Data
@@ -51,8 +52,10 @@ class Output:
     wire: list[WireEvent] = field(default_factory=list)
 
 
+@cache
 def _status_data(key: tuple[bool, int, bool, int, int]) -> tuple[Data, ...]:
-    """The status dataset's entries: pickup, direction, trip, active group, health."""
+    """The status dataset's entries: pickup, direction, trip, active group, health. A relay
+    has a few dozen distinct statuses, so each is built once (Data values are immutable)."""
     pickup, direction, trip, group, health = key
     return (Data("boolean", pickup), Data("integer", direction), Data("boolean", trip),
             Data("integer", group), Data("integer", health))

@@ -4,12 +4,13 @@ Sources are links (readable file descriptors) and timer owners (anything with
 `next_deadline()`); the loop sleeps in select() until the nearest deadline or a frame.
 select() takes microsecond timeouts (epoll only milliseconds), so a 4800/s sample schedule
 is kept by sleeping, not by spinning a core; only deadlines closer than the host's timer
-slack are met by polling. SIGTERM and SIGINT stop it cleanly.
+slack are met by polling. select.select is called directly: the selectors wrapper costs
+more Python per wake-up than the frame it wakes for. SIGTERM and SIGINT stop it cleanly.
 """
 
 from __future__ import annotations
 
-import selectors
+import select
 import signal
 import time
 from collections.abc import Callable
@@ -28,7 +29,8 @@ class TimerOwner(Protocol):
 class Loop:
     def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
         self.clock = clock
-        self._selector = selectors.SelectSelector()  # a few descriptors, microsecond timeouts
+        self._readers: dict[int, Callable[[float], None]] = {}
+        self._fds: list[int] = []  # a few descriptors, microsecond timeouts
         self._timers: list[tuple[TimerOwner, Callable[[float], None]]] = []
         self._running = False
 
@@ -41,7 +43,10 @@ class Loop:
 
     def add_reader(self, fd: int, on_ready: Callable[[float], None]) -> None:
         """Call on_ready(now) whenever fd is readable (a link, a listening socket)."""
-        self._selector.register(fd, selectors.EVENT_READ, on_ready)
+        if fd in self._readers:
+            raise ValueError(f"descriptor {fd} is already watched")
+        self._readers[fd] = on_ready
+        self._fds.append(fd)
 
     def add_timer(self, owner: TimerOwner, on_due: Callable[[float], None]) -> None:
         self._timers.append((owner, on_due))
@@ -59,21 +64,20 @@ class Loop:
         settle_heap()
         self._running = True
         clock = self.clock
-        select = self._selector.select
+        wait_readable, fds, readers = select.select, self._fds, self._readers
         timers = self._timers
         while self._running:
             now = clock()
             deadlines = [owner.next_deadline() for owner, _ in timers]
-            if any(d <= now for d in deadlines):
+            if deadlines and min(deadlines) <= now:
                 for owner, on_due in timers:
                     if owner.next_deadline() <= now:
                         on_due(now)
                 deadlines = [owner.next_deadline() for owner, _ in timers]
-            deadline = min(deadlines, default=until)
-            deadline = min(deadline, until)
+            deadline = min(min(deadlines, default=until), until)
             if now >= until:
                 break
             wait = deadline - clock()
-            ready = select(0 if wait < SPIN_BELOW else min(wait, 1.0))
-            for key, _ in ready:
-                key.data(clock())
+            ready, _, _ = wait_readable(fds, (), (), 0 if wait < SPIN_BELOW else min(wait, 1.0))
+            for fd in ready:
+                readers[fd](clock())

@@ -96,5 +96,5 @@ class SvSubscriber(FrameSubscriber):
             if s.stale:
                 s.stale = False
                 add(events, Event("recovered", "sample-after-loss", asdu.sv_id, now))
-            add(events, Event("accepted", "sample", asdu.sv_id, now,
-                              message=SvFrame(header, (asdu,), None)))
+            one = message if len(asdus) == 1 else SvFrame(header, (asdu,), None)
+            add(events, Event("accepted", "sample", asdu.sv_id, now, message=one))

@@ -1,0 +1,64 @@
+"""The event loop: readers fire when their descriptor is readable, timers at their deadline,
+each timer owner is asked again after it fired, and `until` or stop() ends the run."""
+
+from __future__ import annotations
+
+import os
+import socket
+import time
+
+import pytest
+
+from ied.runtime.loop import Loop
+
+
+class _Timer:
+    def __init__(self, at: float) -> None:
+        self.at = at
+        self.fired: list[float] = []
+
+    def next_deadline(self) -> float:
+        return self.at
+
+    def due(self, now: float) -> None:
+        self.fired.append(now)
+        self.at = float("inf") if len(self.fired) == 3 else self.at + 0.001
+
+
+def test_a_timer_fires_at_each_deadline_it_names() -> None:
+    loop = Loop()
+    start = time.monotonic()
+    timer = _Timer(start + 0.002)
+    loop.add_timer(timer, timer.due)
+    loop.run(until=start + 0.05)
+    assert len(timer.fired) == 3
+    assert all(t >= at for t, at in zip(timer.fired, (start + 0.002, start + 0.003,
+                                                      start + 0.004), strict=True))
+
+
+def test_a_reader_gets_its_bytes_and_can_stop_the_loop() -> None:
+    a, b = socket.socketpair()
+    with a, b:
+        loop = Loop()
+        got: list[bytes] = []
+
+        def on_ready(now: float) -> None:
+            got.append(b.recv(100))
+            loop.stop()
+
+        loop.add_reader(b.fileno(), on_ready)
+        a.send(b"frame")
+        loop.run(until=time.monotonic() + 5)
+    assert got == [b"frame"]
+
+
+def test_a_descriptor_is_watched_once() -> None:
+    r, w = os.pipe()
+    try:
+        loop = Loop()
+        loop.add_reader(r, lambda now: None)
+        with pytest.raises(ValueError, match="already watched"):
+            loop.add_reader(r, lambda now: None)
+    finally:
+        os.close(r)
+        os.close(w)
