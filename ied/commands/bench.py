@@ -1,4 +1,5 @@
-"""`ied bench`: codec speed, GOOSE latency over veth and fuzz throughput, each figure against
+"""`ied bench`: codec speed, GOOSE latency over veth, fuzz throughput, relay decision latency
+and the grid model's speed, each figure against
 a reference measured in the same run, with its target and whether it is met.
 
 Figures go to stdout (text, or one JSON object per line with --json); progress goes to
@@ -13,14 +14,14 @@ import platform
 import sys
 from collections.abc import Callable
 
-from ied.bench import codec, fuzzing, latency, relay
+from ied.bench import codec, fuzzing, latency, model, relay
 from ied.bench.figures import Figure, render_text
 from ied.cli import LinkFailure
 from ied.commands.common import emit
 from ied.fleet.lab import LabError
 from ied.link.base import LinkError
 
-PARTS = ("codec", "latency", "fuzz", "relay")
+PARTS = ("codec", "latency", "fuzz", "relay", "model")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -48,6 +49,7 @@ def run(args: argparse.Namespace) -> int:
         "latency": lambda: latency.run(args.quick, _progress),
         "fuzz": lambda: fuzzing.run(args.quick, _progress),
         "relay": lambda: relay.run(args.quick, _progress),
+        "model": lambda: model.run(args.quick),
     }
     figures: list[Figure] = []
     for name in dict.fromkeys(args.only or ([args.part] if args.part else PARTS)):

@@ -2,7 +2,7 @@ from __future__ import annotations
 
 import pytest
 
-from ied.bench.model import steps_per_second
+from ied.bench.model import run, steps_per_second
 from ied.grid.topology import Grid, load_grid
 
 
@@ -17,6 +17,9 @@ def test_steps_per_second_divides_steps_by_clock_time(grid: Grid) -> None:
     assert rate == pytest.approx(200.0)
 
 
-def test_model_steps_faster_than_real_time(grid: Grid) -> None:
-    # Real time is grid.model.steps_per_second; a busy CI machine still clears a quarter.
-    assert steps_per_second(grid, steps=3000) > grid.model.steps_per_second / 4
+def test_the_figure_compares_the_rate_with_real_time(grid: Grid) -> None:
+    (figure,) = run(quick=True)
+    assert figure.unit == "steps/s" and figure.reference_value == grid.model.steps_per_second
+    assert figure.value is not None and figure.value > 0
+    assert figure.ratio == pytest.approx(figure.value / grid.model.steps_per_second)
+    assert figure.met == (figure.value >= grid.model.steps_per_second)
