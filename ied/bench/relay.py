@@ -100,14 +100,17 @@ class _Measurer:
         for frame in self.samples({}):
             self.link.send(frame)
 
-    def _r12_status(self, trip: bool) -> None:
+    def _r12_status(self, trip: bool) -> int:
+        """Wait for R12's status with trip set as asked; the perf_counter_ns at which that
+        frame was received (the clock stops before our own decode of it, as for the echo)."""
         deadline = time.monotonic() + ANSWER_TIMEOUT
         while time.monotonic() < deadline:
             frame = self.link.recv(ANSWER_TIMEOUT)
+            received = time.perf_counter_ns()
             if frame is None or self.status_ref not in frame:
                 continue
             if decode_frame(frame).pdu.all_data[2].value == trip:
-                return
+                return received
         raise BenchError(f"R12 did not publish trip={trip} within {ANSWER_TIMEOUT:g} s")
 
     def decision(self) -> float:
@@ -115,8 +118,7 @@ class _Measurer:
         trigger = self._others_then_r12({"R12": 2 * self.pickups["R12"]})
         start = time.perf_counter_ns()
         self.link.send(trigger)
-        self._r12_status(trip=True)
-        elapsed = (time.perf_counter_ns() - start) / 1000
+        elapsed = (self._r12_status(trip=True) - start) / 1000
         for frame in self.samples({"R12": 0.0}):
             self.link.send(frame)
         self._r12_status(trip=False)
