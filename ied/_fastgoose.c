@@ -10,6 +10,7 @@
 #include <Python.h>
 #include <stdint.h>
 #include <string.h>
+#include <math.h>
 
 static PyObject *DataType, *BitStringType, *UtcTimeType;
 static PyObject *S_boolean, *S_integer, *S_unsigned, *S_float32, *S_float64, *S_structure,
@@ -443,15 +444,13 @@ static int put_ascii(Buf *w, int tag, PyObject *s) {
 
 /* The goosePdu TLV of a GoosePdu into w; -1 with an exception set on failure, or -2 when
  * the PDU needs the reference encoder (a security field). */
-static int put_pdu(Buf *w, PyObject *pdu) {
-    PyObject *v[13];
+/* The goosePdu TLV of GoosePdu's 13 field values v (borrowed, in GoosePdu's order) into w;
+ * -1 with an exception set on failure, or -2 when the reference encoder is needed. */
+static int put_pdu_values(Buf *w, PyObject **v) {
     int rc = -1;
-    for (int i = 0; i < 13; i++) v[i] = NULL;
-    for (int i = 0; i < 13; i++)
-        if (!(v[i] = PyObject_GetAttr(pdu, PyTuple_GET_ITEM(PduFields, i)))) goto out;
     /* fields: gocb_ref tal dat_set t st_num sq_num conf_rev all_data go_id simulation nds_com
      *         num_dat_set_entries security */
-    if (v[12] != Py_None) { rc = -2; goto out; }
+    if (v[12] != Py_None) return -2;
     unsigned long long tal = PyLong_AsUnsignedLongLong(v[1]), st = PyLong_AsUnsignedLongLong(v[4]),
                        sq = PyLong_AsUnsignedLongLong(v[5]), cr = PyLong_AsUnsignedLongLong(v[6]);
     unsigned long long ne = v[11] == Py_None ? (unsigned long long)PyObject_Length(v[7])
@@ -481,6 +480,17 @@ static int put_pdu(Buf *w, PyObject *pdu) {
     PyMem_Free(body.p);
     rc = 0;
 out:
+    return rc;
+}
+
+static int put_pdu(Buf *w, PyObject *pdu) {
+    PyObject *v[13];
+    int rc = -1;
+    for (int i = 0; i < 13; i++) v[i] = NULL;
+    for (int i = 0; i < 13; i++)
+        if (!(v[i] = PyObject_GetAttr(pdu, PyTuple_GET_ITEM(PduFields, i)))) goto out;
+    rc = put_pdu_values(w, v);
+out:
     for (int i = 0; i < 13; i++) Py_XDECREF(v[i]);
     return rc;
 }
@@ -496,6 +506,30 @@ static PyObject *bytes_of(Buf *w, int rc) {
 static PyObject *encode_apdu(PyObject *self, PyObject *pdu) {
     Buf w = {NULL, 0, 0};
     return bytes_of(&w, put_pdu(&w, pdu));
+}
+
+/* The whole frame around an encoded APDU (consumed), or NULL with an exception set. */
+static PyObject *frame_around(Buf *apdu, const char *dst, const char *src, int appid, int vid,
+                              int prio, int res1, int res2) {
+    Py_ssize_t head = vid < 0 ? 22 : 26;
+    PyObject *out = PyBytes_FromStringAndSize(NULL, head + apdu->n);
+    if (out) {
+        unsigned char *o = (unsigned char *)PyBytes_AS_STRING(out);
+        memcpy(o, dst, 6);
+        memcpy(o + 6, src, 6);
+        unsigned char *p = o + 12;
+        if (vid >= 0) {
+            int tci = ((prio & 7) << 13) | (vid & 0x0FFF);
+            *p++ = 0x81; *p++ = 0x00; *p++ = tci >> 8; *p++ = tci;
+        }
+        Py_ssize_t length = apdu->n + 8;
+        unsigned char tail[10] = {0x88, 0xB8, appid >> 8, appid, length >> 8, length,
+                                  res1 >> 8, res1, res2 >> 8, res2};
+        memcpy(p, tail, 10);
+        memcpy(p + 10, apdu->p, apdu->n);
+    }
+    PyMem_Free(apdu->p);
+    return out;
 }
 
 /* encode_frame(pdu, dst, src, appid, vlan_id or -1, vlan_priority, reserved1, reserved2)
@@ -515,25 +549,45 @@ static PyObject *encode_frame(PyObject *self, PyObject *args) {
     Buf apdu = {NULL, 0, 0};
     int rc = put_pdu(&apdu, pdu);
     if (rc) return bytes_of(&apdu, rc);
-    Py_ssize_t head = vid < 0 ? 22 : 26;
-    PyObject *out = PyBytes_FromStringAndSize(NULL, head + apdu.n);
-    if (out) {
-        unsigned char *o = (unsigned char *)PyBytes_AS_STRING(out);
-        memcpy(o, dst, 6);
-        memcpy(o + 6, src, 6);
-        unsigned char *p = o + 12;
-        if (vid >= 0) {
-            int tci = ((prio & 7) << 13) | (vid & 0x0FFF);
-            *p++ = 0x81; *p++ = 0x00; *p++ = tci >> 8; *p++ = tci;
-        }
-        Py_ssize_t length = apdu.n + 8;
-        unsigned char tail[10] = {0x88, 0xB8, appid >> 8, appid, length >> 8, length,
-                                  res1 >> 8, res1, res2 >> 8, res2};
-        memcpy(p, tail, 10);
-        memcpy(p + 10, apdu.p, apdu.n);
+    return frame_around(&apdu, dst, src, appid, vid, prio, res1, res2);
+}
+
+/* encode_fields(fields, dst, src, appid, vlan_id or -1, vlan_priority, reserved1, reserved2):
+ * encode_frame of GoosePdu(*fields) without making the GoosePdu; None to use the reference. */
+static PyObject *encode_fields(PyObject *self, PyObject *args) {
+    PyObject *fields;
+    const char *dst, *src;
+    Py_ssize_t dlen, slen;
+    int appid, vid, prio, res1, res2;
+    if (!PyArg_ParseTuple(args, "O!y#y#iiiii", &PyTuple_Type, &fields, &dst, &dlen, &src,
+                          &slen, &appid, &vid, &prio, &res1, &res2))
+        return NULL;
+    if (dlen != 6 || slen != 6 || PyTuple_GET_SIZE(fields) != 13) {
+        PyErr_SetString(PyExc_ValueError, "13 GoosePdu fields and 6-octet MAC addresses");
+        return NULL;
     }
-    PyMem_Free(apdu.p);
-    return out;
+    Buf apdu = {NULL, 0, 0};
+    int rc = put_pdu_values(&apdu, &PyTuple_GET_ITEM(fields, 0));
+    if (rc) return bytes_of(&apdu, rc);
+    return frame_around(&apdu, dst, src, appid, vid, prio, res1, res2);
+}
+
+/* utc_from_timestamp(ts) -> UtcTime with quality 0x0A, as UtcTime.from_timestamp(ts), which
+ * answers for anything but a float in the 32-bit range of seconds. */
+static PyObject *utc_from_timestamp(PyObject *self, PyObject *arg) {
+    if (UtcTimeType == NULL) {
+        PyErr_SetString(PyExc_RuntimeError, "configure() first");
+        return NULL;
+    }
+    double ts = PyFloat_Check(arg) ? PyFloat_AS_DOUBLE(arg) : -1.0;
+    double seconds = floor(ts);
+    double fraction = nearbyint((ts - seconds) * 16777216.0); /* half to even, as round() */
+    if (fraction >= 16777216.0) { seconds += 1; fraction = 0; }
+    if (!(seconds >= 0 && seconds <= 4294967295.0))
+        return PyObject_CallMethod(UtcTimeType, "from_timestamp", "O", arg);
+    PyObject *items[3] = {PyLong_FromDouble(seconds), PyLong_FromDouble(fraction),
+                          PyLong_FromLong(0x0A)};
+    return named_tuple(UtcTimeType, 3, items);
 }
 
 
@@ -699,6 +753,10 @@ static PyMethodDef methods[] = {
     {"decode_sv_apdu", decode_sv_apdu, METH_VARARGS, "SvAsdus, or None to use the reference."},
     {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
+    {"encode_fields", encode_fields, METH_VARARGS,
+     "encode_frame of GoosePdu(*fields), or None to use the reference."},
+    {"utc_from_timestamp", utc_from_timestamp, METH_O,
+     "UtcTime.from_timestamp(ts) (quality 0x0A)."},
     {NULL, NULL, 0, NULL},
 };
 

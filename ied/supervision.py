@@ -7,7 +7,8 @@ counted by `kind:reason`, so nothing is dropped silently.
 
 from __future__ import annotations
 
-from collections import Counter
+from collections.abc import Callable
+from functools import partial
 from operator import attrgetter
 from typing import Any, NamedTuple, Protocol
 
@@ -21,13 +22,27 @@ class Event(NamedTuple):
     message: object = None  # the decoded frame for accepted events
 
 
+# Event((kind, reason, stream, time, detail, message)) without the Python-level __new__ of a
+# NamedTuple: one per accepted frame, and that frame is often the first work of a process
+# woken from idle, where every Python frame costs microseconds.
+new_event: Callable[[tuple[str, str, str | None, float, str, object]], Event] = partial(
+    tuple.__new__, Event)
+
+
 class EventCounter:
+    """Counts by (kind, reason); `counts` names them kind:reason."""
+
     def __init__(self) -> None:
-        self.counts: Counter[str] = Counter()
+        self._counts: dict[tuple[str, str], int] = {}
 
     def add(self, events: list[Event], event: Event) -> None:
-        self.counts[f"{event.kind}:{event.reason}"] += 1
+        key = event[:2]
+        self._counts[key] = self._counts.get(key, 0) + 1
         events.append(event)
+
+    @property
+    def counts(self) -> dict[str, int]:
+        return {f"{kind}:{reason}": n for (kind, reason), n in self._counts.items()}
 
 
 class SupervisedStream(Protocol):
@@ -77,7 +92,7 @@ class FrameSubscriber:
 
     @property
     def counts(self) -> dict[str, int]:
-        return dict(self._counter.counts)
+        return self._counter.counts
 
     @staticmethod
     def decode_fast(frame: bytes) -> Any:

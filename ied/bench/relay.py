@@ -21,12 +21,13 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
 from ied.bench.codec import bench_pdu
-from ied.bench.echo import ECHO_APPID
+from ied.bench.echo import ECHO_APPID, FLOOR_PICKUP_MA, FLOOR_STATUS, FLOOR_SV
 from ied.bench.figures import Figure
 from ied.bench.latency import BenchError, percentile
 from ied.bench.process import LineReader, has_event
@@ -51,6 +52,9 @@ P50_TARGET = 1.5       # x the echo
 ECHO_DST = bytes.fromhex("010ccd0101ff")
 P999_LIMIT_US = 1000.0
 NAMES = ("relay decision p50", "relay decision p99", "relay decision p99.9")
+FLOOR_NAMES = ("relay floor (decode, compare, encode) p50",
+               "relay floor (decode, compare, encode) p99.9")
+R12_TRIP_ENTRY = 2  # pickup, direction, trip, active group, health
 
 
 class _Measurer:
@@ -67,6 +71,9 @@ class _Measurer:
         self.r12 = wirings["R12"]
         self.echo_frame = encode_frame(bench_pdu(), ECHO_DST, self.link.mac, ECHO_APPID)
         self.status_ref = self.r12.status.gocb_ref.encode()
+        self.floor_mu = SvPublisher(FLOOR_SV, self.link.mac)
+        self.floor_ref = FLOOR_STATUS.gocb_ref.encode()
+        lab.add_mdb(host, FLOOR_STATUS.dst_mac)
 
     def samples(self, amps: dict[str, float]) -> list[bytes]:
         """One sample of every merging unit; R21 is always kept above its pickup."""
@@ -100,18 +107,23 @@ class _Measurer:
         for frame in self.samples({}):
             self.link.send(frame)
 
-    def _r12_status(self, trip: bool) -> int:
-        """Wait for R12's status with trip set as asked; the perf_counter_ns at which that
-        frame was received (the clock stops before our own decode of it, as for the echo)."""
+    def _status(self, ref: bytes, entry: int, trip: bool) -> int:
+        """Wait for the status GOOSE of control block `ref` with its trip entry as asked; the
+        perf_counter_ns at which that frame was received (the clock stops before our own
+        decode of it, as for the echo)."""
         deadline = time.monotonic() + ANSWER_TIMEOUT
         while time.monotonic() < deadline:
             frame = self.link.recv(ANSWER_TIMEOUT)
             received = time.perf_counter_ns()
-            if frame is None or self.status_ref not in frame:
+            if frame is None or ref not in frame:
                 continue
-            if decode_frame(frame).pdu.all_data[2].value == trip:
+            if decode_frame(frame).pdu.all_data[entry].value == trip:
                 return received
-        raise BenchError(f"R12 did not publish trip={trip} within {ANSWER_TIMEOUT:g} s")
+        raise BenchError(f"{ref.decode()} did not publish trip={trip} within "
+                         f"{ANSWER_TIMEOUT:g} s")
+
+    def _r12_status(self, trip: bool) -> int:
+        return self._status(self.status_ref, R12_TRIP_ENTRY, trip)
 
     def decision(self) -> float:
         """One round: us from sending R12's trigger sample to its trip GOOSE."""
@@ -122,6 +134,23 @@ class _Measurer:
         for frame in self.samples({"R12": 0.0}):
             self.link.send(frame)
         self._r12_status(trip=False)
+        return elapsed
+
+    def floor(self) -> float:
+        """One round: us from the floor's trigger sample to its trip frame, after the same
+        burst; the floor relay (in the echo peer) only decodes, compares and encodes, and its
+        trip frame goes to the same ports as R12's status."""
+        r12_at_rest = self._others_then_r12({})
+        trigger = self.floor_mu.sample((2 * FLOOR_PICKUP_MA,))
+        assert trigger is not None  # one ASDU per frame
+        start = time.perf_counter_ns()
+        self.link.send(trigger)
+        elapsed = (self._status(self.floor_ref, 0, True) - start) / 1000
+        self.link.send(r12_at_rest)
+        reset = self.floor_mu.sample((0,))
+        assert reset is not None
+        self.link.send(reset)
+        self._status(self.floor_ref, 0, False)
         return elapsed
 
     def echo(self) -> float:
@@ -140,8 +169,16 @@ class _Measurer:
         raise BenchError("the echo peer did not answer")
 
 
-def measure(rounds: int, gap: float, progress: Callable[[str], None]
-            ) -> tuple[list[float], list[float]]:
+@dataclass
+class Rounds:
+    """Round times in us: R12's decisions, the bare echo, the floor relay."""
+
+    decisions: list[float] = field(default_factory=list)
+    echoes: list[float] = field(default_factory=list)
+    floors: list[float] = field(default_factory=list)
+
+
+def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
     doc = load(SCD)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in NEIGHBOURHOOD}
     groups = yaml.load(SETTINGS.read_text(), Loader=getattr(yaml, "CSafeLoader",
@@ -152,6 +189,7 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]
         measurer = _Measurer(lab, wirings, pickups)
         echo_host = lab.add_host("echo")
         lab.add_mdb(echo_host, ECHO_DST)
+        lab.add_mdb(echo_host, FLOOR_SV.dst_mac)
         echo = echo_host.popen([sys.executable, "-m", "ied.bench.echo", "--iface", "eth0"],
                                cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
         LineReader(echo.stdout, "echo peer").expect(has_event("ready"), START_TIMEOUT)
@@ -162,6 +200,8 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]
             host = lab.add_host(name)
             for group in wirings[name].multicast_groups():
                 lab.add_mdb(host, group)
+            if wirings["R12"].status.dst_mac in wirings[name].multicast_groups():
+                lab.add_mdb(host, FLOOR_STATUS.dst_mac)  # the floor's trip fans out alike
             with (logs / f"{name}.jsonl").open("wb") as log:  # a file: logs never block
                 procs[name] = host.popen(
                     [sys.executable, "-m", "ied", "relay", "--scl", str(SCD), "--ied", name,
@@ -180,27 +220,36 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]
         for _ in range(10):  # warm-up rounds
             measurer.decision()
             measurer.echo()
+            measurer.floor()
         settle_heap()
-        decisions, echoes = [], []
-        while len(decisions) < rounds:
-            for _ in range(50):
-                decisions.append(measurer.decision())
-                time.sleep(gap)
-            for _ in range(50):
-                echoes.append(measurer.echo())
-                time.sleep(gap)
-            if len(decisions) % max(50, rounds // 5) < 50:
-                progress(f"relay: {len(decisions)}/{rounds} rounds")
-        return decisions, echoes
+        done = Rounds()
+        kinds = ((measurer.decision, done.decisions), (measurer.echo, done.echoes),
+                 (measurer.floor, done.floors))
+        while len(done.decisions) < rounds:
+            for run_round, times in kinds:
+                for _ in range(50):
+                    times.append(run_round())
+                    time.sleep(gap)
+            if len(done.decisions) % max(50, rounds // 5) < 50:
+                progress(f"relay: {len(done.decisions)}/{rounds} rounds")
+        return done
 
 
-def figures(decisions: list[float], echoes: list[float], gap: float) -> list[Figure]:
-    detail = (f"{len(decisions)} decisions and {len(echoes)} echoes in alternating batches, "
-              f"{gap * 1000:g} ms idle between rounds; decision = measurer sends R12's "
-              "trigger sample -> R12 (SV in, Fig. 7 rule 1 with R21 picked up, status GOOSE "
-              "out) -> measurer receives the trip frame, while R21 and six more daemons run; "
+def figures(done: Rounds, gap: float) -> list[Figure]:
+    """R12's decision at p50, p99 and p99.9 against the echo, with the targets; then the floor
+    relay at p50 and p99.9 against the same echo: what is left for R12's own stack."""
+    decisions, echoes, floors = done.decisions, done.echoes, done.floors
+    detail = (f"{len(decisions)} decisions, {len(echoes)} echoes and {len(floors)} floor "
+              f"rounds in alternating batches, {gap * 1000:g} ms idle between rounds, each "
+              "after the same burst of merging-unit samples that wakes seven daemons; "
+              "decision = measurer sends R12's trigger sample -> R12 (SV in, Fig. 7 rule 1 "
+              "with R21 picked up, status GOOSE out) -> measurer receives the trip frame; "
               f"means: decision {statistics.fmean(decisions):.1f} us, echo "
-              f"{statistics.fmean(echoes):.1f} us")
+              f"{statistics.fmean(echoes):.1f} us, floor {statistics.fmean(floors):.1f} us")
+    floor_detail = ("floor relay: a process that only decodes the sample with our codec, "
+                    "compares it with a pickup and encodes a one-boolean trip GOOSE, sent to "
+                    "the same ports as R12's status; the least a relay driven from Python "
+                    "can do between sample and trip")
     out = []
     for name, q in zip(NAMES, (50, 99, 99.9), strict=True):
         ours, ref = percentile(decisions, q), percentile(echoes, q)
@@ -214,6 +263,11 @@ def figures(decisions: list[float], echoes: list[float], gap: float) -> list[Fig
                           reference=f"bare AF_PACKET echo round trip p{q:g}",
                           reference_value=ref, ratio=ours / ref, target=target, met=met,
                           detail=detail))
+    for name, q in zip(FLOOR_NAMES, (50, 99.9), strict=True):
+        floor, ref = percentile(floors, q), percentile(echoes, q)
+        out.append(Figure(name=name, value=floor, unit="us",
+                          reference=f"bare AF_PACKET echo round trip p{q:g}",
+                          reference_value=ref, ratio=floor / ref, detail=floor_detail))
     return out
 
 
@@ -228,8 +282,7 @@ def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[F
         why = f"{SETTINGS} is missing (run `ied settings derive`)"
     if why:
         return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
-                       detail=f"not measured: {why}") for name in NAMES]
-    decisions, echoes = measure(rounds, gap, progress)
-    return figures(decisions, echoes, gap)
+                       detail=f"not measured: {why}") for name in NAMES + FLOOR_NAMES]
+    return figures(measure(rounds, gap, progress), gap)
 
 

@@ -8,6 +8,7 @@ simulation and ndsCom (as libiec61850 and vendor IEDs do); decoding accepts them
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
@@ -137,6 +138,26 @@ def encode_frame(
     return header + apdu
 
 
+def encode_fields_frame(fields: tuple[object, ...], dst: bytes, src: bytes, appid: int,
+                        vlan_id: int | None = None, vlan_priority: int = 4) -> bytes:
+    """encode_frame(GoosePdu(*fields), ...) without making the GoosePdu where the C fast path
+    is built: a publisher encodes a state per frame and needs the dataclass only when asked.
+    `fields` are GoosePdu's 13 values in its field order."""
+    sim = bool(fields[9])
+    if _fastgoose is not None:
+        frame = _fastgoose.encode_fields(fields, dst, src, appid,
+                                         -1 if vlan_id is None else vlan_id, vlan_priority,
+                                         SIMULATION_BIT if sim else 0, 0)
+        if frame is not None:
+            return frame
+    return encode_frame(GoosePdu(*fields), dst, src, appid, vlan_id, vlan_priority)  # type: ignore[arg-type]
+
+
+# UtcTime.from_timestamp, in C where built (the publisher stamps every state change).
+utc_time: Callable[[float], UtcTime] = (
+    UtcTime.from_timestamp if _fastgoose is None else _fastgoose.utc_from_timestamp)
+
+
 def _visible(buf: bytes, start: int, stop: int, tag: int) -> str:
     try:
         return bytes(buf[start:stop]).decode("ascii")
@@ -238,10 +259,15 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> GooseFrame:
     return GooseFrame(header, decode_pdu(rest, header.apdu_start, header.apdu_stop))
 
 
-def decode_frame_fast(frame: bytes) -> GooseFrame | None:
-    """The C fast path alone: None when it is not built or declines the frame (then only
-    the reference can say what is wrong with it)."""
-    return None if _fastgoose is None else _fastgoose.decode_frame(frame)
+def _declined(frame: bytes) -> GooseFrame | None:
+    return None
+
+
+# The C fast path alone: None when it is not built or declines the frame (then only the
+# reference can say what is wrong with it). The C function itself where built: a Python
+# wrapper would cost a frame on every frame received.
+decode_frame_fast: Callable[[bytes], GooseFrame | None] = (
+    _declined if _fastgoose is None else _fastgoose.decode_frame)
 
 
 def decode_frame(frame: bytes) -> GooseFrame:

@@ -31,7 +31,7 @@ from ied.ethernet import parse_header
 from ied.goose.pdu import GooseFrame, decode_frame_fast, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
-from ied.supervision import Event, FrameSubscriber
+from ied.supervision import Event, FrameSubscriber, new_event
 
 _HALF_CYCLE = COUNTER_MAX // 2
 
@@ -166,4 +166,4 @@ class GooseSubscriber(FrameSubscriber):
         if state.stale:
             state.stale = False
             add(events, Event("recovered", "frame-after-stale", ref, now))
-        add(events, Event("accepted", reason, ref, now, message=message))
+        add(events, new_event(("accepted", reason, ref, now, "", message)))

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import struct
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -244,10 +245,15 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> SvFrame:
     return SvFrame(header, asdus, security)
 
 
-def decode_frame_fast(frame: bytes) -> SvFrame | None:
-    """The C fast path alone: None when it is not built or declines the frame (then only
-    the reference can say what is wrong with it)."""
-    return None if _fastgoose is None else _fastgoose.decode_sv_frame(frame)
+def _declined(frame: bytes) -> SvFrame | None:
+    return None
+
+
+# The C fast path alone: None when it is not built or declines the frame (then only the
+# reference can say what is wrong with it). The C function itself where built: a Python
+# wrapper would cost a frame on every frame received.
+decode_frame_fast: Callable[[bytes], SvFrame | None] = (
+    _declined if _fastgoose is None else _fastgoose.decode_sv_frame)
 
 
 def decode_frame(frame: bytes) -> SvFrame:

@@ -9,8 +9,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from ied.ber import DecodeError
-from ied.ethernet import parse_header
-from ied.supervision import Event, FrameSubscriber
+from ied.ethernet import SIMULATION_BIT, parse_header
+from ied.supervision import Event, FrameSubscriber, new_event
 from ied.sv.pdu import SvFrame, decode_frame_fast, decode_pdu
 from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
 
@@ -67,7 +67,7 @@ class SvSubscriber(FrameSubscriber):
         if group is None:
             add(events, Event("rejected", "not-subscribed", None, now))
             return
-        if header.simulation_bit and not self.simulation_mode:
+        if header.reserved1 & SIMULATION_BIT and not self.simulation_mode:  # inline: hot path
             add(events, Event("rejected", "simulation", None, now))
             return
         for asdu in asdus:
@@ -97,4 +97,4 @@ class SvSubscriber(FrameSubscriber):
                 s.stale = False
                 add(events, Event("recovered", "sample-after-loss", asdu.sv_id, now))
             one = message if len(asdus) == 1 else SvFrame(header, (asdu,), None)
-            add(events, Event("accepted", "sample", asdu.sv_id, now, message=one))
+            add(events, new_event(("accepted", "sample", asdu.sv_id, now, "", one)))

@@ -4,6 +4,7 @@ the reference does; encoders produce the same bytes."""
 
 from __future__ import annotations
 
+import dataclasses
 import random
 
 import pytest
@@ -87,6 +88,26 @@ def test_encoders_agree_and_round_trip(pdu: goose.GoosePdu, vlan: int | None) ->
     decoded = goose.decode_frame(frame)
     assert decoded.pdu.all_data == pdu.all_data
     check_agreement(frame)
+
+
+@settings(max_examples=300, deadline=None)
+@given(pdus, st.sampled_from([None, 0, 10, 4095]))
+def test_encoding_from_fields_is_encoding_the_pdu(pdu: goose.GoosePdu, vlan: int | None) -> None:
+    fields = tuple(getattr(pdu, f.name) for f in dataclasses.fields(goose.GoosePdu))
+    assert fast.encode_fields(fields, DST, SRC, 0x1001, -1 if vlan is None else vlan, 4,
+                              0x8000 if pdu.simulation else 0, 0) == \
+        goose.encode_frame(pdu, DST, SRC, 0x1001, vlan)
+    assert goose.encode_fields_frame(fields, DST, SRC, 0x1001, vlan) == \
+        goose.encode_frame(pdu, DST, SRC, 0x1001, vlan)
+
+
+@settings(max_examples=2000, deadline=None)
+@given(st.floats(0, 2**32 - 1, allow_nan=False) | st.integers(0, 2**32 - 1).map(float)
+       | st.floats(allow_nan=False, allow_infinity=False))
+def test_utc_time_is_the_reference_conversion(ts: float) -> None:
+    expected = UtcTime.from_timestamp(ts)
+    answer = fast.utc_from_timestamp(ts)
+    assert answer == expected and type(answer) is UtcTime
 
 
 @settings(max_examples=300, deadline=None)

@@ -4,12 +4,13 @@ last change, simulation (S-bit and PDU field), ndsCom, confRev and VLAN from the
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 
 import pytest
 
 from ied.data import Data, UtcTime
-from ied.goose.pdu import GooseFrame, decode_frame
+from ied.goose.pdu import GooseFrame, GoosePdu, decode_frame
 from ied.goose.publisher import COUNTER_MAX, GoosePublisher, next_counter
 from ied.goose.stream import GooseStreamConfig
 
@@ -114,6 +115,14 @@ def test_late_poll_sends_one_frame_and_re_anchors() -> None:
     assert pub.poll(1.0039) == []
 
 
+def _force_counters(pub: GoosePublisher, st_num: int, sq_num: int) -> None:
+    """White box: the publisher's state with these counters, as after 2^32 - 1 frames."""
+    assert pub.pdu is not None
+    pdu = pub.pdu.with_state(st_num, sq_num)
+    pub._fields = tuple(getattr(pdu, f.name) for f in dataclasses.fields(GoosePdu))
+    pub._pdu = None
+
+
 def test_counters_wrap_to_one_never_zero() -> None:
     assert next_counter(1) == 2
     assert next_counter(COUNTER_MAX - 1) == COUNTER_MAX
@@ -121,13 +130,12 @@ def test_counters_wrap_to_one_never_zero() -> None:
     pub = GoosePublisher(CONFIG, SRC)
     pub.change(ON, 0.0, UTC)
     # White box: put the counters at their maximum, as after 2^32 - 1 frames or changes.
-    assert pub.pdu is not None
-    pub._pdu = pub.pdu.with_state(1, COUNTER_MAX)
+    _force_counters(pub, 1, COUNTER_MAX)
     (retransmission,) = pub.poll(0.002)
     assert decoded(retransmission).pdu.sq_num == 1
     frame = decoded(pub.change(OFF, 0.003, UTC + 1))
     assert (frame.pdu.st_num, frame.pdu.sq_num) == (2, 0)
-    pub._pdu = pub.pdu.with_state(COUNTER_MAX, 5)
+    _force_counters(pub, COUNTER_MAX, 5)
     frame = decoded(pub.change(ON, 0.004, UTC + 2))
     assert (frame.pdu.st_num, frame.pdu.sq_num) == (1, 0)
 

@@ -25,15 +25,24 @@ class _Timer:
         self.at = float("inf") if len(self.fired) == 3 else self.at + 0.001
 
 
+class _StepClock:
+    """A clock that moves 1 ms per reading, so the test does not depend on the host's pace."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def __call__(self) -> float:
+        self.now += 0.001
+        return self.now
+
+
 def test_a_timer_fires_at_each_deadline_it_names() -> None:
-    loop = Loop()
-    start = time.monotonic()
-    timer = _Timer(start + 0.002)
+    loop = Loop(clock=_StepClock())
+    timer = _Timer(0.010)
     loop.add_timer(timer, timer.due)
-    loop.run(until=start + 0.05)
+    loop.run(until=0.030)
     assert len(timer.fired) == 3
-    assert all(t >= at for t, at in zip(timer.fired, (start + 0.002, start + 0.003,
-                                                      start + 0.004), strict=True))
+    assert all(t >= at for t, at in zip(timer.fired, (0.010, 0.011, 0.012), strict=True))
 
 
 def test_a_reader_gets_its_bytes_and_can_stop_the_loop() -> None:
