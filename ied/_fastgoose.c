@@ -714,6 +714,188 @@ static PyObject *decode_sv_frame(PyObject *self, PyObject *arg) {
     return fallback_or(result);
 }
 
+/* ---- SV supervision: ied.sv.subscriber.SvSubscriber.supervise, the reference --------------
+ *
+ * The same decisions in the same order, on the subscriber's own Python state (its table of
+ * _SvState objects and its counts by (kind, reason)), for frames the C decoder produced. An
+ * SV stream brings a frame per sample, so this is the busiest Python a daemon would run. */
+
+static PyObject *EventType;
+static PyObject *N_sv_id, *N_smp_cnt, *N_conf_rev, *N_smp_rate, *N_config, *N_loss_timeout,
+    *N_deadline, *N_stale;
+static PyObject *K_accepted, *K_rejected, *K_gap, *K_recovered, *R_sample, *R_not_subscribed,
+    *R_simulation, *R_conf_rev, *R_duplicate, *R_gap, *R_after_loss, *S_empty;
+
+/* Append Event(kind, reason, stream, now, detail, message) and count it; steals detail. */
+static int sv_event(PyObject *events, PyObject *counts, PyObject *kind, PyObject *reason,
+                    PyObject *stream, double now, PyObject *detail, PyObject *message) {
+    if (detail == NULL) return -1;
+    Py_INCREF(kind); Py_INCREF(reason); Py_INCREF(stream); Py_INCREF(message);
+    PyObject *items[6] = {kind, reason, stream, PyFloat_FromDouble(now), detail, message};
+    PyObject *event = named_tuple(EventType, 6, items);
+    if (event == NULL) return -1;
+    PyObject *key = PyTuple_Pack(2, kind, reason);
+    int rc = -1;
+    if (key != NULL) {
+        PyObject *n = PyDict_GetItemWithError(counts, key);
+        long count = n == NULL ? 0 : PyLong_AsLong(n);
+        PyObject *next = PyErr_Occurred() ? NULL : PyLong_FromLong(count + 1);
+        if (next != NULL && PyDict_SetItem(counts, key, next) == 0 &&
+            PyList_Append(events, event) == 0)
+            rc = 0;
+        Py_XDECREF(next);
+        Py_DECREF(key);
+    }
+    Py_DECREF(event);
+    return rc;
+}
+
+#define NO_DETAIL (Py_INCREF(S_empty), S_empty)
+
+/* One subscribed ASDU (the reference's loop body); 0, or -1 with an exception set. */
+static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *message,
+                             PyObject *header, PyObject *asdus, PyObject *asdu, double now,
+                             PyObject *events) {
+    int rc = -1;
+    PyObject *sv_id = NULL, *state = NULL, *config = NULL, *got = NULL, *want = NULL,
+             *last = NULL, *count = NULL, *rate = NULL, *one = NULL;
+    if (!(sv_id = PyObject_GetAttr(asdu, N_sv_id))) goto out;
+    state = PyDict_GetItemWithError(group, sv_id); /* borrowed */
+    if (state == NULL) {
+        if (PyErr_Occurred()) goto out;
+        rc = sv_event(events, counts, K_rejected, R_not_subscribed, sv_id, now, NO_DETAIL,
+                      Py_None);
+        goto out;
+    }
+    Py_INCREF(state);
+    if (!(config = PyObject_GetAttr(state, N_config)) ||
+        !(got = PyObject_GetAttr(asdu, N_conf_rev)) || !(want = PyObject_GetAttr(config, N_conf_rev)))
+        goto out;
+    int same = PyObject_RichCompareBool(got, want, Py_EQ);
+    if (same < 0) goto out;
+    if (!same) {
+        rc = sv_event(events, counts, K_rejected, R_conf_rev, sv_id, now, PyObject_Str(got),
+                      Py_None);
+        goto out;
+    }
+    if (!(last = PyObject_GetAttr(state, N_smp_cnt)) || !(count = PyObject_GetAttr(asdu, N_smp_cnt)))
+        goto out;
+    if (last != Py_None) {
+        if (!(rate = PyObject_GetAttr(asdu, N_smp_rate))) goto out;
+        int announced = PyObject_IsTrue(rate); /* the announced rate wins over SCL's */
+        if (announced < 0) goto out;
+        if (!announced) {
+            Py_DECREF(rate);
+            if (!(rate = PyObject_GetAttr(config, N_smp_rate))) goto out;
+        }
+        long long r = PyLong_AsLongLong(rate), l = PyLong_AsLongLong(last),
+                  c = PyLong_AsLongLong(count);
+        if (PyErr_Occurred()) goto out;
+        if (r == 0) {
+            PyErr_SetString(PyExc_ZeroDivisionError, "integer modulo by zero");
+            goto out;
+        }
+        long long expected = ((l + 1) % r + r) % r;
+        if (c == l) {
+            rc = sv_event(events, counts, K_rejected, R_duplicate, sv_id, now,
+                          PyUnicode_FromFormat("smpCnt %lld", c), Py_None);
+            goto out;
+        }
+        if (c != expected) {
+            long long missing = ((c - expected) % r + r) % r;
+            if (sv_event(events, counts, K_gap, R_gap, sv_id, now,
+                         PyUnicode_FromFormat("%lld samples missing before %lld", missing, c),
+                         Py_None))
+                goto out;
+        }
+    }
+    if (PyObject_SetAttr(state, N_smp_cnt, count)) goto out;
+    PyObject *timeout = PyObject_GetAttr(state, N_loss_timeout);
+    if (timeout == NULL) goto out;
+    double t = PyFloat_AsDouble(timeout);
+    Py_DECREF(timeout);
+    if (t == -1.0 && PyErr_Occurred()) goto out;
+    PyObject *deadline = PyFloat_FromDouble(now + t);
+    if (deadline == NULL) goto out;
+    int set = PyObject_SetAttr(state, N_deadline, deadline);
+    Py_DECREF(deadline);
+    if (set) goto out;
+    PyObject *stale = PyObject_GetAttr(state, N_stale);
+    if (stale == NULL) goto out;
+    int was_stale = PyObject_IsTrue(stale);
+    Py_DECREF(stale);
+    if (was_stale < 0) goto out;
+    if (was_stale) {
+        if (PyObject_SetAttr(state, N_stale, Py_False) ||
+            sv_event(events, counts, K_recovered, R_after_loss, sv_id, now, NO_DETAIL, Py_None))
+            goto out;
+    }
+    if (PyTuple_GET_SIZE(asdus) == 1) {
+        one = message;
+        Py_INCREF(one);
+    } else {
+        PyObject *alone = PyTuple_Pack(1, asdu);
+        PyObject *frame[3] = {(Py_INCREF(header), header), alone, (Py_INCREF(Py_None), Py_None)};
+        one = named_tuple(SvFrameType, 3, frame);
+        if (one == NULL) goto out;
+    }
+    rc = sv_event(events, counts, K_accepted, R_sample, sv_id, now, NO_DETAIL, one);
+out:
+    Py_XDECREF(sv_id); Py_XDECREF(state); Py_XDECREF(config); Py_XDECREF(got);
+    Py_XDECREF(want); Py_XDECREF(last); Py_XDECREF(count); Py_XDECREF(rate); Py_XDECREF(one);
+    return rc;
+}
+
+/* sv_supervise(by_address, counts, simulation_mode, message, now, events) -> None */
+static PyObject *sv_supervise(PyObject *self, PyObject *args) {
+    PyObject *by_address, *counts, *message, *events;
+    int simulation_mode;
+    double now;
+    if (!PyArg_ParseTuple(args, "O!O!pO!dO!", &PyDict_Type, &by_address, &PyDict_Type, &counts,
+                          &simulation_mode, &PyTuple_Type, &message, &now, &PyList_Type, &events))
+        return NULL;
+    if (EventType == NULL || SvFrameType == NULL || PyTuple_GET_SIZE(message) != 3) {
+        PyErr_SetString(PyExc_RuntimeError, "configure_sv() first; message must be an SvFrame");
+        return NULL;
+    }
+    PyObject *header = PyTuple_GET_ITEM(message, 0), *asdus = PyTuple_GET_ITEM(message, 1);
+    if (!PyTuple_Check(header) || PyTuple_GET_SIZE(header) != 12 || !PyTuple_Check(asdus)) {
+        PyErr_SetString(PyExc_TypeError, "message must be an SvFrame");
+        return NULL;
+    }
+    PyObject *dst = PyTuple_GET_ITEM(header, 0);
+    PyObject *empty = dst == Py_None ? PyBytes_FromStringAndSize("", 0) : (Py_INCREF(dst), dst);
+    if (empty == NULL) return NULL;
+    PyObject *address = PyTuple_Pack(2, empty, PyTuple_GET_ITEM(header, 6));
+    Py_DECREF(empty);
+    if (address == NULL) return NULL;
+    PyObject *group = PyDict_GetItemWithError(by_address, address); /* borrowed */
+    Py_DECREF(address);
+    int rc;
+    if (group == NULL) {
+        if (PyErr_Occurred()) return NULL;
+        rc = sv_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
+                      Py_None);
+        return rc ? NULL : (Py_INCREF(Py_None), Py_None);
+    }
+    long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
+    if (reserved1 == -1 && PyErr_Occurred()) return NULL;
+    if ((reserved1 & 0x8000) && !simulation_mode) {
+        rc = sv_event(events, counts, K_rejected, R_simulation, Py_None, now, NO_DETAIL, Py_None);
+        return rc ? NULL : (Py_INCREF(Py_None), Py_None);
+    }
+    Py_INCREF(group);
+    for (Py_ssize_t i = 0; i < PyTuple_GET_SIZE(asdus); i++) {
+        if (sv_asdu_supervise(group, counts, message, header, asdus, PyTuple_GET_ITEM(asdus, i),
+                              now, events)) {
+            Py_DECREF(group);
+            return NULL;
+        }
+    }
+    Py_DECREF(group);
+    Py_RETURN_NONE;
+}
+
 static PyObject *configure_sv(PyObject *self, PyObject *args) {
     if (!PyArg_ParseTuple(args, "OO!OO", &AsduType, &PyTuple_Type, &AsduFields, &HeaderType,
                           &SvFrameType))
@@ -726,6 +908,13 @@ static PyObject *configure_sv(PyObject *self, PyObject *args) {
     Py_INCREF(AsduFields);
     Py_INCREF(HeaderType);
     Py_INCREF(SvFrameType);
+    Py_RETURN_NONE;
+}
+
+/* configure_events(Event): the supervision events sv_supervise makes. */
+static PyObject *configure_events(PyObject *self, PyObject *event_type) {
+    Py_INCREF(event_type);
+    Py_XSETREF(EventType, event_type);
     Py_RETURN_NONE;
 }
 
@@ -752,6 +941,8 @@ static PyMethodDef methods[] = {
     {"configure_sv", configure_sv, METH_VARARGS, "Hand over SvAsdu and its field names."},
     {"decode_sv_apdu", decode_sv_apdu, METH_VARARGS, "SvAsdus, or None to use the reference."},
     {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
+    {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C."},
+    {"configure_events", configure_events, METH_O, "Hand over the Event type."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
     {"encode_fields", encode_fields, METH_VARARGS,
      "encode_frame of GoosePdu(*fields), or None to use the reference."},
@@ -776,5 +967,25 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     S_octet = PyUnicode_InternFromString("octet-string");
     S_visible = PyUnicode_InternFromString("visible-string");
     S_utc = PyUnicode_InternFromString("utc-time");
+    N_sv_id = PyUnicode_InternFromString("sv_id");
+    N_smp_cnt = PyUnicode_InternFromString("smp_cnt");
+    N_conf_rev = PyUnicode_InternFromString("conf_rev");
+    N_smp_rate = PyUnicode_InternFromString("smp_rate");
+    N_config = PyUnicode_InternFromString("config");
+    N_loss_timeout = PyUnicode_InternFromString("loss_timeout");
+    N_deadline = PyUnicode_InternFromString("deadline");
+    N_stale = PyUnicode_InternFromString("stale");
+    K_accepted = PyUnicode_InternFromString("accepted");
+    K_rejected = PyUnicode_InternFromString("rejected");
+    K_gap = PyUnicode_InternFromString("gap");
+    K_recovered = PyUnicode_InternFromString("recovered");
+    R_sample = PyUnicode_InternFromString("sample");
+    R_not_subscribed = PyUnicode_InternFromString("not-subscribed");
+    R_simulation = PyUnicode_InternFromString("simulation");
+    R_conf_rev = PyUnicode_InternFromString("conf-rev-mismatch");
+    R_duplicate = PyUnicode_InternFromString("duplicate");
+    R_gap = PyUnicode_InternFromString("smpcnt-gap");
+    R_after_loss = PyUnicode_InternFromString("sample-after-loss");
+    S_empty = PyUnicode_InternFromString("");
     return PyModule_Create(&module);
 }

@@ -30,19 +30,20 @@ new_event: Callable[[tuple[str, str, str | None, float, str, object]], Event] = 
 
 
 class EventCounter:
-    """Counts by (kind, reason); `counts` names them kind:reason."""
+    """Counts by (kind, reason) in `by_key` (the C fast path counts there too); `counts`
+    names them kind:reason."""
 
     def __init__(self) -> None:
-        self._counts: dict[tuple[str, str], int] = {}
+        self.by_key: dict[tuple[str, str], int] = {}
 
     def add(self, events: list[Event], event: Event) -> None:
         key = event[:2]
-        self._counts[key] = self._counts.get(key, 0) + 1
+        self.by_key[key] = self.by_key.get(key, 0) + 1
         events.append(event)
 
     @property
     def counts(self) -> dict[str, int]:
-        return {f"{kind}:{reason}": n for (kind, reason), n in self._counts.items()}
+        return {f"{kind}:{reason}": n for (kind, reason), n in self.by_key.items()}
 
 
 class SupervisedStream(Protocol):

@@ -1,0 +1,73 @@
+"""SV supervision in C (sv_supervise) against the reference (SvSubscriber.supervise_reference):
+the same frames and timer polls, in any order, give the same events, counts and stream state."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ied.sv import subscriber as sv_subscriber
+from ied.sv.pdu import SvAsdu, encode_frame
+from ied.sv.stream import SvStreamConfig
+from ied.sv.subscriber import SvSubscriber
+
+pytestmark = pytest.mark.skipif(sv_subscriber._fastgoose is None,
+                                reason="the C fast path is not built here")
+
+SRC = bytes.fromhex("020000000004")
+STREAMS = [
+    SvStreamConfig(dst_mac=bytes.fromhex("010ccd040001"), appid=0x4001, sv_id="MU01",
+                   conf_rev=1, smp_rate=4000),
+    SvStreamConfig(dst_mac=bytes.fromhex("010ccd040001"), appid=0x4001, sv_id="MU02",
+                   conf_rev=7, smp_rate=80),
+    SvStreamConfig(dst_mac=bytes.fromhex("010ccd040002"), appid=0x4002, sv_id="MU03",
+                   conf_rev=1, smp_rate=4800),
+]
+ADDRESSES = [(s.dst_mac, s.appid) for s in STREAMS] + [(bytes.fromhex("010ccd0400ff"), 0x40FF)]
+
+asdus = st.builds(
+    SvAsdu, sv_id=st.sampled_from(["MU01", "MU02", "MU03", "other"]),
+    smp_cnt=st.integers(0, 20) | st.integers(3990, 4799) | st.integers(0, 65535),
+    conf_rev=st.sampled_from([1, 7, 2]), smp_synch=st.integers(0, 2),
+    samples=st.just(((5, 0), (-3, 1))), smp_rate=st.none() | st.sampled_from([0, 80, 4000]))
+frames = st.tuples(st.sampled_from(ADDRESSES), st.lists(asdus, min_size=1, max_size=3),
+                   st.booleans())
+steps = st.lists(st.tuples(st.floats(0, 0.05), frames | st.none()), max_size=40)
+
+
+def _state(sub: SvSubscriber) -> list[tuple[object, ...]]:
+    return [(s.smp_cnt, s.deadline, s.stale) for s in sub._states]  # type: ignore[attr-defined]
+
+
+@settings(max_examples=400, deadline=None)
+@given(steps, st.booleans())
+def test_fast_and_reference_supervision_agree(sequence: list[tuple[float, object]],
+                                              simulation_mode: bool) -> None:
+    fast = SvSubscriber(STREAMS, simulation_mode=simulation_mode, min_loss_timeout=0.01)
+    ref = SvSubscriber(STREAMS, simulation_mode=simulation_mode, min_loss_timeout=0.01)
+    ref.supervise = ref.supervise_reference  # type: ignore[method-assign]
+    now = 0.0
+    for step, frame in sequence:
+        now += step
+        if frame is None:
+            assert fast.poll(now) == ref.poll(now)
+            continue
+        (dst, appid), parts, sbit = frame  # type: ignore[misc]
+        raw = encode_frame(tuple(parts), dst, SRC, appid, simulation_bit=sbit)
+        got, want = fast.receive(raw, now), ref.receive(raw, now)
+        assert got == want
+        assert [type(e) for e in got] == [type(e) for e in want]
+        assert _state(fast) == _state(ref)
+    assert fast.counts == ref.counts
+
+
+def test_the_fast_path_is_the_one_a_subscriber_takes() -> None:
+    sub = SvSubscriber(STREAMS)
+    calls = []
+    real = sub.supervise_reference
+    sub.supervise_reference = lambda *a: calls.append(a) or real(*a)  # type: ignore[method-assign]
+    raw = encode_frame((SvAsdu("MU01", 0, 1, 0, ((1, 0),)),), STREAMS[0].dst_mac, SRC,
+                       STREAMS[0].appid)
+    assert [e.kind for e in sub.receive(raw, 0.0)] == ["accepted"]
+    assert calls == []
