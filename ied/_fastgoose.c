@@ -714,11 +714,12 @@ static PyObject *decode_sv_frame(PyObject *self, PyObject *arg) {
     return fallback_or(result);
 }
 
-/* ---- SV supervision: ied.sv.subscriber.SvSubscriber.supervise, the reference --------------
+/* ---- Supervision: SvSubscriber.supervise_reference and GooseSubscriber.supervise_reference
+ * (ied/sv/subscriber.py, ied/goose/subscriber.py) are the reference --------------------------
  *
  * The same decisions in the same order, on the subscriber's own Python state (its table of
- * _SvState objects and its counts by (kind, reason)), for frames the C decoder produced. An
- * SV stream brings a frame per sample, so this is the busiest Python a daemon would run. */
+ * stream states and its counts by (kind, reason)), for frames the C decoder produced: every
+ * frame a daemon receives passes here, often as the first work after waking from idle. */
 
 static PyObject *EventType;
 static PyObject *N_sv_id, *N_smp_cnt, *N_conf_rev, *N_smp_rate, *N_config, *N_loss_timeout,
@@ -727,7 +728,7 @@ static PyObject *K_accepted, *K_rejected, *K_gap, *K_recovered, *R_sample, *R_no
     *R_simulation, *R_conf_rev, *R_duplicate, *R_gap, *R_after_loss, *S_empty;
 
 /* Append Event(kind, reason, stream, now, detail, message) and count it; steals detail. */
-static int sv_event(PyObject *events, PyObject *counts, PyObject *kind, PyObject *reason,
+static int add_event(PyObject *events, PyObject *counts, PyObject *kind, PyObject *reason,
                     PyObject *stream, double now, PyObject *detail, PyObject *message) {
     if (detail == NULL) return -1;
     Py_INCREF(kind); Py_INCREF(reason); Py_INCREF(stream); Py_INCREF(message);
@@ -763,7 +764,7 @@ static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *messag
     state = PyDict_GetItemWithError(group, sv_id); /* borrowed */
     if (state == NULL) {
         if (PyErr_Occurred()) goto out;
-        rc = sv_event(events, counts, K_rejected, R_not_subscribed, sv_id, now, NO_DETAIL,
+        rc = add_event(events, counts, K_rejected, R_not_subscribed, sv_id, now, NO_DETAIL,
                       Py_None);
         goto out;
     }
@@ -774,7 +775,7 @@ static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *messag
     int same = PyObject_RichCompareBool(got, want, Py_EQ);
     if (same < 0) goto out;
     if (!same) {
-        rc = sv_event(events, counts, K_rejected, R_conf_rev, sv_id, now, PyObject_Str(got),
+        rc = add_event(events, counts, K_rejected, R_conf_rev, sv_id, now, PyObject_Str(got),
                       Py_None);
         goto out;
     }
@@ -797,13 +798,13 @@ static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *messag
         }
         long long expected = ((l + 1) % r + r) % r;
         if (c == l) {
-            rc = sv_event(events, counts, K_rejected, R_duplicate, sv_id, now,
+            rc = add_event(events, counts, K_rejected, R_duplicate, sv_id, now,
                           PyUnicode_FromFormat("smpCnt %lld", c), Py_None);
             goto out;
         }
         if (c != expected) {
             long long missing = ((c - expected) % r + r) % r;
-            if (sv_event(events, counts, K_gap, R_gap, sv_id, now,
+            if (add_event(events, counts, K_gap, R_gap, sv_id, now,
                          PyUnicode_FromFormat("%lld samples missing before %lld", missing, c),
                          Py_None))
                 goto out;
@@ -827,7 +828,7 @@ static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *messag
     if (was_stale < 0) goto out;
     if (was_stale) {
         if (PyObject_SetAttr(state, N_stale, Py_False) ||
-            sv_event(events, counts, K_recovered, R_after_loss, sv_id, now, NO_DETAIL, Py_None))
+            add_event(events, counts, K_recovered, R_after_loss, sv_id, now, NO_DETAIL, Py_None))
             goto out;
     }
     if (PyTuple_GET_SIZE(asdus) == 1) {
@@ -839,7 +840,7 @@ static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *messag
         one = named_tuple(SvFrameType, 3, frame);
         if (one == NULL) goto out;
     }
-    rc = sv_event(events, counts, K_accepted, R_sample, sv_id, now, NO_DETAIL, one);
+    rc = add_event(events, counts, K_accepted, R_sample, sv_id, now, NO_DETAIL, one);
 out:
     Py_XDECREF(sv_id); Py_XDECREF(state); Py_XDECREF(config); Py_XDECREF(got);
     Py_XDECREF(want); Py_XDECREF(last); Py_XDECREF(count); Py_XDECREF(rate); Py_XDECREF(one);
@@ -874,14 +875,14 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
     int rc;
     if (group == NULL) {
         if (PyErr_Occurred()) return NULL;
-        rc = sv_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
+        rc = add_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
                       Py_None);
         return rc ? NULL : (Py_INCREF(Py_None), Py_None);
     }
     long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
     if (reserved1 == -1 && PyErr_Occurred()) return NULL;
     if ((reserved1 & 0x8000) && !simulation_mode) {
-        rc = sv_event(events, counts, K_rejected, R_simulation, Py_None, now, NO_DETAIL, Py_None);
+        rc = add_event(events, counts, K_rejected, R_simulation, Py_None, now, NO_DETAIL, Py_None);
         return rc ? NULL : (Py_INCREF(Py_None), Py_None);
     }
     Py_INCREF(group);
@@ -909,6 +910,236 @@ static PyObject *configure_sv(PyObject *self, PyObject *args) {
     Py_INCREF(HeaderType);
     Py_INCREF(SvFrameType);
     Py_RETURN_NONE;
+}
+
+static PyObject *N_gocb_ref, *N_dat_set, *N_t, *N_st_num, *N_sq_num, *N_simulation,
+    *N_tal, *N_num_entries, *N_entries;
+static PyObject *K_restart, *K_missed, *R_first, *R_retransmission, *R_new_state, *R_replay,
+    *R_sqnum_reset, *R_out_of_order, *R_stnum_gap, *R_stnum_reset, *R_dat_set, *R_entries,
+    *R_after_stale;
+
+#define COUNTER_CYCLE 0xFFFFFFFFLL /* counters run 1..2^32-1 and wrap to 1 */
+
+static long long ahead(long long last, long long value) {
+    return ((value - last) % COUNTER_CYCLE + COUNTER_CYCLE) % COUNTER_CYCLE;
+}
+
+/* An int attribute as long long; 1 when it does not fit (the reference decides then). */
+static int attr_ll(PyObject *obj, PyObject *name, long long *out, int *none) {
+    PyObject *v = PyObject_GetAttr(obj, name);
+    if (v == NULL) return -1;
+    if (v == Py_None && none != NULL) { *none = 1; Py_DECREF(v); return 0; }
+    int overflow = 0;
+    *out = PyLong_AsLongLongAndOverflow(v, &overflow);
+    Py_DECREF(v);
+    if (*out == -1 && PyErr_Occurred()) return -1;
+    return overflow ? 1 : 0;
+}
+
+/* Compare attribute a of x with attribute b of y: 1 equal, 0 not, -1 error. */
+static int attrs_equal(PyObject *x, PyObject *a, PyObject *y, PyObject *b, PyObject **left) {
+    PyObject *l = PyObject_GetAttr(x, a), *r = l ? PyObject_GetAttr(y, b) : NULL;
+    int eq = r ? PyObject_RichCompareBool(l, r, Py_EQ) : -1;
+    Py_XDECREF(r);
+    if (left != NULL && eq == 0) *left = l; else Py_XDECREF(l);
+    return eq;
+}
+
+/* goose_supervise(by_address, counts, simulation_mode, message, now, events) -> None, or
+ * NotImplemented before any effect when a counter does not fit 64 bits (the reference then
+ * decides). */
+static PyObject *goose_supervise(PyObject *self, PyObject *args) {
+    PyObject *by_address, *counts, *message, *events;
+    int simulation_mode;
+    double now;
+    if (!PyArg_ParseTuple(args, "O!O!pO!dO!", &PyDict_Type, &by_address, &PyDict_Type, &counts,
+                          &simulation_mode, &PyTuple_Type, &message, &now, &PyList_Type, &events))
+        return NULL;
+    if (EventType == NULL || PyTuple_GET_SIZE(message) != 2) {
+        PyErr_SetString(PyExc_RuntimeError, "configure_events() first; need a GooseFrame");
+        return NULL;
+    }
+    PyObject *header = PyTuple_GET_ITEM(message, 0), *pdu = PyTuple_GET_ITEM(message, 1);
+    if (!PyTuple_Check(header) || PyTuple_GET_SIZE(header) != 12) {
+        PyErr_SetString(PyExc_TypeError, "message must be a GooseFrame");
+        return NULL;
+    }
+    PyObject *result = NULL, *address = NULL, *ref = NULL, *state = NULL, *config = NULL,
+             *detail_obj = NULL, *tobj = NULL, *stale = NULL;
+    PyObject *dst = PyTuple_GET_ITEM(header, 0);
+    PyObject *key_dst = dst == Py_None ? PyBytes_FromStringAndSize("", 0) : (Py_INCREF(dst), dst);
+    if (key_dst == NULL) return NULL;
+    address = PyTuple_Pack(2, key_dst, PyTuple_GET_ITEM(header, 6));
+    Py_DECREF(key_dst);
+    if (address == NULL) return NULL;
+    PyObject *group = PyDict_GetItemWithError(by_address, address); /* borrowed */
+    if (group == NULL) {
+        if (PyErr_Occurred()) goto out;
+        if (add_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
+                      Py_None) == 0)
+            result = Py_None;
+        goto out;
+    }
+    if (!(ref = PyObject_GetAttr(pdu, N_gocb_ref))) goto out;
+    state = PyDict_GetItemWithError(group, ref);
+    if (state == NULL) {
+        if (PyErr_Occurred()) goto out;
+        if (add_event(events, counts, K_rejected, R_not_subscribed, ref, now, NO_DETAIL,
+                      Py_None) == 0)
+            result = Py_None;
+        goto out;
+    }
+    Py_INCREF(state);
+    if (!(config = PyObject_GetAttr(state, N_config))) goto out;
+    /* numbers first: nothing happens unless all fit, so the reference can take over */
+    long long st, sq, tal, last_st = 0, last_sq = 0;
+    int fits, no_last = 0;
+    if ((fits = attr_ll(pdu, N_st_num, &st, NULL)) || (fits = attr_ll(pdu, N_sq_num, &sq, NULL)) ||
+        (fits = attr_ll(pdu, N_tal, &tal, NULL)) ||
+        (fits = attr_ll(state, N_st_num, &last_st, &no_last)) ||
+        (fits = attr_ll(state, N_sq_num, &last_sq, NULL))) {
+        if (fits == 1) { result = Py_NotImplemented; }
+        goto out;
+    }
+    PyObject *sim = PyObject_GetAttr(pdu, N_simulation);
+    if (sim == NULL) goto out;
+    int simulated = PyObject_IsTrue(sim);
+    Py_DECREF(sim);
+    if (simulated < 0) goto out;
+    long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
+    if (reserved1 == -1 && PyErr_Occurred()) goto out;
+    if ((simulated || (reserved1 & 0x8000)) && !simulation_mode) {
+        if (add_event(events, counts, K_rejected, R_simulation, ref, now, NO_DETAIL, Py_None) == 0)
+            result = Py_None;
+        goto out;
+    }
+    int eq = attrs_equal(pdu, N_dat_set, config, N_dat_set, &detail_obj);
+    if (eq < 0) goto out;
+    if (!eq) { /* detail: the datSet received */
+        if (add_event(events, counts, K_rejected, R_dat_set, ref, now, detail_obj, Py_None) == 0)
+            result = Py_None;
+        detail_obj = NULL;
+        goto out;
+    }
+    eq = attrs_equal(pdu, N_conf_rev, config, N_conf_rev, &detail_obj);
+    if (eq < 0) goto out;
+    if (!eq) {
+        PyObject *text = PyObject_Str(detail_obj);
+        Py_CLEAR(detail_obj);
+        if (add_event(events, counts, K_rejected, R_conf_rev, ref, now, text, Py_None) == 0)
+            result = Py_None;
+        goto out;
+    }
+    PyObject *expected_entries = PyObject_GetAttr(config, N_num_entries);
+    if (expected_entries == NULL) goto out;
+    if (expected_entries != Py_None) {
+        PyObject *entries = PyObject_GetAttr(pdu, N_entries);
+        eq = entries ? PyObject_RichCompareBool(entries, expected_entries, Py_EQ) : -1;
+        Py_DECREF(expected_entries);
+        if (eq <= 0) {
+            PyObject *text = eq == 0 ? PyObject_Str(entries) : NULL;
+            Py_XDECREF(entries);
+            if (eq == 0 && add_event(events, counts, K_rejected, R_entries, ref, now, text,
+                                     Py_None) == 0)
+                result = Py_None;
+            goto out;
+        }
+        Py_DECREF(entries);
+    } else {
+        Py_DECREF(expected_entries);
+    }
+    if (!(tobj = PyObject_GetAttr(pdu, N_t))) goto out;
+    if (!PyTuple_Check(tobj) || PyTuple_GET_SIZE(tobj) != 3) {
+        PyErr_SetString(PyExc_TypeError, "t must be a UtcTime");
+        goto out;
+    }
+    double secs = PyLong_AsDouble(PyTuple_GET_ITEM(tobj, 0));
+    double frac = PyLong_AsDouble(PyTuple_GET_ITEM(tobj, 1));
+    if (PyErr_Occurred()) goto out;
+    double t = secs + frac / 16777216.0; /* UtcTime.timestamp() */
+    double last_t = 0.0;
+    if (!no_last) {
+        PyObject *lt = PyObject_GetAttr(state, N_t);
+        if (lt == NULL) goto out;
+        last_t = PyFloat_AsDouble(lt);
+        Py_DECREF(lt);
+        if (last_t == -1.0 && PyErr_Occurred()) goto out;
+    }
+    PyObject *reason;
+    const long long half = COUNTER_CYCLE / 2;
+    if (no_last) {
+        reason = R_first;
+    } else if (st == last_st) {
+        if (t < last_t) {
+            if (add_event(events, counts, K_rejected, R_replay, ref, now,
+                          PyUnicode_FromFormat("stNum %lld sqNum %lld with older t", st, sq),
+                          Py_None) == 0)
+                result = Py_None;
+            goto out;
+        }
+        long long step = ahead(last_sq, sq);
+        if (0 < step && step < half) {
+            reason = R_retransmission;
+        } else if (t > last_t) {
+            if (add_event(events, counts, K_restart, R_sqnum_reset, ref, now,
+                          PyUnicode_FromFormat("stNum %lld sqNum %lld -> %lld with newer t",
+                                               st, last_sq, sq), Py_None))
+                goto out;
+            reason = R_new_state;
+        } else if (sq == last_sq) {
+            if (add_event(events, counts, K_rejected, R_duplicate, ref, now,
+                          PyUnicode_FromFormat("stNum %lld sqNum %lld", st, sq), Py_None) == 0)
+                result = Py_None;
+            goto out;
+        } else {
+            if (add_event(events, counts, K_rejected, R_out_of_order, ref, now,
+                          PyUnicode_FromFormat("sqNum %lld after %lld", sq, last_sq),
+                          Py_None) == 0)
+                result = Py_None;
+            goto out;
+        }
+    } else if (ahead(last_st, st) < half) {
+        if (ahead(last_st, st) > 1 &&
+            add_event(events, counts, K_missed, R_stnum_gap, ref, now,
+                      PyUnicode_FromFormat("stNum %lld -> %lld", last_st, st), Py_None))
+            goto out;
+        reason = R_new_state;
+    } else if (t > last_t) {
+        if (add_event(events, counts, K_restart, R_stnum_reset, ref, now,
+                      PyUnicode_FromFormat("stNum %lld -> %lld", last_st, st), Py_None))
+            goto out;
+        reason = R_new_state;
+    } else {
+        if (add_event(events, counts, K_rejected, R_replay, ref, now,
+                      PyUnicode_FromFormat("stNum %lld after %lld with no newer t", st, last_st),
+                      Py_None) == 0)
+            result = Py_None;
+        goto out;
+    }
+    PyObject *values[4] = {PyLong_FromLongLong(st), PyLong_FromLongLong(sq), PyFloat_FromDouble(t),
+                           PyFloat_FromDouble(now + (double)tal / 1000.0)};
+    PyObject *names[4] = {N_st_num, N_sq_num, N_t, N_deadline};
+    int failed = 0;
+    for (int i = 0; i < 4; i++) {
+        if (!failed && (values[i] == NULL || PyObject_SetAttr(state, names[i], values[i])))
+            failed = 1;
+        Py_XDECREF(values[i]);
+    }
+    if (failed) goto out;
+    if (!(stale = PyObject_GetAttr(state, N_stale))) goto out;
+    int was_stale = PyObject_IsTrue(stale);
+    if (was_stale < 0) goto out;
+    if (was_stale && (PyObject_SetAttr(state, N_stale, Py_False) ||
+                      add_event(events, counts, K_recovered, R_after_stale, ref, now, NO_DETAIL,
+                                Py_None)))
+        goto out;
+    if (add_event(events, counts, K_accepted, reason, ref, now, NO_DETAIL, message) == 0)
+        result = Py_None;
+out:
+    Py_XDECREF(address); Py_XDECREF(ref); Py_XDECREF(state); Py_XDECREF(config);
+    Py_XDECREF(detail_obj); Py_XDECREF(tobj); Py_XDECREF(stale);
+    Py_XINCREF(result);
+    return result;
 }
 
 /* configure_events(Event): the supervision events sv_supervise makes. */
@@ -943,6 +1174,7 @@ static PyMethodDef methods[] = {
     {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
     {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C."},
     {"configure_events", configure_events, METH_O, "Hand over the Event type."},
+    {"goose_supervise", goose_supervise, METH_VARARGS, "GooseSubscriber.supervise, in C."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
     {"encode_fields", encode_fields, METH_VARARGS,
      "encode_frame of GoosePdu(*fields), or None to use the reference."},
@@ -987,5 +1219,27 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     R_gap = PyUnicode_InternFromString("smpcnt-gap");
     R_after_loss = PyUnicode_InternFromString("sample-after-loss");
     S_empty = PyUnicode_InternFromString("");
+    N_gocb_ref = PyUnicode_InternFromString("gocb_ref");
+    N_dat_set = PyUnicode_InternFromString("dat_set");
+    N_t = PyUnicode_InternFromString("t");
+    N_st_num = PyUnicode_InternFromString("st_num");
+    N_sq_num = PyUnicode_InternFromString("sq_num");
+    N_simulation = PyUnicode_InternFromString("simulation");
+    N_tal = PyUnicode_InternFromString("time_allowed_to_live");
+    N_num_entries = PyUnicode_InternFromString("num_entries");
+    N_entries = PyUnicode_InternFromString("num_dat_set_entries");
+    K_restart = PyUnicode_InternFromString("restart");
+    K_missed = PyUnicode_InternFromString("missed-change");
+    R_first = PyUnicode_InternFromString("first");
+    R_retransmission = PyUnicode_InternFromString("retransmission");
+    R_new_state = PyUnicode_InternFromString("new-state");
+    R_replay = PyUnicode_InternFromString("replay");
+    R_sqnum_reset = PyUnicode_InternFromString("sqnum-reset");
+    R_out_of_order = PyUnicode_InternFromString("out-of-order");
+    R_stnum_gap = PyUnicode_InternFromString("stnum-gap");
+    R_stnum_reset = PyUnicode_InternFromString("stnum-reset");
+    R_dat_set = PyUnicode_InternFromString("dat-set-mismatch");
+    R_entries = PyUnicode_InternFromString("entries-config-mismatch");
+    R_after_stale = PyUnicode_InternFromString("frame-after-stale");
     return PyModule_Create(&module);
 }

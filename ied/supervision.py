@@ -29,6 +29,14 @@ new_event: Callable[[tuple[str, str, str | None, float, str, object]], Event] = 
     tuple.__new__, Event)
 
 
+try:  # the C fast path of supervision (ied/_fastgoose.c); the subscribers keep the reference
+    from ied import _fastgoose as fast_supervision
+except ImportError:  # pragma: no cover - built wherever a compiler is available
+    fast_supervision = None
+else:
+    fast_supervision.configure_events(Event)
+
+
 class EventCounter:
     """Counts by (kind, reason) in `by_key` (the C fast path counts there too); `counts`
     names them kind:reason."""

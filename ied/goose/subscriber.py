@@ -31,7 +31,7 @@ from ied.ethernet import parse_header
 from ied.goose.pdu import GooseFrame, decode_frame_fast, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
-from ied.supervision import Event, FrameSubscriber, new_event
+from ied.supervision import Event, FrameSubscriber, fast_supervision, new_event
 
 _HALF_CYCLE = COUNTER_MAX // 2
 
@@ -101,6 +101,15 @@ class GooseSubscriber(FrameSubscriber):
         self.supervise(GooseFrame(header, pdu), now, events)
 
     def supervise(self, message: GooseFrame, now: float, events: list[Event]) -> None:
+        """Demultiplex and supervise one decoded frame: in C where built, else (and for
+        counters beyond 64 bits) the reference below."""
+        if fast_supervision is None or fast_supervision.goose_supervise(
+                self._by_address, self._counter.by_key, self.simulation_mode, message, now,
+                events) is NotImplemented:
+            self.supervise_reference(message, now, events)
+
+    def supervise_reference(self, message: GooseFrame, now: float, events: list[Event]) -> None:
+        """The decisions goose_supervise (ied/_fastgoose.c) must make alike."""
         add = self._counter.add
         header, pdu = message
         group = self._by_address.get((header.dst or b"", header.appid))

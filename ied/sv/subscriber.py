@@ -10,16 +10,9 @@ from dataclasses import dataclass
 
 from ied.ber import DecodeError
 from ied.ethernet import SIMULATION_BIT, parse_header
-from ied.supervision import Event, FrameSubscriber, new_event
+from ied.supervision import Event, FrameSubscriber, fast_supervision, new_event
 from ied.sv.pdu import SvFrame, decode_frame_fast, decode_pdu
 from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
-
-try:  # the optional C fast path (ied/_fastgoose.c); supervise_reference stays the reference
-    from ied import _fastgoose
-except ImportError:  # pragma: no cover - built wherever a compiler is available
-    _fastgoose = None
-else:
-    _fastgoose.configure_events(Event)
 
 
 @dataclass(slots=True)
@@ -70,11 +63,11 @@ class SvSubscriber(FrameSubscriber):
     def supervise(self, message: SvFrame, now: float, events: list[Event]) -> None:
         """Demultiplex and supervise one decoded frame: in C where built (a frame per sample
         makes this a daemon's busiest code), else the reference below."""
-        if _fastgoose is None:
+        if fast_supervision is None:
             self.supervise_reference(message, now, events)
         else:
-            _fastgoose.sv_supervise(self._by_address, self._counter.by_key,
-                                    self.simulation_mode, message, now, events)
+            fast_supervision.sv_supervise(self._by_address, self._counter.by_key,
+                                          self.simulation_mode, message, now, events)
 
     def supervise_reference(self, message: SvFrame, now: float, events: list[Event]) -> None:
         """The decisions sv_supervise (ied/_fastgoose.c) must make alike."""

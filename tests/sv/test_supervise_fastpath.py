@@ -12,7 +12,7 @@ from ied.sv.pdu import SvAsdu, encode_frame
 from ied.sv.stream import SvStreamConfig
 from ied.sv.subscriber import SvSubscriber
 
-pytestmark = pytest.mark.skipif(sv_subscriber._fastgoose is None,
+pytestmark = pytest.mark.skipif(sv_subscriber.fast_supervision is None,
                                 reason="the C fast path is not built here")
 
 SRC = bytes.fromhex("020000000004")
