@@ -251,15 +251,22 @@ static PyObject *fallback_or(PyObject *obj) {
     return obj;
 }
 
-/* decode_apdu(buf, start, stop) -> GoosePdu, or None to use the reference. */
-static PyObject *decode_apdu(PyObject *self, PyObject *args) {
+typedef PyObject *(*span_decoder)(const unsigned char *, Py_ssize_t, Py_ssize_t);
+
+/* (buf, start, stop) -> what `decode` makes of buf[start:stop], or None for the reference. */
+static PyObject *decode_span(PyObject *args, span_decoder decode) {
     Py_buffer view;
     Py_ssize_t pos, stop;
     if (!PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
     PyObject *result = FALLBACK;
-    if (pos >= 0 && stop <= view.len && pos <= stop) result = apdu(view.buf, pos, stop);
+    if (pos >= 0 && stop <= view.len && pos <= stop) result = decode(view.buf, pos, stop);
     PyBuffer_Release(&view);
     return fallback_or(result);
+}
+
+/* decode_apdu(buf, start, stop) -> GoosePdu, or None to use the reference. */
+static PyObject *decode_apdu(PyObject *self, PyObject *args) {
+    return decode_span(args, apdu);
 }
 
 static PyObject *mac(const unsigned char *b) {
@@ -686,13 +693,7 @@ done:
 
 /* decode_sv_apdu(buf, start, stop) -> tuple of SvAsdu, or None to use the reference. */
 static PyObject *decode_sv_apdu(PyObject *self, PyObject *args) {
-    Py_buffer view;
-    Py_ssize_t pos, stop;
-    if (!PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
-    PyObject *result = FALLBACK;
-    if (pos >= 0 && stop <= view.len && pos <= stop) result = sv_apdu(view.buf, pos, stop);
-    PyBuffer_Release(&view);
-    return fallback_or(result);
+    return decode_span(args, sv_apdu);
 }
 
 /* decode_sv_frame(frame) -> SvFrame, or None to use the reference. */
@@ -752,6 +753,44 @@ static int add_event(PyObject *events, PyObject *counts, PyObject *kind, PyObjec
 }
 
 #define NO_DETAIL (Py_INCREF(S_empty), S_empty)
+
+/* The arguments of sv_supervise and goose_supervise:
+ * (by_address, counts, simulation_mode, message, now, events). */
+typedef struct {
+    PyObject *by_address, *counts, *message, *events;
+    int simulation_mode;
+    double now;
+} Supervision;
+
+static int supervision_args(PyObject *args, Supervision *a, Py_ssize_t message_size,
+                            const char *need) {
+    if (!PyArg_ParseTuple(args, "O!O!pO!dO!", &PyDict_Type, &a->by_address, &PyDict_Type,
+                          &a->counts, &a->simulation_mode, &PyTuple_Type, &a->message, &a->now,
+                          &PyList_Type, &a->events))
+        return -1;
+    PyObject *header = PyTuple_GET_SIZE(a->message) == message_size
+                           ? PyTuple_GET_ITEM(a->message, 0) : NULL;
+    if (EventType == NULL || header == NULL || !PyTuple_Check(header) ||
+        PyTuple_GET_SIZE(header) != 12) {
+        PyErr_SetString(PyExc_TypeError, need);
+        return -1;
+    }
+    return 0;
+}
+
+/* The streams subscribed at the frame's (dst, APPID), borrowed from by_address; NULL with no
+ * exception set when there are none. */
+static PyObject *streams_at(PyObject *by_address, PyObject *header) {
+    PyObject *dst = PyTuple_GET_ITEM(header, 0);
+    PyObject *key = dst == Py_None ? PyBytes_FromStringAndSize("", 0) : (Py_INCREF(dst), dst);
+    if (key == NULL) return NULL;
+    PyObject *address = PyTuple_Pack(2, key, PyTuple_GET_ITEM(header, 6));
+    Py_DECREF(key);
+    if (address == NULL) return NULL;
+    PyObject *group = PyDict_GetItemWithError(by_address, address);
+    Py_DECREF(address);
+    return group;
+}
 
 /* One subscribed ASDU (the reference's loop body); 0, or -1 with an exception set. */
 static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *message,
@@ -849,29 +888,17 @@ out:
 
 /* sv_supervise(by_address, counts, simulation_mode, message, now, events) -> None */
 static PyObject *sv_supervise(PyObject *self, PyObject *args) {
-    PyObject *by_address, *counts, *message, *events;
-    int simulation_mode;
-    double now;
-    if (!PyArg_ParseTuple(args, "O!O!pO!dO!", &PyDict_Type, &by_address, &PyDict_Type, &counts,
-                          &simulation_mode, &PyTuple_Type, &message, &now, &PyList_Type, &events))
+    Supervision a;
+    if (supervision_args(args, &a, 3, "configure_events() first; message must be an SvFrame"))
         return NULL;
-    if (EventType == NULL || SvFrameType == NULL || PyTuple_GET_SIZE(message) != 3) {
-        PyErr_SetString(PyExc_RuntimeError, "configure_sv() first; message must be an SvFrame");
-        return NULL;
-    }
+    PyObject *counts = a.counts, *message = a.message, *events = a.events;
+    double now = a.now;
     PyObject *header = PyTuple_GET_ITEM(message, 0), *asdus = PyTuple_GET_ITEM(message, 1);
-    if (!PyTuple_Check(header) || PyTuple_GET_SIZE(header) != 12 || !PyTuple_Check(asdus)) {
-        PyErr_SetString(PyExc_TypeError, "message must be an SvFrame");
+    if (SvFrameType == NULL || !PyTuple_Check(asdus)) {
+        PyErr_SetString(PyExc_TypeError, "configure_sv() first; message must be an SvFrame");
         return NULL;
     }
-    PyObject *dst = PyTuple_GET_ITEM(header, 0);
-    PyObject *empty = dst == Py_None ? PyBytes_FromStringAndSize("", 0) : (Py_INCREF(dst), dst);
-    if (empty == NULL) return NULL;
-    PyObject *address = PyTuple_Pack(2, empty, PyTuple_GET_ITEM(header, 6));
-    Py_DECREF(empty);
-    if (address == NULL) return NULL;
-    PyObject *group = PyDict_GetItemWithError(by_address, address); /* borrowed */
-    Py_DECREF(address);
+    PyObject *group = streams_at(a.by_address, header); /* borrowed */
     int rc;
     if (group == NULL) {
         if (PyErr_Occurred()) return NULL;
@@ -881,7 +908,7 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
     }
     long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
     if (reserved1 == -1 && PyErr_Occurred()) return NULL;
-    if ((reserved1 & 0x8000) && !simulation_mode) {
+    if ((reserved1 & 0x8000) && !a.simulation_mode) {
         rc = add_event(events, counts, K_rejected, R_simulation, Py_None, now, NO_DETAIL, Py_None);
         return rc ? NULL : (Py_INCREF(Py_None), Py_None);
     }
@@ -949,30 +976,15 @@ static int attrs_equal(PyObject *x, PyObject *a, PyObject *y, PyObject *b, PyObj
  * NotImplemented before any effect when a counter does not fit 64 bits (the reference then
  * decides). */
 static PyObject *goose_supervise(PyObject *self, PyObject *args) {
-    PyObject *by_address, *counts, *message, *events;
-    int simulation_mode;
-    double now;
-    if (!PyArg_ParseTuple(args, "O!O!pO!dO!", &PyDict_Type, &by_address, &PyDict_Type, &counts,
-                          &simulation_mode, &PyTuple_Type, &message, &now, &PyList_Type, &events))
+    Supervision a;
+    if (supervision_args(args, &a, 2, "configure_events() first; message must be a GooseFrame"))
         return NULL;
-    if (EventType == NULL || PyTuple_GET_SIZE(message) != 2) {
-        PyErr_SetString(PyExc_RuntimeError, "configure_events() first; need a GooseFrame");
-        return NULL;
-    }
+    PyObject *counts = a.counts, *message = a.message, *events = a.events;
+    double now = a.now;
     PyObject *header = PyTuple_GET_ITEM(message, 0), *pdu = PyTuple_GET_ITEM(message, 1);
-    if (!PyTuple_Check(header) || PyTuple_GET_SIZE(header) != 12) {
-        PyErr_SetString(PyExc_TypeError, "message must be a GooseFrame");
-        return NULL;
-    }
-    PyObject *result = NULL, *address = NULL, *ref = NULL, *state = NULL, *config = NULL,
-             *detail_obj = NULL, *tobj = NULL, *stale = NULL;
-    PyObject *dst = PyTuple_GET_ITEM(header, 0);
-    PyObject *key_dst = dst == Py_None ? PyBytes_FromStringAndSize("", 0) : (Py_INCREF(dst), dst);
-    if (key_dst == NULL) return NULL;
-    address = PyTuple_Pack(2, key_dst, PyTuple_GET_ITEM(header, 6));
-    Py_DECREF(key_dst);
-    if (address == NULL) return NULL;
-    PyObject *group = PyDict_GetItemWithError(by_address, address); /* borrowed */
+    PyObject *result = NULL, *ref = NULL, *state = NULL, *config = NULL, *detail_obj = NULL,
+             *tobj = NULL, *stale = NULL;
+    PyObject *group = streams_at(a.by_address, header); /* borrowed */
     if (group == NULL) {
         if (PyErr_Occurred()) goto out;
         if (add_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
@@ -1008,7 +1020,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
     if (simulated < 0) goto out;
     long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
     if (reserved1 == -1 && PyErr_Occurred()) goto out;
-    if ((simulated || (reserved1 & 0x8000)) && !simulation_mode) {
+    if ((simulated || (reserved1 & 0x8000)) && !a.simulation_mode) {
         if (add_event(events, counts, K_rejected, R_simulation, ref, now, NO_DETAIL, Py_None) == 0)
             result = Py_None;
         goto out;
@@ -1136,7 +1148,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
     if (add_event(events, counts, K_accepted, reason, ref, now, NO_DETAIL, message) == 0)
         result = Py_None;
 out:
-    Py_XDECREF(address); Py_XDECREF(ref); Py_XDECREF(state); Py_XDECREF(config);
+    Py_XDECREF(ref); Py_XDECREF(state); Py_XDECREF(config);
     Py_XDECREF(detail_obj); Py_XDECREF(tobj); Py_XDECREF(stale);
     Py_XINCREF(result);
     return result;

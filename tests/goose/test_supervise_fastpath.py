@@ -14,6 +14,12 @@ from ied.goose.pdu import GoosePdu, encode_frame
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
 from ied.supervision import fast_supervision
+from tests.supervision_twins import (
+    as_reference,
+    receive_without_reference,
+    replay_on_both,
+    timed,
+)
 
 pytestmark = pytest.mark.skipif(fast_supervision is None,
                                 reason="the C fast path is not built here")
@@ -68,33 +74,21 @@ def _state(sub: GooseSubscriber) -> list[tuple[object, ...]]:
 @given(steps, st.booleans())
 def test_fast_and_reference_supervision_agree(sequence: list[tuple[float, object]],
                                               simulation_mode: bool) -> None:
-    fast = GooseSubscriber(STREAMS, simulation_mode=simulation_mode)
-    ref = GooseSubscriber(STREAMS, simulation_mode=simulation_mode)
-    ref.supervise = ref.supervise_reference  # type: ignore[method-assign]
-    now = 0.0
-    for step, frame in sequence:
-        now += step
-        if frame is None:
-            assert fast.poll(now) == ref.poll(now)
-            continue
-        (dst, appid), pdu, sbit = frame  # type: ignore[misc]
-        raw = encode_frame(pdu, dst, SRC, appid, simulation_bit=sbit)
-        got, want = fast.receive(raw, now), ref.receive(raw, now)
-        assert got == want
-        assert [type(e) for e in got] == [type(e) for e in want]
-        assert _state(fast) == _state(ref)
-    assert fast.counts == ref.counts
+    def to_frame(spec: object) -> bytes:
+        (dst, appid), pdu, sbit = spec  # type: ignore[misc]
+        return encode_frame(pdu, dst, SRC, appid, simulation_bit=sbit)
+
+    replay_on_both(GooseSubscriber(STREAMS, simulation_mode=simulation_mode),
+                   as_reference(GooseSubscriber(STREAMS, simulation_mode=simulation_mode)),
+                   timed(sequence, to_frame), _state)
 
 
 def test_the_fast_path_is_the_one_a_subscriber_takes() -> None:
-    sub = GooseSubscriber(STREAMS)
-    calls = []
-    real = sub.supervise_reference
-    sub.supervise_reference = lambda *a: calls.append(a) or real(*a)  # type: ignore[method-assign]
     pdu = GoosePdu("C/LLN0$GO$g", 100, "C/LLN0$ds", UtcTime(100, 0, 10), 1, 0, 1, ())
     dst, appid = ADDRESSES[2]
-    assert [e.reason for e in sub.receive(encode_frame(pdu, dst, SRC, appid), 0.0)] == ["first"]
-    assert calls == []
+    events = receive_without_reference(GooseSubscriber(STREAMS),
+                                       encode_frame(pdu, dst, SRC, appid))
+    assert [e.reason for e in events] == ["first"]
 
 
 def test_every_supervision_outcome_agrees() -> None:
@@ -110,15 +104,10 @@ def test_every_supervision_outcome_agrees() -> None:
     script = [frame(5, 0, 100), frame(5, 1, 100), frame(5, 1, 100), frame(5, 0, 100),
               frame(5, 0, 101), frame(5, 3, 100), frame(6, 0, 102), frame(9, 0, 103),
               frame(2, 0, 104), frame(1, 0, 104), frame(2**32 - 1, 0, 105), frame(1, 0, 106)]
-    fast, ref = GooseSubscriber([config]), GooseSubscriber([config])
-    ref.supervise = ref.supervise_reference  # type: ignore[method-assign]
-    now = 0.0
-    for raw in script:
-        now += 0.01
-        assert fast.receive(raw, now) == ref.receive(raw, now)
-    assert fast.poll(now + 1.0) == ref.poll(now + 1.0)
-    assert fast.receive(frame(2, 0, 107), now + 1.1) == ref.receive(frame(2, 0, 107), now + 1.1)
-    assert fast.counts == ref.counts
+    fast, ref = GooseSubscriber([config]), as_reference(GooseSubscriber([config]))
+    times = [0.01 * (i + 1) for i in range(len(script))]
+    replay_on_both(fast, ref, [*zip(times, script, strict=True), (times[-1] + 1.0, None),
+                               (times[-1] + 1.1, frame(2, 0, 107))], _state)
     assert set(fast.counts) == {
         "accepted:first", "accepted:retransmission", "rejected:duplicate",
         "rejected:out-of-order", "restart:sqnum-reset", "accepted:new-state",

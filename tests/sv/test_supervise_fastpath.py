@@ -11,6 +11,12 @@ from ied.sv import subscriber as sv_subscriber
 from ied.sv.pdu import SvAsdu, encode_frame
 from ied.sv.stream import SvStreamConfig
 from ied.sv.subscriber import SvSubscriber
+from tests.supervision_twins import (
+    as_reference,
+    receive_without_reference,
+    replay_on_both,
+    timed,
+)
 
 pytestmark = pytest.mark.skipif(sv_subscriber.fast_supervision is None,
                                 reason="the C fast path is not built here")
@@ -44,30 +50,17 @@ def _state(sub: SvSubscriber) -> list[tuple[object, ...]]:
 @given(steps, st.booleans())
 def test_fast_and_reference_supervision_agree(sequence: list[tuple[float, object]],
                                               simulation_mode: bool) -> None:
-    fast = SvSubscriber(STREAMS, simulation_mode=simulation_mode, min_loss_timeout=0.01)
-    ref = SvSubscriber(STREAMS, simulation_mode=simulation_mode, min_loss_timeout=0.01)
-    ref.supervise = ref.supervise_reference  # type: ignore[method-assign]
-    now = 0.0
-    for step, frame in sequence:
-        now += step
-        if frame is None:
-            assert fast.poll(now) == ref.poll(now)
-            continue
-        (dst, appid), parts, sbit = frame  # type: ignore[misc]
-        raw = encode_frame(tuple(parts), dst, SRC, appid, simulation_bit=sbit)
-        got, want = fast.receive(raw, now), ref.receive(raw, now)
-        assert got == want
-        assert [type(e) for e in got] == [type(e) for e in want]
-        assert _state(fast) == _state(ref)
-    assert fast.counts == ref.counts
+    def to_frame(spec: object) -> bytes:
+        (dst, appid), parts, sbit = spec  # type: ignore[misc]
+        return encode_frame(tuple(parts), dst, SRC, appid, simulation_bit=sbit)
+
+    def subscriber() -> SvSubscriber:
+        return SvSubscriber(STREAMS, simulation_mode=simulation_mode, min_loss_timeout=0.01)
+
+    replay_on_both(subscriber(), as_reference(subscriber()), timed(sequence, to_frame), _state)
 
 
 def test_the_fast_path_is_the_one_a_subscriber_takes() -> None:
-    sub = SvSubscriber(STREAMS)
-    calls = []
-    real = sub.supervise_reference
-    sub.supervise_reference = lambda *a: calls.append(a) or real(*a)  # type: ignore[method-assign]
     raw = encode_frame((SvAsdu("MU01", 0, 1, 0, ((1, 0),)),), STREAMS[0].dst_mac, SRC,
                        STREAMS[0].appid)
-    assert [e.kind for e in sub.receive(raw, 0.0)] == ["accepted"]
-    assert calls == []
+    assert [e.kind for e in receive_without_reference(SvSubscriber(STREAMS), raw)] == ["accepted"]
