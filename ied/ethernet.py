@@ -5,7 +5,8 @@ Length counts from APPID to the end of the APDU; bytes after it are an Ethernet 
 from __future__ import annotations
 
 import struct
-from typing import NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple, TypeVar
 
 from ied.ber import DecodeError
 
@@ -13,6 +14,8 @@ VLAN_TPID = 0x8100
 SIMULATION_BIT = 0x8000  # Reserved1 bit 15 (IEC 61850-8-1 Ed.2)
 HEADER_LEN = 8           # APPID + Length + Reserved1 + Reserved2
 ETHERNET_REST_OFFSET = 12  # where `rest` (the first EtherType field) starts in a frame
+
+T = TypeVar("T")
 
 _PACK_61850 = struct.Struct(">HHHHH")  # EtherType, APPID, Length, Reserved1, Reserved2
 
@@ -101,3 +104,22 @@ def split_ethernet(frame: bytes) -> tuple[bytes, bytes, bytes]:
     if len(frame) < 14:
         raise DecodeError("truncated", "shorter than an Ethernet header", 0)
     return frame[0:6], frame[6:12], frame[ETHERNET_REST_OFFSET:]
+
+
+def no_fast_path(frame: bytes) -> None:
+    """The fast decoder where the C fast path is not built: it declines every frame."""
+    return None
+
+
+def decode_whole_frame(frame: bytes, fast: Callable[[bytes], T | None],
+                       decode_l2: Callable[[bytes, bytes, bytes], T]) -> T:
+    """A whole Ethernet frame through the fast path, or the reference `decode_l2` where it
+    declines; error offsets then count from the frame's first byte."""
+    decoded = fast(frame)
+    if decoded is not None:
+        return decoded
+    dst, src, rest = split_ethernet(frame)
+    try:
+        return decode_l2(dst, src, rest)
+    except DecodeError as exc:
+        raise exc.shifted(ETHERNET_REST_OFFSET) from None

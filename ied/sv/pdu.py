@@ -19,13 +19,13 @@ from typing import NamedTuple
 from ied.ber import DecodeError, decode_unsigned, encode_length, encode_unsigned, read_header
 from ied.data import UtcTime
 from ied.ethernet import (
-    ETHERNET_REST_OFFSET,
     HEADER_LEN,
     SIMULATION_BIT,
     Header,
     build_header,
+    decode_whole_frame,
+    no_fast_path,
     parse_header,
-    split_ethernet,
 )
 from ied.sv.stream import SV_ETHERTYPE
 
@@ -245,25 +245,14 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> SvFrame:
     return SvFrame(header, asdus, security)
 
 
-def _declined(frame: bytes) -> SvFrame | None:
-    return None
-
-
 # The C fast path alone: None when it is not built or declines the frame (then only the
 # reference can say what is wrong with it). The C function itself where built: a Python
 # wrapper would cost a frame on every frame received.
 decode_frame_fast: Callable[[bytes], SvFrame | None] = (
-    _declined if _fastgoose is None else _fastgoose.decode_sv_frame)
+    no_fast_path if _fastgoose is None else _fastgoose.decode_sv_frame)
 
 
 def decode_frame(frame: bytes) -> SvFrame:
     """Decode a whole Ethernet frame; error offsets count from the frame's first byte."""
-    if _fastgoose is not None:
-        decoded = _fastgoose.decode_sv_frame(frame)
-        if decoded is not None:
-            return decoded
-    dst, src, rest = split_ethernet(frame)
-    try:
-        return decode_l2(dst, src, rest)
-    except DecodeError as exc:
-        raise exc.shifted(ETHERNET_REST_OFFSET) from None
+    fast = no_fast_path if _fastgoose is None else decode_frame_fast  # tests switch C off
+    return decode_whole_frame(frame, fast, decode_l2)

@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 
 from ied.ber import DecodeError
 from ied.data import Data
+from ied.ethernet import split_ethernet
 from ied.goose import pdu as goose
 from ied.goose.pdu import GoosePdu
 from tests.golden import G1, G1_PDU, G2, G2_PDU, G3
@@ -148,7 +149,7 @@ def test_decode_l2_offsets_count_from_rest(codec: ModuleType) -> None:
 
 
 def _reference_frame(frame: bytes) -> goose.GooseFrame:
-    dst, src, rest = goose.split_ethernet(frame)
+    dst, src, rest = split_ethernet(frame)
     header = goose.parse_header(dst, src, rest)
     return goose.GooseFrame(header, goose.decode_pdu_reference(rest, header.apdu_start,
                                                                header.apdu_stop))
