@@ -10,6 +10,7 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+from ied.data import UtcTime
 from ied.fleet.lab import Capture, Host
 from ied.goose.stream import GOOSE_ETHERTYPE
 from ied.link.pcap import PcapError, read_pcap
@@ -46,6 +47,13 @@ def iso_ms(text: str) -> int:
     libiec61850 truncates the 24-bit fraction."""
     stamp = datetime.fromisoformat(text.replace("Z", "+00:00"))
     return int(stamp.timestamp()) * 1000 + stamp.microsecond // 1000
+
+
+def libiec_ms(t: UtcTime) -> int:
+    """A UtcTime in ms the way libiec61850 reads it (MmsValue_getUtcTimeInMs): the fraction
+    divided by 16777, not by 2^24/1000, so it reads up to 0.013 ms late, and 0.65 % of all
+    fractions land in the next millisecond."""
+    return t.seconds * 1000 + t.fraction // 16777
 
 
 def values_with_ms(values: list[dict[str, Any]]) -> list[dict[str, Any]]:

@@ -10,10 +10,20 @@ import sys
 from pathlib import Path
 
 import pytest
-from interop_support import ALL_VALUES, TIMEOUT, finish, ied, iso_ms, stop_after, values_with_ms
+from interop_support import (
+    ALL_VALUES,
+    TIMEOUT,
+    finish,
+    ied,
+    iso_ms,
+    libiec_ms,
+    stop_after,
+    values_with_ms,
+)
 
 from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Host, Lab
+from ied.goose.pdu import decode_frame
 
 pytestmark = [pytest.mark.interop, pytest.mark.netns]
 pytest.importorskip("pyiec61850.pyiec61850", reason="pyiec61850-ng (libiec61850) not installed")
@@ -51,7 +61,9 @@ def test_ied_publish_reaches_libiec61850_subscriber(lab: Lab, tmp_path: Path) ->
     assert len({f["stNum"] for f in sent}) == 4 and len(sent) > 4  # changes + retransmissions
 
     received = peer.records(len(sent), TIMEOUT, keep=lambda r: r.get("event") == "frame")
-    for ours, theirs in zip(sent, received, strict=True):
+    wire = stop_after(capture, len(sent))
+    assert len(wire) == len(sent), "the bridge saw a different number of frames than were sent"
+    for ours, theirs, frame in zip(sent, received, wire, strict=True):
         assert theirs["valid"] and theirs["parseError"] == 0, theirs
         assert (theirs["stNum"], theirs["sqNum"]) == (ours["stNum"], ours["sqNum"])
         assert theirs["values"] == values_with_ms(ours["allData"])
@@ -59,11 +71,11 @@ def test_ied_publish_reaches_libiec61850_subscriber(lab: Lab, tmp_path: Path) ->
         assert theirs["goID"] == GOID and theirs["appid"] == 0x1000
         assert theirs["confRev"] == ours["confRev"]
         assert theirs["timeAllowedtoLive"] == ours["timeAllowedtoLive"]
-        assert theirs["t_ms"] == iso_ms(ours["t"])
+        t = decode_frame(frame).pdu.t  # the exact 24-bit fraction, which the JSON rounds
+        assert iso_ms(ours["t"]) == t.seconds * 1000 + t.fraction * 1000 // 2**24
+        assert theirs["t_ms"] == libiec_ms(t)
         assert not theirs["test"] and not theirs["ndsCom"]
 
-    wire = stop_after(capture, len(sent))
-    assert len(wire) == len(sent), "the bridge saw a different number of frames than were sent"
     # libiec61850's live receiver never sees the tag (the kernel strips it), so its own parser
     # reads the tagged frames from the bridge capture.
     with LibiecParser() as observer:
