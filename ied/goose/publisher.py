@@ -12,6 +12,8 @@ The caller passes `now` (monotonic seconds, for the schedule) and `utc` (POSIX s
 
 from __future__ import annotations
 
+from typing import Any
+
 from ied.data import Data, UtcTime
 from ied.goose.pdu import GoosePdu, encode_fields_frame, utc_time
 from ied.goose.stream import GooseStreamConfig
@@ -40,8 +42,12 @@ class GoosePublisher:
         self.src_mac = src_mac
         self.tal_factor = tal_factor
         self.min_tal = min_tal
-        # The state as GoosePdu's 13 field values; the GoosePdu itself is made only when asked.
-        self._fields: tuple[object, ...] | None = None
+        # The state of the last frame; its GoosePdu is made only when asked.
+        self._t = UtcTime(0, 0)
+        self._st_num = 0  # 0: nothing sent yet
+        self._sq_num = 0
+        self._values: tuple[Data, ...] = ()
+        self._tal = 0
         self._pdu: GoosePdu | None = None
         self._simulation = simulation
         self._nds_com = nds_com
@@ -51,8 +57,8 @@ class GoosePublisher:
     @property
     def pdu(self) -> GoosePdu | None:
         """The last PDU sent, or None before the first change."""
-        if self._pdu is None and self._fields is not None:
-            self._pdu = GoosePdu(*self._fields)  # type: ignore[arg-type]
+        if self._pdu is None and self._st_num:
+            self._pdu = GoosePdu(*self._fields())
         return self._pdu
 
     def next_deadline(self) -> float:
@@ -61,33 +67,35 @@ class GoosePublisher:
     def _tal_ms(self, interval: float) -> int:
         return max(1, round(max(self.tal_factor * interval, self.min_tal) * 1000))
 
-    def _send_state(self, t: UtcTime, st_num: int, sq_num: int, values: tuple[Data, ...],
-                    interval: float) -> bytes:
-        """The frame of one state, encoded straight from its fields (a GoosePdu per frame
-        would cost more than the encoding: the publisher is on the trip path)."""
+    def _fields(self) -> tuple[Any, ...]:
+        """GoosePdu's 13 field values, in its order, for the last state."""
         c = self.config
-        self._fields = (c.gocb_ref, self._tal_ms(interval), c.dat_set, t, st_num, sq_num,
-                        c.conf_rev, values, c.go_id, self._simulation, self._nds_com, None, None)
-        self._pdu = None
-        return encode_fields_frame(self._fields, c.dst_mac, self.src_mac, c.appid, c.vlan_id,
+        return (c.gocb_ref, self._tal, c.dat_set, self._t, self._st_num, self._sq_num,
+                c.conf_rev, self._values, c.go_id, self._simulation, self._nds_com, None, None)
+
+    def _send(self, sq_num: int, interval: float) -> bytes:
+        """The frame of the current state, encoded straight from its fields (a GoosePdu per
+        frame would cost more than the encoding: the publisher is on the trip path)."""
+        c = self.config
+        self._sq_num, self._tal, self._pdu = sq_num, self._tal_ms(interval), None
+        return encode_fields_frame(self._fields(), c.dst_mac, self.src_mac, c.appid, c.vlan_id,
                                    c.vlan_priority)
 
     def change(self, values: tuple[Data, ...], now: float, utc: float) -> bytes:
         """A new state: the frame to send now. The first call starts at stNum 1."""
         c = self.config
         self._interval = c.min_time
-        st_num = 1 if self._fields is None else next_counter(self._fields[4])  # type: ignore[arg-type]
+        self._st_num = 1 if not self._st_num else next_counter(self._st_num)
+        self._t, self._values = utc_time(utc), tuple(values)
         self._deadline = now + c.min_time
-        return self._send_state(utc_time(utc), st_num, 0, tuple(values), c.min_time)
+        return self._send(0, c.min_time)
 
     def poll(self, now: float) -> list[bytes]:
         """Retransmissions due by `now` (usually zero or one)."""
         frames: list[bytes] = []
-        while self._fields is not None and now >= self._deadline:
+        while self._st_num and now >= self._deadline:
             self._interval = min(self._interval * 2, self.config.max_time)
-            _, _, _, t, st_num, sq_num, _, values, *_ = self._fields
-            frames.append(self._send_state(t, st_num, next_counter(sq_num), values,  # type: ignore[arg-type]
-                                           self._interval))
+            frames.append(self._send(next_counter(self._sq_num), self._interval))
             # Anchored to the schedule; after a late poll, one frame and not a burst.
             self._deadline += self._interval
             if self._deadline <= now:

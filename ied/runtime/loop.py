@@ -29,8 +29,7 @@ class TimerOwner(Protocol):
 class Loop:
     def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
         self.clock = clock
-        self._readers: dict[int, Callable[[float], None]] = {}
-        self._fds: list[int] = []  # a few descriptors, microsecond timeouts
+        self._readers: dict[int, Callable[[float], None]] = {}  # a few, microsecond timeouts
         self._timers: list[tuple[TimerOwner, Callable[[float], None]]] = []
         self._running = False
 
@@ -46,7 +45,6 @@ class Loop:
         if fd in self._readers:
             raise ValueError(f"descriptor {fd} is already watched")
         self._readers[fd] = on_ready
-        self._fds.append(fd)
 
     def add_timer(self, owner: TimerOwner, on_due: Callable[[float], None]) -> None:
         self._timers.append((owner, on_due))
@@ -64,7 +62,7 @@ class Loop:
         settle_heap()
         self._running = True
         clock = self.clock
-        wait_readable, fds, readers = select.select, self._fds, self._readers
+        wait_readable, readers = select.select, self._readers
         timers = self._timers
         while self._running:
             now = clock()
@@ -78,6 +76,6 @@ class Loop:
             if now >= until:
                 break
             wait = deadline - clock()
-            ready, _, _ = wait_readable(fds, (), (), 0 if wait < SPIN_BELOW else min(wait, 1.0))
+            ready, _, _ = wait_readable(readers, (), (), 0 if wait < SPIN_BELOW else min(wait, 1.0))
             for fd in ready:
                 readers[fd](clock())

@@ -4,13 +4,12 @@ last change, simulation (S-bit and PDU field), ndsCom, confRev and VLAN from the
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
 
 import pytest
 
 from ied.data import Data, UtcTime
-from ied.goose.pdu import GooseFrame, GoosePdu, decode_frame
+from ied.goose.pdu import GooseFrame, decode_frame
 from ied.goose.publisher import COUNTER_MAX, GoosePublisher, next_counter
 from ied.goose.stream import GooseStreamConfig
 
@@ -118,9 +117,7 @@ def test_late_poll_sends_one_frame_and_re_anchors() -> None:
 def _force_counters(pub: GoosePublisher, st_num: int, sq_num: int) -> None:
     """White box: the publisher's state with these counters, as after 2^32 - 1 frames."""
     assert pub.pdu is not None
-    pdu = pub.pdu.with_state(st_num, sq_num)
-    pub._fields = tuple(getattr(pdu, f.name) for f in dataclasses.fields(GoosePdu))
-    pub._pdu = None
+    pub._st_num, pub._sq_num, pub._pdu = st_num, sq_num, None
 
 
 def test_counters_wrap_to_one_never_zero() -> None:
