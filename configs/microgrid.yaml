@@ -93,6 +93,14 @@ protection:
   default_curve: standard inverse/IEC
   time_multiplier: 0.025
 
+# How the emulated fleet keeps its protection outcome independent of the host's load
+# (docs/pacing.md). The simulator sends sample n only once every relay has processed sample
+# n - max_lead_samples. At 1 the fleet runs in lockstep: each neighbour's GOOSE and each trip
+# is seen at the same sample whatever the scheduler does. A larger lead lets a busy host
+# batch frames, and moves neighbour and breaker instants by up to that many samples.
+emulation:
+  max_lead_samples: 1
+
 # Addresses for the generated SCD (IEC 61850-8-1 / 9-2 multicast ranges).
 communication:
   subnetwork: PROCESS_BUS

@@ -12,6 +12,13 @@ from functools import partial
 from operator import attrgetter
 from typing import Any, NamedTuple, Protocol
 
+# Supervision floors for IEDs that are processes on a shared host, where a few milliseconds
+# of scheduling delay are normal: a status GOOSE lives at least MIN_TAL, and a merging unit
+# is lost only after SV_LOSS_TIMEOUT without a sample (an emulated fleet measures both on
+# its fleet clock, ied.runtime.pacing).
+MIN_TAL = 0.050
+SV_LOSS_TIMEOUT = 0.050
+
 
 class Event(NamedTuple):
     kind: str        # accepted | rejected | stale | recovered | restart | missed-change | gap

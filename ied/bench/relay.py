@@ -193,8 +193,8 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
         echo = echo_host.popen([sys.executable, "-m", "ied.bench.echo", "--iface", "eth0"],
                                cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
         LineReader(echo.stdout, "echo peer").expect(has_event("ready"), START_TIMEOUT)
-        r12_socket = Path(f"/tmp/ied-bench-{lab.token}-R12.sock")
         logs = Path(tempfile.mkdtemp(prefix="ied-bench-relay-"))
+        r12_socket = logs / "R12.sock"  # status sockets and progress marks of this run only
         procs = {}
         for name in NEIGHBOURHOOD:
             host = lab.add_host(name)
@@ -206,7 +206,7 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
                 procs[name] = host.popen(
                     [sys.executable, "-m", "ied", "relay", "--scl", str(SCD), "--ied", name,
                      "--iface", "eth0", "--settings", str(SETTINGS),
-                     "--status-socket", f"/tmp/ied-bench-{lab.token}-{name}.sock"],
+                     "--status-socket", str(logs / f"{name}.sock")],
                     cwd=ROOT, stdout=subprocess.DEVNULL, stderr=log)
         for name in NEIGHBOURHOOD:
             wait_for_event(logs / f"{name}.jsonl", "relay running", procs[name], START_TIMEOUT)

@@ -4,9 +4,11 @@
 
 It runs the grid model at the pace of the wall clock, sends every merging unit's currents as
 Sampled Values and the grid condition as GOOSE, and opens a relay's breaker 24 ms after its
-trip GOOSE arrives. When the host cannot keep pace it slows the simulation down, says so in
-the log, and never skips a sample. Fault inception and every breaker operation are logged
-with model and wall-clock time.
+trip GOOSE arrives. It never runs more than `emulation.max_lead_samples` ahead of the
+slowest relay that keeps a progress mark in `--run-dir` (ied.runtime.pacing), and holds
+the fleet until that relay catches up; when the host cannot keep pace it slows the
+simulation down, says so in the log, and never skips a sample. Fault inception and every
+breaker operation are logged with model and wall-clock time.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import yaml
 
 from ied.cli import UsageError
 from ied.commands.common import add_iface_args, open_link
+from ied.commands.relay import STATUS_DIR
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
 from ied.gridied.node import GridNode, GridOutput
@@ -26,11 +29,13 @@ from ied.gridied.wiring import grid_wiring
 from ied.protection.settings import ProtectionSettings
 from ied.runtime.logging import configure, get_logger
 from ied.runtime.loop import Loop
+from ied.runtime.pacing import MAX_HOLD, RelayMarks, SimulatorBoard, board_path
 from ied.scl.errors import SclError
 from ied.scl.loader import load
 
 MAX_LAG = 0.020       # seconds behind schedule before the simulation slows down
 REPORT_EVERY = 1.0    # seconds between "behind real time" warnings
+HOLD_POLL = 0.0002    # seconds between looks at the relays' marks while holding
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -47,14 +52,24 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--merging-units", default=None,
                    help="comma-separated merging units to send (default: all)")
     p.add_argument("--simulation", action="store_true")
+    p.add_argument("--run-dir", type=Path, default=STATUS_DIR,
+                   help="where the relays keep their status sockets and progress marks "
+                        "(default %(default)s)")
+    p.add_argument("--lead", type=int, default=None,
+                   help="samples the simulator may run ahead of the slowest relay "
+                        "(default: emulation.max_lead_samples of --config)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     try:
         grid = load_grid(args.config)
-        protection = ProtectionSettings.from_mapping(
-            yaml.safe_load(args.config.read_text())["protection"])
+        config = yaml.safe_load(args.config.read_text())
+        protection = ProtectionSettings.from_mapping(config["protection"])
+        lead = args.lead if args.lead is not None else int(
+            (config.get("emulation") or {}).get("max_lead_samples", 1))
+        if lead < 1:
+            raise ValueError(f"the simulator's lead must be 1 sample or more, not {lead}")
         scenario = (load_scenario(args.scenario, grid) if args.scenario
                     else Scenario("steady state", float("inf")))
         wiring = grid_wiring(load(args.scl), args.ied)
@@ -80,8 +95,15 @@ def run(args: argparse.Namespace) -> int:
                         merging_units=units)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
-    given_up = 0.0
+    paced = sorted({r for mu in wiring.merging_units
+                    if units is None or mu.name in units for r in mu.relays})
+    marks = RelayMarks(args.run_dir, paced, rate=round(rate), lead=lead)
+    board = SimulatorBoard(board_path(args.run_dir), 1 / rate)
+    given_up = held = 0.0
+    holds = 0
+    hold_since: float | None = None
     last_warning = -REPORT_EVERY
+    retry_at = 0.0
 
     def emit(out: GridOutput) -> None:
         for frame in out.frames:
@@ -89,10 +111,45 @@ def run(args: argparse.Namespace) -> int:
         for event in out.events:
             log.info(event.pop("event"), **event)
 
+    def receive_waiting() -> None:
+        while (frame := link.recv(0)) is not None:
+            emit(node.receive(frame, loop.clock()))
+
+    def wait_for(behind: list[str], now: float) -> None:
+        """Hold the fleet for relays that have not processed the sample `lead` back."""
+        nonlocal retry_at, hold_since, holds, held
+        if gone := marks.gone():
+            marks.drop(gone)
+            log.info("relays stopped: no longer paced", relays=gone)
+        if hold_since is None:
+            hold_since, holds = now, holds + 1
+        elif now - hold_since >= MAX_HOLD:
+            marks.drop(behind)
+            log.warning("relays not advancing: no longer paced", relays=behind,
+                        held_s=round(now - hold_since, 3), model_time_s=node.model.time_s)
+            held, hold_since = held + now - hold_since, now
+        retry_at = now + HOLD_POLL
+
+    def release(now: float) -> None:
+        nonlocal hold_since, held
+        if hold_since is not None:
+            held += now - hold_since
+            hold_since = None
+            node.rebase(now)  # the hold is the fleet's time, not lag to catch up
+
     def on_timer(now: float) -> None:
         """One sample per call, so the loop reads the relays' frames in between."""
         nonlocal given_up, last_warning
-        if node.next_sample() <= now:
+        if node.next_sample() <= now and now >= retry_at:
+            behind = marks.laggards(node.samples_sent)
+            if behind:
+                wait_for(behind, now)
+                emit(node.poll(now, time.time()))
+                return
+            release(now)
+            # Every frame the relays sent for the samples they processed is here by now;
+            # it counts at this model instant however late the host delivered it.
+            receive_waiting()
             lag = now - node.next_sample()
             if lag > MAX_LAG:
                 given_up += node.rebase(now)
@@ -102,27 +159,40 @@ def run(args: argparse.Namespace) -> int:
                                 lag_ms=round(lag * 1000, 1), model_time_s=node.model.time_s,
                                 seconds_given_up=round(given_up, 3))
             emit(node.sample(now, time.time()))
+            board.tick(node.model.time_s, loop.clock())
             if node.model.time_s >= duration:
                 loop.stop()
         emit(node.poll(now, time.time()))
 
+    class Schedule:
+        """The node's deadlines, with the next sample put off while the fleet is held."""
+
+        @staticmethod
+        def next_deadline() -> float:
+            return min(max(node.next_sample(), retry_at), node.condition.next_deadline())
+
     loop.add_link(link, lambda frame, now: emit(node.receive(frame, now)))
-    loop.add_timer(node, on_timer)
+    loop.add_timer(Schedule, on_timer)
+    board.tick(node.model.time_s, loop.clock())  # from here the relays' clocks follow ours
     emit(node.start(loop.clock(), time.time()))
     log.info("grid running", iface=args.iface, rate=rate, steps_per_sample=node.steps,
              merging_units=len(units) if units is not None else len(wiring.merging_units),
              outages={
                  "lines": list(scenario.line_outages), "sources": list(scenario.source_outages)},
              fault=str(scenario.fault) if scenario.fault else None,
-             fault_inception_s=scenario.fault_inception_s if scenario.fault else None)
+             fault_inception_s=scenario.fault_inception_s if scenario.fault else None,
+             lead_samples=lead, paced_relays=marks.paced, unpaced_relays=marks.missing)
     started = time.monotonic()
     try:
         loop.run()
     finally:
+        board.close()
+        marks.close()
         link.close()
     wall = time.monotonic() - started
     log.info("grid stopped", model_time_s=round(node.model.time_s, 6), wall_time_s=round(wall, 3),
              real_time_factor=round(node.model.time_s / wall, 3) if wall else None,
-             seconds_given_up=round(given_up, 3), breakers_open=sorted(
+             seconds_given_up=round(given_up, 3), seconds_held=round(held, 3),
+             holds=holds, breakers_open=sorted(
                  r for r, closed in node.model.breakers.items() if not closed))
     return 0

@@ -4,7 +4,9 @@
 
 It publishes its status GOOSE, subscribes to what its ExtRefs name, runs the Fig. 7 machine
 and logs every decision as a JSON line. SIGTERM stops it cleanly. A read-only status query
-is served on a Unix socket (`ied status R12`). Exit codes: 2 configuration, 3 link.
+is served on a Unix socket (`ied status R12`); beside it, `R12.pace` tells the simulator
+which sample the relay has processed, and the relay's communication runs on the fleet clock
+the simulator publishes there (docs/pacing.md). Exit codes: 2 configuration, 3 link.
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from ied.relay.node import Output, RelayNode
 from ied.relay.wiring import relay_wiring
 from ied.runtime.logging import DeferredRecords, configure, get_logger
 from ied.runtime.loop import Loop
+from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path
 from ied.scl.errors import SclError
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -136,9 +139,12 @@ def run(args: argparse.Namespace) -> int:
     log = get_logger(ied=args.ied)
     link = open_link(args)
     node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation)
-    loop = Loop()
+    status_path = args.status_socket or STATUS_DIR / f"{args.ied}.sock"
+    # Communication runs on the fleet's clock: the simulator's holds are taken out of it.
+    loop = Loop(clock=FleetClock(board_path(status_path.parent)))
     loop.install_signal_handlers()
-    server = StatusServer(args.status_socket or STATUS_DIR / f"{args.ied}.sock", node)
+    server = StatusServer(status_path, node)
+    progress = ProgressMark(mark_path(status_path))
 
     records = DeferredRecords(log)
 
@@ -151,7 +157,11 @@ def run(args: argparse.Namespace) -> int:
             records.add("debug" if wire.kind == "rejected" else "info", "supervision",
                         partial(supervision_record, wire))
 
-    loop.add_link(link, lambda frame, now: emit(node.receive(frame, now, time.time())))
+    def on_frame(frame: bytes, now: float) -> None:
+        emit(node.receive(frame, now, time.time()))
+        progress.write(node.last_smp_cnt)  # after its frames are sent: the simulator may go on
+
+    loop.add_link(link, on_frame)
     loop.add_reader(server.sock.fileno(), server.serve)
     loop.add_timer(node, lambda now: emit(node.poll(now, time.time())))
     loop.add_timer(records, records.flush)
@@ -162,6 +172,7 @@ def run(args: argparse.Namespace) -> int:
         loop.run()
     finally:
         records.flush()
+        progress.close()
         server.close()
         link.close()
         log.info("relay stopped", counters=node.status()["counters"])

@@ -18,6 +18,7 @@ from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel
 from ied.gridied.wiring import GridWiring
+from ied.supervision import MIN_TAL
 from ied.sv.publisher import SvPublisher
 
 MILLIAMPS_PER_AMP = 1000
@@ -47,7 +48,8 @@ class GridNode:
                                        simulation=simulation, announce_rate=True),
                            [index[r] for r in mu.relays]) for mu in wiring.merging_units
                           if merging_units is None or mu.name in merging_units]
-        self.condition = GoosePublisher(wiring.condition, src_mac, simulation=simulation)
+        self.condition = GoosePublisher(wiring.condition, src_mac, simulation=simulation,
+                                        min_tal=MIN_TAL)
         self.trips_in = GooseSubscriber([t.stream for t in wiring.trips],
                                         simulation_mode=simulation)
         self._trip_of = {t.stream.gocb_ref: t for t in wiring.trips}
@@ -57,6 +59,10 @@ class GridNode:
         self._published: tuple[Data, ...] | None = None
 
     # -- schedule -----------------------------------------------------------------------
+
+    @property
+    def samples_sent(self) -> int:
+        return self._samples
 
     def next_sample(self) -> float:
         return self._start + self._samples / self.rate

@@ -28,6 +28,7 @@ from ied.protection.groups import GridCondition, SettingGroups
 from ied.protection.machine import RelayMachine
 from ied.protection.settings import ProtectionSettings
 from ied.relay.wiring import MILLIAMPS, RelayWiring
+from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT
 from ied.supervision import Event as WireEvent
 from ied.sv.pdu import SvFrame
 from ied.sv.stream import SV_ETHERTYPE
@@ -36,11 +37,6 @@ from ied.sv.subscriber import SvSubscriber
 DIRECTION_UNKNOWN, DIRECTION_FORWARD, DIRECTION_BACKWARD = 0, 1, 2
 HEALTH_OK, HEALTH_WARNING, HEALTH_ALARM = 1, 2, 3
 QUALITY_VALIDITY_MASK = 0x3  # 9-2LE quality bits 0-1: 00 good
-# Supervision floors for IEDs that are processes on a shared host, where a few milliseconds
-# of scheduling delay are normal: a status GOOSE lives at least MIN_TAL, and the current is
-# lost only after SV_LOSS_TIMEOUT without a sample.
-MIN_TAL = 0.050
-SV_LOSS_TIMEOUT = 0.050
 
 
 @dataclass(slots=True)
@@ -118,6 +114,11 @@ class RelayNode:
             "stNum": self.publisher.pdu.st_num if self.publisher.pdu else None,
             "counters": {"goose": self.goose_in.counts, "sv": self.sv_in.counts},
         }
+
+    @property
+    def last_smp_cnt(self) -> int | None:
+        """smpCnt of the last sample the protection has run on (None before the first)."""
+        return self._last_smp_cnt
 
     # -- inputs -----------------------------------------------------------------------
 

@@ -4,8 +4,9 @@ Sources are links (readable file descriptors) and timer owners (anything with
 `next_deadline()`); the loop sleeps in select() until the nearest deadline or a frame.
 select() takes microsecond timeouts (epoll only milliseconds), so a 4800/s sample schedule
 is kept by sleeping, not by spinning a core; only deadlines closer than the host's timer
-slack are met by polling. select.select is called directly: the selectors wrapper costs
-more Python per wake-up than the frame it wakes for. SIGTERM and SIGINT stop it cleanly.
+slack are met by polling. Frames that are waiting are read before timers are judged.
+select.select is called directly: the selectors wrapper costs more Python per wake-up than
+the frame it wakes for. SIGTERM and SIGINT stop it cleanly.
 """
 
 from __future__ import annotations
@@ -66,16 +67,17 @@ class Loop:
         timers = self._timers
         while self._running:
             now = clock()
-            deadlines = [owner.next_deadline() for owner, _ in timers]
-            if deadlines and min(deadlines) <= now:
-                for owner, on_due in timers:
-                    if owner.next_deadline() <= now:
-                        on_due(now)
-                deadlines = [owner.next_deadline() for owner, _ in timers]
-            deadline = min(min(deadlines, default=until), until)
             if now >= until:
                 break
-            wait = deadline - clock()
+            deadline = min(min(owner.next_deadline() for owner, _ in timers)
+                           if timers else until, until)
+            wait = deadline - now
             ready, _, _ = wait_readable(readers, (), (), 0 if wait < SPIN_BELOW else min(wait, 1.0))
             for fd in ready:
                 readers[fd](clock())
+            # Timers only after the frames that were waiting: a process the host did not
+            # schedule for a while must not call a peer stale whose frame sits in its ring.
+            now = clock()
+            for owner, on_due in timers:
+                if owner.next_deadline() <= now:
+                    on_due(now)

@@ -26,6 +26,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.protection.groups import GridCondition, derive_setting_groups
 from ied.protection.settings import ProtectionSettings
 from ied.relay.wiring import RelayWiring
+from ied.runtime.pacing import RelayMarks, SimulatorBoard, board_path
 from ied.scl.loader import load
 from ied.sv.publisher import SvPublisher
 from tests.relay.peers import PROTECTION, SCD, r12_groups, wiring_of
@@ -33,21 +34,12 @@ from tests.relay.peers import PROTECTION, SCD, r12_groups, wiring_of
 pytestmark = [pytest.mark.netns]
 
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
-# The paper leaves t_reset = 5 ms between R23's breaker opening (24 ms) and R12's delayed trip
-# (29 ms). Relays time on their SV sample clock, but the trip GOOSE still crosses processes
-# that a loaded 2-core host schedules late, so these tests widen t_reset; the pure machine
-# tests hold the paper's exact timing.
-RELAY_RESET_MS = 30
+# The shipped configuration, t_reset = 5 ms included: the stand-in paces the relays in
+# lockstep, so R23's breaker opens 24 samples after its trip whatever the host's load.
+CONFIG = SCD.parents[1] / "configs" / "microgrid.yaml"
 RATE = 1000          # samples/s the stand-in sends per merging unit
 TIMEOUT = 20.0       # seconds any expected event may take on a loaded machine
 SETTINGS: ProtectionSettings = PROTECTION
-
-
-def write_config(path: Path) -> Path:
-    config = yaml.safe_load((SCD.parents[1] / "configs" / "microgrid.yaml").read_text())
-    config["protection"]["coordination_ms"]["t_relay_reset"] = RELAY_RESET_MS
-    path.write_text(yaml.safe_dump(config))
-    return path
 
 
 def write_settings(path: Path) -> dict[str, float]:
@@ -109,15 +101,18 @@ class Daemon:
 
 class GridStandIn:
     """Sends every merging unit's currents and the grid condition; opens a relay's breaker
-    24 ms (eq. (1) minus t_reset) after its trip GOOSE arrives, ending the current through it
-    and through every relay fed across it (`fed_through`)."""
+    24 ms of samples (eq. (1) minus t_reset) after the sample its trip GOOSE arrived at,
+    ending the current through it and through every relay fed across it (`fed_through`).
+    It paces itself as `ied grid` does: sample n goes out only once every relay has
+    processed sample n - 1, and it tells the relays' fleet clocks the model time it sent."""
 
-    def __init__(self, host: Host, wirings: dict[str, RelayWiring]) -> None:
+    def __init__(self, host: Host, wirings: dict[str, RelayWiring], run_dir: Path) -> None:
         self.link = host.socket()
         self.wirings = wirings
+        self.run_dir = run_dir
         self.amps: dict[str, float] = dict.fromkeys(wirings, 0.0)
         self.fed_through: dict[str, set[str]] = {}
-        self.trips: dict[str, float] = {}
+        self.trips: dict[str, int] = {}         # relay -> sample its trip arrived at
         self.first_status: dict[str, Any] = {}  # relay -> its first status frame on the wire
         self.lock = threading.Lock()
         streams = {w.measurement.stream.sv_id: w.measurement.stream for w in wirings.values()}
@@ -129,24 +124,55 @@ class GridStandIn:
         self.grid = GoosePublisher(grid.stream, host.mac)
         self.statuses = GooseSubscriber([w.status for w in wirings.values()])
         self.by_ref = {w.status.gocb_ref: name for name, w in wirings.items()}
+        self.board = SimulatorBoard(board_path(run_dir), 1 / RATE)
+        self.marks: RelayMarks | None = None
+        self.clearing = round(SETTINGS.coordination.clearing * RATE)
         self.stop = threading.Event()
         self.thread = threading.Thread(target=self._run, daemon=True)
+
+    def pace(self) -> None:
+        """From now on, wait for every relay running now (each keeps a progress mark)."""
+        with self.lock:
+            self.marks = RelayMarks(self.run_dir, self.wirings, rate=RATE, lead=1)
 
     def fault(self, amps: dict[str, float], fed_through: dict[str, set[str]]) -> None:
         with self.lock:
             self.amps.update(amps)
             self.fed_through = fed_through
 
+    def _wait_for_relays(self, n: int) -> None:
+        with self.lock:
+            marks = self.marks
+        if marks is None:
+            return
+        while marks.laggards(n) and not self.stop.is_set():
+            marks.drop(marks.gone())  # a relay a test stopped is no longer waited for
+            time.sleep(0.0002)  # polling the marks, as the grid publisher does
+
+    def _receive_statuses(self, n: int) -> None:
+        while (frame := self.link.recv(0)) is not None:
+            for event in self.statuses.receive(frame, time.monotonic()):
+                if event.kind != "accepted":
+                    continue
+                message = event.message
+                name = self.by_ref[message.pdu.gocb_ref]  # type: ignore[union-attr]
+                with self.lock:
+                    self.first_status.setdefault(name, message)
+                    if message.pdu.all_data[2].value:  # type: ignore[union-attr]
+                        self.trips.setdefault(name, n)
+
     def _run(self) -> None:
-        start = time.monotonic()
+        self.board.tick(0.0, time.monotonic())
         self.link.send(self.grid.change(
-            (Data("boolean", True),) * self.grid_entries, start, time.time()))
+            (Data("boolean", True),) * self.grid_entries, time.monotonic(), time.time()))
         n = 0
+        due = time.monotonic()
         while not self.stop.is_set():
-            now = time.monotonic()
+            self._wait_for_relays(n)
+            self._receive_statuses(n)
             with self.lock:
                 for breaker, tripped_at in self.trips.items():
-                    if now - tripped_at >= SETTINGS.coordination.clearing:
+                    if n - tripped_at >= self.clearing:
                         for relay in self.fed_through.get(breaker, {breaker}):
                             self.amps[relay] = 0.0
                 for sv_id, mu in self.mus.items():
@@ -157,21 +183,12 @@ class GridStandIn:
                     frame = mu.sample(tuple(values))
                     if frame is not None:
                         self.link.send(frame)
-            for frame in self.grid.poll(now):
+            self.board.tick(n / RATE, time.monotonic())
+            for frame in self.grid.poll(time.monotonic()):
                 self.link.send(frame)
-            while (frame := self.link.recv(0)) is not None:
-                for event in self.statuses.receive(frame, time.monotonic()):
-                    message = event.message
-                    if event.kind == "accepted":
-                        name = self.by_ref[message.pdu.gocb_ref]  # type: ignore[union-attr]
-                        with self.lock:
-                            self.first_status.setdefault(name, message)
-                    if event.kind == "accepted" and message.pdu.all_data[2].value:  # type: ignore[union-attr]
-                        name = self.by_ref[message.pdu.gocb_ref]  # type: ignore[union-attr]
-                        with self.lock:
-                            self.trips.setdefault(name, time.monotonic())
             n += 1
-            time.sleep(max(0.0, start + n / RATE - time.monotonic()))
+            due = max(due + 1 / RATE, time.monotonic() - 1 / RATE)  # late: no catch-up burst
+            time.sleep(max(0.0, due - time.monotonic()))
 
     def __enter__(self) -> GridStandIn:
         self.thread.start()
@@ -180,6 +197,9 @@ class GridStandIn:
     def __exit__(self, *exc: object) -> None:
         self.stop.set()
         self.thread.join(timeout=5)
+        self.board.close()
+        if self.marks is not None:
+            self.marks.close()
 
 
 @pytest.fixture
@@ -194,12 +214,12 @@ def neighbourhood(lab: Lab, tmp_path: Path) -> Iterator[tuple[dict[str, Daemon],
         for group in wiring.multicast_groups():
             lab.add_mdb(hosts[name], group)
         lab.add_mdb(grid_host, wiring.status.dst_mac)
-    with GridStandIn(grid_host, wirings) as grid:
-        config = write_config(tmp_path / "microgrid.yaml")
-        daemons = {name: Daemon(hosts[name], name, tmp_path / "settings.yaml", config, tmp_path)
+    with GridStandIn(grid_host, wirings, tmp_path) as grid:
+        daemons = {name: Daemon(hosts[name], name, tmp_path / "settings.yaml", CONFIG, tmp_path)
                    for name in NEIGHBOURHOOD}
         for daemon in daemons.values():
             daemon.wait_for(lambda r: r.get("event") == "relay running", "start-up")
+        grid.pace()
         # Started in parallel, a relay may miss a neighbour's first burst; the heartbeat
         # brings it. Each case starts once R12 has heard every stream it subscribes to.
         wait_healthy(daemons["R12"], lambda s: not s["unheard_streams"], "every stream heard")

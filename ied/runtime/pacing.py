@@ -1,0 +1,248 @@
+"""Bounded-lag pacing of an emulated fleet, through small shared-memory files.
+
+The relays are processes on a shared host; the protection outcome must not depend on which
+of them the scheduler runs first. So the grid-state publisher (the simulator) never sends
+sample n before every paced relay has processed sample n - lead, as co-simulation engines
+bound the lag between federates. With lead 1 the fleet is in lockstep: every frame a relay
+sent because of sample n-1 (a pickup, a trip) is on the wire before sample n exists, so each
+relay sees its neighbours and the grid sees every trip at the same sample whatever the load.
+
+The simulator's model time is the fleet's time. Relays run their communication
+(retransmissions, TAL, stream loss) on a clock that advances no faster than it
+(`FleetClock`), so a peer that was merely not scheduled, or a simulator that waited for a
+relay or fell behind, never makes a stream look stale. In real time that clock is the wall
+clock, so TAL and stream loss keep their standard meaning.
+
+The files live beside the relays' status sockets (a tmpfs volume under compose):
+- `<relay>.pace`: u32, the relay's last processed smpCnt + 1 (0: none yet), written after
+  every frame that sample caused has been sent.
+- `simulator.pace`: u64 sequence (odd while being written), f64 model time of the last
+  sample, f64 monotonic time it was sent, f64 sample period (0: stopped); written by the
+  simulator at its start and after every sample.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import mmap
+import os
+import struct
+import time
+from collections.abc import Callable, Iterable
+from pathlib import Path
+
+SIMULATOR_BOARD = "simulator.pace"
+MAX_HOLD = 2.0      # seconds a relay may hold the fleet, or a silent simulator the clocks
+ATTACH_EVERY = 0.5  # seconds between looks for a new simulator board while attached
+LOOK_EVERY = 0.002  # seconds between looks for one while running on the wall clock
+
+_MARK = struct.Struct("<I")
+_SEQ = struct.Struct("<Q")
+_BOARD = struct.Struct("<Qddd")  # sequence, model time, monotonic time sent, sample period
+
+
+def board_path(run_dir: Path) -> Path:
+    return run_dir / SIMULATOR_BOARD
+
+
+def mark_path(status_socket: Path) -> Path:
+    """A relay's progress file sits beside its status socket."""
+    return status_socket.with_suffix(".pace")
+
+
+def processed_index(mark: int, sent: int, rate: int) -> int:
+    """The index of the last sample a relay processed, from its mark (smpCnt + 1, which
+    wraps every `rate` samples) and the number of samples sent so far; -1 for none. A paced
+    relay is never a whole second behind, so the nearest index not after the last sent is
+    the one."""
+    if mark == 0:
+        return -1
+    last = sent - 1
+    return last - (last - (mark - 1)) % rate
+
+
+def _map(path: Path, size: int, *, write: bool) -> mmap.mmap:
+    fd = os.open(path, os.O_RDWR | os.O_CREAT if write else os.O_RDONLY, 0o644)
+    try:
+        if write:
+            os.ftruncate(fd, size)
+        return mmap.mmap(fd, size, access=mmap.ACCESS_WRITE if write else mmap.ACCESS_READ)
+    finally:
+        os.close(fd)
+
+
+class ProgressMark:
+    """A relay's side: the last sample it has fully processed."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with contextlib.suppress(FileNotFoundError):
+            path.unlink()  # a new file: the simulator never reads a previous run's mark
+        self._map = _map(path, _MARK.size, write=True)
+        self._words = memoryview(self._map).cast("I")
+        self._words[0] = 0
+
+    def write(self, smp_cnt: int | None) -> None:
+        if smp_cnt is not None:
+            self._words[0] = smp_cnt + 1
+
+    def close(self) -> None:
+        """Gone from the directory first: the simulator stops waiting for this relay."""
+        with contextlib.suppress(FileNotFoundError):
+            self.path.unlink()
+        self._words.release()
+        self._map.close()
+
+
+class SimulatorBoard:
+    """The simulator's side: the model time of its last sample, and when it was sent."""
+
+    def __init__(self, path: Path, period: float) -> None:
+        self.path = path
+        self.period = period
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with contextlib.suppress(FileNotFoundError):
+            path.unlink()  # a new file: relays attached to an old one see it stopped
+        self._map = _map(path, _BOARD.size, write=True)
+        self._seq = 0
+
+    def _write(self, model: float, wall: float, period: float) -> None:
+        # seqlock: readers retry while the sequence is odd or changed under them
+        self._seq += 1
+        _SEQ.pack_into(self._map, 0, self._seq)
+        _BOARD.pack_into(self._map, 0, self._seq, model, wall, period)
+        self._seq += 1
+        _SEQ.pack_into(self._map, 0, self._seq)
+
+    def tick(self, model: float, wall: float) -> None:
+        """The simulator is at model time `model` at monotonic `wall`: at its start, then
+        after every sample it sent."""
+        self._write(model, wall, self.period)
+
+    def close(self) -> None:
+        """Stopped: the relays' clocks follow the wall clock again."""
+        self._write(0.0, 0.0, 0.0)
+        with contextlib.suppress(FileNotFoundError):
+            self.path.unlink()
+        self._map.close()
+
+
+def simulator_time(view: mmap.mmap, wall: float) -> float | None:
+    """The simulator's time at monotonic `wall`: its last sample's model time, running on
+    for at most one sample period; None when no simulator runs (stopped, or silent for
+    MAX_HOLD, so one that died cannot stop the fleet's clock for ever)."""
+    for _ in range(1000):  # a writer that died mid-write leaves an odd sequence
+        seq, model, sent_at, period = _BOARD.unpack_from(view, 0)
+        if seq & 1 == 0 and _SEQ.unpack_from(view, 0)[0] == seq:
+            break
+    if period <= 0.0 or wall - sent_at > MAX_HOLD:
+        return None
+    return model + min(max(0.0, wall - sent_at), period)
+
+
+class FleetClock:
+    """The clock of a relay's communication (retransmissions, TAL, stream loss): monotonic
+    seconds that advance no faster than the simulator's model time while a simulator runs,
+    so a relay the host did not schedule, or a simulator that waited for one, never makes a
+    peer look stale; in real time the two are the same. Without a simulator it is the
+    monotonic clock. It never goes backwards and does not jump when a simulator appears."""
+
+    def __init__(self, board: Path, clock: Callable[[], float] = time.monotonic) -> None:
+        self._board_path = board
+        self._clock = clock
+        self._view: mmap.mmap | None = None
+        self._inode: int | None = None
+        self._next_look = 0.0
+        self._wall = clock()
+        self._simulated: float | None = None
+        self._value = self._wall
+
+    def _look(self, wall: float) -> None:
+        try:
+            inode: int | None = os.stat(self._board_path).st_ino
+        except FileNotFoundError:
+            inode = None
+        if inode == self._inode and (inode is None) == (self._view is None):
+            self._next_look = wall + (ATTACH_EVERY if self._view is not None else LOOK_EVERY)
+            return
+        if self._view is not None:
+            self._view.close()
+            self._view = None
+        self._inode = inode
+        if inode is not None:
+            try:
+                self._view = _map(self._board_path, _BOARD.size, write=False)
+            except (OSError, ValueError):  # gone or not yet sized: look again later
+                self._inode = None
+        self._next_look = wall + (ATTACH_EVERY if self._view is not None else LOOK_EVERY)
+
+    def __call__(self) -> float:
+        wall = self._clock()
+        if wall >= self._next_look:
+            self._look(wall)
+        simulated = simulator_time(self._view, wall) if self._view is not None else None
+        step = wall - self._wall
+        if simulated is not None and self._simulated is not None:
+            step = min(step, simulated - self._simulated)
+        if step > 0.0:
+            self._value += step
+        self._wall, self._simulated = wall, simulated
+        return self._value
+
+
+class RelayMarks:
+    """The simulator's view of the paced relays' progress."""
+
+    def __init__(self, run_dir: Path, relays: Iterable[str], *, rate: int, lead: int) -> None:
+        if lead < 1:
+            raise ValueError("the simulator may lead by 1 sample or more")
+        self.rate = rate
+        self.lead = lead
+        self._paths: dict[str, Path] = {}
+        self._views: dict[str, memoryview] = {}
+        self._maps: list[mmap.mmap] = []
+        self.missing: list[str] = []
+        for name in relays:
+            path = run_dir / f"{name}.pace"
+            try:
+                view = _map(path, _MARK.size, write=False)
+            except (OSError, ValueError):
+                self.missing.append(name)
+                continue
+            self._maps.append(view)
+            self._paths[name] = path
+            self._views[name] = memoryview(view).cast("I")
+        self._behind: list[str] = []
+        self._checked_for = -1
+
+    @property
+    def paced(self) -> list[str]:
+        return sorted(self._views)
+
+    def laggards(self, sent: int) -> list[str]:
+        """The relays that have not yet processed sample `sent - lead`: sample `sent` waits
+        for them. Only the previous laggards are read again, so a pass is short."""
+        if sent != self._checked_for:
+            self._checked_for, self._behind = sent, list(self._views)
+        need = sent - self.lead
+        self._behind = [name for name in self._behind
+                        if processed_index(self._views[name][0], sent, self.rate) < need]
+        return self._behind
+
+    def gone(self) -> list[str]:
+        """Paced relays whose mark file was removed (the relay stopped)."""
+        return [name for name, path in self._paths.items() if not path.exists()]
+
+    def drop(self, names: Iterable[str]) -> None:
+        for name in names:
+            view = self._views.pop(name, None)
+            if view is not None:
+                view.release()
+            self._paths.pop(name, None)
+        self._behind = [n for n in self._behind if n in self._views]
+
+    def close(self) -> None:
+        self.drop(list(self._views))
+        for view in self._maps:
+            view.close()

@@ -1,0 +1,134 @@
+"""Bounded-lag pacing: the marks the relays leave, the simulator's holds, and the fleet clock
+that leaves holds out. Files in a temporary folder; clocks are fakes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from ied.runtime.pacing import (
+    MAX_HOLD,
+    FleetClock,
+    ProgressMark,
+    RelayMarks,
+    SimulatorBoard,
+    board_path,
+    mark_path,
+    processed_index,
+)
+
+
+class FakeClock:
+    def __init__(self, t: float = 100.0) -> None:
+        self.t = t
+
+    def __call__(self) -> float:
+        return self.t
+
+
+@given(rate=st.integers(2, 4800), sent=st.integers(1, 10**6), behind=st.integers(0, 10**6))
+def test_processed_index_unwraps_the_smp_cnt_of_any_relay_less_than_a_second_behind(
+        rate: int, sent: int, behind: int) -> None:
+    processed = sent - 1 - behind % rate
+    if processed < 0:
+        return
+    assert processed_index(processed % rate + 1, sent, rate) == processed
+
+
+def test_processed_index_of_a_relay_that_has_seen_no_sample() -> None:
+    assert processed_index(0, 10, 1000) == -1
+
+
+def test_relays_behind_are_named_until_their_marks_catch_up(tmp_path: Path) -> None:
+    marks_written = {name: ProgressMark(tmp_path / f"{name}.pace") for name in ("R12", "R21")}
+    marks = RelayMarks(tmp_path, ["R12", "R21", "R99"], rate=1000, lead=1)
+    assert marks.missing == ["R99"]
+    assert marks.paced == ["R12", "R21"]
+    assert marks.laggards(0) == []                 # sample 0 waits for nobody
+    assert marks.laggards(1) == ["R12", "R21"]     # sample 1 waits for sample 0
+    marks_written["R12"].write(0)
+    assert marks.laggards(1) == ["R21"]
+    marks_written["R21"].write(0)
+    assert marks.laggards(1) == []
+    marks_written["R12"].write(999)                # smpCnt wraps: 999 is sample 999 here
+    assert marks.laggards(1000) == ["R21"]
+    marks_written["R21"].close()
+    assert marks.gone() == ["R21"]
+    marks.drop(marks.gone())
+    assert marks.laggards(1000) == []
+    marks.close()
+    marks_written["R12"].close()
+
+
+def test_a_larger_lead_lets_the_simulator_run_ahead(tmp_path: Path) -> None:
+    mark = ProgressMark(tmp_path / "R12.pace")
+    marks = RelayMarks(tmp_path, ["R12"], rate=1000, lead=3)
+    assert marks.laggards(2) == []                 # samples 0-2 wait for nobody
+    assert marks.laggards(3) == ["R12"]            # sample 3 waits for sample 0
+    mark.write(1)
+    assert marks.laggards(4) == []
+    marks.close()
+    mark.close()
+
+
+def test_the_fleet_clock_runs_no_faster_than_the_simulators_model_time(
+        tmp_path: Path) -> None:
+    wall = FakeClock()
+    board = SimulatorBoard(board_path(tmp_path), period=0.001)
+    clock = FleetClock(board_path(tmp_path), wall)
+    start = clock()
+    board.tick(0.000, wall.t)
+    wall.t += 0.0005
+    assert clock() == pytest.approx(start + 0.0005)   # in real time: the wall clock
+    wall.t += 0.2                                     # the simulator sends nothing
+    assert clock() == pytest.approx(start + 0.001)    # one sample period past the last
+    board.tick(0.001, wall.t)
+    wall.t += 0.0001
+    assert clock() == pytest.approx(start + 0.0011)
+    board.tick(0.002, wall.t)                         # a simulator catching up in a burst:
+    wall.t += 0.00001                                 # never faster than the wall either
+    assert clock() == pytest.approx(start + 0.00111)
+    board.close()
+    wall.t += 1.0                                     # stopped: the wall clock again
+    assert clock() == pytest.approx(start + 1.00111)
+
+
+def test_a_simulator_silent_for_max_hold_no_longer_stops_the_clock(tmp_path: Path) -> None:
+    wall = FakeClock()
+    board = SimulatorBoard(board_path(tmp_path), period=0.001)
+    board.tick(5.0, wall.t)                           # and then it dies
+    clock = FleetClock(board_path(tmp_path), wall)
+    start = clock()
+    wall.t += MAX_HOLD / 2
+    assert clock() == pytest.approx(start + 0.001)
+    wall.t += MAX_HOLD
+    first = clock()
+    wall.t += 3.0
+    assert clock() == pytest.approx(first + 3.0)
+
+
+def test_the_fleet_clock_does_not_jump_when_it_finds_a_running_simulator(
+        tmp_path: Path) -> None:
+    wall = FakeClock()
+    clock = FleetClock(board_path(tmp_path), wall)
+    start = clock()
+    board = SimulatorBoard(board_path(tmp_path), period=0.001)
+    board.tick(42.0, wall.t)                          # model time far from the wall's
+    wall.t += 0.0004
+    assert clock() == pytest.approx(start + 0.0004)
+    board.close()
+
+
+def test_without_a_board_the_fleet_clock_is_the_wall_clock(tmp_path: Path) -> None:
+    wall = FakeClock()
+    clock = FleetClock(board_path(tmp_path), wall)
+    start = clock()
+    wall.t += 2.0
+    assert clock() - start == pytest.approx(2.0)
+
+
+def test_a_mark_sits_beside_the_status_socket(tmp_path: Path) -> None:
+    assert mark_path(tmp_path / "R12.sock") == tmp_path / "R12.pace"
