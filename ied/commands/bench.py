@@ -1,5 +1,5 @@
-"""`ied bench`: codec speed, GOOSE latency over veth, fuzz throughput, relay decision latency
-and the grid model's speed, each figure against
+"""`ied bench`: codec speed, GOOSE latency over veth, fuzz throughput, relay decision latency,
+the grid model's speed and the whole fleet against real time, each figure against
 a reference measured in the same run, with its target and whether it is met.
 
 Figures go to stdout (text, or one JSON object per line with --json); progress goes to
@@ -14,14 +14,14 @@ import platform
 import sys
 from collections.abc import Callable
 
-from ied.bench import codec, fuzzing, latency, model, relay
+from ied.bench import codec, fleet, fuzzing, latency, model, relay
 from ied.bench.figures import Figure, render_text
 from ied.cli import LinkFailure
 from ied.commands.common import emit
 from ied.fleet.lab import LabError
 from ied.link.base import LinkError
 
-PARTS = ("codec", "latency", "fuzz", "relay", "model")
+PARTS = ("codec", "latency", "fuzz", "relay", "model", "fleet")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -50,6 +50,7 @@ def run(args: argparse.Namespace) -> int:
         "fuzz": lambda: fuzzing.run(args.quick, _progress),
         "relay": lambda: relay.run(args.quick, _progress),
         "model": lambda: model.run(args.quick),
+        "fleet": lambda: fleet.run(args.quick, _progress),
     }
     figures: list[Figure] = []
     for name in dict.fromkeys(args.only or ([args.part] if args.part else PARTS)):

@@ -17,7 +17,7 @@ from ied.cli import UsageError
 from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS
 from ied.fleet.lab import LabError
 from ied.fleet.report import write_report
-from ied.fleet.run import run_fleet
+from ied.fleet.run import run_scenario
 from ied.grid.scenario import ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
 from ied.gridied.wiring import grid_wiring
@@ -69,28 +69,13 @@ def run(args: argparse.Namespace) -> int:
     else:
         watch = running[:2]
     args.out.mkdir(parents=True, exist_ok=True)
-    common = ["--scl", str(args.scl.resolve()), "--iface", "eth0"]
-
-    def socket(name: str) -> Path:
-        return (args.out / "run" / f"{name}.sock").resolve()
-
-    # Only the merging units someone listens to: a subset of relays needs fewer SV streams.
-    units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
     _progress(f"scenario: {scenario.name}; {len(running)} relays"
               + (f" ({', '.join(scenario.silenced_relays)} silent)"
                  if scenario.silenced_relays else ""))
     try:
-        result = run_fleet(
-            scl=args.scl, relays=running, out=args.out, progress=_progress,
-            grid_argv=["grid", *common, "--scenario", str(args.scenario.resolve()),
-                       "--config", str(args.config.resolve()), "--rate", str(args.rate),
-                       "--merging-units", ",".join(units),
-                       "--run-dir", str((args.out / "run").resolve())],
-            relay_argv=lambda name: ["relay", *common, "--ied", name,
-                                     "--settings", str(args.settings.resolve()),
-                                     "--config", str(args.config.resolve()),
-                                     "--status-socket", str(socket(name))],
-            status_socket=socket)
+        result = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
+                              scenario=args.scenario, relays=running, rate=args.rate,
+                              out=args.out, progress=_progress)
     except LabError as exc:
         raise UsageError(f"lab: {exc}") from None
     report = write_report(result, wiring, scenario.name, args.out, watch)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +19,8 @@ from typing import IO, Any
 
 from ied.commands.status import query
 from ied.fleet.lab import Lab, LabError, wait_until
+from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
+from ied.gridied.wiring import grid_wiring
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -35,6 +38,7 @@ class FleetRun:
     logs: dict[str, Path]          # IED name -> its JSON-lines log
     captured: int
     dropped: int
+    usage: Usage                   # from the grid's start to its end: the scenario itself
 
 
 def read_log(path: Path) -> list[dict[str, Any]]:
@@ -81,6 +85,31 @@ def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], 
     wait_until(ready, "every relay hearing its running neighbours", timeout)
 
 
+class _Reading:
+    """One look at the relays' CPU and frame counters, and the machine's idle time."""
+
+    def __init__(self, procs: dict[str, subprocess.Popen[bytes]],
+                 sockets: Callable[[str], Path]) -> None:
+        self.wall = time.monotonic()
+        self.jiffies = machine_jiffies()
+        cpu = session_cpu_seconds(p.pid for p in procs.values())
+        self.cpu = {name: cpu[p.pid] for name, p in procs.items()}
+        self.frames = {}
+        for name in procs:
+            try:
+                self.frames[name] = frames_counted(query(sockets(name))["counters"])  # type: ignore[arg-type]
+            except (OSError, ValueError):
+                continue
+
+    def since(self, start: _Reading) -> Usage:
+        idle = self.jiffies[0] - start.jiffies[0]
+        total = max(1, self.jiffies[1] - start.jiffies[1])
+        return Usage(self.wall - start.wall, idle / total,
+                     {n: self.cpu[n] - start.cpu[n] for n in self.cpu},
+                     {n: self.frames[n] - start.frames[n] for n in self.frames
+                      if n in start.frames})
+
+
 def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
               relay_argv: Callable[[str], list[str]], status_socket: Callable[[str], Path],
               out: Path, progress: Callable[[str], None], grid_name: str = "GRID") -> FleetRun:
@@ -117,11 +146,13 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             progress("every relay hears its neighbours")
             files.append(logs[grid_name].open("wb"))
             progress("starting the grid-state publisher; the scenario runs")
+            start = _Reading(procs, status_socket)
             grid = grid_host.popen(["nice", "-n", SIMULATOR_NICE, *me, *grid_argv],
                                    stdout=subprocess.DEVNULL, stderr=files[-1])
             if grid.wait() != 0:
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
+            usage = _Reading(procs, status_socket).since(start)
             progress("scenario over; stopping the relays")
             for proc in procs.values():
                 proc.terminate()
@@ -131,4 +162,30 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             for f in files:
                 f.close()
         stats = capture.stop()
-    return FleetRun(capture_path, logs, stats.captured, stats.dropped)
+    return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage)
+
+
+def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
+                 relays: Sequence[str], rate: float, out: Path,
+                 progress: Callable[[str], None]) -> FleetRun:
+    """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
+    settings and configuration, status sockets and progress marks under out/run, and only
+    the merging units some running relay listens to."""
+    wiring = grid_wiring(load(scl), "GRID")
+    common = ["--scl", str(scl.resolve()), "--iface", "eth0"]
+    run_dir = (out / "run").resolve()
+
+    def socket(name: str) -> Path:
+        return run_dir / f"{name}.sock"
+
+    units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
+    return run_fleet(
+        scl=scl, relays=relays, out=out, progress=progress,
+        grid_argv=["grid", *common, "--scenario", str(scenario.resolve()),
+                   "--config", str(config.resolve()), "--rate", str(rate),
+                   "--merging-units", ",".join(units), "--run-dir", str(run_dir)],
+        relay_argv=lambda name: ["relay", *common, "--ied", name,
+                                 "--settings", str(settings.resolve()),
+                                 "--config", str(config.resolve()),
+                                 "--status-socket", str(socket(name))],
+        status_socket=socket)

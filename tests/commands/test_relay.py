@@ -140,11 +140,7 @@ class GridStandIn:
             self.amps.update(amps)
             self.fed_through = fed_through
 
-    def _wait_for_relays(self, n: int) -> None:
-        with self.lock:
-            marks = self.marks
-        if marks is None:
-            return
+    def _wait_for_relays(self, marks: RelayMarks, n: int) -> None:
         while marks.laggards(n) and not self.stop.is_set():
             marks.drop(marks.gone())  # a relay a test stopped is no longer waited for
             time.sleep(0.0002)  # polling the marks, as the grid publisher does
@@ -162,33 +158,42 @@ class GridStandIn:
                         self.trips.setdefault(name, n)
 
     def _run(self) -> None:
-        self.board.tick(0.0, time.monotonic())
+        """Until pace(): only the grid condition, as `ied grid` starts once every relay runs
+        (a relay still starting would miss the newest sample, which lockstep waits for)."""
         self.link.send(self.grid.change(
             (Data("boolean", True),) * self.grid_entries, time.monotonic(), time.time()))
         n = 0
         due = time.monotonic()
         while not self.stop.is_set():
-            self._wait_for_relays(n)
-            self._receive_statuses(n)
             with self.lock:
-                for breaker, tripped_at in self.trips.items():
-                    if n - tripped_at >= self.clearing:
-                        for relay in self.fed_through.get(breaker, {breaker}):
-                            self.amps[relay] = 0.0
-                for sv_id, mu in self.mus.items():
-                    values = [0] * mu.config.num_channels
-                    for name, w in self.wirings.items():
-                        if w.measurement.stream.sv_id == sv_id:
-                            values[w.measurement.channel] = round(self.amps[name] * 1000)
-                    frame = mu.sample(tuple(values))
-                    if frame is not None:
-                        self.link.send(frame)
-            self.board.tick(n / RATE, time.monotonic())
+                marks = self.marks
+            if marks is not None:
+                if n == 0:
+                    self.board.tick(0.0, time.monotonic())
+                self._wait_for_relays(marks, n)
+                self._receive_statuses(n)
+                self._sample(n)
+                self.board.tick(n / RATE, time.monotonic())
+                n += 1
             for frame in self.grid.poll(time.monotonic()):
                 self.link.send(frame)
-            n += 1
             due = max(due + 1 / RATE, time.monotonic() - 1 / RATE)  # late: no catch-up burst
             time.sleep(max(0.0, due - time.monotonic()))
+
+    def _sample(self, n: int) -> None:
+        with self.lock:
+            for breaker, tripped_at in self.trips.items():
+                if n - tripped_at >= self.clearing:
+                    for relay in self.fed_through.get(breaker, {breaker}):
+                        self.amps[relay] = 0.0
+            for sv_id, mu in self.mus.items():
+                values = [0] * mu.config.num_channels
+                for name, w in self.wirings.items():
+                    if w.measurement.stream.sv_id == sv_id:
+                        values[w.measurement.channel] = round(self.amps[name] * 1000)
+                frame = mu.sample(tuple(values))
+                if frame is not None:
+                    self.link.send(frame)
 
     def __enter__(self) -> GridStandIn:
         self.thread.start()

@@ -1,0 +1,160 @@
+"""`ied bench fleet`: the whole emulator against real time, in one go.
+
+Three runs on lab bridges with the SCL's static multicast entries:
+- the full fleet (40 relays and the grid), steady state then a pole-pole fault on L12, at
+  1000 samples/s per merging unit;
+- the L12 neighbourhood (R12, R21, R23, R24, R25, R32, R42, R52 and the grid) at 4800/s;
+- the floor: one minimal receiver per relay (recv + C decode only, ied.bench.floor_receiver)
+  on the same bridge, with the same SV streams from an unpaced `ied grid`.
+Each gives its real-time factor (model time / wall time), the CPU a relay spends per frame
+it receives (from /proc over the frames its counters show) beside the floor's, the
+supervision events while the grid ran steady, and how idle the machine was.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from statistics import median
+
+from ied.bench.figures import Figure
+from ied.fleet.lab import Lab, LabError
+from ied.fleet.run import FleetRun, read_log, run_scenario, wait_for_event
+from ied.fleet.usage import machine_jiffies, session_cpu_seconds
+from ied.relay.wiring import relay_wiring
+from ied.scl.loader import load
+from ied.scl.resolve import resolve_ied
+
+ROOT = Path(__file__).resolve().parents[2]
+SCL = ROOT / "scl" / "microgrid.scd"
+CONFIG = ROOT / "configs" / "microgrid.yaml"
+SETTINGS = ROOT / "configs" / "settings.yaml"
+NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
+RTF_TARGET = 0.95
+CPU_RATIO_TARGET = 1.5
+FAULT = "fault: {type: pole_pole, line: L12, position_pct: 50, resistance_ohm: 0.01, " \
+        "inception_ms: %d}\n"
+
+
+def _scenario(folder: Path, name: str, steady_s: float, fault: bool) -> Path:
+    path = folder / f"{name}.yaml"
+    inception = round(steady_s * 1000)
+    text = f"name: {name}\nduration_ms: {inception + (150 if fault else 0)}\n"
+    path.write_text(text + (FAULT % inception if fault else ""))
+    return path
+
+
+def _grid_stopped(run: FleetRun) -> dict[str, object]:
+    return next(r for r in read_log(run.logs["GRID"]) if r.get("event") == "grid stopped")
+
+
+def _steady_supervision(run: FleetRun) -> int:
+    """Supervision events the relays logged between the grid's start and fault inception
+    (or its stop): what a steady fleet should not have."""
+    grid = read_log(run.logs["GRID"])
+    start = next(r["timestamp"] for r in grid if r.get("event") == "grid running")
+    end = next((r["timestamp"] for r in grid if r.get("event") == "fault inception"),
+               next(r["timestamp"] for r in grid if r.get("event") == "grid stopped"))
+    return sum(1 for name, path in run.logs.items() if name != "GRID"
+               for r in read_log(path)
+               if r.get("event") == "supervision" and r.get("kind") in ("stale", "recovered")
+               and start <= r["timestamp"] <= end)
+
+
+def _per_frame_us(cpu: dict[str, float], frames: dict[str, int]) -> float:
+    return median(cpu[n] / frames[n] * 1e6 for n in frames if frames[n] > 0)
+
+
+def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: Path,
+           progress: Callable[[str], None]) -> tuple[list[Figure], float]:
+    scenario = _scenario(folder, label.replace(" ", "-"), steady_s, fault=True)
+    progress(f"fleet: {label}: {len(relays)} relays at {rate:g}/s, {steady_s:g} s steady "
+             "then an L12 fault")
+    run = run_scenario(scl=SCL, settings=SETTINGS, config=CONFIG, scenario=scenario,
+                       relays=relays, rate=rate, out=folder / label.replace(" ", "-"),
+                       progress=lambda text: progress(f"fleet: {label}: {text}"))
+    stopped = _grid_stopped(run)
+    rtf = float(stopped["real_time_factor"])  # type: ignore[arg-type]
+    per_frame = _per_frame_us(run.usage.cpu_s, run.usage.frames)
+    events = _steady_supervision(run)
+    detail = (f"{stopped['model_time_s']} s model in {stopped['wall_time_s']} s wall; held "
+              f"{stopped['seconds_held']} s for relays ({stopped['holds']} holds), "
+              f"{stopped['seconds_given_up']} s given up; machine idle "
+              f"{run.usage.idle_share:.0%}")
+    return [
+        Figure(f"fleet {label}: real-time factor", rtf, "x", target=f">= {RTF_TARGET}",
+               met=rtf >= RTF_TARGET, detail=detail),
+        Figure(f"fleet {label}: supervision events in steady state", events, "events",
+               target="0", met=events == 0,
+               detail="stale/recovered (TAL, stream loss) between the grid's start and the "
+                      "fault"),
+        Figure(f"fleet {label}: machine idle", run.usage.idle_share * 100, "%",
+               detail=f"over the {run.usage.wall_s:.1f} s the grid ran"),
+    ], per_frame
+
+
+def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
+           progress: Callable[[str], None]) -> tuple[float, float]:
+    """CPU per received frame of minimal receivers at the full fleet's ports, and idle."""
+    doc = load(SCL)
+    wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
+    scenario = _scenario(folder, "floor", seconds, fault=False)
+    me = [sys.executable, "-m"]
+    progress(f"fleet: floor: {len(relays)} minimal receivers at {rate:g}/s for {seconds:g} s")
+    with Lab("floor") as lab:
+        grid_host = lab.add_host("GRID")
+        procs = {}
+        for name, wiring in wirings.items():
+            host = lab.add_host(name)
+            lab.add_mdb(host, wiring.measurement.stream.dst_mac)
+            procs[name] = host.popen([*me, "ied.bench.floor_receiver", "--iface", "eth0"],
+                                     cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                     text=True)
+        for name, proc in procs.items():
+            line = proc.stdout.readline() if proc.stdout else ""
+            if '"ready"' not in line:
+                raise LabError(f"floor receiver {name} did not start: {line!r}")
+        log = folder / "floor-grid.jsonl"
+        with log.open("wb") as err:
+            idle0 = machine_jiffies()
+            cpu0 = session_cpu_seconds(p.pid for p in procs.values())
+            grid = grid_host.popen(
+                [*me, "ied", "grid", "--scl", str(SCL), "--iface", "eth0", "--config",
+                 str(CONFIG), "--scenario", str(scenario), "--rate", str(rate),
+                 "--run-dir", str(folder / "floor-run")],
+                cwd=ROOT, stdout=subprocess.DEVNULL, stderr=err)
+            wait_for_event(log, "grid stopped", grid, timeout=seconds * 20 + 60)
+            cpu1 = session_cpu_seconds(p.pid for p in procs.values())
+            idle1 = machine_jiffies()
+        frames = {}
+        for name, proc in procs.items():
+            proc.terminate()
+            out, _ = proc.communicate(timeout=10)
+            frames[name] = json.loads(out.strip().splitlines()[-1])["frames"]
+    cpu = {name: cpu1[p.pid] - cpu0[p.pid] for name, p in procs.items()}
+    idle = (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1])
+    return _per_frame_us(cpu, frames), idle
+
+
+def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
+    relays = [ied.name for ied in load(SCL).ieds if ied.type == "relay"]
+    steady = 2.0 if quick else 10.0
+    with tempfile.TemporaryDirectory(prefix="ied-bench-fleet-") as tmp:
+        folder = Path(tmp)
+        floor_us, floor_idle = _floor(relays, 1000.0, steady / 2, folder, progress)
+        full, full_us = _fleet("full", relays, 1000.0, steady, folder, progress)
+        hood, hood_us = _fleet("neighbourhood", list(NEIGHBOURHOOD), 4800.0, steady / 2,
+                               folder, progress)
+    floor_detail = (f"floor: {len(relays)} receivers doing recv + C decode only on the same "
+                    f"bridge and SV load (1000/s), machine idle {floor_idle:.0%}; median "
+                    "over relays of CPU seconds / frames counted while the grid ran")
+    cpu = [Figure(f"fleet {label}: CPU per received frame per relay", us, "us/frame",
+                  reference="floor receiver", reference_value=floor_us, ratio=us / floor_us,
+                  target=f"<= {CPU_RATIO_TARGET}x the floor",
+                  met=us / floor_us <= CPU_RATIO_TARGET, detail=floor_detail)
+           for label, us in (("full", full_us), ("neighbourhood", hood_us))]
+    return full[:1] + hood[:1] + cpu + full[1:] + hood[1:]

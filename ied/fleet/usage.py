@@ -1,0 +1,52 @@
+"""What a fleet run costs the host, read from /proc: CPU seconds per process session (a
+process started through `ip netns exec` and whatever it spawned), frames a relay counted,
+and how idle the machine was. Linux only; the lab is Linux only too."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+_TICKS = os.sysconf("SC_CLK_TCK")
+
+
+def session_cpu_seconds(sessions: Iterable[int]) -> dict[int, float]:
+    """User + system CPU seconds of every live process in each session, by session id."""
+    wanted = set(sessions)
+    totals = dict.fromkeys(wanted, 0.0)
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text()
+        except OSError:  # gone meanwhile
+            continue
+        fields = stat[stat.rindex(")") + 2:].split()  # after "pid (comm) "
+        sid = int(fields[3])
+        if sid in wanted:
+            totals[sid] += (int(fields[11]) + int(fields[12])) / _TICKS
+    return totals
+
+
+def machine_jiffies() -> tuple[int, int]:
+    """(idle, total) jiffies of all CPUs since boot: idle share = d(idle) / d(total)."""
+    values = [int(v) for v in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
+    return values[3] + values[4], sum(values[:8])  # idle + iowait; without guest time
+
+
+def frames_counted(counters: Mapping[str, Mapping[str, int]]) -> int:
+    """Frames a relay's subscribers looked at: each ends accepted or rejected exactly once."""
+    return sum(n for counts in counters.values() for key, n in counts.items()
+               if key.startswith(("accepted:", "rejected:")))
+
+
+@dataclass(frozen=True, slots=True)
+class Usage:
+    """The cost of the part of a run between two readings."""
+
+    wall_s: float
+    idle_share: float                 # of all CPUs
+    cpu_s: dict[str, float]           # per process name
+    frames: dict[str, int]            # per process name, where counted
