@@ -82,8 +82,11 @@ def speedup(name: str, ours: Timing, reference: str, theirs: Timing, target: flo
 
 
 def _amount(value: float, unit: str) -> str:
-    """Microseconds to the nanosecond, counts (frames/s, KiB) whole."""
-    return f"{value:,.3f} {unit}" if unit.startswith("us") else f"{value:,.0f} {unit}"
+    """Microseconds to the nanosecond, factors to the hundredth, counts (frames/s, KiB)
+    whole."""
+    if unit.startswith("us"):
+        return f"{value:,.3f} {unit}"
+    return f"{value:,.2f} {unit}" if unit == "x" else f"{value:,.0f} {unit}"
 
 
 def render_text(figures: list[Figure]) -> str:

@@ -67,8 +67,6 @@ class Loop:
         timers = self._timers
         while self._running:
             now = clock()
-            if now >= until:
-                break
             deadline = min(min(owner.next_deadline() for owner, _ in timers)
                            if timers else until, until)
             wait = deadline - now
@@ -81,3 +79,5 @@ class Loop:
             for owner, on_due in timers:
                 if owner.next_deadline() <= now:
                     on_due(now)
+            if now >= until:  # after the timers due by then, as a caller's schedule expects
+                break

@@ -5,6 +5,7 @@ from the capture of the bridge."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -35,6 +36,7 @@ def config(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 def fleet(lab_tools: None, tmp_path: Path, config: Path, scenario: dict[str, Any]
           ) -> tuple[dict[str, list[dict[str, Any]]], str]:
+    tmp_path.mkdir(parents=True, exist_ok=True)
     path = tmp_path / "scenario.yaml"
     path.write_text(yaml.safe_dump(scenario))
     out = tmp_path / "out"
@@ -103,3 +105,23 @@ def test_pole_ground_fault_on_l12_trips_r12(lab_tools: None, tmp_path: Path,
     tripped = trips(logs)
     assert "R12" in tripped, tripped
     assert "R12" in opened(logs)
+
+
+def test_decisions_and_breakers_are_the_same_with_every_core_busy(
+        lab_tools: None, tmp_path: Path, config: Path) -> None:
+    """The fleet's outcome is a function of the scenario alone (docs/pacing.md): the L23
+    fault with R23 healthy, once on the host as it is and once with one busy-loop process
+    per core beside the fleet, gives the same trips, rules and breakers."""
+    case = scenario("L23")
+    idle_logs, _ = fleet(lab_tools, tmp_path / "idle", config, case)
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+               for _ in range(os.cpu_count() or 1)]
+    try:
+        busy_logs, _ = fleet(lab_tools, tmp_path / "busy", config, case)
+    finally:
+        for burner in burners:
+            burner.kill()
+            burner.wait()
+    assert trips(busy_logs) == trips(idle_logs)
+    assert opened(busy_logs) == opened(idle_logs)
+    assert trips(idle_logs).get("R23") == 1, trips(idle_logs)

@@ -71,3 +71,35 @@ def test_a_descriptor_is_watched_once() -> None:
     finally:
         os.close(r)
         os.close(w)
+
+
+def test_a_timer_due_when_the_loop_starts_late_still_fires_before_until_ends_it() -> None:
+    """A caller's schedule starts before run() (which settles the heap first): what was due
+    by then still fires once before `until` stops the loop."""
+    clock = _StepClock()
+    loop = Loop(clock=clock)
+    timer = _Timer(0.001)
+    loop.add_timer(timer, timer.due)
+    clock.now = 0.050
+    loop.run(until=0.020)
+    assert len(timer.fired) == 1
+
+
+def test_frames_waiting_are_read_before_a_due_timer_fires() -> None:
+    """A process woken late reads its ring before judging deadlines (docs/pacing.md)."""
+    a, b = socket.socketpair()
+    with a, b:
+        order: list[str] = []
+        loop = Loop()
+        timer = _Timer(0.0)  # long due
+
+        def on_due(now: float) -> None:
+            order.append("timer")
+            timer.at = float("inf")
+            loop.stop()
+
+        loop.add_reader(b.fileno(), lambda now: order.append(f"frame {b.recv(10)!r}"))
+        loop.add_timer(timer, on_due)
+        a.send(b"x")
+        loop.run(until=time.monotonic() + 5)
+    assert order == ["frame b'x'", "timer"]
