@@ -1,7 +1,8 @@
-/* Optional C fast path for the GOOSE APDU codec.
+/* Optional C fast path: the GOOSE and SV codecs, the subscribers' supervision, a relay's
+ * at-rest sample and the receive ring.
  *
- * The Python codec (ied/goose/pdu.py, ied/data.py) is the reference and the only place that
- * explains a rejection. This module handles the common, well-formed case quickly and answers
+ * The Python code (ied/goose/pdu.py, ied/data.py, ied/sv/, ied/relay/node.py,
+ * ied/link/raw.py) is the reference and the only place that explains a rejection. This module handles the common, well-formed case quickly and answers
  * None whenever anything is unusual (an error, a rare Data type, an odd length form), so the
  * caller falls back to the reference, which then decodes or names the reason. It must never
  * accept what the reference rejects; tests check that differentially.
@@ -11,6 +12,7 @@
 #include <stdint.h>
 #include <string.h>
 #include <math.h>
+#include <linux/if_packet.h>
 
 static PyObject *DataType, *BitStringType, *UtcTimeType;
 static PyObject *S_boolean, *S_integer, *S_unsigned, *S_float32, *S_float64, *S_structure,
@@ -886,42 +888,269 @@ out:
     return rc;
 }
 
-/* sv_supervise(by_address, counts, simulation_mode, message, now, events) -> None */
-static PyObject *sv_supervise(PyObject *self, PyObject *args) {
-    Supervision a;
-    if (supervision_args(args, &a, 3, "configure_events() first; message must be an SvFrame"))
-        return NULL;
-    PyObject *counts = a.counts, *message = a.message, *events = a.events;
-    double now = a.now;
+/* SvSubscriber.supervise_reference on one decoded SvFrame; 0, or -1 with an exception. */
+static int supervise_sv_frame(PyObject *by_address, PyObject *counts, int simulation_mode,
+                              PyObject *message, double now, PyObject *events) {
     PyObject *header = PyTuple_GET_ITEM(message, 0), *asdus = PyTuple_GET_ITEM(message, 1);
     if (SvFrameType == NULL || !PyTuple_Check(asdus)) {
         PyErr_SetString(PyExc_TypeError, "configure_sv() first; message must be an SvFrame");
-        return NULL;
+        return -1;
     }
-    PyObject *group = streams_at(a.by_address, header); /* borrowed */
-    int rc;
+    PyObject *group = streams_at(by_address, header); /* borrowed */
     if (group == NULL) {
-        if (PyErr_Occurred()) return NULL;
-        rc = add_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
-                      Py_None);
-        return rc ? NULL : (Py_INCREF(Py_None), Py_None);
+        if (PyErr_Occurred()) return -1;
+        return add_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
+                         Py_None);
     }
     long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
-    if (reserved1 == -1 && PyErr_Occurred()) return NULL;
-    if ((reserved1 & 0x8000) && !a.simulation_mode) {
-        rc = add_event(events, counts, K_rejected, R_simulation, Py_None, now, NO_DETAIL, Py_None);
-        return rc ? NULL : (Py_INCREF(Py_None), Py_None);
-    }
+    if (reserved1 == -1 && PyErr_Occurred()) return -1;
+    if ((reserved1 & 0x8000) && !simulation_mode)
+        return add_event(events, counts, K_rejected, R_simulation, Py_None, now, NO_DETAIL,
+                         Py_None);
     Py_INCREF(group);
     for (Py_ssize_t i = 0; i < PyTuple_GET_SIZE(asdus); i++) {
         if (sv_asdu_supervise(group, counts, message, header, asdus, PyTuple_GET_ITEM(asdus, i),
                               now, events)) {
             Py_DECREF(group);
-            return NULL;
+            return -1;
         }
     }
     Py_DECREF(group);
+    return 0;
+}
+
+/* sv_supervise(by_address, counts, simulation_mode, message, now, events) -> None */
+static PyObject *sv_supervise(PyObject *self, PyObject *args) {
+    Supervision a;
+    if (supervision_args(args, &a, 3, "configure_events() first; message must be an SvFrame"))
+        return NULL;
+    if (supervise_sv_frame(a.by_address, a.counts, a.simulation_mode, a.message, a.now,
+                           a.events))
+        return NULL;
     Py_RETURN_NONE;
+}
+
+/* ---- A relay's at-rest sample: SvSubscriber.receive + RelayNode._on_sv are the reference ----
+ *
+ * sv_rest(frame, state, counts, simulation_mode, now, gate, stream) -> bool
+ * `stream` is the relay's subscription as bytes: dst MAC (6), APPID (2), confRev (4, all
+ * big-endian), then the svID; `state` its _SvState in the subscriber, `counts` the
+ * subscriber's counts by (kind, reason). The frame is read in place, with the rules of
+ * sv_asdu. Only when it carries exactly one ASDU of that stream, in sequence (the next
+ * smpCnt, stream not lost), of good quality, at or below `gate.pickup_a` (a float while the
+ * machine is idle, no group pending, the current not lost) does anything happen: the
+ * subscriber's state and count move as for an accepted sample, the gate's sample clock and
+ * current as _on_sv moves them, the progress mark is written, and the answer is True.
+ * Otherwise nothing is touched and the answer is False: the reference takes the frame. */
+static PyObject *N_samples_seen, *N_last, *N_time, *N_current, *N_unsynced, *N_mark,
+    *N_pickup_a, *N_channel, *N_rate, *KEY_accepted_sample;
+
+static int set_new(PyObject *obj, PyObject *name, PyObject *value) { /* steals value */
+    if (value == NULL) return -1;
+    int rc = PyObject_SetAttr(obj, name, value);
+    Py_DECREF(value);
+    return rc;
+}
+
+/* An attribute as a C number; -1 with an exception on error, 1 when it is None. */
+static int attr_double(PyObject *obj, PyObject *name, double *out) {
+    PyObject *v = PyObject_GetAttr(obj, name);
+    if (v == NULL) return -1;
+    int none = v == Py_None;
+    if (!none) *out = PyFloat_AsDouble(v);
+    Py_DECREF(v);
+    return none ? 1 : (PyErr_Occurred() ? -1 : 0);
+}
+
+/* Where one well-formed ASDU's fields are, by the rules of sv_asdu; -1 where it would fall
+ * back. fs/fe: content of field tag 0x80 + i. */
+static int sv_asdu_fields(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop, int *seen,
+                          Py_ssize_t *fs, Py_ssize_t *fe) {
+    static const int sizes[10] = {-1, -1, 2, 4, -2, 1, 2, -1, 2, -2};
+    int last = -1, tag;
+    *seen = 0;
+    while (pos < stop) {
+        Py_ssize_t s, e;
+        if (read_tlv(b, pos, stop, &tag, &s, &e) || tag < 0x80 || tag > 0x89) return -1;
+        int idx = tag - 0x80;
+        if (idx <= last || sizes[idx] == -2 || (sizes[idx] > 0 && e - s != sizes[idx])) return -1;
+        last = idx;
+        fs[idx] = s;
+        fe[idx] = e;
+        *seen |= 1 << idx;
+        pos = e;
+    }
+    const int required = (1 << 0) | (1 << 2) | (1 << 3) | (1 << 5) | (1 << 7);
+    if ((*seen & required) != required || (fe[7] - fs[7]) % 8) return -1;
+    for (int f = 0; f <= 1; f++) {
+        if (!(*seen & (1 << f))) continue;
+        for (Py_ssize_t i = fs[f]; i < fe[f]; i++) if (b[i] & 0x80) return -1;
+    }
+    return 0;
+}
+
+/* 1: taken, 0: for the reference, -1: error. */
+static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned char *want,
+                       Py_ssize_t want_len, PyObject *state, PyObject *counts,
+                       int simulation_mode, double now, PyObject *gate) {
+    Py_ssize_t p = 12, start, stop, s, e, as, ae;
+    int tag;
+    if (want_len < 12 || len < 14 || memcmp(b, want, 6)) return 0;
+    if (b[12] == 0x81 && b[13] == 0x00) p = 16;
+    if (len < p + 10 || b[p] != 0x88 || b[p + 1] != 0xBA || memcmp(b + p + 2, want + 6, 2))
+        return 0;
+    Py_ssize_t length = (b[p + 4] << 8) | b[p + 5];
+    start = p + 10;
+    stop = p + 2 + length;
+    if (length < 8 || stop > len) return 0;
+    if ((b[p + 6] & 0x80) && !simulation_mode) return 0;        /* the reference rejects it */
+    unsigned long long count;
+    if (read_tlv(b, start, stop, &tag, &s, &e) || tag != 0x60 || e != stop) return 0;
+    Py_ssize_t end = e;
+    if (read_tlv(b, s, end, &tag, &s, &e) || tag != 0x80 || read_uint(b, s, e, &count) ||
+        count != 1)
+        return 0;
+    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) return 0;
+    if (read_tlv(b, s, e, &tag, &as, &ae) || tag != 0x30 || ae != e) return 0;
+    int seen;
+    Py_ssize_t fs[10], fe[10];
+    if (sv_asdu_fields(b, as, ae, &seen, fs, fe)) return 0;
+    if (fe[0] - fs[0] != want_len - 12 || memcmp(b + fs[0], want + 12, want_len - 12)) return 0;
+    if (memcmp(b + fs[3], want + 8, 4)) return 0;                /* confRev */
+    long smp_cnt = (long)fixed(b, fs[2], 2);
+    long announced = (seen & (1 << 6)) ? (long)fixed(b, fs[6], 2) : 0;
+    /* the gate: at rest, this channel, good quality, not above pickup */
+    double pickup, rate_cfg, loss_timeout, last, seen_count;
+    int rc;
+    if ((rc = attr_double(gate, N_pickup_a, &pickup)) != 0) return rc < 0 ? -1 : 0;
+    double channel_d;
+    if (attr_double(gate, N_channel, &channel_d)) return -1;
+    Py_ssize_t channel = (Py_ssize_t)channel_d, pairs = (fe[7] - fs[7]) / 8;
+    if (channel < 0 || channel >= pairs) return 0;
+    const unsigned char *q = b + fs[7] + 8 * channel;
+    int32_t value = (int32_t)(((uint32_t)q[0] << 24) | (q[1] << 16) | (q[2] << 8) | q[3]);
+    if (fixed(q, 4, 4) & 0x3) return 0;                          /* QUALITY_VALIDITY_MASK */
+    double current = (double)value * 0.001;                      /* value * MILLIAMPS */
+    if (current > pickup) return 0;
+    /* the stream: heard, not lost, and this is the next smpCnt */
+    PyObject *stale = PyObject_GetAttr(state, N_stale);
+    if (stale == NULL) return -1;
+    int is_stale = PyObject_IsTrue(stale);
+    Py_DECREF(stale);
+    if (is_stale) return is_stale < 0 ? -1 : 0;
+    if ((rc = attr_double(state, N_smp_cnt, &last)) != 0) return rc < 0 ? -1 : 0;
+    if (attr_double(gate, N_rate, &rate_cfg)) return -1;
+    long rate = announced ? announced : (long)rate_cfg;           /* smpRate or SCL's */
+    if (rate <= 0 || smp_cnt != ((long)last + 1) % rate) return 0;
+    if (attr_double(state, N_loss_timeout, &loss_timeout) ||
+        attr_double(gate, N_samples_seen, &seen_count))
+        return -1;
+    /* taken: the subscriber's bookkeeping, then the relay's, then the mark */
+    PyObject *cnt = PyLong_FromLong(smp_cnt);
+    if (cnt == NULL) return -1;
+    PyObject *n = PyDict_GetItemWithError(counts, KEY_accepted_sample);
+    long so_far = n == NULL ? 0 : PyLong_AsLong(n);
+    PyObject *next = PyErr_Occurred() ? NULL : PyLong_FromLong(so_far + 1);
+    if (next == NULL) { Py_DECREF(cnt); return -1; }
+    long long samples = (long long)seen_count;
+    double last_gate;
+    int gate_none = attr_double(gate, N_last, &last_gate);
+    if (gate_none < 0 || PyErr_Occurred()) { Py_DECREF(cnt); Py_DECREF(next); return -1; }
+    if (!gate_none) {
+        long long step = (((long long)smp_cnt - (long long)last_gate) % rate + rate) % rate;
+        samples += step ? step : rate;
+    }
+    int bad = PyObject_SetAttr(state, N_smp_cnt, cnt) ||
+              set_new(state, N_deadline, PyFloat_FromDouble(now + loss_timeout)) ||
+              PyDict_SetItem(counts, KEY_accepted_sample, next) < 0 ||
+              set_new(gate, N_samples_seen, PyLong_FromLongLong(samples)) ||
+              PyObject_SetAttr(gate, N_last, cnt) ||
+              set_new(gate, N_time, PyFloat_FromDouble((double)samples / (double)rate)) ||
+              set_new(gate, N_current, PyFloat_FromDouble(current)) ||
+              PyObject_SetAttr(gate, N_unsynced, Py_True);
+    Py_DECREF(cnt);
+    Py_DECREF(next);
+    if (bad) return -1;
+    PyObject *mark = PyObject_GetAttr(gate, N_mark);
+    if (mark == NULL) return -1;
+    if (mark != Py_None) {
+        Py_buffer view;
+        if (PyObject_GetBuffer(mark, &view, PyBUF_WRITABLE)) { Py_DECREF(mark); return -1; }
+        if (view.len >= 4)
+            __atomic_store_n((uint32_t *)view.buf, (uint32_t)(smp_cnt + 1), __ATOMIC_RELEASE);
+        PyBuffer_Release(&view);
+    }
+    Py_DECREF(mark);
+    return 1;
+}
+
+static PyObject *sv_rest(PyObject *self, PyObject *args) {
+    Py_buffer frame, stream;
+    PyObject *state, *counts, *gate;
+    int simulation_mode;
+    double now;
+    if (!PyArg_ParseTuple(args, "y*OO!pdOy*", &frame, &state, &PyDict_Type, &counts,
+                          &simulation_mode, &now, &gate, &stream))
+        return NULL;
+    int rc = rest_sample(frame.buf, frame.len, stream.buf, stream.len, state, counts,
+                         simulation_mode, now, gate);
+    PyBuffer_Release(&frame);
+    PyBuffer_Release(&stream);
+    if (rc < 0) return NULL;
+    return PyBool_FromLong(rc);
+}
+
+/* ---- The TPACKET_V2 receive ring: RawLink.recv (ied/link/raw.py) is the reference ---------
+ *
+ * ring_recv(ring, slot, slot_size, ring_size) -> (next_slot, frame or None)
+ * The next whole frame the kernel has handed over, with the 802.1Q tag the kernel stripped
+ * put back, and its slot handed back; frames longer than a slot are skipped. */
+static PyObject *ring_recv(PyObject *self, PyObject *args) {
+    PyObject *ring;
+    Py_ssize_t slot, slot_size, ring_size;
+    if (!PyArg_ParseTuple(args, "Onnn", &ring, &slot, &slot_size, &ring_size)) return NULL;
+    Py_buffer view;
+    if (PyObject_GetBuffer(ring, &view, PyBUF_WRITABLE)) return NULL;
+    PyObject *frame = NULL;
+    if (slot_size < (Py_ssize_t)sizeof(struct tpacket2_hdr) || ring_size > view.len ||
+        slot < 0 || slot + slot_size > ring_size) {
+        PyBuffer_Release(&view);
+        PyErr_SetString(PyExc_ValueError, "slot outside the ring");
+        return NULL;
+    }
+    unsigned char *base = view.buf;
+    for (;;) {
+        struct tpacket2_hdr *h = (struct tpacket2_hdr *)(base + slot);
+        uint32_t status = __atomic_load_n(&h->tp_status, __ATOMIC_ACQUIRE);
+        if (!(status & TP_STATUS_USER)) { frame = (Py_INCREF(Py_None), Py_None); break; }
+        uint32_t len = h->tp_len, snap = h->tp_snaplen;
+        Py_ssize_t start = h->tp_mac;
+        int ok = snap == len && start + (Py_ssize_t)snap <= slot_size && snap >= 12;
+        if (ok) {
+            if (status & TP_STATUS_VLAN_VALID) {
+                uint16_t tpid = (status & TP_STATUS_VLAN_TPID_VALID) ? h->tp_vlan_tpid : 0x8100;
+                frame = PyBytes_FromStringAndSize(NULL, (Py_ssize_t)snap + 4);
+                if (frame != NULL) {
+                    unsigned char *o = (unsigned char *)PyBytes_AS_STRING(frame);
+                    const unsigned char *in = base + slot + start;
+                    memcpy(o, in, 12);
+                    o[12] = tpid >> 8; o[13] = tpid & 0xFF;
+                    o[14] = h->tp_vlan_tci >> 8; o[15] = h->tp_vlan_tci & 0xFF;
+                    memcpy(o + 16, in + 12, snap - 12);
+                }
+            } else {
+                frame = PyBytes_FromStringAndSize((const char *)base + slot + start, snap);
+            }
+        }
+        __atomic_store_n(&h->tp_status, TP_STATUS_KERNEL, __ATOMIC_RELEASE);
+        slot += slot_size;
+        if (slot >= ring_size) slot = 0;
+        if (ok || frame != NULL) break;  /* a frame, or an error to raise */
+    }
+    PyBuffer_Release(&view);
+    if (frame == NULL) return NULL;
+    PyObject *result = Py_BuildValue("(nN)", slot, frame);
+    return result;
 }
 
 static PyObject *configure_sv(PyObject *self, PyObject *args) {
@@ -1185,6 +1414,8 @@ static PyMethodDef methods[] = {
     {"decode_sv_apdu", decode_sv_apdu, METH_VARARGS, "SvAsdus, or None to use the reference."},
     {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
     {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C."},
+    {"sv_rest", sv_rest, METH_VARARGS, "A relay's at-rest SV sample, in place."},
+    {"ring_recv", ring_recv, METH_VARARGS, "The next frame of a TPACKET_V2 ring."},
     {"configure_events", configure_events, METH_O, "Hand over the Event type."},
     {"goose_supervise", goose_supervise, METH_VARARGS, "GooseSubscriber.supervise, in C."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
@@ -1231,6 +1462,16 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     R_gap = PyUnicode_InternFromString("smpcnt-gap");
     R_after_loss = PyUnicode_InternFromString("sample-after-loss");
     S_empty = PyUnicode_InternFromString("");
+    N_pickup_a = PyUnicode_InternFromString("pickup_a");
+    N_channel = PyUnicode_InternFromString("channel");
+    N_rate = PyUnicode_InternFromString("rate");
+    N_samples_seen = PyUnicode_InternFromString("count");
+    N_last = PyUnicode_InternFromString("last_smp_cnt");
+    N_time = PyUnicode_InternFromString("time");
+    N_current = PyUnicode_InternFromString("current");
+    N_unsynced = PyUnicode_InternFromString("unsynced");
+    N_mark = PyUnicode_InternFromString("mark");
+    KEY_accepted_sample = PyTuple_Pack(2, K_accepted, R_sample);
     N_gocb_ref = PyUnicode_InternFromString("gocb_ref");
     N_dat_set = PyUnicode_InternFromString("dat_set");
     N_t = PyUnicode_InternFromString("t");

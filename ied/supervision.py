@@ -88,6 +88,16 @@ class FrameSubscriber:
         group[name] = state
         self._states.append(state)
 
+    @property
+    def by_address(self) -> dict[tuple[bytes, int], dict[str, SupervisedStream]]:
+        """The stream states by (dst, APPID), as the C supervision reads and updates them."""
+        return self._by_address
+
+    @property
+    def counts_by_key(self) -> dict[tuple[str, str], int]:
+        """The counts by (kind, reason), as the C supervision adds to them."""
+        return self._counter.by_key
+
     def next_deadline(self) -> float:
         """The earliest stream deadline (a stale or unheard stream's is infinite). The event
         loop asks before every sleep, so this is one C-level pass."""

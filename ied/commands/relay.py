@@ -28,7 +28,7 @@ from ied.cli import UsageError
 from ied.commands.common import add_iface_args, open_link
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
-from ied.relay.node import Output, RelayNode
+from ied.relay.node import NOTHING, Output, RelayNode
 from ied.relay.wiring import relay_wiring
 from ied.runtime.logging import DeferredRecords, configure, get_logger
 from ied.runtime.loop import Loop
@@ -145,6 +145,7 @@ def run(args: argparse.Namespace) -> int:
     loop.install_signal_handlers()
     server = StatusServer(status_path, node)
     progress = ProgressMark(mark_path(status_path))
+    node.gate.mark = progress.buffer  # an at-rest sample is marked in C, without Python
 
     records = DeferredRecords(log)
 
@@ -157,9 +158,13 @@ def run(args: argparse.Namespace) -> int:
             records.add("debug" if wire.kind == "rejected" else "info", "supervision",
                         partial(supervision_record, wire))
 
-    def on_frame(frame: bytes, now: float) -> None:
-        emit(node.receive(frame, now, time.time()))
-        progress.write(node.last_smp_cnt)  # after its frames are sent: the simulator may go on
+    def on_frame(frame: bytes, now: float) -> bool:
+        out = node.receive(frame, now, time.time())
+        if out is NOTHING:
+            return False  # an at-rest sample: only the stream-loss deadline moved, later
+        emit(out)
+        progress.write(node.last_smp_cnt)  # after its frames: the simulator may go on
+        return True
 
     loop.add_link(link, on_frame)
     loop.add_reader(server.sock.fileno(), server.serve)

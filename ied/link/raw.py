@@ -30,6 +30,11 @@ import time
 from collections.abc import Callable
 
 from ied.link.base import Link, LinkError
+
+try:  # the C ring reader (ied/_fastgoose.c); take_reference below is what it must match
+    from ied._fastgoose import ring_recv as _ring_recv
+except ImportError:  # pragma: no cover - built wherever a compiler is available
+    _ring_recv = None
 from ied.link.netns import is_root_netns
 
 DEFAULT_ETHERTYPES = (0x88B8, 0x88BA)  # GOOSE, Sampled Values
@@ -232,32 +237,11 @@ class RawLink(Link):
             raise LinkError(f"send on {self.iface!r} failed: {exc.strerror}") from None
 
     def recv(self, timeout: float | None = None) -> bytes | None:
-        ring = self._ring
         deadline: float | None = None
         while True:
-            slot = self._slot
-            try:
-                ready = ring[slot + _STATUS_LOW_BYTE] & _TP_STATUS_USER
-            except ValueError:  # the ring is unmapped
-                raise LinkError(f"recv on closed link {self.iface!r}") from None
-            if ready:
-                if self._fence is not None:
-                    self._fence()
-                status, length, snaplen, mac, tci, tpid = _TPACKET2_HDR.unpack_from(ring, slot)
-                start = slot + mac
-                if status & _TP_STATUS_VLAN_VALID:
-                    if not status & _TP_STATUS_VLAN_TPID_VALID:
-                        tpid = 0x8100
-                    tag = _TAG.pack(tpid, tci)
-                    frame = ring[start : start + 12] + tag + ring[start + 12 : start + snaplen]
-                else:
-                    frame = ring[start : start + snaplen]
-                ring[slot : slot + 4] = _KERNEL_OWNS
-                slot += self._slot_size
-                self._slot = 0 if slot == self._ring_size else slot
-                if snaplen == length:
-                    return frame
-                continue  # longer than a ring slot: not a frame we can use
+            frame = self._take()
+            if frame is not None:
+                return frame
             if timeout is None:
                 self._wait(-1.0)
                 continue
@@ -266,6 +250,47 @@ class RawLink(Link):
                 deadline = now + timeout
             if now >= deadline or not self._wait((deadline - now) * 1000.0):
                 return None
+
+    def _take(self) -> bytes | None:
+        """The next frame the kernel handed over, or None: in C where built."""
+        if _ring_recv is None:
+            return self.take_reference()
+        try:
+            self._slot, frame = _ring_recv(self._ring, self._slot, self._slot_size,
+                                           self._ring_size)
+        except ValueError:  # the ring is unmapped
+            raise LinkError(f"recv on closed link {self.iface!r}") from None
+        return frame
+
+    def take_reference(self) -> bytes | None:
+        """What ring_recv (ied/_fastgoose.c) must do alike: the next whole frame with its
+        802.1Q tag put back, its slot handed back; frames longer than a slot (or shorter than
+        two MAC addresses) skipped."""
+        ring = self._ring
+        while True:
+            slot = self._slot
+            try:
+                ready = ring[slot + _STATUS_LOW_BYTE] & _TP_STATUS_USER
+            except ValueError:  # the ring is unmapped
+                raise LinkError(f"recv on closed link {self.iface!r}") from None
+            if not ready:
+                return None
+            if self._fence is not None:
+                self._fence()
+            status, length, snaplen, mac, tci, tpid = _TPACKET2_HDR.unpack_from(ring, slot)
+            start = slot + mac
+            if status & _TP_STATUS_VLAN_VALID:
+                if not status & _TP_STATUS_VLAN_TPID_VALID:
+                    tpid = 0x8100
+                tag = _TAG.pack(tpid, tci)
+                frame = ring[start : start + 12] + tag + ring[start + 12 : start + snaplen]
+            else:
+                frame = ring[start : start + snaplen]
+            ring[slot : slot + 4] = _KERNEL_OWNS
+            slot += self._slot_size
+            self._slot = 0 if slot == self._ring_size else slot
+            if snaplen == length and snaplen >= 12:
+                return frame
 
     def _wait(self, milliseconds: float) -> bool:
         """Sleep until the kernel hands over a slot; False on timeout."""

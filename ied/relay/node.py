@@ -25,7 +25,7 @@ from ied.goose.stream import GOOSE_ETHERTYPE
 from ied.goose.subscriber import GooseSubscriber
 from ied.protection import events as pe
 from ied.protection.groups import GridCondition, SettingGroups
-from ied.protection.machine import RelayMachine
+from ied.protection.machine import RelayMachine, State
 from ied.protection.settings import ProtectionSettings
 from ied.relay.wiring import MILLIAMPS, RelayWiring
 from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT
@@ -33,6 +33,11 @@ from ied.supervision import Event as WireEvent
 from ied.sv.pdu import SvFrame
 from ied.sv.stream import SV_ETHERTYPE
 from ied.sv.subscriber import SvSubscriber
+
+try:  # a relay's at-rest sample in C (ied/_fastgoose.c); _on_sv is the reference
+    from ied._fastgoose import sv_rest as fast_rest
+except ImportError:  # pragma: no cover - built wherever a compiler is available
+    fast_rest = None
 
 DIRECTION_UNKNOWN, DIRECTION_FORWARD, DIRECTION_BACKWARD = 0, 1, 2
 HEALTH_OK, HEALTH_WARNING, HEALTH_ALARM = 1, 2, 3
@@ -46,6 +51,39 @@ class Output:
     frames: list[bytes] = field(default_factory=list)
     decisions: list[pe.Event] = field(default_factory=list)
     wire: list[WireEvent] = field(default_factory=list)
+
+
+class SampleGate:
+    """The relay's sample clock and current, and whether a sample could change anything
+    else: `pickup_a` is the active pickup while the machine is idle with no group pending
+    and the current not lost, else None. A sample at or below it, of good quality, only
+    moves the clock and the current, so the C fast path (`sv_rest`) takes it without the
+    machine; `unsynced` says the machine has not yet been told the latest current."""
+
+    __slots__ = ("channel", "count", "current", "last_smp_cnt", "mark", "pickup_a", "rate",
+                 "time", "unsynced")
+
+    def __init__(self, channel: int, rate: int) -> None:
+        self.channel = channel
+        self.rate = rate                       # the configured smpRate, if none is announced
+        self.count = 0                         # samples since the first, gaps included
+        self.last_smp_cnt: int | None = None
+        self.time = 0.0                        # the protection's clock, seconds
+        self.current = 0.0                     # amperes, signed
+        self.pickup_a: float | None = None
+        self.unsynced = False
+        self.mark: Any = None                  # a writable buffer for the progress mark
+
+    def advance(self, smp_cnt: int, announced_rate: int | None) -> None:
+        """One more sample on the clock (what sv_rest does alike)."""
+        rate = announced_rate or self.rate
+        if self.last_smp_cnt is not None:
+            self.count += (smp_cnt - self.last_smp_cnt) % rate or rate
+        self.last_smp_cnt = smp_cnt
+        self.time = self.count / rate
+
+
+NOTHING = Output()  # what an at-rest sample produces; never added to
 
 
 @cache
@@ -79,10 +117,12 @@ class RelayNode:
                                         min_tal=MIN_TAL)
         self._stale: set[str] = set()
         self._current_lost = True
-        self._current = 0.0
-        self._samples = 0                  # samples since the first, gaps included
-        self._last_smp_cnt: int | None = None
-        self._sample_time = 0.0            # the protection's clock, seconds
+        self.gate = SampleGate(wiring.measurement.channel, wiring.measurement.stream.smp_rate)
+        mu = wiring.measurement.stream
+        self._at_rest = fast_rest is not None
+        self._rest_state = self.sv_in.by_address[(mu.dst_mac, mu.appid)][mu.sv_id]
+        self._rest_stream = (mu.dst_mac + mu.appid.to_bytes(2, "big")
+                             + mu.conf_rev.to_bytes(4, "big") + mu.sv_id.encode("ascii"))
         self._published: tuple[bool, int, bool, int, int] | None = None
 
     # -- what the relay shows ---------------------------------------------------------
@@ -97,7 +137,7 @@ class RelayNode:
         m = self.machine
         direction = DIRECTION_UNKNOWN
         if m.picked_up:
-            direction = DIRECTION_FORWARD if self._current > 0 else DIRECTION_BACKWARD
+            direction = DIRECTION_FORWARD if self.gate.current > 0 else DIRECTION_BACKWARD
         return m.picked_up, direction, m.tripped, m.active_group.number, self.health()
 
     def status(self) -> dict[str, Any]:
@@ -106,8 +146,8 @@ class RelayNode:
         return {
             "relay": self.wiring.name, "state": m.state.name, "picked_up": m.picked_up,
             "tripped": m.tripped, "active_group": m.active_group.number,
-            "pickup_a": m.active_group.pickup_a, "current_a": self._current,
-            "sample_time_s": self._sample_time,
+            "pickup_a": m.active_group.pickup_a, "current_a": self.gate.current,
+            "sample_time_s": self.gate.time,
             "health": self.health(), "stale_streams": sorted(self._stale),
             "unheard_streams": self.goose_in.unheard(),
             "neighbours_picked_up": list(m.neighbours_picked_up),
@@ -118,7 +158,7 @@ class RelayNode:
     @property
     def last_smp_cnt(self) -> int | None:
         """smpCnt of the last sample the protection has run on (None before the first)."""
-        return self._last_smp_cnt
+        return self.gate.last_smp_cnt
 
     # -- inputs -----------------------------------------------------------------------
 
@@ -133,21 +173,33 @@ class RelayNode:
                    self.sv_in.next_deadline())
 
     def receive(self, frame: bytes, now: float, utc: float) -> Output:
-        out = Output()
+        """One frame in. An at-rest sample gives NOTHING (the C fast path took it)."""
         if len(frame) < 18:
-            return out
+            return NOTHING
         kind = ethertype(frame)
         if kind == SV_ETHERTYPE:
-            for event in self.sv_in.receive(frame, now):
+            if self._at_rest and fast_rest(frame, self._rest_state, self.sv_in.counts_by_key,
+                                           self.sv_in.simulation_mode, now, self.gate,
+                                           self._rest_stream):
+                return NOTHING
+            events = self.sv_in.receive(frame, now)
+            out = Output()
+            self._sync(out)
+            for event in events:
                 self._on_sv(event, now, out)
         elif kind == GOOSE_ETHERTYPE:
+            out = Output()
+            self._sync(out)
             for event in self.goose_in.receive(frame, now):
                 self._on_goose(event, now, out)
+        else:
+            return NOTHING
         self._publish(out, now, utc)
         return out
 
     def poll(self, now: float, utc: float) -> Output:
         out = Output()
+        self._sync(out)
         for event in self.goose_in.poll(now):
             self._on_goose(event, now, out)
         for event in self.sv_in.poll(now):
@@ -158,7 +210,16 @@ class RelayNode:
 
     # -- internals --------------------------------------------------------------------
 
+    def _sync(self, out: Output) -> None:
+        """Tell the machine the latest at-rest current before anything else reaches it
+        (at rest that decides nothing: it only changes what its guards see next)."""
+        gate = self.gate
+        if gate.unsynced:
+            gate.unsynced = False
+            out.decisions += self.machine.current(gate.current, gate.time)
+
     def _on_sv(self, event: WireEvent, now: float, out: Output) -> None:
+        """The reference for sv_rest (ied/_fastgoose.c) on the samples it takes."""
         if event.kind != "accepted":
             if event.reason != "not-subscribed":
                 out.wire.append(event)
@@ -166,20 +227,17 @@ class RelayNode:
                 self._current_lost = True
             return
         asdu = event.message.asdus[0] if isinstance(event.message, SvFrame) else None
-        if asdu is None or len(asdu.samples) <= self.wiring.measurement.channel:
+        gate = self.gate
+        if asdu is None or len(asdu.samples) <= gate.channel:
             return
-        rate = asdu.smp_rate or self.wiring.measurement.stream.smp_rate
-        if self._last_smp_cnt is not None:
-            self._samples += (asdu.smp_cnt - self._last_smp_cnt) % rate or rate
-        self._last_smp_cnt = asdu.smp_cnt
-        self._sample_time = self._samples / rate
-        value, quality = asdu.samples[self.wiring.measurement.channel]
+        gate.advance(asdu.smp_cnt, asdu.smp_rate)
+        value, quality = asdu.samples[gate.channel]
         if quality & QUALITY_VALIDITY_MASK:
-            out.decisions += self.machine.poll(self._sample_time)
+            out.decisions += self.machine.poll(gate.time)
             return  # invalid or questionable: a relay does not act on it
         self._current_lost = False
-        self._current = value * MILLIAMPS
-        out.decisions += self.machine.current(self._current, self._sample_time)
+        gate.current = value * MILLIAMPS
+        out.decisions += self.machine.current(gate.current, gate.time)
 
     def _on_goose(self, event: WireEvent, now: float, out: Output) -> None:
         if event.kind != "accepted":
@@ -190,7 +248,7 @@ class RelayNode:
                 neighbour = self._neighbours.get(event.stream)
                 if neighbour is not None:
                     out.decisions += self.machine.neighbour(neighbour.name, False,
-                                                            self._sample_time, healthy=False)
+                                                            self.gate.time, healthy=False)
             return
         frame = event.message
         assert isinstance(frame, GooseFrame)
@@ -202,7 +260,7 @@ class RelayNode:
             if neighbour.pickup_entry < len(values):
                 picked = bool(values[neighbour.pickup_entry].value)
                 out.decisions += self.machine.neighbour(neighbour.name, picked,
-                                                        self._sample_time)
+                                                        self.gate.time)
             return
         grid = self.wiring.grid
         if grid is not None and ref == grid.stream.gocb_ref and event.reason != "retransmission":
@@ -211,9 +269,12 @@ class RelayNode:
             condition = GridCondition.of(
                 {line for entry, line in grid.breakers if off(entry)},
                 {source for entry, source in grid.sources if off(entry)})
-            out.decisions += self.machine.grid_condition(condition, self._sample_time)
+            out.decisions += self.machine.grid_condition(condition, self.gate.time)
 
     def _publish(self, out: Output, now: float, utc: float) -> None:
+        m = self.machine
+        at_rest = m.state is State.IDLE and m.pending_group is None and not self._current_lost
+        self.gate.pickup_a = m.active_group.pickup_a if at_rest else None
         key = self._status_key()
         if key != self._published:
             self._published = key

@@ -30,19 +30,26 @@ class TimerOwner(Protocol):
 class Loop:
     def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
         self.clock = clock
-        self._readers: dict[int, Callable[[float], None]] = {}  # a few, microsecond timeouts
+        self._readers: dict[int, Callable[[float], bool | None]] = {}  # a few, microsecond timeouts
         self._timers: list[tuple[TimerOwner, Callable[[float], None]]] = []
         self._running = False
 
-    def add_link(self, link: Link, on_frame: Callable[[bytes, float], None]) -> None:
-        def drain(now: float) -> None:
+    def add_link(self, link: Link, on_frame: Callable[[bytes, float], bool | None]) -> None:
+        """Call on_frame(frame, now) for every frame waiting at a wake-up, all with the same
+        `now`. It returns False when the frame changed no timer owner's deadline (or only
+        put it later), so the loop need not ask them again."""
+        def drain(now: float) -> bool:
+            changed = False
             while (frame := link.recv(0)) is not None:
-                on_frame(frame, self.clock())
+                if on_frame(frame, now) is not False:
+                    changed = True
+            return changed
 
         self.add_reader(link.fileno(), drain)
 
-    def add_reader(self, fd: int, on_ready: Callable[[float], None]) -> None:
-        """Call on_ready(now) whenever fd is readable (a link, a listening socket)."""
+    def add_reader(self, fd: int, on_ready: Callable[[float], bool | None]) -> None:
+        """Call on_ready(now) whenever fd is readable (a link, a listening socket); it returns
+        False when it changed no timer owner's deadline, as on_frame does."""
         if fd in self._readers:
             raise ValueError(f"descriptor {fd} is already watched")
         self._readers[fd] = on_ready
@@ -65,19 +72,31 @@ class Loop:
         clock = self.clock
         wait_readable, readers = select.select, self._readers
         timers = self._timers
+        now = clock()
+        due = self._next_due()
         while self._running:
-            now = clock()
-            deadline = min(min(owner.next_deadline() for owner, _ in timers)
-                           if timers else until, until)
-            wait = deadline - now
+            wait = min(due, until) - now
             ready, _, _ = wait_readable(readers, (), (), 0 if wait < SPIN_BELOW else min(wait, 1.0))
-            for fd in ready:
-                readers[fd](clock())
-            # Timers only after the frames that were waiting: a process the host did not
-            # schedule for a while must not call a peer stale whose frame sits in its ring.
             now = clock()
-            for owner, on_due in timers:
-                if owner.next_deadline() <= now:
-                    on_due(now)
+            # Frames before timers: a process the host did not schedule for a while must not
+            # call a peer stale whose frame sits in its ring. Deadlines are asked again only
+            # when something may have moved one earlier (a timer fired, a frame took Python).
+            if ready:
+                changed = False
+                for fd in ready:
+                    if readers[fd](now) is not False:
+                        changed = True
+                if changed:
+                    now = clock()
+                    due = self._next_due()
+            if due <= now:
+                for owner, on_due in timers:
+                    if owner.next_deadline() <= now:
+                        on_due(now)
+                due = self._next_due()
+                now = clock()
             if now >= until:  # after the timers due by then, as a caller's schedule expects
                 break
+
+    def _next_due(self) -> float:
+        return min([owner.next_deadline() for owner, _ in self._timers], default=float("inf"))

@@ -83,6 +83,11 @@ class ProgressMark:
         self._words = memoryview(self._map).cast("I")
         self._words[0] = 0
 
+    @property
+    def buffer(self) -> mmap.mmap:
+        """The mark's 4 bytes, for a C writer (ied._fastgoose.sv_rest)."""
+        return self._map
+
     def write(self, smp_cnt: int | None) -> None:
         if smp_cnt is not None:
             self._words[0] = smp_cnt + 1

@@ -288,3 +288,50 @@ def test_weakly_ordered_cpu_read_fence_path(lab: Lab) -> None:
     frame = ethernet(a.mac, GOOSE, b"fenced".ljust(50), (0x8100, tci(4, 10)))
     a.send(frame)
     assert b.recv(2.0) == frame
+
+
+# -- the C ring reader against take_reference, on rings laid out by hand -------------------
+
+_SLOT, _SLOTS = 2048, 8
+_HDR = struct.Struct("=IIIH2x8xHH4x")  # tpacket2_hdr as raw.py reads it
+_RING_FRAME = st.tuples(
+    st.binary(min_size=0, max_size=200),              # the frame as the kernel stored it
+    st.booleans(),                                     # the kernel handed the slot over
+    st.sampled_from([None, 0x8100, 0x88A8, 0]),        # VLAN tag stripped (0: TPID unknown)
+    st.integers(0, 0xFFFF),                            # its TCI
+    st.booleans(),                                     # longer than the slot (truncated)
+)
+
+
+def _ring(frames: list[tuple[bytes, bool, int | None, int, bool]]) -> bytearray:
+    ring = bytearray(_SLOT * _SLOTS)
+    for i, (data, ready, tpid, tci, truncated) in enumerate(frames[:_SLOTS]):
+        status = 0x01 if ready else 0
+        if tpid is not None:
+            status |= 0x10 | (0x40 if tpid else 0)
+        mac = 80
+        length = len(data) + (100 if truncated else 0)
+        _HDR.pack_into(ring, i * _SLOT, status, length, len(data), mac, tci, tpid or 0)
+        ring[i * _SLOT + mac : i * _SLOT + mac + len(data)] = data
+    return ring
+
+
+def _reader(ring: bytearray) -> RawLink:
+    link = object.__new__(RawLink)  # only the ring: no socket
+    link.iface, link._ring, link._slot = "test", ring, 0
+    link._slot_size, link._ring_size, link._fence = _SLOT, len(ring), None
+    return link
+
+
+@pytest.mark.skipif(raw._ring_recv is None, reason="C fast path not built")
+@given(frames=st.lists(_RING_FRAME, max_size=_SLOTS), start=st.integers(0, _SLOTS - 1))
+def test_the_c_ring_reader_takes_what_the_reference_takes(
+        frames: list[tuple[bytes, bool, int | None, int, bool]], start: int) -> None:
+    ours, theirs = _reader(_ring(frames)), _reader(_ring(frames))
+    ours._slot = theirs._slot = start * _SLOT
+    for _ in range(_SLOTS + 1):
+        got, want = ours._take(), theirs.take_reference()
+        assert got == want
+        assert (ours._slot, bytes(ours._ring)) == (theirs._slot, bytes(theirs._ring))
+        if want is None:
+            break

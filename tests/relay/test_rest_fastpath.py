@@ -1,0 +1,123 @@
+"""The relay's at-rest sample in C (`sv_rest`) against the reference (SvSubscriber.receive +
+RelayNode._on_sv): two R12 nodes, one taking at-rest samples in C and one never, fed the
+same frames (in sequence, repeated, skipped, of bad quality, above pickup, from the wrong
+stream, damaged) must show the same outputs, counters, sample clock and status."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ied.relay import node as relay_node
+from ied.relay.node import NOTHING, RelayNode
+from ied.sv.publisher import SvPublisher
+from tests.relay.peers import PROTECTION, Peers, r12_groups, wiring_of
+
+pytestmark = pytest.mark.skipif(relay_node.fast_rest is None, reason="C fast path not built")
+
+SAMPLE = 1 / 4800
+PICKUP = r12_groups().fallback.pickup_a
+AMPS = st.sampled_from([0.0, 12.5, PICKUP * 0.5, PICKUP, PICKUP + 0.001, PICKUP * 3,
+                        -PICKUP * 2])
+QUALITY = st.sampled_from([0, 0, 0, 1, 2, 0x800])
+STEP = st.one_of(
+    st.tuples(st.just("sample"), AMPS, QUALITY, st.sampled_from([1, 1, 1, 1, 0, 2, 7])),
+    st.tuples(st.just("neighbour"), st.sampled_from(["R21", "R23", "R32"]), st.booleans()),
+    st.tuples(st.just("wait"), st.floats(0.0, 0.2)),
+    st.tuples(st.just("damaged"), st.integers(0, 200), st.integers(1, 255)),
+)
+
+
+def nodes(scd: Any, announced_rate: int | None = None) -> tuple[RelayNode, RelayNode, Peers]:
+    """Two R12s, and its peers; the merging unit announces `announced_rate` if given."""
+    wiring = wiring_of(scd, "R12")
+    fast = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"))
+    reference = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"))
+    reference._at_rest = False  # the reference path only
+    peers = Peers(scd, wiring)
+    if announced_rate is not None:
+        peers.mu = SvPublisher(replace(wiring.measurement.stream, smp_rate=announced_rate),
+                               bytes(6), announce_rate=True)
+    return fast, reference, peers
+
+
+def seen(node: RelayNode, out: Any) -> tuple[Any, ...]:
+    gate = node.gate
+    state = node._rest_state
+    return (out.frames, out.decisions, out.wire, gate.count, gate.last_smp_cnt, gate.time,
+            gate.current, node.sv_in.counts, state.smp_cnt, state.deadline, state.stale,
+            node.status())
+
+
+def frames_for(peers: Peers, step: tuple[Any, ...]) -> list[bytes]:
+    kind = step[0]
+    if kind == "sample":
+        _, amps, quality, advance = step
+        values = [0] * peers.channels
+        values[peers.channel] = round(amps * 1000)
+        qualities = [0] * peers.channels
+        qualities[peers.channel] = quality
+        frames = []
+        for _ in range(max(advance, 1)):
+            frame = peers.mu.sample(tuple(values), tuple(qualities))
+            assert frame is not None
+            frames.append(frame)
+        if advance == 0:          # the same smpCnt again: a duplicate
+            return [frames[0], frames[0]]
+        return frames[-1:] if advance > 1 else frames   # a gap of advance - 1
+    if kind == "damaged":
+        _, at, xor = step
+        frame = bytearray(peers.current(0.0))
+        frame[at % len(frame)] ^= xor
+        return [bytes(frame)]
+    return []
+
+
+@settings(max_examples=100, deadline=None, print_blob=True)
+@given(steps=st.lists(STEP, max_size=40), announced=st.sampled_from([None, 1000, 4800]))
+def test_at_rest_samples_in_c_leave_everything_as_the_reference_does(
+        scd: Any, steps: list[tuple[Any, ...]], announced: int | None) -> None:
+    fast, reference, peers = nodes(scd, announced)
+    now = 0.0
+    assert seen(fast, fast.start(now, 1.7e9)) == seen(reference, reference.start(now, 1.7e9))
+    for step in steps:
+        now += SAMPLE
+        if step[0] == "wait":
+            now += step[1]
+            inputs: list[bytes | None] = [None]
+        elif step[0] == "neighbour":
+            inputs = [peers.neighbour(step[1], step[2], now)]
+        else:
+            inputs = list(frames_for(peers, step))
+        for frame in inputs:
+            results = []
+            for node in (fast, reference):
+                try:
+                    out = (node.poll(now, 1.7e9 + now) if frame is None
+                           else node.receive(frame, now, 1.7e9 + now))
+                    results.append(seen(node, out))
+                except ValueError as exc:  # e.g. a damaged smpRate turns the clock back
+                    results.append(("raised", str(exc)))
+            assert results[0] == results[1], step
+            if results[0][0] == "raised":
+                return
+    now += SAMPLE
+    assert seen(fast, fast.poll(now, 1.7e9)) == seen(reference, reference.poll(now, 1.7e9))
+
+
+def test_a_steady_current_below_pickup_is_taken_in_c_and_marked(scd: Any) -> None:
+    fast, _, peers = nodes(scd)
+    mark = bytearray(4)
+    fast.gate.mark = mark
+    fast.start(0.0, 1.7e9)
+    results = [fast.receive(peers.current(10.0), i * SAMPLE, 1.7e9) for i in range(50)]
+    assert results[0] is not NOTHING          # the first sample starts the stream: Python
+    assert all(r is NOTHING for r in results[1:])
+    assert int.from_bytes(mark, "little") == fast.gate.last_smp_cnt + 1
+    assert fast.gate.count == 49 and fast.sv_in.counts["accepted:sample"] == 50
+    above = fast.receive(peers.current(3 * PICKUP), 50 * SAMPLE, 1.7e9)
+    assert above is not NOTHING and [type(d).__name__ for d in above.decisions] == ["Pickup"]
