@@ -95,11 +95,14 @@ protection:
 
 # How the emulated fleet keeps its protection outcome independent of the host's load
 # (docs/pacing.md). The simulator sends sample n only once every relay has processed sample
-# n - max_lead_samples. At 1 the fleet runs in lockstep: each neighbour's GOOSE and each trip
-# is seen at the same sample whatever the scheduler does. A larger lead lets a busy host
-# batch frames, and moves neighbour and breaker instants by up to that many samples.
+# n - lead, where lead = max(1, max_lead_ms x samples/s / 1000). At 1000 samples/s that is
+# 1, lockstep: each neighbour's GOOSE and each trip is seen at the same sample whatever the
+# scheduler does. At 4800/s it is 4 samples (0.83 ms), which lets the relays batch frames
+# (real-time factor 0.47 against 0.25 at lead 1 on this 2-vCPU VM) while neighbour and
+# breaker instants move by at most 0.83 ms, well inside the 20 ms neighbour window and the
+# 5 ms t_reset.
 emulation:
-  max_lead_samples: 1
+  max_lead_ms: 1.0
 
 # Addresses for the generated SCD (IEC 61850-8-1 / 9-2 multicast ranges).
 communication:
@@ -121,7 +124,10 @@ communication:
     appid_base: 0x4000             # + bus number
     vlan_id: 0x014
     vlan_priority: 4
-    smp_rate: 4800
+    smp_rate: 1000                 # the rate the fleet, compose and the main job run: what
+                                   # 40 relay processes hold on 2 cores. The SCD states it;
+                                   # `--rate 4800` (the neighbourhood runs) is announced in
+                                   # every ASDU's smpRate, which relays follow.
     conf_rev: 1
 
 # How the grid model (ied/grid, docs/grid.md) represents what Table I leaves open.

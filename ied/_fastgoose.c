@@ -13,6 +13,8 @@
 #include <string.h>
 #include <math.h>
 #include <linux/if_packet.h>
+#include <sys/socket.h>
+#include <errno.h>
 
 static PyObject *DataType, *BitStringType, *UtcTimeType;
 static PyObject *S_boolean, *S_integer, *S_unsigned, *S_float32, *S_float64, *S_structure,
@@ -1084,6 +1086,65 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
     return 1;
 }
 
+static PyObject *N_now;
+
+/* rest_taker(frame) of a bound RestTaker: sv_rest with the relay's constant arguments and
+ * the gate's `now` (the wake-up's clock reading), for ring_recv's absorb. */
+typedef struct {
+    PyObject_HEAD
+    PyObject *state, *counts, *gate, *stream;
+    int simulation_mode;
+} RestTaker;
+
+static void rest_taker_dealloc(RestTaker *t) {
+    Py_XDECREF(t->state); Py_XDECREF(t->counts); Py_XDECREF(t->gate); Py_XDECREF(t->stream);
+    Py_TYPE(t)->tp_free((PyObject *)t);
+}
+
+static PyObject *rest_taker_call(RestTaker *t, PyObject *args, PyObject *kw) {
+    PyObject *frame;
+    if (!PyArg_ParseTuple(args, "O", &frame)) return NULL;
+    double now;
+    if (attr_double(t->gate, N_now, &now)) {
+        if (!PyErr_Occurred()) PyErr_SetString(PyExc_TypeError, "gate.now is not set");
+        return NULL;
+    }
+    Py_buffer f, w;
+    if (PyObject_GetBuffer(frame, &f, PyBUF_SIMPLE)) return NULL;
+    if (PyObject_GetBuffer(t->stream, &w, PyBUF_SIMPLE)) { PyBuffer_Release(&f); return NULL; }
+    int rc = rest_sample(f.buf, f.len, w.buf, w.len, t->state, t->counts, t->simulation_mode,
+                         now, t->gate);
+    PyBuffer_Release(&f);
+    PyBuffer_Release(&w);
+    if (rc < 0) return NULL;
+    return PyBool_FromLong(rc);
+}
+
+static PyTypeObject RestTakerType = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "ied._fastgoose.RestTaker",
+    .tp_basicsize = sizeof(RestTaker),
+    .tp_dealloc = (destructor)rest_taker_dealloc,
+    .tp_call = (ternaryfunc)rest_taker_call,
+    .tp_flags = Py_TPFLAGS_DEFAULT,
+    .tp_doc = "sv_rest bound to one relay: call it with a frame.",
+};
+
+/* rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker */
+static PyObject *rest_taker(PyObject *self, PyObject *args) {
+    PyObject *state, *counts, *gate, *stream;
+    int simulation_mode;
+    if (!PyArg_ParseTuple(args, "OO!pOO!", &state, &PyDict_Type, &counts, &simulation_mode,
+                          &gate, &PyBytes_Type, &stream))
+        return NULL;
+    RestTaker *t = PyObject_New(RestTaker, &RestTakerType);
+    if (t == NULL) return NULL;
+    Py_INCREF(state); Py_INCREF(counts); Py_INCREF(gate); Py_INCREF(stream);
+    t->state = state; t->counts = counts; t->gate = gate; t->stream = stream;
+    t->simulation_mode = simulation_mode;
+    return (PyObject *)t;
+}
+
 static PyObject *sv_rest(PyObject *self, PyObject *args) {
     Py_buffer frame, stream;
     PyObject *state, *counts, *gate;
@@ -1100,15 +1161,18 @@ static PyObject *sv_rest(PyObject *self, PyObject *args) {
     return PyBool_FromLong(rc);
 }
 
-/* ---- The TPACKET_V2 receive ring: RawLink.recv (ied/link/raw.py) is the reference ---------
+/* ---- The TPACKET_V2 receive ring: RawLink.take_reference (ied/link/raw.py) is the reference
  *
- * ring_recv(ring, slot, slot_size, ring_size) -> (next_slot, frame or None)
+ * ring_recv(ring, slot, slot_size, ring_size[, absorb]) -> (next_slot, frame or None)
  * The next whole frame the kernel has handed over, with the 802.1Q tag the kernel stripped
- * put back, and its slot handed back; frames longer than a slot are skipped. */
+ * put back, and its slot handed back; frames longer than a slot are skipped. With `absorb`,
+ * every frame is offered to absorb(frame) first, and one it takes (True) is not returned:
+ * a relay's at-rest samples go from the ring to sv_rest without a Python frame between. */
 static PyObject *ring_recv(PyObject *self, PyObject *args) {
-    PyObject *ring;
+    PyObject *ring, *absorb = NULL;
     Py_ssize_t slot, slot_size, ring_size;
-    if (!PyArg_ParseTuple(args, "Onnn", &ring, &slot, &slot_size, &ring_size)) return NULL;
+    if (!PyArg_ParseTuple(args, "Onnn|O", &ring, &slot, &slot_size, &ring_size, &absorb))
+        return NULL;
     Py_buffer view;
     if (PyObject_GetBuffer(ring, &view, PyBUF_WRITABLE)) return NULL;
     PyObject *frame = NULL;
@@ -1145,12 +1209,71 @@ static PyObject *ring_recv(PyObject *self, PyObject *args) {
         __atomic_store_n(&h->tp_status, TP_STATUS_KERNEL, __ATOMIC_RELEASE);
         slot += slot_size;
         if (slot >= ring_size) slot = 0;
+        if (ok && frame != NULL && absorb != NULL) {
+            PyObject *taken = PyObject_CallOneArg(absorb, frame);
+            int yes = taken == NULL ? -1 : PyObject_IsTrue(taken);
+            Py_XDECREF(taken);
+            if (yes) Py_CLEAR(frame);
+            if (yes > 0) continue;    /* taken: the next one */
+            if (yes < 0) break;       /* absorb raised */
+        }
         if (ok || frame != NULL) break;  /* a frame, or an error to raise */
     }
     PyBuffer_Release(&view);
     if (frame == NULL) return NULL;
     PyObject *result = Py_BuildValue("(nN)", slot, frame);
     return result;
+}
+
+/* ---- Sending a batch: RawLink.send in a loop is the reference -----------------------------
+ *
+ * send_many(fd, frames) -> None: every frame of the list on the bound packet socket, in
+ * order, with sendmmsg (a merging unit per frame: one syscall per sample, not fourteen). */
+#define SEND_BATCH 64
+static PyObject *send_many(PyObject *self, PyObject *args) {
+    int fd;
+    PyObject *frames;
+    if (!PyArg_ParseTuple(args, "iO!", &fd, &PyList_Type, &frames)) return NULL;
+    Py_ssize_t total = PyList_GET_SIZE(frames);
+    for (Py_ssize_t done = 0; done < total;) {
+        Py_ssize_t n = total - done < SEND_BATCH ? total - done : SEND_BATCH;
+        struct mmsghdr msgs[SEND_BATCH];
+        struct iovec iov[SEND_BATCH];
+        Py_buffer views[SEND_BATCH];
+        Py_ssize_t held = 0;
+        memset(msgs, 0, sizeof(struct mmsghdr) * (size_t)n);
+        for (; held < n; held++) {
+            if (PyObject_GetBuffer(PyList_GET_ITEM(frames, done + held), &views[held],
+                                   PyBUF_SIMPLE))
+                break;
+            iov[held].iov_base = views[held].buf;
+            iov[held].iov_len = (size_t)views[held].len;
+            msgs[held].msg_hdr.msg_iov = &iov[held];
+            msgs[held].msg_hdr.msg_iovlen = 1;
+        }
+        int sent = 0, err = 0;
+        if (held == n) {
+            Py_BEGIN_ALLOW_THREADS
+            while (sent < n) {
+                int rc = sendmmsg(fd, msgs + sent, (unsigned int)(n - sent), 0);
+                if (rc < 0) {
+                    if (errno == EINTR) continue;
+                    err = errno;
+                    break;
+                }
+                sent += rc;
+            }
+            Py_END_ALLOW_THREADS
+        }
+        for (Py_ssize_t i = 0; i < held; i++) PyBuffer_Release(&views[i]);
+        if (held != n) return NULL;
+        if (err) {
+            errno = err;
+            return PyErr_SetFromErrno(PyExc_OSError);
+        }
+        done += n;
+    }
+    Py_RETURN_NONE;
 }
 
 static PyObject *configure_sv(PyObject *self, PyObject *args) {
@@ -1416,6 +1539,8 @@ static PyMethodDef methods[] = {
     {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C."},
     {"sv_rest", sv_rest, METH_VARARGS, "A relay's at-rest SV sample, in place."},
     {"ring_recv", ring_recv, METH_VARARGS, "The next frame of a TPACKET_V2 ring."},
+    {"rest_taker", rest_taker, METH_VARARGS, "sv_rest bound to one relay, for ring_recv."},
+    {"send_many", send_many, METH_VARARGS, "Frames on a packet socket with one sendmmsg."},
     {"configure_events", configure_events, METH_O, "Hand over the Event type."},
     {"goose_supervise", goose_supervise, METH_VARARGS, "GooseSubscriber.supervise, in C."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
@@ -1472,6 +1597,7 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     N_unsynced = PyUnicode_InternFromString("unsynced");
     N_mark = PyUnicode_InternFromString("mark");
     KEY_accepted_sample = PyTuple_Pack(2, K_accepted, R_sample);
+    N_now = PyUnicode_InternFromString("now");
     N_gocb_ref = PyUnicode_InternFromString("gocb_ref");
     N_dat_set = PyUnicode_InternFromString("dat_set");
     N_t = PyUnicode_InternFromString("t");
@@ -1494,5 +1620,6 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     R_dat_set = PyUnicode_InternFromString("dat-set-mismatch");
     R_entries = PyUnicode_InternFromString("entries-config-mismatch");
     R_after_stale = PyUnicode_InternFromString("frame-after-stale");
+    if (PyType_Ready(&RestTakerType) < 0) return NULL;
     return PyModule_Create(&module);
 }

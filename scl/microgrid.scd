@@ -5250,7 +5250,7 @@
 							<FCDA ldInst="MU" prefix="R15" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R15" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B1" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU1MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B1" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU1MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5277,7 +5277,7 @@
 							<FCDA ldInst="MU" prefix="R25" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R25" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B2" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU2MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B2" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU2MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5302,7 +5302,7 @@
 							<FCDA ldInst="MU" prefix="R34" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R34" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B3" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU3MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B3" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU3MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5331,7 +5331,7 @@
 							<FCDA ldInst="MU" prefix="R49" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R49" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B4" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU4MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B4" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU4MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5361,7 +5361,7 @@
 							<FCDA ldInst="MU" prefix="R56" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R56" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B5" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU5MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B5" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU5MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5390,7 +5390,7 @@
 							<FCDA ldInst="MU" prefix="R613" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R613" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B6" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU6MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B6" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU6MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5417,7 +5417,7 @@
 							<FCDA ldInst="MU" prefix="R79" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R79" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B7" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU7MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B7" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU7MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5439,7 +5439,7 @@
 							<FCDA ldInst="MU" prefix="R87" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R87" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B8" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU8MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B8" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU8MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5465,7 +5465,7 @@
 							<FCDA ldInst="MU" prefix="R914" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R914" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B9" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU9MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B9" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU9MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5490,7 +5490,7 @@
 							<FCDA ldInst="MU" prefix="R1011" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R1011" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B10" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU10MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B10" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU10MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5513,7 +5513,7 @@
 							<FCDA ldInst="MU" prefix="R1110" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R1110" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B11" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU11MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B11" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU11MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5536,7 +5536,7 @@
 							<FCDA ldInst="MU" prefix="R1213" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R1213" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B12" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU12MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B12" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU12MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5561,7 +5561,7 @@
 							<FCDA ldInst="MU" prefix="R1314" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R1314" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B13" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU13MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B13" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU13MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>
@@ -5585,7 +5585,7 @@
 							<FCDA ldInst="MU" prefix="R1413" lnClass="TCTR" lnInst="1" doName="Amp" daName="instMag.i" fc="MX"/>
 							<FCDA ldInst="MU" prefix="R1413" lnClass="TCTR" lnInst="1" doName="Amp" daName="q" fc="MX"/>
 						</DataSet>
-						<SampledValueControl desc="currents of the relays at B14" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU14MU/smvMeas" smpRate="4800" nofASDU="1" smpMod="SmpPerSec">
+						<SampledValueControl desc="currents of the relays at B14" name="smvMeas" datSet="dsMeas" confRev="1" smvID="MU14MU/smvMeas" smpRate="1000" nofASDU="1" smpMod="SmpPerSec">
 							<SmvOpts sampleSynchronized="true"/>
 						</SampledValueControl>
 					</LN0>

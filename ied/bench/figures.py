@@ -86,7 +86,7 @@ def _amount(value: float, unit: str) -> str:
     whole."""
     if unit.startswith("us"):
         return f"{value:,.3f} {unit}"
-    return f"{value:,.2f} {unit}" if unit == "x" else f"{value:,.0f} {unit}"
+    return f"{value:,.2f} {unit}" if unit in ("x", "cores") else f"{value:,.0f} {unit}"
 
 
 def render_text(figures: list[Figure]) -> str:

@@ -14,6 +14,7 @@ supervision events while the grid ran steady, and how idle the machine was.
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -22,9 +23,11 @@ from pathlib import Path
 from statistics import median
 
 from ied.bench.figures import Figure
+from ied.bench.model import steps_per_second
 from ied.fleet.lab import Lab, LabError
 from ied.fleet.run import FleetRun, read_log, run_scenario, wait_for_event
 from ied.fleet.usage import machine_jiffies, session_cpu_seconds
+from ied.grid.topology import load_grid
 from ied.relay.wiring import relay_wiring
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -98,8 +101,9 @@ def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: 
 
 
 def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
-           progress: Callable[[str], None]) -> tuple[float, float]:
-    """CPU per received frame of minimal receivers at the full fleet's ports, and idle."""
+           progress: Callable[[str], None]) -> tuple[float, float, float]:
+    """CPU per received frame of minimal receivers at the full fleet's ports, the cores
+    they take per second of model time (what real time needs of them), and idle."""
     doc = load(SCL)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
     scenario = _scenario(folder, "floor", seconds, fault=False)
@@ -137,7 +141,29 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
             frames[name] = json.loads(out.strip().splitlines()[-1])["frames"]
     cpu = {name: cpu1[p.pid] - cpu0[p.pid] for name, p in procs.items()}
     idle = (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1])
-    return _per_frame_us(cpu, frames), idle
+    model_s = float(next(r for r in read_log(log) if r.get("event") == "grid stopped")
+                    ["model_time_s"])
+    return _per_frame_us(cpu, frames), sum(cpu.values()) / model_s, idle
+
+
+def _model_cores() -> float:
+    """Cores the grid model alone takes at real time: steps it must make per second over
+    the steps per second it makes here."""
+    grid = load_grid()
+    return grid.model.steps_per_second / steps_per_second(grid, steps=4000)
+
+
+def _real_time_floor(label: str, floor_cores: float, model_cores: float, detail: str
+                     ) -> Figure:
+    needed = floor_cores + model_cores
+    cpus = os.cpu_count() or 1
+    return Figure(
+        f"fleet {label}: cores real time needs at the floor", needed, "cores",
+        reference="CPUs on this machine", reference_value=cpus, ratio=needed / cpus,
+        target=f"< {cpus} (else {RTF_TARGET}x real time is out of reach here)",
+        met=needed < cpus,
+        detail=f"{detail} + the grid model {model_cores:.2f} (its steps/s needed over those "
+               "it makes), before any relay logic, SV encoding, sending or GOOSE")
 
 
 def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
@@ -145,7 +171,8 @@ def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
     steady = 2.0 if quick else 10.0
     with tempfile.TemporaryDirectory(prefix="ied-bench-fleet-") as tmp:
         folder = Path(tmp)
-        floor_us, floor_idle = _floor(relays, 1000.0, steady / 2, folder, progress)
+        floor_us, floor_cores, floor_idle = _floor(relays, 1000.0, steady / 2, folder, progress)
+        model_cores = _model_cores()
         full, full_us = _fleet("full", relays, 1000.0, steady, folder, progress)
         hood, hood_us = _fleet("neighbourhood", list(NEIGHBOURHOOD), 4800.0, steady / 2,
                                folder, progress)
@@ -157,4 +184,13 @@ def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
                   target=f"<= {CPU_RATIO_TARGET}x the floor",
                   met=us / floor_us <= CPU_RATIO_TARGET, detail=floor_detail)
            for label, us in (("full", full_us), ("neighbourhood", hood_us))]
-    return full[:1] + hood[:1] + cpu + full[1:] + hood[1:]
+    hood_cores = floor_us * 1e-6 * len(NEIGHBOURHOOD) * 4800.0
+    floors = [
+        _real_time_floor("full", floor_cores, model_cores,
+                         f"{len(relays)} floor receivers {floor_cores:.2f} (measured, CPU per "
+                         "model second at 1000/s)"),
+        _real_time_floor("neighbourhood", hood_cores, model_cores,
+                         f"{len(NEIGHBOURHOOD)} receivers at 4800 frames/s at the floor's "
+                         f"{floor_us:.1f} us per frame {hood_cores:.2f}"),
+    ]
+    return full[:1] + hood[:1] + floors + cpu + full[1:] + hood[1:]

@@ -37,9 +37,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--scenario", type=Path, default=DEFAULT_SCENARIO)
     p.add_argument("--relays", default=None,
                    help="comma-separated relays to run (default: every relay in the SCL)")
-    p.add_argument("--rate", type=float, default=1000.0,
-                   help="SV samples/s per merging unit (default %(default)s: what 40 relay "
-                        "processes and the simulator hold on 2 cores)")
+    p.add_argument("--rate", type=float, default=None,
+                   help="SV samples/s per merging unit (default: the SCD's smpRate, 1000: "
+                        "what 40 relay processes and the simulator hold on 2 cores)")
     p.add_argument("--out", type=Path, default=Path("out"))
     p.set_defaults(func=run)
 

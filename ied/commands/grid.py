@@ -4,7 +4,7 @@
 
 It runs the grid model at the pace of the wall clock, sends every merging unit's currents as
 Sampled Values and the grid condition as GOOSE, and opens a relay's breaker 24 ms after its
-trip GOOSE arrives. It never runs more than `emulation.max_lead_samples` ahead of the
+trip GOOSE arrives. It never runs more than `emulation.max_lead_ms` ahead of the
 slowest relay that keeps a progress mark in `--run-dir` (ied.runtime.pacing), and holds
 the fleet until that relay catches up; when the host cannot keep pace it slows the
 simulation down, says so in the log, and never skips a sample. Fault inception and every
@@ -36,6 +36,7 @@ from ied.scl.loader import load
 MAX_LAG = 0.020       # seconds behind schedule before the simulation slows down
 REPORT_EVERY = 1.0    # seconds between "behind real time" warnings
 HOLD_POLL = 0.0002    # seconds between looks at the relays' marks while holding
+GONE_EVERY = 0.05     # seconds between looks for relays that stopped, while holding
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -57,7 +58,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         "(default %(default)s)")
     p.add_argument("--lead", type=int, default=None,
                    help="samples the simulator may run ahead of the slowest relay "
-                        "(default: emulation.max_lead_samples of --config)")
+                        "(default: emulation.max_lead_ms of --config at the rate, at least 1)")
     p.set_defaults(func=run)
 
 
@@ -66,16 +67,16 @@ def run(args: argparse.Namespace) -> int:
         grid = load_grid(args.config)
         config = yaml.safe_load(args.config.read_text())
         protection = ProtectionSettings.from_mapping(config["protection"])
-        lead = args.lead if args.lead is not None else int(
-            (config.get("emulation") or {}).get("max_lead_samples", 1))
-        if lead < 1:
-            raise ValueError(f"the simulator's lead must be 1 sample or more, not {lead}")
+        lead_ms = float((config.get("emulation") or {}).get("max_lead_ms", 0.0))
         scenario = (load_scenario(args.scenario, grid) if args.scenario
                     else Scenario("steady state", float("inf")))
         wiring = grid_wiring(load(args.scl), args.ied)
     except (GridConfigError, ScenarioError, SclError, OSError, KeyError, ValueError) as exc:
         raise UsageError(str(exc)) from None
     rate = args.rate or wiring.merging_units[0].stream.smp_rate
+    lead = args.lead if args.lead is not None else max(1, int(lead_ms * rate / 1000))
+    if lead < 1:
+        raise UsageError(f"--lead must be 1 sample or more, not {lead}")
     units = None
     if args.merging_units is not None:
         units = frozenset(u.strip() for u in args.merging_units.split(","))
@@ -103,11 +104,10 @@ def run(args: argparse.Namespace) -> int:
     holds = 0
     hold_since: float | None = None
     last_warning = -REPORT_EVERY
-    retry_at = 0.0
+    retry_at = gone_at = 0.0
 
     def emit(out: GridOutput) -> None:
-        for frame in out.frames:
-            link.send(frame)
+        link.send_all(out.frames)  # a sample's merging-unit frames in one syscall
         for event in out.events:
             log.info(event.pop("event"), **event)
 
@@ -117,10 +117,12 @@ def run(args: argparse.Namespace) -> int:
 
     def wait_for(behind: list[str], now: float) -> None:
         """Hold the fleet for relays that have not processed the sample `lead` back."""
-        nonlocal retry_at, hold_since, holds, held
-        if gone := marks.gone():
-            marks.drop(gone)
-            log.info("relays stopped: no longer paced", relays=gone)
+        nonlocal retry_at, hold_since, holds, held, gone_at
+        if now >= gone_at:  # a stat per relay: not on every poll
+            gone_at = now + GONE_EVERY
+            if gone := marks.gone():
+                marks.drop(gone)
+                log.info("relays stopped: no longer paced", relays=gone)
         if hold_since is None:
             hold_since, holds = now, holds + 1
         elif now - hold_since >= MAX_HOLD:

@@ -166,7 +166,19 @@ def run(args: argparse.Namespace) -> int:
         progress.write(node.last_smp_cnt)  # after its frames: the simulator may go on
         return True
 
-    loop.add_link(link, on_frame)
+    taker = node.at_rest_taker()
+    gate = node.gate
+
+    def drain(now: float) -> bool:
+        """Every frame waiting, at one clock reading: at-rest samples are taken in C on the
+        way out of the ring, the rest go through the node."""
+        gate.now = now
+        changed = False
+        while (frame := link.recv_absorbing(taker) if taker else link.recv(0)) is not None:
+            changed = on_frame(frame, now) or changed
+        return changed
+
+    loop.add_reader(link.fileno(), drain)
     loop.add_reader(server.sock.fileno(), server.serve)
     loop.add_timer(node, lambda now: emit(node.poll(now, time.time())))
     loop.add_timer(records, records.flush)

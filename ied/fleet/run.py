@@ -166,7 +166,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
 
 
 def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
-                 relays: Sequence[str], rate: float, out: Path,
+                 relays: Sequence[str], rate: float | None, out: Path,
                  progress: Callable[[str], None]) -> FleetRun:
     """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
     settings and configuration, status sockets and progress marks under out/run, and only
@@ -182,7 +182,8 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
     return run_fleet(
         scl=scl, relays=relays, out=out, progress=progress,
         grid_argv=["grid", *common, "--scenario", str(scenario.resolve()),
-                   "--config", str(config.resolve()), "--rate", str(rate),
+                   "--config", str(config.resolve()),
+                   *(["--rate", str(rate)] if rate is not None else []),
                    "--merging-units", ",".join(units), "--run-dir", str(run_dir)],
         relay_argv=lambda name: ["relay", *common, "--ied", name,
                                  "--settings", str(settings.resolve()),

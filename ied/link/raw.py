@@ -31,10 +31,12 @@ from collections.abc import Callable
 
 from ied.link.base import Link, LinkError
 
-try:  # the C ring reader (ied/_fastgoose.c); take_reference below is what it must match
+try:  # the C ring reader and batch sender (ied/_fastgoose.c); take_reference below and
+    # send in a loop are what they must match
     from ied._fastgoose import ring_recv as _ring_recv
+    from ied._fastgoose import send_many as _send_many
 except ImportError:  # pragma: no cover - built wherever a compiler is available
-    _ring_recv = None
+    _ring_recv = _send_many = None
 from ied.link.netns import is_root_netns
 
 DEFAULT_ETHERTYPES = (0x88B8, 0x88BA)  # GOOSE, Sampled Values
@@ -236,6 +238,17 @@ class RawLink(Link):
         except OSError as exc:
             raise LinkError(f"send on {self.iface!r} failed: {exc.strerror}") from None
 
+    def send_all(self, frames: list[bytes]) -> None:
+        """Every frame, in order: one sendmmsg where the C fast path is built."""
+        if _send_many is None or len(frames) < 2:
+            for frame in frames:
+                self.send(frame)
+            return
+        try:
+            _send_many(self._fd, frames)
+        except OSError as exc:
+            raise LinkError(f"send on {self.iface!r} failed: {exc.strerror}") from None
+
     def recv(self, timeout: float | None = None) -> bytes | None:
         deadline: float | None = None
         while True:
@@ -250,6 +263,21 @@ class RawLink(Link):
                 deadline = now + timeout
             if now >= deadline or not self._wait((deadline - now) * 1000.0):
                 return None
+
+    def recv_absorbing(self, absorb: Callable[[bytes], bool]) -> bytes | None:
+        """The next waiting frame that `absorb` does not take (every frame is offered to it
+        first), or None once the ring is empty. In C, a C `absorb` costs no Python frame."""
+        if _ring_recv is None:
+            while (frame := self.take_reference()) is not None:
+                if not absorb(frame):
+                    return frame
+            return None
+        try:
+            self._slot, frame = _ring_recv(self._ring, self._slot, self._slot_size,
+                                           self._ring_size, absorb)
+        except ValueError:  # the ring is unmapped
+            raise LinkError(f"recv on closed link {self.iface!r}") from None
+        return frame
 
     def _take(self) -> bytes | None:
         """The next frame the kernel handed over, or None: in C where built."""

@@ -14,6 +14,7 @@ wall clock slows the protection down with it instead of breaking its selectivity
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
@@ -35,9 +36,10 @@ from ied.sv.stream import SV_ETHERTYPE
 from ied.sv.subscriber import SvSubscriber
 
 try:  # a relay's at-rest sample in C (ied/_fastgoose.c); _on_sv is the reference
+    from ied._fastgoose import rest_taker
     from ied._fastgoose import sv_rest as fast_rest
 except ImportError:  # pragma: no cover - built wherever a compiler is available
-    fast_rest = None
+    fast_rest = rest_taker = None
 
 DIRECTION_UNKNOWN, DIRECTION_FORWARD, DIRECTION_BACKWARD = 0, 1, 2
 HEALTH_OK, HEALTH_WARNING, HEALTH_ALARM = 1, 2, 3
@@ -60,8 +62,8 @@ class SampleGate:
     moves the clock and the current, so the C fast path (`sv_rest`) takes it without the
     machine; `unsynced` says the machine has not yet been told the latest current."""
 
-    __slots__ = ("channel", "count", "current", "last_smp_cnt", "mark", "pickup_a", "rate",
-                 "time", "unsynced")
+    __slots__ = ("channel", "count", "current", "last_smp_cnt", "mark", "now", "pickup_a",
+                 "rate", "time", "unsynced")
 
     def __init__(self, channel: int, rate: int) -> None:
         self.channel = channel
@@ -73,6 +75,7 @@ class SampleGate:
         self.pickup_a: float | None = None
         self.unsynced = False
         self.mark: Any = None                  # a writable buffer for the progress mark
+        self.now = 0.0                         # the wake-up's communication clock reading
 
     def advance(self, smp_cnt: int, announced_rate: int | None) -> None:
         """One more sample on the clock (what sv_rest does alike)."""
@@ -159,6 +162,18 @@ class RelayNode:
     def last_smp_cnt(self) -> int | None:
         """smpCnt of the last sample the protection has run on (None before the first)."""
         return self.gate.last_smp_cnt
+
+    def at_rest_taker(self) -> Callable[[bytes], bool] | None:
+        """A C callable that takes an at-rest sample (True) at `gate.now`, or leaves the
+        frame (False) for `receive`; None without the fast path. For RawLink's
+        recv_absorbing: a relay at rest then wakes without running Python per frame."""
+        if not self._at_rest or rest_taker is None:
+            return None
+        sv = self.sv_in
+        taker: Callable[[bytes], bool] = rest_taker(self._rest_state, sv.counts_by_key,
+                                                    sv.simulation_mode, self.gate,
+                                                    self._rest_stream)
+        return taker
 
     # -- inputs -----------------------------------------------------------------------
 

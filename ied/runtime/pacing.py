@@ -133,13 +133,15 @@ class SimulatorBoard:
         self._map.close()
 
 
-def simulator_time(view: mmap.mmap, wall: float) -> float | None:
-    """The simulator's time at monotonic `wall`: its last sample's model time, running on
-    for at most one sample period; None when no simulator runs (stopped, or silent for
-    MAX_HOLD, so one that died cannot stop the fleet's clock for ever)."""
+def simulator_time(words: memoryview, reals: memoryview, wall: float) -> float | None:
+    """The simulator's time at monotonic `wall`, from its board seen as u64 and as f64
+    words: its last sample's model time, running on for at most one sample period; None
+    when no simulator runs (stopped, or silent for MAX_HOLD, so one that died cannot stop
+    the fleet's clock for ever)."""
     for _ in range(1000):  # a writer that died mid-write leaves an odd sequence
-        seq, model, sent_at, period = _BOARD.unpack_from(view, 0)
-        if seq & 1 == 0 and _SEQ.unpack_from(view, 0)[0] == seq:
+        seq = words[0]
+        model, sent_at, period = reals[1], reals[2], reals[3]
+        if seq & 1 == 0 and words[0] == seq:
             break
     if period <= 0.0 or wall - sent_at > MAX_HOLD:
         return None
@@ -157,6 +159,8 @@ class FleetClock:
         self._board_path = board
         self._clock = clock
         self._view: mmap.mmap | None = None
+        self._words: memoryview | None = None  # the board as u64 and as f64, for one read
+        self._reals: memoryview | None = None
         self._inode: int | None = None
         self._next_look = 0.0
         self._wall = clock()
@@ -172,21 +176,29 @@ class FleetClock:
             self._next_look = wall + (ATTACH_EVERY if self._view is not None else LOOK_EVERY)
             return
         if self._view is not None:
+            assert self._words is not None and self._reals is not None
+            self._words.release()
+            self._reals.release()
             self._view.close()
-            self._view = None
+            self._view = self._words = self._reals = None
         self._inode = inode
         if inode is not None:
             try:
                 self._view = _map(self._board_path, _BOARD.size, write=False)
             except (OSError, ValueError):  # gone or not yet sized: look again later
                 self._inode = None
+            else:
+                self._words = memoryview(self._view).cast("Q")
+                self._reals = memoryview(self._view).cast("d")
         self._next_look = wall + (ATTACH_EVERY if self._view is not None else LOOK_EVERY)
 
     def __call__(self) -> float:
         wall = self._clock()
         if wall >= self._next_look:
             self._look(wall)
-        simulated = simulator_time(self._view, wall) if self._view is not None else None
+        words = self._words
+        simulated = (simulator_time(words, self._reals, wall)  # type: ignore[arg-type]
+                     if words is not None else None)
         step = wall - self._wall
         if simulated is not None and self._simulated is not None:
             step = min(step, simulated - self._simulated)

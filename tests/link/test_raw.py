@@ -290,6 +290,40 @@ def test_weakly_ordered_cpu_read_fence_path(lab: Lab) -> None:
     assert b.recv(2.0) == frame
 
 
+def test_send_all_puts_every_frame_on_the_wire_in_order(lab: Lab) -> None:
+    """One sendmmsg for a sample's frames (more than one batch here), tags kept."""
+    a, b = pair(lab)
+    frames = [ethernet(a.mac, SV, n.to_bytes(2, "big") * 40, (0x8100, tci(4, 20)))
+              for n in range(150)]
+    a.send_all(frames)
+    got = []
+    while (frame := b.recv(2.0)) is not None and len(got) < len(frames):
+        got.append(frame)
+    assert got == frames
+
+
+def test_recv_absorbing_offers_every_frame_and_returns_the_first_not_taken(lab: Lab) -> None:
+    a, b = pair(lab)
+    frames = [ethernet(a.mac, GOOSE, n.to_bytes(2, "big") * 30) for n in range(10)]
+    for frame in frames:
+        a.send(frame)
+    assert b.recv(2.0) == frames[0]
+    offered: list[bytes] = []
+
+    def absorb(frame: bytes) -> bool:
+        offered.append(frame)
+        return frame != frames[6]
+
+    got = []
+    deadline = time.monotonic() + 2.0
+    while len(offered) < 9 and time.monotonic() < deadline:  # until the ring has them all
+        frame = b.recv_absorbing(absorb)
+        if frame is not None:
+            got.append(frame)
+    assert offered == frames[1:] and got == [frames[6]]
+    assert b.recv_absorbing(absorb) is None
+
+
 # -- the C ring reader against take_reference, on rings laid out by hand -------------------
 
 _SLOT, _SLOTS = 2048, 8

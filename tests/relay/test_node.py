@@ -1,6 +1,6 @@
 """R12 as a whole IED without I/O: real frames in (its neighbours' GOOSE, its merging unit's
 SV), decisions and its own status GOOSE out. Protection time is the SV sample clock: one
-sample is 1/4800 s, whatever the wall clock does."""
+sample is one period of the SCD's smpRate, whatever the wall clock does."""
 
 from __future__ import annotations
 
@@ -11,9 +11,10 @@ import pytest
 from ied.goose.pdu import decode_frame
 from ied.protection.events import Trip, TripDelayed
 from ied.relay.node import HEALTH_ALARM, HEALTH_OK, RelayNode
-from tests.relay.peers import PROTECTION, Peers, r12_groups, wiring_of
+from ied.scl.loader import load
+from tests.relay.peers import PROTECTION, SCD, Peers, r12_groups, wiring_of
 
-SAMPLE = 1 / 4800
+SAMPLE = 1 / wiring_of(load(SCD), "R12").measurement.stream.smp_rate  # the SCD's rate
 
 
 @pytest.fixture
@@ -101,7 +102,7 @@ def test_downstream_fault_with_r23_silent_trips_by_rule_3(r12: tuple[RelayNode, 
 
 
 def test_the_protection_clock_is_the_sample_clock(r12: tuple[RelayNode, Peers]) -> None:
-    """However late the samples arrive on the wall clock, a window of N samples is N/4800 s."""
+    """However late the samples arrive on the wall clock, a window of N samples is N periods."""
     node, peers = r12
     node.start(0.0, 1.7e9)
     pickup = node.machine.active_group.pickup_a
