@@ -18,6 +18,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 from statistics import median
@@ -26,7 +27,7 @@ from ied.bench.figures import Figure
 from ied.bench.model import steps_per_second
 from ied.fleet.lab import Lab, LabError
 from ied.fleet.run import FleetRun, read_log, run_scenario, wait_for_event
-from ied.fleet.usage import machine_jiffies, session_cpu_seconds
+from ied.fleet.usage import machine_jiffies, session_cpu_seconds, session_cpu_split
 from ied.grid.topology import load_grid
 from ied.relay.wiring import relay_wiring
 from ied.scl.loader import load
@@ -101,9 +102,10 @@ def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: 
 
 
 def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
-           progress: Callable[[str], None]) -> tuple[float, float, float]:
-    """CPU per received frame of minimal receivers at the full fleet's ports, the cores
-    they take per second of model time (what real time needs of them), and idle."""
+           progress: Callable[[str], None]) -> tuple[float, float, tuple[float, float], float]:
+    """CPU per received frame of minimal receivers at the full fleet's ports; the cores
+    they, and the grid publisher feeding them, take per second of model time (what real
+    time needs of them); and how idle the machine was."""
     doc = load(SCL)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
     scenario = _scenario(folder, "floor", seconds, fault=False)
@@ -131,6 +133,10 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
                  str(CONFIG), "--scenario", str(scenario), "--rate", str(rate),
                  "--run-dir", str(folder / "floor-run")],
                 cwd=ROOT, stdout=subprocess.DEVNULL, stderr=err)
+            grid_cpu = (0.0, 0.0)
+            while grid.poll() is None:  # its CPU while it lives (a session ends with it)
+                grid_cpu = max(grid_cpu, session_cpu_split([grid.pid])[grid.pid], key=sum)
+                time.sleep(0.05)
             wait_for_event(log, "grid stopped", grid, timeout=seconds * 20 + 60)
             cpu1 = session_cpu_seconds(p.pid for p in procs.values())
             idle1 = machine_jiffies()
@@ -143,7 +149,8 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
     idle = (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1])
     model_s = float(next(r for r in read_log(log) if r.get("event") == "grid stopped")
                     ["model_time_s"])
-    return _per_frame_us(cpu, frames), sum(cpu.values()) / model_s, idle
+    return (_per_frame_us(cpu, frames), sum(cpu.values()) / model_s,
+            (grid_cpu[0] / model_s, grid_cpu[1] / model_s), idle)
 
 
 def _model_cores() -> float:
@@ -153,17 +160,14 @@ def _model_cores() -> float:
     return grid.model.steps_per_second / steps_per_second(grid, steps=4000)
 
 
-def _real_time_floor(label: str, floor_cores: float, model_cores: float, detail: str
-                     ) -> Figure:
-    needed = floor_cores + model_cores
+def _real_time_floor(label: str, needed: float, detail: str) -> Figure:
     cpus = os.cpu_count() or 1
     return Figure(
         f"fleet {label}: cores real time needs at the floor", needed, "cores",
         reference="CPUs on this machine", reference_value=cpus, ratio=needed / cpus,
         target=f"< {cpus} (else {RTF_TARGET}x real time is out of reach here)",
         met=needed < cpus,
-        detail=f"{detail} + the grid model {model_cores:.2f} (its steps/s needed over those "
-               "it makes), before any relay logic, SV encoding, sending or GOOSE")
+        detail=f"{detail}; before any relay logic or GOOSE")
 
 
 def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
@@ -171,7 +175,8 @@ def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
     steady = 2.0 if quick else 10.0
     with tempfile.TemporaryDirectory(prefix="ied-bench-fleet-") as tmp:
         folder = Path(tmp)
-        floor_us, floor_cores, floor_idle = _floor(relays, 1000.0, steady / 2, folder, progress)
+        floor_us, floor_cores, grid_cores, floor_idle = _floor(relays, 1000.0, steady / 2,
+                                                               folder, progress)
         model_cores = _model_cores()
         full, full_us = _fleet("full", relays, 1000.0, steady, folder, progress)
         hood, hood_us = _fleet("neighbourhood", list(NEIGHBOURHOOD), 4800.0, steady / 2,
@@ -186,11 +191,17 @@ def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
            for label, us in (("full", full_us), ("neighbourhood", hood_us))]
     hood_cores = floor_us * 1e-6 * len(NEIGHBOURHOOD) * 4800.0
     floors = [
-        _real_time_floor("full", floor_cores, model_cores,
-                         f"{len(relays)} floor receivers {floor_cores:.2f} (measured, CPU per "
-                         "model second at 1000/s)"),
-        _real_time_floor("neighbourhood", hood_cores, model_cores,
-                         f"{len(NEIGHBOURHOOD)} receivers at 4800 frames/s at the floor's "
-                         f"{floor_us:.1f} us per frame {hood_cores:.2f}"),
+        _real_time_floor("full", floor_cores + sum(grid_cores),
+                         f"measured, CPU per model second at 1000/s: {len(relays)} floor "
+                         f"receivers {floor_cores:.2f} + the grid publisher feeding them "
+                         f"{sum(grid_cores):.2f} ({grid_cores[0]:.2f} in Python and C, "
+                         f"{grid_cores[1]:.2f} in the kernel, which delivers every frame to "
+                         f"its bridge ports in the sender's context; the model alone "
+                         f"{model_cores:.2f})"),
+        _real_time_floor("neighbourhood", hood_cores + model_cores,
+                         f"estimated: {len(NEIGHBOURHOOD)} receivers at 4800 frames/s at the "
+                         f"floor's {floor_us:.1f} us per frame {hood_cores:.2f} + the grid "
+                         f"model alone {model_cores:.2f} (its steps/s needed over those it "
+                         "makes), before SV encoding and sending"),
     ]
     return full[:1] + hood[:1] + floors + cpu + full[1:] + hood[1:]

@@ -14,8 +14,13 @@ _TICKS = os.sysconf("SC_CLK_TCK")
 
 def session_cpu_seconds(sessions: Iterable[int]) -> dict[int, float]:
     """User + system CPU seconds of every live process in each session, by session id."""
+    return {sid: user + system for sid, (user, system) in session_cpu_split(sessions).items()}
+
+
+def session_cpu_split(sessions: Iterable[int]) -> dict[int, tuple[float, float]]:
+    """(user, system) CPU seconds of every live process in each session, by session id."""
     wanted = set(sessions)
-    totals = dict.fromkeys(wanted, 0.0)
+    totals = dict.fromkeys(wanted, (0.0, 0.0))
     for entry in Path("/proc").iterdir():
         if not entry.name.isdigit():
             continue
@@ -26,7 +31,8 @@ def session_cpu_seconds(sessions: Iterable[int]) -> dict[int, float]:
         fields = stat[stat.rindex(")") + 2:].split()  # after "pid (comm) "
         sid = int(fields[3])
         if sid in wanted:
-            totals[sid] += (int(fields[11]) + int(fields[12])) / _TICKS
+            user, system = totals[sid]
+            totals[sid] = (user + int(fields[11]) / _TICKS, system + int(fields[12]) / _TICKS)
     return totals
 
 

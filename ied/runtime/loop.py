@@ -2,9 +2,11 @@
 
 Sources are links (readable file descriptors) and timer owners (anything with
 `next_deadline()`); the loop sleeps in select() until the nearest deadline or a frame.
-select() takes microsecond timeouts (epoll only milliseconds), so a 4800/s sample schedule
-is kept by sleeping, not by spinning a core; only deadlines closer than the host's timer
-slack are met by polling. Frames that are waiting are read before timers are judged.
+select() takes microsecond timeouts (poll and epoll only milliseconds), so a 4800/s sample
+schedule is kept by sleeping, not by spinning a core; only deadlines closer than the host's
+timer slack are met by polling. Longer waits (a relay between samples) sleep in a poll()
+object registered once, which costs the kernel and Python less per wake-up than select().
+Frames that are waiting are read before timers are judged.
 select.select is called directly: the selectors wrapper costs more Python per wake-up than
 the frame it wakes for. SIGTERM and SIGINT stop it cleanly.
 """
@@ -21,6 +23,7 @@ from ied.link.base import Link
 from ied.runtime.heap import settle_heap
 
 SPIN_BELOW = 0.0001  # seconds: closer deadlines are met by polling, not by sleeping
+POLL_FROM = 0.005    # seconds: longer waits sleep in poll() (milliseconds, registered once)
 
 
 class TimerOwner(Protocol):
@@ -32,6 +35,7 @@ class Loop:
         self.clock = clock
         self._readers: dict[int, Callable[[float], bool | None]] = {}  # a few, microsecond timeouts
         self._timers: list[tuple[TimerOwner, Callable[[float], None]]] = []
+        self._poller = select.poll()
         self._running = False
 
     def add_link(self, link: Link, on_frame: Callable[[bytes, float], bool | None]) -> None:
@@ -53,6 +57,7 @@ class Loop:
         if fd in self._readers:
             raise ValueError(f"descriptor {fd} is already watched")
         self._readers[fd] = on_ready
+        self._poller.register(fd, select.POLLIN)
 
     def add_timer(self, owner: TimerOwner, on_due: Callable[[float], None]) -> None:
         self._timers.append((owner, on_due))
@@ -71,12 +76,16 @@ class Loop:
         self._running = True
         clock = self.clock
         wait_readable, readers = select.select, self._readers
+        poll = self._poller.poll
         timers = self._timers
         now = clock()
         due = self._next_due()
         while self._running:
             wait = min(due, until) - now
-            ready, _, _ = wait_readable(readers, (), (), 0 if wait < SPIN_BELOW else min(wait, 1.0))
+            if wait >= POLL_FROM:  # wakes up to 2 ms early; the next turn meets the deadline
+                ready = [fd for fd, _ in poll(min(wait - 0.001, 1.0) * 1000 // 1)]
+            else:
+                ready, _, _ = wait_readable(readers, (), (), 0 if wait < SPIN_BELOW else wait)
             now = clock()
             # Frames before timers: a process the host did not schedule for a while must not
             # call a peer stale whose frame sits in its ring. Deadlines are asked again only

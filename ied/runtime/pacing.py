@@ -133,21 +133,6 @@ class SimulatorBoard:
         self._map.close()
 
 
-def simulator_time(words: memoryview, reals: memoryview, wall: float) -> float | None:
-    """The simulator's time at monotonic `wall`, from its board seen as u64 and as f64
-    words: its last sample's model time, running on for at most one sample period; None
-    when no simulator runs (stopped, or silent for MAX_HOLD, so one that died cannot stop
-    the fleet's clock for ever)."""
-    for _ in range(1000):  # a writer that died mid-write leaves an odd sequence
-        seq = words[0]
-        model, sent_at, period = reals[1], reals[2], reals[3]
-        if seq & 1 == 0 and words[0] == seq:
-            break
-    if period <= 0.0 or wall - sent_at > MAX_HOLD:
-        return None
-    return model + min(max(0.0, wall - sent_at), period)
-
-
 class FleetClock:
     """The clock of a relay's communication (retransmissions, TAL, stream loss): monotonic
     seconds that advance no faster than the simulator's model time while a simulator runs,
@@ -196,9 +181,19 @@ class FleetClock:
         wall = self._clock()
         if wall >= self._next_look:
             self._look(wall)
-        words = self._words
-        simulated = (simulator_time(words, self._reals, wall)  # type: ignore[arg-type]
-                     if words is not None else None)
+        words, reals = self._words, self._reals
+        simulated = None
+        if words is not None and reals is not None:
+            # The simulator's time now: its last sample's model time, running on for at most
+            # one sample period; none when it stopped, or has been silent for MAX_HOLD (one
+            # that died cannot stop the fleet's clock for ever). Inline: every wake-up.
+            for _ in range(1000):  # a writer that died mid-write leaves an odd sequence
+                seq = words[0]
+                model, sent_at, period = reals[1], reals[2], reals[3]
+                if seq & 1 == 0 and words[0] == seq:
+                    break
+            if period > 0.0 and wall - sent_at <= MAX_HOLD:
+                simulated = model + min(max(0.0, wall - sent_at), period)
         step = wall - self._wall
         if simulated is not None and self._simulated is not None:
             step = min(step, simulated - self._simulated)
