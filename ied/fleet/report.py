@@ -101,7 +101,9 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
         + (f" at model time {inception['model_time_s'] * 1000:.2f} ms" if inception else ""),
         f"- Model time {stopped.get('model_time_s')} s in {stopped.get('wall_time_s')} s "
         f"wall time (real-time factor {stopped.get('real_time_factor')}; "
-        f"{stopped.get('seconds_given_up')} s given up to keep pace)",
+        f"{stopped.get('seconds_given_up')} s given up to keep pace; "
+        f"{stopped.get('seconds_held')} s held in {stopped.get('holds')} waits for relays "
+        f"{started.get('lead_samples')} sample(s) behind, docs/pacing.md)",
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
         "",
         "## Protection decisions", "",
