@@ -36,7 +36,7 @@ class Loop:
         self._readers: dict[int, Callable[[float], bool | None]] = {}  # a few, microsecond timeouts
         self._timers: list[tuple[TimerOwner, Callable[[float], None]]] = []
         self._poller = select.poll()
-        self._running = False
+        self._stopped = False  # stop() before run() (a SIGTERM during start-up) still counts
 
     def add_link(self, link: Link, on_frame: Callable[[bytes, float], bool | None]) -> None:
         """Call on_frame(frame, now) for every frame waiting at a wake-up, all with the same
@@ -63,7 +63,7 @@ class Loop:
         self._timers.append((owner, on_due))
 
     def stop(self, *_: object) -> None:
-        self._running = False
+        self._stopped = True
 
     def install_signal_handlers(self) -> None:
         signal.signal(signal.SIGTERM, self.stop)
@@ -73,14 +73,13 @@ class Loop:
         """Run until stop() or until the monotonic time `until`. Start-up is over by now,
         so the heap built so far is frozen out of the collector's way."""
         settle_heap()
-        self._running = True
         clock = self.clock
         wait_readable, readers = select.select, self._readers
         poll = self._poller.poll
         timers = self._timers
         now = clock()
         due = self._next_due()
-        while self._running:
+        while not self._stopped:
             wait = min(due, until) - now
             if wait >= POLL_FROM:  # wakes up to 2 ms early; the next turn meets the deadline
                 ready = [fd for fd, _ in poll(min(wait - 0.001, 1.0) * 1000 // 1)]

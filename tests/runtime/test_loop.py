@@ -103,3 +103,14 @@ def test_frames_waiting_are_read_before_a_due_timer_fires() -> None:
         a.send(b"x")
         loop.run(until=time.monotonic() + 5)
     assert order == ["frame b'x'", "timer"]
+
+
+def test_a_stop_before_run_is_not_forgotten() -> None:
+    """A SIGTERM between a daemon's start-up and its loop (run() settles the heap first)
+    must still end the loop at once."""
+    loop = Loop(clock=_StepClock())
+    timer = _Timer(0.001)
+    loop.add_timer(timer, timer.due)
+    loop.stop()
+    loop.run(until=10.0)
+    assert timer.fired == []
