@@ -934,7 +934,7 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
 
 /* ---- A relay's at-rest sample: SvSubscriber.receive + RelayNode._on_sv are the reference ----
  *
- * sv_rest(frame, state, counts, simulation_mode, now, gate, stream) -> bool
+ * rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker; taker(frame) -> bool
  * `stream` is the relay's subscription as bytes: dst MAC (6), APPID (2), confRev (4, all
  * big-endian), then the svID; `state` its _SvState in the subscriber, `counts` the
  * subscriber's counts by (kind, reason). The frame is read in place, with the rules of
@@ -1088,8 +1088,8 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
 
 static PyObject *N_now;
 
-/* rest_taker(frame) of a bound RestTaker: sv_rest with the relay's constant arguments and
- * the gate's `now` (the wake-up's clock reading), for ring_recv's absorb. */
+/* A RestTaker holds the relay's constant arguments; called with a frame, it reads `now`
+ * from the gate (the wake-up's clock reading). ring_recv's absorb. */
 typedef struct {
     PyObject_HEAD
     PyObject *state, *counts, *gate, *stream;
@@ -1127,7 +1127,7 @@ static PyTypeObject RestTakerType = {
     .tp_dealloc = (destructor)rest_taker_dealloc,
     .tp_call = (ternaryfunc)rest_taker_call,
     .tp_flags = Py_TPFLAGS_DEFAULT,
-    .tp_doc = "sv_rest bound to one relay: call it with a frame.",
+    .tp_doc = "A relay's at-rest sample taker: call it with a frame.",
 };
 
 /* rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker */
@@ -1145,29 +1145,13 @@ static PyObject *rest_taker(PyObject *self, PyObject *args) {
     return (PyObject *)t;
 }
 
-static PyObject *sv_rest(PyObject *self, PyObject *args) {
-    Py_buffer frame, stream;
-    PyObject *state, *counts, *gate;
-    int simulation_mode;
-    double now;
-    if (!PyArg_ParseTuple(args, "y*OO!pdOy*", &frame, &state, &PyDict_Type, &counts,
-                          &simulation_mode, &now, &gate, &stream))
-        return NULL;
-    int rc = rest_sample(frame.buf, frame.len, stream.buf, stream.len, state, counts,
-                         simulation_mode, now, gate);
-    PyBuffer_Release(&frame);
-    PyBuffer_Release(&stream);
-    if (rc < 0) return NULL;
-    return PyBool_FromLong(rc);
-}
-
 /* ---- The TPACKET_V2 receive ring: RawLink.take_reference (ied/link/raw.py) is the reference
  *
  * ring_recv(ring, slot, slot_size, ring_size[, absorb]) -> (next_slot, frame or None)
  * The next whole frame the kernel has handed over, with the 802.1Q tag the kernel stripped
  * put back, and its slot handed back; frames longer than a slot are skipped. With `absorb`,
  * every frame is offered to absorb(frame) first, and one it takes (True) is not returned:
- * a relay's at-rest samples go from the ring to sv_rest without a Python frame between. */
+ * a relay's at-rest samples go from the ring to its RestTaker without a Python frame between. */
 static PyObject *ring_recv(PyObject *self, PyObject *args) {
     PyObject *ring, *absorb = NULL;
     Py_ssize_t slot, slot_size, ring_size;
@@ -1537,9 +1521,8 @@ static PyMethodDef methods[] = {
     {"decode_sv_apdu", decode_sv_apdu, METH_VARARGS, "SvAsdus, or None to use the reference."},
     {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
     {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C."},
-    {"sv_rest", sv_rest, METH_VARARGS, "A relay's at-rest SV sample, in place."},
     {"ring_recv", ring_recv, METH_VARARGS, "The next frame of a TPACKET_V2 ring."},
-    {"rest_taker", rest_taker, METH_VARARGS, "sv_rest bound to one relay, for ring_recv."},
+    {"rest_taker", rest_taker, METH_VARARGS, "A relay's at-rest sample taker, for ring_recv."},
     {"send_many", send_many, METH_VARARGS, "Frames on a packet socket with one sendmmsg."},
     {"configure_events", configure_events, METH_O, "Hand over the Event type."},
     {"goose_supervise", goose_supervise, METH_VARARGS, "GooseSubscriber.supervise, in C."},

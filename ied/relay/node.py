@@ -35,11 +35,10 @@ from ied.sv.pdu import SvFrame
 from ied.sv.stream import SV_ETHERTYPE
 from ied.sv.subscriber import SvSubscriber
 
-try:  # a relay's at-rest sample in C (ied/_fastgoose.c); _on_sv is the reference
+try:  # a relay's at-rest sample in C (ied/_fastgoose.c); receive and _on_sv are the reference
     from ied._fastgoose import rest_taker
-    from ied._fastgoose import sv_rest as fast_rest
 except ImportError:  # pragma: no cover - built wherever a compiler is available
-    fast_rest = rest_taker = None
+    rest_taker = None
 
 DIRECTION_UNKNOWN, DIRECTION_FORWARD, DIRECTION_BACKWARD = 0, 1, 2
 HEALTH_OK, HEALTH_WARNING, HEALTH_ALARM = 1, 2, 3
@@ -59,7 +58,7 @@ class SampleGate:
     """The relay's sample clock and current, and whether a sample could change anything
     else: `pickup_a` is the active pickup while the machine is idle with no group pending
     and the current not lost, else None. A sample at or below it, of good quality, only
-    moves the clock and the current, so the C fast path (`sv_rest`) takes it without the
+    moves the clock and the current, so the C fast path (`at_rest_taker`) takes it without the
     machine; `unsynced` says the machine has not yet been told the latest current."""
 
     __slots__ = ("channel", "count", "current", "last_smp_cnt", "mark", "now", "pickup_a",
@@ -78,7 +77,7 @@ class SampleGate:
         self.now = 0.0                         # the wake-up's communication clock reading
 
     def advance(self, smp_cnt: int, announced_rate: int | None) -> None:
-        """One more sample on the clock (what sv_rest does alike)."""
+        """One more sample on the clock (what the C taker does alike)."""
         rate = announced_rate or self.rate
         if self.last_smp_cnt is not None:
             self.count += (smp_cnt - self.last_smp_cnt) % rate or rate
@@ -86,7 +85,7 @@ class SampleGate:
         self.time = self.count / rate
 
 
-NOTHING = Output()  # what an at-rest sample produces; never added to
+NOTHING = Output()  # what a frame that changes nothing produces; never added to
 
 
 @cache
@@ -122,7 +121,6 @@ class RelayNode:
         self._current_lost = True
         self.gate = SampleGate(wiring.measurement.channel, wiring.measurement.stream.smp_rate)
         mu = wiring.measurement.stream
-        self._at_rest = fast_rest is not None
         self._rest_state = self.sv_in.by_address[(mu.dst_mac, mu.appid)][mu.sv_id]
         self._rest_stream = (mu.dst_mac + mu.appid.to_bytes(2, "big")
                              + mu.conf_rev.to_bytes(4, "big") + mu.sv_id.encode("ascii"))
@@ -167,7 +165,7 @@ class RelayNode:
         """A C callable that takes an at-rest sample (True) at `gate.now`, or leaves the
         frame (False) for `receive`; None without the fast path. For RawLink's
         recv_absorbing: a relay at rest then wakes without running Python per frame."""
-        if not self._at_rest or rest_taker is None:
+        if rest_taker is None:
             return None
         sv = self.sv_in
         taker: Callable[[bytes], bool] = rest_taker(self._rest_state, sv.counts_by_key,
@@ -188,27 +186,21 @@ class RelayNode:
                    self.sv_in.next_deadline())
 
     def receive(self, frame: bytes, now: float, utc: float) -> Output:
-        """One frame in. An at-rest sample gives NOTHING (the C fast path took it)."""
+        """One frame in, the reference way (an at-rest sample the C taker took never comes
+        here). NOTHING for a frame that is neither SV nor GOOSE."""
         if len(frame) < 18:
             return NOTHING
         kind = ethertype(frame)
         if kind == SV_ETHERTYPE:
-            if self._at_rest and fast_rest(frame, self._rest_state, self.sv_in.counts_by_key,
-                                           self.sv_in.simulation_mode, now, self.gate,
-                                           self._rest_stream):
-                return NOTHING
-            events = self.sv_in.receive(frame, now)
-            out = Output()
-            self._sync(out)
-            for event in events:
-                self._on_sv(event, now, out)
+            events, handle = self.sv_in.receive(frame, now), self._on_sv
         elif kind == GOOSE_ETHERTYPE:
-            out = Output()
-            self._sync(out)
-            for event in self.goose_in.receive(frame, now):
-                self._on_goose(event, now, out)
+            events, handle = self.goose_in.receive(frame, now), self._on_goose
         else:
             return NOTHING
+        out = Output()
+        self._sync(out)
+        for event in events:
+            handle(event, now, out)
         self._publish(out, now, utc)
         return out
 
@@ -234,7 +226,7 @@ class RelayNode:
             out.decisions += self.machine.current(gate.current, gate.time)
 
     def _on_sv(self, event: WireEvent, now: float, out: Output) -> None:
-        """The reference for sv_rest (ied/_fastgoose.c) on the samples it takes."""
+        """The reference for the C taker (ied/_fastgoose.c) on the samples it takes."""
         if event.kind != "accepted":
             if event.reason != "not-subscribed":
                 out.wire.append(event)

@@ -85,7 +85,7 @@ class ProgressMark:
 
     @property
     def buffer(self) -> mmap.mmap:
-        """The mark's 4 bytes, for a C writer (ied._fastgoose.sv_rest)."""
+        """The mark's 4 bytes, for a C writer (RelayNode.at_rest_taker)."""
         return self._map
 
     def write(self, smp_cnt: int | None) -> None:

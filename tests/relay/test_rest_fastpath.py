@@ -1,7 +1,8 @@
-"""The relay's at-rest sample in C (`sv_rest`) against the reference (SvSubscriber.receive +
-RelayNode._on_sv): two R12 nodes, one taking at-rest samples in C and one never, fed the
-same frames (in sequence, repeated, skipped, of bad quality, above pickup, from the wrong
-stream, damaged) must show the same outputs, counters, sample clock and status."""
+"""The relay's at-rest sample in C (RelayNode.at_rest_taker) against the reference
+(RelayNode.receive): two R12 nodes, one offering every frame to its taker first as the
+daemon does and one never, fed the same frames (in sequence, repeated, skipped, of bad
+quality, above pickup, from the wrong stream, damaged) must show the same outputs,
+counters, sample clock and status."""
 
 from __future__ import annotations
 
@@ -17,7 +18,7 @@ from ied.relay.node import NOTHING, RelayNode
 from ied.sv.publisher import SvPublisher
 from tests.relay.peers import PROTECTION, Peers, r12_groups, wiring_of
 
-pytestmark = pytest.mark.skipif(relay_node.fast_rest is None, reason="C fast path not built")
+pytestmark = pytest.mark.skipif(relay_node.rest_taker is None, reason="C fast path not built")
 
 SAMPLE = 1 / 4800
 PICKUP = r12_groups().fallback.pickup_a
@@ -33,16 +34,24 @@ STEP = st.one_of(
 
 
 def nodes(scd: Any, announced_rate: int | None = None) -> tuple[RelayNode, RelayNode, Peers]:
-    """Two R12s, and its peers; the merging unit announces `announced_rate` if given."""
+    """Two R12s (to feed through `fed`, and the reference), and their peers; the merging unit
+    announces `announced_rate` if given."""
     wiring = wiring_of(scd, "R12")
     fast = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"))
     reference = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"))
-    reference._at_rest = False  # the reference path only
     peers = Peers(scd, wiring)
     if announced_rate is not None:
         peers.mu = SvPublisher(replace(wiring.measurement.stream, smp_rate=announced_rate),
                                bytes(6), announce_rate=True)
     return fast, reference, peers
+
+
+def fed(node: RelayNode, frame: bytes, now: float) -> Any:
+    """What the relay daemon does with a frame: its taker first, then the node."""
+    taker = node.at_rest_taker()
+    assert taker is not None
+    node.gate.now = now
+    return NOTHING if taker(frame) else node.receive(frame, now, 1.7e9 + now)
 
 
 def seen(node: RelayNode, out: Any) -> tuple[Any, ...]:
@@ -97,8 +106,12 @@ def test_at_rest_samples_in_c_leave_everything_as_the_reference_does(
             results = []
             for node in (fast, reference):
                 try:
-                    out = (node.poll(now, 1.7e9 + now) if frame is None
-                           else node.receive(frame, now, 1.7e9 + now))
+                    if frame is None:
+                        out = node.poll(now, 1.7e9 + now)
+                    elif node is fast:
+                        out = fed(node, frame, now)
+                    else:
+                        out = node.receive(frame, now, 1.7e9 + now)
                     results.append(seen(node, out))
                 except ValueError as exc:  # e.g. a damaged smpRate turns the clock back
                     results.append(("raised", str(exc)))
@@ -114,10 +127,10 @@ def test_a_steady_current_below_pickup_is_taken_in_c_and_marked(scd: Any) -> Non
     mark = bytearray(4)
     fast.gate.mark = mark
     fast.start(0.0, 1.7e9)
-    results = [fast.receive(peers.current(10.0), i * SAMPLE, 1.7e9) for i in range(50)]
+    results = [fed(fast, peers.current(10.0), i * SAMPLE) for i in range(50)]
     assert results[0] is not NOTHING          # the first sample starts the stream: Python
     assert all(r is NOTHING for r in results[1:])
     assert int.from_bytes(mark, "little") == fast.gate.last_smp_cnt + 1
     assert fast.gate.count == 49 and fast.sv_in.counts["accepted:sample"] == 50
-    above = fast.receive(peers.current(3 * PICKUP), 50 * SAMPLE, 1.7e9)
+    above = fed(fast, peers.current(3 * PICKUP), 50 * SAMPLE)
     assert above is not NOTHING and [type(d).__name__ for d in above.decisions] == ["Pickup"]
