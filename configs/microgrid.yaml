@@ -90,6 +90,10 @@ protection:
                                  # fast-rising grid 0.5-1 ms gives the paper's Table V times.
   pickup_margin: 0.5             # group pickup = margin x group lower bound (section II.A)
   dropoff_ratio: 0.95            # pickup hysteresis
+  trip_seal_in_ms: 50            # a trip stays on the wire at least this long, or until the
+                                 # relay sees its own breaker open (24 ms after the trip):
+                                 # a current that drops on the very sample of the trip
+                                 # cannot take the trip back before the breaker acts on it
   default_curve: standard inverse/IEC
   time_multiplier: 0.025
 

@@ -6,33 +6,57 @@ relays:
     width_a: 90.0
     groups:
     - sGroup: 1
-      lower_a: 816.1978482144967
-      upper_a: 906.1978482144967
-      StrVal: 408.09892410724837
+      lower_a: 816.2
+      upper_a: 906.2
+      StrVal: 487.75
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 546.1978482144967
-      upper_a: 636.1978482144967
-      StrVal: 273.09892410724837
+      lower_a: 546.2
+      upper_a: 636.2
+      StrVal: 273.1
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 456.19784821449673
-      upper_a: 546.1978482144967
-      StrVal: 228.09892410724837
+      lower_a: 456.2
+      upper_a: 546.2
+      StrVal: 278.39
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 366.19784821449673
-      upper_a: 456.19784821449673
-      StrVal: 205.22033460935697
+      lower_a: 366.2
+      upper_a: 456.2
+      StrVal: 271.49
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 276.19784821449673
-      upper_a: 366.19784821449673
-      StrVal: 205.22033460935697
+      lower_a: 276.2
+      upper_a: 366.2
+      StrVal: 138.62
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 163.4
+      upper_a: 253.4
+      StrVal: 163.4
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 169.43
+      upper_a: 259.43
+      StrVal: 169.43
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 169.47
+      upper_a: 259.47
+      StrVal: 169.47
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 174.67
+      upper_a: 264.66999999999996
+      StrVal: 174.67
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -40,675 +64,998 @@ relays:
       - L611
       sources_out:
       - S1
-      min_fault_a: 906.1978482144967
+      min_fault_a: 906.2
+      floor_a: 289.65
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 899.9098980348131
+      min_fault_a: 899.91
+      floor_a: 428.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 885.1650833264222
+      min_fault_a: 885.17
+      floor_a: 429.46
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 872.5135843726842
+      min_fault_a: 872.51
+      floor_a: 477.42
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 856.6170995614904
+      min_fault_a: 856.62
+      floor_a: 436.63
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 845.145753030775
+      min_fault_a: 845.15
+      floor_a: 487.75
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 570.7285479436908
+      min_fault_a: 570.73
+      floor_a: 188.62
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 558.8640878177358
+      min_fault_a: 558.86
+      floor_a: 102.08
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 547.5743545888939
+      min_fault_a: 547.57
+      floor_a: 219.62
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 518.541159537009
+      min_fault_a: 518.54
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 505.3670613597862
+      min_fault_a: 505.37
+      floor_a: 106.98
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 497.54341273797155
+      min_fault_a: 497.54
+      floor_a: 184.8
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 491.5394276066394
+      min_fault_a: 491.54
+      floor_a: 247.21
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 490.4420619803136
+      min_fault_a: 490.44
+      floor_a: 206.4
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 489.3213320096815
+      min_fault_a: 489.32
+      floor_a: 78.04
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 485.99179844259874
+      min_fault_a: 485.99
+      floor_a: 100.14
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 484.5788692045426
+      min_fault_a: 484.58
+      floor_a: 101.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 481.78078582346615
+      min_fault_a: 481.78
+      floor_a: 198.42
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 481.05318836518956
+      min_fault_a: 481.05
+      floor_a: 273.54
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 478.8704778720024
+      min_fault_a: 478.87
+      floor_a: 63.57
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 477.8295860250824
+      min_fault_a: 477.83
+      floor_a: 134.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 477.3115442766392
+      min_fault_a: 477.31
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 476.0243850833537
+      min_fault_a: 476.02
+      floor_a: 278.39
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 474.4183089794866
+      min_fault_a: 474.42
+      floor_a: 132.08
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 470.43200173068544
+      min_fault_a: 470.43
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 462.81893582589873
+      min_fault_a: 462.82
+      floor_a: 53.91
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 452.93072071274275
+      min_fault_a: 452.93
+      floor_a: 146.53
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 450.46041513256586
+      min_fault_a: 450.46
+      floor_a: 114.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 447.40763117952145
+      min_fault_a: 447.41
+      floor_a: 213.05
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 445.85951366730865
+      min_fault_a: 445.86
+      floor_a: 51.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 444.25557340083265
+      min_fault_a: 444.26
+      floor_a: 224.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 444.15629244932626
+      min_fault_a: 444.16
+      floor_a: 83.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 444.1111947639451
+      min_fault_a: 444.11
+      floor_a: 152.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 442.34299396949746
+      min_fault_a: 442.34
+      floor_a: 162.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 440.8515201207935
+      min_fault_a: 440.85
+      floor_a: 98.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 439.1933586333765
+      min_fault_a: 439.19
+      floor_a: 75.73
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 436.2736041153646
+      min_fault_a: 436.27
+      floor_a: 220.37
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 435.5811672447398
+      min_fault_a: 435.58
+      floor_a: 77.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 433.8850068606889
+      min_fault_a: 433.89
+      floor_a: 67.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 433.82816636989065
+      min_fault_a: 433.83
+      floor_a: 146.29
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 433.43094998909515
+      min_fault_a: 433.43
+      floor_a: 71.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 432.67997838015896
+      min_fault_a: 432.68
+      floor_a: 178.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 432.2483423021851
+      min_fault_a: 432.25
+      floor_a: 74.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 432.1809958302689
+      min_fault_a: 432.18
+      floor_a: 101.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 431.82314807632685
+      min_fault_a: 431.82
+      floor_a: 74.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 431.81986933322855
+      min_fault_a: 431.82
+      floor_a: 74.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 430.86252113813396
+      min_fault_a: 430.86
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 430.78388417483603
+      min_fault_a: 430.78
+      floor_a: 219.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 430.1386659933084
+      min_fault_a: 430.14
+      floor_a: 245.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 430.0401389129015
+      min_fault_a: 430.04
+      floor_a: 181.7
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 429.4546295243284
+      min_fault_a: 429.45
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 429.3753986605175
+      min_fault_a: 429.38
+      floor_a: 73.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 429.21639764196976
+      min_fault_a: 429.22
+      floor_a: 206.65
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 428.6666031480743
+      min_fault_a: 428.67
+      floor_a: 72.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 427.9548917799567
+      min_fault_a: 427.95
+      floor_a: 68.7
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 427.3418297551383
+      min_fault_a: 427.34
+      floor_a: 175.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 426.79395777435127
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 426.13431288149104
+      min_fault_a: 426.79
+      floor_a: 104.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 426.1342961280013
+      min_fault_a: 426.13
+      floor_a: 109.4
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 426.13429612799956
+      min_fault_a: 426.13
+      floor_a: 109.4
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 426.13
+      floor_a: 244.17
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 425.706731233803
+      min_fault_a: 425.71
+      floor_a: 80.38
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 425.63326737492025
+      min_fault_a: 425.63
+      floor_a: 182.18
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 424.3527120055655
+      min_fault_a: 424.35
+      floor_a: 240.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 422.7409110512864
+      min_fault_a: 422.74
+      floor_a: 241.53
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 419.8213627131769
+      min_fault_a: 419.82
+      floor_a: 86.05
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 418.6828065586306
+      min_fault_a: 418.68
+      floor_a: 219.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 417.7524038558185
+      min_fault_a: 417.75
+      floor_a: 79.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 417.7443506703803
+      min_fault_a: 417.74
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 414.5140593332259
+      min_fault_a: 414.51
+      floor_a: 215.96
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 413.1280130472594
+      min_fault_a: 413.13
+      floor_a: 116.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 413.0718303359914
+      min_fault_a: 413.07
+      floor_a: 88.13
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 412.657411204178
+      min_fault_a: 412.66
+      floor_a: 81.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 412.1893310057448
+      min_fault_a: 412.19
+      floor_a: 92.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 410.60273264274974
+      min_fault_a: 410.6
+      floor_a: 174.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 409.54799668879315
+      min_fault_a: 409.55
+      floor_a: 87.51
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 408.0053449894655
+      min_fault_a: 408.01
+      floor_a: 239.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 406.7812623105477
+      min_fault_a: 406.78
+      floor_a: 242.17
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 406.36364611718267
+      min_fault_a: 406.36
+      floor_a: 92.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 405.41857286508406
+      min_fault_a: 405.42
+      floor_a: 88.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 405.38318360792596
+      min_fault_a: 405.38
+      floor_a: 248.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 405.11699978798845
+      min_fault_a: 405.12
+      floor_a: 109.81
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 404.8448060572506
+      min_fault_a: 404.84
+      floor_a: 100.03
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 401.57457228425994
+      min_fault_a: 401.57
+      floor_a: 120.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 400.7918094182565
+      min_fault_a: 400.79
+      floor_a: 81.73
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 399.5266990484305
+      min_fault_a: 399.53
+      floor_a: 93.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 398.64064184500444
+      min_fault_a: 398.64
+      floor_a: 197.25
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 397.4757154988435
+      min_fault_a: 397.48
+      floor_a: 94.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 396.65587250197933
+      min_fault_a: 396.66
+      floor_a: 98.48
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 396.4819891139983
+      min_fault_a: 396.48
+      floor_a: 267.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 395.42477024071695
+      min_fault_a: 395.42
+      floor_a: 102.38
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 394.83340836159596
+      min_fault_a: 394.83
+      floor_a: 271.49
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 394.3824727176737
+      min_fault_a: 394.38
+      floor_a: 114.88
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 390.86111209587335
+      min_fault_a: 390.86
+      floor_a: 123.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 389.5150693731325
+      min_fault_a: 389.52
+      floor_a: 95.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 389.0423291135361
+      min_fault_a: 389.04
+      floor_a: 130.63
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 387.40979626000274
+      min_fault_a: 387.41
+      floor_a: 90.57
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 386.7437963024532
+      min_fault_a: 386.74
+      floor_a: 119.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 386.6933598878391
+      min_fault_a: 386.69
+      floor_a: 102.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 385.8558119222034
+      min_fault_a: 385.86
+      floor_a: 106.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 385.2372362972528
+      min_fault_a: 385.24
+      floor_a: 103.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 384.0453139100861
+      min_fault_a: 384.05
+      floor_a: 118.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 380.58894776271217
+      min_fault_a: 380.59
+      floor_a: 123.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 379.56750146450963
+      min_fault_a: 379.57
+      floor_a: 90.97
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 377.18134988209084
+      min_fault_a: 377.18
+      floor_a: 125.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 375.3685052754439
+      min_fault_a: 375.37
+      floor_a: 121.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 372.97639525926746
+      min_fault_a: 372.98
+      floor_a: 123.96
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 369.9654198178228
+      min_fault_a: 369.97
+      floor_a: 126.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 369.8428367461343
+      min_fault_a: 369.84
+      floor_a: 114.47
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 367.0351934392226
+      min_fault_a: 367.04
+      floor_a: 100.13
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 365.75694385961907
+      min_fault_a: 365.76
+      floor_a: 130.63
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 361.67474421717355
+      min_fault_a: 361.67
+      floor_a: 137.63
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 361.34614006646325
+      min_fault_a: 361.35
+      floor_a: 138.62
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 359.97762643791776
+      min_fault_a: 359.98
+      floor_a: 113.28
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 357.5949003663211
+      min_fault_a: 357.59
+      floor_a: 115.29
+      blind: false
       sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 78.68
+      floor_a: 174.67
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 77.01
+      floor_a: 170.97
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 76.34
+      floor_a: 169.47
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 76.32
+      floor_a: 169.43
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 75.91
+      floor_a: 168.51
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 73.61
+      floor_a: 163.4
+      blind: true
+      sGroup: 6
   R109:
     relay: R109
     width_a: 40.0
     groups:
     - sGroup: 1
-      lower_a: 398.6745439106834
-      upper_a: 438.6745439106834
-      StrVal: 368.2129977637235
+      lower_a: 398.67
+      upper_a: 438.67
+      StrVal: 199.34
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 358.6745439106834
-      upper_a: 398.6745439106834
-      StrVal: 358.6745439106834
+      lower_a: 358.67
+      upper_a: 398.67
+      StrVal: 179.34
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 318.67
+      upper_a: 358.67
+      StrVal: 159.34
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 278.67
+      upper_a: 318.67
+      StrVal: 268.27
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 238.67
+      upper_a: 278.67
+      StrVal: 217.94
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 198.67
+      upper_a: 238.67
+      StrVal: 198.52
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 229.24
+      upper_a: 269.24
+      StrVal: 229.24
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 333.85
+      upper_a: 373.85
+      StrVal: 333.85
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 339.88
+      upper_a: 379.88
+      StrVal: 339.88
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 368.22
+      upper_a: 408.22
+      StrVal: 368.22
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -716,98 +1063,998 @@ relays:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 438.6745439106834
+      min_fault_a: 438.67
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 432.3884116927667
+      min_fault_a: 432.39
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 423.95601855688096
+      min_fault_a: 423.96
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 419.4035035891439
+      min_fault_a: 419.4
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 419.04171806009765
+      min_fault_a: 419.04
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 410.0380812950075
+      min_fault_a: 410.04
+      floor_a: 117.16
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 403.18546163155264
+      min_fault_a: 403.19
+      floor_a: 127.59
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 393.9418700471359
+      min_fault_a: 393.94
+      floor_a: 134.89
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 390.30129394200065
+      min_fault_a: 390.3
+      floor_a: 127.01
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 389.9879816052843
+      min_fault_a: 389.99
+      floor_a: 112.42
+      blind: false
       sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 350.56
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 347.99
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 344.27
+      floor_a: 53.69
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 339.81
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 337.15
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 320.63
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 318.27
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 313.98
+      floor_a: 74.78
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 311.44
+      floor_a: 186.99
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 310.96
+      floor_a: 57.27
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 310.48
+      floor_a: 207.53
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 309.2
+      floor_a: 158.55
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 308.98
+      floor_a: 200.95
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 308.66
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 308.59
+      floor_a: 70.09
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 308.32
+      floor_a: 163.07
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 308.06
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 306.77
+      floor_a: 55.56
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 306.57
+      floor_a: 53.42
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 305.91
+      floor_a: 63.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 305.58
+      floor_a: 190.36
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 305.37
+      floor_a: 88.8
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 305.07
+      floor_a: 196.4
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 304.45
+      floor_a: 56.24
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 303.82
+      floor_a: 170.93
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 302.29
+      floor_a: 85.55
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 302.19
+      floor_a: 176.79
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 301.57
+      floor_a: 93.82
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 301.54
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 301.53
+      floor_a: 67.18
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 299.8
+      floor_a: 124.27
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 299.47
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 299.11
+      floor_a: 60.6
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 299.01
+      floor_a: 60.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 299.01
+      floor_a: 60.75
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 299.01
+      floor_a: 216.95
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 298.76
+      floor_a: 105.47
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 298.15
+      floor_a: 151.65
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 297.53
+      floor_a: 100.02
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 297.12
+      floor_a: 75.82
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 296.82
+      floor_a: 92.22
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 296.8
+      floor_a: 66.24
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 296.79
+      floor_a: 218.33
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 296.45
+      floor_a: 88.81
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 296.31
+      floor_a: 154.96
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 295.83
+      floor_a: 82.65
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 295.07
+      floor_a: 77.71
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 294.96
+      floor_a: 74.25
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 294.53
+      floor_a: 78.72
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 294.35
+      floor_a: 71.6
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 294.3
+      floor_a: 208.3
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 294.27
+      floor_a: 69.01
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 294.17
+      floor_a: 65.68
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 294.13
+      floor_a: 169.93
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 293.72
+      floor_a: 66.8
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 293.17
+      floor_a: 77.44
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 293.15
+      floor_a: 165.61
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 292.94
+      floor_a: 71.89
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 292.85
+      floor_a: 66.18
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 292.17
+      floor_a: 101.34
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 292.16
+      floor_a: 101.34
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 291.79
+      floor_a: 92.37
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 291.62
+      floor_a: 100.34
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 290.99
+      floor_a: 103.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 290.97
+      floor_a: 94.68
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 289.84
+      floor_a: 207.52
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 289.44
+      floor_a: 97.39
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 289.32
+      floor_a: 205.83
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 288.43
+      floor_a: 108.15
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 288.42
+      floor_a: 155.1
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 288.38
+      floor_a: 82.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 287.83
+      floor_a: 99.52
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 287.77
+      floor_a: 159.37
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 287.43
+      floor_a: 50.05
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 286.26
+      floor_a: 100.13
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 286.24
+      floor_a: 70.91
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 286.1
+      floor_a: 93.51
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 285.98
+      floor_a: 89.56
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 282.32
+      floor_a: 86.93
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 281.62
+      floor_a: 103.23
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 280.71
+      floor_a: 268.27
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 269.63
+      floor_a: 354.93
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 251.0
+      floor_a: 217.94
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 224.67
+      floor_a: 205.39
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 209.56
+      floor_a: 198.52
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 205.75
+      floor_a: 206.13
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 203.9
+      floor_a: 219.94
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 203.54
+      floor_a: 206.45
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 200.31
+      floor_a: 204.54
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 188.91
+      floor_a: 195.0
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 187.88
+      floor_a: 211.22
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 185.23
+      floor_a: 229.24
+      blind: true
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 177.6
+      floor_a: 226.37
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 175.11
+      floor_a: 229.87
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 174.93
+      floor_a: 243.93
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 174.71
+      floor_a: 215.98
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 117.66
+      floor_a: 245.34
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 78.87
+      floor_a: 175.14
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 77.23
+      floor_a: 171.5
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 76.45
+      floor_a: 169.77
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 76.26
+      floor_a: 169.35
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 75.86
+      floor_a: 168.46
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 75.01
+      floor_a: 166.58
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 51.18
+      floor_a: 347.41
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 50.07
+      floor_a: 339.88
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 49.56
+      floor_a: 336.45
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 49.44
+      floor_a: 335.62
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 49.18
+      floor_a: 333.85
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 48.63
+      floor_a: 330.12
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 33.66
+      floor_a: 368.22
+      blind: true
+      sGroup: 10
   R1110:
     relay: R1110
     width_a: 75.0
     groups:
     - sGroup: 1
-      lower_a: 685.3880023111078
-      upper_a: 760.3880023111078
-      StrVal: 342.6940011555539
+      lower_a: 685.39
+      upper_a: 760.39
+      StrVal: 429.44
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 535.3880023111078
-      upper_a: 610.3880023111078
-      StrVal: 267.6940011555539
+      lower_a: 535.39
+      upper_a: 610.39
+      StrVal: 427.0
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 460.3880023111078
-      upper_a: 535.3880023111078
-      StrVal: 230.1940011555539
+      lower_a: 460.39
+      upper_a: 535.39
+      StrVal: 237.27
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 385.3880023111078
-      upper_a: 460.3880023111078
-      StrVal: 205.22033460935697
+      lower_a: 385.39
+      upper_a: 460.39
+      StrVal: 256.17
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 310.3880023111078
-      upper_a: 385.3880023111078
-      StrVal: 205.22033460935697
+      lower_a: 310.39
+      upper_a: 385.39
+      StrVal: 155.2
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 235.3880023111078
-      upper_a: 310.3880023111078
-      StrVal: 205.22033460935697
+      lower_a: 235.39
+      upper_a: 310.39
+      StrVal: 117.7
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 164.72
+      upper_a: 239.72
+      StrVal: 164.72
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 167.46
+      upper_a: 242.46
+      StrVal: 167.46
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 169.59
+      upper_a: 244.59
+      StrVal: 169.59
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 205.23
+      upper_a: 280.23
+      StrVal: 205.23
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -815,681 +2062,998 @@ relays:
       - L910
       sources_out:
       - S6
-      min_fault_a: 760.3880023111078
+      min_fault_a: 760.39
+      floor_a: 429.44
+      blind: false
       sGroup: 1
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 597.0408741562728
+      min_fault_a: 597.04
+      floor_a: 385.02
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 588.3599609701544
+      min_fault_a: 588.36
+      floor_a: 297.33
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 583.8990822245248
+      min_fault_a: 583.9
+      floor_a: 396.73
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 581.3518300864465
+      min_fault_a: 581.35
+      floor_a: 399.32
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 580.4423397113203
+      min_fault_a: 580.44
+      floor_a: 427.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 523.5398985517793
+      min_fault_a: 523.54
+      floor_a: 184.8
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 518.0198808104435
+      min_fault_a: 518.02
+      floor_a: 132.08
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 515.5807093032316
+      min_fault_a: 515.58
+      floor_a: 182.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 504.28390411214775
+      min_fault_a: 504.28
+      floor_a: 134.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 504.08156709864295
+      min_fault_a: 504.08
+      floor_a: 152.5
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 489.3518805343156
+      min_fault_a: 489.35
+      floor_a: 144.73
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 485.30532063560577
+      min_fault_a: 485.31
+      floor_a: 156.39
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 483.81814221474724
+      min_fault_a: 483.82
+      floor_a: 121.02
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 473.5863646098187
+      min_fault_a: 473.59
+      floor_a: 143.35
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 473.2061200197255
+      min_fault_a: 473.21
+      floor_a: 122.05
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 471.35677640293267
+      min_fault_a: 471.36
+      floor_a: 157.24
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 469.9526770950072
+      min_fault_a: 469.95
+      floor_a: 144.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 467.9401806769047
+      min_fault_a: 467.94
+      floor_a: 155.3
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 466.21012328164085
+      min_fault_a: 466.21
+      floor_a: 237.27
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 461.57389972893236
+      min_fault_a: 461.57
+      floor_a: 122.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 460.8939047333633
+      min_fault_a: 460.89
+      floor_a: 135.14
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 454.53107783562945
+      min_fault_a: 454.53
+      floor_a: 171.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 453.56911707717705
+      min_fault_a: 453.57
+      floor_a: 177.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 451.9805126508154
+      min_fault_a: 451.98
+      floor_a: 126.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 451.91400460508066
+      min_fault_a: 451.91
+      floor_a: 101.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 451.5842095205191
+      min_fault_a: 451.58
+      floor_a: 101.01
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 451.4839186012752
+      min_fault_a: 451.48
+      floor_a: 125.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 451.43088063969964
+      min_fault_a: 451.43
+      floor_a: 167.17
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 451.32348278518987
+      min_fault_a: 451.32
+      floor_a: 88.13
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 450.98158574401515
+      min_fault_a: 450.98
+      floor_a: 133.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 450.868308625343
+      min_fault_a: 450.87
+      floor_a: 182.4
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 450.3926472239211
+      min_fault_a: 450.39
+      floor_a: 138.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 450.29722412921774
+      min_fault_a: 450.3
+      floor_a: 123.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 450.13170417849506
+      min_fault_a: 450.13
+      floor_a: 81.91
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 449.7672935162535
+      min_fault_a: 449.77
+      floor_a: 116.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 449.31695330988015
+      min_fault_a: 449.32
+      floor_a: 114.59
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 448.10856348289985
+      min_fault_a: 448.11
+      floor_a: 224.16
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 447.7847232688508
+      min_fault_a: 447.78
+      floor_a: 131.44
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 447.5385884209387
+      min_fault_a: 447.54
+      floor_a: 121.43
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 446.9333271460675
+      min_fault_a: 446.93
+      floor_a: 247.92
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 446.8324240513662
+      min_fault_a: 446.83
+      floor_a: 145.09
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 446.7837887791243
+      min_fault_a: 446.78
+      floor_a: 119.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 446.73743778226793
+      min_fault_a: 446.74
+      floor_a: 75.73
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 446.68345655942494
+      min_fault_a: 446.68
+      floor_a: 120.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 446.63111519075676
+      min_fault_a: 446.63
+      floor_a: 232.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 446.1004594405788
+      min_fault_a: 446.1
+      floor_a: 113.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 445.6827328424639
+      min_fault_a: 445.68
+      floor_a: 109.81
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 445.6717945938314
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 445.6427815185766
+      min_fault_a: 445.67
+      floor_a: 174.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 445.6427775761493
+      min_fault_a: 445.64
+      floor_a: 109.4
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 445.6427775761483
+      min_fault_a: 445.64
+      floor_a: 109.4
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 445.64
+      floor_a: 256.17
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 444.72538573048627
+      min_fault_a: 444.73
+      floor_a: 74.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 444.72183939226966
+      min_fault_a: 444.72
+      floor_a: 74.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 444.1726277303124
+      min_fault_a: 444.17
+      floor_a: 221.44
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 444.0168884383112
+      min_fault_a: 444.02
+      floor_a: 213.81
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 443.61369511533445
+      min_fault_a: 443.61
+      floor_a: 104.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 443.42417782079394
+      min_fault_a: 443.42
+      floor_a: 76.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 442.57306001077745
+      min_fault_a: 442.57
+      floor_a: 196.9
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 442.49612422859366
+      min_fault_a: 442.5
+      floor_a: 101.98
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 442.47808301504335
+      min_fault_a: 442.48
+      floor_a: 255.17
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 442.1403930590816
+      min_fault_a: 442.14
+      floor_a: 83.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 441.7048091532124
+      min_fault_a: 441.7
+      floor_a: 106.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 441.58130965494837
+      min_fault_a: 441.58
+      floor_a: 113.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 441.45305815546175
+      min_fault_a: 441.45
+      floor_a: 103.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 441.35369899753596
+      min_fault_a: 441.35
+      floor_a: 118.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 441.1503167529819
+      min_fault_a: 441.15
+      floor_a: 83.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 441.0646392694408
+      min_fault_a: 441.06
+      floor_a: 96.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 440.85290778222543
+      min_fault_a: 440.85
+      floor_a: 67.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 440.00389927844316
+      min_fault_a: 440.0
+      floor_a: 178.06
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 439.92757322144973
+      min_fault_a: 439.93
+      floor_a: 94.6
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 439.6757333030066
+      min_fault_a: 439.68
+      floor_a: 176.76
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 439.36197503007946
+      min_fault_a: 439.36
+      floor_a: 98.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 439.3270413240808
+      min_fault_a: 439.33
+      floor_a: 102.38
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 439.0785873234889
+      min_fault_a: 439.08
+      floor_a: 175.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 439.04891471019204
+      min_fault_a: 439.05
+      floor_a: 98.03
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 438.60046855381165
+      min_fault_a: 438.6
+      floor_a: 92.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 438.27662837971263
+      min_fault_a: 438.28
+      floor_a: 103.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 438.0162783311132
+      min_fault_a: 438.02
+      floor_a: 102.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 437.4684304908398
+      min_fault_a: 437.47
+      floor_a: 98.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 437.4362205851889
+      min_fault_a: 437.44
+      floor_a: 73.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 436.7443087158507
+      min_fault_a: 436.74
+      floor_a: 74.77
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 436.70556446683355
+      min_fault_a: 436.71
+      floor_a: 245.49
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 436.60906536275735
+      min_fault_a: 436.61
+      floor_a: 93.66
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 435.77729138832285
+      min_fault_a: 435.78
+      floor_a: 242.88
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 435.1044788201237
+      min_fault_a: 435.1
+      floor_a: 87.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 434.9842491402003
+      min_fault_a: 434.98
+      floor_a: 164.82
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 434.81516421235585
+      min_fault_a: 434.82
+      floor_a: 169.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 434.7408173274968
+      min_fault_a: 434.74
+      floor_a: 99.01
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 434.32483708738175
+      min_fault_a: 434.32
+      floor_a: 78.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 434.0580147025574
+      min_fault_a: 434.06
+      floor_a: 100.97
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 433.21838732847453
+      min_fault_a: 433.22
+      floor_a: 103.47
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 433.1916420426063
+      min_fault_a: 433.19
+      floor_a: 81.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 432.9849448156429
+      min_fault_a: 432.98
+      floor_a: 72.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 429.7622914176478
+      min_fault_a: 429.76
+      floor_a: 68.7
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 427.39745651007075
+      min_fault_a: 427.4
+      floor_a: 81.73
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 427.069725575801
+      min_fault_a: 427.07
+      floor_a: 95.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 424.6115641166732
+      min_fault_a: 424.61
+      floor_a: 113.28
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 422.6981564737424
+      min_fault_a: 422.7
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 415.66540566482286
+      min_fault_a: 415.67
+      floor_a: 90.98
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 410.853847192094
+      min_fault_a: 410.85
+      floor_a: 102.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 410.3539113984637
+      min_fault_a: 410.35
+      floor_a: 199.74
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 406.27058320761444
+      min_fault_a: 406.27
+      floor_a: 91.88
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 400.45664327171846
+      min_fault_a: 400.46
+      floor_a: 102.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 399.3455203608903
+      min_fault_a: 399.35
+      floor_a: 188.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 398.3251582108276
+      min_fault_a: 398.33
+      floor_a: 73.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 394.5531417166372
+      min_fault_a: 394.55
+      floor_a: 58.46
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 394.4212417832197
+      min_fault_a: 394.42
+      floor_a: 63.1
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 392.8307760466459
+      min_fault_a: 392.83
+      floor_a: 236.97
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 387.0707312296016
+      min_fault_a: 387.07
+      floor_a: 64.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 382.6912630473358
+      min_fault_a: 382.69
+      floor_a: 78.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 376.6571835945503
+      min_fault_a: 376.66
+      floor_a: 51.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 309.6268741215997
+      min_fault_a: 309.63
+      floor_a: 83.31
+      blind: false
       sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 152.98
+      floor_a: 205.23
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 78.09
+      floor_a: 173.35
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 76.39
+      floor_a: 169.59
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 75.62
+      floor_a: 167.88
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 75.44
+      floor_a: 167.46
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 75.04
+      floor_a: 166.58
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 74.2
+      floor_a: 164.72
+      blind: true
+      sGroup: 7
   R116:
     relay: R116
     width_a: 50.0
     groups:
     - sGroup: 1
-      lower_a: 471.6376778092018
-      upper_a: 521.6376778092018
-      StrVal: 355.5926351555362
+      lower_a: 471.64
+      upper_a: 521.64
+      StrVal: 235.82
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 421.6376778092018
-      upper_a: 471.6376778092018
-      StrVal: 355.5926351555362
+      lower_a: 421.64
+      upper_a: 471.64
+      StrVal: 306.78
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 371.6376778092018
-      upper_a: 421.6376778092018
-      StrVal: 355.5926351555362
+      lower_a: 371.64
+      upper_a: 421.64
+      StrVal: 323.46
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 321.6376778092018
-      upper_a: 371.6376778092018
-      StrVal: 321.6376778092018
+      lower_a: 321.64
+      upper_a: 371.64
+      StrVal: 308.26
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 271.64
+      upper_a: 321.64
+      StrVal: 271.35
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 221.64
+      upper_a: 271.64
+      StrVal: 162.42
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 240.91
+      upper_a: 290.90999999999997
+      StrVal: 240.91
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 274.95
+      upper_a: 324.95
+      StrVal: 274.95
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 327.99
+      upper_a: 377.99
+      StrVal: 327.99
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 355.6
+      upper_a: 405.6
+      StrVal: 355.6
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -1497,74 +3061,986 @@ relays:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 521.6376778092018
+      min_fault_a: 521.64
+      floor_a: 63.69
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 520.8250645551312
+      min_fault_a: 520.83
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 426.71622270421017
+      min_fault_a: 426.72
+      floor_a: 306.78
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 424.22954016318704
+      min_fault_a: 424.23
+      floor_a: 217.44
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 379.10620178182194
+      min_fault_a: 379.11
+      floor_a: 202.52
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 374.62442652818487
+      min_fault_a: 374.62
+      floor_a: 323.46
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 365.3477305990894
+      min_fault_a: 365.35
+      floor_a: 267.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 363.38449106217706
+      min_fault_a: 363.38
+      floor_a: 234.96
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 355.8157324796402
+      min_fault_a: 355.82
+      floor_a: 216.99
+      blind: false
       sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 349.86
+      floor_a: 355.6
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 342.83
+      floor_a: 308.26
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 329.93
+      floor_a: 264.13
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 324.01
+      floor_a: 352.07
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 316.73
+      floor_a: 282.77
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 292.61
+      floor_a: 271.35
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 290.99
+      floor_a: 347.62
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 290.75
+      floor_a: 176.44
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 290.12
+      floor_a: 111.9
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 288.45
+      floor_a: 87.53
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 286.33
+      floor_a: 133.07
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 284.93
+      floor_a: 125.45
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 282.96
+      floor_a: 102.47
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 281.46
+      floor_a: 78.38
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 281.17
+      floor_a: 184.19
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 274.4
+      floor_a: 112.94
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 265.05
+      floor_a: 125.54
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 264.25
+      floor_a: 123.71
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 258.23
+      floor_a: 327.99
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 257.3
+      floor_a: 162.42
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 256.16
+      floor_a: 266.42
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 256.11
+      floor_a: 259.67
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 248.43
+      floor_a: 295.43
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 246.0
+      floor_a: 131.91
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 245.18
+      floor_a: 298.29
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 244.09
+      floor_a: 268.51
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 242.77
+      floor_a: 270.03
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 240.48
+      floor_a: 250.25
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 239.47
+      floor_a: 285.2
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 239.19
+      floor_a: 251.78
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 237.57
+      floor_a: 303.81
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 237.26
+      floor_a: 247.23
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 233.07
+      floor_a: 254.24
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 232.78
+      floor_a: 306.07
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 231.73
+      floor_a: 274.95
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 230.63
+      floor_a: 257.97
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 230.29
+      floor_a: 273.05
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 230.25
+      floor_a: 256.95
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 229.18
+      floor_a: 274.46
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 229.0
+      floor_a: 280.0
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 229.0
+      floor_a: 280.0
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 229.0
+      floor_a: 280.0
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 228.89
+      floor_a: 255.68
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 228.76
+      floor_a: 277.2
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 227.07
+      floor_a: 247.78
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 226.52
+      floor_a: 243.29
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 226.39
+      floor_a: 287.11
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 226.26
+      floor_a: 240.91
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 226.23
+      floor_a: 246.78
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 226.16
+      floor_a: 244.96
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 224.33
+      floor_a: 254.26
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 224.29
+      floor_a: 250.33
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 224.29
+      floor_a: 250.33
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 222.25
+      floor_a: 251.9
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 221.77
+      floor_a: 263.45
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 221.35
+      floor_a: 325.14
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 218.39
+      floor_a: 269.93
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 217.26
+      floor_a: 250.49
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 216.77
+      floor_a: 265.41
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 216.76
+      floor_a: 284.02
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 215.76
+      floor_a: 264.02
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 215.05
+      floor_a: 252.42
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 212.66
+      floor_a: 260.35
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 212.54
+      floor_a: 258.26
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 212.12
+      floor_a: 280.35
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 211.25
+      floor_a: 286.33
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 210.84
+      floor_a: 289.59
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 210.83
+      floor_a: 261.12
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 208.54
+      floor_a: 267.87
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 207.66
+      floor_a: 265.7
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 206.9
+      floor_a: 265.05
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 206.88
+      floor_a: 250.72
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 206.86
+      floor_a: 300.67
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 206.72
+      floor_a: 282.71
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 206.53
+      floor_a: 301.21
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 205.65
+      floor_a: 292.7
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 203.85
+      floor_a: 268.07
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 203.17
+      floor_a: 271.97
+      blind: true
+      sGroup: 8
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 202.61
+      floor_a: 277.58
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 200.54
+      floor_a: 293.36
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 198.86
+      floor_a: 275.88
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 198.5
+      floor_a: 262.84
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 198.4
+      floor_a: 271.61
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 197.83
+      floor_a: 266.42
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 197.24
+      floor_a: 273.54
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 195.22
+      floor_a: 288.41
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 194.46
+      floor_a: 263.07
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 193.47
+      floor_a: 286.85
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 192.9
+      floor_a: 294.94
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 190.55
+      floor_a: 290.55
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 190.46
+      floor_a: 294.18
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 187.11
+      floor_a: 296.5
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 186.89
+      floor_a: 300.67
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 185.34
+      floor_a: 270.66
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 181.77
+      floor_a: 306.53
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 180.56
+      floor_a: 277.06
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 180.46
+      floor_a: 289.81
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 179.32
+      floor_a: 306.46
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 178.62
+      floor_a: 284.78
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 79.54
+      floor_a: 176.67
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 77.92
+      floor_a: 173.05
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 77.23
+      floor_a: 171.53
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 77.21
+      floor_a: 171.48
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 76.8
+      floor_a: 170.56
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 74.5
+      floor_a: 165.4
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 51.65
+      floor_a: 350.07
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 50.56
+      floor_a: 342.65
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 50.11
+      floor_a: 339.64
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 50.1
+      floor_a: 339.55
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 49.83
+      floor_a: 337.72
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 48.29
+      floor_a: 327.48
+      blind: true
+      sGroup: 9
   R12:
     relay: R12
     width_a: 115.0
     groups:
     - sGroup: 1
-      lower_a: 1069.3042439642588
-      upper_a: 1184.3042439642588
-      StrVal: 534.6521219821294
+      lower_a: 1069.3
+      upper_a: 1184.3
+      StrVal: 843.81
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 954.3042439642588
-      upper_a: 1069.3042439642588
-      StrVal: 477.1521219821294
+      lower_a: 954.3
+      upper_a: 1069.3
+      StrVal: 952.14
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 839.3042439642588
-      upper_a: 954.3042439642588
-      StrVal: 452.01674913967054
+      lower_a: 839.3
+      upper_a: 954.3
+      StrVal: 821.78
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 149.3
+      upper_a: 264.3
+      StrVal: 106.7
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 62.32
+      upper_a: 177.32
+      StrVal: 62.32
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 255.61
+      upper_a: 370.61
+      StrVal: 255.61
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 966.39
+      upper_a: 1081.3899999999999
+      StrVal: 966.39
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 1100.27
+      upper_a: 1215.27
+      StrVal: 1100.27
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -1572,615 +4048,1004 @@ relays:
       - L15
       sources_out:
       - S6
-      min_fault_a: 1184.3042439642588
+      min_fault_a: 1184.3
+      floor_a: 843.14
+      blind: false
       sGroup: 1
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 1140.7480239071149
+      min_fault_a: 1140.75
+      floor_a: 843.73
+      blind: false
       sGroup: 1
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 1098.0871050425949
+      min_fault_a: 1098.09
+      floor_a: 843.81
+      blind: false
       sGroup: 1
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 1061.194582992755
+      min_fault_a: 1061.19
+      floor_a: 276.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 1051.6745480341538
+      min_fault_a: 1051.67
+      floor_a: 235.52
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 1046.0007351233814
+      min_fault_a: 1046.0
+      floor_a: 271.15
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 1039.6002137251473
+      min_fault_a: 1039.6
+      floor_a: 935.21
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 1037.0819097103702
+      min_fault_a: 1037.08
+      floor_a: 816.83
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 1033.949458135657
+      min_fault_a: 1033.95
+      floor_a: 844.05
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 1032.301308245043
-      sGroup: 2
+      min_fault_a: 1032.3
+      floor_a: 966.39
+      blind: true
+      sGroup: 7
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 1031.4106680046623
+      min_fault_a: 1031.41
+      floor_a: 771.32
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 1030.4611177811116
-      sGroup: 2
+      min_fault_a: 1030.46
+      floor_a: 1097.91
+      blind: true
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 1029.779655670636
+      min_fault_a: 1029.78
+      floor_a: 781.47
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 1029.5538189982096
+      min_fault_a: 1029.55
+      floor_a: 907.02
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 1028.9831437538899
+      min_fault_a: 1028.98
+      floor_a: 781.06
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 1028.4211334949937
-      sGroup: 2
+      min_fault_a: 1028.42
+      floor_a: 1030.32
+      blind: true
+      sGroup: 8
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 1027.215477612217
+      min_fault_a: 1027.22
+      floor_a: 952.14
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 1027.058813930329
+      min_fault_a: 1027.06
+      floor_a: 771.34
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 1025.7640136566938
+      min_fault_a: 1025.76
+      floor_a: 763.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 1025.6069847736333
+      min_fault_a: 1025.61
+      floor_a: 826.4
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 1025.5267821209382
+      min_fault_a: 1025.53
+      floor_a: 765.51
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 1025.362978798501
-      sGroup: 2
+      min_fault_a: 1025.36
+      floor_a: 965.68
+      blind: true
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 1024.5955718942676
+      min_fault_a: 1024.6
+      floor_a: 884.45
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 1024.4358486145109
+      min_fault_a: 1024.44
+      floor_a: 784.25
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 1024.2510344829047
+      min_fault_a: 1024.25
+      floor_a: 827.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 1023.9790408402182
+      min_fault_a: 1023.98
+      floor_a: 812.44
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 1023.9437117994632
-      sGroup: 2
+      min_fault_a: 1023.94
+      floor_a: 1036.43
+      blind: true
+      sGroup: 8
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 1022.2435692520138
+      min_fault_a: 1022.24
+      floor_a: 869.41
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 1020.2945603248679
-      sGroup: 2
+      min_fault_a: 1020.29
+      floor_a: 1100.27
+      blind: true
+      sGroup: 8
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 1018.248778723713
+      min_fault_a: 1018.25
+      floor_a: 760.6
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 1018.1983127646396
+      min_fault_a: 1018.2
+      floor_a: 806.1
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 1017.547585604849
+      min_fault_a: 1017.55
+      floor_a: 842.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 1017.4199944951821
-      sGroup: 2
+      min_fault_a: 1017.42
+      floor_a: 1048.66
+      blind: true
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 1016.5807136107585
+      min_fault_a: 1016.58
+      floor_a: 846.63
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 1016.3240659351751
+      min_fault_a: 1016.32
+      floor_a: 813.9
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 1015.6994968906185
+      min_fault_a: 1015.7
+      floor_a: 812.41
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 1015.695495835213
+      min_fault_a: 1015.7
+      floor_a: 844.79
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 1015.3445508820249
+      min_fault_a: 1015.34
+      floor_a: 846.91
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 1015.307868450089
+      min_fault_a: 1015.31
+      floor_a: 928.22
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 1015.2691573293497
+      min_fault_a: 1015.27
+      floor_a: 850.72
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 1014.8856058081222
+      min_fault_a: 1014.89
+      floor_a: 905.45
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 1014.8655389371169
+      min_fault_a: 1014.87
+      floor_a: 852.35
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 1014.7268505535492
+      min_fault_a: 1014.73
+      floor_a: 850.24
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 1014.323497787436
+      min_fault_a: 1014.32
+      floor_a: 804.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 1014.0099175085838
+      min_fault_a: 1014.01
+      floor_a: 894.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 1013.20270574885
+      min_fault_a: 1013.2
+      floor_a: 796.37
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 1013.0117631950372
+      min_fault_a: 1013.01
+      floor_a: 795.26
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 1012.8020541118316
-      sGroup: 2
+      min_fault_a: 1012.8
+      floor_a: 955.18
+      blind: true
+      sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 1012.4950723685039
+      min_fault_a: 1012.5
+      floor_a: 839.22
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 1011.6996913391
+      min_fault_a: 1011.7
+      floor_a: 878.42
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 1011.4127597627156
+      min_fault_a: 1011.41
+      floor_a: 884.33
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 1011.315068461325
+      min_fault_a: 1011.32
+      floor_a: 857.46
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 1011.2610920450034
+      min_fault_a: 1011.26
+      floor_a: 839.16
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 1010.7771565837834
+      min_fault_a: 1010.78
+      floor_a: 856.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 1010.293592720771
+      min_fault_a: 1010.29
+      floor_a: 918.82
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 1008.6910365273675
+      min_fault_a: 1008.69
+      floor_a: 875.96
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 1008.5725656230933
+      min_fault_a: 1008.57
+      floor_a: 864.14
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 1006.6923715647814
-      sGroup: 2
+      min_fault_a: 1006.69
+      floor_a: 1003.72
+      blind: true
+      sGroup: 8
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 1005.8112213149323
+      min_fault_a: 1005.81
+      floor_a: 804.25
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 1004.3721793146187
-      sGroup: 2
+      min_fault_a: 1004.37
+      floor_a: 957.49
+      blind: true
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 1001.0378974201348
+      min_fault_a: 1001.04
+      floor_a: 921.8
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 970.5738781111036
-      sGroup: 2
+      min_fault_a: 970.57
+      floor_a: 1074.23
+      blind: true
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 966.1560259700383
+      min_fault_a: 966.16
+      floor_a: 827.04
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 966.0379584280088
+      min_fault_a: 966.04
+      floor_a: 848.01
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 964.3263922054392
+      min_fault_a: 964.33
+      floor_a: 832.38
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 963.5706796115418
+      min_fault_a: 963.57
+      floor_a: 831.08
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 962.0297948607619
+      min_fault_a: 962.03
+      floor_a: 826.5
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 960.8574615393004
+      min_fault_a: 960.86
+      floor_a: 819.67
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 960.5921633012737
+      min_fault_a: 960.59
+      floor_a: 817.79
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 960.4333133883429
-      sGroup: 2
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 960.2671294066419
-      sGroup: 2
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 960.2671116159964
+      min_fault_a: 960.43
+      floor_a: 848.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 960.2671116159894
+      min_fault_a: 960.27
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 960.27
+      floor_a: 82.54
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 960.27
+      floor_a: 932.58
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 959.0978299263522
+      min_fault_a: 959.1
+      floor_a: 848.06
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 958.2465868730415
+      min_fault_a: 958.25
+      floor_a: 891.93
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 957.6923264642683
+      min_fault_a: 957.69
+      floor_a: 916.99
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 957.5011867812424
+      min_fault_a: 957.5
+      floor_a: 886.98
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 957.0822004431624
+      min_fault_a: 957.08
+      floor_a: 813.49
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 955.9165790495151
+      min_fault_a: 955.92
+      floor_a: 945.2
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 951.570437405864
-      sGroup: 3
+      min_fault_a: 951.57
+      floor_a: 1041.12
+      blind: true
+      sGroup: 8
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 949.2811248121238
-      sGroup: 3
+      min_fault_a: 949.28
+      floor_a: 844.05
+      blind: true
+      sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 947.3999920733286
-      sGroup: 3
+      min_fault_a: 947.4
+      floor_a: 934.03
+      blind: true
+      sGroup: 2
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 928.990265296637
-      sGroup: 3
+      min_fault_a: 928.99
+      floor_a: 1079.54
+      blind: true
+      sGroup: 8
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 920.772363458836
+      min_fault_a: 920.77
+      floor_a: 814.65
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 918.6394218847463
+      min_fault_a: 918.64
+      floor_a: 821.78
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 918.1953643739239
+      min_fault_a: 918.2
+      floor_a: 818.95
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 917.3254146495922
+      min_fault_a: 917.33
+      floor_a: 815.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 916.8304291618625
-      sGroup: 3
+      min_fault_a: 916.83
+      floor_a: 912.07
+      blind: true
+      sGroup: 2
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 916.2845698783998
+      min_fault_a: 916.28
+      floor_a: 807.71
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 916.2599566934117
-      sGroup: 3
+      min_fault_a: 916.26
+      floor_a: 865.32
+      blind: true
+      sGroup: 2
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 916.0740519688277
+      min_fault_a: 916.07
+      floor_a: 805.67
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 915.8341937921073
-      sGroup: 3
+      min_fault_a: 915.83
+      floor_a: 932.15
+      blind: true
+      sGroup: 2
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 914.85357717895
-      sGroup: 3
+      min_fault_a: 914.85
+      floor_a: 845.16
+      blind: true
+      sGroup: 2
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 914.1630773723571
-      sGroup: 3
+      min_fault_a: 914.16
+      floor_a: 882.22
+      blind: true
+      sGroup: 2
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 913.7811261382336
-      sGroup: 3
+      min_fault_a: 913.78
+      floor_a: 844.83
+      blind: true
+      sGroup: 2
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 912.9395497671287
-      sGroup: 3
+      min_fault_a: 912.94
+      floor_a: 1059.73
+      blind: true
+      sGroup: 8
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 911.8928454108753
-      sGroup: 3
+      min_fault_a: 911.89
+      floor_a: 956.52
+      blind: true
+      sGroup: 7
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 910.8855657975348
-      sGroup: 3
+      min_fault_a: 910.89
+      floor_a: 877.44
+      blind: true
+      sGroup: 2
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 910.8240867621395
+      min_fault_a: 910.82
+      floor_a: 812.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 905.4565598022791
-      sGroup: 3
+      min_fault_a: 905.46
+      floor_a: 941.14
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 178.76
+      floor_a: 106.7
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 145.68
+      floor_a: 80.4
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 140.69
+      floor_a: 67.65
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 118.88
+      floor_a: 50.0
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 117.85
+      floor_a: 55.16
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 117.27
+      floor_a: 55.95
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 115.34
+      floor_a: 55.93
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 114.15
+      floor_a: 59.34
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 113.93
+      floor_a: 59.65
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 113.87
+      floor_a: 57.68
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 113.57
+      floor_a: 62.72
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 112.46
+      floor_a: 63.17
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 112.37
+      floor_a: 64.19
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 110.13
+      floor_a: 59.65
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 109.93
+      floor_a: 69.91
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 102.66
+      floor_a: 87.57
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 97.84
+      floor_a: 62.32
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 94.97
+      floor_a: 63.19
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 55.79
+      floor_a: 61.36
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 6.03
+      floor_a: 255.61
+      blind: true
+      sGroup: 6
   R1213:
     relay: R1213
     width_a: 45.0
     groups:
     - sGroup: 1
-      lower_a: 442.45135003680645
-      upper_a: 487.45135003680645
-      StrVal: 221.22567501840322
+      lower_a: 442.45
+      upper_a: 487.45
+      StrVal: 221.23
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 352.45135003680645
-      upper_a: 397.45135003680645
-      StrVal: 189.77649943985855
+      lower_a: 352.45
+      upper_a: 397.45
+      StrVal: 176.23
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 307.45135003680645
-      upper_a: 352.45135003680645
-      StrVal: 189.77649943985855
+      lower_a: 307.45
+      upper_a: 352.45
+      StrVal: 253.93
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 262.45135003680645
-      upper_a: 307.45135003680645
-      StrVal: 189.77649943985855
+      lower_a: 262.45
+      upper_a: 307.45
+      StrVal: 248.58
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 217.45135003680645
-      upper_a: 262.45135003680645
-      StrVal: 189.77649943985855
+      lower_a: 217.45
+      upper_a: 262.45
+      StrVal: 159.0
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 172.45135003680645
-      upper_a: 217.45135003680645
-      StrVal: 172.45135003680645
+      lower_a: 172.45
+      upper_a: 217.45
+      StrVal: 86.23
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 82.45
+      upper_a: 127.45
+      StrVal: 76.87
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 139.69
+      upper_a: 184.69
+      StrVal: 139.69
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 142.91
+      upper_a: 187.91
+      StrVal: 142.91
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 143.68
+      upper_a: 188.68
+      StrVal: 143.68
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 143.84
+      upper_a: 188.84
+      StrVal: 143.84
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -2188,704 +5053,1955 @@ relays:
       - L613
       sources_out:
       - S6
-      min_fault_a: 487.45135003680645
+      min_fault_a: 487.45
+      floor_a: 102.25
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 485.9727141609076
+      min_fault_a: 485.97
+      floor_a: 165.75
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 479.48182838179355
+      min_fault_a: 479.48
+      floor_a: 189.78
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 476.02415248471897
+      min_fault_a: 476.02
+      floor_a: 187.95
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 475.33119979609506
+      min_fault_a: 475.33
+      floor_a: 164.82
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 471.7751667775858
+      min_fault_a: 471.78
+      floor_a: 173.31
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 360.3225602954255
+      min_fault_a: 360.32
+      floor_a: 159.26
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 343.7419682438604
+      min_fault_a: 343.74
+      floor_a: 253.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 296.41082162470747
+      min_fault_a: 296.41
+      floor_a: 143.15
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 286.2219671620042
+      min_fault_a: 286.22
+      floor_a: 147.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 281.89657611505163
+      min_fault_a: 281.9
+      floor_a: 230.53
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 280.4226064209171
+      min_fault_a: 280.42
+      floor_a: 158.36
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 277.61853544925486
+      min_fault_a: 277.62
+      floor_a: 100.57
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 277.23443671856364
+      min_fault_a: 277.23
+      floor_a: 83.38
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 276.50784295589443
+      min_fault_a: 276.51
+      floor_a: 148.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 275.6712773864747
+      min_fault_a: 275.67
+      floor_a: 99.44
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 273.0161281538633
+      min_fault_a: 273.02
+      floor_a: 233.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 272.20972444820814
+      min_fault_a: 272.21
+      floor_a: 89.35
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 271.5828897258381
+      min_fault_a: 271.58
+      floor_a: 83.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 269.27925759663094
+      min_fault_a: 269.28
+      floor_a: 248.58
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 267.49827717048635
+      min_fault_a: 267.5
+      floor_a: 89.03
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 267.44569412371925
+      min_fault_a: 267.45
+      floor_a: 113.1
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 267.06241146399907
+      min_fault_a: 267.06
+      floor_a: 64.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 266.25999350012523
+      min_fault_a: 266.26
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 265.3657628922829
+      min_fault_a: 265.37
+      floor_a: 229.49
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 263.5287922257377
+      min_fault_a: 263.53
+      floor_a: 67.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 261.82059425823854
+      min_fault_a: 261.82
+      floor_a: 63.37
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 261.6545167073928
+      min_fault_a: 261.65
+      floor_a: 53.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 260.9718725781345
+      min_fault_a: 260.97
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 259.8100507576536
+      min_fault_a: 259.81
+      floor_a: 64.02
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 259.41878838060245
+      min_fault_a: 259.42
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 259.3760132986348
+      min_fault_a: 259.38
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 258.86425159234227
+      min_fault_a: 258.86
+      floor_a: 65.47
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 257.78623357817605
+      min_fault_a: 257.79
+      floor_a: 155.9
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 257.78256698360866
+      min_fault_a: 257.78
+      floor_a: 55.3
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 257.4914974727934
+      min_fault_a: 257.49
+      floor_a: 80.61
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 257.3080566098756
+      min_fault_a: 257.31
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 256.93925409471734
+      min_fault_a: 256.94
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 256.93870310547
+      min_fault_a: 256.94
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 256.36288075307226
+      min_fault_a: 256.36
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 256.30532736736734
+      min_fault_a: 256.31
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 256.2045596132455
+      min_fault_a: 256.2
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 255.4280255045492
-      sGroup: 5
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 255.09591290110643
+      min_fault_a: 255.43
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 255.09591178634417
+      min_fault_a: 255.1
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 255.09591178634355
+      min_fault_a: 255.1
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 255.1
+      floor_a: 157.37
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 255.07860228540883
+      min_fault_a: 255.08
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 254.876930382768
+      min_fault_a: 254.88
+      floor_a: 64.28
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 254.8699427150356
+      min_fault_a: 254.87
+      floor_a: 84.39
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 254.4340162922006
+      min_fault_a: 254.43
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 254.40675481694487
+      min_fault_a: 254.41
+      floor_a: 87.52
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 254.0226012627592
+      min_fault_a: 254.02
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 253.9982554406095
+      min_fault_a: 254.0
+      floor_a: 66.46
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 253.89467542781782
+      min_fault_a: 253.89
+      floor_a: 68.67
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 253.8074981425582
+      min_fault_a: 253.81
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 253.66038940821971
+      min_fault_a: 253.66
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 253.38405689570547
+      min_fault_a: 253.38
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 253.3157597725255
+      min_fault_a: 253.32
+      floor_a: 83.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 252.9254883394404
+      min_fault_a: 252.93
+      floor_a: 51.92
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 252.60796290054304
+      min_fault_a: 252.61
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 252.58685117641048
+      min_fault_a: 252.59
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out: []
-      min_fault_a: 252.3051892453461
+      min_fault_a: 252.31
+      floor_a: 152.86
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 252.29974696130532
+      min_fault_a: 252.3
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 252.18924180328193
+      min_fault_a: 252.19
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 252.05388855083078
+      min_fault_a: 252.05
+      floor_a: 61.7
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 251.79635994237637
-      sGroup: 5
-    - lines_out:
-      - L24
-      sources_out:
-      - S3
-      min_fault_a: 251.69442419004756
+      min_fault_a: 251.8
+      floor_a: 153.66
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 251.6857464100505
+      min_fault_a: 251.69
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 251.69
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 251.50077223047518
+      min_fault_a: 251.5
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 251.43003162964084
+      min_fault_a: 251.43
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 251.3923570902242
+      min_fault_a: 251.39
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 251.30078985101386
+      min_fault_a: 251.3
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 251.17571281470774
+      min_fault_a: 251.18
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 251.1637382353005
+      min_fault_a: 251.16
+      floor_a: 63.78
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 251.1247105557705
+      min_fault_a: 251.12
+      floor_a: 74.53
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 250.6507107948458
+      min_fault_a: 250.65
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 250.0282549514866
+      min_fault_a: 250.03
+      floor_a: 156.87
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 249.99936299349858
+      min_fault_a: 250.0
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 249.94357605769832
+      min_fault_a: 249.94
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 249.89078048740112
+      min_fault_a: 249.89
+      floor_a: 66.9
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 249.8102559904173
+      min_fault_a: 249.81
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 249.77372829625065
+      min_fault_a: 249.77
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 249.5873196465129
+      min_fault_a: 249.59
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 249.418415868507
+      min_fault_a: 249.42
+      floor_a: 153.76
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 249.27861775526455
+      min_fault_a: 249.28
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 249.1065069517026
+      min_fault_a: 249.11
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 248.8606976306757
+      min_fault_a: 248.86
+      floor_a: 66.2
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 248.8237448761976
+      min_fault_a: 248.82
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 248.10008556611155
+      min_fault_a: 248.1
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 248.08691796393887
+      min_fault_a: 248.09
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 248.08113264348142
+      min_fault_a: 248.08
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 247.49388396578868
+      min_fault_a: 247.49
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 247.4071642296962
+      min_fault_a: 247.41
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 246.72169515713068
+      min_fault_a: 246.72
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 245.1942736584038
+      min_fault_a: 245.19
+      floor_a: 58.44
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 243.9652581799098
+      min_fault_a: 243.97
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 243.6143970891749
+      min_fault_a: 243.61
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 243.57928386064518
+      min_fault_a: 243.58
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 243.4192779813119
+      min_fault_a: 243.42
+      floor_a: 63.53
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 242.29927315957303
+      min_fault_a: 242.3
+      floor_a: 57.8
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 241.54206266573706
+      min_fault_a: 241.54
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 239.78193010003127
+      min_fault_a: 239.78
+      floor_a: 57.49
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 238.19991554820191
+      min_fault_a: 238.2
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 236.7995766511343
+      min_fault_a: 236.8
+      floor_a: 75.01
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 235.21131753234684
+      min_fault_a: 235.21
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 233.00143226138937
+      min_fault_a: 233.0
+      floor_a: 159.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 230.48839679588664
+      min_fault_a: 230.49
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 226.56295219996582
+      min_fault_a: 226.56
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 222.391495426242
+      min_fault_a: 222.39
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 208.13373208290218
+      min_fault_a: 208.13
+      floor_a: 54.34
+      blind: false
       sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 206.0521534857205
+      min_fault_a: 206.05
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 204.67527984093041
+      min_fault_a: 204.68
+      floor_a: 70.95
+      blind: false
       sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 184.55
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 95.12
+      floor_a: 76.87
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 77.16
+      floor_a: 148.32
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 75.54
+      floor_a: 145.19
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 74.83
+      floor_a: 143.84
+      blind: true
+      sGroup: 11
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 74.75
+      floor_a: 143.68
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 74.35
+      floor_a: 142.91
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 72.68
+      floor_a: 139.69
+      blind: true
+      sGroup: 8
   R126:
     relay: R126
-    width_a: 33.42305163056065
+    width_a: 15.0
     groups:
     - sGroup: 1
-      lower_a: 334.2305163056065
-      upper_a: 367.6535679361672
-      StrVal: 334.2305163056065
+      lower_a: 158.65
+      upper_a: 173.65
+      StrVal: 104.69
       TmMult: 0.025
       curve: standard inverse/IEC
-    selection: []
+    - sGroup: 2
+      lower_a: 128.65
+      upper_a: 143.65
+      StrVal: 128.19
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 174.3
+      upper_a: 189.3
+      StrVal: 174.3
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 182.1
+      upper_a: 197.1
+      StrVal: 182.1
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 191.47
+      upper_a: 206.47
+      StrVal: 191.47
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 334.24
+      upper_a: 349.24
+      StrVal: 334.24
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    selection:
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 240.27
+      floor_a: 262.29
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 189.35
+      floor_a: 310.75
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 189.13
+      floor_a: 334.24
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 186.81
+      floor_a: 314.81
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 177.52
+      floor_a: 317.9
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 175.92
+      floor_a: 318.69
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 173.65
+      floor_a: 104.69
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 170.42
+      floor_a: 68.81
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 168.98
+      floor_a: 331.63
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 142.85
+      floor_a: 230.17
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 141.85
+      floor_a: 128.19
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 139.8
+      floor_a: 193.04
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 135.11
+      floor_a: 156.07
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 129.55
+      floor_a: 172.63
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 126.17
+      floor_a: 157.65
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 125.59
+      floor_a: 234.86
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 123.92
+      floor_a: 209.24
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 123.5
+      floor_a: 161.47
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 120.93
+      floor_a: 198.08
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 120.82
+      floor_a: 195.36
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 117.26
+      floor_a: 246.01
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 114.98
+      floor_a: 233.42
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 114.93
+      floor_a: 171.17
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 110.79
+      floor_a: 207.55
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 109.33
+      floor_a: 110.79
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 109.25
+      floor_a: 182.3
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 109.02
+      floor_a: 120.08
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 107.68
+      floor_a: 244.1
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 107.38
+      floor_a: 127.2
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 107.29
+      floor_a: 116.63
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 107.06
+      floor_a: 105.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 106.89
+      floor_a: 124.96
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 106.61
+      floor_a: 117.77
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 104.1
+      floor_a: 119.79
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 100.95
+      floor_a: 124.82
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 100.7
+      floor_a: 124.15
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 96.29
+      floor_a: 138.38
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 95.94
+      floor_a: 180.6
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 95.74
+      floor_a: 181.56
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 93.79
+      floor_a: 127.31
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 91.35
+      floor_a: 181.24
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 90.8
+      floor_a: 182.1
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 90.21
+      floor_a: 175.32
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 90.14
+      floor_a: 177.59
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 89.24
+      floor_a: 174.19
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 88.18
+      floor_a: 178.52
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 86.9
+      floor_a: 183.86
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 86.57
+      floor_a: 176.02
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 86.51
+      floor_a: 174.3
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 86.45
+      floor_a: 177.12
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 86.17
+      floor_a: 182.56
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 86.06
+      floor_a: 174.42
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 86.03
+      floor_a: 171.69
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 86.01
+      floor_a: 173.44
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 85.88
+      floor_a: 185.66
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 85.88
+      floor_a: 185.66
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 85.88
+      floor_a: 185.66
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 85.69
+      floor_a: 177.01
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 85.69
+      floor_a: 177.01
+      blind: true
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 85.52
+      floor_a: 178.53
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 84.92
+      floor_a: 188.3
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 84.54
+      floor_a: 175.93
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 83.77
+      floor_a: 179.5
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 83.01
+      floor_a: 175.28
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 82.56
+      floor_a: 182.13
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 82.13
+      floor_a: 175.53
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 82.03
+      floor_a: 181.54
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 81.3
+      floor_a: 178.93
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 81.15
+      floor_a: 177.54
+      blind: true
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 80.53
+      floor_a: 178.64
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 80.09
+      floor_a: 183.32
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 79.48
+      floor_a: 185.76
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 79.48
+      floor_a: 180.82
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 79.3
+      floor_a: 173.87
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 79.15
+      floor_a: 180.04
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 78.95
+      floor_a: 188.45
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 78.86
+      floor_a: 188.51
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 78.52
+      floor_a: 149.64
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 77.96
+      floor_a: 180.69
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 77.8
+      floor_a: 189.92
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 77.67
+      floor_a: 149.36
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 77.66
+      floor_a: 182.16
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 77.53
+      floor_a: 193.18
+      blind: true
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 77.0
+      floor_a: 184.32
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 76.91
+      floor_a: 146.57
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 76.24
+      floor_a: 145.3
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 76.23
+      floor_a: 145.27
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 76.19
+      floor_a: 177.54
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 76.17
+      floor_a: 183.72
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 76.07
+      floor_a: 146.28
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 75.82
+      floor_a: 144.49
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 75.75
+      floor_a: 183.01
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 75.73
+      floor_a: 183.05
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 75.38
+      floor_a: 144.96
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 75.33
+      floor_a: 144.86
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 74.93
+      floor_a: 144.09
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 74.92
+      floor_a: 190.37
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 74.72
+      floor_a: 188.18
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 74.41
+      floor_a: 179.99
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 74.32
+      floor_a: 181.8
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 74.08
+      floor_a: 187.07
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 73.07
+      floor_a: 188.94
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 72.96
+      floor_a: 140.23
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 72.86
+      floor_a: 140.0
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 72.14
+      floor_a: 190.98
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 71.12
+      floor_a: 182.12
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 71.11
+      floor_a: 190.82
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 69.92
+      floor_a: 193.18
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 69.59
+      floor_a: 191.52
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 69.08
+      floor_a: 181.35
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 68.48
+      floor_a: 186.95
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 68.28
+      floor_a: 194.86
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 68.13
+      floor_a: 191.58
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 67.27
+      floor_a: 194.33
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 54.92
+      floor_a: 198.39
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 53.77
+      floor_a: 194.24
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 53.31
+      floor_a: 192.54
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 53.3
+      floor_a: 192.51
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 53.01
+      floor_a: 191.47
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 50.84
+      floor_a: 185.51
+      blind: true
+      sGroup: 5
   R1312:
     relay: R1312
     width_a: 90.0
     groups:
     - sGroup: 1
-      lower_a: 847.6966039672493
-      upper_a: 937.6966039672493
-      StrVal: 423.84830198362465
+      lower_a: 847.7
+      upper_a: 937.7
+      StrVal: 423.85
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 667.6966039672493
-      upper_a: 757.6966039672493
-      StrVal: 333.84830198362465
+      lower_a: 667.7
+      upper_a: 757.7
+      StrVal: 372.54
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 577.6966039672493
-      upper_a: 667.6966039672493
-      StrVal: 288.84830198362465
+      lower_a: 577.7
+      upper_a: 667.7
+      StrVal: 288.85
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 487.6966039672493
-      upper_a: 577.6966039672493
-      StrVal: 243.84830198362465
+      lower_a: 487.7
+      upper_a: 577.7
+      StrVal: 243.85
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 397.6966039672493
-      upper_a: 487.6966039672493
-      StrVal: 198.84830198362465
+      lower_a: 397.7
+      upper_a: 487.7
+      StrVal: 198.85
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 307.6966039672493
-      upper_a: 397.6966039672493
-      StrVal: 189.77649943985855
+      lower_a: 307.7
+      upper_a: 397.7
+      StrVal: 189.78
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 217.6966039672493
-      upper_a: 307.6966039672493
-      StrVal: 189.77649943985855
+      lower_a: 217.7
+      upper_a: 307.7
+      StrVal: 108.85
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -2893,734 +7009,980 @@ relays:
       - L612
       sources_out:
       - S6
-      min_fault_a: 937.6966039672493
+      min_fault_a: 937.7
+      floor_a: 410.62
+      blind: false
       sGroup: 1
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 748.7565863744862
+      min_fault_a: 748.76
+      floor_a: 337.46
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 736.6253397304112
+      min_fault_a: 736.63
+      floor_a: 209.02
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 727.2722369332107
+      min_fault_a: 727.27
+      floor_a: 341.06
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 723.8728596234746
+      min_fault_a: 723.87
+      floor_a: 343.26
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 715.6611188452373
+      min_fault_a: 715.66
+      floor_a: 372.54
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 592.6304742672017
+      min_fault_a: 592.63
+      floor_a: 70.95
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 574.2017262286146
+      min_fault_a: 574.2
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 553.3255690192664
+      min_fault_a: 553.33
+      floor_a: 85.16
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 503.9604908202655
+      min_fault_a: 503.96
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 487.85549971231865
+      min_fault_a: 487.86
+      floor_a: 83.1
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 487.3224447170953
+      min_fault_a: 487.32
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 486.66850233091185
+      min_fault_a: 486.67
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 482.64657807085126
+      min_fault_a: 482.65
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 478.2956471913742
+      min_fault_a: 478.3
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 475.6904581745771
+      min_fault_a: 475.69
+      floor_a: 84.98
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 469.2993589667435
+      min_fault_a: 469.3
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 454.8846914468493
+      min_fault_a: 454.88
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 453.0377311358807
+      min_fault_a: 453.04
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 451.57472230253376
+      min_fault_a: 451.57
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 447.30485848175505
+      min_fault_a: 447.3
+      floor_a: 54.38
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 441.84367054801044
+      min_fault_a: 441.84
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 441.8020118494691
+      min_fault_a: 441.8
+      floor_a: 83.34
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 440.31888130373187
+      min_fault_a: 440.32
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 434.0094918090979
+      min_fault_a: 434.01
+      floor_a: 55.51
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 424.9495517849149
+      min_fault_a: 424.95
+      floor_a: 56.97
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 424.18142547559603
+      min_fault_a: 424.18
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 423.98452316233505
+      min_fault_a: 423.98
+      floor_a: 50.09
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 420.7760697155104
+      min_fault_a: 420.78
+      floor_a: 64.27
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 419.7239261741341
+      min_fault_a: 419.72
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 418.55905673311526
+      min_fault_a: 418.56
+      floor_a: 56.37
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 418.5382178554689
+      min_fault_a: 418.54
+      floor_a: 53.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 414.4676889798628
+      min_fault_a: 414.47
+      floor_a: 89.35
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 414.41627656317087
+      min_fault_a: 414.42
+      floor_a: 83.38
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 413.2938282735079
+      min_fault_a: 413.29
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 410.5385157121259
+      min_fault_a: 410.54
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 405.3457475074361
+      min_fault_a: 405.35
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 404.48158744899507
+      min_fault_a: 404.48
+      floor_a: 52.4
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 401.6999307078979
+      min_fault_a: 401.7
+      floor_a: 100.57
+      blind: false
       sGroup: 5
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 400.18259261334435
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 400.18
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 400.1825782812068
+      min_fault_a: 400.18
+      floor_a: 50.0
+      blind: false
       sGroup: 5
-    - lines_out:
-      - L78
-      sources_out: []
-      min_fault_a: 400.18257828120545
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 400.18
+      floor_a: 77.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 400.1018251035339
+      min_fault_a: 400.1
+      floor_a: 63.37
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 399.4159876370957
+      min_fault_a: 399.42
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 398.5419720346887
+      min_fault_a: 398.54
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out: []
-      min_fault_a: 398.4972568899868
+      min_fault_a: 398.5
+      floor_a: 79.79
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 398.2058642448206
+      min_fault_a: 398.21
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 397.00553274826126
+      min_fault_a: 397.01
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 394.34548987698673
+      min_fault_a: 394.35
+      floor_a: 99.44
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 393.4746108807271
+      min_fault_a: 393.47
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 391.7811173740782
+      min_fault_a: 391.78
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 388.72926875768826
+      min_fault_a: 388.73
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 387.8553438116241
+      min_fault_a: 387.86
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 387.00915925757715
+      min_fault_a: 387.01
+      floor_a: 55.25
+      blind: false
       sGroup: 6
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 386.9728826454764
+      min_fault_a: 386.97
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 386.4515022900571
+      min_fault_a: 386.45
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 385.85522073466257
+      min_fault_a: 385.86
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 384.929884393524
+      min_fault_a: 384.93
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 382.74768151556947
+      min_fault_a: 382.75
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 382.6934736905476
+      min_fault_a: 382.69
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 382.04413389817194
+      min_fault_a: 382.04
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 380.7080300421688
+      min_fault_a: 380.71
+      floor_a: 77.48
+      blind: false
       sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 380.38905633845036
+      min_fault_a: 380.39
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 379.78600280886707
+      min_fault_a: 379.79
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 379.78398329788666
+      min_fault_a: 379.78
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 379.6548927251699
+      min_fault_a: 379.65
+      floor_a: 68.27
+      blind: false
       sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 379.3125361695365
+      min_fault_a: 379.31
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 379.30018178204523
+      min_fault_a: 379.3
+      floor_a: 77.39
+      blind: false
       sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 378.22213109218217
+      min_fault_a: 378.22
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 377.5121168216704
+      min_fault_a: 377.51
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 376.6403694875528
+      min_fault_a: 376.64
+      floor_a: 80.08
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 375.5587792792338
+      min_fault_a: 375.56
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 374.8711900708169
+      min_fault_a: 374.87
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 374.57430298694055
+      min_fault_a: 374.57
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 373.7062036617347
+      min_fault_a: 373.71
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 371.79097636289964
+      min_fault_a: 371.79
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 370.25979420722535
+      min_fault_a: 370.26
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 370.1219576885488
+      min_fault_a: 370.12
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 369.98114854852287
+      min_fault_a: 369.98
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 369.83387191902005
+      min_fault_a: 369.83
+      floor_a: 77.52
+      blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 367.4209009597002
+      min_fault_a: 367.42
+      floor_a: 84.02
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 366.35021795147304
+      min_fault_a: 366.35
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 365.68108899962454
+      min_fault_a: 365.68
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 364.98536484461397
+      min_fault_a: 364.99
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 364.488003271704
+      min_fault_a: 364.49
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 364.36233595483105
+      min_fault_a: 364.36
+      floor_a: 81.23
+      blind: false
       sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 363.86868429428637
+      min_fault_a: 363.87
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 363.4765150961489
+      min_fault_a: 363.48
+      floor_a: 51.55
+      blind: false
       sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 363.1990975752345
+      min_fault_a: 363.2
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 361.6193990322231
+      min_fault_a: 361.62
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 360.9260500766861
+      min_fault_a: 360.93
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 360.4182218095385
+      min_fault_a: 360.42
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 360.0904905607082
+      min_fault_a: 360.09
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 359.7883510930052
+      min_fault_a: 359.79
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 355.5838481890568
+      min_fault_a: 355.58
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 355.5323309837057
+      min_fault_a: 355.53
+      floor_a: 51.92
+      blind: false
       sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 353.94110255634325
+      min_fault_a: 353.94
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 350.7979447262105
+      min_fault_a: 350.8
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 350.72847562957395
+      min_fault_a: 350.73
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 348.99255026248784
+      min_fault_a: 348.99
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 348.0175799903495
+      min_fault_a: 348.02
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 347.7039204311422
+      min_fault_a: 347.7
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 343.7419681399852
+      min_fault_a: 343.74
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 343.44529254604583
+      min_fault_a: 343.45
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 342.20243040471297
+      min_fault_a: 342.2
+      floor_a: 165.75
+      blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 339.1942827398727
+      min_fault_a: 339.19
+      floor_a: 164.82
+      blind: false
       sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 332.9412074781993
+      min_fault_a: 332.94
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 331.76181711666965
+      min_fault_a: 331.76
+      floor_a: 189.78
+      blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 324.42087453977535
+      min_fault_a: 324.42
+      floor_a: 173.31
+      blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 314.6879409488243
+      min_fault_a: 314.69
+      floor_a: 187.95
+      blind: false
       sGroup: 6
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 286.51815073023397
+      min_fault_a: 286.52
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 281.8965760239867
+      min_fault_a: 281.9
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 276.22817514007033
+      min_fault_a: 276.23
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 273.01612806232686
+      min_fault_a: 273.02
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 271.2224708795713
+      min_fault_a: 271.22
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 269.2792575079833
+      min_fault_a: 269.28
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 268.1592179383385
+      min_fault_a: 268.16
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 266.8636656914855
+      min_fault_a: 266.86
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 265.36576280093897
+      min_fault_a: 265.37
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 249.4184157843672
+      min_fault_a: 249.42
+      floor_a: 85.78
+      blind: false
       sGroup: 7
   R1314:
     relay: R1314
     width_a: 80.0
     groups:
     - sGroup: 1
-      lower_a: 721.7152064130051
-      upper_a: 801.7152064130051
-      StrVal: 360.8576032065026
+      lower_a: 721.72
+      upper_a: 801.72
+      StrVal: 471.24
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 561.7152064130051
-      upper_a: 641.7152064130051
-      StrVal: 302.03944152740786
+      lower_a: 561.72
+      upper_a: 641.72
+      StrVal: 468.1
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 481.71520641300515
-      upper_a: 561.7152064130051
-      StrVal: 302.03944152740786
+      lower_a: 481.72
+      upper_a: 561.72
+      StrVal: 291.34
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 401.71520641300515
-      upper_a: 481.71520641300515
-      StrVal: 302.03944152740786
+      lower_a: 401.72
+      upper_a: 481.72
+      StrVal: 266.54
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 321.71520641300515
-      upper_a: 401.71520641300515
-      StrVal: 302.03944152740786
+      lower_a: 321.72
+      upper_a: 401.72
+      StrVal: 160.86
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 241.71520641300515
-      upper_a: 321.71520641300515
-      StrVal: 241.71520641300515
+      lower_a: 241.72
+      upper_a: 321.72
+      StrVal: 120.86
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 230.86
+      upper_a: 310.86
+      StrVal: 230.86
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -3628,733 +7990,1985 @@ relays:
       - L914
       sources_out:
       - S6
-      min_fault_a: 801.7152064130051
+      min_fault_a: 801.72
+      floor_a: 471.24
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 630.1027129698022
+      min_fault_a: 630.1
+      floor_a: 423.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 616.0335706170953
+      min_fault_a: 616.03
+      floor_a: 435.68
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 612.9322809628898
+      min_fault_a: 612.93
+      floor_a: 438.09
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 612.2435515470382
+      min_fault_a: 612.24
+      floor_a: 328.81
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 612.1102977512192
+      min_fault_a: 612.11
+      floor_a: 468.1
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 593.4354843070253
+      min_fault_a: 593.44
+      floor_a: 302.04
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 588.9740006594102
+      min_fault_a: 588.97
+      floor_a: 298.67
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 587.9900717401205
+      min_fault_a: 587.99
+      floor_a: 250.43
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 577.2367832778014
+      min_fault_a: 577.24
+      floor_a: 268.35
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 573.2472565388836
+      min_fault_a: 573.25
+      floor_a: 250.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 559.6217287549221
+      min_fault_a: 559.62
+      floor_a: 193.03
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 555.2960209497845
+      min_fault_a: 555.3
+      floor_a: 190.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 553.258378274858
+      min_fault_a: 553.26
+      floor_a: 137.97
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 543.4018992976787
+      min_fault_a: 543.4
+      floor_a: 159.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 542.8558999357119
+      min_fault_a: 542.86
+      floor_a: 140.22
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 512.9576394994036
+      min_fault_a: 512.96
+      floor_a: 266.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 512.3035702581493
+      min_fault_a: 512.3
+      floor_a: 200.22
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 510.9620022473603
+      min_fault_a: 510.96
+      floor_a: 174.4
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 509.25339787697897
+      min_fault_a: 509.25
+      floor_a: 192.7
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 507.3930488537641
+      min_fault_a: 507.39
+      floor_a: 188.42
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 507.35636474092
+      min_fault_a: 507.36
+      floor_a: 114.95
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 507.2987703126209
+      min_fault_a: 507.3
+      floor_a: 131.17
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 507.10452485848265
+      min_fault_a: 507.1
+      floor_a: 155.94
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 506.6487333158078
+      min_fault_a: 506.65
+      floor_a: 99.13
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 506.4340627660023
+      min_fault_a: 506.43
+      floor_a: 261.54
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 506.413239294516
+      min_fault_a: 506.41
+      floor_a: 142.49
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 505.9267054985788
+      min_fault_a: 505.93
+      floor_a: 252.25
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 505.83798358494727
+      min_fault_a: 505.84
+      floor_a: 140.61
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 505.6617586694164
+      min_fault_a: 505.66
+      floor_a: 205.47
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 504.28591673489734
+      min_fault_a: 504.29
+      floor_a: 138.6
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 503.7276528150431
+      min_fault_a: 503.73
+      floor_a: 144.05
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 503.1403237430763
+      min_fault_a: 503.14
+      floor_a: 188.93
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 501.6693162041902
+      min_fault_a: 501.67
+      floor_a: 282.55
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 501.5765319930273
+      min_fault_a: 501.58
+      floor_a: 163.51
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 501.4946709336564
+      min_fault_a: 501.49
+      floor_a: 249.03
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 501.3976838969756
+      min_fault_a: 501.4
+      floor_a: 136.6
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 501.3904522214448
+      min_fault_a: 501.39
+      floor_a: 240.67
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 501.1813543480318
+      min_fault_a: 501.18
+      floor_a: 85.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 500.518710895377
+      min_fault_a: 500.52
+      floor_a: 134.08
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 500.455945811317
+      min_fault_a: 500.46
+      floor_a: 135.69
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 499.26258716986234
+      min_fault_a: 499.26
+      floor_a: 123.52
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 499.2215428235899
+      min_fault_a: 499.22
+      floor_a: 83.63
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 499.2180800211
-      sGroup: 3
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 499.21587132108436
+      min_fault_a: 499.22
+      floor_a: 83.63
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 499.2158668547272
+      min_fault_a: 499.22
+      floor_a: 123.07
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 499.2158668547262
+      min_fault_a: 499.22
+      floor_a: 123.07
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 499.22
+      floor_a: 291.34
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 498.7067887385934
+      min_fault_a: 498.71
+      floor_a: 221.52
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 497.72112537089134
+      min_fault_a: 497.72
+      floor_a: 86.26
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 497.653776930499
+      min_fault_a: 497.65
+      floor_a: 108.32
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 496.92487117366437
+      min_fault_a: 496.92
+      floor_a: 117.15
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 496.9035042381884
+      min_fault_a: 496.9
+      floor_a: 133.59
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 495.6574012676788
+      min_fault_a: 495.66
+      floor_a: 290.21
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 495.42989164610975
+      min_fault_a: 495.43
+      floor_a: 93.99
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 495.37867292603005
+      min_fault_a: 495.38
+      floor_a: 110.76
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 494.90132846381294
+      min_fault_a: 494.9
+      floor_a: 75.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 494.81773788159245
+      min_fault_a: 494.82
+      floor_a: 119.39
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 494.6931194475239
+      min_fault_a: 494.69
+      floor_a: 172.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 494.55857168316624
+      min_fault_a: 494.56
+      floor_a: 116.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 493.40741639545007
+      min_fault_a: 493.41
+      floor_a: 199.79
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 493.0139290315956
+      min_fault_a: 493.01
+      floor_a: 198.03
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 492.1946080784536
+      min_fault_a: 492.19
+      floor_a: 110.37
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 492.1586440906915
+      min_fault_a: 492.16
+      floor_a: 115.16
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 491.83902574398195
+      min_fault_a: 491.84
+      floor_a: 197.27
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 491.6740917114976
+      min_fault_a: 491.67
+      floor_a: 276.41
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 491.40759644412503
+      min_fault_a: 491.41
+      floor_a: 105.36
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 491.1079569682003
+      min_fault_a: 491.11
+      floor_a: 104.26
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 490.99134513309946
+      min_fault_a: 490.99
+      floor_a: 82.66
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 490.92892590323265
+      min_fault_a: 490.93
+      floor_a: 117.2
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 490.79008725943777
+      min_fault_a: 490.79
+      floor_a: 185.41
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 490.7164321006614
+      min_fault_a: 490.72
+      floor_a: 115.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 490.5824066445894
+      min_fault_a: 490.58
+      floor_a: 196.58
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 490.25563813640605
+      min_fault_a: 490.26
+      floor_a: 172.48
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 490.0784281164414
+      min_fault_a: 490.08
+      floor_a: 88.11
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 490.0472248839421
+      min_fault_a: 490.05
+      floor_a: 110.78
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 490.0446305641294
+      min_fault_a: 490.04
+      floor_a: 84.11
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 489.2556631018928
+      min_fault_a: 489.26
+      floor_a: 111.38
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 489.15579488275705
+      min_fault_a: 489.16
+      floor_a: 278.59
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 488.5147777970876
+      min_fault_a: 488.51
+      floor_a: 81.3
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 487.3750022573731
+      min_fault_a: 487.38
+      floor_a: 98.44
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 487.04198518416126
+      min_fault_a: 487.04
+      floor_a: 190.2
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 485.19257983099095
+      min_fault_a: 485.19
+      floor_a: 91.42
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 484.9434255482389
+      min_fault_a: 484.94
+      floor_a: 113.58
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 484.9266807141054
+      min_fault_a: 484.93
+      floor_a: 77.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 483.99689162684336
+      min_fault_a: 484.0
+      floor_a: 116.4
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 480.82027023970096
+      min_fault_a: 480.82
+      floor_a: 107.73
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 478.7669243631908
+      min_fault_a: 478.77
+      floor_a: 91.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 476.81297612906434
+      min_fault_a: 476.81
+      floor_a: 127.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 466.44141413570463
+      min_fault_a: 466.44
+      floor_a: 85.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 465.34353822383235
+      min_fault_a: 465.34
+      floor_a: 52.65
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 460.81496984518856
+      min_fault_a: 460.81
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 459.6959496931003
+      min_fault_a: 459.7
+      floor_a: 83.89
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 457.21439068570373
+      min_fault_a: 457.21
+      floor_a: 100.12
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 457.0609540604158
+      min_fault_a: 457.06
+      floor_a: 65.28
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 456.0786086820723
+      min_fault_a: 456.08
+      floor_a: 53.66
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 451.0512364063043
+      min_fault_a: 451.05
+      floor_a: 224.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 448.45338030380634
+      min_fault_a: 448.45
+      floor_a: 103.37
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 446.92487273163607
+      min_fault_a: 446.92
+      floor_a: 136.01
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 444.4055653881181
+      min_fault_a: 444.41
+      floor_a: 81.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 442.2915323929669
+      min_fault_a: 442.29
+      floor_a: 114.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 441.39593067112065
+      min_fault_a: 441.4
+      floor_a: 115.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 439.01173676740217
+      min_fault_a: 439.01
+      floor_a: 113.03
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 437.6640055022578
+      min_fault_a: 437.66
+      floor_a: 106.57
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 432.86812895689326
+      min_fault_a: 432.87
+      floor_a: 94.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 431.8448800237281
+      min_fault_a: 431.84
+      floor_a: 83.28
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 430.7220034962011
+      min_fault_a: 430.72
+      floor_a: 266.54
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 424.14660913833507
+      min_fault_a: 424.15
+      floor_a: 213.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 423.9461854252922
+      min_fault_a: 423.95
+      floor_a: 72.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 418.90812399600236
+      min_fault_a: 418.91
+      floor_a: 87.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 411.86347750763605
+      min_fault_a: 411.86
+      floor_a: 57.84
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 396.54953919140337
+      min_fault_a: 396.55
+      floor_a: 91.61
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 392.85023103496826
+      min_fault_a: 392.85
+      floor_a: 63.11
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 382.79921699369896
+      min_fault_a: 382.8
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 382.6316417171903
+      min_fault_a: 382.63
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 379.982206461632
+      min_fault_a: 379.98
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 374.8529770983338
+      min_fault_a: 374.85
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 374.07866185116904
+      min_fault_a: 374.08
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 335.3787150551277
+      min_fault_a: 335.38
+      floor_a: 93.72
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 317.2209538323562
+      min_fault_a: 317.22
+      floor_a: 100.04
+      blind: false
       sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 153.18
+      floor_a: 230.86
+      blind: true
+      sGroup: 7
   R136:
     relay: R136
-    width_a: 37.31725653527305
+    width_a: 35.0
     groups:
     - sGroup: 1
-      lower_a: 373.1725653527305
-      upper_a: 410.4898218880035
-      StrVal: 373.1725653527305
+      lower_a: 315.28
+      upper_a: 350.28
+      StrVal: 304.66
       TmMult: 0.025
       curve: standard inverse/IEC
-    selection: []
+    - sGroup: 2
+      lower_a: 280.28
+      upper_a: 315.28
+      StrVal: 159.33
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 245.28
+      upper_a: 280.28
+      StrVal: 239.72
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 210.28
+      upper_a: 245.28
+      StrVal: 198.56
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 175.28
+      upper_a: 210.28
+      StrVal: 137.7
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 205.95
+      upper_a: 240.95
+      StrVal: 205.95
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 216.0
+      upper_a: 251.0
+      StrVal: 216.0
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 256.71
+      upper_a: 291.71
+      StrVal: 256.71
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 373.18
+      upper_a: 408.18
+      StrVal: 373.18
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    selection:
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 350.28
+      floor_a: 304.66
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 344.52
+      floor_a: 69.21
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 337.17
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 289.93
+      floor_a: 307.5
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 289.53
+      floor_a: 77.35
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 286.64
+      floor_a: 159.33
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 284.71
+      floor_a: 313.51
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 276.69
+      floor_a: 239.72
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 266.21
+      floor_a: 166.22
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 261.58
+      floor_a: 200.71
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 250.67
+      floor_a: 273.5
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 249.01
+      floor_a: 166.21
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 248.52
+      floor_a: 324.21
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 242.83
+      floor_a: 178.31
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 240.56
+      floor_a: 259.07
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 239.72
+      floor_a: 251.12
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 238.59
+      floor_a: 241.29
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 237.32
+      floor_a: 346.57
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 234.12
+      floor_a: 373.18
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 229.26
+      floor_a: 231.0
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 228.43
+      floor_a: 344.54
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 227.56
+      floor_a: 229.26
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 227.51
+      floor_a: 348.8
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 226.77
+      floor_a: 316.8
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 226.18
+      floor_a: 198.56
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 221.74
+      floor_a: 220.12
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 218.87
+      floor_a: 270.92
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 216.87
+      floor_a: 99.89
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 215.88
+      floor_a: 115.62
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 215.75
+      floor_a: 81.56
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 215.68
+      floor_a: 353.46
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 215.39
+      floor_a: 239.24
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 213.92
+      floor_a: 110.02
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 212.45
+      floor_a: 343.54
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 211.62
+      floor_a: 92.82
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 210.47
+      floor_a: 74.31
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 210.27
+      floor_a: 95.22
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 205.38
+      floor_a: 370.21
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 205.31
+      floor_a: 256.71
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 205.19
+      floor_a: 100.53
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 198.11
+      floor_a: 110.06
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 197.49
+      floor_a: 108.69
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 194.43
+      floor_a: 216.64
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 194.02
+      floor_a: 137.7
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 193.22
+      floor_a: 211.89
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 184.88
+      floor_a: 217.98
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 184.07
+      floor_a: 219.18
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 183.67
+      floor_a: 114.86
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 180.57
+      floor_a: 204.46
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 178.65
+      floor_a: 205.95
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 177.14
+      floor_a: 202.19
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 174.99
+      floor_a: 222.86
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 174.14
+      floor_a: 221.31
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 173.95
+      floor_a: 207.8
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 172.92
+      floor_a: 226.64
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 172.92
+      floor_a: 226.64
+      blind: true
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 172.92
+      floor_a: 226.64
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 172.79
+      floor_a: 209.35
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 170.91
+      floor_a: 197.42
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 170.66
+      floor_a: 231.97
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 169.46
+      floor_a: 202.93
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 168.96
+      floor_a: 199.55
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 168.88
+      floor_a: 201.94
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 168.83
+      floor_a: 200.51
+      blind: true
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 167.41
+      floor_a: 207.82
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 167.28
+      floor_a: 204.86
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 167.28
+      floor_a: 204.86
+      blind: true
+      sGroup: 6
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 165.89
+      floor_a: 205.7
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 165.59
+      floor_a: 214.21
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 164.27
+      floor_a: 219.0
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 162.02
+      floor_a: 204.61
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 160.82
+      floor_a: 215.14
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 160.39
+      floor_a: 205.97
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 159.89
+      floor_a: 226.89
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 159.58
+      floor_a: 233.68
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 159.37
+      floor_a: 231.48
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 158.56
+      floor_a: 212.01
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 158.51
+      floor_a: 210.32
+      blind: true
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 157.22
+      floor_a: 212.47
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 155.37
+      floor_a: 242.11
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 155.11
+      floor_a: 217.98
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 154.77
+      floor_a: 216.0
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 154.23
+      floor_a: 215.41
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 154.05
+      floor_a: 204.48
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 153.48
+      floor_a: 236.07
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 151.96
+      floor_a: 217.57
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 151.46
+      floor_a: 220.5
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 151.26
+      floor_a: 236.61
+      blind: true
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 150.04
+      floor_a: 224.73
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 149.47
+      floor_a: 220.19
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 148.16
+      floor_a: 223.46
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 147.72
+      floor_a: 213.41
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 147.07
+      floor_a: 216.93
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 146.75
+      floor_a: 221.75
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 145.86
+      floor_a: 237.79
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 145.47
+      floor_a: 232.82
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 144.76
+      floor_a: 237.25
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 144.66
+      floor_a: 214.06
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 144.14
+      floor_a: 231.55
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 141.89
+      floor_a: 234.42
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 141.83
+      floor_a: 238.96
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 140.71
+      floor_a: 242.11
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 137.58
+      floor_a: 219.62
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 136.26
+      floor_a: 246.4
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 135.25
+      floor_a: 246.25
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 134.95
+      floor_a: 234.46
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 134.57
+      floor_a: 223.77
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 132.71
+      floor_a: 230.12
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 78.52
+      floor_a: 149.64
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 76.91
+      floor_a: 146.57
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 76.24
+      floor_a: 145.3
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 76.23
+      floor_a: 145.27
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 75.82
+      floor_a: 144.49
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 72.86
+      floor_a: 140.0
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 56.91
+      floor_a: 247.76
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 55.72
+      floor_a: 242.58
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 55.24
+      floor_a: 240.46
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 55.23
+      floor_a: 240.42
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 54.93
+      floor_a: 239.13
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 52.93
+      floor_a: 231.68
+      blind: true
+      sGroup: 3
   R1413:
     relay: R1413
     width_a: 55.0
     groups:
     - sGroup: 1
-      lower_a: 507.00347523765004
-      upper_a: 562.00347523765
-      StrVal: 302.03944152740786
+      lower_a: 507.0
+      upper_a: 562.0
+      StrVal: 474.2
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 452.00347523765004
-      upper_a: 507.00347523765004
-      StrVal: 302.03944152740786
+      lower_a: 452.0
+      upper_a: 507.0
+      StrVal: 415.82
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 397.00347523765004
-      upper_a: 452.00347523765004
-      StrVal: 302.03944152740786
+      lower_a: 397.0
+      upper_a: 452.0
+      StrVal: 396.88
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 342.00347523765004
-      upper_a: 397.00347523765004
-      StrVal: 302.03944152740786
+      lower_a: 342.0
+      upper_a: 397.0
+      StrVal: 243.04
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 287.00347523765004
-      upper_a: 342.00347523765004
-      StrVal: 287.00347523765004
+      lower_a: 287.0
+      upper_a: 342.0
+      StrVal: 155.94
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 138.69
+      upper_a: 193.69
+      StrVal: 138.69
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 354.62
+      upper_a: 409.62
+      StrVal: 354.62
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 427.75
+      upper_a: 482.75
+      StrVal: 427.75
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 487.93
+      upper_a: 542.9300000000001
+      StrVal: 487.93
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -4362,681 +9976,1004 @@ relays:
       - L910
       sources_out:
       - S6
-      min_fault_a: 562.00347523765
+      min_fault_a: 562.0
+      floor_a: 213.08
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 552.834575502074
+      min_fault_a: 552.83
+      floor_a: 250.09
+      blind: false
       sGroup: 1
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 549.9927441973495
+      min_fault_a: 549.99
+      floor_a: 246.97
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 548.4768533818831
+      min_fault_a: 548.48
+      floor_a: 106.57
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 545.5579894337742
+      min_fault_a: 545.56
+      floor_a: 474.2
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 521.5913688895073
+      min_fault_a: 521.59
+      floor_a: 284.94
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 514.9644212480814
+      min_fault_a: 514.96
+      floor_a: 415.92
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 512.4610044910023
+      min_fault_a: 512.46
+      floor_a: 423.27
+      blind: false
       sGroup: 1
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 494.54317149077286
+      min_fault_a: 494.54
+      floor_a: 126.54
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 493.92947690233666
+      min_fault_a: 493.93
+      floor_a: 415.82
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 490.6041595785468
+      min_fault_a: 490.6
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 485.36092496685717
+      min_fault_a: 485.36
+      floor_a: 193.03
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 484.9504892964161
+      min_fault_a: 484.95
+      floor_a: 404.15
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 480.8975660468391
-      sGroup: 2
+      min_fault_a: 480.9
+      floor_a: 487.93
+      blind: true
+      sGroup: 9
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 480.1796898408015
+      min_fault_a: 480.18
+      floor_a: 232.2
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 478.8444391962434
-      sGroup: 2
+      min_fault_a: 478.84
+      floor_a: 462.16
+      blind: true
+      sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 471.84982018187526
+      min_fault_a: 471.85
+      floor_a: 302.04
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 469.8046034767948
+      min_fault_a: 469.8
+      floor_a: 87.79
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 469.0594193524638
+      min_fault_a: 469.06
+      floor_a: 110.19
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 468.5379862596708
+      min_fault_a: 468.54
+      floor_a: 250.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 467.43513380265375
+      min_fault_a: 467.44
+      floor_a: 117.15
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 462.7109675089131
+      min_fault_a: 462.71
+      floor_a: 140.22
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 458.4982391967236
+      min_fault_a: 458.5
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 455.0125598915681
+      min_fault_a: 455.01
+      floor_a: 71.51
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 454.9931035249522
+      min_fault_a: 454.99
+      floor_a: 137.97
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 452.8018832737652
+      min_fault_a: 452.8
+      floor_a: 409.71
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 443.6845582840084
+      min_fault_a: 443.68
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 442.12610525313767
+      min_fault_a: 442.13
+      floor_a: 250.43
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 441.4775326318472
+      min_fault_a: 441.48
+      floor_a: 60.65
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 439.6402702673641
+      min_fault_a: 439.64
+      floor_a: 252.62
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 438.18923220632746
+      min_fault_a: 438.19
+      floor_a: 361.5
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 437.153819544607
+      min_fault_a: 437.15
+      floor_a: 138.51
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 433.9857479287768
+      min_fault_a: 433.99
+      floor_a: 239.69
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 432.19770118489987
+      min_fault_a: 432.2
+      floor_a: 355.48
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 431.7156709192172
+      min_fault_a: 431.72
+      floor_a: 164.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 431.08372641073413
+      min_fault_a: 431.08
+      floor_a: 306.9
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 430.60423302903376
-      sGroup: 3
+      min_fault_a: 430.6
+      floor_a: 433.77
+      blind: true
+      sGroup: 1
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 429.0843920557422
+      min_fault_a: 429.08
+      floor_a: 93.72
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 425.7757032988962
+      min_fault_a: 425.78
+      floor_a: 57.84
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 425.232897289941
+      min_fault_a: 425.23
+      floor_a: 159.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 424.8521379265134
-      sGroup: 3
+      min_fault_a: 424.85
+      floor_a: 427.75
+      blind: true
+      sGroup: 8
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 424.37028899799424
+      min_fault_a: 424.37
+      floor_a: 110.37
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 422.8076480351157
+      min_fault_a: 422.81
+      floor_a: 268.35
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 422.0385781958175
+      min_fault_a: 422.04
+      floor_a: 123.5
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 417.6182189237374
+      min_fault_a: 417.62
+      floor_a: 85.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 416.1989568870392
+      min_fault_a: 416.2
+      floor_a: 356.77
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 415.91190132752746
+      min_fault_a: 415.91
+      floor_a: 87.52
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 414.6261482303882
+      min_fault_a: 414.63
+      floor_a: 232.5
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 411.57056601470754
+      min_fault_a: 411.57
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 411.19916484748103
+      min_fault_a: 411.2
+      floor_a: 84.11
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 410.61377074629206
+      min_fault_a: 410.61
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 409.2405922360446
+      min_fault_a: 409.24
+      floor_a: 75.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 409.13552308401074
+      min_fault_a: 409.14
+      floor_a: 117.15
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 408.6201256110282
-      sGroup: 3
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 407.84029630423333
+      min_fault_a: 408.62
+      floor_a: 80.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 407.84028041023026
+      min_fault_a: 407.84
+      floor_a: 123.07
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 407.8402804102272
+      min_fault_a: 407.84
+      floor_a: 123.07
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 407.84
+      floor_a: 359.55
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 407.26379835566985
+      min_fault_a: 407.26
+      floor_a: 82.66
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 406.803541251353
+      min_fault_a: 406.8
+      floor_a: 83.63
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 406.80039432875776
+      min_fault_a: 406.8
+      floor_a: 83.63
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 406.6968181026925
+      min_fault_a: 406.7
+      floor_a: 88.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 406.6642800116554
+      min_fault_a: 406.66
+      floor_a: 81.3
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 406.18455596941243
+      min_fault_a: 406.18
+      floor_a: 190.31
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 405.55858786530035
+      min_fault_a: 405.56
+      floor_a: 303.06
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 405.3485879793829
-      sGroup: 3
+      min_fault_a: 405.35
+      floor_a: 428.31
+      blind: true
+      sGroup: 1
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 404.2138477862168
+      min_fault_a: 404.21
+      floor_a: 396.88
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 403.5807862451782
+      min_fault_a: 403.58
+      floor_a: 77.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 402.2984518382109
+      min_fault_a: 402.3
+      floor_a: 96.79
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 401.9563872635814
+      min_fault_a: 401.96
+      floor_a: 354.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 400.3048720411397
+      min_fault_a: 400.3
+      floor_a: 298.67
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 396.87852757110903
+      min_fault_a: 396.88
+      floor_a: 243.04
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 395.4868236905731
+      min_fault_a: 395.49
+      floor_a: 89.28
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 395.4015758065758
+      min_fault_a: 395.4
+      floor_a: 131.17
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 394.21009763305267
+      min_fault_a: 394.21
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 393.37697450425804
-      sGroup: 4
+      min_fault_a: 393.38
+      floor_a: 469.86
+      blind: true
+      sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 391.1767757882771
+      min_fault_a: 391.18
+      floor_a: 91.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 391.08695300916173
+      min_fault_a: 391.09
+      floor_a: 104.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 390.5977907220696
+      min_fault_a: 390.6
+      floor_a: 99.13
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 387.7845452435042
+      min_fault_a: 387.78
+      floor_a: 98.44
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 386.05374734549093
-      sGroup: 4
+      min_fault_a: 386.05
+      floor_a: 354.62
+      blind: true
+      sGroup: 7
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 385.8409131356866
+      min_fault_a: 385.84
+      floor_a: 112.53
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 385.1076351947782
+      min_fault_a: 385.11
+      floor_a: 123.52
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 383.6053374260399
+      min_fault_a: 383.61
+      floor_a: 104.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 383.43107279304246
+      min_fault_a: 383.43
+      floor_a: 99.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 382.0885707637235
+      min_fault_a: 382.09
+      floor_a: 135.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 378.7963717839757
+      min_fault_a: 378.8
+      floor_a: 91.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 377.82227487441514
+      min_fault_a: 377.82
+      floor_a: 105.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 377.100026218026
+      min_fault_a: 377.1
+      floor_a: 129.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 375.87400655183626
+      min_fault_a: 375.87
+      floor_a: 106.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 373.78806779439714
+      min_fault_a: 373.79
+      floor_a: 110.78
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 372.43648360467307
+      min_fault_a: 372.44
+      floor_a: 115.16
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 370.62476846492405
-      sGroup: 4
+      min_fault_a: 370.62
+      floor_a: 392.97
+      blind: true
+      sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 370.30395280524215
+      min_fault_a: 370.3
+      floor_a: 138.6
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 369.15857722888757
+      min_fault_a: 369.16
+      floor_a: 146.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 367.15903855088607
+      min_fault_a: 367.16
+      floor_a: 107.73
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 365.4227543538737
+      min_fault_a: 365.42
+      floor_a: 115.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 363.04201971210347
+      min_fault_a: 363.04
+      floor_a: 119.36
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 362.94571258595676
+      min_fault_a: 362.95
+      floor_a: 134.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 362.6501600909991
+      min_fault_a: 362.65
+      floor_a: 101.88
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 362.4938313521055
+      min_fault_a: 362.49
+      floor_a: 116.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 361.82202192932385
+      min_fault_a: 361.82
+      floor_a: 138.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 360.35627260775703
+      min_fault_a: 360.36
+      floor_a: 133.59
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 356.9121421605984
+      min_fault_a: 356.91
+      floor_a: 140.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 355.189633908265
+      min_fault_a: 355.19
+      floor_a: 102.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 353.2223406853117
+      min_fault_a: 353.22
+      floor_a: 139.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 351.9569815637409
+      min_fault_a: 351.96
+      floor_a: 136.6
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 350.4493800876409
+      min_fault_a: 350.45
+      floor_a: 142.49
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 345.2078096060391
+      min_fault_a: 345.21
+      floor_a: 128.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 345.1842054651036
+      min_fault_a: 345.18
+      floor_a: 112.63
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 345.07934259018896
+      min_fault_a: 345.08
+      floor_a: 146.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 339.2698768867159
+      min_fault_a: 339.27
+      floor_a: 154.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 338.8188928376198
+      min_fault_a: 338.82
+      floor_a: 127.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 338.26415156119816
+      min_fault_a: 338.26
+      floor_a: 155.94
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 332.0101438075631
+      min_fault_a: 332.01
+      floor_a: 129.69
+      blind: false
       sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 77.16
+      floor_a: 148.31
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 75.55
+      floor_a: 145.21
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 74.89
+      floor_a: 143.94
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 74.88
+      floor_a: 143.92
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 74.47
+      floor_a: 143.14
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 72.16
+      floor_a: 138.69
+      blind: true
+      sGroup: 6
   R149:
     relay: R149
     width_a: 45.0
     groups:
     - sGroup: 1
-      lower_a: 445.46523690213024
-      upper_a: 490.46523690213024
-      StrVal: 368.7695991532994
+      lower_a: 445.47
+      upper_a: 490.47
+      StrVal: 222.74
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 400.46523690213024
-      upper_a: 445.46523690213024
-      StrVal: 368.7695991532994
+      lower_a: 400.47
+      upper_a: 445.47
+      StrVal: 200.24
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 355.46523690213024
-      upper_a: 400.46523690213024
-      StrVal: 355.46523690213024
+      lower_a: 355.47
+      upper_a: 400.47
+      StrVal: 177.74
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 310.47
+      upper_a: 355.47
+      StrVal: 247.44
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 265.47
+      upper_a: 310.47
+      StrVal: 248.57
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 220.47
+      upper_a: 265.47
+      StrVal: 206.29
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 175.47
+      upper_a: 220.47
+      StrVal: 173.69
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 142.57
+      upper_a: 187.57
+      StrVal: 142.57
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 143.69
+      upper_a: 188.69
+      StrVal: 143.69
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 148.24
+      upper_a: 193.24
+      StrVal: 148.24
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 368.77
+      upper_a: 413.77
+      StrVal: 368.77
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -5044,109 +10981,986 @@ relays:
       - L611
       sources_out:
       - S8
-      min_fault_a: 490.46523690213024
+      min_fault_a: 490.47
+      floor_a: 158.02
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 486.4810597723533
+      min_fault_a: 486.48
+      floor_a: 155.41
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 479.4093977894322
+      min_fault_a: 479.41
+      floor_a: 101.57
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 473.3922769991457
+      min_fault_a: 473.39
+      floor_a: 124.09
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 471.8451005338212
+      min_fault_a: 471.85
+      floor_a: 104.65
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 459.82822833593565
+      min_fault_a: 459.83
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 455.75282301267646
+      min_fault_a: 455.75
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 447.6640276156711
+      min_fault_a: 447.66
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 442.3271537030118
+      min_fault_a: 442.33
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 441.7034563712586
+      min_fault_a: 441.7
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 417.23985901541846
+      min_fault_a: 417.24
+      floor_a: 147.64
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 413.17529368816525
+      min_fault_a: 413.18
+      floor_a: 160.56
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 404.24662571802577
+      min_fault_a: 404.25
+      floor_a: 148.05
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 399.42603456677426
+      min_fault_a: 399.43
+      floor_a: 146.14
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 399.40520718213713
+      min_fault_a: 399.41
+      floor_a: 142.88
+      blind: false
       sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 346.53
+      floor_a: 208.23
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 346.49
+      floor_a: 237.95
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 344.72
+      floor_a: 229.83
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 344.63
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 344.2
+      floor_a: 182.6
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 344.09
+      floor_a: 186.36
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 342.87
+      floor_a: 55.48
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 341.43
+      floor_a: 79.29
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 341.12
+      floor_a: 56.41
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 340.8
+      floor_a: 102.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 340.36
+      floor_a: 225.49
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 340.15
+      floor_a: 217.89
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 338.17
+      floor_a: 197.39
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 337.39
+      floor_a: 97.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 336.58
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 336.49
+      floor_a: 78.44
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 335.93
+      floor_a: 198.03
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 334.25
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 333.68
+      floor_a: 69.43
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 333.6
+      floor_a: 135.59
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 333.57
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 333.57
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 333.57
+      floor_a: 246.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 332.36
+      floor_a: 114.32
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 331.73
+      floor_a: 176.7
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 331.13
+      floor_a: 247.44
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 331.05
+      floor_a: 57.97
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 330.29
+      floor_a: 54.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 330.08
+      floor_a: 99.28
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 330.08
+      floor_a: 76.35
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 329.54
+      floor_a: 179.16
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 329.12
+      floor_a: 90.33
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 328.55
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 328.46
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 328.41
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 328.35
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 328.2
+      floor_a: 65.1
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 327.72
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 327.31
+      floor_a: 235.09
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 327.13
+      floor_a: 186.48
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 327.03
+      floor_a: 188.4
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 326.94
+      floor_a: 86.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 326.8
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 326.79
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 325.55
+      floor_a: 99.69
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 325.27
+      floor_a: 115.6
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 324.94
+      floor_a: 67.82
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 324.93
+      floor_a: 65.15
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 324.42
+      floor_a: 108.61
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 323.59
+      floor_a: 104.6
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 323.26
+      floor_a: 235.12
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 321.87
+      floor_a: 233.01
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 321.77
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 321.7
+      floor_a: 75.67
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 321.62
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 320.94
+      floor_a: 181.81
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 320.87
+      floor_a: 177.48
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 320.77
+      floor_a: 72.84
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 320.15
+      floor_a: 92.19
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 319.5
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 318.98
+      floor_a: 57.42
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 318.9
+      floor_a: 64.67
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 318.42
+      floor_a: 64.71
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 314.99
+      floor_a: 50.9
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 313.9
+      floor_a: 68.32
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 307.82
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 305.94
+      floor_a: 140.28
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 305.52
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 305.21
+      floor_a: 58.56
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 302.96
+      floor_a: 59.23
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 302.16
+      floor_a: 66.86
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 298.18
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 297.98
+      floor_a: 97.01
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 297.14
+      floor_a: 247.23
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 297.07
+      floor_a: 62.42
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 295.57
+      floor_a: 78.84
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 292.96
+      floor_a: 91.86
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 283.8
+      floor_a: 353.83
+      blind: true
+      sGroup: 11
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 283.21
+      floor_a: 248.57
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 263.97
+      floor_a: 97.64
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 262.01
+      floor_a: 97.95
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 259.65
+      floor_a: 131.17
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 255.91
+      floor_a: 114.57
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 254.01
+      floor_a: 125.84
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 253.43
+      floor_a: 190.41
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 235.96
+      floor_a: 206.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 230.13
+      floor_a: 201.2
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 229.85
+      floor_a: 186.27
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 225.6
+      floor_a: 184.13
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 213.27
+      floor_a: 173.69
+      blind: false
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 200.55
+      floor_a: 208.4
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 197.82
+      floor_a: 212.28
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 197.33
+      floor_a: 228.21
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 197.13
+      floor_a: 197.15
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 186.9
+      floor_a: 232.1
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 186.2
+      floor_a: 203.78
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 151.44
+      floor_a: 240.49
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 132.44
+      floor_a: 230.87
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 77.12
+      floor_a: 148.24
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 75.51
+      floor_a: 145.16
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 74.75
+      floor_a: 143.69
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 74.56
+      floor_a: 143.32
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 74.17
+      floor_a: 142.57
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 73.39
+      floor_a: 141.07
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 43.23
+      floor_a: 368.77
+      blind: true
+      sGroup: 11
   R15:
     relay: R15
     width_a: 115.0
     groups:
     - sGroup: 1
-      lower_a: 1084.113235669597
-      upper_a: 1199.113235669597
-      StrVal: 542.0566178347985
+      lower_a: 1084.11
+      upper_a: 1199.11
+      StrVal: 1019.15
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 969.1132356695971
-      upper_a: 1084.113235669597
-      StrVal: 485.7758230803534
+      lower_a: 969.11
+      upper_a: 1084.11
+      StrVal: 964.77
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 854.1132356695971
-      upper_a: 969.1132356695971
-      StrVal: 485.7758230803534
+      lower_a: 854.11
+      upper_a: 969.11
+      StrVal: 850.37
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 164.11
+      upper_a: 279.11
+      StrVal: 106.7
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 64.19
+      upper_a: 179.19
+      StrVal: 64.19
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 77.7
+      upper_a: 192.7
+      StrVal: 77.7
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 1045.9
+      upper_a: 1160.9
+      StrVal: 1045.9
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 1095.82
+      upper_a: 1210.82
+      StrVal: 1095.82
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -5154,655 +11968,1979 @@ relays:
       - L12
       sources_out:
       - S6
-      min_fault_a: 1199.113235669597
+      min_fault_a: 1199.11
+      floor_a: 849.95
+      blind: false
       sGroup: 1
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 1166.6364896278867
+      min_fault_a: 1166.64
+      floor_a: 916.84
+      blind: false
       sGroup: 1
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 1146.1650022135284
+      min_fault_a: 1146.17
+      floor_a: 850.34
+      blind: false
       sGroup: 1
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 1114.270855093278
+      min_fault_a: 1114.27
+      floor_a: 1019.15
+      blind: false
       sGroup: 1
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 1112.6195539810408
+      min_fault_a: 1112.62
+      floor_a: 471.49
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 1109.8719008980183
+      min_fault_a: 1109.87
+      floor_a: 850.57
+      blind: false
       sGroup: 1
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 1101.1996509564815
+      min_fault_a: 1101.2
+      floor_a: 850.17
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 1100.8728913651526
+      min_fault_a: 1100.87
+      floor_a: 811.79
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 1095.0846569588728
+      min_fault_a: 1095.08
+      floor_a: 943.52
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 1092.1403427200191
+      min_fault_a: 1092.14
+      floor_a: 959.96
+      blind: false
       sGroup: 1
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 1091.6185135187436
+      min_fault_a: 1091.62
+      floor_a: 956.1
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 1090.1062008519973
+      min_fault_a: 1090.11
+      floor_a: 973.8
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 1089.3384406497476
+      min_fault_a: 1089.34
+      floor_a: 965.39
+      blind: false
       sGroup: 1
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 1088.7141565129657
+      min_fault_a: 1088.71
+      floor_a: 932.17
+      blind: false
       sGroup: 1
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 1086.959521614367
+      min_fault_a: 1086.96
+      floor_a: 984.44
+      blind: false
       sGroup: 1
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 1086.6210317510204
+      min_fault_a: 1086.62
+      floor_a: 1001.98
+      blind: false
       sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 1086.1259225578895
+      min_fault_a: 1086.13
+      floor_a: 1000.48
+      blind: false
       sGroup: 1
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 1086.0281278328312
+      min_fault_a: 1086.03
+      floor_a: 999.43
+      blind: false
       sGroup: 1
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 1085.6848507106088
+      min_fault_a: 1085.68
+      floor_a: 926.97
+      blind: false
       sGroup: 1
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 1085.5382075598109
+      min_fault_a: 1085.54
+      floor_a: 925.84
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 1085.0690639771658
+      min_fault_a: 1085.07
+      floor_a: 998.11
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 1071.600988021793
+      min_fault_a: 1071.6
+      floor_a: 767.81
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 1068.582970750459
-      sGroup: 2
+      min_fault_a: 1068.58
+      floor_a: 1079.85
+      blind: true
+      sGroup: 8
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 1061.5290901333863
+      min_fault_a: 1061.53
+      floor_a: 271.63
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 1060.8623345742521
+      min_fault_a: 1060.86
+      floor_a: 342.88
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 1056.71607559215
+      min_fault_a: 1056.72
+      floor_a: 943.32
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 1053.5688073928582
-      sGroup: 2
+      min_fault_a: 1053.57
+      floor_a: 1035.0
+      blind: true
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 1050.981392994204
+      min_fault_a: 1050.98
+      floor_a: 942.89
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 1045.1394807117176
+      min_fault_a: 1045.14
+      floor_a: 850.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 1039.3883266370362
+      min_fault_a: 1039.39
+      floor_a: 837.5
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 1038.457380820649
+      min_fault_a: 1038.46
+      floor_a: 885.19
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 1038.4478664536466
+      min_fault_a: 1038.45
+      floor_a: 808.93
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 1037.6189711553843
-      sGroup: 2
+      min_fault_a: 1037.62
+      floor_a: 1046.67
+      blind: true
+      sGroup: 8
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 1036.7981260776535
+      min_fault_a: 1036.8
+      floor_a: 939.73
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 1034.1022806363371
+      min_fault_a: 1034.1
+      floor_a: 928.98
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 1033.924111087618
-      sGroup: 2
+      min_fault_a: 1033.92
+      floor_a: 1045.9
+      blind: true
+      sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 1033.903008840035
+      min_fault_a: 1033.9
+      floor_a: 931.33
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 1033.6949313046937
+      min_fault_a: 1033.69
+      floor_a: 946.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 1033.5603168820494
+      min_fault_a: 1033.56
+      floor_a: 913.02
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 1032.8911168162042
+      min_fault_a: 1032.89
+      floor_a: 888.03
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 1032.6467072009107
+      min_fault_a: 1032.65
+      floor_a: 926.51
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 1032.5149585714448
+      min_fault_a: 1032.51
+      floor_a: 904.82
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 1032.2807776988175
+      min_fault_a: 1032.28
+      floor_a: 934.16
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 1032.1619629989257
+      min_fault_a: 1032.16
+      floor_a: 915.23
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 1032.1154414614803
+      min_fault_a: 1032.12
+      floor_a: 937.42
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 1028.7790506307927
+      min_fault_a: 1028.78
+      floor_a: 931.57
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 1027.515218318269
-      sGroup: 2
+      min_fault_a: 1027.52
+      floor_a: 1085.31
+      blind: true
+      sGroup: 8
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 1027.034797810546
+      min_fault_a: 1027.03
+      floor_a: 841.33
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 1026.481762991615
+      min_fault_a: 1026.48
+      floor_a: 941.03
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 1026.0115249175071
+      min_fault_a: 1026.01
+      floor_a: 869.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 1025.5056771876837
+      min_fault_a: 1025.51
+      floor_a: 927.97
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 1023.3063804123996
+      min_fault_a: 1023.31
+      floor_a: 927.47
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 1022.9534079666042
+      min_fault_a: 1022.95
+      floor_a: 930.32
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 1022.2620786401536
+      min_fault_a: 1022.26
+      floor_a: 947.81
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 1022.1318893036957
+      min_fault_a: 1022.13
+      floor_a: 934.4
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 1022.1007198266766
+      min_fault_a: 1022.1
+      floor_a: 925.56
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 1021.3235944642613
+      min_fault_a: 1021.32
+      floor_a: 946.9
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 1020.9876979503643
+      min_fault_a: 1020.99
+      floor_a: 926.41
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 1020.7377026731968
+      min_fault_a: 1020.74
+      floor_a: 953.94
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 1020.722711202013
+      min_fault_a: 1020.72
+      floor_a: 935.78
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 1019.5864913283793
-      sGroup: 2
+      min_fault_a: 1019.59
+      floor_a: 1058.84
+      blind: true
+      sGroup: 8
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 1018.3880062560393
+      min_fault_a: 1018.39
+      floor_a: 935.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 1018.1681234674163
+      min_fault_a: 1018.17
+      floor_a: 849.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 1016.8679774432078
+      min_fault_a: 1016.87
+      floor_a: 952.1
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 1016.2947783262376
+      min_fault_a: 1016.29
+      floor_a: 815.97
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 1009.3205735456357
+      min_fault_a: 1009.32
+      floor_a: 948.35
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 1008.429391561795
-      sGroup: 2
+      min_fault_a: 1008.43
+      floor_a: 1094.65
+      blind: true
+      sGroup: 8
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 1008.4167953125485
+      min_fault_a: 1008.42
+      floor_a: 950.4
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 1008.3951931447265
+      min_fault_a: 1008.4
+      floor_a: 935.12
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 1008.2787124583327
+      min_fault_a: 1008.28
+      floor_a: 936.89
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 1007.9633325046009
-      sGroup: 2
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 1007.7147252117334
-      sGroup: 2
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 1007.7147076057182
+      min_fault_a: 1007.96
+      floor_a: 938.45
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 1007.7147076057129
+      min_fault_a: 1007.71
+      floor_a: 131.58
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 1007.71
+      floor_a: 148.04
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 1007.71
+      floor_a: 960.62
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 1007.6327051180253
+      min_fault_a: 1007.63
+      floor_a: 947.75
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 1007.546465926189
+      min_fault_a: 1007.55
+      floor_a: 943.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 1006.574081134719
+      min_fault_a: 1006.57
+      floor_a: 957.81
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 1005.9162637127035
+      min_fault_a: 1005.92
+      floor_a: 964.77
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 1005.9089586005867
+      min_fault_a: 1005.91
+      floor_a: 935.15
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 1005.526210104775
+      min_fault_a: 1005.53
+      floor_a: 944.49
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 1001.7718834299333
+      min_fault_a: 1001.77
+      floor_a: 962.03
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 999.1348343589044
+      min_fault_a: 999.13
+      floor_a: 814.11
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 978.3443510197701
-      sGroup: 2
+      min_fault_a: 978.34
+      floor_a: 1071.72
+      blind: true
+      sGroup: 8
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 977.0903300528349
+      min_fault_a: 977.09
+      floor_a: 871.37
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 967.9677396181484
-      sGroup: 3
+      min_fault_a: 967.97
+      floor_a: 858.55
+      blind: true
+      sGroup: 2
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 967.1598254925311
-      sGroup: 3
+      min_fault_a: 967.16
+      floor_a: 1095.82
+      blind: true
+      sGroup: 8
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 965.7236886150894
-      sGroup: 3
+      min_fault_a: 965.72
+      floor_a: 935.6
+      blind: true
+      sGroup: 2
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 963.777365862128
-      sGroup: 3
+      min_fault_a: 963.78
+      floor_a: 930.37
+      blind: true
+      sGroup: 2
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 963.4452829151509
-      sGroup: 3
+      min_fault_a: 963.45
+      floor_a: 933.39
+      blind: true
+      sGroup: 2
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 962.8878583911846
-      sGroup: 3
+      min_fault_a: 962.89
+      floor_a: 924.64
+      blind: true
+      sGroup: 2
     - lines_out: []
       sources_out: []
-      min_fault_a: 962.4432025110157
-      sGroup: 3
+      min_fault_a: 962.44
+      floor_a: 939.7
+      blind: true
+      sGroup: 2
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 962.3266093569686
-      sGroup: 3
+      min_fault_a: 962.33
+      floor_a: 930.96
+      blind: true
+      sGroup: 2
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 961.3343181687716
-      sGroup: 3
+      min_fault_a: 961.33
+      floor_a: 941.14
+      blind: true
+      sGroup: 2
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 961.1250792930261
-      sGroup: 3
+      min_fault_a: 961.13
+      floor_a: 924.42
+      blind: true
+      sGroup: 2
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 960.8265468189626
-      sGroup: 3
+      min_fault_a: 960.83
+      floor_a: 935.65
+      blind: true
+      sGroup: 2
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 960.7410045879254
-      sGroup: 3
+      min_fault_a: 960.74
+      floor_a: 951.48
+      blind: true
+      sGroup: 2
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 960.581668199085
-      sGroup: 3
+      min_fault_a: 960.58
+      floor_a: 940.06
+      blind: true
+      sGroup: 2
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 960.5422985532018
+      min_fault_a: 960.54
+      floor_a: 850.37
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 956.8291672804979
-      sGroup: 3
+      min_fault_a: 956.83
+      floor_a: 948.4
+      blind: true
+      sGroup: 2
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 954.54682590611
+      min_fault_a: 954.55
+      floor_a: 820.42
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 261.19
+      floor_a: 106.7
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 171.37
+      floor_a: 62.32
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 148.96
+      floor_a: 87.57
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 146.86
+      floor_a: 80.4
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 140.85
+      floor_a: 69.9
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 137.9
+      floor_a: 64.19
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 137.13
+      floor_a: 62.72
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 136.89
+      floor_a: 63.17
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 136.37
+      floor_a: 97.61
+      blind: true
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 135.57
+      floor_a: 101.31
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 135.42
+      floor_a: 74.14
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 134.65
+      floor_a: 77.7
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 133.77
+      floor_a: 75.99
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 133.72
+      floor_a: 65.73
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 133.33
+      floor_a: 66.9
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 132.75
+      floor_a: 59.65
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 129.63
+      floor_a: 74.87
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 125.87
+      floor_a: 63.19
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 122.22
+      floor_a: 50.0
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 6.02
+      floor_a: 232.2
+      blind: true
       sGroup: 3
   R21:
     relay: R21
     width_a: 60.0
     groups:
     - sGroup: 1
-      lower_a: 572.8982404274727
-      upper_a: 632.8982404274727
-      StrVal: 452.01674913967054
+      lower_a: 572.9
+      upper_a: 632.9
+      StrVal: 286.45
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 452.89824042747273
-      upper_a: 512.8982404274727
-      StrVal: 452.01674913967054
+      lower_a: 452.9
+      upper_a: 512.9
+      StrVal: 256.63
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 392.9
+      upper_a: 452.9
+      StrVal: 196.45
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 332.9
+      upper_a: 392.9
+      StrVal: 166.45
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 272.9
+      upper_a: 332.9
+      StrVal: 235.52
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 212.9
+      upper_a: 272.9
+      StrVal: 182.96
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 152.9
+      upper_a: 212.9
+      StrVal: 137.05
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 353.17
+      upper_a: 413.17
+      StrVal: 353.17
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 452.02
+      upper_a: 512.02
+      StrVal: 452.02
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 632.8982404274727
+      min_fault_a: 632.9
+      floor_a: 80.97
+      blind: false
       sGroup: 1
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 621.0256870529224
+      min_fault_a: 621.03
+      floor_a: 255.19
+      blind: false
       sGroup: 1
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 512.5298324370112
+      min_fault_a: 512.53
+      floor_a: 111.06
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 484.7075869435469
+      min_fault_a: 484.71
+      floor_a: 256.63
+      blind: false
       sGroup: 2
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 440.4
+      floor_a: 125.04
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 440.09
+      floor_a: 87.57
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 423.27
+      floor_a: 102.37
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 420.1
+      floor_a: 62.32
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 415.44
+      floor_a: 110.53
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 414.77
+      floor_a: 69.91
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 411.4
+      floor_a: 97.99
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 411.23
+      floor_a: 97.66
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 410.3
+      floor_a: 101.39
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 410.26
+      floor_a: 103.34
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 410.12
+      floor_a: 96.67
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 409.73
+      floor_a: 94.8
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 409.37
+      floor_a: 93.99
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 408.97
+      floor_a: 93.14
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 408.83
+      floor_a: 126.4
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 408.82
+      floor_a: 145.06
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 408.73
+      floor_a: 74.13
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 407.57
+      floor_a: 77.59
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 407.38
+      floor_a: 62.72
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 407.37
+      floor_a: 64.19
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 407.07
+      floor_a: 106.7
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 406.98
+      floor_a: 75.96
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 406.72
+      floor_a: 65.59
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 406.33
+      floor_a: 66.86
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 405.42
+      floor_a: 87.23
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 402.89
+      floor_a: 74.91
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 401.28
+      floor_a: 102.43
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 398.2
+      floor_a: 63.17
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 388.39
+      floor_a: 104.18
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 377.53
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 377.02
+      floor_a: 97.28
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 375.42
+      floor_a: 77.26
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 374.26
+      floor_a: 59.65
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 373.58
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 368.69
+      floor_a: 131.01
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 365.72
+      floor_a: 100.5
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 361.33
+      floor_a: 99.1
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 355.79
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 355.22
+      floor_a: 116.92
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 352.86
+      floor_a: 63.19
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 350.84
+      floor_a: 128.81
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 350.26
+      floor_a: 129.19
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 350.16
+      floor_a: 124.12
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 349.81
+      floor_a: 126.2
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 349.64
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 348.87
+      floor_a: 130.17
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 348.56
+      floor_a: 133.42
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 348.17
+      floor_a: 132.16
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 348.1
+      floor_a: 134.4
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 347.78
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 347.78
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 347.78
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 347.55
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 346.49
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 346.37
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 345.93
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 345.86
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 345.48
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 345.18
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 344.58
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 343.05
+      floor_a: 140.12
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 342.98
+      floor_a: 116.43
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 341.03
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 340.78
+      floor_a: 118.69
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 340.1
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 338.8
+      floor_a: 124.96
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 338.18
+      floor_a: 80.4
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 336.44
+      floor_a: 155.26
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 325.4
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 320.75
+      floor_a: 452.02
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 319.87
+      floor_a: 353.17
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 309.99
+      floor_a: 130.64
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 308.68
+      floor_a: 127.26
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 304.22
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 299.65
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 290.86
+      floor_a: 119.01
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 289.34
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 286.22
+      floor_a: 126.06
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 280.28
+      floor_a: 235.52
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 272.4
+      floor_a: 85.76
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 267.26
+      floor_a: 142.46
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 263.73
+      floor_a: 167.38
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 261.85
+      floor_a: 150.12
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 261.56
+      floor_a: 149.61
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 259.51
+      floor_a: 158.17
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 258.57
+      floor_a: 158.74
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 256.68
+      floor_a: 182.96
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 256.58
+      floor_a: 161.2
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 256.45
+      floor_a: 161.42
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 255.23
+      floor_a: 162.68
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 254.74
+      floor_a: 162.13
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 251.48
+      floor_a: 151.7
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 251.31
+      floor_a: 165.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 250.21
+      floor_a: 157.55
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 244.57
+      floor_a: 168.4
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 244.34
+      floor_a: 168.87
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 242.71
+      floor_a: 174.01
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 242.64
+      floor_a: 169.84
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 242.22
+      floor_a: 172.01
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 242.12
+      floor_a: 175.2
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 238.68
+      floor_a: 164.74
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 238.49
+      floor_a: 167.03
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 238.29
+      floor_a: 180.67
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 230.56
+      floor_a: 153.35
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 229.66
+      floor_a: 172.28
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 227.52
+      floor_a: 165.44
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 226.63
+      floor_a: 140.62
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 217.21
+      floor_a: 144.23
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 210.93
+      floor_a: 171.82
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 210.74
+      floor_a: 192.59
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 207.97
+      floor_a: 112.14
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 207.29
+      floor_a: 171.17
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 196.27
+      floor_a: 137.05
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 192.15
+      floor_a: 271.15
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 190.14
+      floor_a: 169.2
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 181.72
+      floor_a: 276.7
+      blind: true
+      sGroup: 1
   R23:
     relay: R23
     width_a: 80.0
     groups:
     - sGroup: 1
-      lower_a: 732.2076222708099
-      upper_a: 812.2076222708099
-      StrVal: 366.10381113540495
+      lower_a: 732.21
+      upper_a: 812.21
+      StrVal: 617.57
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 652.2076222708099
-      upper_a: 732.2076222708099
-      StrVal: 326.10381113540495
+      lower_a: 652.21
+      upper_a: 732.21
+      StrVal: 326.11
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 572.2076222708099
-      upper_a: 652.2076222708099
-      StrVal: 324.66787752148826
+      lower_a: 572.21
+      upper_a: 652.21
+      StrVal: 571.62
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 492.2076222708099
-      upper_a: 572.2076222708099
-      StrVal: 324.66787752148826
+      lower_a: 492.21
+      upper_a: 572.21
+      StrVal: 426.55
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 412.2076222708099
-      upper_a: 492.2076222708099
-      StrVal: 324.66787752148826
+      lower_a: 412.21
+      upper_a: 492.21
+      StrVal: 344.77
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 332.2076222708099
-      upper_a: 412.2076222708099
-      StrVal: 324.66787752148826
+      lower_a: 332.21
+      upper_a: 412.21
+      StrVal: 299.81
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 252.21
+      upper_a: 332.21
+      StrVal: 183.1
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 172.21
+      upper_a: 252.21
+      StrVal: 129.16
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -5810,592 +13948,1004 @@ relays:
       - L34
       sources_out:
       - S3
-      min_fault_a: 812.2076222708099
+      min_fault_a: 812.21
+      floor_a: 617.57
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 660.8318198988787
+      min_fault_a: 660.83
+      floor_a: 278.96
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 628.3336269972825
+      min_fault_a: 628.33
+      floor_a: 303.08
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 628.2392121932645
+      min_fault_a: 628.24
+      floor_a: 204.94
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 626.7666103741522
+      min_fault_a: 626.77
+      floor_a: 236.54
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 623.8496230334274
+      min_fault_a: 623.85
+      floor_a: 215.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 619.5610250806136
+      min_fault_a: 619.56
+      floor_a: 213.67
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 618.9905301819464
+      min_fault_a: 618.99
+      floor_a: 305.07
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 618.9201975095239
+      min_fault_a: 618.92
+      floor_a: 210.79
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 618.0954304028821
+      min_fault_a: 618.1
+      floor_a: 215.2
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 617.126067750248
+      min_fault_a: 617.13
+      floor_a: 229.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 616.5275012420309
+      min_fault_a: 616.53
+      floor_a: 228.25
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 614.1331143558303
+      min_fault_a: 614.13
+      floor_a: 286.95
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 608.7608535705306
+      min_fault_a: 608.76
+      floor_a: 275.34
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 606.2018471310606
+      min_fault_a: 606.2
+      floor_a: 252.22
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 606.0075726502749
+      min_fault_a: 606.01
+      floor_a: 213.29
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 604.3478696394569
+      min_fault_a: 604.35
+      floor_a: 252.96
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 593.1349095730217
+      min_fault_a: 593.13
+      floor_a: 571.62
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 581.1819067434647
+      min_fault_a: 581.18
+      floor_a: 197.88
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 580.4438297957157
-      sGroup: 3
+      min_fault_a: 580.44
+      floor_a: 582.17
+      blind: true
+      sGroup: 1
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 576.4835207297667
+      min_fault_a: 576.48
+      floor_a: 199.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 569.0942666455044
-      sGroup: 4
+      min_fault_a: 569.09
+      floor_a: 591.4
+      blind: true
+      sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 561.7155481147151
-      sGroup: 4
+      min_fault_a: 561.72
+      floor_a: 595.05
+      blind: true
+      sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 558.5336638852267
+      min_fault_a: 558.53
+      floor_a: 408.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 549.7356600152631
+      min_fault_a: 549.74
+      floor_a: 426.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 548.0688581838452
+      min_fault_a: 548.07
+      floor_a: 235.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 547.4345931139062
+      min_fault_a: 547.43
+      floor_a: 307.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 543.9266968984005
+      min_fault_a: 543.93
+      floor_a: 240.52
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 543.6425394185218
+      min_fault_a: 543.64
+      floor_a: 232.91
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 543.5957863970475
+      min_fault_a: 543.6
+      floor_a: 244.74
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 542.7191720239656
+      min_fault_a: 542.72
+      floor_a: 420.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 542.5111158185439
+      min_fault_a: 542.51
+      floor_a: 235.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 542.0822406755267
+      min_fault_a: 542.08
+      floor_a: 234.53
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 541.9321294239123
+      min_fault_a: 541.93
+      floor_a: 302.49
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 538.2596875262919
+      min_fault_a: 538.26
+      floor_a: 249.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 537.1299798054134
+      min_fault_a: 537.13
+      floor_a: 251.59
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 534.6807752356174
+      min_fault_a: 534.68
+      floor_a: 307.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 534.3909643172877
+      min_fault_a: 534.39
+      floor_a: 259.97
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 532.5487699135857
+      min_fault_a: 532.55
+      floor_a: 112.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 530.6584522349448
+      min_fault_a: 530.66
+      floor_a: 413.82
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 527.604127023867
+      min_fault_a: 527.6
+      floor_a: 334.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 516.2273176258664
+      min_fault_a: 516.23
+      floor_a: 247.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 515.2805144009668
+      min_fault_a: 515.28
+      floor_a: 296.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 510.7144604289873
+      min_fault_a: 510.71
+      floor_a: 259.02
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 510.4349867377024
+      min_fault_a: 510.43
+      floor_a: 260.24
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 510.2896080153946
+      min_fault_a: 510.29
+      floor_a: 311.99
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 509.8295738419533
+      min_fault_a: 509.83
+      floor_a: 245.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 508.64381212125426
+      min_fault_a: 508.64
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 508.5389226322574
+      min_fault_a: 508.54
+      floor_a: 293.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 508.51287320500734
+      min_fault_a: 508.51
+      floor_a: 293.54
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 507.92458416047697
+      min_fault_a: 507.92
+      floor_a: 243.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 507.52512907579165
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 507.5219798308733
-      sGroup: 4
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 507.5219668736459
+      min_fault_a: 507.53
+      floor_a: 240.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 507.52196687364386
+      min_fault_a: 507.52
+      floor_a: 82.91
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 507.52
+      floor_a: 82.91
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 507.52
+      floor_a: 325.05
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 507.30854664598195
+      min_fault_a: 507.31
+      floor_a: 271.2
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 506.2345794923747
+      min_fault_a: 506.23
+      floor_a: 312.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 504.4886938531916
+      min_fault_a: 504.49
+      floor_a: 190.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 503.540429089067
+      min_fault_a: 503.54
+      floor_a: 243.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 502.08409266803795
+      min_fault_a: 502.08
+      floor_a: 287.47
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 501.99042774257515
+      min_fault_a: 501.99
+      floor_a: 300.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 501.59733098198797
+      min_fault_a: 501.6
+      floor_a: 303.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 500.97389337138895
+      min_fault_a: 500.97
+      floor_a: 282.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 499.8906160159654
+      min_fault_a: 499.89
+      floor_a: 241.63
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 498.7834960603237
+      min_fault_a: 498.78
+      floor_a: 283.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 498.5198532758346
+      min_fault_a: 498.52
+      floor_a: 241.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 498.35346639819346
+      min_fault_a: 498.35
+      floor_a: 303.37
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 498.2286235615903
+      min_fault_a: 498.23
+      floor_a: 320.02
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 498.18402291393727
+      min_fault_a: 498.18
+      floor_a: 238.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 495.4380254059263
+      min_fault_a: 495.44
+      floor_a: 258.74
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 495.1340217468509
+      min_fault_a: 495.13
+      floor_a: 240.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 494.75702107559664
+      min_fault_a: 494.76
+      floor_a: 302.04
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 494.61515183661953
+      min_fault_a: 494.62
+      floor_a: 257.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 494.1610531762288
+      min_fault_a: 494.16
+      floor_a: 316.92
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 494.06450366793166
+      min_fault_a: 494.06
+      floor_a: 238.13
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 493.6548738063207
+      min_fault_a: 493.65
+      floor_a: 294.53
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 493.1784762879962
+      min_fault_a: 493.18
+      floor_a: 326.64
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 493.1474184546908
+      min_fault_a: 493.15
+      floor_a: 239.81
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 492.04405673671715
+      min_fault_a: 492.04
+      floor_a: 245.93
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 491.63476804889467
+      min_fault_a: 491.63
+      floor_a: 258.02
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 491.57977214255993
+      min_fault_a: 491.58
+      floor_a: 254.62
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 487.1794722379595
+      min_fault_a: 487.18
+      floor_a: 282.94
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 487.0958228745872
+      min_fault_a: 487.1
+      floor_a: 294.48
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 485.84771151688767
+      min_fault_a: 485.85
+      floor_a: 296.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 484.2258211672089
+      min_fault_a: 484.23
+      floor_a: 277.03
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 483.25875738614695
+      min_fault_a: 483.26
+      floor_a: 269.86
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 482.62048354710845
+      min_fault_a: 482.62
+      floor_a: 278.56
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 482.3855857631162
+      min_fault_a: 482.39
+      floor_a: 271.58
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 482.2712812783173
+      min_fault_a: 482.27
+      floor_a: 303.34
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 475.80091395441264
+      min_fault_a: 475.8
+      floor_a: 341.46
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 468.1953019752194
+      min_fault_a: 468.2
+      floor_a: 344.77
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 467.09004096421376
+      min_fault_a: 467.09
+      floor_a: 342.28
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 464.5400980738532
+      min_fault_a: 464.54
+      floor_a: 190.67
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 453.56261840315864
+      min_fault_a: 453.56
+      floor_a: 196.56
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 453.487991106957
+      min_fault_a: 453.49
+      floor_a: 190.93
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 391.9285699548776
+      min_fault_a: 391.93
+      floor_a: 144.57
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 357.7344192500746
+      min_fault_a: 357.73
+      floor_a: 166.62
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 352.8677163307867
+      min_fault_a: 352.87
+      floor_a: 299.81
+      blind: false
       sGroup: 6
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 298.1
+      floor_a: 183.1
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 294.01
+      floor_a: 168.53
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 260.87
+      floor_a: 136.91
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 248.96
+      floor_a: 89.38
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 246.5
+      floor_a: 104.09
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 245.31
+      floor_a: 97.04
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 243.87
+      floor_a: 97.81
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 242.08
+      floor_a: 102.85
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 241.89
+      floor_a: 97.78
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 241.09
+      floor_a: 101.15
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 240.2
+      floor_a: 111.47
+      blind: false
+      sGroup: 8
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 239.92
+      floor_a: 101.45
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 239.05
+      floor_a: 99.5
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 232.65
+      floor_a: 104.46
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 230.41
+      floor_a: 105.89
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 226.18
+      floor_a: 101.45
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 225.85
+      floor_a: 104.88
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 224.83
+      floor_a: 129.16
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 224.8
+      floor_a: 92.9
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 214.09
+      floor_a: 118.84
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 207.59
+      floor_a: 103.15
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 189.59
+      floor_a: 107.9
+      blind: false
+      sGroup: 8
   R24:
     relay: R24
     width_a: 60.0
     groups:
     - sGroup: 1
-      lower_a: 582.5770841079974
-      upper_a: 642.5770841079974
-      StrVal: 385.03396558088906
+      lower_a: 582.58
+      upper_a: 642.58
+      StrVal: 403.68
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 522.5770841079974
-      upper_a: 582.5770841079974
-      StrVal: 385.03396558088906
+      lower_a: 522.58
+      upper_a: 582.58
+      StrVal: 430.04
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 462.5770841079974
-      upper_a: 522.5770841079974
-      StrVal: 385.03396558088906
+      lower_a: 462.58
+      upper_a: 522.58
+      StrVal: 461.18
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 402.5770841079974
-      upper_a: 462.5770841079974
-      StrVal: 385.03396558088906
+      lower_a: 402.58
+      upper_a: 462.58
+      StrVal: 401.26
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 342.58
+      upper_a: 402.58
+      StrVal: 219.87
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 282.58
+      upper_a: 342.58
+      StrVal: 183.0
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 222.58
+      upper_a: 282.58
+      StrVal: 189.59
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 498.8
+      upper_a: 558.8
+      StrVal: 498.8
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 518.1
+      upper_a: 578.1
+      StrVal: 518.1
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 530.0
+      upper_a: 590.0
+      StrVal: 530.0
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 594.19
+      upper_a: 654.19
+      StrVal: 594.19
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -6403,1137 +14953,1961 @@ relays:
       - L34
       sources_out:
       - S6
-      min_fault_a: 642.5770841079974
+      min_fault_a: 642.58
+      floor_a: 398.28
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 614.4057802222977
+      min_fault_a: 614.41
+      floor_a: 400.51
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 608.833931912534
+      min_fault_a: 608.83
+      floor_a: 403.68
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 575.8346557637121
+      min_fault_a: 575.83
+      floor_a: 395.39
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 561.543212320668
+      min_fault_a: 561.54
+      floor_a: 369.38
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 560.1225679021139
+      min_fault_a: 560.12
+      floor_a: 412.59
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 543.7110301763407
+      min_fault_a: 543.71
+      floor_a: 310.3
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 539.5932499229954
+      min_fault_a: 539.59
+      floor_a: 397.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 535.5888094418484
+      min_fault_a: 535.59
+      floor_a: 430.04
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 531.7108890506397
+      min_fault_a: 531.71
+      floor_a: 301.94
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 529.6037514026445
+      min_fault_a: 529.6
+      floor_a: 424.57
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 515.3839943008575
+      min_fault_a: 515.38
+      floor_a: 408.42
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 510.5472003077094
+      min_fault_a: 510.55
+      floor_a: 411.81
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 506.7284361684548
+      min_fault_a: 506.73
+      floor_a: 409.67
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 506.53004494765776
-      sGroup: 3
+      min_fault_a: 506.53
+      floor_a: 585.2
+      blind: true
+      sGroup: 11
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 506.1843308210229
+      min_fault_a: 506.18
+      floor_a: 417.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 505.8272644362554
+      min_fault_a: 505.83
+      floor_a: 304.71
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 502.7569206525363
+      min_fault_a: 502.76
+      floor_a: 405.99
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 502.3950929778234
+      min_fault_a: 502.4
+      floor_a: 434.48
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 502.13536421430234
+      min_fault_a: 502.14
+      floor_a: 434.9
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 501.9050690667345
+      min_fault_a: 501.91
+      floor_a: 391.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 500.90412464787505
+      min_fault_a: 500.9
+      floor_a: 402.33
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 500.7879529695783
-      sGroup: 3
+      min_fault_a: 500.79
+      floor_a: 529.8
+      blind: true
+      sGroup: 10
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 498.24771895799245
-      sGroup: 3
+      min_fault_a: 498.25
+      floor_a: 486.13
+      blind: true
+      sGroup: 8
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 497.62029970183295
-      sGroup: 3
+      min_fault_a: 497.62
+      floor_a: 486.23
+      blind: true
+      sGroup: 8
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 497.3799189174547
-      sGroup: 3
+      min_fault_a: 497.38
+      floor_a: 543.69
+      blind: true
+      sGroup: 11
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 495.68129685105174
+      min_fault_a: 495.68
+      floor_a: 428.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 491.4761321438834
-      sGroup: 3
+      min_fault_a: 491.48
+      floor_a: 530.0
+      blind: true
+      sGroup: 10
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 491.1992106100769
+      min_fault_a: 491.2
+      floor_a: 400.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 490.23284996818666
+      min_fault_a: 490.23
+      floor_a: 411.02
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 487.9981634923794
+      min_fault_a: 488.0
+      floor_a: 215.66
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 487.2982033993181
+      min_fault_a: 487.3
+      floor_a: 412.37
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 485.834255208852
+      min_fault_a: 485.83
+      floor_a: 310.41
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 485.43503979537786
+      min_fault_a: 485.44
+      floor_a: 411.27
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 483.86676081412224
+      min_fault_a: 483.87
+      floor_a: 334.98
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 481.06294691923813
+      min_fault_a: 481.06
+      floor_a: 396.27
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 480.55296976597026
+      min_fault_a: 480.55
+      floor_a: 114.42
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 480.37090325773767
+      min_fault_a: 480.37
+      floor_a: 461.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 478.41991937482237
+      min_fault_a: 478.42
+      floor_a: 387.73
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 477.5359640374954
-      sGroup: 3
+      min_fault_a: 477.54
+      floor_a: 587.85
+      blind: true
+      sGroup: 11
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 477.32425089808413
+      min_fault_a: 477.32
+      floor_a: 460.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 477.3111810172751
-      sGroup: 3
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 476.53840617770356
-      sGroup: 3
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 476.53839439058754
+      min_fault_a: 477.31
+      floor_a: 388.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 476.5383943905833
+      min_fault_a: 476.54
+      floor_a: 164.17
+      blind: false
       sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 476.54
+      floor_a: 164.17
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 476.54
+      floor_a: 515.66
+      blind: true
+      sGroup: 9
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 476.44615111699966
-      sGroup: 3
+      min_fault_a: 476.45
+      floor_a: 527.1
+      blind: true
+      sGroup: 10
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 473.6538409907513
+      min_fault_a: 473.65
+      floor_a: 424.35
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 473.01394948856466
-      sGroup: 3
+      min_fault_a: 473.01
+      floor_a: 518.1
+      blind: true
+      sGroup: 9
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 472.9957434824805
+      min_fault_a: 473.0
+      floor_a: 393.77
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 470.0393762688514
+      min_fault_a: 470.04
+      floor_a: 413.14
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 469.3866938710845
-      sGroup: 3
+      min_fault_a: 469.39
+      floor_a: 594.19
+      blind: true
+      sGroup: 11
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 467.75299555917735
+      min_fault_a: 467.75
+      floor_a: 303.05
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 467.5854158445171
+      min_fault_a: 467.59
+      floor_a: 412.67
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 465.70648785503585
+      min_fault_a: 465.71
+      floor_a: 394.65
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 463.005621226285
+      min_fault_a: 463.01
+      floor_a: 320.81
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 462.63896847339856
+      min_fault_a: 462.64
+      floor_a: 388.81
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 462.63017460541596
-      sGroup: 3
+      min_fault_a: 462.63
+      floor_a: 475.66
+      blind: true
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 462.1427746319075
-      sGroup: 4
+      min_fault_a: 462.14
+      floor_a: 410.08
+      blind: true
+      sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 461.4404320972418
-      sGroup: 4
+      min_fault_a: 461.44
+      floor_a: 578.49
+      blind: true
+      sGroup: 11
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 461.1232635773845
-      sGroup: 4
+      min_fault_a: 461.12
+      floor_a: 545.85
+      blind: true
+      sGroup: 11
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 460.7567835229657
+      min_fault_a: 460.76
+      floor_a: 394.25
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 460.10652995611304
-      sGroup: 4
+      min_fault_a: 460.11
+      floor_a: 410.47
+      blind: true
+      sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 459.4315057476156
+      min_fault_a: 459.43
+      floor_a: 378.07
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 459.25596256775435
-      sGroup: 4
+      min_fault_a: 459.26
+      floor_a: 476.06
+      blind: true
+      sGroup: 8
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 458.6658513635778
+      min_fault_a: 458.67
+      floor_a: 382.04
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 457.75138721910804
-      sGroup: 4
+      min_fault_a: 457.75
+      floor_a: 525.42
+      blind: true
+      sGroup: 10
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 456.58076230882415
-      sGroup: 4
+      min_fault_a: 456.58
+      floor_a: 402.6
+      blind: true
+      sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 456.1352387123167
+      min_fault_a: 456.14
+      floor_a: 390.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 455.86300843332305
-      sGroup: 4
+      min_fault_a: 455.86
+      floor_a: 574.81
+      blind: true
+      sGroup: 11
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 455.1877367241537
-      sGroup: 4
+      min_fault_a: 455.19
+      floor_a: 453.38
+      blind: true
+      sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 454.6693632128284
+      min_fault_a: 454.67
+      floor_a: 401.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 454.4094625979111
+      min_fault_a: 454.41
+      floor_a: 342.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 453.771460750436
-      sGroup: 4
+      min_fault_a: 453.77
+      floor_a: 519.92
+      blind: true
+      sGroup: 10
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 453.218588574539
+      min_fault_a: 453.22
+      floor_a: 381.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 452.15911231713295
+      min_fault_a: 452.16
+      floor_a: 385.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 451.92063225642437
-      sGroup: 4
+      min_fault_a: 451.92
+      floor_a: 453.07
+      blind: true
+      sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 451.88757648466554
-      sGroup: 4
+      min_fault_a: 451.89
+      floor_a: 525.86
+      blind: true
+      sGroup: 10
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 451.47872058133584
+      min_fault_a: 451.48
+      floor_a: 388.55
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 451.36337917225984
-      sGroup: 4
+      min_fault_a: 451.36
+      floor_a: 505.01
+      blind: true
+      sGroup: 9
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 449.615861632079
-      sGroup: 4
+      min_fault_a: 449.62
+      floor_a: 452.57
+      blind: true
+      sGroup: 3
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 449.27350938062233
+      min_fault_a: 449.27
+      floor_a: 345.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 448.86731121855127
+      min_fault_a: 448.87
+      floor_a: 380.29
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 448.2189048969323
-      sGroup: 4
+      min_fault_a: 448.22
+      floor_a: 512.25
+      blind: true
+      sGroup: 9
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 447.9550437224692
+      min_fault_a: 447.96
+      floor_a: 377.78
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 447.2845453392593
-      sGroup: 4
+      min_fault_a: 447.28
+      floor_a: 498.8
+      blind: true
+      sGroup: 8
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 446.9175137552576
+      min_fault_a: 446.92
+      floor_a: 241.56
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 446.80764632661834
-      sGroup: 4
+      min_fault_a: 446.81
+      floor_a: 452.26
+      blind: true
+      sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 446.2165523387091
+      min_fault_a: 446.22
+      floor_a: 290.85
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 445.07717052858703
-      sGroup: 4
+      min_fault_a: 445.08
+      floor_a: 506.96
+      blind: true
+      sGroup: 9
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 439.7656972056229
-      sGroup: 4
+      min_fault_a: 439.77
+      floor_a: 502.63
+      blind: true
+      sGroup: 9
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 437.11059255020456
+      min_fault_a: 437.11
+      floor_a: 295.16
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 429.0523618137475
+      min_fault_a: 429.05
+      floor_a: 295.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 425.82402285758565
+      min_fault_a: 425.82
+      floor_a: 283.25
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 424.03897801558185
+      min_fault_a: 424.04
+      floor_a: 304.16
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 408.50622099517864
+      min_fault_a: 408.51
+      floor_a: 290.84
+      blind: false
       sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 348.72
+      floor_a: 219.87
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 332.68
+      floor_a: 100.55
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 318.76
+      floor_a: 152.67
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 313.63
+      floor_a: 183.0
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 310.19
+      floor_a: 162.4
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 297.2
+      floor_a: 121.79
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 295.85
+      floor_a: 122.66
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 295.83
+      floor_a: 122.66
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 293.11
+      floor_a: 130.42
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 285.56
+      floor_a: 117.07
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 284.78
+      floor_a: 120.77
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 284.77
+      floor_a: 113.31
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 283.03
+      floor_a: 109.67
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 281.42
+      floor_a: 106.52
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 281.16
+      floor_a: 188.1
+      blind: false
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 281.12
+      floor_a: 237.97
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 278.7
+      floor_a: 144.28
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 278.1
+      floor_a: 159.28
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 277.67
+      floor_a: 189.59
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 276.64
+      floor_a: 160.1
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 272.62
+      floor_a: 102.68
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 270.96
+      floor_a: 181.58
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 250.32
+      floor_a: 61.9
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 250.03
+      floor_a: 95.67
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 240.02
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
   R25:
     relay: R25
     width_a: 60.0
     groups:
     - sGroup: 1
-      lower_a: 587.5565768554313
-      upper_a: 647.5565768554313
-      StrVal: 379.3092911820344
+      lower_a: 587.56
+      upper_a: 647.56
+      StrVal: 379.31
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 527.5565768554313
-      upper_a: 587.5565768554313
-      StrVal: 379.3092911820344
+      lower_a: 527.56
+      upper_a: 587.56
+      StrVal: 283.14
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 467.55657685543133
-      upper_a: 527.5565768554313
-      StrVal: 379.3092911820344
+      lower_a: 467.56
+      upper_a: 527.56
+      StrVal: 340.28
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 407.55657685543133
-      upper_a: 467.55657685543133
-      StrVal: 379.3092911820344
+      lower_a: 407.56
+      upper_a: 467.56
+      StrVal: 286.08
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 287.56
+      upper_a: 347.56
+      StrVal: 175.14
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 227.56
+      upper_a: 287.56
+      StrVal: 202.45
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 167.56
+      upper_a: 227.56
+      StrVal: 83.78
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 647.5565768554313
+      min_fault_a: 647.56
+      floor_a: 206.4
+      blind: false
       sGroup: 1
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 637.3517477565484
+      min_fault_a: 637.35
+      floor_a: 206.72
+      blind: false
       sGroup: 1
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 616.8652035516343
+      min_fault_a: 616.87
+      floor_a: 210.84
+      blind: false
       sGroup: 1
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 594.0464993947619
+      min_fault_a: 594.05
+      floor_a: 203.59
+      blind: false
       sGroup: 1
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 588.2207892034876
+      min_fault_a: 588.22
+      floor_a: 379.31
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 560.4345055209752
+      min_fault_a: 560.43
+      floor_a: 283.14
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 549.1678191796279
+      min_fault_a: 549.17
+      floor_a: 270.26
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 541.9790303532728
+      min_fault_a: 541.98
+      floor_a: 218.18
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 534.665806359895
+      min_fault_a: 534.67
+      floor_a: 81.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 526.8776074913434
+      min_fault_a: 526.88
+      floor_a: 282.43
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 526.2112441479898
+      min_fault_a: 526.21
+      floor_a: 175.84
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 525.7024618354038
+      min_fault_a: 525.7
+      floor_a: 191.76
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 525.3934421889597
+      min_fault_a: 525.39
+      floor_a: 189.26
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 521.6515638139197
+      min_fault_a: 521.65
+      floor_a: 321.34
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 515.5590043628614
+      min_fault_a: 515.56
+      floor_a: 178.62
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 513.8385852716639
+      min_fault_a: 513.84
+      floor_a: 227.86
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 511.2006507044194
+      min_fault_a: 511.2
+      floor_a: 283.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 509.0335072432929
+      min_fault_a: 509.03
+      floor_a: 281.07
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 506.0372889385151
+      min_fault_a: 506.04
+      floor_a: 131.21
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 504.3317912586529
+      min_fault_a: 504.33
+      floor_a: 215.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 503.9082532750504
+      min_fault_a: 503.91
+      floor_a: 340.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 503.4420262873389
+      min_fault_a: 503.44
+      floor_a: 285.24
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 503.2405874049934
+      min_fault_a: 503.24
+      floor_a: 215.24
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 500.75071253910113
+      min_fault_a: 500.75
+      floor_a: 200.84
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 500.7454077160099
+      min_fault_a: 500.75
+      floor_a: 281.16
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 498.9127393904891
+      min_fault_a: 498.91
+      floor_a: 199.6
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 493.7990040369438
+      min_fault_a: 493.8
+      floor_a: 209.61
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 493.7837666839232
+      min_fault_a: 493.78
+      floor_a: 178.48
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 493.34634669226864
+      min_fault_a: 493.35
+      floor_a: 194.26
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 492.5673324425652
+      min_fault_a: 492.57
+      floor_a: 243.73
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 492.1690441887913
+      min_fault_a: 492.17
+      floor_a: 190.3
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 491.82975533751056
+      min_fault_a: 491.83
+      floor_a: 191.13
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 491.33923708059183
+      min_fault_a: 491.34
+      floor_a: 183.4
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 488.57470213465206
+      min_fault_a: 488.57
+      floor_a: 139.59
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 487.31452732694646
+      min_fault_a: 487.31
+      floor_a: 200.34
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 486.730840921638
+      min_fault_a: 486.73
+      floor_a: 205.78
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 484.34082807194267
+      min_fault_a: 484.34
+      floor_a: 69.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 482.38372845030085
+      min_fault_a: 482.38
+      floor_a: 128.26
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 482.14870476586935
+      min_fault_a: 482.15
+      floor_a: 125.32
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 479.33598305337557
+      min_fault_a: 479.34
+      floor_a: 218.83
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 479.1744211101542
+      min_fault_a: 479.17
+      floor_a: 125.82
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 478.7245754515727
+      min_fault_a: 478.72
+      floor_a: 112.12
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 478.3343956336244
+      min_fault_a: 478.33
+      floor_a: 114.87
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 477.91937788466447
+      min_fault_a: 477.92
+      floor_a: 137.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 477.60995887560574
+      min_fault_a: 477.61
+      floor_a: 133.47
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 477.22193794761586
+      min_fault_a: 477.22
+      floor_a: 136.38
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 476.79560853162684
+      min_fault_a: 476.8
+      floor_a: 97.6
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 476.46084816370944
+      min_fault_a: 476.46
+      floor_a: 100.04
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 476.33040382088416
+      min_fault_a: 476.33
+      floor_a: 295.61
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 475.4038101404728
+      min_fault_a: 475.4
+      floor_a: 162.78
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 475.21356445478864
+      min_fault_a: 475.21
+      floor_a: 130.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 475.01254152625046
+      min_fault_a: 475.01
+      floor_a: 116.97
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 474.98272786913964
+      min_fault_a: 474.98
+      floor_a: 148.33
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 474.965209658315
+      min_fault_a: 474.97
+      floor_a: 125.27
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 474.8041246740108
+      min_fault_a: 474.8
+      floor_a: 139.49
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 474.491910804902
+      min_fault_a: 474.49
+      floor_a: 127.39
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 474.13
+      floor_a: 125.27
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 474.13
+      floor_a: 125.27
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S8
-      min_fault_a: 474.1265024444595
-      sGroup: 3
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 474.1265006142116
-      sGroup: 3
-    - lines_out:
-      - L78
-      sources_out: []
-      min_fault_a: 474.12650061421
+      min_fault_a: 474.13
+      floor_a: 217.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 474.058679835341
+      min_fault_a: 474.06
+      floor_a: 126.15
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 474.0204170965761
+      min_fault_a: 474.02
+      floor_a: 162.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 474.01801966552074
+      min_fault_a: 474.02
+      floor_a: 150.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 473.73243370324303
+      min_fault_a: 473.73
+      floor_a: 136.2
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 473.3415187085107
+      min_fault_a: 473.34
+      floor_a: 150.57
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 472.29492199693755
+      min_fault_a: 472.29
+      floor_a: 112.66
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 472.16885271362753
+      min_fault_a: 472.17
+      floor_a: 143.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 471.99864933359896
+      min_fault_a: 472.0
+      floor_a: 133.84
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 471.88995945815765
+      min_fault_a: 471.89
+      floor_a: 133.51
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 471.586980882434
+      min_fault_a: 471.59
+      floor_a: 117.14
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 471.3537538307785
+      min_fault_a: 471.35
+      floor_a: 146.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 471.04370045218326
+      min_fault_a: 471.04
+      floor_a: 125.58
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 470.49884250349453
+      min_fault_a: 470.5
+      floor_a: 59.71
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 468.7421061630781
+      min_fault_a: 468.74
+      floor_a: 146.51
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 468.4189557440313
+      min_fault_a: 468.42
+      floor_a: 195.36
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 466.2903806817915
+      min_fault_a: 466.29
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 465.7727610131053
+      min_fault_a: 465.77
+      floor_a: 286.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 465.4203879247352
+      min_fault_a: 465.42
+      floor_a: 142.82
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 461.7001079647674
+      min_fault_a: 461.7
+      floor_a: 137.28
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 459.56444938078386
+      min_fault_a: 459.56
+      floor_a: 163.97
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 458.1996053084813
+      min_fault_a: 458.2
+      floor_a: 118.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 449.0398691780755
+      min_fault_a: 449.04
+      floor_a: 75.24
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 442.5856495521648
+      min_fault_a: 442.59
+      floor_a: 77.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 434.73676269253457
+      min_fault_a: 434.74
+      floor_a: 106.02
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 434.3254076469233
+      min_fault_a: 434.33
+      floor_a: 102.91
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 434.22402569901726
+      min_fault_a: 434.22
+      floor_a: 161.44
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 434.0235857509647
+      min_fault_a: 434.02
+      floor_a: 153.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 433.4763945728184
+      min_fault_a: 433.48
+      floor_a: 69.95
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 432.99051319492315
+      min_fault_a: 432.99
+      floor_a: 130.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 432.8462059768399
+      min_fault_a: 432.85
+      floor_a: 166.83
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 432.4997492726493
+      min_fault_a: 432.5
+      floor_a: 139.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 432.3908325334709
+      min_fault_a: 432.39
+      floor_a: 165.85
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 428.6076316024645
+      min_fault_a: 428.61
+      floor_a: 84.56
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 428.1532833112987
+      min_fault_a: 428.15
+      floor_a: 163.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 426.05504129936133
+      min_fault_a: 426.06
+      floor_a: 66.18
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 420.8299220043113
+      min_fault_a: 420.83
+      floor_a: 132.62
+      blind: false
       sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 343.12
+      floor_a: 153.04
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 343.08
+      floor_a: 153.04
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 342.55
+      floor_a: 168.98
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 338.72
+      floor_a: 124.64
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 315.14
+      floor_a: 122.08
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 300.17
+      floor_a: 112.33
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 293.96
+      floor_a: 175.14
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 289.69
+      floor_a: 160.8
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 277.82
+      floor_a: 139.81
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 272.79
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 271.89
+      floor_a: 128.38
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 270.36
+      floor_a: 125.43
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 269.77
+      floor_a: 126.33
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 268.85
+      floor_a: 196.71
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 267.25
+      floor_a: 202.45
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 266.94
+      floor_a: 148.26
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 265.4
+      floor_a: 155.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 263.65
+      floor_a: 151.94
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 263.55
+      floor_a: 131.31
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 262.76
+      floor_a: 133.75
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 261.18
+      floor_a: 119.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 255.35
+      floor_a: 149.77
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 248.04
+      floor_a: 126.37
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 240.62
+      floor_a: 90.73
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 221.83
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
   R32:
     relay: R32
     width_a: 40.0
     groups:
     - sGroup: 1
-      lower_a: 401.4958527134547
-      upper_a: 441.4958527134547
-      StrVal: 324.66787752148826
+      lower_a: 401.5
+      upper_a: 441.5
+      StrVal: 324.67
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 321.4958527134547
-      upper_a: 361.4958527134547
-      StrVal: 321.4958527134547
+      lower_a: 321.5
+      upper_a: 361.5
+      StrVal: 189.07
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 281.5
+      upper_a: 321.5
+      StrVal: 208.72
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 241.5
+      upper_a: 281.5
+      StrVal: 225.26
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 201.5
+      upper_a: 241.5
+      StrVal: 181.85
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 144.57
+      upper_a: 184.57
+      StrVal: 144.57
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 160.56
+      upper_a: 200.56
+      StrVal: 160.56
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -7541,173 +16915,1010 @@ relays:
       - L34
       sources_out:
       - S1
-      min_fault_a: 441.4958527134547
+      min_fault_a: 441.5
+      floor_a: 299.81
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 439.06714764179577
+      min_fault_a: 439.07
+      floor_a: 324.67
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 439.04566960626084
+      min_fault_a: 439.05
+      floor_a: 323.77
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 438.94712369509455
+      min_fault_a: 438.95
+      floor_a: 318.45
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 438.8900751962954
+      min_fault_a: 438.89
+      floor_a: 314.36
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 349.7750668707893
+      min_fault_a: 349.78
+      floor_a: 127.65
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 338.717509210846
+      min_fault_a: 338.72
+      floor_a: 166.62
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 335.9748375246295
+      min_fault_a: 335.97
+      floor_a: 154.37
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 333.42810292060625
+      min_fault_a: 333.43
+      floor_a: 138.19
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 332.73197884764664
+      min_fault_a: 332.73
+      floor_a: 148.38
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 331.84119178220294
+      min_fault_a: 331.84
+      floor_a: 146.68
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 331.43286694248553
+      min_fault_a: 331.43
+      floor_a: 146.76
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 330.74505183327716
+      min_fault_a: 330.75
+      floor_a: 166.83
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 330.5577366258313
+      min_fault_a: 330.56
+      floor_a: 144.08
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 330.38717510741907
+      min_fault_a: 330.39
+      floor_a: 79.11
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 330.2145418106098
+      min_fault_a: 330.21
+      floor_a: 142.07
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 330.1685832242681
+      min_fault_a: 330.17
+      floor_a: 147.49
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 329.84915957026874
+      min_fault_a: 329.85
+      floor_a: 142.71
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 328.8860416309729
+      min_fault_a: 328.89
+      floor_a: 140.87
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 328.4952584093153
+      min_fault_a: 328.5
+      floor_a: 140.15
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 328.0178527839141
+      min_fault_a: 328.02
+      floor_a: 139.24
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 327.22388039985066
+      min_fault_a: 327.22
+      floor_a: 111.47
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 326.3582982278483
+      min_fault_a: 326.36
+      floor_a: 119.83
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 326.1032422632048
+      min_fault_a: 326.1
+      floor_a: 189.07
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 325.849305134197
+      min_fault_a: 325.85
+      floor_a: 125.71
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 325.4184334392968
+      min_fault_a: 325.42
+      floor_a: 155.14
+      blind: false
       sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 324.56
+      floor_a: 132.58
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 323.89
+      floor_a: 119.26
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 323.05
+      floor_a: 120.27
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 322.57
+      floor_a: 119.64
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 321.73
+      floor_a: 118.04
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 321.7
+      floor_a: 118.87
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 321.47
+      floor_a: 307.99
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 321.3
+      floor_a: 154.49
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 320.7
+      floor_a: 130.3
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 320.57
+      floor_a: 154.79
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 320.26
+      floor_a: 159.35
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 320.1
+      floor_a: 114.75
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 319.92
+      floor_a: 118.65
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 319.65
+      floor_a: 152.39
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 319.51
+      floor_a: 144.94
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 319.38
+      floor_a: 113.37
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 319.1
+      floor_a: 146.43
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 318.73
+      floor_a: 176.54
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 318.73
+      floor_a: 161.96
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 318.5
+      floor_a: 188.41
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 318.46
+      floor_a: 111.61
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 318.45
+      floor_a: 137.47
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 318.28
+      floor_a: 111.29
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 318.21
+      floor_a: 104.88
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 318.03
+      floor_a: 143.05
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 317.86
+      floor_a: 110.49
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 317.35
+      floor_a: 124.13
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 315.44
+      floor_a: 153.35
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 314.8
+      floor_a: 91.1
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 314.29
+      floor_a: 103.61
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 313.14
+      floor_a: 208.72
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 312.39
+      floor_a: 112.19
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 310.49
+      floor_a: 114.52
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 308.56
+      floor_a: 101.45
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 305.48
+      floor_a: 89.48
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 303.52
+      floor_a: 85.94
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 302.52
+      floor_a: 84.03
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 302.44
+      floor_a: 115.94
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 302.18
+      floor_a: 87.41
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 302.01
+      floor_a: 82.91
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 302.01
+      floor_a: 82.91
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 302.01
+      floor_a: 121.16
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 301.78
+      floor_a: 82.47
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 301.07
+      floor_a: 81.09
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 300.31
+      floor_a: 80.62
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 300.01
+      floor_a: 79.06
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 299.26
+      floor_a: 77.66
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 298.94
+      floor_a: 75.66
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 298.67
+      floor_a: 76.54
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 298.51
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 295.96
+      floor_a: 57.8
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 295.3
+      floor_a: 70.05
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 294.21
+      floor_a: 107.9
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 294.02
+      floor_a: 72.23
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 293.44
+      floor_a: 89.48
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 293.42
+      floor_a: 97.99
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 291.54
+      floor_a: 119.26
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 290.55
+      floor_a: 65.75
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 290.45
+      floor_a: 65.57
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 286.68
+      floor_a: 58.23
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 286.37
+      floor_a: 57.64
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 285.03
+      floor_a: 55.09
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 284.91
+      floor_a: 106.87
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 284.38
+      floor_a: 63.22
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 284.31
+      floor_a: 53.76
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 284.08
+      floor_a: 53.31
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 282.46
+      floor_a: 50.19
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 282.33
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 276.51
+      floor_a: 61.43
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 269.42
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 265.56
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 265.01
+      floor_a: 225.26
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 262.93
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 261.2
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 259.01
+      floor_a: 85.3
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 220.32
+      floor_a: 181.85
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 151.52
+      floor_a: 172.5
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 146.81
+      floor_a: 144.57
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 144.0
+      floor_a: 160.56
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 141.75
+      floor_a: 171.06
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 135.68
+      floor_a: 169.84
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 134.8
+      floor_a: 171.68
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 134.42
+      floor_a: 204.94
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 134.39
+      floor_a: 170.28
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 134.19
+      floor_a: 173.74
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 130.13
+      floor_a: 182.89
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 129.7
+      floor_a: 175.15
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 128.93
+      floor_a: 176.27
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 126.72
+      floor_a: 166.69
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 126.15
+      floor_a: 168.64
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 125.85
+      floor_a: 167.44
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 121.61
+      floor_a: 185.68
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 107.01
+      floor_a: 194.03
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 26.45
+      floor_a: 195.59
+      blind: true
+      sGroup: 3
   R34:
     relay: R34
     width_a: 45.0
     groups:
     - sGroup: 1
-      lower_a: 425.6813148143024
-      upper_a: 470.6813148143024
-      StrVal: 372.8119345650132
+      lower_a: 425.68
+      upper_a: 470.68
+      StrVal: 372.82
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 380.6813148143024
-      upper_a: 425.6813148143024
-      StrVal: 372.8119345650132
+      lower_a: 380.68
+      upper_a: 425.68
+      StrVal: 375.36
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 335.6813148143024
-      upper_a: 380.6813148143024
-      StrVal: 335.6813148143024
+      lower_a: 335.68
+      upper_a: 380.68
+      StrVal: 313.42
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 290.68
+      upper_a: 335.68
+      StrVal: 172.61
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 245.68
+      upper_a: 290.68
+      StrVal: 212.9
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 200.68
+      upper_a: 245.68
+      StrVal: 185.04
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 155.68
+      upper_a: 200.68
+      StrVal: 115.47
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 110.68
+      upper_a: 155.68
+      StrVal: 55.34
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 193.15
+      upper_a: 238.15
+      StrVal: 193.15
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 223.55
+      upper_a: 268.55
+      StrVal: 223.55
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 249.97
+      upper_a: 294.97
+      StrVal: 249.97
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 12
+      lower_a: 259.03
+      upper_a: 304.03
+      StrVal: 259.03
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -7715,485 +17926,998 @@ relays:
       - L24
       sources_out:
       - S6
-      min_fault_a: 470.6813148143024
+      min_fault_a: 470.68
+      floor_a: 372.82
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 445.43556800709786
+      min_fault_a: 445.44
+      floor_a: 311.41
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 441.437568710212
+      min_fault_a: 441.44
+      floor_a: 304.84
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 439.02706700864303
+      min_fault_a: 439.03
+      floor_a: 325.28
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 439.0166814803838
+      min_fault_a: 439.02
+      floor_a: 324.49
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 438.87958921427116
+      min_fault_a: 438.88
+      floor_a: 317.63
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 436.4691336345994
+      min_fault_a: 436.47
+      floor_a: 334.89
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 427.6724158594742
+      min_fault_a: 427.67
+      floor_a: 248.84
+      blind: false
       sGroup: 1
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 427.2574730100273
+      min_fault_a: 427.26
+      floor_a: 320.57
+      blind: false
       sGroup: 1
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 423.30908344276725
+      min_fault_a: 423.31
+      floor_a: 325.75
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 420.8953132482528
+      min_fault_a: 420.9
+      floor_a: 331.54
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 420.8314676152094
+      min_fault_a: 420.83
+      floor_a: 323.2
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 416.91508167181786
+      min_fault_a: 416.92
+      floor_a: 245.6
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 412.31843651387635
+      min_fault_a: 412.32
+      floor_a: 290.16
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 406.7429720863642
+      min_fault_a: 406.74
+      floor_a: 271.13
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 406.5705758321331
+      min_fault_a: 406.57
+      floor_a: 288.24
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 405.0518419280303
+      min_fault_a: 405.05
+      floor_a: 284.87
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 404.8278014469305
+      min_fault_a: 404.83
+      floor_a: 284.38
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 404.3075318734527
+      min_fault_a: 404.31
+      floor_a: 375.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 404.1947097895574
+      min_fault_a: 404.19
+      floor_a: 282.95
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 402.95240158942187
+      min_fault_a: 402.95
+      floor_a: 280.17
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 402.6641225588241
+      min_fault_a: 402.66
+      floor_a: 279.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 401.14538343725064
+      min_fault_a: 401.15
+      floor_a: 291.67
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 400.25056521840224
+      min_fault_a: 400.25
+      floor_a: 274.03
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 399.4970200166983
+      min_fault_a: 399.5
+      floor_a: 261.04
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 399.08342250964614
+      min_fault_a: 399.08
+      floor_a: 271.51
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 398.99187278587897
+      min_fault_a: 398.99
+      floor_a: 271.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 398.9504161301777
+      min_fault_a: 398.95
+      floor_a: 254.93
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 396.3362336798705
+      min_fault_a: 396.34
+      floor_a: 254.02
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 396.251602271426
+      min_fault_a: 396.25
+      floor_a: 264.32
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 395.8203004919327
+      min_fault_a: 395.82
+      floor_a: 264.21
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 395.79325740397536
+      min_fault_a: 395.79
+      floor_a: 252.8
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 395.10751318574927
+      min_fault_a: 395.11
+      floor_a: 251.25
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 394.4270595204548
+      min_fault_a: 394.43
+      floor_a: 230.26
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 394.11699198635324
+      min_fault_a: 394.12
+      floor_a: 249.03
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 393.4477366244412
-      sGroup: 2
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 393.23457200404374
-      sGroup: 2
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 393.23456571308145
+      min_fault_a: 393.45
+      floor_a: 247.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 393.2345657130794
+      min_fault_a: 393.23
+      floor_a: 247.08
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 393.23
+      floor_a: 247.08
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 393.23
+      floor_a: 359.23
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 392.6924625358841
+      min_fault_a: 392.69
+      floor_a: 245.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 391.7622749540112
+      min_fault_a: 391.76
+      floor_a: 243.76
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 391.2924006779842
+      min_fault_a: 391.29
+      floor_a: 249.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 391.06217653863143
+      min_fault_a: 391.06
+      floor_a: 242.13
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 390.6793165085198
+      min_fault_a: 390.68
+      floor_a: 264.67
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 390.46580714994116
+      min_fault_a: 390.47
+      floor_a: 231.95
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 390.0812167080595
+      min_fault_a: 390.08
+      floor_a: 275.87
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 390.031501013745
+      min_fault_a: 390.03
+      floor_a: 239.87
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 388.9543277903918
+      min_fault_a: 388.95
+      floor_a: 246.34
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 387.1659419640606
+      min_fault_a: 387.17
+      floor_a: 252.99
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 386.8831858208845
+      min_fault_a: 386.88
+      floor_a: 204.63
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 386.18
+      floor_a: 215.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 386.1794366110823
-      sGroup: 2
-    - lines_out:
-      - L12
-      sources_out:
-      - S1
-      min_fault_a: 386.1756022508251
+      min_fault_a: 386.18
+      floor_a: 215.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 384.12782250438505
+      min_fault_a: 384.13
+      floor_a: 220.56
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 383.4588536464956
+      min_fault_a: 383.46
+      floor_a: 263.49
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 383.08733835734034
+      min_fault_a: 383.09
+      floor_a: 249.91
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 383.0816268859306
+      min_fault_a: 383.08
+      floor_a: 265.71
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 383.06998737122245
+      min_fault_a: 383.07
+      floor_a: 221.41
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 382.24682687378015
+      min_fault_a: 382.25
+      floor_a: 248.56
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 381.76106924598946
+      min_fault_a: 381.76
+      floor_a: 205.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 381.45220660994465
+      min_fault_a: 381.45
+      floor_a: 252.32
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 381.35710678192925
+      min_fault_a: 381.36
+      floor_a: 266.5
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 381.30414539660757
+      min_fault_a: 381.3
+      floor_a: 356.38
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 379.8350141986747
+      min_fault_a: 379.84
+      floor_a: 279.55
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 379.80753225357563
+      min_fault_a: 379.81
+      floor_a: 205.83
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 379.7230229303169
+      min_fault_a: 379.72
+      floor_a: 213.97
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 379.63644610480634
+      min_fault_a: 379.64
+      floor_a: 271.3
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 379.33213546553384
+      min_fault_a: 379.33
+      floor_a: 213.1
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 379.1744391433114
+      min_fault_a: 379.17
+      floor_a: 212.73
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 379.12555097719934
+      min_fault_a: 379.13
+      floor_a: 279.35
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 378.31832115271817
+      min_fault_a: 378.32
+      floor_a: 210.82
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 378.07833278768794
+      min_fault_a: 378.08
+      floor_a: 211.75
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 377.8082153939314
+      min_fault_a: 377.81
+      floor_a: 262.32
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 377.64300690230664
+      min_fault_a: 377.64
+      floor_a: 209.33
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 377.4894564810932
-      sGroup: 3
+      min_fault_a: 377.49
+      floor_a: 345.93
+      blind: true
+      sGroup: 1
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 377.4143491010109
+      min_fault_a: 377.41
+      floor_a: 203.83
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 376.37149270324244
+      min_fault_a: 376.37
+      floor_a: 279.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 376.0460221834842
+      min_fault_a: 376.05
+      floor_a: 205.74
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 375.76600733774956
+      min_fault_a: 375.77
+      floor_a: 210.26
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 375.2643899706637
+      min_fault_a: 375.26
+      floor_a: 203.98
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 375.2451963913825
+      min_fault_a: 375.25
+      floor_a: 204.91
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 375.10454974420446
+      min_fault_a: 375.1
+      floor_a: 252.17
+      blind: false
       sGroup: 3
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 372.3
+      floor_a: 209.79
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 356.46
+      floor_a: 226.61
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 348.86
+      floor_a: 201.1
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 347.28
+      floor_a: 207.11
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 347.23
+      floor_a: 208.63
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 345.92
+      floor_a: 194.19
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 345.59
+      floor_a: 193.89
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 345.14
+      floor_a: 192.89
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 344.79
+      floor_a: 192.09
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 343.88
+      floor_a: 190.08
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 343.76
+      floor_a: 301.85
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 343.21
+      floor_a: 188.61
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 343.03
+      floor_a: 313.42
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 341.93
+      floor_a: 206.91
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 341.55
+      floor_a: 247.96
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 341.1
+      floor_a: 204.54
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 338.68
+      floor_a: 185.72
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 338.14
+      floor_a: 250.25
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 323.88
+      floor_a: 172.61
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 291.56
+      floor_a: 159.92
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 258.28
+      floor_a: 212.9
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 237.38
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 230.33
+      floor_a: 178.87
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 229.22
+      floor_a: 291.12
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 229.21
+      floor_a: 185.04
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 227.8
+      floor_a: 182.77
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 225.42
+      floor_a: 223.55
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 224.89
+      floor_a: 175.59
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 224.58
+      floor_a: 259.03
+      blind: true
+      sGroup: 12
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 223.52
+      floor_a: 223.24
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 223.14
+      floor_a: 168.07
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 222.8
+      floor_a: 167.03
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 222.55
+      floor_a: 138.65
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 222.29
+      floor_a: 249.97
+      blind: true
+      sGroup: 11
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 219.62
+      floor_a: 250.74
+      blind: true
+      sGroup: 12
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 206.92
+      floor_a: 96.72
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 197.38
+      floor_a: 115.47
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 129.76
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 26.08
+      floor_a: 193.15
+      blind: true
+      sGroup: 9
   R42:
     relay: R42
     width_a: 55.0
     groups:
     - sGroup: 1
-      lower_a: 529.8510801512965
-      upper_a: 584.8510801512965
-      StrVal: 385.03396558088906
+      lower_a: 529.85
+      upper_a: 584.85
+      StrVal: 264.93
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 419.8510801512965
-      upper_a: 474.8510801512965
-      StrVal: 385.03396558088906
+      lower_a: 419.85
+      upper_a: 474.85
+      StrVal: 209.93
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 364.8510801512965
-      upper_a: 419.8510801512965
-      StrVal: 364.8510801512965
+      lower_a: 364.85
+      upper_a: 419.85
+      StrVal: 253.31
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 309.85
+      upper_a: 364.85
+      StrVal: 245.41
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 254.85
+      upper_a: 309.85
+      StrVal: 238.49
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 199.85
+      upper_a: 254.85
+      StrVal: 194.61
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 210.81
+      upper_a: 265.81
+      StrVal: 210.81
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 301.94
+      upper_a: 356.94
+      StrVal: 301.94
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 310.3
+      upper_a: 365.3
+      StrVal: 310.3
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 385.04
+      upper_a: 440.04
+      StrVal: 385.04
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -8201,92 +18925,998 @@ relays:
       - L23
       sources_out:
       - S2
-      min_fault_a: 584.8510801512965
+      min_fault_a: 584.85
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 563.1739072678793
+      min_fault_a: 563.17
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 472.24792723518306
+      min_fault_a: 472.25
+      floor_a: 119.66
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 450.4861750365929
+      min_fault_a: 450.49
+      floor_a: 130.88
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 443.17621722408705
+      min_fault_a: 443.18
+      floor_a: 56.01
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 438.5819743756958
+      min_fault_a: 438.58
+      floor_a: 167.61
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 411.92343487430134
+      min_fault_a: 411.92
+      floor_a: 140.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 393.2325381867322
+      min_fault_a: 393.23
+      floor_a: 198.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 389.03127087641894
+      min_fault_a: 389.03
+      floor_a: 213.33
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 386.6356420106846
+      min_fault_a: 386.64
+      floor_a: 129.22
+      blind: false
       sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 379.3
+      floor_a: 147.5
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 378.72
+      floor_a: 237.35
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 367.71
+      floor_a: 253.31
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 361.53
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 361.4
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 359.76
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 357.73
+      floor_a: 209.02
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 349.93
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 349.31
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 347.94
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 346.63
+      floor_a: 51.23
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 344.61
+      floor_a: 86.04
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 343.76
+      floor_a: 71.64
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 343.53
+      floor_a: 95.08
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 339.49
+      floor_a: 168.92
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 339.38
+      floor_a: 52.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 338.78
+      floor_a: 68.52
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 337.89
+      floor_a: 54.65
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 335.91
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 335.01
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 334.23
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 330.75
+      floor_a: 93.92
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 330.43
+      floor_a: 94.58
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 328.78
+      floor_a: 97.46
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 328.02
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 327.97
+      floor_a: 114.42
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 327.84
+      floor_a: 101.13
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 326.51
+      floor_a: 245.41
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 326.5
+      floor_a: 84.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 322.79
+      floor_a: 101.82
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 320.06
+      floor_a: 117.81
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 319.62
+      floor_a: 100.55
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 319.39
+      floor_a: 103.49
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 317.42
+      floor_a: 84.35
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 317.12
+      floor_a: 209.21
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 316.57
+      floor_a: 87.71
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 316.17
+      floor_a: 160.78
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 309.84
+      floor_a: 164.17
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 309.84
+      floor_a: 164.17
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 309.84
+      floor_a: 164.17
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 309.15
+      floor_a: 165.09
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 309.14
+      floor_a: 86.4
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 309.14
+      floor_a: 167.94
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 309.01
+      floor_a: 172.19
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 307.82
+      floor_a: 149.12
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 307.05
+      floor_a: 300.75
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 302.66
+      floor_a: 154.72
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 301.07
+      floor_a: 191.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 299.96
+      floor_a: 78.33
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 299.02
+      floor_a: 98.64
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 298.5
+      floor_a: 178.96
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 298.5
+      floor_a: 122.66
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 298.42
+      floor_a: 146.19
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 298.36
+      floor_a: 238.49
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 297.8
+      floor_a: 175.15
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 295.23
+      floor_a: 177.48
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 294.85
+      floor_a: 83.79
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 294.13
+      floor_a: 150.4
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 287.92
+      floor_a: 150.4
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 287.25
+      floor_a: 124.94
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 286.86
+      floor_a: 157.82
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 286.19
+      floor_a: 161.83
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 285.83
+      floor_a: 155.06
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 285.69
+      floor_a: 304.71
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 285.34
+      floor_a: 106.52
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 284.11
+      floor_a: 109.67
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 282.62
+      floor_a: 113.31
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 278.26
+      floor_a: 113.57
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 277.12
+      floor_a: 115.2
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 276.67
+      floor_a: 130.42
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 276.59
+      floor_a: 96.13
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 275.49
+      floor_a: 99.35
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 275.22
+      floor_a: 143.73
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 273.08
+      floor_a: 144.62
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 272.98
+      floor_a: 147.45
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 272.78
+      floor_a: 151.63
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 272.05
+      floor_a: 215.66
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 270.48
+      floor_a: 179.27
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 268.64
+      floor_a: 102.68
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 268.39
+      floor_a: 191.99
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 264.96
+      floor_a: 98.16
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 264.5
+      floor_a: 170.14
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 261.66
+      floor_a: 154.48
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 259.66
+      floor_a: 138.86
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 259.53
+      floor_a: 156.76
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 258.03
+      floor_a: 214.55
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 257.99
+      floor_a: 183.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 256.68
+      floor_a: 105.89
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 254.28
+      floor_a: 137.36
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 253.01
+      floor_a: 141.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 251.48
+      floor_a: 219.87
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 243.06
+      floor_a: 221.3
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 242.43
+      floor_a: 222.54
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 242.28
+      floor_a: 205.94
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 242.19
+      floor_a: 193.53
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 239.8
+      floor_a: 205.54
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 237.98
+      floor_a: 227.87
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 237.62
+      floor_a: 228.35
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 236.4
+      floor_a: 231.57
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 236.38
+      floor_a: 230.63
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 235.77
+      floor_a: 238.06
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 235.51
+      floor_a: 175.79
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 229.28
+      floor_a: 144.28
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 225.21
+      floor_a: 210.81
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 222.31
+      floor_a: 241.72
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 209.44
+      floor_a: 301.94
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 206.74
+      floor_a: 194.61
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 205.26
+      floor_a: 310.3
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 195.1
+      floor_a: 385.04
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 155.52
+      floor_a: 310.41
+      blind: true
+      sGroup: 10
   R43:
     relay: R43
     width_a: 75.0
     groups:
     - sGroup: 1
-      lower_a: 718.5491730043263
-      upper_a: 793.5491730043263
-      StrVal: 372.8119345650132
+      lower_a: 718.55
+      upper_a: 793.55
+      StrVal: 442.42
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 568.5491730043263
-      upper_a: 643.5491730043263
-      StrVal: 372.8119345650132
+      lower_a: 568.55
+      upper_a: 643.55
+      StrVal: 400.21
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 493.54917300432635
-      upper_a: 568.5491730043263
-      StrVal: 372.8119345650132
+      lower_a: 493.55
+      upper_a: 568.55
+      StrVal: 430.87
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 418.54917300432635
-      upper_a: 493.54917300432635
-      StrVal: 372.8119345650132
+      lower_a: 418.55
+      upper_a: 493.55
+      StrVal: 271.13
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 343.54917300432635
-      upper_a: 418.54917300432635
-      StrVal: 343.54917300432635
+      lower_a: 343.55
+      upper_a: 418.55
+      StrVal: 311.41
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 268.55
+      upper_a: 343.55
+      StrVal: 264.67
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 271.51
+      upper_a: 346.51
+      StrVal: 271.51
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 280.17
+      upper_a: 355.17
+      StrVal: 280.17
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 320.57
+      upper_a: 395.57
+      StrVal: 320.57
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 331.54
+      upper_a: 406.54
+      StrVal: 331.54
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -8294,1210 +19924,1973 @@ relays:
       - L23
       sources_out:
       - S3
-      min_fault_a: 793.5491730043263
+      min_fault_a: 793.55
+      floor_a: 442.42
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 578.0654333312442
+      min_fault_a: 578.07
+      floor_a: 400.21
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 567.4600711795175
+      min_fault_a: 567.46
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 558.8514871574857
+      min_fault_a: 558.85
+      floor_a: 430.87
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 547.5450835179133
+      min_fault_a: 547.55
+      floor_a: 304.84
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 544.6655400685775
+      min_fault_a: 544.67
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 543.239613455636
+      min_fault_a: 543.24
+      floor_a: 403.04
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 533.2925826645984
+      min_fault_a: 533.29
+      floor_a: 407.7
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 531.0582852474172
+      min_fault_a: 531.06
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 525.4623246650904
+      min_fault_a: 525.46
+      floor_a: 194.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 523.2237797578985
+      min_fault_a: 523.22
+      floor_a: 185.72
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 520.6495021135122
+      min_fault_a: 520.65
+      floor_a: 188.22
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 519.8790817450954
+      min_fault_a: 519.88
+      floor_a: 188.61
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 519.6332662826084
+      min_fault_a: 519.63
+      floor_a: 190.08
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 518.3925081073534
+      min_fault_a: 518.39
+      floor_a: 192.09
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 515.5193418998855
+      min_fault_a: 515.52
+      floor_a: 205.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 512.4865514811019
+      min_fault_a: 512.49
+      floor_a: 201.1
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 511.9854945736874
+      min_fault_a: 511.99
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 511.2660840365358
+      min_fault_a: 511.27
+      floor_a: 192.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 509.3009549538124
+      min_fault_a: 509.3
+      floor_a: 193.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 507.91350854228557
+      min_fault_a: 507.91
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 507.59792695139026
+      min_fault_a: 507.6
+      floor_a: 144.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 507.29604830829805
+      min_fault_a: 507.3
+      floor_a: 183.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 505.9263035269447
+      min_fault_a: 505.93
+      floor_a: 185.76
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 505.7251579579345
+      min_fault_a: 505.73
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 505.32694257950413
+      min_fault_a: 505.33
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 504.1483077852418
+      min_fault_a: 504.15
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 500.22849887852345
+      min_fault_a: 500.23
+      floor_a: 184.86
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 498.5725906258715
+      min_fault_a: 498.57
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 498.17148790871533
+      min_fault_a: 498.17
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 495.4273544139552
+      min_fault_a: 495.43
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 494.4140129609299
+      min_fault_a: 494.41
+      floor_a: 231.95
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 492.85302506113646
+      min_fault_a: 492.85
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 489.32983578451154
+      min_fault_a: 489.33
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 484.21822264301903
+      min_fault_a: 484.22
+      floor_a: 245.6
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 478.1319474132457
+      min_fault_a: 478.13
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 477.7687751360648
+      min_fault_a: 477.77
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 469.90490096692736
+      min_fault_a: 469.9
+      floor_a: 190.78
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 469.4025460492298
+      min_fault_a: 469.4
+      floor_a: 189.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 454.5711343602293
+      min_fault_a: 454.57
+      floor_a: 226.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 447.7386000664704
+      min_fault_a: 447.74
+      floor_a: 209.59
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 444.24208482081315
+      min_fault_a: 444.24
+      floor_a: 208.63
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 441.1669108291691
+      min_fault_a: 441.17
+      floor_a: 115.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 440.21649748816407
+      min_fault_a: 440.22
+      floor_a: 172.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 438.10885021081134
+      min_fault_a: 438.11
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 434.304272415454
+      min_fault_a: 434.3
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 426.4871749327072
+      min_fault_a: 426.49
+      floor_a: 249.53
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 423.26640178447053
+      min_fault_a: 423.27
+      floor_a: 177.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 421.34996891181544
+      min_fault_a: 421.35
+      floor_a: 271.13
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 417.17588281999707
-      sGroup: 5
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 415.23093259542367
-      sGroup: 5
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 415.23092199613063
+      min_fault_a: 417.18
+      floor_a: 239.87
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 415.2309219961282
+      min_fault_a: 415.23
+      floor_a: 247.08
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 415.23
+      floor_a: 247.08
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 415.23
+      floor_a: 247.08
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 414.86271707296584
+      min_fault_a: 414.86
+      floor_a: 251.25
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 414.5506828767976
+      min_fault_a: 414.55
+      floor_a: 247.55
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 413.9243450675094
+      min_fault_a: 413.92
+      floor_a: 249.03
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 413.5045254594552
+      min_fault_a: 413.5
+      floor_a: 204.91
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out: []
-      min_fault_a: 411.0530685989455
+      min_fault_a: 411.05
+      floor_a: 208.99
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 410.58911574502827
+      min_fault_a: 410.59
+      floor_a: 209.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 409.8177300663622
+      min_fault_a: 409.82
+      floor_a: 261.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 409.05478297212767
+      min_fault_a: 409.05
+      floor_a: 212.73
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 408.90598609973875
+      min_fault_a: 408.91
+      floor_a: 210.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 407.1093444671753
+      min_fault_a: 407.11
+      floor_a: 242.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 403.7704865971346
+      min_fault_a: 403.77
+      floor_a: 252.8
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 403.57491080388894
+      min_fault_a: 403.57
+      floor_a: 221.41
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 401.7002948790585
+      min_fault_a: 401.7
+      floor_a: 197.34
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 400.7737921792061
+      min_fault_a: 400.77
+      floor_a: 254.02
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 400.59064414668194
+      min_fault_a: 400.59
+      floor_a: 205.05
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 396.3066826728021
+      min_fault_a: 396.31
+      floor_a: 213.1
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 395.0843619125967
+      min_fault_a: 395.08
+      floor_a: 311.41
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 392.67663085136286
+      min_fault_a: 392.68
+      floor_a: 213.97
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 389.6031736752115
+      min_fault_a: 389.6
+      floor_a: 243.76
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 389.48116276852903
+      min_fault_a: 389.48
+      floor_a: 245.85
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 386.16689448083594
+      min_fault_a: 386.17
+      floor_a: 275.98
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 381.55169154673075
+      min_fault_a: 381.55
+      floor_a: 203.98
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 381.02316282870214
+      min_fault_a: 381.02
+      floor_a: 205.74
+      blind: false
       sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 372.69
+      floor_a: 239.87
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 359.93
+      floor_a: 248.84
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 358.98
+      floor_a: 254.93
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 357.45
+      floor_a: 211.75
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 352.89
+      floor_a: 203.83
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 348.18
+      floor_a: 264.32
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 340.8
+      floor_a: 264.21
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 339.96
+      floor_a: 246.34
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 338.02
+      floor_a: 220.56
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 335.75
+      floor_a: 323.2
+      blind: true
+      sGroup: 10
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 332.09
+      floor_a: 283.2
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 331.77
+      floor_a: 282.95
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 331.53
+      floor_a: 284.87
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 330.25
+      floor_a: 288.24
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 329.82
+      floor_a: 284.38
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 327.89
+      floor_a: 280.17
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 327.41
+      floor_a: 279.53
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 326.27
+      floor_a: 320.57
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 322.97
+      floor_a: 274.03
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 318.7
+      floor_a: 271.51
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 318.3
+      floor_a: 271.29
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 314.91
+      floor_a: 325.75
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 310.87
+      floor_a: 372.82
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 304.95
+      floor_a: 230.26
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 303.0
+      floor_a: 195.26
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 299.03
+      floor_a: 215.55
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 299.03
+      floor_a: 215.55
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 296.48
+      floor_a: 207.33
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 296.36
+      floor_a: 207.67
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 295.55
+      floor_a: 209.16
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 295.38
+      floor_a: 211.09
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 291.84
+      floor_a: 219.79
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 287.68
+      floor_a: 211.38
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 287.47
+      floor_a: 204.63
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 286.41
+      floor_a: 212.24
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 279.28
+      floor_a: 207.34
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 278.86
+      floor_a: 202.02
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 278.74
+      floor_a: 203.8
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 274.82
+      floor_a: 205.83
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 273.65
+      floor_a: 290.16
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 271.6
+      floor_a: 264.67
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 268.68
+      floor_a: 203.03
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 251.4
+      floor_a: 331.54
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 236.3
+      floor_a: 252.17
+      blind: true
+      sGroup: 6
   R45:
     relay: R45
     width_a: 55.0
     groups:
     - sGroup: 1
-      lower_a: 508.9840638352973
-      upper_a: 563.9840638352973
-      StrVal: 254.49203191764866
+      lower_a: 508.98
+      upper_a: 563.98
+      StrVal: 254.49
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 453.9840638352973
-      upper_a: 508.9840638352973
-      StrVal: 226.99203191764866
+      lower_a: 453.98
+      upper_a: 508.98
+      StrVal: 226.99
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 398.9840638352973
-      upper_a: 453.9840638352973
-      StrVal: 205.58405576365305
+      lower_a: 398.98
+      upper_a: 453.98
+      StrVal: 333.15
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 343.9840638352973
-      upper_a: 398.9840638352973
-      StrVal: 205.58405576365305
+      lower_a: 343.98
+      upper_a: 398.98
+      StrVal: 271.87
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 288.9840638352973
-      upper_a: 343.9840638352973
-      StrVal: 205.58405576365305
+      lower_a: 288.98
+      upper_a: 343.98
+      StrVal: 205.59
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 233.98406383529732
-      upper_a: 288.9840638352973
-      StrVal: 205.58405576365305
+      lower_a: 233.98
+      upper_a: 288.98
+      StrVal: 149.48
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 563.9840638352973
+      min_fault_a: 563.98
+      floor_a: 73.13
+      blind: false
       sGroup: 1
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 509.62240835348143
+      min_fault_a: 509.62
+      floor_a: 50.0
+      blind: false
       sGroup: 1
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 499.5498050143971
+      min_fault_a: 499.55
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 496.0675802112689
-      sGroup: 2
-    - lines_out:
-      - L25
-      sources_out:
-      - S6
-      min_fault_a: 493.976436635022
-      sGroup: 2
-    - lines_out:
-      - L56
-      sources_out: []
-      min_fault_a: 481.8633474035541
+      min_fault_a: 496.07
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
+      - S6
+      min_fault_a: 493.98
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 481.86
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
       - S1
-      min_fault_a: 469.63736529802156
+      min_fault_a: 469.64
+      floor_a: 158.79
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 452.63276028048983
+      min_fault_a: 452.63
+      floor_a: 58.56
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 448.83634727795817
+      min_fault_a: 448.84
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 433.8334217214584
+      min_fault_a: 433.83
+      floor_a: 55.41
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 431.1631878567607
+      min_fault_a: 431.16
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 419.485874545108
+      min_fault_a: 419.49
+      floor_a: 67.95
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 412.13618272588104
+      min_fault_a: 412.14
+      floor_a: 290.75
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 408.5651509178906
+      min_fault_a: 408.57
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 407.4048270262126
+      min_fault_a: 407.4
+      floor_a: 333.15
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 407.0211856655101
+      min_fault_a: 407.02
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 404.57877192691393
+      min_fault_a: 404.58
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 404.3507296740442
+      min_fault_a: 404.35
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 400.196604797597
+      min_fault_a: 400.2
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 399.8202221614167
+      min_fault_a: 399.82
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 399.22633579907716
+      min_fault_a: 399.23
+      floor_a: 66.13
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 398.9921404118021
+      min_fault_a: 398.99
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 395.968116267861
+      min_fault_a: 395.97
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 395.73335045893265
+      min_fault_a: 395.73
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 395.393706766887
+      min_fault_a: 395.39
+      floor_a: 189.09
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 393.9098120596124
+      min_fault_a: 393.91
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 393.8843763420254
+      min_fault_a: 393.88
+      floor_a: 198.24
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 393.8686982647374
+      min_fault_a: 393.87
+      floor_a: 86.2
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 393.51291674583297
+      min_fault_a: 393.51
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 393.2858501318942
+      min_fault_a: 393.29
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 392.7870409008603
+      min_fault_a: 392.79
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 392.1125299275839
+      min_fault_a: 392.11
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 391.2004829452285
+      min_fault_a: 391.2
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 391.1204399410811
+      min_fault_a: 391.12
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 390.92923240322244
+      min_fault_a: 390.93
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 390.6282740554381
+      min_fault_a: 390.63
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 389.88020391251763
+      min_fault_a: 389.88
+      floor_a: 72.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 388.6427142477912
+      min_fault_a: 388.64
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 388.5307422575828
+      min_fault_a: 388.53
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 387.74511926550525
+      min_fault_a: 387.75
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 387.28763949393203
+      min_fault_a: 387.29
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 386.0692538074436
+      min_fault_a: 386.07
+      floor_a: 88.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 383.2070839937368
+      min_fault_a: 383.21
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 382.64559734270665
+      min_fault_a: 382.65
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 382.4210339880127
+      min_fault_a: 382.42
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 378.62966752699356
+      min_fault_a: 378.63
+      floor_a: 62.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 377.82586790340855
+      min_fault_a: 377.83
+      floor_a: 91.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 373.4879464861536
+      min_fault_a: 373.49
+      floor_a: 246.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 368.22229454785946
+      min_fault_a: 368.22
+      floor_a: 271.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 361.617827248383
+      min_fault_a: 361.62
+      floor_a: 61.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 360.8636138932374
+      min_fault_a: 360.86
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 360.8470322151616
+      min_fault_a: 360.85
+      floor_a: 59.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 360.6484485419045
+      min_fault_a: 360.65
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 358.9227648594289
+      min_fault_a: 358.92
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 357.16913427332713
+      min_fault_a: 357.17
+      floor_a: 50.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 356.5205883784895
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S1
-      min_fault_a: 356.51001545696244
+      min_fault_a: 356.52
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 356.5052229187502
+      min_fault_a: 356.51
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 356.51
+      floor_a: 119.37
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 354.6443382668847
+      min_fault_a: 354.64
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 354.2726284146351
+      min_fault_a: 354.27
+      floor_a: 61.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 353.8011363120097
+      min_fault_a: 353.8
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 352.76085368464896
+      min_fault_a: 352.76
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 352.42220401130567
+      min_fault_a: 352.42
+      floor_a: 54.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 351.1801571832271
+      min_fault_a: 351.18
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 350.11168173383095
-      sGroup: 4
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 349.96512933595125
+      min_fault_a: 350.11
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 349.96512933594994
+      min_fault_a: 349.97
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 349.97
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S8
-      min_fault_a: 349.965119641662
+      min_fault_a: 349.97
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 349.58827594992283
+      min_fault_a: 349.59
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 349.22184351436005
+      min_fault_a: 349.22
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 347.0415987664874
+      min_fault_a: 347.04
+      floor_a: 246.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 346.6912724719834
+      min_fault_a: 346.69
+      floor_a: 60.24
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 346.12713365309395
+      min_fault_a: 346.13
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 346.07816790278054
+      min_fault_a: 346.08
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 346.05854795497095
+      min_fault_a: 346.06
+      floor_a: 64.76
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 345.80550584240495
+      min_fault_a: 345.81
+      floor_a: 66.83
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 345.75726421268797
+      min_fault_a: 345.76
+      floor_a: 55.02
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 343.1596128272538
+      min_fault_a: 343.16
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 339.6998024366236
+      min_fault_a: 339.7
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 339.1228502477378
+      min_fault_a: 339.12
+      floor_a: 50.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 338.75640460035214
+      min_fault_a: 338.76
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 336.8726247265495
+      min_fault_a: 336.87
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 335.5747684954915
+      min_fault_a: 335.57
+      floor_a: 92.61
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 335.1355455274899
+      min_fault_a: 335.14
+      floor_a: 54.66
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 334.5938077317118
+      min_fault_a: 334.59
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 334.22542205279376
+      min_fault_a: 334.23
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 333.8978944789119
+      min_fault_a: 333.9
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 333.27960398177026
+      min_fault_a: 333.28
+      floor_a: 78.31
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 332.74219352242295
+      min_fault_a: 332.74
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 331.67716833391887
+      min_fault_a: 331.68
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 331.5519383979892
+      min_fault_a: 331.55
+      floor_a: 102.39
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 331.3922450910897
+      min_fault_a: 331.39
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 331.1346021899683
+      min_fault_a: 331.13
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 330.78854929210416
+      min_fault_a: 330.79
+      floor_a: 65.81
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 328.9197836514034
+      min_fault_a: 328.92
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 326.4113948128866
+      min_fault_a: 326.41
+      floor_a: 205.59
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 317.9226168487758
+      min_fault_a: 317.92
+      floor_a: 78.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 317.743427564988
+      min_fault_a: 317.74
+      floor_a: 70.7
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 317.27220299401154
+      min_fault_a: 317.27
+      floor_a: 82.79
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 316.8482278430957
+      min_fault_a: 316.85
+      floor_a: 84.54
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 314.3259548530268
+      min_fault_a: 314.33
+      floor_a: 98.75
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 314.0937034658043
+      min_fault_a: 314.09
+      floor_a: 103.79
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 313.9191816428435
+      min_fault_a: 313.92
+      floor_a: 90.57
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 312.99856605753695
+      min_fault_a: 313.0
+      floor_a: 108.24
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 307.6197716732055
+      min_fault_a: 307.62
+      floor_a: 73.71
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 305.5317906977435
+      min_fault_a: 305.53
+      floor_a: 75.5
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 304.2934905315776
+      min_fault_a: 304.29
+      floor_a: 135.94
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 302.7668325208646
+      min_fault_a: 302.77
+      floor_a: 122.74
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 302.069981577411
+      min_fault_a: 302.07
+      floor_a: 128.99
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 300.61731787636813
+      min_fault_a: 300.62
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 298.7623096111875
+      min_fault_a: 298.76
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 297.7549661652316
+      min_fault_a: 297.75
+      floor_a: 138.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 297.0528087775789
+      min_fault_a: 297.05
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 296.5505254722744
+      min_fault_a: 296.55
+      floor_a: 70.68
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 294.38929366474906
+      min_fault_a: 294.39
+      floor_a: 92.68
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 290.0614384984661
+      min_fault_a: 290.06
+      floor_a: 109.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 288.37525036276764
+      min_fault_a: 288.38
+      floor_a: 101.6
+      blind: false
       sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 271.65576479435055
+      min_fault_a: 271.66
+      floor_a: 149.48
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 266.2205858079667
+      min_fault_a: 266.22
+      floor_a: 114.79
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 265.23575454940226
+      min_fault_a: 265.24
+      floor_a: 121.39
+      blind: false
       sGroup: 6
   R47:
     relay: R47
     width_a: 100.0
     groups:
     - sGroup: 1
-      lower_a: 908.1312184372565
-      upper_a: 1008.1312184372565
-      StrVal: 454.06560921862825
+      lower_a: 908.13
+      upper_a: 1008.13
+      StrVal: 856.32
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 808.1312184372565
-      upper_a: 908.1312184372565
-      StrVal: 404.06560921862825
+      lower_a: 808.13
+      upper_a: 908.13
+      StrVal: 697.52
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 708.1312184372565
-      upper_a: 808.1312184372565
-      StrVal: 354.06560921862825
+      lower_a: 708.13
+      upper_a: 808.13
+      StrVal: 691.48
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 608.1312184372565
-      upper_a: 708.1312184372565
-      StrVal: 304.06560921862825
+      lower_a: 608.13
+      upper_a: 708.13
+      StrVal: 586.67
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 508.1312184372565
-      upper_a: 608.1312184372565
-      StrVal: 303.4010438286651
+      lower_a: 508.13
+      upper_a: 608.13
+      StrVal: 404.0
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 408.1312184372565
-      upper_a: 508.1312184372565
-      StrVal: 303.4010438286651
+      lower_a: 408.13
+      upper_a: 508.13
+      StrVal: 204.07
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 620.43
+      upper_a: 720.43
+      StrVal: 620.43
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 621.52
+      upper_a: 721.52
+      StrVal: 621.52
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 712.93
+      upper_a: 812.93
+      StrVal: 712.93
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 864.25
+      upper_a: 964.25
+      StrVal: 864.25
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -9505,728 +21898,1004 @@ relays:
       - L79
       sources_out:
       - S8
-      min_fault_a: 1008.1312184372565
+      min_fault_a: 1008.13
+      floor_a: 827.43
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 984.3126438396139
+      min_fault_a: 984.31
+      floor_a: 856.32
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 908.2838104552205
+      min_fault_a: 908.28
+      floor_a: 794.65
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 894.5125548642839
-      sGroup: 2
+      min_fault_a: 894.51
+      floor_a: 824.63
+      blind: true
+      sGroup: 1
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 829.7511997405009
+      min_fault_a: 829.75
+      floor_a: 697.52
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 825.9016772416572
-      sGroup: 2
+      min_fault_a: 825.9
+      floor_a: 864.25
+      blind: true
+      sGroup: 10
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 820.7290673712357
+      min_fault_a: 820.73
+      floor_a: 432.61
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 809.2260703109318
+      min_fault_a: 809.23
+      floor_a: 678.51
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 802.248314029289
+      min_fault_a: 802.25
+      floor_a: 296.45
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 801.0922639291576
+      min_fault_a: 801.09
+      floor_a: 391.42
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 786.6613446091858
+      min_fault_a: 786.66
+      floor_a: 481.38
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 785.8407923576378
+      min_fault_a: 785.84
+      floor_a: 397.27
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 781.6808257122052
+      min_fault_a: 781.68
+      floor_a: 460.34
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 772.2669280862959
+      min_fault_a: 772.27
+      floor_a: 220.3
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 770.8974468904233
+      min_fault_a: 770.9
+      floor_a: 490.6
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 768.731722780334
+      min_fault_a: 768.73
+      floor_a: 493.8
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 762.0122172012118
+      min_fault_a: 762.01
+      floor_a: 247.06
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 758.8416629126438
+      min_fault_a: 758.84
+      floor_a: 268.76
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 755.9959550644135
+      min_fault_a: 756.0
+      floor_a: 225.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 755.7655163762486
+      min_fault_a: 755.77
+      floor_a: 467.54
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 750.9842854941251
+      min_fault_a: 750.98
+      floor_a: 589.31
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 748.2942576546424
+      min_fault_a: 748.29
+      floor_a: 141.09
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 747.8338482382513
+      min_fault_a: 747.83
+      floor_a: 531.72
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 746.9299371272907
+      min_fault_a: 746.93
+      floor_a: 463.62
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 745.1749205140657
+      min_fault_a: 745.17
+      floor_a: 689.79
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 744.8608405712341
+      min_fault_a: 744.86
+      floor_a: 222.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 743.9428662318038
-      sGroup: 3
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 742.4836882744355
-      sGroup: 3
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 742.4836634847727
+      min_fault_a: 743.94
+      floor_a: 443.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 742.4836634847651
+      min_fault_a: 742.48
+      floor_a: 153.4
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 742.48
+      floor_a: 153.28
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 742.48
+      floor_a: 542.64
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 742.2137912786209
+      min_fault_a: 742.21
+      floor_a: 588.65
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 740.5424788814444
+      min_fault_a: 740.54
+      floor_a: 428.82
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 740.4188341880567
+      min_fault_a: 740.42
+      floor_a: 520.25
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 739.547338679175
+      min_fault_a: 739.55
+      floor_a: 691.48
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 738.626827670963
+      min_fault_a: 738.63
+      floor_a: 503.23
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 736.7707750794607
+      min_fault_a: 736.77
+      floor_a: 593.5
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 736.7546406596082
+      min_fault_a: 736.75
+      floor_a: 483.25
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 734.4885480856866
+      min_fault_a: 734.49
+      floor_a: 527.03
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 734.1026309794772
+      min_fault_a: 734.1
+      floor_a: 526.84
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 724.0153741791459
+      min_fault_a: 724.02
+      floor_a: 417.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 723.5567989852786
+      min_fault_a: 723.56
+      floor_a: 487.05
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 723.4004661806089
+      min_fault_a: 723.4
+      floor_a: 473.68
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 721.5336127679226
+      min_fault_a: 721.53
+      floor_a: 468.38
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 716.6122115659599
+      min_fault_a: 716.61
+      floor_a: 629.79
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 714.9826745863363
+      min_fault_a: 714.98
+      floor_a: 630.6
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 713.9359798056254
+      min_fault_a: 713.94
+      floor_a: 125.58
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 711.8666376098079
+      min_fault_a: 711.87
+      floor_a: 225.49
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 708.5100434694056
+      min_fault_a: 708.51
+      floor_a: 469.96
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 707.261757069622
+      min_fault_a: 707.26
+      floor_a: 487.83
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 705.4441293616686
+      min_fault_a: 705.44
+      floor_a: 486.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 703.96669486636
+      min_fault_a: 703.97
+      floor_a: 464.28
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 703.0896402289738
+      min_fault_a: 703.09
+      floor_a: 491.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 701.8332500505259
+      min_fault_a: 701.83
+      floor_a: 488.3
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 699.7500089001078
+      min_fault_a: 699.75
+      floor_a: 236.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 698.4939946986574
+      min_fault_a: 698.49
+      floor_a: 460.54
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 695.6976472733321
-      sGroup: 4
+      min_fault_a: 695.7
+      floor_a: 712.93
+      blind: true
+      sGroup: 9
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 695.0875298295007
+      min_fault_a: 695.09
+      floor_a: 472.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 694.4651571027676
+      min_fault_a: 694.47
+      floor_a: 478.04
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 693.2690144656409
+      min_fault_a: 693.27
+      floor_a: 414.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 691.7841867237216
+      min_fault_a: 691.78
+      floor_a: 139.54
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 690.8038185394967
+      min_fault_a: 690.8
+      floor_a: 182.41
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 690.467393366468
+      min_fault_a: 690.47
+      floor_a: 457.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 688.5828344742737
+      min_fault_a: 688.58
+      floor_a: 571.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 688.2278743661951
+      min_fault_a: 688.23
+      floor_a: 469.6
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 687.7253048635713
+      min_fault_a: 687.73
+      floor_a: 249.81
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 687.6657072799532
+      min_fault_a: 687.67
+      floor_a: 440.59
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 686.3774037111714
+      min_fault_a: 686.38
+      floor_a: 491.18
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 686.308654479185
+      min_fault_a: 686.31
+      floor_a: 546.95
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 685.4725837972226
+      min_fault_a: 685.47
+      floor_a: 583.91
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 685.2521598020822
+      min_fault_a: 685.25
+      floor_a: 440.88
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 682.4424515899583
+      min_fault_a: 682.44
+      floor_a: 539.85
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 681.4429538850062
+      min_fault_a: 681.44
+      floor_a: 571.63
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 679.5326287297536
+      min_fault_a: 679.53
+      floor_a: 494.18
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 678.0879531300525
+      min_fault_a: 678.09
+      floor_a: 584.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 670.3619862325962
-      sGroup: 4
+      min_fault_a: 670.36
+      floor_a: 620.43
+      blind: true
+      sGroup: 7
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 665.0731322075311
+      min_fault_a: 665.07
+      floor_a: 462.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 661.3111309472926
-      sGroup: 4
+      min_fault_a: 661.31
+      floor_a: 621.52
+      blind: true
+      sGroup: 8
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 655.6292257314946
+      min_fault_a: 655.63
+      floor_a: 364.72
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 654.4684264776396
+      min_fault_a: 654.47
+      floor_a: 456.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 651.925066012556
+      min_fault_a: 651.93
+      floor_a: 436.06
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 649.7393969765237
+      min_fault_a: 649.74
+      floor_a: 586.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 648.7969160732048
+      min_fault_a: 648.8
+      floor_a: 304.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 645.2664288536915
+      min_fault_a: 645.27
+      floor_a: 124.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 638.7365968815601
+      min_fault_a: 638.74
+      floor_a: 291.4
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 637.1895205290906
+      min_fault_a: 637.19
+      floor_a: 183.28
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 637.1633168831271
+      min_fault_a: 637.16
+      floor_a: 114.89
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 633.9566759835873
+      min_fault_a: 633.96
+      floor_a: 308.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 632.8280571959529
+      min_fault_a: 632.83
+      floor_a: 359.36
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 628.3298834263528
+      min_fault_a: 628.33
+      floor_a: 182.52
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 627.9417004150846
+      min_fault_a: 627.94
+      floor_a: 167.01
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 625.467339302939
+      min_fault_a: 625.47
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 622.7764020704136
+      min_fault_a: 622.78
+      floor_a: 178.46
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 617.3929427666892
+      min_fault_a: 617.39
+      floor_a: 184.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 616.5548630563446
+      min_fault_a: 616.55
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 616.5526850985835
+      min_fault_a: 616.55
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 611.6282684542082
+      min_fault_a: 611.63
+      floor_a: 208.7
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 611.6229091775026
+      min_fault_a: 611.62
+      floor_a: 202.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 611.6026605478085
+      min_fault_a: 611.6
+      floor_a: 173.46
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 611.0138546202909
+      min_fault_a: 611.01
+      floor_a: 346.49
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 610.7232593554161
+      min_fault_a: 610.72
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 608.4002563645907
+      min_fault_a: 608.4
+      floor_a: 246.01
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 607.3758977291467
+      min_fault_a: 607.38
+      floor_a: 142.94
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 604.9986075954602
+      min_fault_a: 605.0
+      floor_a: 346.89
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 604.5209809460569
+      min_fault_a: 604.52
+      floor_a: 300.07
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 597.749325868978
+      min_fault_a: 597.75
+      floor_a: 404.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 594.0120662106755
+      min_fault_a: 594.01
+      floor_a: 176.21
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 590.5225825631238
+      min_fault_a: 590.52
+      floor_a: 307.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 587.5483587585301
+      min_fault_a: 587.55
+      floor_a: 284.65
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 584.9415407419419
+      min_fault_a: 584.94
+      floor_a: 143.66
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 581.1379146342143
+      min_fault_a: 581.14
+      floor_a: 286.87
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 580.5478920747152
+      min_fault_a: 580.55
+      floor_a: 110.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 578.3845988133723
+      min_fault_a: 578.38
+      floor_a: 350.41
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 569.9393626159622
+      min_fault_a: 569.94
+      floor_a: 302.54
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 566.6544681536528
+      min_fault_a: 566.65
+      floor_a: 157.93
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 559.6729646872354
+      min_fault_a: 559.67
+      floor_a: 120.12
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 551.0189803293775
+      min_fault_a: 551.02
+      floor_a: 354.75
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 535.1649682299177
+      min_fault_a: 535.16
+      floor_a: 168.53
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 510.6935487706944
+      min_fault_a: 510.69
+      floor_a: 357.19
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 494.7915565818812
+      min_fault_a: 494.79
+      floor_a: 149.47
+      blind: false
       sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 492.0144372831376
+      min_fault_a: 492.01
+      floor_a: 114.76
+      blind: false
       sGroup: 6
   R49:
     relay: R49
     width_a: 75.0
     groups:
     - sGroup: 1
-      lower_a: 705.5095956083392
-      upper_a: 780.5095956083392
-      StrVal: 472.1639835618463
+      lower_a: 705.51
+      upper_a: 780.51
+      StrVal: 472.17
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 630.5095956083392
-      upper_a: 705.5095956083392
-      StrVal: 472.1639835618463
+      lower_a: 630.51
+      upper_a: 705.51
+      StrVal: 351.36
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 555.5095956083392
-      upper_a: 630.5095956083392
-      StrVal: 472.1639835618463
+      lower_a: 555.51
+      upper_a: 630.51
+      StrVal: 364.39
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 480.50959560833917
-      upper_a: 555.5095956083392
-      StrVal: 472.1639835618463
+      lower_a: 480.51
+      upper_a: 555.51
+      StrVal: 373.98
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 405.50959560833917
-      upper_a: 480.50959560833917
-      StrVal: 405.50959560833917
+      lower_a: 405.51
+      upper_a: 480.51
+      StrVal: 375.38
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 330.51
+      upper_a: 405.51
+      StrVal: 330.46
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 255.51
+      upper_a: 330.51
+      StrVal: 244.16
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 383.17
+      upper_a: 458.17
+      StrVal: 383.17
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 404.94
+      upper_a: 479.94
+      StrVal: 404.94
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 422.0
+      upper_a: 497.0
+      StrVal: 422.0
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 425.32
+      upper_a: 500.32
+      StrVal: 425.32
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -10234,138 +22903,1997 @@ relays:
       - L79
       sources_out:
       - S6
-      min_fault_a: 780.5095956083392
+      min_fault_a: 780.51
+      floor_a: 472.17
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 691.2104759692166
+      min_fault_a: 691.21
+      floor_a: 320.02
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 631.7826912143995
+      min_fault_a: 631.78
+      floor_a: 339.96
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 631.6287045890365
+      min_fault_a: 631.63
+      floor_a: 351.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 617.306523554414
+      min_fault_a: 617.31
+      floor_a: 334.99
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 612.4947394975588
+      min_fault_a: 612.49
+      floor_a: 254.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 599.2135405372961
+      min_fault_a: 599.21
+      floor_a: 364.39
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 594.6983226509996
+      min_fault_a: 594.7
+      floor_a: 349.53
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 550.2510931172056
+      min_fault_a: 550.25
+      floor_a: 364.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 503.4948158933502
+      min_fault_a: 503.49
+      floor_a: 373.98
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 472.89244740405127
+      min_fault_a: 472.89
+      floor_a: 344.26
+      blind: false
       sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 451.47
+      floor_a: 116.5
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 446.48
+      floor_a: 375.38
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 400.85
+      floor_a: 353.87
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 400.48
+      floor_a: 228.2
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 398.81
+      floor_a: 237.16
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 397.18
+      floor_a: 192.15
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 395.59
+      floor_a: 215.12
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 393.64
+      floor_a: 258.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 393.38
+      floor_a: 347.24
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 393.34
+      floor_a: 383.17
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 392.79
+      floor_a: 384.68
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 391.28
+      floor_a: 330.46
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 390.02
+      floor_a: 381.73
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 389.97
+      floor_a: 338.32
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 385.61
+      floor_a: 453.87
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 383.33
+      floor_a: 454.59
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 381.74
+      floor_a: 325.93
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 379.31
+      floor_a: 351.83
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 373.93
+      floor_a: 353.34
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 370.84
+      floor_a: 422.0
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 366.88
+      floor_a: 123.92
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 365.37
+      floor_a: 315.39
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 364.79
+      floor_a: 332.19
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 363.75
+      floor_a: 422.08
+      blind: true
+      sGroup: 11
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 363.52
+      floor_a: 129.11
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 363.44
+      floor_a: 268.09
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 361.72
+      floor_a: 318.57
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 361.02
+      floor_a: 338.72
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 360.18
+      floor_a: 261.33
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 359.25
+      floor_a: 226.99
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 358.63
+      floor_a: 356.22
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 358.63
+      floor_a: 146.4
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 357.6
+      floor_a: 135.05
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 357.31
+      floor_a: 200.8
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 356.61
+      floor_a: 339.69
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 356.48
+      floor_a: 308.99
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 355.62
+      floor_a: 357.19
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 354.4
+      floor_a: 99.34
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 353.94
+      floor_a: 309.65
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 352.6
+      floor_a: 112.09
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 352.6
+      floor_a: 112.09
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 352.6
+      floor_a: 349.38
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 351.76
+      floor_a: 404.94
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 351.47
+      floor_a: 125.59
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 350.83
+      floor_a: 205.53
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 349.43
+      floor_a: 325.07
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 349.29
+      floor_a: 425.32
+      blind: true
+      sGroup: 11
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 349.09
+      floor_a: 307.86
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 349.0
+      floor_a: 170.16
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 348.57
+      floor_a: 141.34
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 348.39
+      floor_a: 155.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 345.72
+      floor_a: 405.05
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 344.88
+      floor_a: 425.31
+      blind: true
+      sGroup: 11
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 344.61
+      floor_a: 315.71
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 344.59
+      floor_a: 297.88
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 343.86
+      floor_a: 127.82
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 343.66
+      floor_a: 190.31
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 342.92
+      floor_a: 198.04
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 342.44
+      floor_a: 297.19
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 342.28
+      floor_a: 316.2
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 341.83
+      floor_a: 336.2
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 341.3
+      floor_a: 352.88
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 339.57
+      floor_a: 203.48
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 338.67
+      floor_a: 257.18
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 333.54
+      floor_a: 342.18
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 333.4
+      floor_a: 147.64
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 332.56
+      floor_a: 234.82
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 331.51
+      floor_a: 95.71
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 331.09
+      floor_a: 106.46
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 330.91
+      floor_a: 111.63
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 330.7
+      floor_a: 165.83
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 328.69
+      floor_a: 372.6
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 328.08
+      floor_a: 234.97
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 328.0
+      floor_a: 105.52
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 325.48
+      floor_a: 140.37
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 325.16
+      floor_a: 374.11
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 324.91
+      floor_a: 159.86
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 323.51
+      floor_a: 101.37
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 323.44
+      floor_a: 99.12
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 323.43
+      floor_a: 99.12
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 322.32
+      floor_a: 169.79
+      blind: false
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 321.22
+      floor_a: 244.16
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 320.15
+      floor_a: 140.37
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 319.94
+      floor_a: 448.54
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 316.4
+      floor_a: 334.32
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 315.77
+      floor_a: 80.78
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 314.84
+      floor_a: 448.65
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 312.16
+      floor_a: 321.55
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 311.12
+      floor_a: 118.64
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 311.09
+      floor_a: 118.01
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 309.78
+      floor_a: 325.64
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 308.85
+      floor_a: 97.91
+      blind: false
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 308.57
+      floor_a: 370.54
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 308.38
+      floor_a: 146.61
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 307.33
+      floor_a: 136.79
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 306.74
+      floor_a: 126.03
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 303.72
+      floor_a: 129.44
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 300.77
+      floor_a: 77.58
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 297.33
+      floor_a: 99.77
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 297.14
+      floor_a: 85.82
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 295.77
+      floor_a: 119.13
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 295.02
+      floor_a: 159.51
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 294.88
+      floor_a: 123.93
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 294.79
+      floor_a: 147.12
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 270.42
+      floor_a: 133.3
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 269.33
+      floor_a: 80.7
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 269.25
+      floor_a: 136.65
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 267.02
+      floor_a: 78.62
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 256.48
+      floor_a: 131.92
+      blind: false
+      sGroup: 7
   R51:
     relay: R51
     width_a: 65.0
     groups:
     - sGroup: 1
-      lower_a: 625.5715295123424
-      upper_a: 690.5715295123424
-      StrVal: 485.7758230803534
+      lower_a: 625.57
+      upper_a: 690.57
+      StrVal: 312.79
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 560.5715295123424
-      upper_a: 625.5715295123424
-      StrVal: 485.7758230803534
+      lower_a: 560.57
+      upper_a: 625.57
+      StrVal: 280.29
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 495.5715295123424
-      upper_a: 560.5715295123424
-      StrVal: 485.7758230803534
+      lower_a: 495.57
+      upper_a: 560.57
+      StrVal: 263.77
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 430.57
+      upper_a: 495.57
+      StrVal: 365.69
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 365.57
+      upper_a: 430.57
+      StrVal: 185.88
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 300.57
+      upper_a: 365.57
+      StrVal: 253.28
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 235.57
+      upper_a: 300.57
+      StrVal: 235.31
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 370.32
+      upper_a: 435.32
+      StrVal: 370.32
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 396.32
+      upper_a: 461.32
+      StrVal: 396.32
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 432.57
+      upper_a: 497.57
+      StrVal: 432.57
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 485.78
+      upper_a: 550.78
+      StrVal: 485.78
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 690.5715295123424
+      min_fault_a: 690.57
+      floor_a: 55.27
+      blind: false
       sGroup: 1
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 677.8796483120856
+      min_fault_a: 677.88
+      floor_a: 232.32
+      blind: false
       sGroup: 1
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 585.1692000767491
+      min_fault_a: 585.17
+      floor_a: 136.59
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 509.7210128829874
+      min_fault_a: 509.72
+      floor_a: 263.77
+      blind: false
       sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 455.75
+      floor_a: 365.69
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 422.41
+      floor_a: 68.93
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 421.84
+      floor_a: 106.7
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 416.56
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 414.25
+      floor_a: 67.83
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 414.23
+      floor_a: 80.4
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 414.21
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 414.06
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 413.6
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 412.36
+      floor_a: 55.16
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 411.89
+      floor_a: 55.95
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 411.13
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 410.54
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 410.33
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 409.76
+      floor_a: 62.72
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 409.42
+      floor_a: 59.34
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 409.11
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 408.37
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 408.28
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 408.13
+      floor_a: 84.91
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 407.7
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 407.35
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 407.21
+      floor_a: 55.93
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 407.18
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 407.05
+      floor_a: 64.19
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 406.21
+      floor_a: 57.68
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 405.84
+      floor_a: 69.9
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 405.47
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 405.37
+      floor_a: 63.17
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 397.4
+      floor_a: 50.8
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 397.38
+      floor_a: 87.57
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 391.31
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 391.1
+      floor_a: 59.65
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 389.09
+      floor_a: 485.78
+      blind: true
+      sGroup: 11
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 388.68
+      floor_a: 146.01
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 382.19
+      floor_a: 171.97
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 379.73
+      floor_a: 167.09
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 375.75
+      floor_a: 155.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 375.68
+      floor_a: 161.5
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 375.24
+      floor_a: 155.84
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 373.37
+      floor_a: 162.58
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 371.67
+      floor_a: 159.47
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 371.64
+      floor_a: 166.63
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 371.63
+      floor_a: 159.8
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 369.13
+      floor_a: 155.54
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 368.63
+      floor_a: 145.98
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 368.61
+      floor_a: 185.88
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 368.27
+      floor_a: 157.22
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 366.82
+      floor_a: 161.53
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 365.17
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 364.15
+      floor_a: 62.32
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 350.37
+      floor_a: 181.1
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 347.92
+      floor_a: 159.18
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 347.13
+      floor_a: 125.91
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 346.49
+      floor_a: 126.91
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 344.72
+      floor_a: 132.39
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 343.88
+      floor_a: 63.19
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 342.74
+      floor_a: 123.35
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 341.94
+      floor_a: 133.62
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 341.46
+      floor_a: 135.53
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 341.14
+      floor_a: 131.19
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 340.87
+      floor_a: 131.58
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 340.87
+      floor_a: 131.58
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 340.87
+      floor_a: 131.58
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 340.52
+      floor_a: 117.06
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 340.32
+      floor_a: 127.12
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 338.15
+      floor_a: 159.81
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 337.82
+      floor_a: 134.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 337.64
+      floor_a: 128.95
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 331.18
+      floor_a: 156.95
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 326.75
+      floor_a: 135.53
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 323.05
+      floor_a: 166.71
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 306.91
+      floor_a: 122.97
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 300.64
+      floor_a: 253.28
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 300.19
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 296.98
+      floor_a: 61.36
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 292.16
+      floor_a: 271.63
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 277.99
+      floor_a: 253.79
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 275.73
+      floor_a: 225.99
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 274.71
+      floor_a: 223.71
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 274.14
+      floor_a: 224.7
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 271.12
+      floor_a: 214.87
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 269.85
+      floor_a: 163.84
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 269.61
+      floor_a: 228.95
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 269.38
+      floor_a: 235.31
+      blind: false
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 269.37
+      floor_a: 229.34
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 269.21
+      floor_a: 224.89
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 269.11
+      floor_a: 230.19
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 267.83
+      floor_a: 226.71
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 267.59
+      floor_a: 231.41
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 263.05
+      floor_a: 230.59
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 262.39
+      floor_a: 248.98
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 254.64
+      floor_a: 228.25
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 243.92
+      floor_a: 211.09
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 243.71
+      floor_a: 127.71
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 213.98
+      floor_a: 349.65
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 210.23
+      floor_a: 370.32
+      blind: true
+      sGroup: 8
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 209.94
+      floor_a: 355.19
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 209.72
+      floor_a: 355.45
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 208.64
+      floor_a: 359.0
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 208.6
+      floor_a: 359.12
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 208.45
+      floor_a: 352.98
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 208.27
+      floor_a: 358.33
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 207.51
+      floor_a: 353.26
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 207.26
+      floor_a: 395.27
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 207.04
+      floor_a: 342.88
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 207.01
+      floor_a: 365.3
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 206.88
+      floor_a: 364.85
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 203.97
+      floor_a: 361.31
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 202.35
+      floor_a: 348.69
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 200.19
+      floor_a: 432.57
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 190.02
+      floor_a: 396.32
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 181.43
+      floor_a: 347.53
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 168.27
+      floor_a: 227.29
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 155.59
+      floor_a: 297.31
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 144.17
+      floor_a: 471.49
+      blind: true
+      sGroup: 11
   R52:
     relay: R52
     width_a: 55.0
     groups:
     - sGroup: 1
-      lower_a: 528.7972621580549
-      upper_a: 583.7972621580549
-      StrVal: 379.3092911820344
+      lower_a: 528.8
+      upper_a: 583.8
+      StrVal: 281.95
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 473.7972621580549
-      upper_a: 528.7972621580549
-      StrVal: 379.3092911820344
+      lower_a: 473.8
+      upper_a: 528.8
+      StrVal: 299.32
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 418.7972621580549
-      upper_a: 473.7972621580549
-      StrVal: 379.3092911820344
+      lower_a: 418.8
+      upper_a: 473.8
+      StrVal: 296.07
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 363.7972621580549
-      upper_a: 418.7972621580549
-      StrVal: 363.7972621580549
+      lower_a: 363.8
+      upper_a: 418.8
+      StrVal: 227.86
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 308.8
+      upper_a: 363.8
+      StrVal: 270.26
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 253.8
+      upper_a: 308.8
+      StrVal: 160.8
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 198.8
+      upper_a: 253.8
+      StrVal: 192.34
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 143.8
+      upper_a: 198.8
+      StrVal: 126.37
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 379.31
+      upper_a: 434.31
+      StrVal: 379.31
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -10373,574 +24901,1010 @@ relays:
       - L24
       sources_out:
       - S2
-      min_fault_a: 583.7972621580549
+      min_fault_a: 583.8
+      floor_a: 207.33
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 568.4162781829084
+      min_fault_a: 568.42
+      floor_a: 281.95
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 554.1981201502468
+      min_fault_a: 554.2
+      floor_a: 198.94
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 541.2242834287867
+      min_fault_a: 541.22
+      floor_a: 201.19
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 530.5932395550994
+      min_fault_a: 530.59
+      floor_a: 259.48
+      blind: false
       sGroup: 1
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 524.6642579937158
+      min_fault_a: 524.66
+      floor_a: 299.32
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 524.2307532619797
+      min_fault_a: 524.23
+      floor_a: 88.21
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 510.9790324809128
+      min_fault_a: 510.98
+      floor_a: 109.08
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 503.1438444427653
+      min_fault_a: 503.14
+      floor_a: 262.72
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 498.7832098870671
+      min_fault_a: 498.78
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 498.51678545703373
+      min_fault_a: 498.52
+      floor_a: 191.59
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 493.47012566934757
+      min_fault_a: 493.47
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 492.419576706149
+      min_fault_a: 492.42
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 491.01856250335396
+      min_fault_a: 491.02
+      floor_a: 260.13
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 489.8440420584841
+      min_fault_a: 489.84
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 487.46319420668607
+      min_fault_a: 487.46
+      floor_a: 98.37
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 483.69410193082973
+      min_fault_a: 483.69
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 482.8237367974275
+      min_fault_a: 482.82
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 481.21812094407966
+      min_fault_a: 481.22
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 480.97195997376224
+      min_fault_a: 480.97
+      floor_a: 129.79
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 479.75379564154326
+      min_fault_a: 479.75
+      floor_a: 291.35
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 479.6529673931157
+      min_fault_a: 479.65
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 479.3285773372028
+      min_fault_a: 479.33
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 479.0704162350782
+      min_fault_a: 479.07
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 479.0577465247289
+      min_fault_a: 479.06
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 479.01449959426316
+      min_fault_a: 479.01
+      floor_a: 95.42
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 478.06346772271354
+      min_fault_a: 478.06
+      floor_a: 114.05
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 477.6373342983587
+      min_fault_a: 477.64
+      floor_a: 56.44
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 476.0156200608857
+      min_fault_a: 476.02
+      floor_a: 81.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 469.63841186696123
+      min_fault_a: 469.64
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 465.1570981985018
+      min_fault_a: 465.16
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 463.6505586899929
+      min_fault_a: 463.65
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 463.5023846113248
+      min_fault_a: 463.5
+      floor_a: 118.68
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 460.95002030863435
+      min_fault_a: 460.95
+      floor_a: 50.7
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 456.6940845814196
+      min_fault_a: 456.69
+      floor_a: 95.45
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 456.44791155565275
+      min_fault_a: 456.45
+      floor_a: 110.52
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 454.5720143417397
+      min_fault_a: 454.57
+      floor_a: 112.12
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 454.26171543695216
+      min_fault_a: 454.26
+      floor_a: 269.63
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 453.75172619639073
+      min_fault_a: 453.75
+      floor_a: 52.89
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 452.8607672688724
+      min_fault_a: 452.86
+      floor_a: 63.16
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 452.5330036664947
+      min_fault_a: 452.53
+      floor_a: 262.52
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 452.1848816421897
+      min_fault_a: 452.18
+      floor_a: 77.77
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 451.36048414408174
+      min_fault_a: 451.36
+      floor_a: 98.39
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 451.23058827829095
+      min_fault_a: 451.23
+      floor_a: 65.15
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 450.17497043609427
+      min_fault_a: 450.17
+      floor_a: 112.73
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 449.68386150363784
+      min_fault_a: 449.68
+      floor_a: 60.09
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 449.5205578669477
+      min_fault_a: 449.52
+      floor_a: 56.88
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 449.43578645254314
+      min_fault_a: 449.44
+      floor_a: 141.04
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 448.86753857592174
+      min_fault_a: 448.87
+      floor_a: 66.67
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 447.6649104080408
+      min_fault_a: 447.66
+      floor_a: 125.32
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 447.27793042948457
+      min_fault_a: 447.28
+      floor_a: 112.29
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 446.88915947989454
+      min_fault_a: 446.89
+      floor_a: 114.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 445.3871145101887
+      min_fault_a: 445.39
+      floor_a: 94.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 444.3800323447986
+      min_fault_a: 444.38
+      floor_a: 126.15
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 444.16261753894076
+      min_fault_a: 444.16
+      floor_a: 119.02
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 443.9063226856419
+      min_fault_a: 443.91
+      floor_a: 66.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 443.26065884719424
+      min_fault_a: 443.26
+      floor_a: 139.59
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 443.0590342006076
+      min_fault_a: 443.06
+      floor_a: 128.26
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 442.6852608381236
+      min_fault_a: 442.69
+      floor_a: 115.78
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 442.63824123312384
+      min_fault_a: 442.64
+      floor_a: 119.65
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 442.32842509266374
+      min_fault_a: 442.33
+      floor_a: 296.07
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 440.08349597785735
+      min_fault_a: 440.08
+      floor_a: 117.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 439.641218986984
+      min_fault_a: 439.64
+      floor_a: 127.39
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 438.707003677126
+      min_fault_a: 438.71
+      floor_a: 137.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 438.54714732656623
+      min_fault_a: 438.55
+      floor_a: 180.16
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 437.61754774649324
+      min_fault_a: 437.62
+      floor_a: 175.84
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 437.30951993658874
+      min_fault_a: 437.31
+      floor_a: 209.64
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 436.0375201687668
+      min_fault_a: 436.04
+      floor_a: 133.51
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 435.90021419898073
+      min_fault_a: 435.9
+      floor_a: 124.41
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 435.7377932866236
+      min_fault_a: 435.74
+      floor_a: 121.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 434.6653479547979
-      sGroup: 3
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 434.2829391959791
-      sGroup: 3
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 434.28293778120997
+      min_fault_a: 434.67
+      floor_a: 130.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 434.2829377812085
+      min_fault_a: 434.28
+      floor_a: 125.27
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 434.28
+      floor_a: 125.27
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 434.28
+      floor_a: 125.27
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 433.5757631410042
+      min_fault_a: 433.58
+      floor_a: 137.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 430.2297636799203
+      min_fault_a: 430.23
+      floor_a: 283.14
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 427.911125601989
+      min_fault_a: 427.91
+      floor_a: 99.23
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 420.3074958338189
+      min_fault_a: 420.31
+      floor_a: 119.85
+      blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 418.3260278261111
+      min_fault_a: 418.33
+      floor_a: 191.76
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 408.5874703165994
+      min_fault_a: 408.59
+      floor_a: 205.78
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 406.78901638315017
+      min_fault_a: 406.79
+      floor_a: 128.74
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 402.47647865897494
+      min_fault_a: 402.48
+      floor_a: 109.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 388.9307752632856
+      min_fault_a: 388.93
+      floor_a: 200.84
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 388.2952806176436
+      min_fault_a: 388.3
+      floor_a: 199.6
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 387.4937570881087
+      min_fault_a: 387.49
+      floor_a: 183.4
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 387.1884533612694
+      min_fault_a: 387.19
+      floor_a: 227.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 384.82845595144283
+      min_fault_a: 384.83
+      floor_a: 215.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 384.67639466189866
+      min_fault_a: 384.68
+      floor_a: 190.3
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 383.98015900198783
+      min_fault_a: 383.98
+      floor_a: 194.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 383.79649396817086
+      min_fault_a: 383.8
+      floor_a: 191.13
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 383.6769988812432
+      min_fault_a: 383.68
+      floor_a: 193.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 382.754666901549
+      min_fault_a: 382.75
+      floor_a: 215.24
+      blind: false
       sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 378.83
+      floor_a: 209.61
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 375.79
+      floor_a: 200.34
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 359.66
+      floor_a: 270.26
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 287.38
+      floor_a: 160.8
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 277.42
+      floor_a: 135.47
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 274.94
+      floor_a: 153.04
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 274.92
+      floor_a: 153.04
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 274.17
+      floor_a: 111.68
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 274.09
+      floor_a: 130.62
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 233.68
+      floor_a: 94.82
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 231.67
+      floor_a: 110.31
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 230.52
+      floor_a: 111.89
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 228.7
+      floor_a: 192.34
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 226.63
+      floor_a: 111.85
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 224.3
+      floor_a: 118.68
+      blind: false
+      sGroup: 7
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 223.83
+      floor_a: 119.3
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 223.65
+      floor_a: 115.36
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 223.26
+      floor_a: 125.43
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 221.08
+      floor_a: 126.33
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 220.86
+      floor_a: 128.38
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 218.76
+      floor_a: 177.43
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 216.31
+      floor_a: 119.29
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 215.84
+      floor_a: 139.81
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 201.42
+      floor_a: 175.14
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 191.66
+      floor_a: 124.64
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 186.19
+      floor_a: 126.37
+      blind: false
+      sGroup: 8
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 107.61
+      floor_a: 122.71
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 101.9
+      floor_a: 379.31
+      blind: true
+      sGroup: 9
   R54:
     relay: R54
     width_a: 55.0
     groups:
     - sGroup: 1
-      lower_a: 513.8245015497649
-      upper_a: 568.8245015497649
-      StrVal: 256.91225077488247
+      lower_a: 513.82
+      upper_a: 568.82
+      StrVal: 475.3
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 458.82450154976493
-      upper_a: 513.8245015497649
-      StrVal: 229.41225077488247
+      lower_a: 458.82
+      upper_a: 513.82
+      StrVal: 455.65
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 403.82450154976493
-      upper_a: 458.82450154976493
-      StrVal: 205.58405576365305
+      lower_a: 403.82
+      upper_a: 458.82
+      StrVal: 369.66
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 348.82450154976493
-      upper_a: 403.82450154976493
-      StrVal: 205.58405576365305
+      lower_a: 348.82
+      upper_a: 403.82
+      StrVal: 254.13
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 293.82450154976493
-      upper_a: 348.82450154976493
-      StrVal: 205.58405576365305
+      lower_a: 293.82
+      upper_a: 348.82
+      StrVal: 146.91
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 238.82450154976493
-      upper_a: 293.82450154976493
-      StrVal: 205.58405576365305
+      lower_a: 238.82
+      upper_a: 293.82
+      StrVal: 155.62
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 183.82450154976493
-      upper_a: 238.82450154976493
-      StrVal: 183.82450154976493
+      lower_a: 183.82
+      upper_a: 238.82
+      StrVal: 127.19
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 128.82
+      upper_a: 183.82
+      StrVal: 64.41
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 486.47
+      upper_a: 541.47
+      StrVal: 486.47
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 495.86
+      upper_a: 550.86
+      StrVal: 495.86
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 548.41
+      upper_a: 603.41
+      StrVal: 548.41
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 12
+      lower_a: 560.19
+      upper_a: 615.19
+      StrVal: 560.19
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -10948,716 +25912,1004 @@ relays:
       - L56
       sources_out:
       - S6
-      min_fault_a: 568.8245015497649
+      min_fault_a: 568.82
+      floor_a: 409.05
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 544.5485255613577
+      min_fault_a: 544.55
+      floor_a: 411.29
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 531.4978893063347
+      min_fault_a: 531.5
+      floor_a: 400.41
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 528.2670857824754
+      min_fault_a: 528.27
+      floor_a: 421.63
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 526.6728656324075
+      min_fault_a: 526.67
+      floor_a: 464.01
+      blind: false
       sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 524.6435786063773
+      min_fault_a: 524.64
+      floor_a: 420.87
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 524.2711351485992
+      min_fault_a: 524.27
+      floor_a: 469.51
+      blind: false
       sGroup: 1
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 523.2437819466879
+      min_fault_a: 523.24
+      floor_a: 326.74
+      blind: false
       sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 522.7043910839876
+      min_fault_a: 522.7
+      floor_a: 475.3
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 521.548975657273
+      min_fault_a: 521.55
+      floor_a: 288.17
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 517.2565404718974
+      min_fault_a: 517.26
+      floor_a: 278.93
+      blind: false
       sGroup: 1
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 516.9021417880655
-      sGroup: 1
+      min_fault_a: 516.9
+      floor_a: 560.19
+      blind: true
+      sGroup: 12
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 513.8474134803955
+      min_fault_a: 513.85
+      floor_a: 149.48
+      blind: false
       sGroup: 1
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 511.6554465525513
+      min_fault_a: 511.66
+      floor_a: 402.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 511.3133618009066
+      min_fault_a: 511.31
+      floor_a: 283.4
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 508.1965722399301
+      min_fault_a: 508.2
+      floor_a: 297.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 502.90782152031665
+      min_fault_a: 502.91
+      floor_a: 289.79
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 502.410992539864
-      sGroup: 2
+      min_fault_a: 502.41
+      floor_a: 486.47
+      blind: true
+      sGroup: 9
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 502.16518838217286
+      min_fault_a: 502.17
+      floor_a: 288.17
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 502.1177872319931
+      min_fault_a: 502.12
+      floor_a: 369.67
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 500.8985858885368
-      sGroup: 2
+      min_fault_a: 500.9
+      floor_a: 548.41
+      blind: true
+      sGroup: 11
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 500.87455239630685
+      min_fault_a: 500.87
+      floor_a: 430.88
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 499.24135529932886
-      sGroup: 2
+      min_fault_a: 499.24
+      floor_a: 492.8
+      blind: true
+      sGroup: 10
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 498.5922845851482
+      min_fault_a: 498.59
+      floor_a: 280.75
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 497.85247750685454
+      min_fault_a: 497.85
+      floor_a: 297.52
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 497.766550164903
+      min_fault_a: 497.77
+      floor_a: 289.94
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 495.6577880055244
+      min_fault_a: 495.66
+      floor_a: 247.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 495.4829150304005
-      sGroup: 2
+      min_fault_a: 495.48
+      floor_a: 461.96
+      blind: true
+      sGroup: 1
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 494.80396922747457
+      min_fault_a: 494.8
+      floor_a: 78.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 494.24009464456236
+      min_fault_a: 494.24
+      floor_a: 373.16
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 492.084110849014
+      min_fault_a: 492.08
+      floor_a: 298.68
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 491.9390943411333
+      min_fault_a: 491.94
+      floor_a: 101.6
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 491.1129185019637
+      min_fault_a: 491.11
+      floor_a: 425.6
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 490.8346668659086
+      min_fault_a: 490.83
+      floor_a: 279.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 489.89788037744233
+      min_fault_a: 489.9
+      floor_a: 425.35
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 489.5540002038728
+      min_fault_a: 489.55
+      floor_a: 271.6
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 489.16898462763515
-      sGroup: 2
+      min_fault_a: 489.17
+      floor_a: 554.21
+      blind: true
+      sGroup: 12
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 488.82670384840964
+      min_fault_a: 488.83
+      floor_a: 369.85
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 487.21524851094614
+      min_fault_a: 487.22
+      floor_a: 455.02
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 485.5516106579202
-      sGroup: 2
+      min_fault_a: 485.55
+      floor_a: 557.09
+      blind: true
+      sGroup: 12
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 484.0275138473704
+      min_fault_a: 484.03
+      floor_a: 291.3
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 483.72384450758807
+      min_fault_a: 483.72
+      floor_a: 361.76
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 480.8354700142825
+      min_fault_a: 480.84
+      floor_a: 372.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 480.42386942811936
-      sGroup: 2
+      min_fault_a: 480.42
+      floor_a: 482.14
+      blind: true
+      sGroup: 9
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 480.27528215274106
-      sGroup: 2
+      min_fault_a: 480.28
+      floor_a: 472.78
+      blind: true
+      sGroup: 1
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 480.120270933473
+      min_fault_a: 480.12
+      floor_a: 306.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 480.0093368396449
+      min_fault_a: 480.01
+      floor_a: 281.73
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 479.9521134264487
+      min_fault_a: 479.95
+      floor_a: 338.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 478.15358302213997
+      min_fault_a: 478.15
+      floor_a: 455.65
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 477.01872463052894
+      min_fault_a: 477.02
+      floor_a: 290.87
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 475.7251900921613
+      min_fault_a: 475.73
+      floor_a: 313.95
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 475.1455798304956
-      sGroup: 2
+      min_fault_a: 475.15
+      floor_a: 546.92
+      blind: true
+      sGroup: 11
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 475.0320919480632
+      min_fault_a: 475.03
+      floor_a: 364.26
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 475.02326222862706
+      min_fault_a: 475.02
+      floor_a: 321.98
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 474.8684499754841
+      min_fault_a: 474.87
+      floor_a: 283.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 474.2775434251306
+      min_fault_a: 474.28
+      floor_a: 293.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 473.8821158447756
+      min_fault_a: 473.88
+      floor_a: 247.87
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 473.77450966131437
-      sGroup: 2
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 472.5068475240108
+      min_fault_a: 473.77
+      floor_a: 314.63
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 472.50683684147594
+      min_fault_a: 472.51
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 472.5068368414755
+      min_fault_a: 472.51
+      floor_a: 55.94
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 472.51
+      floor_a: 454.93
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 472.3968246567921
+      min_fault_a: 472.4
+      floor_a: 280.89
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 470.5027490917868
+      min_fault_a: 470.5
+      floor_a: 455.46
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 470.360700734054
+      min_fault_a: 470.36
+      floor_a: 273.75
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 470.2784711068975
+      min_fault_a: 470.28
+      floor_a: 325.54
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 469.8451660345105
+      min_fault_a: 469.85
+      floor_a: 382.2
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 469.46109390107716
+      min_fault_a: 469.46
+      floor_a: 300.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 469.19997189323857
+      min_fault_a: 469.2
+      floor_a: 323.55
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 468.77153337512567
+      min_fault_a: 468.77
+      floor_a: 296.86
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 468.082193682344
+      min_fault_a: 468.08
+      floor_a: 441.59
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 467.4372719107835
+      min_fault_a: 467.44
+      floor_a: 384.6
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 466.3498343637181
+      min_fault_a: 466.35
+      floor_a: 320.62
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 465.0002847471307
+      min_fault_a: 465.0
+      floor_a: 257.34
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 464.9438902332207
-      sGroup: 2
+      min_fault_a: 464.94
+      floor_a: 495.86
+      blind: true
+      sGroup: 10
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 464.9239368453861
+      min_fault_a: 464.92
+      floor_a: 294.09
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 464.1145540277888
-      sGroup: 2
+      min_fault_a: 464.11
+      floor_a: 464.21
+      blind: true
+      sGroup: 1
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 461.33635335135926
+      min_fault_a: 461.34
+      floor_a: 442.59
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 460.16027929137726
+      min_fault_a: 460.16
+      floor_a: 367.38
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 459.99532687053335
+      min_fault_a: 460.0
+      floor_a: 253.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 459.76790645877304
+      min_fault_a: 459.77
+      floor_a: 442.34
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 457.67882873665957
+      min_fault_a: 457.68
+      floor_a: 301.36
+      blind: false
       sGroup: 3
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 456.80667376341717
-      sGroup: 3
+      min_fault_a: 456.81
+      floor_a: 471.52
+      blind: true
+      sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 454.8096619663603
-      sGroup: 3
+      min_fault_a: 454.81
+      floor_a: 462.4
+      blind: true
+      sGroup: 1
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 452.66185427030643
+      min_fault_a: 452.66
+      floor_a: 369.66
+      blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 450.33590975592335
+      min_fault_a: 450.34
+      floor_a: 299.46
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 448.98302536975666
+      min_fault_a: 448.98
+      floor_a: 291.66
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 447.8544040816456
+      min_fault_a: 447.85
+      floor_a: 268.96
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
-      min_fault_a: 446.8349635488765
-      sGroup: 3
+      min_fault_a: 446.83
+      floor_a: 443.1
+      blind: true
+      sGroup: 2
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 445.7645591165684
+      min_fault_a: 445.76
+      floor_a: 323.17
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 440.8033956918147
+      min_fault_a: 440.8
+      floor_a: 258.69
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 439.32587595744303
+      min_fault_a: 439.33
+      floor_a: 252.29
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 436.27304741407534
-      sGroup: 3
+      min_fault_a: 436.27
+      floor_a: 444.71
+      blind: true
+      sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 435.7633271572193
+      min_fault_a: 435.76
+      floor_a: 251.48
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 433.1830830119703
+      min_fault_a: 433.18
+      floor_a: 253.1
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 399.41676052413754
+      min_fault_a: 399.42
+      floor_a: 254.13
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 347.5977330395682
+      min_fault_a: 347.6
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 268.0269399145925
+      min_fault_a: 268.03
+      floor_a: 100.26
+      blind: false
       sGroup: 6
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 267.4035576418367
+      min_fault_a: 267.4
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 267.08544431971006
+      min_fault_a: 267.09
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 263.5707685080963
+      min_fault_a: 263.57
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 259.5247948845011
+      min_fault_a: 259.52
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 258.5024418565298
+      min_fault_a: 258.5
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 258.1498765366115
+      min_fault_a: 258.15
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 255.19200519751635
+      min_fault_a: 255.19
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 254.59127923294915
+      min_fault_a: 254.59
+      floor_a: 155.62
+      blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 245.926021507788
+      min_fault_a: 245.93
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 244.29698365605464
+      min_fault_a: 244.3
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 243.78313989190136
+      min_fault_a: 243.78
+      floor_a: 131.74
+      blind: false
       sGroup: 6
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 238.5456144352897
+      min_fault_a: 238.55
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 236.99696745460633
+      min_fault_a: 237.0
+      floor_a: 52.33
+      blind: false
       sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 236.6067675208419
+      min_fault_a: 236.61
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 234.6105832894197
+      min_fault_a: 234.61
+      floor_a: 127.19
+      blind: false
       sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 233.2599860066815
+      min_fault_a: 233.26
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 233.24143763513754
+      min_fault_a: 233.24
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 227.72853861226298
+      min_fault_a: 227.73
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 225.57657863857318
+      min_fault_a: 225.58
+      floor_a: 60.73
+      blind: false
       sGroup: 7
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 219.64095772494215
+      min_fault_a: 219.64
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 219.6209983660962
+      min_fault_a: 219.62
+      floor_a: 101.55
+      blind: false
       sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 202.59
+      floor_a: 68.91
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 170.96
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
   R56:
     relay: R56
     width_a: 80.0
     groups:
     - sGroup: 1
-      lower_a: 755.2756025599424
-      upper_a: 835.2756025599424
-      StrVal: 438.48886683762584
+      lower_a: 755.28
+      upper_a: 835.28
+      StrVal: 727.99
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 675.2756025599424
-      upper_a: 755.2756025599424
-      StrVal: 438.48886683762584
+      lower_a: 675.28
+      upper_a: 755.28
+      StrVal: 479.21
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 595.2756025599424
-      upper_a: 675.2756025599424
-      StrVal: 438.48886683762584
+      lower_a: 595.28
+      upper_a: 675.28
+      StrVal: 536.93
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 515.2756025599424
-      upper_a: 595.2756025599424
-      StrVal: 438.48886683762584
+      lower_a: 515.28
+      upper_a: 595.28
+      StrVal: 505.69
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 435.2756025599424
-      upper_a: 515.2756025599424
-      StrVal: 435.2756025599424
+      lower_a: 435.28
+      upper_a: 515.28
+      StrVal: 381.74
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 355.28
+      upper_a: 435.28
+      StrVal: 314.9
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 275.28
+      upper_a: 355.28
+      StrVal: 177.51
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 639.83
+      upper_a: 719.83
+      StrVal: 639.83
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 772.49
+      upper_a: 852.49
+      StrVal: 772.49
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 816.3
+      upper_a: 896.3
+      StrVal: 816.3
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 858.7
+      upper_a: 938.7
+      StrVal: 858.7
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -11665,586 +26917,974 @@ relays:
       - L79
       sources_out:
       - S6
-      min_fault_a: 835.2756025599424
+      min_fault_a: 835.28
+      floor_a: 531.72
+      blind: false
       sGroup: 1
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 808.1229691571009
+      min_fault_a: 808.12
+      floor_a: 658.09
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 799.7758327793573
-      sGroup: 1
+      min_fault_a: 799.78
+      floor_a: 760.4
+      blind: true
+      sGroup: 9
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 781.9297627372997
+      min_fault_a: 781.93
+      floor_a: 454.36
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 777.534268925565
+      min_fault_a: 777.53
+      floor_a: 727.99
+      blind: false
       sGroup: 1
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 775.6438279427765
+      min_fault_a: 775.64
+      floor_a: 648.77
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 769.7114320393705
-      sGroup: 1
+      min_fault_a: 769.71
+      floor_a: 839.53
+      blind: true
+      sGroup: 11
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 724.5205937797879
+      min_fault_a: 724.52
+      floor_a: 479.21
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 723.2466745486746
+      min_fault_a: 723.25
+      floor_a: 356.54
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 718.386373692402
+      min_fault_a: 718.39
+      floor_a: 360.41
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 711.4969047327737
+      min_fault_a: 711.5
+      floor_a: 417.43
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 707.3763028248505
+      min_fault_a: 707.38
+      floor_a: 375.88
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 693.3629949793489
-      sGroup: 2
+      min_fault_a: 693.36
+      floor_a: 858.7
+      blind: true
+      sGroup: 11
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 678.8477857632772
-      sGroup: 2
+      min_fault_a: 678.85
+      floor_a: 858.44
+      blind: true
+      sGroup: 11
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 677.9625748963973
-      sGroup: 2
+      min_fault_a: 677.96
+      floor_a: 821.78
+      blind: true
+      sGroup: 11
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 673.1661940531806
-      sGroup: 3
+      min_fault_a: 673.17
+      floor_a: 822.89
+      blind: true
+      sGroup: 11
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 663.5541048171934
+      min_fault_a: 663.55
+      floor_a: 531.39
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 662.5433671451573
+      min_fault_a: 662.54
+      floor_a: 311.91
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 653.0964991095137
+      min_fault_a: 653.1
+      floor_a: 333.26
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 651.1706673938164
+      min_fault_a: 651.17
+      floor_a: 507.19
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 650.6808692548146
+      min_fault_a: 650.68
+      floor_a: 530.44
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 646.7829804355752
+      min_fault_a: 646.78
+      floor_a: 536.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 642.3116738219968
+      min_fault_a: 642.31
+      floor_a: 293.15
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 639.3048562202626
+      min_fault_a: 639.3
+      floor_a: 533.2
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 634.0279120826699
-      sGroup: 3
+      min_fault_a: 634.03
+      floor_a: 620.44
+      blind: true
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 631.7662994147789
-      sGroup: 3
+      min_fault_a: 631.77
+      floor_a: 633.32
+      blind: true
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 625.8455098438519
-      sGroup: 3
+      min_fault_a: 625.85
+      floor_a: 699.98
+      blind: true
+      sGroup: 1
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 622.0466632134635
-      sGroup: 3
+      min_fault_a: 622.05
+      floor_a: 624.9
+      blind: true
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 619.7777383533659
-      sGroup: 3
+      min_fault_a: 619.78
+      floor_a: 724.57
+      blind: true
+      sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 614.1065384818586
-      sGroup: 3
+      min_fault_a: 614.11
+      floor_a: 695.26
+      blind: true
+      sGroup: 1
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 612.7788681039847
+      min_fault_a: 612.78
+      floor_a: 512.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 607.3743285932927
-      sGroup: 3
+      min_fault_a: 607.37
+      floor_a: 669.29
+      blind: true
+      sGroup: 1
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 603.1631890986512
-      sGroup: 3
+      min_fault_a: 603.16
+      floor_a: 612.61
+      blind: true
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 601.0260882113361
-      sGroup: 3
+      min_fault_a: 601.03
+      floor_a: 634.08
+      blind: true
+      sGroup: 8
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 599.7122128040675
-      sGroup: 3
+      min_fault_a: 599.71
+      floor_a: 780.64
+      blind: true
+      sGroup: 10
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 599.6787039380436
+      min_fault_a: 599.68
+      floor_a: 527.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 598.9275079666966
-      sGroup: 3
+      min_fault_a: 598.93
+      floor_a: 721.16
+      blind: true
+      sGroup: 1
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 597.7915703105483
+      min_fault_a: 597.79
+      floor_a: 506.02
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 597.632950023837
-      sGroup: 3
+      min_fault_a: 597.63
+      floor_a: 802.78
+      blind: true
+      sGroup: 10
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 596.5865109212444
+      min_fault_a: 596.59
+      floor_a: 365.87
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 592.128261333775
-      sGroup: 4
+      min_fault_a: 592.13
+      floor_a: 518.54
+      blind: true
+      sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 589.7575645146626
+      min_fault_a: 589.76
+      floor_a: 378.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 586.943259737559
-      sGroup: 4
+      min_fault_a: 586.94
+      floor_a: 734.07
+      blind: true
+      sGroup: 9
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 585.7359244662621
-      sGroup: 4
+      min_fault_a: 585.74
+      floor_a: 625.9
+      blind: true
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 585.1886500105442
-      sGroup: 4
+      min_fault_a: 585.19
+      floor_a: 639.83
+      blind: true
+      sGroup: 8
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 583.8875313840601
+      min_fault_a: 583.89
+      floor_a: 497.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 577.4979846364618
-      sGroup: 4
+      min_fault_a: 577.5
+      floor_a: 691.12
+      blind: true
+      sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 574.8885064649039
-      sGroup: 4
+      min_fault_a: 574.89
+      floor_a: 803.7
+      blind: true
+      sGroup: 10
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 571.1591101462938
-      sGroup: 4
+      min_fault_a: 571.16
+      floor_a: 815.59
+      blind: true
+      sGroup: 10
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 569.2603926800385
+      min_fault_a: 569.26
+      floor_a: 505.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 569.1755274935655
+      min_fault_a: 569.18
+      floor_a: 62.44
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 568.095958697938
+      min_fault_a: 568.1
+      floor_a: 391.88
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 565.9698081790538
-      sGroup: 4
+      min_fault_a: 565.97
+      floor_a: 534.53
+      blind: true
+      sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 564.1144805638867
-      sGroup: 4
+      min_fault_a: 564.11
+      floor_a: 826.13
+      blind: true
+      sGroup: 11
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 561.9586292281658
-      sGroup: 4
+      min_fault_a: 561.96
+      floor_a: 630.52
+      blind: true
+      sGroup: 8
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 561.7396136938521
+      min_fault_a: 561.74
+      floor_a: 394.83
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 560.3636156445157
-      sGroup: 4
+      min_fault_a: 560.36
+      floor_a: 525.0
+      blind: true
+      sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 560.3480426728541
-      sGroup: 4
+      min_fault_a: 560.35
+      floor_a: 702.02
+      blind: true
+      sGroup: 1
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 559.9380850912322
-      sGroup: 4
+      min_fault_a: 559.94
+      floor_a: 766.36
+      blind: true
+      sGroup: 9
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 559.636496911059
+      min_fault_a: 559.64
+      floor_a: 385.91
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 559.0854796614229
-      sGroup: 4
+      min_fault_a: 559.09
+      floor_a: 813.37
+      blind: true
+      sGroup: 10
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 554.7045610622098
+      min_fault_a: 554.7
+      floor_a: 485.56
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 554.0
+      floor_a: 50.96
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 554.0
+      floor_a: 76.61
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S8
-      min_fault_a: 554.0043645963766
-      sGroup: 4
-    - lines_out:
-      - L78
-      sources_out: []
-      min_fault_a: 554.0043500980844
-      sGroup: 4
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 554.0043500980831
-      sGroup: 4
+      min_fault_a: 554.0
+      floor_a: 752.6
+      blind: true
+      sGroup: 9
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 550.030975779178
+      min_fault_a: 550.03
+      floor_a: 364.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 548.845808289244
+      min_fault_a: 548.85
+      floor_a: 496.29
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 547.7317294868593
+      min_fault_a: 547.73
+      floor_a: 388.1
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 543.7236771181574
+      min_fault_a: 543.72
+      floor_a: 345.89
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 542.3501141917793
-      sGroup: 4
+      min_fault_a: 542.35
+      floor_a: 816.47
+      blind: true
+      sGroup: 11
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 542.2972451680228
+      min_fault_a: 542.3
+      floor_a: 351.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 539.627435505078
-      sGroup: 4
+      min_fault_a: 539.63
+      floor_a: 768.95
+      blind: true
+      sGroup: 9
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 538.1738018576834
-      sGroup: 4
+      min_fault_a: 538.17
+      floor_a: 816.3
+      blind: true
+      sGroup: 10
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 537.6914187441512
-      sGroup: 4
+      min_fault_a: 537.69
+      floor_a: 754.57
+      blind: true
+      sGroup: 9
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 537.0720967515441
+      min_fault_a: 537.07
+      floor_a: 81.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 536.1629994360579
-      sGroup: 4
+      min_fault_a: 536.16
+      floor_a: 793.31
+      blind: true
+      sGroup: 10
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 535.9345335999906
-      sGroup: 4
+      min_fault_a: 535.93
+      floor_a: 526.5
+      blind: true
+      sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 531.9825012772939
+      min_fault_a: 531.98
+      floor_a: 339.02
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 527.410710702181
-      sGroup: 4
+      min_fault_a: 527.41
+      floor_a: 788.91
+      blind: true
+      sGroup: 10
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 526.3404324183851
-      sGroup: 4
+      min_fault_a: 526.34
+      floor_a: 744.42
+      blind: true
+      sGroup: 9
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 526.2920216169332
+      min_fault_a: 526.29
+      floor_a: 292.1
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 523.5239829903006
-      sGroup: 4
+      min_fault_a: 523.52
+      floor_a: 728.35
+      blind: true
+      sGroup: 9
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 523.0765903298976
+      min_fault_a: 523.08
+      floor_a: 365.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 516.5791138451842
-      sGroup: 4
+      min_fault_a: 516.58
+      floor_a: 838.5
+      blind: true
+      sGroup: 11
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 514.3904086143162
+      min_fault_a: 514.39
+      floor_a: 381.74
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 512.9324847179107
-      sGroup: 5
+      min_fault_a: 512.93
+      floor_a: 784.44
+      blind: true
+      sGroup: 10
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 512.7484478156803
-      sGroup: 5
+      min_fault_a: 512.75
+      floor_a: 836.08
+      blind: true
+      sGroup: 11
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 512.4003971872128
-      sGroup: 5
+      min_fault_a: 512.4
+      floor_a: 772.49
+      blind: true
+      sGroup: 9
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 509.7552534452647
+      min_fault_a: 509.76
+      floor_a: 372.51
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 501.1359791492468
+      min_fault_a: 501.14
+      floor_a: 325.65
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 500.4152349290219
+      min_fault_a: 500.42
+      floor_a: 292.62
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 499.718060629258
+      min_fault_a: 499.72
+      floor_a: 290.5
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 499.16509704608285
+      min_fault_a: 499.17
+      floor_a: 331.62
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 497.72363267131067
+      min_fault_a: 497.72
+      floor_a: 330.55
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 494.08962815699226
+      min_fault_a: 494.09
+      floor_a: 290.97
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 472.6416405080614
+      min_fault_a: 472.64
+      floor_a: 258.19
+      blind: false
       sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 436.26
+      floor_a: 72.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 418.76
+      floor_a: 146.97
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 410.44
+      floor_a: 141.54
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 407.29
+      floor_a: 243.85
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 396.1
+      floor_a: 233.66
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 387.39
+      floor_a: 54.6
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 380.49
+      floor_a: 298.2
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 378.46
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 369.18
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 363.1
+      floor_a: 305.99
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 357.27
+      floor_a: 177.47
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 356.51
+      floor_a: 294.25
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 356.41
+      floor_a: 314.9
+      blind: false
+      sGroup: 6
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 353.52
+      floor_a: 350.84
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 351.64
+      floor_a: 177.51
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 349.6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 339.26
+      floor_a: 173.76
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 336.95
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 336.95
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 324.58
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 316.48
+      floor_a: 58.5
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 312.41
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 307.63
+      floor_a: 174.15
+      blind: false
+      sGroup: 7
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 307.22
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
   R611:
     relay: R611
     width_a: 100.0
     groups:
     - sGroup: 1
-      lower_a: 903.448795991789
-      upper_a: 1003.448795991789
-      StrVal: 451.7243979958945
+      lower_a: 903.45
+      upper_a: 1003.45
+      StrVal: 729.81
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 803.448795991789
-      upper_a: 903.448795991789
-      StrVal: 401.7243979958945
+      lower_a: 803.45
+      upper_a: 903.45
+      StrVal: 403.7
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 703.448795991789
-      upper_a: 803.448795991789
-      StrVal: 355.5926351555362
+      lower_a: 703.45
+      upper_a: 803.45
+      StrVal: 670.1
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 603.448795991789
-      upper_a: 703.448795991789
-      StrVal: 355.5926351555362
+      lower_a: 603.45
+      upper_a: 703.45
+      StrVal: 593.91
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 503.448795991789
-      upper_a: 603.448795991789
-      StrVal: 355.5926351555362
+      lower_a: 503.45
+      upper_a: 603.45
+      StrVal: 443.06
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 203.45
+      upper_a: 303.45
+      StrVal: 145.66
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -12252,722 +27892,980 @@ relays:
       - L910
       sources_out:
       - S6
-      min_fault_a: 1003.448795991789
+      min_fault_a: 1003.45
+      floor_a: 442.82
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 943.2242253973668
+      min_fault_a: 943.22
+      floor_a: 729.81
+      blind: false
       sGroup: 1
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 827.0830336507797
+      min_fault_a: 827.08
+      floor_a: 403.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 794.2077267714784
+      min_fault_a: 794.21
+      floor_a: 416.07
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 782.608770169426
+      min_fault_a: 782.61
+      floor_a: 447.08
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 779.73784387857
+      min_fault_a: 779.74
+      floor_a: 418.25
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 775.8192804950154
+      min_fault_a: 775.82
+      floor_a: 659.72
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 752.6605954059013
+      min_fault_a: 752.66
+      floor_a: 670.1
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 742.0864209336759
+      min_fault_a: 742.09
+      floor_a: 350.07
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 740.004656844543
-      sGroup: 3
+      min_fault_a: 740.0
+      floor_a: 709.93
+      blind: true
+      sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 735.5159414285737
+      min_fault_a: 735.52
+      floor_a: 663.01
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 721.9142251117679
+      min_fault_a: 721.91
+      floor_a: 247.28
+      blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 702.097660009437
+      min_fault_a: 702.1
+      floor_a: 420.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 697.0287283686711
+      min_fault_a: 697.03
+      floor_a: 195.85
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 681.0194343024295
+      min_fault_a: 681.02
+      floor_a: 133.07
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 661.9763917340165
+      min_fault_a: 661.98
+      floor_a: 172.17
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 643.8037483417568
+      min_fault_a: 643.8
+      floor_a: 126.9
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 641.6255197586614
+      min_fault_a: 641.63
+      floor_a: 214.79
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 634.6157140778968
+      min_fault_a: 634.62
+      floor_a: 441.39
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 634.0107619416167
+      min_fault_a: 634.01
+      floor_a: 138.25
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 631.908215993767
-      sGroup: 4
+      min_fault_a: 631.91
+      floor_a: 685.23
+      blind: true
+      sGroup: 1
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 631.0993855885212
+      min_fault_a: 631.1
+      floor_a: 142.98
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 630.8061202552261
+      min_fault_a: 630.81
+      floor_a: 121.85
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 626.0432011127308
+      min_fault_a: 626.04
+      floor_a: 308.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 625.4836571949869
+      min_fault_a: 625.48
+      floor_a: 355.6
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 621.5490335868432
+      min_fault_a: 621.55
+      floor_a: 593.91
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 620.7525979935162
+      min_fault_a: 620.75
+      floor_a: 352.07
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 616.8866747912191
+      min_fault_a: 616.89
+      floor_a: 123.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 614.2823409404637
+      min_fault_a: 614.28
+      floor_a: 289.81
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 613.713408867684
+      min_fault_a: 613.71
+      floor_a: 306.78
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 609.8530539388323
+      min_fault_a: 609.85
+      floor_a: 323.46
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 607.8056123215954
+      min_fault_a: 607.81
+      floor_a: 114.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 604.4108086724627
+      min_fault_a: 604.41
+      floor_a: 266.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 603.4843905538954
+      min_fault_a: 603.48
+      floor_a: 267.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 603.379494637561
+      min_fault_a: 603.38
+      floor_a: 264.02
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 600.8529696290944
+      min_fault_a: 600.85
+      floor_a: 257.97
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 600.2614557292375
+      min_fault_a: 600.26
+      floor_a: 298.29
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 598.9837262688684
+      min_fault_a: 598.98
+      floor_a: 388.3
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 598.9692546268755
+      min_fault_a: 598.97
+      floor_a: 254.24
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 597.6948810889908
+      min_fault_a: 597.69
+      floor_a: 251.78
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 596.7223366593985
+      min_fault_a: 596.72
+      floor_a: 250.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 596.7197238162336
+      min_fault_a: 596.72
+      floor_a: 250.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 595.7756874995267
+      min_fault_a: 595.78
+      floor_a: 300.67
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 595.5871977307975
+      min_fault_a: 595.59
+      floor_a: 300.67
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 595.2588094717286
+      min_fault_a: 595.26
+      floor_a: 247.78
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 594.8240048197092
+      min_fault_a: 594.82
+      floor_a: 306.53
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 593.0766825656239
+      min_fault_a: 593.08
+      floor_a: 294.18
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 593.0190983519307
+      min_fault_a: 593.02
+      floor_a: 296.5
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 592.9939032834905
+      min_fault_a: 592.99
+      floor_a: 286.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 592.7126708351963
+      min_fault_a: 592.71
+      floor_a: 243.29
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 592.5847615616592
+      min_fault_a: 592.58
+      floor_a: 294.94
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 591.7992892554503
+      min_fault_a: 591.8
+      floor_a: 327.99
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 591.5
+      floor_a: 306.46
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 591.5041372397206
-      sGroup: 5
-    - lines_out:
-      - L78
-      sources_out:
-      - S3
-      min_fault_a: 591.4965462869417
+      min_fault_a: 591.5
+      floor_a: 293.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 590.6518274612688
+      min_fault_a: 590.65
+      floor_a: 263.07
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 590.4617992802135
+      min_fault_a: 590.46
+      floor_a: 287.11
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 589.9630341990619
+      min_fault_a: 589.96
+      floor_a: 292.7
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 589.8575866325502
+      min_fault_a: 589.86
+      floor_a: 285.2
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 589.8096015173372
+      min_fault_a: 589.81
+      floor_a: 277.2
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 589.075226597557
+      min_fault_a: 589.08
+      floor_a: 260.35
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 587.9721732735692
+      min_fault_a: 587.97
+      floor_a: 255.68
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 587.6989914484927
+      min_fault_a: 587.7
+      floor_a: 290.55
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 587.5905290034655
-      sGroup: 5
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 587.2173105690576
+      min_fault_a: 587.59
+      floor_a: 325.14
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 587.2173072619777
+      min_fault_a: 587.22
+      floor_a: 280.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 587.2173072619748
+      min_fault_a: 587.22
+      floor_a: 280.0
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 587.22
+      floor_a: 414.44
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 587.1995759900491
+      min_fault_a: 587.2
+      floor_a: 280.35
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 586.9568113045513
+      min_fault_a: 586.96
+      floor_a: 288.41
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 586.7122884351284
+      min_fault_a: 586.71
+      floor_a: 289.59
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 586.4141632237113
+      min_fault_a: 586.41
+      floor_a: 246.78
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out: []
-      min_fault_a: 586.0620443102134
+      min_fault_a: 586.06
+      floor_a: 400.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 586.0130824211092
+      min_fault_a: 586.01
+      floor_a: 284.78
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 585.992916187875
+      min_fault_a: 585.99
+      floor_a: 259.67
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 585.6441308214851
+      min_fault_a: 585.64
+      floor_a: 282.71
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 585.3721356292149
+      min_fault_a: 585.37
+      floor_a: 250.25
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 585.3590364726882
+      min_fault_a: 585.36
+      floor_a: 274.95
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 584.4334979738367
+      min_fault_a: 584.43
+      floor_a: 250.49
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 583.8850558562356
+      min_fault_a: 583.89
+      floor_a: 247.23
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 583.8033779851452
+      min_fault_a: 583.8
+      floor_a: 265.7
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 583.5210908825317
+      min_fault_a: 583.52
+      floor_a: 244.96
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 583.0412137371161
+      min_fault_a: 583.04
+      floor_a: 443.06
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 582.7379266834014
+      min_fault_a: 582.74
+      floor_a: 273.54
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 582.5191675635474
+      min_fault_a: 582.52
+      floor_a: 286.85
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 582.4283253493084
+      min_fault_a: 582.43
+      floor_a: 275.88
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 582.304499673072
+      min_fault_a: 582.3
+      floor_a: 270.66
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 582.0125124906289
+      min_fault_a: 582.01
+      floor_a: 267.11
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 581.9447307127709
+      min_fault_a: 581.94
+      floor_a: 216.99
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 581.3636755599454
+      min_fault_a: 581.36
+      floor_a: 306.07
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 580.9064175229647
+      min_fault_a: 580.91
+      floor_a: 295.43
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 580.6964934890198
+      min_fault_a: 580.7
+      floor_a: 268.51
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 580.5339493266408
+      min_fault_a: 580.53
+      floor_a: 265.41
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 579.8526142556093
+      min_fault_a: 579.85
+      floor_a: 269.93
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 579.8180299376702
+      min_fault_a: 579.82
+      floor_a: 271.97
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 579.7882304624695
+      min_fault_a: 579.79
+      floor_a: 240.91
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 579.777635831513
+      min_fault_a: 579.78
+      floor_a: 265.05
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 579.6868242799734
+      min_fault_a: 579.69
+      floor_a: 303.81
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 579.404104107868
+      min_fault_a: 579.4
+      floor_a: 263.45
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 579.0783136417687
+      min_fault_a: 579.08
+      floor_a: 266.42
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 578.3581480300458
+      min_fault_a: 578.36
+      floor_a: 411.99
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 578.0435137709218
+      min_fault_a: 578.04
+      floor_a: 271.61
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 577.9201492275328
+      min_fault_a: 577.92
+      floor_a: 268.07
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 577.5231726191612
+      min_fault_a: 577.52
+      floor_a: 264.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 576.6812206168619
+      min_fault_a: 576.68
+      floor_a: 258.26
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 576.6216045654701
+      min_fault_a: 576.62
+      floor_a: 256.95
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 575.5999536946853
+      min_fault_a: 575.6
+      floor_a: 301.21
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 575.3926642308849
+      min_fault_a: 575.39
+      floor_a: 270.03
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 575.1440999634939
+      min_fault_a: 575.14
+      floor_a: 252.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 574.0634479715143
+      min_fault_a: 574.06
+      floor_a: 271.35
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 573.8610929444385
+      min_fault_a: 573.86
+      floor_a: 177.09
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 570.4355913750169
+      min_fault_a: 570.44
+      floor_a: 274.46
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 570.3311496802143
+      min_fault_a: 570.33
+      floor_a: 284.02
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 570.133053668434
+      min_fault_a: 570.13
+      floor_a: 217.44
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 569.6204173353552
+      min_fault_a: 569.62
+      floor_a: 195.11
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 567.1519722387612
+      min_fault_a: 567.15
+      floor_a: 250.72
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 566.9514656096177
+      min_fault_a: 566.95
+      floor_a: 262.84
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 566.3793872333117
+      min_fault_a: 566.38
+      floor_a: 234.96
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 565.6425814125782
+      min_fault_a: 565.64
+      floor_a: 273.05
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 556.074285530211
+      min_fault_a: 556.07
+      floor_a: 277.06
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 510.06862023203126
+      min_fault_a: 510.07
+      floor_a: 78.38
+      blind: false
       sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 286.62
+      floor_a: 145.66
+      blind: false
+      sGroup: 6
   R612:
     relay: R612
     width_a: 100.0
     groups:
     - sGroup: 1
-      lower_a: 910.2842326053793
-      upper_a: 1010.2842326053793
-      StrVal: 455.14211630268966
+      lower_a: 910.28
+      upper_a: 1010.28
+      StrVal: 584.59
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 710.2842326053793
-      upper_a: 810.2842326053793
-      StrVal: 355.14211630268966
+      lower_a: 710.28
+      upper_a: 810.28
+      StrVal: 554.22
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 610.2842326053793
-      upper_a: 710.2842326053793
-      StrVal: 334.2305163056065
+      lower_a: 610.28
+      upper_a: 710.28
+      StrVal: 322.16
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 510.2842326053793
-      upper_a: 610.2842326053793
-      StrVal: 334.2305163056065
+      lower_a: 510.28
+      upper_a: 610.28
+      StrVal: 334.24
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 410.2842326053793
-      upper_a: 510.2842326053793
-      StrVal: 334.2305163056065
+      lower_a: 410.28
+      upper_a: 510.28
+      StrVal: 269.46
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 817.5
+      upper_a: 917.5
+      StrVal: 817.5
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 921.76
+      upper_a: 1021.76
+      StrVal: 921.76
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -12975,728 +28873,992 @@ relays:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 1010.2842326053793
+      min_fault_a: 1010.28
+      floor_a: 584.59
+      blind: false
       sGroup: 1
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 797.289275737811
+      min_fault_a: 797.29
+      floor_a: 510.24
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 782.8146782096071
+      min_fault_a: 782.81
+      floor_a: 520.47
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 769.7031105269856
+      min_fault_a: 769.7
+      floor_a: 523.04
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 758.4758008040902
+      min_fault_a: 758.48
+      floor_a: 554.22
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 740.418770560832
+      min_fault_a: 740.42
+      floor_a: 288.81
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 722.2085059702051
+      min_fault_a: 722.21
+      floor_a: 202.05
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 700.2977572893518
-      sGroup: 3
+      min_fault_a: 700.3
+      floor_a: 921.76
+      blind: true
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 694.7696822499387
+      min_fault_a: 694.77
+      floor_a: 322.16
+      blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 660.5354271390664
+      min_fault_a: 660.54
+      floor_a: 155.5
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 649.0796669930198
+      min_fault_a: 649.08
+      floor_a: 127.2
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 642.9303621484968
+      min_fault_a: 642.93
+      floor_a: 124.96
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 635.7341754360307
+      min_fault_a: 635.73
+      floor_a: 120.08
+      blind: false
       sGroup: 3
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 616.9980099660531
+      min_fault_a: 617.0
+      floor_a: 116.63
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 615.4805448715945
+      min_fault_a: 615.48
+      floor_a: 170.16
+      blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 614.5357887331687
+      min_fault_a: 614.54
+      floor_a: 273.75
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 609.152855983593
+      min_fault_a: 609.15
+      floor_a: 314.81
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 606.0437711178158
+      min_fault_a: 606.04
+      floor_a: 143.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 604.4299124486824
+      min_fault_a: 604.43
+      floor_a: 124.82
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 600.3949039432862
+      min_fault_a: 600.39
+      floor_a: 142.43
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 599.402187081267
+      min_fault_a: 599.4
+      floor_a: 194.24
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 595.5105467116921
+      min_fault_a: 595.51
+      floor_a: 334.24
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 593.9089699045627
-      sGroup: 4
+      min_fault_a: 593.91
+      floor_a: 817.5
+      blind: true
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 593.1050591697297
+      min_fault_a: 593.11
+      floor_a: 110.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 591.4108602403635
+      min_fault_a: 591.41
+      floor_a: 331.63
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 590.6737729551356
+      min_fault_a: 590.67
+      floor_a: 124.15
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 589.0889386278052
+      min_fault_a: 589.09
+      floor_a: 310.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 587.8708654304944
+      min_fault_a: 587.87
+      floor_a: 119.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 587.8126365996277
+      min_fault_a: 587.81
+      floor_a: 317.9
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 577.0909749893926
+      min_fault_a: 577.09
+      floor_a: 194.03
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 570.7721569580336
+      min_fault_a: 570.77
+      floor_a: 247.73
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 562.8134536467979
+      min_fault_a: 562.81
+      floor_a: 191.47
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 558.2003603648528
+      min_fault_a: 558.2
+      floor_a: 192.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 551.9821759210213
+      min_fault_a: 551.98
+      floor_a: 251.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 551.4499291039391
+      min_fault_a: 551.45
+      floor_a: 175.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 542.7782539044135
+      min_fault_a: 542.78
+      floor_a: 270.71
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 540.30935899927
+      min_fault_a: 540.31
+      floor_a: 193.18
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 536.4194086456368
+      min_fault_a: 536.42
+      floor_a: 174.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 534.8528552648055
+      min_fault_a: 534.85
+      floor_a: 177.12
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 534.6831108521243
+      min_fault_a: 534.68
+      floor_a: 250.89
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 534.4870417175999
+      min_fault_a: 534.49
+      floor_a: 188.3
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 528.2448148255361
+      min_fault_a: 528.24
+      floor_a: 188.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 522.5152442270244
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 519.5234381491936
-      sGroup: 4
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 519.5234195141439
+      min_fault_a: 522.52
+      floor_a: 181.54
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 519.5234195141417
+      min_fault_a: 519.52
+      floor_a: 185.66
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 519.52
+      floor_a: 185.66
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 519.52
+      floor_a: 249.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 516.1175807899721
+      min_fault_a: 516.12
+      floor_a: 198.39
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 515.7139480751583
+      min_fault_a: 515.71
+      floor_a: 247.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 515.0998820592661
+      min_fault_a: 515.1
+      floor_a: 179.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 513.6658798853254
+      min_fault_a: 513.67
+      floor_a: 183.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 511.7261560909936
+      min_fault_a: 511.73
+      floor_a: 193.18
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 511.71039254082183
+      min_fault_a: 511.71
+      floor_a: 178.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 510.8161280184192
+      min_fault_a: 510.82
+      floor_a: 190.37
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 510.4535661444193
+      min_fault_a: 510.45
+      floor_a: 173.44
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 509.72873616854235
+      min_fault_a: 509.73
+      floor_a: 105.51
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 505.9873165614215
+      min_fault_a: 505.99
+      floor_a: 189.92
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 503.46314598035815
+      min_fault_a: 503.46
+      floor_a: 174.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 501.8193626357265
+      min_fault_a: 501.82
+      floor_a: 190.98
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 501.48149960362224
+      min_fault_a: 501.48
+      floor_a: 194.86
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 499.29421933390745
+      min_fault_a: 499.29
+      floor_a: 179.99
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 498.48269276361214
+      min_fault_a: 498.48
+      floor_a: 185.76
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 497.6743022719133
+      min_fault_a: 497.67
+      floor_a: 233.42
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 496.4910767414065
+      min_fault_a: 496.49
+      floor_a: 250.57
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 495.51987928927895
+      min_fault_a: 495.52
+      floor_a: 188.51
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 495.50656734686146
+      min_fault_a: 495.51
+      floor_a: 149.64
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 495.27028839945916
+      min_fault_a: 495.27
+      floor_a: 180.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 494.6319712429467
+      min_fault_a: 494.63
+      floor_a: 190.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 494.42645357083313
+      min_fault_a: 494.43
+      floor_a: 180.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 493.993919316357
+      min_fault_a: 493.99
+      floor_a: 156.07
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 493.8083066945648
+      min_fault_a: 493.81
+      floor_a: 175.53
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 492.750748442928
+      min_fault_a: 492.75
+      floor_a: 195.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 490.7151064384442
+      min_fault_a: 490.72
+      floor_a: 246.01
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 489.2012061236757
+      min_fault_a: 489.2
+      floor_a: 191.58
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 487.4782192679972
+      min_fault_a: 487.48
+      floor_a: 244.1
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 486.89221569253453
+      min_fault_a: 486.89
+      floor_a: 188.94
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 486.8385426233751
+      min_fault_a: 486.84
+      floor_a: 230.17
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 486.05732430941305
+      min_fault_a: 486.06
+      floor_a: 183.01
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 485.72229330662003
+      min_fault_a: 485.72
+      floor_a: 182.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 485.6897742810728
+      min_fault_a: 485.69
+      floor_a: 188.18
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 485.35547101306173
+      min_fault_a: 485.36
+      floor_a: 234.86
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 484.8874227615218
+      min_fault_a: 484.89
+      floor_a: 183.32
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 484.2549357830324
-      sGroup: 5
-    - lines_out: []
-      sources_out:
-      - S1
-      min_fault_a: 484.25309481749855
+      min_fault_a: 484.25
+      floor_a: 191.52
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 484.2498409256015
+      min_fault_a: 484.25
+      floor_a: 178.52
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 484.25
+      floor_a: 222.37
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 484.07201975391746
+      min_fault_a: 484.07
+      floor_a: 181.24
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 483.73239518690787
+      min_fault_a: 483.73
+      floor_a: 177.59
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 483.467321041514
+      min_fault_a: 483.47
+      floor_a: 193.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 483.27003551045414
+      min_fault_a: 483.27
+      floor_a: 177.01
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 483.26889553389225
+      min_fault_a: 483.27
+      floor_a: 177.01
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 482.5793619921304
+      min_fault_a: 482.58
+      floor_a: 176.02
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 482.027054209522
+      min_fault_a: 482.03
+      floor_a: 269.46
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 481.73513920844056
+      min_fault_a: 481.74
+      floor_a: 171.69
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 481.57657300917293
+      min_fault_a: 481.58
+      floor_a: 182.12
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 481.52087081772606
+      min_fault_a: 481.52
+      floor_a: 174.3
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 480.0547958188591
+      min_fault_a: 480.05
+      floor_a: 209.24
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 478.52416893128805
+      min_fault_a: 478.52
+      floor_a: 172.63
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 478.473474160657
+      min_fault_a: 478.47
+      floor_a: 183.05
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 477.30881568438014
+      min_fault_a: 477.31
+      floor_a: 183.72
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 476.83451974047966
+      min_fault_a: 476.83
+      floor_a: 207.55
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 474.6980379048259
+      min_fault_a: 474.7
+      floor_a: 198.08
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 474.3940925012558
+      min_fault_a: 474.39
+      floor_a: 180.6
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 474.08592008390576
+      min_fault_a: 474.09
+      floor_a: 180.69
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 473.3718298813252
+      min_fault_a: 473.37
+      floor_a: 157.65
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 472.8657796497324
+      min_fault_a: 472.87
+      floor_a: 194.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 472.22163517091985
+      min_fault_a: 472.22
+      floor_a: 186.95
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 470.64007589833216
+      min_fault_a: 470.64
+      floor_a: 177.54
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 468.12301580745054
+      min_fault_a: 468.12
+      floor_a: 161.47
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 466.5816129824467
+      min_fault_a: 466.58
+      floor_a: 181.56
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 466.3793231246032
+      min_fault_a: 466.38
+      floor_a: 175.28
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 463.86320692036577
+      min_fault_a: 463.86
+      floor_a: 182.16
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 462.45564753286527
+      min_fault_a: 462.46
+      floor_a: 182.1
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 462.0314627439245
+      min_fault_a: 462.03
+      floor_a: 187.07
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 462.02183827551966
+      min_fault_a: 462.02
+      floor_a: 171.17
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 461.86244473978485
+      min_fault_a: 461.86
+      floor_a: 181.8
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 460.9583182370188
+      min_fault_a: 460.96
+      floor_a: 182.3
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 459.04873162206604
+      min_fault_a: 459.05
+      floor_a: 182.56
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 457.44285840661894
+      min_fault_a: 457.44
+      floor_a: 173.87
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 454.37732555828796
+      min_fault_a: 454.38
+      floor_a: 177.54
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 447.5740904550051
+      min_fault_a: 447.57
+      floor_a: 181.35
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 431.34468068698595
+      min_fault_a: 431.34
+      floor_a: 213.17
+      blind: false
       sGroup: 5
   R613:
     relay: R613
     width_a: 70.0
     groups:
     - sGroup: 1
-      lower_a: 657.846391935276
-      upper_a: 727.846391935276
-      StrVal: 373.1725653527305
+      lower_a: 657.85
+      upper_a: 727.85
+      StrVal: 531.87
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 587.846391935276
-      upper_a: 657.846391935276
-      StrVal: 373.1725653527305
+      lower_a: 587.85
+      upper_a: 657.85
+      StrVal: 412.08
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 517.846391935276
-      upper_a: 587.846391935276
-      StrVal: 373.1725653527305
+      lower_a: 517.85
+      upper_a: 587.85
+      StrVal: 484.35
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 447.84639193527596
-      upper_a: 517.846391935276
-      StrVal: 373.1725653527305
+      lower_a: 447.85
+      upper_a: 517.85
+      StrVal: 327.93
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 377.84639193527596
-      upper_a: 447.84639193527596
-      StrVal: 373.1725653527305
+      lower_a: 377.85
+      upper_a: 447.85
+      StrVal: 188.93
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 307.85
+      upper_a: 377.85
+      StrVal: 153.93
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 167.85
+      upper_a: 237.85
+      StrVal: 150.13
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 740.68
+      upper_a: 810.68
+      StrVal: 740.68
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 932.33
+      upper_a: 1002.33
+      StrVal: 932.33
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -13704,721 +29866,1949 @@ relays:
       - L914
       sources_out:
       - S6
-      min_fault_a: 727.846391935276
+      min_fault_a: 727.85
+      floor_a: 325.92
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 694.7696822423093
+      min_fault_a: 694.77
+      floor_a: 531.87
+      blind: false
       sGroup: 1
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 635.4947046077461
-      sGroup: 2
+      min_fault_a: 635.49
+      floor_a: 932.33
+      blind: true
+      sGroup: 9
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 628.8636092588085
+      min_fault_a: 628.86
+      floor_a: 412.08
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 624.3657773584846
+      min_fault_a: 624.37
+      floor_a: 348.8
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 613.2917400102007
+      min_fault_a: 613.29
+      floor_a: 373.18
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 609.0259359154635
+      min_fault_a: 609.03
+      floor_a: 370.21
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 604.3722914838792
+      min_fault_a: 604.37
+      floor_a: 344.54
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 603.9720782127142
+      min_fault_a: 603.97
+      floor_a: 353.46
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 599.3615405181107
+      min_fault_a: 599.36
+      floor_a: 298.58
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 588.7036359403593
+      min_fault_a: 588.7
+      floor_a: 231.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 577.9290622571832
+      min_fault_a: 577.93
+      floor_a: 367.18
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 576.0433232131924
+      min_fault_a: 576.04
+      floor_a: 358.9
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 575.9095830389804
+      min_fault_a: 575.91
+      floor_a: 307.33
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 573.7740775264629
+      min_fault_a: 573.77
+      floor_a: 388.36
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 570.7721569588437
+      min_fault_a: 570.77
+      floor_a: 478.16
+      blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 568.5916770820232
+      min_fault_a: 568.59
+      floor_a: 371.73
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 561.97150449016
+      min_fault_a: 561.97
+      floor_a: 329.79
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 556.252742260147
+      min_fault_a: 556.25
+      floor_a: 308.87
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 551.9821759218166
+      min_fault_a: 551.98
+      floor_a: 484.35
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 542.778253905199
-      sGroup: 3
+      min_fault_a: 542.78
+      floor_a: 518.89
+      blind: true
+      sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 540.0442267543049
+      min_fault_a: 540.04
+      floor_a: 186.69
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 534.6831108529165
+      min_fault_a: 534.68
+      floor_a: 479.93
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 527.2332380308221
+      min_fault_a: 527.23
+      floor_a: 346.57
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 525.0959290292218
+      min_fault_a: 525.1
+      floor_a: 316.8
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 523.561476779911
+      min_fault_a: 523.56
+      floor_a: 343.54
+      blind: false
       sGroup: 3
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 521.810062350934
+      min_fault_a: 521.81
+      floor_a: 148.4
+      blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 516.3513018722648
+      min_fault_a: 516.35
+      floor_a: 324.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 514.6869593410075
+      min_fault_a: 514.69
+      floor_a: 313.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 514.2593221630472
+      min_fault_a: 514.26
+      floor_a: 247.76
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 503.0136889523643
+      min_fault_a: 503.01
+      floor_a: 273.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 500.7598676284143
+      min_fault_a: 500.76
+      floor_a: 115.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 499.96566581574814
+      min_fault_a: 499.97
+      floor_a: 241.29
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 495.50656734767614
+      min_fault_a: 495.51
+      floor_a: 301.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 494.6731090141156
+      min_fault_a: 494.67
+      floor_a: 234.46
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 493.7156186222225
+      min_fault_a: 493.72
+      floor_a: 270.92
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 492.13291831083353
+      min_fault_a: 492.13
+      floor_a: 251.12
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 490.32505610575316
+      min_fault_a: 490.33
+      floor_a: 239.72
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 488.976905385037
+      min_fault_a: 488.98
+      floor_a: 137.49
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 487.0843261925786
+      min_fault_a: 487.08
+      floor_a: 216.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 486.3523304681046
+      min_fault_a: 486.35
+      floor_a: 217.98
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 486.289713322434
+      min_fault_a: 486.29
+      floor_a: 215.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 483.61624301705234
+      min_fault_a: 483.62
+      floor_a: 231.48
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 482.9774244249265
+      min_fault_a: 482.98
+      floor_a: 294.03
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 482.97014257126835
+      min_fault_a: 482.97
+      floor_a: 207.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 482.0221248260436
+      min_fault_a: 482.02
+      floor_a: 205.95
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 481.5122365247362
+      min_fault_a: 481.51
+      floor_a: 231.97
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 481.3012251707322
+      min_fault_a: 481.3
+      floor_a: 204.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 481.3003597339008
+      min_fault_a: 481.3
+      floor_a: 204.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 480.8915225241118
+      min_fault_a: 480.89
+      floor_a: 211.89
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 480.16324817717515
+      min_fault_a: 480.16
+      floor_a: 202.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 479.73038378451946
+      min_fault_a: 479.73
+      floor_a: 242.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 479.71682373007195
+      min_fault_a: 479.72
+      floor_a: 242.11
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 479.092951001812
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 479.0607702156044
+      min_fault_a: 479.09
+      floor_a: 246.4
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 479.0607677754893
+      min_fault_a: 479.06
+      floor_a: 226.64
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 479.06076777548583
+      min_fault_a: 479.06
+      floor_a: 226.64
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 479.06
+      floor_a: 306.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 479.04291575379705
+      min_fault_a: 479.04
+      floor_a: 226.89
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 478.30913494939244
+      min_fault_a: 478.31
+      floor_a: 199.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 478.273291815025
+      min_fault_a: 478.27
+      floor_a: 110.06
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 477.7138411122244
+      min_fault_a: 477.71
+      floor_a: 237.25
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 477.67473727591585
+      min_fault_a: 477.67
+      floor_a: 222.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 477.6419536356525
+      min_fault_a: 477.64
+      floor_a: 238.96
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 477.31833905201506
+      min_fault_a: 477.32
+      floor_a: 237.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 476.6357877053612
+      min_fault_a: 476.64
+      floor_a: 236.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 476.58376428621244
+      min_fault_a: 476.58
+      floor_a: 216.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 476.44304350441087
+      min_fault_a: 476.44
+      floor_a: 214.06
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 476.4230793492496
+      min_fault_a: 476.42
+      floor_a: 246.25
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 476.3424172852824
+      min_fault_a: 476.34
+      floor_a: 163.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 475.33160881006484
+      min_fault_a: 475.33
+      floor_a: 236.07
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 475.232222252164
+      min_fault_a: 475.23
+      floor_a: 212.01
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 474.64187123093257
+      min_fault_a: 474.64
+      floor_a: 108.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 473.59866259405084
+      min_fault_a: 473.6
+      floor_a: 234.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 473.2949119347917
+      min_fault_a: 473.29
+      floor_a: 201.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 473.19274803146334
+      min_fault_a: 473.19
+      floor_a: 214.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 473.04155783662105
+      min_fault_a: 473.04
+      floor_a: 232.82
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
-      min_fault_a: 472.9709061164907
+      min_fault_a: 472.97
+      floor_a: 296.78
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 472.85090561892275
+      min_fault_a: 472.85
+      floor_a: 233.68
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 472.4555818061872
+      min_fault_a: 472.46
+      floor_a: 204.46
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 472.3951517323449
+      min_fault_a: 472.4
+      floor_a: 305.25
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 472.35518159350016
+      min_fault_a: 472.36
+      floor_a: 230.12
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 471.7984463684539
+      min_fault_a: 471.8
+      floor_a: 204.61
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 471.3443618680794
+      min_fault_a: 471.34
+      floor_a: 202.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 471.1702930646432
+      min_fault_a: 471.17
+      floor_a: 210.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 471.09604941473333
+      min_fault_a: 471.1
+      floor_a: 209.35
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 471.06487584879216
+      min_fault_a: 471.06
+      floor_a: 200.51
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 470.1074713711718
+      min_fault_a: 470.11
+      floor_a: 327.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 469.9977960055697
+      min_fault_a: 470.0
+      floor_a: 205.97
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 469.9074100853655
+      min_fault_a: 469.91
+      floor_a: 221.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 469.787075664805
+      min_fault_a: 469.79
+      floor_a: 216.64
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 469.65834199583213
+      min_fault_a: 469.66
+      floor_a: 231.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 469.6503107906515
+      min_fault_a: 469.65
+      floor_a: 223.46
+      blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 469.60472430138896
+      min_fault_a: 469.6
+      floor_a: 219.62
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 469.0782952844775
+      min_fault_a: 469.08
+      floor_a: 325.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 468.4195335321739
+      min_fault_a: 468.42
+      floor_a: 217.98
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 468.29452880560217
+      min_fault_a: 468.29
+      floor_a: 197.42
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 467.72249983222486
+      min_fault_a: 467.72
+      floor_a: 220.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 467.71347361822524
+      min_fault_a: 467.71
+      floor_a: 219.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 467.6895187049763
+      min_fault_a: 467.69
+      floor_a: 215.41
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 466.8889552288287
+      min_fault_a: 466.89
+      floor_a: 219.18
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 466.36514844914024
+      min_fault_a: 466.37
+      floor_a: 220.19
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 466.2446900875246
+      min_fault_a: 466.24
+      floor_a: 217.57
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 465.845922276426
+      min_fault_a: 465.85
+      floor_a: 220.12
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 464.5529673954949
+      min_fault_a: 464.55
+      floor_a: 96.92
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 464.5182988417145
+      min_fault_a: 464.52
+      floor_a: 221.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 462.13350080987675
+      min_fault_a: 462.13
+      floor_a: 166.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 460.16877490020624
+      min_fault_a: 460.17
+      floor_a: 200.71
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 458.14924787174823
+      min_fault_a: 458.15
+      floor_a: 204.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 457.93401822579796
+      min_fault_a: 457.93
+      floor_a: 213.41
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 457.59069479056626
+      min_fault_a: 457.59
+      floor_a: 97.56
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 456.85520363425553
+      min_fault_a: 456.86
+      floor_a: 198.56
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 454.86430295660955
+      min_fault_a: 454.86
+      floor_a: 223.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 452.92631005329713
+      min_fault_a: 452.93
+      floor_a: 166.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 449.2785892854958
+      min_fault_a: 449.28
+      floor_a: 178.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 447.9148212637139
+      min_fault_a: 447.91
+      floor_a: 100.53
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 418.17459590853065
+      min_fault_a: 418.17
+      floor_a: 740.68
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 413.4
+      floor_a: 142.19
+      blind: false
       sGroup: 5
     - lines_out:
-      - L1011
-      sources_out:
-      - S6
-      min_fault_a: 413.40037438589707
-      sGroup: 5
-    - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 410.42216479871905
+      min_fault_a: 410.42
+      floor_a: 145.66
+      blind: false
       sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 370.16
+      floor_a: 74.31
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 193.36
+      floor_a: 150.13
+      blind: false
+      sGroup: 7
   R65:
     relay: R65
-    width_a: 43.848886683762586
+    width_a: 40.0
     groups:
     - sGroup: 1
-      lower_a: 438.48886683762584
-      upper_a: 482.33775352138844
-      StrVal: 438.48886683762584
+      lower_a: 372.76
+      upper_a: 412.76
+      StrVal: 277.6
       TmMult: 0.025
       curve: standard inverse/IEC
-    selection: []
+    - sGroup: 2
+      lower_a: 332.76
+      upper_a: 372.76
+      StrVal: 225.3
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 292.76
+      upper_a: 332.76
+      StrVal: 146.38
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 309.13
+      upper_a: 349.13
+      StrVal: 309.13
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 333.26
+      upper_a: 373.26
+      StrVal: 333.26
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 360.42
+      upper_a: 400.42
+      StrVal: 360.42
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 438.49
+      upper_a: 478.49
+      StrVal: 438.49
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    selection:
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 412.76
+      floor_a: 236.25
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 411.26
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 392.43
+      floor_a: 265.02
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 389.39
+      floor_a: 57.13
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 386.99
+      floor_a: 191.11
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 384.93
+      floor_a: 224.19
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 384.93
+      floor_a: 264.85
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 384.84
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 384.25
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 383.95
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 383.31
+      floor_a: 137.2
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 383.18
+      floor_a: 97.92
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 382.02
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 381.73
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 381.53
+      floor_a: 64.86
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 381.13
+      floor_a: 79.74
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 380.94
+      floor_a: 118.61
+      blind: false
+      sGroup: 1
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 380.54
+      floor_a: 277.6
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 379.74
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 379.52
+      floor_a: 59.23
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 378.9
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 377.59
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 375.44
+      floor_a: 244.76
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 374.7
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 374.07
+      floor_a: 193.33
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 371.76
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 371.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 369.86
+      floor_a: 56.59
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 369.33
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 369.13
+      floor_a: 109.09
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 369.07
+      floor_a: 225.3
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 368.19
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 367.72
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 367.33
+      floor_a: 50.2
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 367.19
+      floor_a: 65.14
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 366.82
+      floor_a: 183.52
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 366.57
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 366.12
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 364.96
+      floor_a: 58.85
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 364.77
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 364.74
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 364.16
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 363.72
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 361.55
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 361.43
+      floor_a: 158.43
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 360.19
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 359.32
+      floor_a: 190.41
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 358.52
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 357.34
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 356.52
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 356.39
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 355.59
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 355.1
+      floor_a: 84.3
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 354.69
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 353.4
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 353.17
+      floor_a: 75.76
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 352.9
+      floor_a: 208.31
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 351.63
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 351.53
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 351.43
+      floor_a: 154.53
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 351.34
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 351.08
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 350.68
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 350.47
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 349.41
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 348.99
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 348.45
+      floor_a: 199.39
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 347.82
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 345.29
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 344.13
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 343.77
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 343.64
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 342.69
+      floor_a: 145.16
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 342.31
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 341.72
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 340.62
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 340.62
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 340.62
+      floor_a: 151.49
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 340.22
+      floor_a: 85.98
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 340.21
+      floor_a: 61.29
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 338.38
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 338.26
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 337.89
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 335.99
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 335.24
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 333.92
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 333.22
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 333.1
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 331.87
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 331.48
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 328.86
+      floor_a: 73.07
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 328.69
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 325.76
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 325.59
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 324.56
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 322.36
+      floor_a: 51.47
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 319.76
+      floor_a: 61.31
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 319.29
+      floor_a: 61.31
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 318.56
+      floor_a: 331.86
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 312.54
+      floor_a: 68.72
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 308.53
+      floor_a: 63.69
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 246.62
+      floor_a: 279.87
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 215.46
+      floor_a: 360.42
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 210.69
+      floor_a: 258.19
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 193.21
+      floor_a: 311.91
+      blind: true
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 190.08
+      floor_a: 318.65
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 188.4
+      floor_a: 320.36
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 184.38
+      floor_a: 309.13
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 179.07
+      floor_a: 306.24
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 176.21
+      floor_a: 374.06
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 175.91
+      floor_a: 333.26
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 172.62
+      floor_a: 360.41
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 159.81
+      floor_a: 339.28
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 156.36
+      floor_a: 394.15
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 155.22
+      floor_a: 356.54
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 152.88
+      floor_a: 343.68
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 151.47
+      floor_a: 394.11
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 150.54
+      floor_a: 375.88
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 150.1
+      floor_a: 281.61
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 142.97
+      floor_a: 438.49
+      blind: true
+      sGroup: 7
   R74:
     relay: R74
     width_a: 50.0
     groups:
     - sGroup: 1
-      lower_a: 481.0978055766851
-      upper_a: 531.0978055766851
-      StrVal: 303.4010438286651
+      lower_a: 481.1
+      upper_a: 531.1
+      StrVal: 370.29
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 381.0978055766851
-      upper_a: 431.0978055766851
-      StrVal: 303.4010438286651
+      lower_a: 381.1
+      upper_a: 431.1
+      StrVal: 300.31
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 331.0978055766851
-      upper_a: 381.0978055766851
-      StrVal: 303.4010438286651
+      lower_a: 331.1
+      upper_a: 381.1
+      StrVal: 219.92
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 281.0978055766851
-      upper_a: 331.0978055766851
-      StrVal: 281.0978055766851
+      lower_a: 281.1
+      upper_a: 331.1
+      StrVal: 192.86
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 303.41
+      upper_a: 353.41
+      StrVal: 303.41
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -14426,685 +31816,1937 @@ relays:
       - L79
       sources_out:
       - S1
-      min_fault_a: 531.0978055766851
+      min_fault_a: 531.1
+      floor_a: 370.29
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 524.9449249131202
+      min_fault_a: 524.94
+      floor_a: 242.37
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 522.1513454827409
+      min_fault_a: 522.15
+      floor_a: 244.96
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 519.9389672186119
+      min_fault_a: 519.94
+      floor_a: 247.07
+      blind: false
       sGroup: 1
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 519.1281921674395
+      min_fault_a: 519.13
+      floor_a: 247.84
+      blind: false
       sGroup: 1
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 428.1003716652779
+      min_fault_a: 428.1
+      floor_a: 71.96
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 426.77907036880913
+      min_fault_a: 426.78
+      floor_a: 104.11
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 425.848457356226
+      min_fault_a: 425.85
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 425.57892564883775
+      min_fault_a: 425.58
+      floor_a: 67.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 424.3601691718156
+      min_fault_a: 424.36
+      floor_a: 228.68
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 419.6531310453023
+      min_fault_a: 419.65
+      floor_a: 300.31
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 418.75785082432
+      min_fault_a: 418.76
+      floor_a: 51.24
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 418.74441079608204
+      min_fault_a: 418.74
+      floor_a: 63.62
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 417.5879205145301
+      min_fault_a: 417.59
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 417.078449298444
+      min_fault_a: 417.08
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 416.4733388025568
+      min_fault_a: 416.47
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 416.1257670267389
+      min_fault_a: 416.13
+      floor_a: 213.18
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 416.120311037377
+      min_fault_a: 416.12
+      floor_a: 65.03
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 415.8451031432313
+      min_fault_a: 415.85
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 415.8223144000137
+      min_fault_a: 415.82
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 414.3968801016535
+      min_fault_a: 414.4
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 414.28398681478427
+      min_fault_a: 414.28
+      floor_a: 200.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 414.16817627874866
+      min_fault_a: 414.17
+      floor_a: 201.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 413.874268319684
+      min_fault_a: 413.87
+      floor_a: 78.36
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 413.6865675476668
+      min_fault_a: 413.69
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 412.9490880057896
+      min_fault_a: 412.95
+      floor_a: 109.65
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 412.4268088777894
+      min_fault_a: 412.43
+      floor_a: 57.6
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 412.097486657893
+      min_fault_a: 412.1
+      floor_a: 61.12
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 411.7806627247645
+      min_fault_a: 411.78
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 411.6587597106435
+      min_fault_a: 411.66
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 410.831799953643
-      sGroup: 2
-    - lines_out: []
-      sources_out:
-      - S2
-      min_fault_a: 410.7726287370705
+      min_fault_a: 410.83
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 410.77131103127215
+      min_fault_a: 410.77
+      floor_a: 96.6
+      blind: false
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 410.77
+      floor_a: 285.48
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 410.7267212385243
+      min_fault_a: 410.73
+      floor_a: 73.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 410.6893541472443
+      min_fault_a: 410.69
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 410.5774828256863
+      min_fault_a: 410.58
+      floor_a: 158.45
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 410.02208481029396
+      min_fault_a: 410.02
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 409.1537646897639
+      min_fault_a: 409.15
+      floor_a: 55.41
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 409.1142500232402
+      min_fault_a: 409.11
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 408.7441294862535
+      min_fault_a: 408.74
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 408.72174698746255
+      min_fault_a: 408.72
+      floor_a: 277.33
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 408.57783373181155
+      min_fault_a: 408.58
+      floor_a: 137.76
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 408.0701306969973
+      min_fault_a: 408.07
+      floor_a: 70.23
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 407.7267712904482
+      min_fault_a: 407.73
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 407.36239576125615
+      min_fault_a: 407.36
+      floor_a: 199.88
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 407.0581397110768
-      sGroup: 2
-    - lines_out:
-      - L15
-      sources_out:
-      - S1
-      min_fault_a: 406.4908802304973
+      min_fault_a: 407.06
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 406.4908267677965
+      min_fault_a: 406.49
+      floor_a: 161.17
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 406.49
+      floor_a: 154.86
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 406.41531569533873
+      min_fault_a: 406.42
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out: []
-      min_fault_a: 406.1294805867124
+      min_fault_a: 406.13
+      floor_a: 277.47
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 406.0122127175709
+      min_fault_a: 406.01
+      floor_a: 50.84
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 405.77410981744623
+      min_fault_a: 405.77
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 405.4683838178247
+      min_fault_a: 405.47
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 405.2557853808867
+      min_fault_a: 405.26
+      floor_a: 148.46
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 405.0552244688839
+      min_fault_a: 405.06
+      floor_a: 83.61
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 405.0361076967794
+      min_fault_a: 405.04
+      floor_a: 160.34
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 404.3622872834267
-      sGroup: 2
-    - lines_out:
-      - L45
-      sources_out: []
-      min_fault_a: 403.56238974636494
+      min_fault_a: 404.36
+      floor_a: 152.88
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 403.5608839043103
+      min_fault_a: 403.56
+      floor_a: 194.82
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 403.56
+      floor_a: 63.84
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 403.2103577753811
+      min_fault_a: 403.21
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 402.5003879141719
+      min_fault_a: 402.5
+      floor_a: 171.49
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 402.4717970989912
+      min_fault_a: 402.47
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 402.33292555145573
+      min_fault_a: 402.33
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 401.8116174874576
+      min_fault_a: 401.81
+      floor_a: 51.51
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 401.5974427488126
+      min_fault_a: 401.6
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 401.3618288144591
+      min_fault_a: 401.36
+      floor_a: 78.14
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 400.7255267194269
+      min_fault_a: 400.73
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 399.9033968367396
+      min_fault_a: 399.9
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 399.63394939255375
+      min_fault_a: 399.63
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 399.0097826200768
+      min_fault_a: 399.01
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 398.8081761036427
+      min_fault_a: 398.81
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 398.02511563182884
+      min_fault_a: 398.03
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 396.287332237408
+      min_fault_a: 396.29
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 392.9796237934608
+      min_fault_a: 392.98
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 385.85774761305953
+      min_fault_a: 385.86
+      floor_a: 183.06
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 385.66844597884995
+      min_fault_a: 385.67
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 384.3710851023947
+      min_fault_a: 384.37
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 381.91052956071815
+      min_fault_a: 381.91
+      floor_a: 50.0
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 374.18712193729283
+      min_fault_a: 374.19
+      floor_a: 219.92
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 334.9120766765927
+      min_fault_a: 334.91
+      floor_a: 95.17
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 334.76151743071586
+      min_fault_a: 334.76
+      floor_a: 95.76
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 328.8605070114242
+      min_fault_a: 328.86
+      floor_a: 125.29
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 327.66051900443574
+      min_fault_a: 327.66
+      floor_a: 127.71
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 327.3790115203777
+      min_fault_a: 327.38
+      floor_a: 111.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 326.36533757878493
+      min_fault_a: 326.37
+      floor_a: 113.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 325.6955785771741
+      min_fault_a: 325.7
+      floor_a: 100.98
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 322.4453886567171
+      min_fault_a: 322.45
+      floor_a: 138.15
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 322.0677995746641
+      min_fault_a: 322.07
+      floor_a: 118.36
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 321.9601569223169
+      min_fault_a: 321.96
+      floor_a: 158.67
+      blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 321.3001294931348
+      min_fault_a: 321.3
+      floor_a: 120.52
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 320.2074560390527
+      min_fault_a: 320.21
+      floor_a: 143.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 320.0912771022883
+      min_fault_a: 320.09
+      floor_a: 124.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 320.0385291810141
+      min_fault_a: 320.04
+      floor_a: 131.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 317.4910779556592
+      min_fault_a: 317.49
+      floor_a: 131.39
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 317.40530115567634
+      min_fault_a: 317.41
+      floor_a: 124.18
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 314.07530428829784
+      min_fault_a: 314.08
+      floor_a: 143.76
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 314.0296273416642
+      min_fault_a: 314.03
+      floor_a: 128.01
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 313.74321152798404
-      sGroup: 4
-    - lines_out:
-      - L78
-      sources_out:
-      - S8
-      min_fault_a: 313.60766161913654
+      min_fault_a: 313.74
+      floor_a: 152.09
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 313.60766161913546
+      min_fault_a: 313.61
+      floor_a: 140.11
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 313.61
+      floor_a: 140.11
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S8
-      min_fault_a: 313.6076290203783
+      min_fault_a: 313.61
+      floor_a: 180.91
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 313.1814306770787
+      min_fault_a: 313.18
+      floor_a: 145.54
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 312.6851572694974
+      min_fault_a: 312.69
+      floor_a: 141.88
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 311.0057176769297
+      min_fault_a: 311.01
+      floor_a: 146.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 310.29432631817053
+      min_fault_a: 310.29
+      floor_a: 135.62
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 309.6976866677447
+      min_fault_a: 309.7
+      floor_a: 147.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 308.6222736979975
+      min_fault_a: 308.62
+      floor_a: 149.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 307.5722176374045
+      min_fault_a: 307.57
+      floor_a: 145.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 307.0556654867642
+      min_fault_a: 307.06
+      floor_a: 153.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 306.51372408553823
+      min_fault_a: 306.51
+      floor_a: 158.47
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 306.2064880225094
+      min_fault_a: 306.21
+      floor_a: 159.65
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 305.64487104227277
+      min_fault_a: 305.64
+      floor_a: 124.71
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 305.4321357605613
+      min_fault_a: 305.43
+      floor_a: 155.91
+      blind: false
       sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 302.31
+      floor_a: 161.35
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 299.9
+      floor_a: 155.21
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 299.89
+      floor_a: 165.86
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 286.32
+      floor_a: 192.86
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 273.22
+      floor_a: 290.37
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 231.92
+      floor_a: 303.41
+      blind: true
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 225.99
+      floor_a: 296.45
+      blind: true
+      sGroup: 2
   R78:
     relay: R78
-    width_a: 96.45010212742734
+    width_a: 60.0
     groups:
     - sGroup: 1
-      lower_a: 964.5010212742734
-      upper_a: 1060.9511234017007
-      StrVal: 964.5010212742734
+      lower_a: 578.3
+      upper_a: 638.3
+      StrVal: 289.15
       TmMult: 0.025
       curve: standard inverse/IEC
-    selection: []
+    - sGroup: 2
+      lower_a: 964.51
+      upper_a: 1024.51
+      StrVal: 964.51
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    selection:
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 638.3
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 212.3
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
   R79:
     relay: R79
     width_a: 70.0
     groups:
     - sGroup: 1
-      lower_a: 647.1568431793281
-      upper_a: 717.1568431793281
-      StrVal: 557.2475870473379
+      lower_a: 647.16
+      upper_a: 717.16
+      StrVal: 557.25
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 577.1568431793281
-      upper_a: 647.1568431793281
-      StrVal: 557.2475870473379
+      lower_a: 577.16
+      upper_a: 647.16
+      StrVal: 479.95
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 507.1568431793281
-      upper_a: 577.1568431793281
-      StrVal: 507.1568431793281
+      lower_a: 507.16
+      upper_a: 577.16
+      StrVal: 481.68
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 437.16
+      upper_a: 507.16
+      StrVal: 436.88
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 367.16
+      upper_a: 437.16
+      StrVal: 272.96
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 484.83
+      upper_a: 554.8299999999999
+      StrVal: 484.83
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 487.52
+      upper_a: 557.52
+      StrVal: 487.52
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 489.29
+      upper_a: 559.29
+      StrVal: 489.29
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -15112,181 +33754,1925 @@ relays:
       - L49
       sources_out:
       - S6
-      min_fault_a: 717.1568431793281
+      min_fault_a: 717.16
+      floor_a: 541.94
+      blind: false
       sGroup: 1
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 707.0084775572748
+      min_fault_a: 707.01
+      floor_a: 419.54
+      blind: false
       sGroup: 1
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 658.3424392281389
+      min_fault_a: 658.34
+      floor_a: 557.25
+      blind: false
       sGroup: 1
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 619.5678666863666
+      min_fault_a: 619.57
+      floor_a: 419.49
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 595.3459787792266
+      min_fault_a: 595.35
+      floor_a: 415.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 592.2549158209384
+      min_fault_a: 592.25
+      floor_a: 307.47
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 590.416308125792
+      min_fault_a: 590.42
+      floor_a: 410.84
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 589.6674905219702
+      min_fault_a: 589.67
+      floor_a: 437.27
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 583.5554830681498
+      min_fault_a: 583.56
+      floor_a: 429.08
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 582.921955496272
+      min_fault_a: 582.92
+      floor_a: 394.28
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 582.6782696892296
+      min_fault_a: 582.68
+      floor_a: 409.61
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 580.4876650933807
+      min_fault_a: 580.49
+      floor_a: 479.95
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 580.0418677820402
+      min_fault_a: 580.04
+      floor_a: 421.32
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 577.2636300399323
+      min_fault_a: 577.26
+      floor_a: 412.26
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 575.1402220614962
+      min_fault_a: 575.14
+      floor_a: 481.68
+      blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 574.0036097131583
+      min_fault_a: 574.0
+      floor_a: 478.3
+      blind: false
       sGroup: 3
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 569.1910504821825
+      min_fault_a: 569.19
+      floor_a: 382.56
+      blind: false
       sGroup: 3
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 565.3817793952356
+      min_fault_a: 565.38
+      floor_a: 377.78
+      blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 560.1025760885898
-      sGroup: 3
+      min_fault_a: 560.1
+      floor_a: 539.23
+      blind: true
+      sGroup: 1
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 559.8238709775587
-      sGroup: 3
+      min_fault_a: 559.82
+      floor_a: 541.98
+      blind: true
+      sGroup: 1
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 559.016376745481
+      min_fault_a: 559.02
+      floor_a: 366.58
+      blind: false
       sGroup: 3
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 557.7884318225446
+      min_fault_a: 557.79
+      floor_a: 364.33
+      blind: false
       sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 547.68
+      floor_a: 287.35
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 535.95
+      floor_a: 380.12
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 535.35
+      floor_a: 431.26
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 533.41
+      floor_a: 302.47
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 531.92
+      floor_a: 309.41
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 531.81
+      floor_a: 260.82
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 530.9
+      floor_a: 251.49
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 528.6
+      floor_a: 261.8
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 528.49
+      floor_a: 252.71
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 528.35
+      floor_a: 246.3
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 527.05
+      floor_a: 243.47
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 527.05
+      floor_a: 243.47
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 525.48
+      floor_a: 268.28
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 525.47
+      floor_a: 392.25
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 524.9
+      floor_a: 414.72
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 524.23
+      floor_a: 241.91
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 523.11
+      floor_a: 244.07
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 522.51
+      floor_a: 422.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 521.81
+      floor_a: 232.72
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 520.98
+      floor_a: 425.48
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 520.69
+      floor_a: 246.35
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 520.48
+      floor_a: 375.48
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 519.97
+      floor_a: 241.06
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 519.81
+      floor_a: 245.35
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 519.07
+      floor_a: 312.9
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 519.0
+      floor_a: 247.97
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 518.99
+      floor_a: 241.73
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 518.65
+      floor_a: 358.43
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 517.13
+      floor_a: 356.67
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 516.22
+      floor_a: 310.78
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 516.09
+      floor_a: 227.02
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 515.99
+      floor_a: 296.44
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 514.72
+      floor_a: 238.48
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 514.37
+      floor_a: 363.49
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 513.99
+      floor_a: 253.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 513.79
+      floor_a: 233.87
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 513.77
+      floor_a: 425.07
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 513.05
+      floor_a: 445.83
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 512.41
+      floor_a: 426.26
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 511.77
+      floor_a: 221.05
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 510.67
+      floor_a: 427.37
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 509.41
+      floor_a: 383.74
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 509.0
+      floor_a: 229.12
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 508.22
+      floor_a: 470.0
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 506.15
+      floor_a: 372.01
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 505.9
+      floor_a: 373.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 505.23
+      floor_a: 470.67
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 505.1
+      floor_a: 221.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 504.06
+      floor_a: 221.2
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 503.16
+      floor_a: 367.13
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 502.6
+      floor_a: 225.84
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 502.48
+      floor_a: 422.57
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 500.91
+      floor_a: 286.3
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 500.47
+      floor_a: 484.83
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 498.89
+      floor_a: 215.11
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 498.4
+      floor_a: 489.29
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 498.28
+      floor_a: 515.83
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 497.8
+      floor_a: 345.6
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 497.42
+      floor_a: 212.85
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 495.95
+      floor_a: 436.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 495.1
+      floor_a: 516.87
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 494.08
+      floor_a: 206.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 492.15
+      floor_a: 415.21
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 491.72
+      floor_a: 255.67
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 491.24
+      floor_a: 445.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 491.0
+      floor_a: 359.11
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 490.71
+      floor_a: 296.83
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 489.44
+      floor_a: 425.33
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 488.63
+      floor_a: 487.52
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 486.49
+      floor_a: 534.89
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 483.75
+      floor_a: 398.65
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 483.23
+      floor_a: 206.81
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 482.99
+      floor_a: 532.89
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 482.72
+      floor_a: 510.06
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 482.65
+      floor_a: 296.94
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 480.42
+      floor_a: 255.08
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 479.04
+      floor_a: 450.7
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 477.53
+      floor_a: 180.87
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 471.43
+      floor_a: 177.32
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 471.35
+      floor_a: 217.45
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 471.02
+      floor_a: 202.83
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 468.21
+      floor_a: 510.42
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 457.49
+      floor_a: 390.61
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 454.01
+      floor_a: 209.89
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 453.67
+      floor_a: 373.39
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 450.97
+      floor_a: 376.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 450.15
+      floor_a: 163.31
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 450.15
+      floor_a: 194.72
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 450.15
+      floor_a: 448.77
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 449.83
+      floor_a: 171.87
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 449.72
+      floor_a: 139.54
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 442.8
+      floor_a: 137.08
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 438.11
+      floor_a: 150.76
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 435.78
+      floor_a: 178.67
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 434.41
+      floor_a: 272.96
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 427.1
+      floor_a: 124.71
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 423.62
+      floor_a: 123.96
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 381.08
+      floor_a: 141.5
+      blind: false
+      sGroup: 5
   R87:
     relay: R87
-    width_a: 96.45010212742734
+    width_a: 5.0
     groups:
     - sGroup: 1
-      lower_a: 964.5010212742734
-      upper_a: 1060.9511234017007
-      StrVal: 964.5010212742734
+      lower_a: 50.0
+      upper_a: 55.0
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
-    selection: []
+    - sGroup: 2
+      lower_a: 964.51
+      upper_a: 969.51
+      StrVal: 964.51
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    selection:
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 959.68
+      floor_a: 964.51
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 2.38
+      floor_a: 50.0
+      blind: true
+      sGroup: 1
   R910:
     relay: R910
     width_a: 110.0
     groups:
     - sGroup: 1
-      lower_a: 994.9189235125066
-      upper_a: 1104.9189235125066
-      StrVal: 497.4594617562533
+      lower_a: 994.92
+      upper_a: 1104.92
+      StrVal: 725.62
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 884.9189235125066
-      upper_a: 994.9189235125066
-      StrVal: 442.4594617562533
+      lower_a: 884.92
+      upper_a: 994.92
+      StrVal: 788.08
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 774.9189235125066
-      upper_a: 884.9189235125066
-      StrVal: 387.4594617562533
+      lower_a: 774.92
+      upper_a: 884.92
+      StrVal: 387.46
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 664.9189235125066
-      upper_a: 774.9189235125066
-      StrVal: 368.2129977637235
+      lower_a: 664.92
+      upper_a: 774.92
+      StrVal: 501.96
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 554.9189235125066
-      upper_a: 664.9189235125066
-      StrVal: 368.2129977637235
+      lower_a: 554.92
+      upper_a: 664.92
+      StrVal: 493.33
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 444.9189235125066
-      upper_a: 554.9189235125066
-      StrVal: 368.2129977637235
+      lower_a: 444.92
+      upper_a: 554.92
+      StrVal: 253.24
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -15294,734 +35680,974 @@ relays:
       - L611
       sources_out:
       - S8
-      min_fault_a: 1104.9189235125066
+      min_fault_a: 1104.92
+      floor_a: 455.19
+      blind: false
       sGroup: 1
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 1055.7700085978772
+      min_fault_a: 1055.77
+      floor_a: 725.62
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 1030.0361422024193
+      min_fault_a: 1030.04
+      floor_a: 441.77
+      blind: false
       sGroup: 1
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 993.2510365773638
+      min_fault_a: 993.25
+      floor_a: 347.41
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 992.2528298229895
+      min_fault_a: 992.25
+      floor_a: 450.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 977.1529338129355
+      min_fault_a: 977.15
+      floor_a: 705.04
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 953.937957077036
+      min_fault_a: 953.94
+      floor_a: 497.21
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 951.6647614962668
+      min_fault_a: 951.66
+      floor_a: 503.81
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 937.1374482309222
+      min_fault_a: 937.14
+      floor_a: 711.7
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 936.4568174129707
+      min_fault_a: 936.46
+      floor_a: 488.22
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 906.7346981937384
+      min_fault_a: 906.73
+      floor_a: 788.08
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 900.1291552448075
+      min_fault_a: 900.13
+      floor_a: 776.28
+      blind: false
       sGroup: 2
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 791.2815617876435
+      min_fault_a: 791.28
+      floor_a: 195.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 782.9823960861767
+      min_fault_a: 782.98
+      floor_a: 244.44
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 778.219657605783
+      min_fault_a: 778.22
+      floor_a: 368.22
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 742.0916672497896
+      min_fault_a: 742.09
+      floor_a: 243.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 731.1875139613518
+      min_fault_a: 731.19
+      floor_a: 205.39
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 724.0177811081147
+      min_fault_a: 724.02
+      floor_a: 123.02
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 722.0296796283343
+      min_fault_a: 722.03
+      floor_a: 166.09
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 719.8520966813786
+      min_fault_a: 719.85
+      floor_a: 501.96
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 719.2841214904425
+      min_fault_a: 719.28
+      floor_a: 293.53
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 718.4923639867646
+      min_fault_a: 718.49
+      floor_a: 229.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 717.9245691671473
+      min_fault_a: 717.92
+      floor_a: 247.79
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 715.4585669904345
+      min_fault_a: 715.46
+      floor_a: 263.52
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 710.074781932711
+      min_fault_a: 710.07
+      floor_a: 254.38
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 699.5364161590891
+      min_fault_a: 699.54
+      floor_a: 287.04
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S6
-      min_fault_a: 697.8735427610071
+      min_fault_a: 697.87
+      floor_a: 354.93
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 697.0796299973866
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 696.9480264410789
+      min_fault_a: 697.08
+      floor_a: 268.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 696.9480130179284
+      min_fault_a: 696.95
+      floor_a: 81.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 696.9480130179271
+      min_fault_a: 696.95
+      floor_a: 94.86
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 696.95
+      floor_a: 451.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 696.2266840231841
+      min_fault_a: 696.23
+      floor_a: 123.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 695.3449819942342
+      min_fault_a: 695.34
+      floor_a: 268.65
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 694.7955172501478
+      min_fault_a: 694.8
+      floor_a: 294.2
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 676.8944934423354
+      min_fault_a: 676.89
+      floor_a: 219.94
+      blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 676.5366326730333
+      min_fault_a: 676.54
+      floor_a: 228.32
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 675.8758158283332
+      min_fault_a: 675.88
+      floor_a: 239.46
+      blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out:
       - S8
-      min_fault_a: 675.472841559818
+      min_fault_a: 675.47
+      floor_a: 253.18
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 673.4787118529451
+      min_fault_a: 673.48
+      floor_a: 153.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 669.4650936691644
+      min_fault_a: 669.47
+      floor_a: 73.77
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 668.4217989018257
+      min_fault_a: 668.42
+      floor_a: 108.15
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 667.355654738629
+      min_fault_a: 667.36
+      floor_a: 103.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 666.2574636575314
+      min_fault_a: 666.26
+      floor_a: 122.69
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 665.9677330804766
+      min_fault_a: 665.97
+      floor_a: 101.34
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 665.9608656432789
+      min_fault_a: 665.96
+      floor_a: 101.34
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 664.7164135594934
+      min_fault_a: 664.72
+      floor_a: 355.96
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 664.3318374671125
+      min_fault_a: 664.33
+      floor_a: 133.54
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 663.1441912108382
+      min_fault_a: 663.14
+      floor_a: 215.98
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 662.9041744099393
+      min_fault_a: 662.9
+      floor_a: 98.11
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 661.478903950666
+      min_fault_a: 661.48
+      floor_a: 62.06
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 659.1245907687709
+      min_fault_a: 659.12
+      floor_a: 206.45
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 656.809687971223
+      min_fault_a: 656.81
+      floor_a: 207.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 656.7583186457425
+      min_fault_a: 656.76
+      floor_a: 174.95
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 653.9610648495117
+      min_fault_a: 653.96
+      floor_a: 99.52
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 653.9129754366497
+      min_fault_a: 653.91
+      floor_a: 100.02
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 653.6815213862604
+      min_fault_a: 653.68
+      floor_a: 148.5
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 653.0697247712907
+      min_fault_a: 653.07
+      floor_a: 198.52
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 652.2539318954144
+      min_fault_a: 652.25
+      floor_a: 86.05
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 651.4392244288213
+      min_fault_a: 651.44
+      floor_a: 188.68
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 650.4727629273392
+      min_fault_a: 650.47
+      floor_a: 131.54
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 649.9707669136405
+      min_fault_a: 649.97
+      floor_a: 204.54
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out: []
-      min_fault_a: 645.63350380333
+      min_fault_a: 645.63
+      floor_a: 440.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 643.5599751165279
+      min_fault_a: 643.56
+      floor_a: 130.28
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 643.4038620942439
+      min_fault_a: 643.4
+      floor_a: 245.34
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 643.219723879474
+      min_fault_a: 643.22
+      floor_a: 286.28
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 641.2875796662951
+      min_fault_a: 641.29
+      floor_a: 258.17
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 641.1670069348213
+      min_fault_a: 641.17
+      floor_a: 275.39
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 640.7696193594892
+      min_fault_a: 640.77
+      floor_a: 118.57
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 640.7619533765002
+      min_fault_a: 640.76
+      floor_a: 97.39
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 637.1458381970103
+      min_fault_a: 637.15
+      floor_a: 87.41
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 636.2859260597809
+      min_fault_a: 636.29
+      floor_a: 160.77
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 634.9639855613434
+      min_fault_a: 634.96
+      floor_a: 116.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 632.2011455541328
+      min_fault_a: 632.2
+      floor_a: 110.74
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 631.7504170013638
+      min_fault_a: 631.75
+      floor_a: 163.79
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 631.2592677419246
+      min_fault_a: 631.26
+      floor_a: 82.4
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 631.0643708645495
+      min_fault_a: 631.06
+      floor_a: 157.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 629.740553294516
+      min_fault_a: 629.74
+      floor_a: 240.29
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 629.6545040157755
+      min_fault_a: 629.65
+      floor_a: 90.46
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 628.6700524477878
+      min_fault_a: 628.67
+      floor_a: 116.75
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 627.4350166770554
+      min_fault_a: 627.44
+      floor_a: 446.17
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 623.3559718561513
+      min_fault_a: 623.36
+      floor_a: 155.23
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 623.1495046028888
+      min_fault_a: 623.15
+      floor_a: 300.35
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 622.8747611428953
+      min_fault_a: 622.87
+      floor_a: 126.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 621.5984931431175
+      min_fault_a: 621.6
+      floor_a: 113.43
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 618.7413540450634
+      min_fault_a: 618.74
+      floor_a: 269.48
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 617.4673377247314
+      min_fault_a: 617.47
+      floor_a: 70.71
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 617.4093865098043
+      min_fault_a: 617.41
+      floor_a: 96.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 616.8735248125287
+      min_fault_a: 616.87
+      floor_a: 172.67
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 616.5870818814484
+      min_fault_a: 616.59
+      floor_a: 291.18
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 615.3223569613137
+      min_fault_a: 615.32
+      floor_a: 147.82
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 613.4907957006021
+      min_fault_a: 613.49
+      floor_a: 493.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 612.7839987121923
+      min_fault_a: 612.78
+      floor_a: 114.34
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 610.9371622519762
+      min_fault_a: 610.94
+      floor_a: 89.45
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 608.838755313171
+      min_fault_a: 608.84
+      floor_a: 217.61
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 605.307449482547
+      min_fault_a: 605.31
+      floor_a: 150.87
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 605.224972973481
+      min_fault_a: 605.22
+      floor_a: 308.19
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 604.401086031904
+      min_fault_a: 604.4
+      floor_a: 293.01
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out: []
-      min_fault_a: 603.7007514549094
+      min_fault_a: 603.7
+      floor_a: 248.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 602.7210052669992
+      min_fault_a: 602.72
+      floor_a: 123.63
+      blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 600.468184178207
+      min_fault_a: 600.47
+      floor_a: 305.6
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 600.1106893080474
+      min_fault_a: 600.11
+      floor_a: 172.64
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 600.0681407379352
+      min_fault_a: 600.07
+      floor_a: 103.38
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 599.7305872968288
+      min_fault_a: 599.73
+      floor_a: 67.85
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 599.3844742887985
+      min_fault_a: 599.38
+      floor_a: 179.5
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 597.1613719546717
+      min_fault_a: 597.16
+      floor_a: 59.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 591.9003886129469
+      min_fault_a: 591.9
+      floor_a: 96.18
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 589.484426787902
+      min_fault_a: 589.48
+      floor_a: 73.95
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 587.4202791980508
+      min_fault_a: 587.42
+      floor_a: 88.92
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 586.8861064342102
+      min_fault_a: 586.89
+      floor_a: 134.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 582.1720426560489
+      min_fault_a: 582.17
+      floor_a: 154.97
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 582.1529198261687
+      min_fault_a: 582.15
+      floor_a: 186.37
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 578.85645670508
+      min_fault_a: 578.86
+      floor_a: 230.97
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 578.2480933146936
+      min_fault_a: 578.25
+      floor_a: 85.38
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 577.5085648993944
+      min_fault_a: 577.51
+      floor_a: 50.05
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S2
-      min_fault_a: 575.0090364919006
+      min_fault_a: 575.01
+      floor_a: 262.59
+      blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out:
       - S1
-      min_fault_a: 571.5493042099818
+      min_fault_a: 571.55
+      floor_a: 149.83
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 571.3440904942611
+      min_fault_a: 571.34
+      floor_a: 155.43
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 557.2452306080224
+      min_fault_a: 557.25
+      floor_a: 159.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 526.9348058730303
+      min_fault_a: 526.93
+      floor_a: 229.92
+      blind: false
       sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S3
-      min_fault_a: 516.5843038388339
+      min_fault_a: 516.58
+      floor_a: 253.24
+      blind: false
       sGroup: 6
   R914:
     relay: R914
     width_a: 105.0
     groups:
     - sGroup: 1
-      lower_a: 951.1947619820119
-      upper_a: 1056.1947619820119
-      StrVal: 475.59738099100593
+      lower_a: 951.19
+      upper_a: 1056.19
+      StrVal: 688.79
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 846.1947619820119
-      upper_a: 951.1947619820119
-      StrVal: 423.09738099100593
+      lower_a: 846.19
+      upper_a: 951.19
+      StrVal: 752.01
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 741.1947619820119
-      upper_a: 846.1947619820119
-      StrVal: 370.59738099100593
+      lower_a: 741.19
+      upper_a: 846.19
+      StrVal: 491.79
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 636.1947619820119
-      upper_a: 741.1947619820119
-      StrVal: 368.7695991532994
+      lower_a: 636.19
+      upper_a: 741.19
+      StrVal: 515.22
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 531.1947619820119
-      upper_a: 636.1947619820119
-      StrVal: 368.7695991532994
+      lower_a: 531.19
+      upper_a: 636.19
+      StrVal: 500.82
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 426.19476198201187
-      upper_a: 531.1947619820119
-      StrVal: 368.7695991532994
+      lower_a: 426.19
+      upper_a: 531.19
+      StrVal: 283.1
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -16029,721 +36655,1991 @@ relays:
       - L1314
       sources_out:
       - S8
-      min_fault_a: 1056.1947619820119
+      min_fault_a: 1056.19
+      floor_a: 688.79
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out: []
-      min_fault_a: 970.622710936086
+      min_fault_a: 970.62
+      floor_a: 670.9
+      blind: false
       sGroup: 1
     - lines_out:
       - L1314
       sources_out:
       - S2
-      min_fault_a: 927.9792775922144
+      min_fault_a: 927.98
+      floor_a: 676.45
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S1
-      min_fault_a: 925.9161107061865
+      min_fault_a: 925.92
+      floor_a: 461.53
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S6
-      min_fault_a: 894.8368805046026
+      min_fault_a: 894.84
+      floor_a: 752.01
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S3
-      min_fault_a: 889.1581084199737
+      min_fault_a: 889.16
+      floor_a: 741.9
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S6
-      min_fault_a: 777.7925324564817
+      min_fault_a: 777.79
+      floor_a: 368.77
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S8
-      min_fault_a: 769.8068208957006
+      min_fault_a: 769.81
+      floor_a: 442.32
+      blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out:
       - S6
-      min_fault_a: 766.8680425239895
+      min_fault_a: 766.87
+      floor_a: 491.79
+      blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out:
       - S6
-      min_fault_a: 765.7410055905859
+      min_fault_a: 765.74
+      floor_a: 173.69
+      blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out:
       - S8
-      min_fault_a: 762.9938362474833
+      min_fault_a: 762.99
+      floor_a: 248.64
+      blind: false
       sGroup: 3
     - lines_out:
       - L25
       sources_out:
       - S6
-      min_fault_a: 721.7746532810377
+      min_fault_a: 721.77
+      floor_a: 228.21
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S6
-      min_fault_a: 720.1444801382364
+      min_fault_a: 720.14
+      floor_a: 421.78
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S1
-      min_fault_a: 717.8718630773592
+      min_fault_a: 717.87
+      floor_a: 285.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S6
-      min_fault_a: 715.91290501332
+      min_fault_a: 715.91
+      floor_a: 515.22
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 713.2252337099005
+      min_fault_a: 713.23
+      floor_a: 184.98
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
-      min_fault_a: 708.190211103467
+      min_fault_a: 708.19
+      floor_a: 380.06
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out: []
-      min_fault_a: 706.0653617453817
+      min_fault_a: 706.07
+      floor_a: 431.55
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S8
-      min_fault_a: 697.999212754312
+      min_fault_a: 698.0
+      floor_a: 113.04
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
-      min_fault_a: 697.6616203230836
+      min_fault_a: 697.66
+      floor_a: 513.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
-      min_fault_a: 696.7126711118846
+      min_fault_a: 696.71
+      floor_a: 212.28
+      blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out:
       - S6
-      min_fault_a: 696.130673580955
+      min_fault_a: 696.13
+      floor_a: 141.14
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S8
-      min_fault_a: 693.5561282422955
+      min_fault_a: 693.56
+      floor_a: 460.29
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S6
-      min_fault_a: 690.9042811813044
+      min_fault_a: 690.9
+      floor_a: 265.9
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
-      min_fault_a: 690.2544201616673
+      min_fault_a: 690.25
+      floor_a: 260.31
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S6
-      min_fault_a: 689.1831825035116
+      min_fault_a: 689.18
+      floor_a: 247.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S6
-      min_fault_a: 688.234470782563
+      min_fault_a: 688.23
+      floor_a: 353.83
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S2
-      min_fault_a: 682.2444937476822
+      min_fault_a: 682.24
+      floor_a: 436.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S1
-      min_fault_a: 671.1042478303704
-      sGroup: 4
-    - lines_out: []
-      sources_out:
-      - S8
-      min_fault_a: 668.8339219100309
+      min_fault_a: 671.1
+      floor_a: 247.74
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
-      min_fault_a: 668.8339080727598
+      min_fault_a: 668.83
+      floor_a: 65.87
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S8
-      min_fault_a: 668.8339080727565
+      min_fault_a: 668.83
+      floor_a: 79.09
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 668.83
+      floor_a: 457.7
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S8
-      min_fault_a: 668.2327002644358
+      min_fault_a: 668.23
+      floor_a: 110.5
+      blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out:
       - S3
-      min_fault_a: 664.9028520715291
+      min_fault_a: 664.9
+      floor_a: 483.16
+      blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S8
-      min_fault_a: 659.8323868427339
+      min_fault_a: 659.83
+      floor_a: 261.51
+      blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S8
-      min_fault_a: 658.1272617680124
+      min_fault_a: 658.13
+      floor_a: 187.8
+      blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
-      min_fault_a: 655.1481586808628
+      min_fault_a: 655.15
+      floor_a: 201.2
+      blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S8
-      min_fault_a: 655.0815442190373
+      min_fault_a: 655.08
+      floor_a: 244.96
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 654.1883899483174
+      min_fault_a: 654.19
+      floor_a: 133.4
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S2
-      min_fault_a: 653.5957388731057
+      min_fault_a: 653.6
+      floor_a: 242.26
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
-      min_fault_a: 653.4246672313152
+      min_fault_a: 653.42
+      floor_a: 368.96
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S1
-      min_fault_a: 653.1490778433587
+      min_fault_a: 653.15
+      floor_a: 310.23
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
-      min_fault_a: 643.8310054911798
+      min_fault_a: 643.83
+      floor_a: 113.45
+      blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out:
       - S2
-      min_fault_a: 642.5776871646594
+      min_fault_a: 642.58
+      floor_a: 57.33
+      blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S1
-      min_fault_a: 641.8035004886603
+      min_fault_a: 641.8
+      floor_a: 153.86
+      blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out:
       - S1
-      min_fault_a: 640.636691731758
+      min_fault_a: 640.64
+      floor_a: 72.84
+      blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S1
-      min_fault_a: 639.2454817847204
+      min_fault_a: 639.25
+      floor_a: 67.88
+      blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out:
       - S6
-      min_fault_a: 638.7669651329513
+      min_fault_a: 638.77
+      floor_a: 186.27
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S6
-      min_fault_a: 638.4209820378717
+      min_fault_a: 638.42
+      floor_a: 197.15
+      blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
-      min_fault_a: 638.2247671408319
+      min_fault_a: 638.22
+      floor_a: 450.08
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 638.1483107578216
+      min_fault_a: 638.15
+      floor_a: 104.75
+      blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out:
       - S1
-      min_fault_a: 637.7113852569292
+      min_fault_a: 637.71
+      floor_a: 65.15
+      blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S1
-      min_fault_a: 637.7043932725873
+      min_fault_a: 637.7
+      floor_a: 65.15
+      blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S1
-      min_fault_a: 636.1960746279398
+      min_fault_a: 636.2
+      floor_a: 371.48
+      blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S2
-      min_fault_a: 634.6642437742473
+      min_fault_a: 634.66
+      floor_a: 377.98
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S8
-      min_fault_a: 632.1104922149236
+      min_fault_a: 632.11
+      floor_a: 56.83
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
-      min_fault_a: 631.9760622165505
+      min_fault_a: 631.98
+      floor_a: 230.87
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 631.9477642681503
+      min_fault_a: 631.95
+      floor_a: 128.66
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
-      min_fault_a: 629.9713976337231
+      min_fault_a: 629.97
+      floor_a: 63.65
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out: []
-      min_fault_a: 629.7288685010539
+      min_fault_a: 629.73
+      floor_a: 66.43
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
-      min_fault_a: 628.8870417579944
+      min_fault_a: 628.89
+      floor_a: 184.13
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out: []
-      min_fault_a: 628.2513854204047
+      min_fault_a: 628.25
+      floor_a: 118.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S8
-      min_fault_a: 627.6608539041811
+      min_fault_a: 627.66
+      floor_a: 63.26
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
-      min_fault_a: 626.4239943129941
+      min_fault_a: 626.42
+      floor_a: 177.32
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out: []
-      min_fault_a: 623.0212531083772
+      min_fault_a: 623.02
+      floor_a: 448.22
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
-      min_fault_a: 621.0190753775412
+      min_fault_a: 621.02
+      floor_a: 116.92
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S2
-      min_fault_a: 619.3361613521457
+      min_fault_a: 619.34
+      floor_a: 455.22
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S3
-      min_fault_a: 618.8152187840268
+      min_fault_a: 618.82
+      floor_a: 415.95
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out: []
-      min_fault_a: 617.3977382404146
+      min_fault_a: 617.4
+      floor_a: 66.16
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S2
-      min_fault_a: 615.8100872067145
+      min_fault_a: 615.81
+      floor_a: 107.09
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 614.6834001550052
+      min_fault_a: 614.68
+      floor_a: 142.92
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S1
-      min_fault_a: 612.4212385115591
+      min_fault_a: 612.42
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out: []
-      min_fault_a: 608.6005740526548
+      min_fault_a: 608.6
+      floor_a: 87.73
+      blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S3
-      min_fault_a: 606.6592142311209
+      min_fault_a: 606.66
+      floor_a: 255.03
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S1
-      min_fault_a: 606.4085890001639
+      min_fault_a: 606.41
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S3
-      min_fault_a: 604.9392786830343
+      min_fault_a: 604.94
+      floor_a: 500.82
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S2
-      min_fault_a: 604.1425317687127
+      min_fault_a: 604.14
+      floor_a: 106.47
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S2
-      min_fault_a: 602.716470156957
+      min_fault_a: 602.72
+      floor_a: 452.32
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S8
-      min_fault_a: 602.5106366407108
+      min_fault_a: 602.51
+      floor_a: 106.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S8
-      min_fault_a: 602.1920341225608
+      min_fault_a: 602.19
+      floor_a: 100.52
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S8
-      min_fault_a: 602.086977931259
+      min_fault_a: 602.09
+      floor_a: 152.27
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S8
-      min_fault_a: 601.8874543012021
+      min_fault_a: 601.89
+      floor_a: 133.6
+      blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S8
-      min_fault_a: 599.3877232356888
+      min_fault_a: 599.39
+      floor_a: 135.67
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S2
-      min_fault_a: 598.9668788351964
+      min_fault_a: 598.97
+      floor_a: 113.41
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out: []
-      min_fault_a: 598.7626226540501
+      min_fault_a: 598.76
+      floor_a: 103.36
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out: []
-      min_fault_a: 597.2120348794724
+      min_fault_a: 597.21
+      floor_a: 250.37
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out: []
-      min_fault_a: 593.732549978389
+      min_fault_a: 593.73
+      floor_a: 161.16
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out: []
-      min_fault_a: 593.5094813204154
+      min_fault_a: 593.51
+      floor_a: 181.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S2
-      min_fault_a: 593.295876911251
+      min_fault_a: 593.3
+      floor_a: 75.58
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S2
-      min_fault_a: 592.4821758812808
+      min_fault_a: 592.48
+      floor_a: 57.01
+      blind: false
       sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S3
-      min_fault_a: 590.1412683851341
+      min_fault_a: 590.14
+      floor_a: 140.88
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S2
-      min_fault_a: 589.1590167566396
+      min_fault_a: 589.16
+      floor_a: 90.01
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
-      min_fault_a: 587.9678627864959
+      min_fault_a: 587.97
+      floor_a: 497.16
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
-      min_fault_a: 585.9701719039023
+      min_fault_a: 585.97
+      floor_a: 240.53
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S2
-      min_fault_a: 584.8795721223682
+      min_fault_a: 584.88
+      floor_a: 104.93
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S1
-      min_fault_a: 582.4795662529908
+      min_fault_a: 582.48
+      floor_a: 180.33
+      blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S3
-      min_fault_a: 580.0580433087571
+      min_fault_a: 580.06
+      floor_a: 111.16
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S1
-      min_fault_a: 577.8566538529667
+      min_fault_a: 577.86
+      floor_a: 165.8
+      blind: false
       sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S3
-      min_fault_a: 575.7736944126318
+      min_fault_a: 575.77
+      floor_a: 141.04
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S2
-      min_fault_a: 575.3567118027859
+      min_fault_a: 575.36
+      floor_a: 160.42
+      blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S3
-      min_fault_a: 574.4640866815643
+      min_fault_a: 574.46
+      floor_a: 168.62
+      blind: false
       sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S3
-      min_fault_a: 572.1045586086777
+      min_fault_a: 572.1
+      floor_a: 52.2
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S1
-      min_fault_a: 571.3908068865144
+      min_fault_a: 571.39
+      floor_a: 98.59
+      blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S2
-      min_fault_a: 568.6750048312521
+      min_fault_a: 568.68
+      floor_a: 264.3
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S3
-      min_fault_a: 567.9680291154165
+      min_fault_a: 567.97
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S3
-      min_fault_a: 566.3908427982188
+      min_fault_a: 566.39
+      floor_a: 77.53
+      blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S2
-      min_fault_a: 565.150525538836
+      min_fault_a: 565.15
+      floor_a: 199.32
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S1
-      min_fault_a: 564.7851121416345
+      min_fault_a: 564.79
+      floor_a: 150.32
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S1
-      min_fault_a: 564.474727539698
+      min_fault_a: 564.47
+      floor_a: 51.14
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S8
-      min_fault_a: 563.8829133129065
+      min_fault_a: 563.88
+      floor_a: 88.78
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S3
-      min_fault_a: 561.2427900499424
+      min_fault_a: 561.24
+      floor_a: 125.57
+      blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S2
-      min_fault_a: 559.1907413506289
+      min_fault_a: 559.19
+      floor_a: 254.19
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
-      min_fault_a: 556.6093672491238
+      min_fault_a: 556.61
+      floor_a: 136.15
+      blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S3
-      min_fault_a: 554.5685938288987
+      min_fault_a: 554.57
+      floor_a: 88.51
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S1
-      min_fault_a: 549.4758938051843
+      min_fault_a: 549.48
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S2
-      min_fault_a: 542.9306755492678
+      min_fault_a: 542.93
+      floor_a: 130.92
+      blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S3
-      min_fault_a: 530.7360817565537
+      min_fault_a: 530.74
+      floor_a: 140.74
+      blind: false
       sGroup: 6
     - lines_out:
       - L611
       sources_out:
       - S3
-      min_fault_a: 522.574007563112
+      min_fault_a: 522.57
+      floor_a: 283.1
+      blind: false
       sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S3
-      min_fault_a: 522.1867761515157
+      min_fault_a: 522.19
+      floor_a: 188.52
+      blind: false
       sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S3
-      min_fault_a: 508.65136006629075
+      min_fault_a: 508.65
+      floor_a: 243.16
+      blind: false
       sGroup: 6
   R94:
     relay: R94
-    width_a: 47.216398356184634
+    width_a: 45.0
     groups:
     - sGroup: 1
-      lower_a: 472.1639835618463
-      upper_a: 519.3803819180309
-      StrVal: 472.1639835618463
+      lower_a: 405.78
+      upper_a: 450.78
+      StrVal: 202.89
       TmMult: 0.025
       curve: standard inverse/IEC
-    selection: []
+    - sGroup: 2
+      lower_a: 315.78
+      upper_a: 360.78
+      StrVal: 205.16
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 270.78
+      upper_a: 315.78
+      StrVal: 220.17
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 225.78
+      upper_a: 270.78
+      StrVal: 124.9
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 180.78
+      upper_a: 225.78
+      StrVal: 139.46
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 135.78
+      upper_a: 180.78
+      StrVal: 132.69
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 176.71
+      upper_a: 221.71
+      StrVal: 176.71
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 228.2
+      upper_a: 273.2
+      StrVal: 228.2
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 254.85
+      upper_a: 299.85
+      StrVal: 254.85
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 472.17
+      upper_a: 517.1700000000001
+      StrVal: 472.17
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    selection:
+    - lines_out:
+      - L47
+      sources_out:
+      - S3
+      min_fault_a: 450.78
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out:
+      - S2
+      min_fault_a: 443.72
+      floor_a: 56.72
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out: []
+      min_fault_a: 436.58
+      floor_a: 81.03
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out:
+      - S1
+      min_fault_a: 418.51
+      floor_a: 95.45
+      blind: false
+      sGroup: 1
+    - lines_out:
+      - L47
+      sources_out:
+      - S8
+      min_fault_a: 332.99
+      floor_a: 205.16
+      blind: false
+      sGroup: 2
+    - lines_out:
+      - L79
+      sources_out:
+      - S3
+      min_fault_a: 280.4
+      floor_a: 186.93
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S8
+      min_fault_a: 280.34
+      floor_a: 205.16
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L79
+      sources_out:
+      - S2
+      min_fault_a: 270.81
+      floor_a: 220.17
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L47
+      sources_out:
+      - S6
+      min_fault_a: 266.75
+      floor_a: 303.72
+      blind: true
+      sGroup: 10
+    - lines_out:
+      - L79
+      sources_out: []
+      min_fault_a: 266.36
+      floor_a: 242.92
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 254.42
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L79
+      sources_out:
+      - S1
+      min_fault_a: 252.38
+      floor_a: 254.85
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 250.51
+      floor_a: 61.16
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 250.0
+      floor_a: 67.71
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 249.43
+      floor_a: 75.59
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 249.11
+      floor_a: 90.53
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 242.68
+      floor_a: 73.36
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 240.42
+      floor_a: 79.72
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 238.26
+      floor_a: 93.17
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 237.68
+      floor_a: 105.37
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 236.13
+      floor_a: 50.04
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 234.08
+      floor_a: 82.72
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 231.77
+      floor_a: 62.09
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 230.88
+      floor_a: 120.04
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 229.7
+      floor_a: 62.33
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 229.61
+      floor_a: 83.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 229.54
+      floor_a: 124.9
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 229.42
+      floor_a: 90.99
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 228.72
+      floor_a: 62.23
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 228.3
+      floor_a: 73.74
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 228.09
+      floor_a: 63.11
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 227.81
+      floor_a: 58.5
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 226.7
+      floor_a: 105.11
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 225.34
+      floor_a: 139.46
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 224.78
+      floor_a: 117.48
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 224.41
+      floor_a: 69.61
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 223.3
+      floor_a: 134.15
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 223.06
+      floor_a: 78.27
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 222.02
+      floor_a: 132.72
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 221.36
+      floor_a: 119.84
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 221.23
+      floor_a: 81.48
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 220.47
+      floor_a: 76.83
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 219.83
+      floor_a: 111.7
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 219.33
+      floor_a: 94.28
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 219.15
+      floor_a: 89.58
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 219.12
+      floor_a: 128.76
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 218.94
+      floor_a: 95.91
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 218.92
+      floor_a: 84.88
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 217.94
+      floor_a: 87.49
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 217.32
+      floor_a: 64.51
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 216.82
+      floor_a: 99.12
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 216.82
+      floor_a: 99.12
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 216.49
+      floor_a: 101.47
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 216.07
+      floor_a: 96.55
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 216.07
+      floor_a: 107.23
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 216.07
+      floor_a: 98.56
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 216.07
+      floor_a: 100.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 215.68
+      floor_a: 89.29
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 215.02
+      floor_a: 96.42
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 213.61
+      floor_a: 80.78
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 212.99
+      floor_a: 107.19
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 212.81
+      floor_a: 94.69
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 212.66
+      floor_a: 105.52
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 211.23
+      floor_a: 80.99
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 206.69
+      floor_a: 99.34
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 204.9
+      floor_a: 112.09
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 204.9
+      floor_a: 112.09
+      blind: false
+      sGroup: 5
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 204.9
+      floor_a: 112.09
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 204.68
+      floor_a: 111.63
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 202.73
+      floor_a: 118.15
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 202.68
+      floor_a: 117.36
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 201.91
+      floor_a: 113.5
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 201.34
+      floor_a: 98.81
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 198.66
+      floor_a: 122.57
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 198.6
+      floor_a: 124.73
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 198.39
+      floor_a: 73.81
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 195.79
+      floor_a: 114.92
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 194.81
+      floor_a: 116.76
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 194.15
+      floor_a: 126.42
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 193.66
+      floor_a: 99.77
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 193.36
+      floor_a: 89.65
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 193.33
+      floor_a: 77.35
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 191.62
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 191.44
+      floor_a: 134.01
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 191.19
+      floor_a: 100.86
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 188.6
+      floor_a: 92.62
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 187.66
+      floor_a: 53.37
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 187.51
+      floor_a: 107.61
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 186.44
+      floor_a: 103.48
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 186.36
+      floor_a: 62.93
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 185.79
+      floor_a: 73.84
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 183.38
+      floor_a: 68.39
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 182.41
+      floor_a: 110.17
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 182.35
+      floor_a: 80.23
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 182.35
+      floor_a: 78.97
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 178.5
+      floor_a: 85.29
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 175.34
+      floor_a: 154.29
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 173.01
+      floor_a: 129.08
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 167.38
+      floor_a: 132.69
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 166.78
+      floor_a: 102.41
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 163.02
+      floor_a: 108.5
+      blind: false
+      sGroup: 6
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 155.57
+      floor_a: 205.53
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 142.15
+      floor_a: 190.31
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 139.15
+      floor_a: 192.15
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L79
+      sources_out:
+      - S6
+      min_fault_a: 134.0
+      floor_a: 472.17
+      blind: true
+      sGroup: 10
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 127.96
+      floor_a: 211.7
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 127.1
+      floor_a: 210.94
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 126.95
+      floor_a: 215.46
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 126.63
+      floor_a: 200.8
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 126.62
+      floor_a: 215.12
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 124.5
+      floor_a: 216.9
+      blind: true
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 124.49
+      floor_a: 228.2
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 118.28
+      floor_a: 176.23
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 118.12
+      floor_a: 202.51
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 116.14
+      floor_a: 176.71
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 116.11
+      floor_a: 200.55
+      blind: true
+      sGroup: 1
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 115.52
+      floor_a: 227.33
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 112.46
+      floor_a: 237.16
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 100.21
+      floor_a: 226.99
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 63.56
+      floor_a: 344.26
+      blind: true
+      sGroup: 10
   R97:
     relay: R97
     width_a: 80.0
     groups:
     - sGroup: 1
-      lower_a: 730.8695123950079
-      upper_a: 810.8695123950079
-      StrVal: 557.2475870473379
+      lower_a: 730.87
+      upper_a: 810.87
+      StrVal: 393.03
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 650.8695123950079
-      upper_a: 730.8695123950079
-      StrVal: 557.2475870473379
+      lower_a: 650.87
+      upper_a: 730.87
+      StrVal: 390.91
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 3
+      lower_a: 490.87
+      upper_a: 570.87
+      StrVal: 245.44
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 4
+      lower_a: 410.87
+      upper_a: 490.87
+      StrVal: 366.58
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 5
+      lower_a: 330.87
+      upper_a: 410.87
+      StrVal: 257.43
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 394.88
+      upper_a: 474.88
+      StrVal: 394.88
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 409.85
+      upper_a: 489.85
+      StrVal: 409.85
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 412.26
+      upper_a: 492.26
+      StrVal: 412.26
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 557.25
+      upper_a: 637.25
+      StrVal: 557.25
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -16751,34 +38647,933 @@ relays:
       - L47
       sources_out:
       - S8
-      min_fault_a: 810.8695123950079
+      min_fault_a: 810.87
+      floor_a: 389.35
+      blind: false
       sGroup: 1
     - lines_out:
       - L47
       sources_out:
       - S6
-      min_fault_a: 779.1777448041142
+      min_fault_a: 779.18
+      floor_a: 393.03
+      blind: false
       sGroup: 1
     - lines_out:
       - L47
       sources_out: []
-      min_fault_a: 716.1506695886274
+      min_fault_a: 716.15
+      floor_a: 365.57
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S1
-      min_fault_a: 702.175872272255
+      min_fault_a: 702.18
+      floor_a: 309.29
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S2
-      min_fault_a: 689.2161782598686
+      min_fault_a: 689.22
+      floor_a: 379.4
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S3
-      min_fault_a: 673.4783394750423
+      min_fault_a: 673.48
+      floor_a: 390.91
+      blind: false
       sGroup: 2
+    - lines_out:
+      - L56
+      sources_out:
+      - S8
+      min_fault_a: 520.2
+      floor_a: 149.8
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L45
+      sources_out:
+      - S8
+      min_fault_a: 518.33
+      floor_a: 131.39
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L613
+      sources_out:
+      - S8
+      min_fault_a: 513.88
+      floor_a: 155.91
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out: []
+      min_fault_a: 510.32
+      floor_a: 140.11
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S8
+      min_fault_a: 510.32
+      floor_a: 140.11
+      blind: false
+      sGroup: 3
+    - lines_out: []
+      sources_out:
+      - S8
+      min_fault_a: 510.32
+      floor_a: 167.79
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L612
+      sources_out:
+      - S8
+      min_fault_a: 509.52
+      floor_a: 147.68
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L23
+      sources_out:
+      - S8
+      min_fault_a: 508.1
+      floor_a: 146.69
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L1213
+      sources_out:
+      - S8
+      min_fault_a: 507.08
+      floor_a: 141.88
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L12
+      sources_out:
+      - S8
+      min_fault_a: 506.91
+      floor_a: 139.54
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S3
+      min_fault_a: 501.87
+      floor_a: 100.98
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out: []
+      min_fault_a: 500.28
+      floor_a: 216.47
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L25
+      sources_out:
+      - S8
+      min_fault_a: 499.02
+      floor_a: 153.22
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L78
+      sources_out:
+      - S2
+      min_fault_a: 498.77
+      floor_a: 124.18
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L24
+      sources_out:
+      - S8
+      min_fault_a: 495.05
+      floor_a: 120.52
+      blind: false
+      sGroup: 3
+    - lines_out:
+      - L56
+      sources_out:
+      - S1
+      min_fault_a: 490.13
+      floor_a: 232.72
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S8
+      min_fault_a: 489.84
+      floor_a: 192.86
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S8
+      min_fault_a: 489.14
+      floor_a: 118.36
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S2
+      min_fault_a: 488.66
+      floor_a: 207.92
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S8
+      min_fault_a: 487.98
+      floor_a: 145.94
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S1
+      min_fault_a: 483.71
+      floor_a: 241.91
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out: []
+      min_fault_a: 478.06
+      floor_a: 238.48
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out: []
+      min_fault_a: 477.84
+      floor_a: 247.22
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S8
+      min_fault_a: 477.34
+      floor_a: 161.35
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out: []
+      min_fault_a: 475.49
+      floor_a: 240.01
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S3
+      min_fault_a: 474.23
+      floor_a: 177.32
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L56
+      sources_out:
+      - S3
+      min_fault_a: 473.98
+      floor_a: 200.82
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out: []
+      min_fault_a: 473.19
+      floor_a: 232.79
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out: []
+      min_fault_a: 473.09
+      floor_a: 234.09
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S1
+      min_fault_a: 471.61
+      floor_a: 124.71
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S1
+      min_fault_a: 471.19
+      floor_a: 238.98
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S1
+      min_fault_a: 471.11
+      floor_a: 253.62
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S1
+      min_fault_a: 470.29
+      floor_a: 246.4
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out: []
+      min_fault_a: 470.17
+      floor_a: 241.73
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out: []
+      min_fault_a: 469.35
+      floor_a: 241.06
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S8
+      min_fault_a: 468.89
+      floor_a: 165.86
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S3
+      min_fault_a: 467.43
+      floor_a: 181.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L45
+      sources_out:
+      - S2
+      min_fault_a: 467.16
+      floor_a: 215.11
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S1
+      min_fault_a: 466.87
+      floor_a: 240.25
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S1
+      min_fault_a: 466.37
+      floor_a: 246.3
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S2
+      min_fault_a: 466.1
+      floor_a: 232.84
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S1
+      min_fault_a: 466.07
+      floor_a: 243.47
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S1
+      min_fault_a: 466.07
+      floor_a: 243.47
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L613
+      sources_out:
+      - S3
+      min_fault_a: 464.06
+      floor_a: 211.48
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S3
+      min_fault_a: 463.65
+      floor_a: 220.73
+      blind: false
+      sGroup: 4
+    - lines_out: []
+      sources_out:
+      - S2
+      min_fault_a: 463.51
+      floor_a: 221.77
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S2
+      min_fault_a: 462.51
+      floor_a: 225.27
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L612
+      sources_out:
+      - S3
+      min_fault_a: 462.21
+      floor_a: 203.29
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out: []
+      min_fault_a: 462.06
+      floor_a: 245.35
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S2
+      min_fault_a: 461.93
+      floor_a: 221.2
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S1
+      min_fault_a: 460.82
+      floor_a: 251.49
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S1
+      min_fault_a: 460.36
+      floor_a: 227.02
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L23
+      sources_out:
+      - S2
+      min_fault_a: 460.19
+      floor_a: 229.12
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out: []
+      min_fault_a: 459.91
+      floor_a: 233.87
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S2
+      min_fault_a: 459.87
+      floor_a: 219.41
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1213
+      sources_out:
+      - S3
+      min_fault_a: 459.35
+      floor_a: 197.48
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L25
+      sources_out:
+      - S3
+      min_fault_a: 457.05
+      floor_a: 202.14
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out: []
+      min_fault_a: 456.13
+      floor_a: 280.52
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S8
+      min_fault_a: 455.79
+      floor_a: 219.92
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S3
+      min_fault_a: 455.34
+      floor_a: 180.87
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out: []
+      min_fault_a: 454.54
+      floor_a: 221.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L12
+      sources_out:
+      - S2
+      min_fault_a: 454.53
+      floor_a: 206.75
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S8
+      min_fault_a: 452.63
+      floor_a: 128.01
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S3
+      min_fault_a: 451.7
+      floor_a: 178.97
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L24
+      sources_out:
+      - S2
+      min_fault_a: 451.05
+      floor_a: 212.85
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out: []
+      min_fault_a: 450.14
+      floor_a: 214.88
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S8
+      min_fault_a: 449.85
+      floor_a: 135.62
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S3
+      min_fault_a: 449.81
+      floor_a: 197.93
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S1
+      min_fault_a: 447.7
+      floor_a: 221.05
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S2
+      min_fault_a: 443.1
+      floor_a: 201.81
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out: []
+      min_fault_a: 443.02
+      floor_a: 248.32
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S3
+      min_fault_a: 441.69
+      floor_a: 236.44
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S2
+      min_fault_a: 440.8
+      floor_a: 267.42
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S2
+      min_fault_a: 438.56
+      floor_a: 225.84
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S3
+      min_fault_a: 436.27
+      floor_a: 248.3
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L611
+      sources_out:
+      - S1
+      min_fault_a: 436.05
+      floor_a: 287.35
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out: []
+      min_fault_a: 435.59
+      floor_a: 251.61
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S3
+      min_fault_a: 434.44
+      floor_a: 206.81
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S1
+      min_fault_a: 430.69
+      floor_a: 307.47
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S2
+      min_fault_a: 427.3
+      floor_a: 235.58
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out: []
+      min_fault_a: 426.87
+      floor_a: 295.91
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L49
+      sources_out:
+      - S2
+      min_fault_a: 426.68
+      floor_a: 271.87
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out: []
+      min_fault_a: 420.33
+      floor_a: 214.24
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S2
+      min_fault_a: 420.1
+      floor_a: 239.32
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S1
+      min_fault_a: 419.08
+      floor_a: 254.2
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out: []
+      min_fault_a: 417.74
+      floor_a: 220.71
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L34
+      sources_out:
+      - S6
+      min_fault_a: 416.68
+      floor_a: 366.58
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1011
+      sources_out:
+      - S3
+      min_fault_a: 416.37
+      floor_a: 216.79
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L78
+      sources_out:
+      - S6
+      min_fault_a: 416.29
+      floor_a: 296.44
+      blind: false
+      sGroup: 4
+    - lines_out:
+      - L1314
+      sources_out:
+      - S3
+      min_fault_a: 408.02
+      floor_a: 221.26
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L1314
+      sources_out:
+      - S1
+      min_fault_a: 407.68
+      floor_a: 257.43
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S2
+      min_fault_a: 401.81
+      floor_a: 201.88
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S2
+      min_fault_a: 401.07
+      floor_a: 208.76
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L910
+      sources_out:
+      - S3
+      min_fault_a: 390.08
+      floor_a: 183.43
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S3
+      min_fault_a: 389.7
+      floor_a: 191.01
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L45
+      sources_out:
+      - S6
+      min_fault_a: 388.89
+      floor_a: 382.56
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L24
+      sources_out:
+      - S6
+      min_fault_a: 385.43
+      floor_a: 364.33
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L910
+      sources_out:
+      - S1
+      min_fault_a: 384.31
+      floor_a: 219.6
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L914
+      sources_out:
+      - S1
+      min_fault_a: 381.56
+      floor_a: 226.01
+      blind: false
+      sGroup: 5
+    - lines_out:
+      - L23
+      sources_out:
+      - S6
+      min_fault_a: 381.2
+      floor_a: 394.28
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L25
+      sources_out:
+      - S6
+      min_fault_a: 380.6
+      floor_a: 410.84
+      blind: true
+      sGroup: 8
+    - lines_out: []
+      sources_out:
+      - S6
+      min_fault_a: 380.0
+      floor_a: 390.15
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L612
+      sources_out:
+      - S6
+      min_fault_a: 378.02
+      floor_a: 394.88
+      blind: true
+      sGroup: 6
+    - lines_out:
+      - L1213
+      sources_out:
+      - S6
+      min_fault_a: 376.96
+      floor_a: 389.18
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L613
+      sources_out:
+      - S6
+      min_fault_a: 371.83
+      floor_a: 396.7
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L12
+      sources_out:
+      - S6
+      min_fault_a: 352.17
+      floor_a: 377.78
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L611
+      sources_out:
+      - S6
+      min_fault_a: 352.0
+      floor_a: 409.85
+      blind: true
+      sGroup: 7
+    - lines_out:
+      - L1011
+      sources_out:
+      - S6
+      min_fault_a: 343.85
+      floor_a: 378.56
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L1314
+      sources_out:
+      - S6
+      min_fault_a: 336.17
+      floor_a: 376.09
+      blind: true
+      sGroup: 2
+    - lines_out:
+      - L910
+      sources_out:
+      - S6
+      min_fault_a: 330.16
+      floor_a: 345.41
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L914
+      sources_out:
+      - S6
+      min_fault_a: 324.71
+      floor_a: 346.02
+      blind: true
+      sGroup: 4
+    - lines_out:
+      - L15
+      sources_out:
+      - S6
+      min_fault_a: 278.62
+      floor_a: 412.26
+      blind: true
+      sGroup: 8
+    - lines_out:
+      - L49
+      sources_out:
+      - S6
+      min_fault_a: 278.01
+      floor_a: 541.94
+      blind: true
+      sGroup: 9
+    - lines_out:
+      - L56
+      sources_out:
+      - S6
+      min_fault_a: 227.55
+      floor_a: 557.25
+      blind: true
+      sGroup: 9

@@ -1061,6 +1061,8 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
     if (!gate_none) {
         long long step = (((long long)smp_cnt - (long long)last_gate) % rate + rate) % rate;
         samples += step ? step : rate;
+    } else {
+        samples = smp_cnt;  /* the clock starts at the first sample's instant */
     }
     int bad = PyObject_SetAttr(state, N_smp_cnt, cnt) ||
               set_new(state, N_deadline, PyFloat_FromDouble(now + loss_timeout)) ||

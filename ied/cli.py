@@ -22,6 +22,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.relay",
     "ied.commands.grid",
     "ied.commands.fleet",
+    "ied.commands.paper",
     "ied.commands.settings",
     "ied.scl.command",
     "ied.commands.status",

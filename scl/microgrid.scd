@@ -699,16 +699,21 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R12PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="8" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">534.6521219821294</Val>
-									<Val sGroup="2">477.1521219821294</Val>
-									<Val sGroup="3">452.01674913967054</Val>
+									<Val sGroup="1">843.81</Val>
+									<Val sGroup="2">952.14</Val>
+									<Val sGroup="3">821.78</Val>
+									<Val sGroup="4">106.7</Val>
+									<Val sGroup="5">62.32</Val>
+									<Val sGroup="6">255.61</Val>
+									<Val sGroup="7">966.39</Val>
+									<Val sGroup="8">1100.27</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -718,6 +723,11 @@
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -726,6 +736,11 @@
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -806,15 +821,22 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R21PROT/gcbStatus"/>
-						<SettingControl numOfSGs="2" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B1" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">452.01674913967054</Val>
-									<Val sGroup="2">452.01674913967054</Val>
+									<Val sGroup="1">286.45</Val>
+									<Val sGroup="2">256.63</Val>
+									<Val sGroup="3">196.45</Val>
+									<Val sGroup="4">166.45</Val>
+									<Val sGroup="5">235.52</Val>
+									<Val sGroup="6">182.96</Val>
+									<Val sGroup="7">137.05</Val>
+									<Val sGroup="8">353.17</Val>
+									<Val sGroup="9">452.02</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -823,6 +845,13 @@
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -830,6 +859,13 @@
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -906,16 +942,21 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R15PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="8" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">542.0566178347985</Val>
-									<Val sGroup="2">485.7758230803534</Val>
-									<Val sGroup="3">485.7758230803534</Val>
+									<Val sGroup="1">1019.15</Val>
+									<Val sGroup="2">964.77</Val>
+									<Val sGroup="3">850.37</Val>
+									<Val sGroup="4">106.7</Val>
+									<Val sGroup="5">64.19</Val>
+									<Val sGroup="6">77.7</Val>
+									<Val sGroup="7">1045.9</Val>
+									<Val sGroup="8">1095.82</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -925,6 +966,11 @@
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -933,6 +979,11 @@
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1013,16 +1064,24 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R51PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="11" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B1" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">485.7758230803534</Val>
-									<Val sGroup="2">485.7758230803534</Val>
-									<Val sGroup="3">485.7758230803534</Val>
+									<Val sGroup="1">312.79</Val>
+									<Val sGroup="2">280.29</Val>
+									<Val sGroup="3">263.77</Val>
+									<Val sGroup="4">365.69</Val>
+									<Val sGroup="5">185.88</Val>
+									<Val sGroup="6">253.28</Val>
+									<Val sGroup="7">235.31</Val>
+									<Val sGroup="8">370.32</Val>
+									<Val sGroup="9">396.32</Val>
+									<Val sGroup="10">432.57</Val>
+									<Val sGroup="11">485.78</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1032,6 +1091,14 @@
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1040,6 +1107,14 @@
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1116,19 +1191,21 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R23PROT/gcbStatus"/>
-						<SettingControl numOfSGs="6" actSG="1"/>
+						<SettingControl numOfSGs="8" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B3" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">366.10381113540495</Val>
-									<Val sGroup="2">326.10381113540495</Val>
-									<Val sGroup="3">324.66787752148826</Val>
-									<Val sGroup="4">324.66787752148826</Val>
-									<Val sGroup="5">324.66787752148826</Val>
-									<Val sGroup="6">324.66787752148826</Val>
+									<Val sGroup="1">617.57</Val>
+									<Val sGroup="2">326.11</Val>
+									<Val sGroup="3">571.62</Val>
+									<Val sGroup="4">426.55</Val>
+									<Val sGroup="5">344.77</Val>
+									<Val sGroup="6">299.81</Val>
+									<Val sGroup="7">183.1</Val>
+									<Val sGroup="8">129.16</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1141,6 +1218,8 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1152,6 +1231,8 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1228,15 +1309,20 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R32PROT/gcbStatus"/>
-						<SettingControl numOfSGs="2" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">324.66787752148826</Val>
-									<Val sGroup="2">321.4958527134547</Val>
+									<Val sGroup="1">324.67</Val>
+									<Val sGroup="2">189.07</Val>
+									<Val sGroup="3">208.72</Val>
+									<Val sGroup="4">225.26</Val>
+									<Val sGroup="5">181.85</Val>
+									<Val sGroup="6">144.57</Val>
+									<Val sGroup="7">160.56</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1245,6 +1331,11 @@
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1252,6 +1343,11 @@
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1332,17 +1428,24 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R24PROT/gcbStatus"/>
-						<SettingControl numOfSGs="4" actSG="1"/>
+						<SettingControl numOfSGs="11" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">385.03396558088906</Val>
-									<Val sGroup="2">385.03396558088906</Val>
-									<Val sGroup="3">385.03396558088906</Val>
-									<Val sGroup="4">385.03396558088906</Val>
+									<Val sGroup="1">403.68</Val>
+									<Val sGroup="2">430.04</Val>
+									<Val sGroup="3">461.18</Val>
+									<Val sGroup="4">401.26</Val>
+									<Val sGroup="5">219.87</Val>
+									<Val sGroup="6">183</Val>
+									<Val sGroup="7">189.59</Val>
+									<Val sGroup="8">498.8</Val>
+									<Val sGroup="9">518.1</Val>
+									<Val sGroup="10">530</Val>
+									<Val sGroup="11">594.19</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1353,6 +1456,13 @@
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1362,6 +1472,13 @@
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1444,16 +1561,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R42PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">385.03396558088906</Val>
-									<Val sGroup="2">385.03396558088906</Val>
-									<Val sGroup="3">364.8510801512965</Val>
+									<Val sGroup="1">264.93</Val>
+									<Val sGroup="2">209.93</Val>
+									<Val sGroup="3">253.31</Val>
+									<Val sGroup="4">245.41</Val>
+									<Val sGroup="5">238.49</Val>
+									<Val sGroup="6">194.61</Val>
+									<Val sGroup="7">210.81</Val>
+									<Val sGroup="8">301.94</Val>
+									<Val sGroup="9">310.3</Val>
+									<Val sGroup="10">385.04</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1463,6 +1587,13 @@
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1471,6 +1602,13 @@
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1551,17 +1689,20 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R25PROT/gcbStatus"/>
-						<SettingControl numOfSGs="4" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">379.3092911820344</Val>
-									<Val sGroup="2">379.3092911820344</Val>
-									<Val sGroup="3">379.3092911820344</Val>
-									<Val sGroup="4">379.3092911820344</Val>
+									<Val sGroup="1">379.31</Val>
+									<Val sGroup="2">283.14</Val>
+									<Val sGroup="3">340.28</Val>
+									<Val sGroup="4">286.08</Val>
+									<Val sGroup="5">175.14</Val>
+									<Val sGroup="6">202.45</Val>
+									<Val sGroup="7">83.78</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1572,6 +1713,9 @@
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1581,6 +1725,9 @@
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1661,17 +1808,22 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R52PROT/gcbStatus"/>
-						<SettingControl numOfSGs="4" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">379.3092911820344</Val>
-									<Val sGroup="2">379.3092911820344</Val>
-									<Val sGroup="3">379.3092911820344</Val>
-									<Val sGroup="4">363.7972621580549</Val>
+									<Val sGroup="1">281.95</Val>
+									<Val sGroup="2">299.32</Val>
+									<Val sGroup="3">296.07</Val>
+									<Val sGroup="4">227.86</Val>
+									<Val sGroup="5">270.26</Val>
+									<Val sGroup="6">160.8</Val>
+									<Val sGroup="7">192.34</Val>
+									<Val sGroup="8">126.37</Val>
+									<Val sGroup="9">379.31</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1682,6 +1834,11 @@
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1691,6 +1848,11 @@
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1771,16 +1933,25 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R34PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="12" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">372.8119345650132</Val>
-									<Val sGroup="2">372.8119345650132</Val>
-									<Val sGroup="3">335.6813148143024</Val>
+									<Val sGroup="1">372.82</Val>
+									<Val sGroup="2">375.36</Val>
+									<Val sGroup="3">313.42</Val>
+									<Val sGroup="4">172.61</Val>
+									<Val sGroup="5">212.9</Val>
+									<Val sGroup="6">185.04</Val>
+									<Val sGroup="7">115.47</Val>
+									<Val sGroup="8">55.34</Val>
+									<Val sGroup="9">193.15</Val>
+									<Val sGroup="10">223.55</Val>
+									<Val sGroup="11">249.97</Val>
+									<Val sGroup="12">259.03</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1790,6 +1961,15 @@
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
+									<Val sGroup="12">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1798,6 +1978,15 @@
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
+								<Val sGroup="12">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1880,18 +2069,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R43PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B3" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">372.8119345650132</Val>
-									<Val sGroup="2">372.8119345650132</Val>
-									<Val sGroup="3">372.8119345650132</Val>
-									<Val sGroup="4">372.8119345650132</Val>
-									<Val sGroup="5">343.54917300432635</Val>
+									<Val sGroup="1">442.42</Val>
+									<Val sGroup="2">400.21</Val>
+									<Val sGroup="3">430.87</Val>
+									<Val sGroup="4">271.13</Val>
+									<Val sGroup="5">311.41</Val>
+									<Val sGroup="6">264.67</Val>
+									<Val sGroup="7">271.51</Val>
+									<Val sGroup="8">280.17</Val>
+									<Val sGroup="9">320.57</Val>
+									<Val sGroup="10">331.54</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1903,6 +2097,11 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1913,6 +2112,11 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1996,12 +2200,12 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">254.49203191764866</Val>
-									<Val sGroup="2">226.99203191764866</Val>
-									<Val sGroup="3">205.58405576365305</Val>
-									<Val sGroup="4">205.58405576365305</Val>
-									<Val sGroup="5">205.58405576365305</Val>
-									<Val sGroup="6">205.58405576365305</Val>
+									<Val sGroup="1">254.49</Val>
+									<Val sGroup="2">226.99</Val>
+									<Val sGroup="3">333.15</Val>
+									<Val sGroup="4">271.87</Val>
+									<Val sGroup="5">205.59</Val>
+									<Val sGroup="6">149.48</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2105,20 +2309,25 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R54PROT/gcbStatus"/>
-						<SettingControl numOfSGs="7" actSG="1"/>
+						<SettingControl numOfSGs="12" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">256.91225077488247</Val>
-									<Val sGroup="2">229.41225077488247</Val>
-									<Val sGroup="3">205.58405576365305</Val>
-									<Val sGroup="4">205.58405576365305</Val>
-									<Val sGroup="5">205.58405576365305</Val>
-									<Val sGroup="6">205.58405576365305</Val>
-									<Val sGroup="7">183.82450154976493</Val>
+									<Val sGroup="1">475.3</Val>
+									<Val sGroup="2">455.65</Val>
+									<Val sGroup="3">369.66</Val>
+									<Val sGroup="4">254.13</Val>
+									<Val sGroup="5">146.91</Val>
+									<Val sGroup="6">155.62</Val>
+									<Val sGroup="7">127.19</Val>
+									<Val sGroup="8">64.41</Val>
+									<Val sGroup="9">486.47</Val>
+									<Val sGroup="10">495.86</Val>
+									<Val sGroup="11">548.41</Val>
+									<Val sGroup="12">560.19</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2132,6 +2341,11 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
+									<Val sGroup="12">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2144,6 +2358,11 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
+								<Val sGroup="12">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2226,19 +2445,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R47PROT/gcbStatus"/>
-						<SettingControl numOfSGs="6" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B7" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">454.06560921862825</Val>
-									<Val sGroup="2">404.06560921862825</Val>
-									<Val sGroup="3">354.06560921862825</Val>
-									<Val sGroup="4">304.06560921862825</Val>
-									<Val sGroup="5">303.4010438286651</Val>
-									<Val sGroup="6">303.4010438286651</Val>
+									<Val sGroup="1">856.32</Val>
+									<Val sGroup="2">697.52</Val>
+									<Val sGroup="3">691.48</Val>
+									<Val sGroup="4">586.67</Val>
+									<Val sGroup="5">404</Val>
+									<Val sGroup="6">204.07</Val>
+									<Val sGroup="7">620.43</Val>
+									<Val sGroup="8">621.52</Val>
+									<Val sGroup="9">712.93</Val>
+									<Val sGroup="10">864.25</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2251,6 +2474,10 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2262,6 +2489,10 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2340,17 +2571,18 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R74PROT/gcbStatus"/>
-						<SettingControl numOfSGs="4" actSG="1"/>
+						<SettingControl numOfSGs="5" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">303.4010438286651</Val>
-									<Val sGroup="2">303.4010438286651</Val>
-									<Val sGroup="3">303.4010438286651</Val>
-									<Val sGroup="4">281.0978055766851</Val>
+									<Val sGroup="1">370.29</Val>
+									<Val sGroup="2">300.31</Val>
+									<Val sGroup="3">219.92</Val>
+									<Val sGroup="4">192.86</Val>
+									<Val sGroup="5">303.41</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2361,6 +2593,7 @@
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2370,6 +2603,7 @@
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2452,18 +2686,24 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R49PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="11" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">472.1639835618463</Val>
-									<Val sGroup="2">472.1639835618463</Val>
-									<Val sGroup="3">472.1639835618463</Val>
-									<Val sGroup="4">472.1639835618463</Val>
-									<Val sGroup="5">405.50959560833917</Val>
+									<Val sGroup="1">472.17</Val>
+									<Val sGroup="2">351.36</Val>
+									<Val sGroup="3">364.39</Val>
+									<Val sGroup="4">373.98</Val>
+									<Val sGroup="5">375.38</Val>
+									<Val sGroup="6">330.46</Val>
+									<Val sGroup="7">244.16</Val>
+									<Val sGroup="8">383.17</Val>
+									<Val sGroup="9">404.94</Val>
+									<Val sGroup="10">422</Val>
+									<Val sGroup="11">425.32</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2475,6 +2715,12 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2485,6 +2731,12 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2565,14 +2817,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R94PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">472.1639835618463</Val>
+									<Val sGroup="1">202.89</Val>
+									<Val sGroup="2">205.16</Val>
+									<Val sGroup="3">220.17</Val>
+									<Val sGroup="4">124.9</Val>
+									<Val sGroup="5">139.46</Val>
+									<Val sGroup="6">132.69</Val>
+									<Val sGroup="7">176.71</Val>
+									<Val sGroup="8">228.2</Val>
+									<Val sGroup="9">254.85</Val>
+									<Val sGroup="10">472.17</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2580,12 +2841,30 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2668,18 +2947,24 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R56PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="11" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">438.48886683762584</Val>
-									<Val sGroup="2">438.48886683762584</Val>
-									<Val sGroup="3">438.48886683762584</Val>
-									<Val sGroup="4">438.48886683762584</Val>
-									<Val sGroup="5">435.2756025599424</Val>
+									<Val sGroup="1">727.99</Val>
+									<Val sGroup="2">479.21</Val>
+									<Val sGroup="3">536.93</Val>
+									<Val sGroup="4">505.69</Val>
+									<Val sGroup="5">381.74</Val>
+									<Val sGroup="6">314.9</Val>
+									<Val sGroup="7">177.51</Val>
+									<Val sGroup="8">639.83</Val>
+									<Val sGroup="9">772.49</Val>
+									<Val sGroup="10">816.3</Val>
+									<Val sGroup="11">858.7</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2691,6 +2976,12 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2701,6 +2992,12 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2781,14 +3078,20 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R65PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">438.48886683762584</Val>
+									<Val sGroup="1">277.6</Val>
+									<Val sGroup="2">225.3</Val>
+									<Val sGroup="3">146.38</Val>
+									<Val sGroup="4">309.13</Val>
+									<Val sGroup="5">333.26</Val>
+									<Val sGroup="6">360.42</Val>
+									<Val sGroup="7">438.49</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2796,12 +3099,24 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2882,18 +3197,19 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R611PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B11" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">451.7243979958945</Val>
-									<Val sGroup="2">401.7243979958945</Val>
-									<Val sGroup="3">355.5926351555362</Val>
-									<Val sGroup="4">355.5926351555362</Val>
-									<Val sGroup="5">355.5926351555362</Val>
+									<Val sGroup="1">729.81</Val>
+									<Val sGroup="2">403.7</Val>
+									<Val sGroup="3">670.1</Val>
+									<Val sGroup="4">593.91</Val>
+									<Val sGroup="5">443.06</Val>
+									<Val sGroup="6">145.66</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2905,6 +3221,7 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2915,6 +3232,7 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2991,17 +3309,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R116PROT/gcbStatus"/>
-						<SettingControl numOfSGs="4" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">355.5926351555362</Val>
-									<Val sGroup="2">355.5926351555362</Val>
-									<Val sGroup="3">355.5926351555362</Val>
-									<Val sGroup="4">321.6376778092018</Val>
+									<Val sGroup="1">235.82</Val>
+									<Val sGroup="2">306.78</Val>
+									<Val sGroup="3">323.46</Val>
+									<Val sGroup="4">308.26</Val>
+									<Val sGroup="5">271.35</Val>
+									<Val sGroup="6">162.42</Val>
+									<Val sGroup="7">240.91</Val>
+									<Val sGroup="8">274.95</Val>
+									<Val sGroup="9">327.99</Val>
+									<Val sGroup="10">355.6</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3012,6 +3336,12 @@
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3021,6 +3351,12 @@
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3101,18 +3437,20 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R612PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B12" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">455.14211630268966</Val>
-									<Val sGroup="2">355.14211630268966</Val>
-									<Val sGroup="3">334.2305163056065</Val>
-									<Val sGroup="4">334.2305163056065</Val>
-									<Val sGroup="5">334.2305163056065</Val>
+									<Val sGroup="1">584.59</Val>
+									<Val sGroup="2">554.22</Val>
+									<Val sGroup="3">322.16</Val>
+									<Val sGroup="4">334.24</Val>
+									<Val sGroup="5">269.46</Val>
+									<Val sGroup="6">817.5</Val>
+									<Val sGroup="7">921.76</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3124,6 +3462,8 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3134,6 +3474,8 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3210,14 +3552,19 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R126PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">334.2305163056065</Val>
+									<Val sGroup="1">104.69</Val>
+									<Val sGroup="2">128.19</Val>
+									<Val sGroup="3">174.3</Val>
+									<Val sGroup="4">182.1</Val>
+									<Val sGroup="5">191.47</Val>
+									<Val sGroup="6">334.24</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3225,12 +3572,22 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3311,18 +3668,22 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R613PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">373.1725653527305</Val>
-									<Val sGroup="2">373.1725653527305</Val>
-									<Val sGroup="3">373.1725653527305</Val>
-									<Val sGroup="4">373.1725653527305</Val>
-									<Val sGroup="5">373.1725653527305</Val>
+									<Val sGroup="1">531.87</Val>
+									<Val sGroup="2">412.08</Val>
+									<Val sGroup="3">484.35</Val>
+									<Val sGroup="4">327.93</Val>
+									<Val sGroup="5">188.93</Val>
+									<Val sGroup="6">153.93</Val>
+									<Val sGroup="7">150.13</Val>
+									<Val sGroup="8">740.68</Val>
+									<Val sGroup="9">932.33</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3334,6 +3695,10 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3344,6 +3709,10 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3422,14 +3791,22 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R136PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">373.1725653527305</Val>
+									<Val sGroup="1">304.66</Val>
+									<Val sGroup="2">159.33</Val>
+									<Val sGroup="3">239.72</Val>
+									<Val sGroup="4">198.56</Val>
+									<Val sGroup="5">137.7</Val>
+									<Val sGroup="6">205.95</Val>
+									<Val sGroup="7">216</Val>
+									<Val sGroup="8">256.71</Val>
+									<Val sGroup="9">373.18</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3437,12 +3814,28 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3523,14 +3916,15 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R78PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="2" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B8" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">964.5010212742734</Val>
+									<Val sGroup="1">289.15</Val>
+									<Val sGroup="2">964.51</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3538,12 +3932,14 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3618,14 +4014,15 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R87PROT/gcbStatus"/>
-						<SettingControl numOfSGs="1" actSG="1"/>
+						<SettingControl numOfSGs="2" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B7" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">964.5010212742734</Val>
+									<Val sGroup="1">50</Val>
+									<Val sGroup="2">964.51</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3633,12 +4030,14 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
+									<Val sGroup="2">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
 						<DOI name="TmACrv">
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
+								<Val sGroup="2">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3717,16 +4116,21 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R79PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="8" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">557.2475870473379</Val>
-									<Val sGroup="2">557.2475870473379</Val>
-									<Val sGroup="3">507.1568431793281</Val>
+									<Val sGroup="1">557.25</Val>
+									<Val sGroup="2">479.95</Val>
+									<Val sGroup="3">481.68</Val>
+									<Val sGroup="4">436.88</Val>
+									<Val sGroup="5">272.96</Val>
+									<Val sGroup="6">484.83</Val>
+									<Val sGroup="7">487.52</Val>
+									<Val sGroup="8">489.29</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3736,6 +4140,11 @@
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3744,6 +4153,11 @@
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3824,15 +4238,22 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R97PROT/gcbStatus"/>
-						<SettingControl numOfSGs="2" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B7" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">557.2475870473379</Val>
-									<Val sGroup="2">557.2475870473379</Val>
+									<Val sGroup="1">393.03</Val>
+									<Val sGroup="2">390.91</Val>
+									<Val sGroup="3">245.44</Val>
+									<Val sGroup="4">366.58</Val>
+									<Val sGroup="5">257.43</Val>
+									<Val sGroup="6">394.88</Val>
+									<Val sGroup="7">409.85</Val>
+									<Val sGroup="8">412.26</Val>
+									<Val sGroup="9">557.25</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3841,6 +4262,13 @@
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3848,6 +4276,13 @@
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3933,12 +4368,12 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">497.4594617562533</Val>
-									<Val sGroup="2">442.4594617562533</Val>
-									<Val sGroup="3">387.4594617562533</Val>
-									<Val sGroup="4">368.2129977637235</Val>
-									<Val sGroup="5">368.2129977637235</Val>
-									<Val sGroup="6">368.2129977637235</Val>
+									<Val sGroup="1">725.62</Val>
+									<Val sGroup="2">788.08</Val>
+									<Val sGroup="3">387.46</Val>
+									<Val sGroup="4">501.96</Val>
+									<Val sGroup="5">493.33</Val>
+									<Val sGroup="6">253.24</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4038,15 +4473,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R109PROT/gcbStatus"/>
-						<SettingControl numOfSGs="2" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">368.2129977637235</Val>
-									<Val sGroup="2">358.6745439106834</Val>
+									<Val sGroup="1">199.34</Val>
+									<Val sGroup="2">179.34</Val>
+									<Val sGroup="3">159.34</Val>
+									<Val sGroup="4">268.27</Val>
+									<Val sGroup="5">217.94</Val>
+									<Val sGroup="6">198.52</Val>
+									<Val sGroup="7">229.24</Val>
+									<Val sGroup="8">333.85</Val>
+									<Val sGroup="9">339.88</Val>
+									<Val sGroup="10">368.22</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4055,6 +4498,14 @@
 								<DAI name="f">
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
+									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4062,6 +4513,14 @@
 							<DAI name="setCharact">
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
+								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4149,12 +4608,12 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">475.59738099100593</Val>
-									<Val sGroup="2">423.09738099100593</Val>
-									<Val sGroup="3">370.59738099100593</Val>
-									<Val sGroup="4">368.7695991532994</Val>
-									<Val sGroup="5">368.7695991532994</Val>
-									<Val sGroup="6">368.7695991532994</Val>
+									<Val sGroup="1">688.79</Val>
+									<Val sGroup="2">752.01</Val>
+									<Val sGroup="3">491.79</Val>
+									<Val sGroup="4">515.22</Val>
+									<Val sGroup="5">500.82</Val>
+									<Val sGroup="6">283.1</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4254,16 +4713,24 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R149PROT/gcbStatus"/>
-						<SettingControl numOfSGs="3" actSG="1"/>
+						<SettingControl numOfSGs="11" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">368.7695991532994</Val>
-									<Val sGroup="2">368.7695991532994</Val>
-									<Val sGroup="3">355.46523690213024</Val>
+									<Val sGroup="1">222.74</Val>
+									<Val sGroup="2">200.24</Val>
+									<Val sGroup="3">177.74</Val>
+									<Val sGroup="4">247.44</Val>
+									<Val sGroup="5">248.57</Val>
+									<Val sGroup="6">206.29</Val>
+									<Val sGroup="7">173.69</Val>
+									<Val sGroup="8">142.57</Val>
+									<Val sGroup="9">143.69</Val>
+									<Val sGroup="10">148.24</Val>
+									<Val sGroup="11">368.77</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4273,6 +4740,14 @@
 									<Val sGroup="1">0.025</Val>
 									<Val sGroup="2">0.025</Val>
 									<Val sGroup="3">0.025</Val>
+									<Val sGroup="4">0.025</Val>
+									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4281,6 +4756,14 @@
 								<Val sGroup="1">standard inverse/IEC</Val>
 								<Val sGroup="2">standard inverse/IEC</Val>
 								<Val sGroup="3">standard inverse/IEC</Val>
+								<Val sGroup="4">standard inverse/IEC</Val>
+								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4361,18 +4844,22 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1011PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B11" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">408.09892410724837</Val>
-									<Val sGroup="2">273.09892410724837</Val>
-									<Val sGroup="3">228.09892410724837</Val>
-									<Val sGroup="4">205.22033460935697</Val>
-									<Val sGroup="5">205.22033460935697</Val>
+									<Val sGroup="1">487.75</Val>
+									<Val sGroup="2">273.1</Val>
+									<Val sGroup="3">278.39</Val>
+									<Val sGroup="4">271.49</Val>
+									<Val sGroup="5">138.62</Val>
+									<Val sGroup="6">163.4</Val>
+									<Val sGroup="7">169.43</Val>
+									<Val sGroup="8">169.47</Val>
+									<Val sGroup="9">174.67</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4384,6 +4871,10 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4394,6 +4885,10 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4470,19 +4965,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1110PROT/gcbStatus"/>
-						<SettingControl numOfSGs="6" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B10" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">342.6940011555539</Val>
-									<Val sGroup="2">267.6940011555539</Val>
-									<Val sGroup="3">230.1940011555539</Val>
-									<Val sGroup="4">205.22033460935697</Val>
-									<Val sGroup="5">205.22033460935697</Val>
-									<Val sGroup="6">205.22033460935697</Val>
+									<Val sGroup="1">429.44</Val>
+									<Val sGroup="2">427</Val>
+									<Val sGroup="3">237.27</Val>
+									<Val sGroup="4">256.17</Val>
+									<Val sGroup="5">155.2</Val>
+									<Val sGroup="6">117.7</Val>
+									<Val sGroup="7">164.72</Val>
+									<Val sGroup="8">167.46</Val>
+									<Val sGroup="9">169.59</Val>
+									<Val sGroup="10">205.23</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4495,6 +4994,10 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4506,6 +5009,10 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4582,19 +5089,24 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1213PROT/gcbStatus"/>
-						<SettingControl numOfSGs="6" actSG="1"/>
+						<SettingControl numOfSGs="11" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">221.22567501840322</Val>
-									<Val sGroup="2">189.77649943985855</Val>
-									<Val sGroup="3">189.77649943985855</Val>
-									<Val sGroup="4">189.77649943985855</Val>
-									<Val sGroup="5">189.77649943985855</Val>
-									<Val sGroup="6">172.45135003680645</Val>
+									<Val sGroup="1">221.23</Val>
+									<Val sGroup="2">176.23</Val>
+									<Val sGroup="3">253.93</Val>
+									<Val sGroup="4">248.58</Val>
+									<Val sGroup="5">159</Val>
+									<Val sGroup="6">86.23</Val>
+									<Val sGroup="7">76.87</Val>
+									<Val sGroup="8">139.69</Val>
+									<Val sGroup="9">142.91</Val>
+									<Val sGroup="10">143.68</Val>
+									<Val sGroup="11">143.84</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4607,6 +5119,11 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4618,6 +5135,11 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4703,13 +5225,13 @@
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">423.84830198362465</Val>
-									<Val sGroup="2">333.84830198362465</Val>
-									<Val sGroup="3">288.84830198362465</Val>
-									<Val sGroup="4">243.84830198362465</Val>
-									<Val sGroup="5">198.84830198362465</Val>
-									<Val sGroup="6">189.77649943985855</Val>
-									<Val sGroup="7">189.77649943985855</Val>
+									<Val sGroup="1">423.85</Val>
+									<Val sGroup="2">372.54</Val>
+									<Val sGroup="3">288.85</Val>
+									<Val sGroup="4">243.85</Val>
+									<Val sGroup="5">198.85</Val>
+									<Val sGroup="6">189.78</Val>
+									<Val sGroup="7">108.85</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4811,19 +5333,20 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1314PROT/gcbStatus"/>
-						<SettingControl numOfSGs="6" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B14" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">360.8576032065026</Val>
-									<Val sGroup="2">302.03944152740786</Val>
-									<Val sGroup="3">302.03944152740786</Val>
-									<Val sGroup="4">302.03944152740786</Val>
-									<Val sGroup="5">302.03944152740786</Val>
-									<Val sGroup="6">241.71520641300515</Val>
+									<Val sGroup="1">471.24</Val>
+									<Val sGroup="2">468.1</Val>
+									<Val sGroup="3">291.34</Val>
+									<Val sGroup="4">266.54</Val>
+									<Val sGroup="5">160.86</Val>
+									<Val sGroup="6">120.86</Val>
+									<Val sGroup="7">230.86</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4836,6 +5359,7 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4847,6 +5371,7 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4923,18 +5448,22 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1413PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">302.03944152740786</Val>
-									<Val sGroup="2">302.03944152740786</Val>
-									<Val sGroup="3">302.03944152740786</Val>
-									<Val sGroup="4">302.03944152740786</Val>
-									<Val sGroup="5">287.00347523765004</Val>
+									<Val sGroup="1">474.2</Val>
+									<Val sGroup="2">415.82</Val>
+									<Val sGroup="3">396.88</Val>
+									<Val sGroup="4">243.04</Val>
+									<Val sGroup="5">155.94</Val>
+									<Val sGroup="6">138.69</Val>
+									<Val sGroup="7">354.62</Val>
+									<Val sGroup="8">427.75</Val>
+									<Val sGroup="9">487.93</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4946,6 +5475,10 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4956,6 +5489,10 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>

@@ -1,5 +1,9 @@
-# The paper's Fig. 13 case: positive pole to ground on L12 (TN-S), no outage.
+# The paper's Fig. 13 case: positive pole to ground on L12 (TN-S), no outage. R12 and R21
+# trip by rule 1 and clear it; no other relay trips.
 name: pole-ground fault on L12 at 50 %
 duration_ms: 250
 fault: {type: pole_ground, line: L12, position_pct: 50, resistance_ohm: 0.01, pole: "+",
         inception_ms: 100}
+expect:
+  trips: {R12: 1, R21: 1}
+  breakers_open: [R12, R21]

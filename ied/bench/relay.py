@@ -13,6 +13,7 @@ Both are round trips from the measurer's socket: like with like.
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import statistics
@@ -36,6 +37,7 @@ from ied.fleet.lab import Lab
 from ied.fleet.run import wait_for_event
 from ied.goose.pdu import decode_frame, encode_frame
 from ied.protection.groups import SettingGroups
+from ied.protection.settings import ProtectionSettings
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.heap import settle_heap
 from ied.scl.loader import load
@@ -45,6 +47,7 @@ from ied.sv.publisher import SvPublisher
 ROOT = Path(__file__).resolve().parents[2]
 SCD = ROOT / "scl" / "microgrid.scd"
 SETTINGS = ROOT / "configs" / "settings.yaml"
+CONFIG = ROOT / "configs" / "microgrid.yaml"
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
 ANSWER_TIMEOUT = 2.0
 START_TIMEOUT = 60.0
@@ -59,7 +62,7 @@ R12_TRIP_ENTRY = 2  # pickup, direction, trip, active group, health
 
 class _Measurer:
     def __init__(self, lab: Lab, wirings: dict[str, RelayWiring],
-                 pickups: dict[str, float]) -> None:
+                 pickups: dict[str, float], seal_in: float) -> None:
         host = lab.add_host("meas")
         lab.add_mdb(host, wirings["R12"].status.dst_mac)  # the switch lets R12's status here
         lab.add_mdb(host, ECHO_DST)  # and the echo back, to no daemon
@@ -69,6 +72,8 @@ class _Measurer:
         streams = {w.measurement.stream.sv_id: w.measurement.stream for w in wirings.values()}
         self.mus = {sv_id: SvPublisher(s, self.link.mac) for sv_id, s in streams.items()}
         self.r12 = wirings["R12"]
+        rate = self.r12.measurement.stream.smp_rate
+        self.seal_in_samples = math.ceil(seal_in * rate)
         self.echo_frame = encode_frame(bench_pdu(), ECHO_DST, self.link.mac, ECHO_APPID)
         self.status_ref = self.r12.status.gocb_ref.encode()
         self.floor_mu = SvPublisher(FLOOR_SV, self.link.mac)
@@ -131,6 +136,8 @@ class _Measurer:
         start = time.perf_counter_ns()
         self.link.send(trigger)
         elapsed = (self._r12_status(trip=True) - start) / 1000
+        r12_mu = self.mus[self.r12.measurement.stream.sv_id]
+        r12_mu.skip(self.seal_in_samples)  # the reset comes after the trip's seal-in
         for frame in self.samples({"R12": 0.0}):
             self.link.send(frame)
         self._r12_status(trip=False)
@@ -178,6 +185,12 @@ class Rounds:
     floors: list[float] = field(default_factory=list)
 
 
+def seal_in() -> float:
+    """How long R12 holds a trip (its machine's seal-in), from the shipped configuration."""
+    config = yaml.safe_load(CONFIG.read_text())
+    return ProtectionSettings.from_mapping(config["protection"]).trip_seal_in
+
+
 def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
     doc = load(SCD)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in NEIGHBOURHOOD}
@@ -186,7 +199,7 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
     pickups = {n: max(g.pickup_a for g in SettingGroups.from_dict(groups[n]).groups)
                for n in NEIGHBOURHOOD}
     with Lab("benchrly") as lab:
-        measurer = _Measurer(lab, wirings, pickups)
+        measurer = _Measurer(lab, wirings, pickups, seal_in())
         echo_host = lab.add_host("echo")
         lab.add_mdb(echo_host, ECHO_DST)
         lab.add_mdb(echo_host, FLOOR_SV.dst_mac)

@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
                               out=args.out, progress=_progress)
     except LabError as exc:
         raise UsageError(f"lab: {exc}") from None
-    report = write_report(result, wiring, scenario.name, args.out, watch)
+    report = write_report(result, wiring, scenario, args.out, watch)
     print(report.read_text())
     _progress(f"report: {report}, picture: {args.out / 'currents.svg'}, "
               f"capture: {result.capture}")

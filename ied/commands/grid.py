@@ -24,7 +24,7 @@ from ied.commands.common import add_iface_args, open_link
 from ied.commands.relay import STATUS_DIR
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
-from ied.gridied.node import GridNode, GridOutput
+from ied.gridied.node import FIRST_SAMPLE, GridNode, GridOutput
 from ied.gridied.wiring import grid_wiring
 from ied.protection.settings import ProtectionSettings
 from ied.runtime.logging import configure, get_logger
@@ -98,7 +98,8 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     paced = sorted({r for mu in wiring.merging_units
                     if units is None or mu.name in units for r in mu.relays})
-    marks = RelayMarks(args.run_dir, paced, rate=round(rate), lead=lead)
+    marks = RelayMarks(args.run_dir, paced, rate=round(rate), lead=lead,
+                       first_sample=FIRST_SAMPLE)
     board = SimulatorBoard(board_path(args.run_dir), 1 / rate)
     given_up = held = 0.0
     holds = 0

@@ -11,7 +11,6 @@ the settings YAML the relays read. It prints R12's table beside the paper's Tabl
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -33,7 +32,6 @@ from ied.grid.contingency import (
 from ied.grid.topology import GridConfigError, load_grid
 from ied.protection.groups import (
     GridCondition,
-    SettingGroup,
     SettingGroups,
     derive_setting_groups,
 )
@@ -55,46 +53,40 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     d.set_defaults(func=run)
 
 
-LOAD_MARGIN = 2.0  # pickup at least twice the load current (section II.A)
+LOAD_MARGIN = 2.0      # pickup at least twice the load current (section II.A)
+RECOVERY_MARGIN = 1.1  # and 10 % above the currents after a clearing and for remote faults
+MIN_PICKUP_A = 50.0    # and never below this: a relay's lowest setting (5 % of a 1000 A CT)
 
 
-def max_load(table: FaultCurrentTable) -> float:
-    return float(np.nanmax(np.abs(table.load_a)))
-
-
-def table_to_conditions(table: FaultCurrentTable) -> dict[GridCondition, float]:
-    """The table's cells as conditions, leaving out (like N/D) every cell whose fault current
-    does not exceed twice the relay's largest load current: no pickup can see it without
-    tripping on load."""
-    floor = LOAD_MARGIN * max_load(table)
-    out = {}
+def condition_tables(table: FaultCurrentTable
+                     ) -> tuple[dict[GridCondition, float], dict[GridCondition, float]]:
+    """The table's cells as conditions: the minimum fault current of each, and the load
+    floor no pickup in it may undercut: the highest of twice the relay's steady load in the
+    condition, 10 % above its peak after the clearing that leads into it, 10 % above its
+    peak for a fault on a remote line (ied.grid.contingency), and MIN_PICKUP_A."""
+    faults, floors = {}, {}
     for i, line in enumerate(table.rows):
         for j, source in enumerate(table.columns):
             value = float(table.values[i, j])
-            if np.isfinite(value) and value > floor:
-                out[GridCondition.of(() if line == NONE else (line,),
-                                     () if source == NONE else (source,))] = value
-    return out
+            if not np.isfinite(value):
+                continue
+            condition = GridCondition.of(() if line == NONE else (line,),
+                                         () if source == NONE else (source,))
+            after = np.nan_to_num(table.recovery_a[i, j], nan=0.0)
+            through = np.nan_to_num(table.through_a[i, j], nan=0.0)
+            faults[condition] = value
+            floors[condition] = max(MIN_PICKUP_A, LOAD_MARGIN * abs(float(table.load_a[i, j])),
+                                    RECOVERY_MARGIN * float(max(after, through)))
+    return faults, floors
 
 
 def groups_for(table: FaultCurrentTable, settings: ProtectionSettings) -> SettingGroups:
-    """Groups by the 10% rule, every pickup raised to twice the load where the 0.5 x lower
-    bound would sit below it. A relay whose fault currents never clear twice its load gets
-    one group at that floor (it cannot see those faults; `derive` says so)."""
-    floor = LOAD_MARGIN * max_load(table)
-    conditions = table_to_conditions(table)
-    if not conditions:
-        width = max(5.0, settings.setting_group_tolerance * floor)
-        only = SettingGroup(1, floor, floor + width, floor, settings.time_multiplier,
-                            settings.default_curve)
-        return SettingGroups(table.relay, width, (only,), ())
-    groups = derive_setting_groups(
-        table.relay, conditions, tolerance=settings.setting_group_tolerance,
+    """Groups by the 10% rule over the table, each pickup above its members' load floors."""
+    faults, floors = condition_tables(table)
+    return derive_setting_groups(
+        table.relay, faults, floors=floors, tolerance=settings.setting_group_tolerance,
         margin=settings.pickup_margin, curve=settings.default_curve,
         time_multiplier=settings.time_multiplier)
-    return dataclasses.replace(groups, groups=tuple(
-        dataclasses.replace(g, pickup_a=min(g.lower_a, max(g.pickup_a, floor)))
-        for g in groups.groups))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -120,11 +112,12 @@ def run(args: argparse.Namespace) -> int:
         derived = {relay: groups_for(table, protection) for relay, table in tables.items()}
     except ValueError as exc:
         raise UsageError(f"cannot form setting groups: {exc}") from None
-    for relay, table in sorted(tables.items()):
-        if not derived[relay].selection:
-            print(f"settings: warning: {relay} never sees a fault current above twice its "
-                  f"load ({max_load(table):.0f} A); one group at {LOAD_MARGIN:g} x load",
-                  file=sys.stderr)
+    for relay, groups in sorted(derived.items()):
+        if groups.blind:
+            print(f"settings: {relay} cannot tell its zone's fault from load in "
+                  f"{len(groups.blind)} of {len(groups.selection)} conditions "
+                  f"(e.g. {groups.blind[0].condition}: fault {groups.blind[0].min_fault_a:g} A, "
+                  f"floor {groups.blind[0].floor_a:g} A)", file=sys.stderr)
     previous: dict[str, Any] = {}
     if args.settings_out.exists():
         previous = (yaml.safe_load(args.settings_out.read_text()) or {}).get("relays", {})

@@ -2,7 +2,8 @@
 the fault was cleared, and what crossed the wire; plus a picture of the currents.
 
 Times are model time from the grid's "fault inception": the grid logs model time, the
-relays decide on their merging unit's sample clock, and the picture counts samples.
+relays decide on their merging unit's sample clock, and the picture counts samples. Sample n
+is measured at model time n / rate and carries smpCnt n, so the three agree.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -18,6 +19,7 @@ from typing import Any
 from ied.commands.decode import decode_packet
 from ied.fleet.plot import Series, svg_plot
 from ied.fleet.run import FleetRun, read_log
+from ied.grid.scenario import Scenario
 from ied.gridied.wiring import GridWiring
 from ied.link.pcap import PcapReader
 
@@ -55,7 +57,8 @@ def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireVi
             if record["protocol"] == "sv":
                 for asdu in record["asdus"]:
                     rate = asdu["smpRate"] or 4800
-                    total, last = counted.get(asdu["svID"], (0, asdu["smpCnt"]))
+                    # a stream's clock starts at its first sample's smpCnt, as a relay's
+                    total, last = counted.get(asdu["svID"], (asdu["smpCnt"], asdu["smpCnt"]))
                     total += (asdu["smpCnt"] - last) % rate
                     counted[asdu["svID"]] = (total, asdu["smpCnt"])
                     now = max(now, total / rate)
@@ -77,7 +80,45 @@ def tshark_summary(capture: Path) -> str:
     return done.stdout.strip() or "tshark: no expert information (no warnings, no errors)"
 
 
-def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
+def outcome(run: FleetRun, grid_name: str) -> tuple[dict[str, int], frozenset[str]]:
+    """Each relay's first trip rule (from its log) and the breakers the grid opened."""
+    trips = {}
+    for name, path in run.logs.items():
+        trip = next((r for r in read_log(path) if r.get("decision") == "Trip"), None)
+        if name != grid_name and trip is not None:
+            trips[name] = int(trip["rule"])
+    opened = frozenset(r["relay"] for r in read_log(run.logs[grid_name])
+                       if r.get("event") == "breaker open")
+    return trips, opened
+
+
+def expectation_lines(scenario: Scenario, trips: Mapping[str, int],
+                      opened: frozenset[str]) -> list[str]:
+    """The scenario's `expect` against what happened: empty when it expects nothing."""
+    checks = []
+    if scenario.expected_trips is not None:
+        want = dict(scenario.expected_trips)
+        checks.append(("trips (relay: rule)", _pairs(want), _pairs(trips), want == dict(trips)))
+    if scenario.expected_breakers is not None:
+        want_open = scenario.expected_breakers
+        checks.append(("breakers open", ", ".join(sorted(want_open)) or "none",
+                       ", ".join(sorted(opened)) or "none", want_open == opened))
+    if not checks:
+        return []
+    met = all(ok for *_, ok in checks)
+    lines = ["## Against the scenario's expectation", "",
+             f"**{'As expected.' if met else 'NOT as expected.'}**", "",
+             "| | expected | happened | |", "|---|---|---|---|"]
+    lines += [f"| {what} | {want} | {got} | {'yes' if ok else 'NO'} |"
+              for what, want, got, ok in checks]
+    return [*lines, ""]
+
+
+def _pairs(trips: Mapping[str, int]) -> str:
+    return ", ".join(f"{r}: {rule}" for r, rule in sorted(trips.items())) or "none"
+
+
+def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Path,
                  fault_line_relays: Sequence[str]) -> Path:
     grid_log = read_log(run.logs[wiring.name])
     inception = next((r for r in grid_log if r.get("event") == "fault inception"), None)
@@ -89,7 +130,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
         t = record.get("model_time_s", record.get("time"))
         return f"{(t - t0) * 1000:.2f} ms" if t0 is not None and t is not None else "-"
 
-    lines = [f"# Fleet run: {scenario}", ""]
+    lines = [f"# Fleet run: {scenario.name}", ""]
     started = next((r for r in grid_log if r.get("event") == "grid running"), {})
     stopped = next((r for r in grid_log if r.get("event") == "grid stopped"), {})
     lines += [
@@ -106,6 +147,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
         f"{started.get('lead_samples')} sample(s) behind, docs/pacing.md)",
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
         "",
+        *expectation_lines(scenario, *outcome(run, wiring.name)),
         "## Protection decisions", "",
         "Model time from fault inception: each relay's decision on its merging unit's sample "
         "clock, from its own log.", "",
@@ -151,7 +193,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: str, out: Path,
               for relay in fault_line_relays if view.currents.get(relay)]
     marks = [(f"{relay} trip frame", t) for relay, t in sorted(view.first_trip_frame.items())
              if relay in fault_line_relays]
-    (out / "currents.svg").write_text(svg_plot(series, marks, title=scenario))
+    (out / "currents.svg").write_text(svg_plot(series, marks, title=scenario.name))
     report = out / "report.md"
     report.write_text("\n".join(lines))
     return report

@@ -11,6 +11,16 @@ so each cell is a single or a double contingency; the relay's own line out is N/
 Beside each value the table keeps the relay's load current in that condition before the
 fault (the floor of the pickup rule, "twice the nominal line load"): a cell whose fault
 current is not well above it is a condition in which the relay has no infeed.
+
+Two more currents come from clearing runs, one per line and source column: a mid-line
+fault on the line, cleared by both its breakers `CLEARING_S` after inception.
+- `recovery_a`, per line-out row: the relay's peak forward current over `RECOVERY_WINDOW_S`
+  after that line's fault was cleared. It is the load the relay must not pick up on in the
+  post-clearing condition: while the PV converters ride out their undervoltage block and
+  restart ramp, S1 carries the grid's load, several times its steady share.
+- `through_a`, in the "none" row: the relay's peak forward current while a fault on a
+  remote line (neither its own nor one leaving its remote bus) was on. Rule 3 would trip a
+  relay that picked up on it, since no neighbour pair sees that fault.
 """
 
 from __future__ import annotations
@@ -30,6 +40,11 @@ NONE = "none"
 _Result = tuple[list[float], list[float]]
 MapFn = Callable[[Callable[["_Condition"], _Result], Iterable["_Condition"]], Iterator[_Result]]
 BREAKING_TIME_KEYS = ("t_trip_relay", "t_cb_operation", "t_arc_extinction")
+RECOVERY_WINDOW_S = 0.4     # after clearing: the PV block (100 ms) and restart ramp (100 ms)
+CLEARING_SAMPLES_PER_S = 4800  # the densest rate a relay samples at
+CLEARING_FAULT_PCT = 50.0   # the cleared fault sits mid-line, as in the paper's cases
+CLEARING_S = 0.045          # inception to both breakers open: the slowest rule-1 trip seen
+#                             (about 20 ms, a far end's rise plus the window) + 24 ms breaking
 
 
 @dataclass(frozen=True, slots=True)
@@ -39,6 +54,10 @@ class FaultCurrentTable:
     columns: tuple[str, ...]   # source out: "none", then every source
     values: NDArray[np.float64]  # (rows, columns) peak amperes; NaN = N/D
     load_a: NDArray[np.float64]  # (rows, columns) prefault |forward current|; NaN = N/D
+    recovery_a: NDArray[np.float64]  # (rows, columns) peak forward current after the row's
+    #                                  line was cleared of a fault; NaN = N/D or row "none"
+    through_a: NDArray[np.float64]   # (rows, columns) peak forward current for remote faults;
+    #                                  filled in the "none" row only, NaN elsewhere
 
     def value(self, row: str, column: str) -> float | None:
         v = float(self.values[self.rows.index(row), self.columns.index(column)])
@@ -94,9 +113,35 @@ def fault_current_tables(grid: Grid, relays: Iterable[str] | None = None, *,
              for line_out in row_names for source_out in col_names]
     found = np.array(list(map_fn(_condition_peaks, tasks))).reshape(
         len(row_names), len(col_names), 2, len(names))
-    return {name: FaultCurrentTable(name, row_names, col_names, found[:, :, 0, k],
-                                    found[:, :, 1, k])
-            for k, name in enumerate(names)}
+    runs = [_Clearing(grid, line, source_out, kind, resistance_ohm)
+            for line in (ln.name for ln in grid.lines) for source_out in col_names]
+    cleared = dict(zip(((r.line, r.source_out) for r in runs),
+                       map_fn(_clearing_peaks, runs), strict=True))
+    relay_index = {r.name: k for k, r in enumerate(grid.relays)}
+    tables = {}
+    for k, name in enumerate(names):
+        recovery = np.full(found.shape[:2], np.nan)
+        through = np.full(found.shape[:2], np.nan)
+        remote = remote_lines(grid, name)
+        at = relay_index[name]
+        for j, column in enumerate(col_names):
+            for i, row in enumerate(row_names):
+                if row != NONE and np.isfinite(found[i, j, 0, k]):
+                    recovery[i, j] = cleared[row, column][1][at]
+            if NONE in row_names and remote:
+                through[row_names.index(NONE), j] = max(cleared[line, column][0][at]
+                                                        for line in remote)
+        tables[name] = FaultCurrentTable(name, row_names, col_names, found[:, :, 0, k],
+                                         found[:, :, 1, k], recovery, through)
+    return tables
+
+
+def remote_lines(grid: Grid, relay: str) -> tuple[str, ...]:
+    """Lines neither the relay's own nor leaving its remote bus: no neighbour pair of the
+    relay sees a fault on them."""
+    r = grid.relay(relay)
+    return tuple(ln.name for ln in grid.lines
+                 if ln.name != r.line and r.remote_bus not in (ln.from_bus, ln.to_bus))
 
 
 @dataclass(frozen=True, slots=True)
@@ -110,7 +155,7 @@ class _Condition:
     window_s: float
 
 
-def _condition_peaks(task: _Condition) -> tuple[list[float], list[float]]:
+def _condition_peaks(task: _Condition) -> _Result:
     """Per relay, under one condition: the peak forward current for its zone-end fault,
     and its load current before the fault."""
     grid = task.grid
@@ -128,14 +173,50 @@ def _condition_peaks(task: _Condition) -> tuple[list[float], list[float]]:
     return [peaks[n] for n in task.relays], [loads[n] for n in task.relays]
 
 
+@dataclass(frozen=True, slots=True)
+class _Clearing:
+    grid: Grid
+    line: str
+    source_out: str
+    kind: FaultKind
+    resistance_ohm: float
+
+
+def _clearing_peaks(task: _Clearing) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    return clearing_peaks(task.grid, task.line, task.source_out, task.kind,
+                          task.resistance_ohm)
+
+
+def clearing_peaks(grid: Grid, line: str, source_out: str = NONE,
+                   kind: FaultKind = FaultKind.POLE_POLE, resistance_ohm: float = 0.0,
+                   clearing_s: float = CLEARING_S, window_s: float = RECOVERY_WINDOW_S
+                   ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Per relay (grid order): the peak forward current while a mid-line fault on `line` is
+    on, and over `window_s` after both its breakers opened `clearing_s` after inception."""
+    model = GridModel(grid, source_outages=() if source_out == NONE else (source_out,))
+    steps = model.steps_per_sample(CLEARING_SAMPLES_PER_S)
+    model.apply_fault(Fault(kind, line, CLEARING_FAULT_PCT, resistance_ohm))
+    opens = model.time_s + clearing_s
+    during = np.full(len(model.relay_names), -np.inf)
+    while model.time_s < opens - 1e-12:
+        np.maximum(during, model.advance(steps).relay_current, out=during)
+    for breaker in model.line_breakers(line):
+        model.open_breaker(breaker)
+    after = np.full(len(model.relay_names), -np.inf)
+    while model.time_s < opens + window_s - 1e-12:
+        np.maximum(after, model.advance(steps).relay_current, out=after)
+    return during, after
+
+
 def paper_table(tables: Mapping[str, Any], relay: str = "R12") -> FaultCurrentTable:
     """The paper's Table III from configs/paper_tables.yaml (`R12_min_fault_current_a`)."""
     spec = tables[f"{relay}_min_fault_current_a"]
     rows = tuple(spec["rows"])
     values = np.array([[np.nan if v is None else float(v) for v in spec["rows"][r]]
                        for r in rows])
-    return FaultCurrentTable(relay, rows, tuple(spec["columns"]), values,
-                             np.full(values.shape, np.nan))  # the paper gives no loads
+    unknown = np.full(values.shape, np.nan)  # the paper gives no loads
+    return FaultCurrentTable(relay, rows, tuple(spec["columns"]), values, unknown, unknown,
+                             unknown)
 
 
 def format_comparison(model: FaultCurrentTable, paper: FaultCurrentTable) -> str:

@@ -6,6 +6,9 @@
             inception_ms: 20}              # pole_ground also takes pole: "+" or "-"
     outages: {lines: [], sources: [S3]}
     silenced_relays: [R23]                 # for the publisher: relays that stay mute
+    expect:                                # what the whole fleet should do, for the report
+      trips: {R32: 1, R12: 3}              # relay: rule of its first trip; nobody else trips
+      breakers_open: [R32, R12]            # exactly these open
 
 Only `duration_ms` is required. The fault position is measured from the line's `from` bus.
 """
@@ -23,7 +26,8 @@ from ied.grid.faults import Fault, FaultError
 from ied.grid.model import GridModel
 from ied.grid.topology import Grid
 
-_TOP_KEYS = {"name", "duration_ms", "fault", "outages", "silenced_relays"}
+_TOP_KEYS = {"name", "duration_ms", "fault", "outages", "silenced_relays", "expect"}
+_EXPECT_KEYS = {"trips", "breakers_open"}
 _FAULT_KEYS = {"type", "line", "position_pct", "resistance_ohm", "inception_ms", "pole"}
 _OUTAGE_KEYS = {"lines", "sources"}
 
@@ -41,6 +45,8 @@ class Scenario:
     line_outages: tuple[str, ...] = ()
     source_outages: tuple[str, ...] = ()
     silenced_relays: tuple[str, ...] = ()
+    expected_trips: Mapping[str, int] | None = None   # relay -> rule, for the whole fleet
+    expected_breakers: frozenset[str] | None = None
 
     def build_model(self, grid: Grid) -> GridModel:
         """A model at its steady state under the outages, with the fault scheduled."""
@@ -90,8 +96,20 @@ def scenario_from_mapping(data: Any, grid: Grid, default_name: str = "scenario")
                           str(spec.get("pole", "+")))
         except FaultError as exc:
             raise ScenarioError(f"fault: {exc}") from exc
+    expect = _mapping(top.get("expect", {}), "expect", _EXPECT_KEYS)
+    relays = {r.name for r in grid.relays}
+    trips = None
+    if "trips" in expect:
+        given = _mapping(expect["trips"] or {}, "expect.trips", relays)
+        if any(rule not in (1, 2, 3) for rule in given.values()):
+            raise ScenarioError("expect.trips: each relay's rule must be 1, 2 or 3")
+        trips = dict(given)
+    breakers = None
+    if "breakers_open" in expect:
+        breakers = frozenset(_names(expect["breakers_open"] or [], "expect.breakers_open",
+                                    relays))
     return Scenario(str(top.get("name", default_name)), duration, fault, inception,
-                    lines, sources, silenced)
+                    lines, sources, silenced, trips, breakers)
 
 
 def _mapping(value: Any, where: str, keys: set[str]) -> Mapping[str, Any]:

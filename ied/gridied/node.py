@@ -22,6 +22,7 @@ from ied.supervision import MIN_TAL
 from ied.sv.publisher import SvPublisher
 
 MILLIAMPS_PER_AMP = 1000
+FIRST_SAMPLE = 1  # sample n is measured at model time n / rate: the first one after a period
 INT32_MAX = 2**31 - 1
 
 
@@ -44,8 +45,11 @@ class GridNode:
         self.silent = silent
         self.steps = model.steps_per_sample(sample_rate)
         index = {name: i for i, name in enumerate(model.relay_names)}
+        # Sample n is measured at model time n / rate (after one period's steps), and
+        # carries smpCnt n: the relays' sample clocks then read model time.
         self._channels = [(SvPublisher(replace(mu.stream, smp_rate=round(sample_rate)), src_mac,
-                                       simulation=simulation, announce_rate=True),
+                                       simulation=simulation, announce_rate=True,
+                                       first_sample=FIRST_SAMPLE),
                            [index[r] for r in mu.relays]) for mu in wiring.merging_units
                           if merging_units is None or mu.name in merging_units]
         self.condition = GoosePublisher(wiring.condition, src_mac, simulation=simulation,

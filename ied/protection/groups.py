@@ -13,7 +13,19 @@ Bins that no condition falls into are dropped and the rest numbered 1..N without
 IEC 61850 setting groups (sGroup) must be. Each group's pickup (StrVal) is its lower bound
 times a margin <= 1 (0.5 by default: "half the minimum fault current", section II.A), so it
 stays below every minimum fault current in the group. A condition the table lacks selects
-the most sensitive group (lowest pickup).
+the most sensitive group (lowest pickup), among those above the load floors (below).
+
+Load floors: a condition may also carry the current the relay must not pick up on in it
+(its load, and what flows after a fault that led to it was cleared). A group's pickup is
+raised to the highest floor among its members. A condition whose minimum fault current does
+not exceed its floor, or whose floor lies above its group's lower bound, is one in which
+the relay cannot tell its zone's fault from load: it is kept in the map as "blind" and
+selects the most sensitive group whose pickup clears its floor. Where no group does so
+within the tolerance, up to MAX_BLIND_GROUPS groups are added at such floors. The relay
+stays quiet on load, and still sees the fault current that rises above its floor.
+
+Currents are setting steps of 0.01 A and time multipliers of 0.005, as a relay takes them:
+the derived file is then the same on every machine.
 """
 
 from __future__ import annotations
@@ -27,6 +39,19 @@ from ied.protection.curves import curve as lookup_curve
 from ied.protection.curves import validate_time_multiplier
 
 _SLACK_A = 1e-6  # rounding allowance when bounds read back from a file are checked
+AMPS_STEP = 0.01  # setting step of every current (StrVal, bounds, table values)
+MAX_BLIND_GROUPS = 4  # at most this many groups added for conditions the relay is blind in
+TIME_MULTIPLIER_STEP = 0.005
+
+
+def to_step(value: float, step: float = AMPS_STEP) -> float:
+    """The nearest setting step, printed without binary noise (408.1, not 408.0999...)."""
+    return round(round(value / step) * step, 10)
+
+
+def step_up(value: float, step: float = AMPS_STEP) -> float:
+    """The smallest setting step at or above `value`."""
+    return round(math.ceil(value / step - 1e-9) * step, 10)
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,13 +134,17 @@ class SelectionEntry:
     condition: GridCondition
     min_fault_a: float
     group: int
+    floor_a: float = 0.0   # the relay must not pick up on this much in the condition
+    blind: bool = False    # no pickup both clears the floor and sees the zone's fault
 
     def to_dict(self) -> dict[str, Any]:
-        return {**self.condition.to_dict(), "min_fault_a": self.min_fault_a, "sGroup": self.group}
+        return {**self.condition.to_dict(), "min_fault_a": self.min_fault_a,
+                "floor_a": self.floor_a, "blind": self.blind, "sGroup": self.group}
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> SelectionEntry:
-        return cls(GridCondition.from_dict(data), float(data["min_fault_a"]), int(data["sGroup"]))
+        return cls(GridCondition.from_dict(data), float(data["min_fault_a"]), int(data["sGroup"]),
+                   float(data.get("floor_a", 0.0)), bool(data.get("blind", False)))
 
 
 @dataclass(frozen=True)
@@ -139,7 +168,13 @@ class SettingGroups:
             if not 1 <= entry.group <= len(self.groups):
                 raise ValueError(f"{self.relay}: {entry.condition} selects no group {entry.group}")
             group = self.groups[entry.group - 1]
-            if not group.lower_a - _SLACK_A < entry.min_fault_a <= group.upper_a + _SLACK_A:
+            if group.pickup_a < entry.floor_a - _SLACK_A:
+                raise ValueError(
+                    f"{self.relay}: {entry.condition} needs a pickup of at least "
+                    f"{entry.floor_a} A; group {group.number} picks up at {group.pickup_a} A"
+                )
+            if not entry.blind and not (
+                    group.lower_a - _SLACK_A < entry.min_fault_a <= group.upper_a + _SLACK_A):
                 raise ValueError(
                     f"{self.relay}: {entry.condition} ({entry.min_fault_a} A) lies outside "
                     f"group {group.number} ({group.lower_a}, {group.upper_a}] A"
@@ -158,11 +193,28 @@ class SettingGroups:
         return min(self.groups, key=lambda g: (g.pickup_a, -g.number))
 
     def select(self, condition: GridCondition) -> SettingGroup:
+        """The condition's group; for one the table lacks, the most sensitive group that
+        still clears the load floors of every listed condition it contains (a double line
+        outage after a backup trip carries at least the load of each single one)."""
         number = self._by_condition.get(condition)
-        return self.fallback if number is None else self.groups[number - 1]
+        if number is not None:
+            return self.groups[number - 1]
+        floor = max((e.floor_a for e in self.selection
+                     if e.condition.lines_out <= condition.lines_out
+                     and e.condition.sources_out <= condition.sources_out), default=0.0)
+        fits = [g for g in self.groups if g.pickup_a >= floor - _SLACK_A]
+        if not fits:
+            return max(self.groups, key=lambda g: (g.pickup_a, -g.number))
+        return min(fits, key=lambda g: (g.pickup_a, -g.number))
 
     def members(self, number: int) -> tuple[SelectionEntry, ...]:
-        return tuple(e for e in self.selection if e.group == number)
+        """The conditions whose zone faults the group is set to see (blind ones left out)."""
+        return tuple(e for e in self.selection if e.group == number and not e.blind)
+
+    @property
+    def blind(self) -> tuple[SelectionEntry, ...]:
+        """Conditions in which this relay cannot tell its zone's fault from load."""
+        return tuple(e for e in self.selection if e.blind)
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -203,6 +255,7 @@ def derive_setting_groups(
     relay: str,
     min_fault_a: Mapping[GridCondition, float],
     *,
+    floors: Mapping[GridCondition, float] | None = None,
     tolerance: float = 0.10,
     width: float | None = None,
     step: float = 5.0,
@@ -218,25 +271,63 @@ def derive_setting_groups(
     bad = [str(c) for c, v in min_fault_a.items() if not (math.isfinite(v) and v > 0)]
     if bad:
         raise ValueError(f"{relay}: minimum fault currents must be positive: {', '.join(bad)}")
-    top = max(min_fault_a.values())
-    width = group_width(top, tolerance, step) if width is None else width
-    if width <= 0:
+    if width is not None and width <= 0:
         raise ValueError(f"group width must be positive, got {width!r} A")
-
-    bins = {c: math.floor((top - v) / width) + 1 for c, v in min_fault_a.items()}
-    renumber = {b: n for n, b in enumerate(sorted(set(bins.values())), start=1)}
-    groups = []
-    for b, number in renumber.items():
-        upper = top - (b - 1) * width
-        lower = top - b * width
-        if lower <= 0:  # the last bin reaches 0 A: it ends below its own smallest member
-            lower = (1 - tolerance) * min(v for c, v in min_fault_a.items() if bins[c] == b)
-        groups.append(SettingGroup(number, lower, upper, margin * lower, time_multiplier, curve))
+    faults = {c: to_step(v) for c, v in min_fault_a.items()}
+    floor = {c: step_up((floors or {}).get(c, 0.0)) for c in faults}
+    multiplier = to_step(time_multiplier, TIME_MULTIPLIER_STEP)
+    seen = {c: v for c, v in faults.items() if v > floor[c]}
+    while True:  # drop the conditions whose floor their bin's lower bound cannot clear
+        bins, width_a = _bins(seen, tolerance, width, step)
+        lost = [c for c, (_, lower, _) in bins.items() if floor[c] > lower]
+        if not lost:
+            break
+        for c in lost:
+            del seen[c]
+    groups: list[SettingGroup] = []
+    number_of: dict[int, int] = {}
+    for b in sorted({b for b, _, _ in bins.values()}):
+        members = [c for c, (x, _, _) in bins.items() if x == b]
+        _, lower, upper = bins[members[0]]
+        pickup = min(lower, max(step_up(margin * lower), *(floor[c] for c in members)))
+        number_of[b] = len(groups) + 1
+        groups.append(SettingGroup(len(groups) + 1, lower, upper, pickup, multiplier, curve))
+    choice = {c: number_of[bins[c][0]] for c in seen}
+    blind = [c for c in faults if c not in seen]
+    unmet = sorted({floor[c] for c in blind
+                    if not any(floor[c] <= g.pickup_a <= floor[c] * (1 + tolerance)
+                               for g in groups)})
+    chunks = [unmet[k * len(unmet) // MAX_BLIND_GROUPS:(k + 1) * len(unmet) // MAX_BLIND_GROUPS]
+              for k in range(MAX_BLIND_GROUPS)]
+    for chunk in filter(None, chunks):  # groups as sensitive as the floors allow
+        groups.append(SettingGroup(len(groups) + 1, chunk[-1], chunk[-1] + width_a, chunk[-1],
+                                   multiplier, curve))
+    for c in blind:
+        fits = [g for g in groups if g.pickup_a >= floor[c]]
+        choice[c] = min(fits, key=lambda g: (g.pickup_a, g.number)).number
     selection = tuple(
-        SelectionEntry(c, v, renumber[bins[c]])
-        for c, v in sorted(min_fault_a.items(), key=lambda item: -item[1])
+        SelectionEntry(c, v, choice[c], floor[c], c not in seen)
+        for c, v in sorted(faults.items(), key=lambda item: (-item[1], str(item[0])))
     )
-    return SettingGroups(relay, width, tuple(groups), selection)
+    return SettingGroups(relay, width_a, tuple(groups), selection)
+
+
+def _bins(faults: Mapping[GridCondition, float], tolerance: float, width: float | None,
+          step: float) -> tuple[dict[GridCondition, tuple[int, float, float]], float]:
+    """Per condition: (bin, lower, upper) of the fixed-width bins down from the highest."""
+    if not faults:
+        return {}, width or step
+    top = max(faults.values())
+    width_a = group_width(top, tolerance, step) if width is None else width
+    bins = {c: math.floor((top - v) / width_a) + 1 for c, v in faults.items()}
+    out = {}
+    for c, b in bins.items():
+        upper = to_step(top - (b - 1) * width_a)
+        lower = to_step(top - b * width_a)
+        if lower <= 0:  # the last bin reaches 0 A: it ends below its own smallest member
+            lower = to_step((1 - tolerance) * min(v for x, v in faults.items() if bins[x] == b))
+        out[c] = (b, lower, upper)
+    return out, width_a
 
 
 def min_fault_table(data: Mapping[str, Any]) -> dict[GridCondition, float]:

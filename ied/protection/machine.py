@@ -12,6 +12,19 @@ never heard from, or whose stream went stale, counts as not picked up. A new set
 takes effect only while the relay is not picked up, so a grid-condition change during a
 fault (breakers opening) cannot move the threshold under a running decision.
 
+One exception, the downstream reset: when the grid condition reports both breakers of a
+downstream line open while the relay is picked up but has not tripped, the fault it was
+waiting on was cleared where rules 1-3 said it should be. The relay drops, takes the group
+of the new condition, and picks up again only if its current exceeds that group's pickup.
+Without it the current that follows a clearing (the post-fault load flow, with the PV
+converters still blocked) would hold an armed rule 2 to its trip: what looks like "still
+picked up" after dt is load, not the fault. A line with one breaker open is not cleared,
+so the backup (rule 2 or 3) for a downstream relay or breaker that failed still runs.
+
+A trip is sealed in: the relay stays tripped (and publishes trip) for at least the seal-in
+time, or until the grid condition shows its own breaker open, even if the current drops on
+the very input that tripped it. A trip is therefore never coalesced away.
+
 Transitions are data (`TRANSITIONS`, per state in priority order); after every input the
 machine fires the first row of its state whose guard holds, until none does. The diagram in
 docs/protection.md is drawn from the same rows (ied.protection.diagram).
@@ -42,13 +55,15 @@ class State(Enum):
     IDLE = "not picked up"
     WINDOW = "picked up, waiting for neighbours"
     DELAYED = "rule 2 armed, waiting dt"
-    TRIPPED = "trip issued, held until the current drops"
+    TRIPPED = "trip issued, sealed in until the current drops"
 
 
 class Guard(Enum):
     GROUP_PENDING = "new setting group"
     ABOVE_PICKUP = "forward current above pickup"
     BELOW_DROPOFF = "current below drop-off"
+    DOWNSTREAM_CLEARED = "a downstream line cleared at both ends"
+    TRIP_RELEASED = "current below drop-off, seal-in over or own breaker open"
     OPPOSITE_PICKED_UP = "opposite adjacent picked up"
     DOWNSTREAM_PAIR_PICKED_UP = "downstream pair picked up"
     WINDOW_EXPIRED = "neighbour window over"
@@ -59,6 +74,7 @@ class Action(Enum):
     APPLY_GROUP = "GroupChange"
     PICKUP = "Pickup"
     DROP = "Drop"
+    RESET = "Drop (downstream cleared)"
     ARM_DELAY = "TripDelayed"
     TRIP_RULE_1 = "Trip rule 1"
     TRIP_RULE_2 = "Trip rule 2"
@@ -78,12 +94,14 @@ TRANSITIONS: tuple[Transition, ...] = (
     Transition(State.IDLE, Guard.ABOVE_PICKUP, State.WINDOW, Action.PICKUP),
     Transition(State.WINDOW, Guard.BELOW_DROPOFF, State.IDLE, Action.DROP),
     Transition(State.WINDOW, Guard.OPPOSITE_PICKED_UP, State.TRIPPED, Action.TRIP_RULE_1),
+    Transition(State.WINDOW, Guard.DOWNSTREAM_CLEARED, State.IDLE, Action.RESET),
     Transition(State.WINDOW, Guard.DOWNSTREAM_PAIR_PICKED_UP, State.DELAYED, Action.ARM_DELAY),
     Transition(State.WINDOW, Guard.WINDOW_EXPIRED, State.TRIPPED, Action.TRIP_RULE_3),
     Transition(State.DELAYED, Guard.BELOW_DROPOFF, State.IDLE, Action.DROP),
     Transition(State.DELAYED, Guard.OPPOSITE_PICKED_UP, State.TRIPPED, Action.TRIP_RULE_1),
+    Transition(State.DELAYED, Guard.DOWNSTREAM_CLEARED, State.IDLE, Action.RESET),
     Transition(State.DELAYED, Guard.DELAY_EXPIRED, State.TRIPPED, Action.TRIP_RULE_2),
-    Transition(State.TRIPPED, Guard.BELOW_DROPOFF, State.IDLE, Action.DROP),
+    Transition(State.TRIPPED, Guard.TRIP_RELEASED, State.IDLE, Action.DROP),
 )
 
 INITIAL_STATE = State.IDLE
@@ -106,6 +124,7 @@ class RelayMachine:
         self.delay = settings.coordination.dt
         self.window = settings.neighbour_window
         self.dropoff_ratio = settings.dropoff_ratio
+        self.seal_in = settings.trip_seal_in
         self._condition = condition if condition is not None else GridCondition()
         self._group = groups.select(self._condition)
         self._pending: SettingGroup | None = None
@@ -116,10 +135,17 @@ class RelayMachine:
         self._window_end: float | None = None
         self._delay_end: float | None = None
         self._armed_pair: tuple[str, str] | None = None
+        self._open_breakers: frozenset[str] = frozenset()
+        self._newly_cleared = False  # set by a grid condition, for that input only
+        self._seal_end: float | None = None
         guards: dict[Guard, Callable[[], bool]] = {
             Guard.GROUP_PENDING: lambda: self._pending is not None,
             Guard.ABOVE_PICKUP: lambda: self._current > self._group.pickup_a,
             Guard.BELOW_DROPOFF: lambda: self._current < self.dropoff_ratio * self._group.pickup_a,
+            Guard.DOWNSTREAM_CLEARED: lambda: self._newly_cleared,
+            Guard.TRIP_RELEASED: lambda: (
+                self._current < self.dropoff_ratio * self._group.pickup_a
+                and (_due(self._seal_end, self._now) or self.name in self._open_breakers)),
             Guard.OPPOSITE_PICKED_UP: lambda: self._picked[roles.opposite_adjacent],
             Guard.DOWNSTREAM_PAIR_PICKED_UP: lambda: self._picked_pair() is not None,
             Guard.WINDOW_EXPIRED: lambda: _due(self._window_end, self._now),
@@ -129,6 +155,7 @@ class RelayMachine:
             Action.APPLY_GROUP: self._apply_group,
             Action.PICKUP: self._pickup,
             Action.DROP: self._drop,
+            Action.RESET: self._reset,
             Action.ARM_DELAY: self._arm_delay,
             Action.TRIP_RULE_1: lambda: self._trip(Rule.OPPOSITE_ADJACENT,
                                                    (roles.opposite_adjacent,)),
@@ -180,6 +207,9 @@ class RelayMachine:
             return self._window_end
         if self._state is State.DELAYED:
             return self._delay_end
+        if self._state is State.TRIPPED and self._seal_end is not None \
+                and self._now < self._seal_end:
+            return self._seal_end
         return None
 
     # -- inputs ------------------------------------------------------------------------
@@ -200,13 +230,22 @@ class RelayMachine:
         self._picked[name] = picked_up and healthy
         return events + self._run()
 
-    def grid_condition(self, condition: GridCondition, now: float) -> list[Event]:
-        """The lines and sources out of service, from the grid-condition GOOSE."""
+    def grid_condition(self, condition: GridCondition, now: float,
+                       open_breakers: frozenset[str] = frozenset()) -> list[Event]:
+        """The lines and sources out of service, from the grid-condition GOOSE, and the
+        breakers (named by their relays) that are open."""
         events = self._advance(now)
         self._condition = condition
         selected = self.groups.select(condition)
         self._pending = None if selected == self._group else selected
-        return events + self._run()
+        before, self._open_breakers = self._open_breakers, frozenset(open_breakers)
+        self._newly_cleared = any(a in open_breakers and b in open_breakers
+                                  and not (a in before and b in before)
+                                  for a, b in self.roles.pairs)
+        try:
+            return events + self._run()
+        finally:
+            self._newly_cleared = False
 
     def poll(self, now: float) -> list[Event]:
         """Let timers due by `now` fire."""
@@ -260,6 +299,10 @@ class RelayMachine:
         self._window_end = self._delay_end = self._armed_pair = None
         return Drop(self._now, self._current)
 
+    def _reset(self) -> Event:
+        self._newly_cleared = False
+        return self._drop()
+
     def _arm_delay(self) -> Event:
         self._armed_pair = self._picked_pair()
         self._delay_end = self._now + self.delay
@@ -267,6 +310,7 @@ class RelayMachine:
 
     def _trip(self, rule: Rule, neighbours: tuple[str, ...]) -> Event:
         self._window_end = self._delay_end = None
+        self._seal_end = self._now + self.seal_in
         return Trip(self._now, rule, self._current, self._group.number, neighbours)
 
 

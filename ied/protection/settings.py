@@ -49,6 +49,7 @@ class ProtectionSettings:
     time_multiplier: float = 0.025
     pickup_margin: float = 0.5
     dropoff_ratio: float = 0.95
+    trip_seal_in: float = 0.05   # a trip is held at least this long, or till the breaker opens
 
     def __post_init__(self) -> None:
         curve(self.default_curve)
@@ -61,6 +62,8 @@ class ProtectionSettings:
             raise ValueError("pickup_margin must be in (0, 1]")
         if not 0 < self.dropoff_ratio <= 1:
             raise ValueError("dropoff_ratio must be in (0, 1]")
+        if self.trip_seal_in < 0:
+            raise ValueError("trip_seal_in must not be negative")
 
     @classmethod
     def from_mapping(cls, section: Mapping[str, Any]) -> ProtectionSettings:
@@ -74,6 +77,8 @@ class ProtectionSettings:
                 relay_reset=float(ms["t_relay_reset"]) / 1000,
             )
             optional = {k: float(section[k]) for k in _OPTIONAL if k in section}
+            if "trip_seal_in_ms" in section:
+                optional["trip_seal_in"] = float(section["trip_seal_in_ms"]) / 1000
             return cls(
                 coordination=coordination,
                 setting_group_tolerance=float(section["setting_group_tolerance"]),

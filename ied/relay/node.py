@@ -67,7 +67,7 @@ class SampleGate:
     def __init__(self, channel: int, rate: int) -> None:
         self.channel = channel
         self.rate = rate                       # the configured smpRate, if none is announced
-        self.count = 0                         # samples since the first, gaps included
+        self.count = 0                         # smpCnt of the first sample + samples since
         self.last_smp_cnt: int | None = None
         self.time = 0.0                        # the protection's clock, seconds
         self.current = 0.0                     # amperes, signed
@@ -79,7 +79,9 @@ class SampleGate:
     def advance(self, smp_cnt: int, announced_rate: int | None) -> None:
         """One more sample on the clock (what the C taker does alike)."""
         rate = announced_rate or self.rate
-        if self.last_smp_cnt is not None:
+        if self.last_smp_cnt is None:  # the clock starts at the first sample's instant
+            self.count = smp_cnt
+        else:
             self.count += (smp_cnt - self.last_smp_cnt) % rate or rate
         self.last_smp_cnt = smp_cnt
         self.time = self.count / rate
@@ -274,9 +276,11 @@ class RelayNode:
             def off(entry: int) -> bool:
                 return entry < len(values) and values[entry].value is False
             condition = GridCondition.of(
-                {line for entry, line in grid.breakers if off(entry)},
+                {line for entry, line, _ in grid.breakers if off(entry)},
                 {source for entry, source in grid.sources if off(entry)})
-            out.decisions += self.machine.grid_condition(condition, self.gate.time)
+            open_breakers = frozenset(relay for entry, _, relay in grid.breakers if off(entry))
+            out.decisions += self.machine.grid_condition(condition, self.gate.time,
+                                                         open_breakers)
 
     def _publish(self, out: Output, now: float, utc: float) -> None:
         m = self.machine

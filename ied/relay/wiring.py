@@ -30,7 +30,7 @@ class NeighbourInput:
 @dataclass(frozen=True, slots=True)
 class GridInput:
     stream: GooseStreamConfig
-    breakers: tuple[tuple[int, str], ...]   # (allData index, line) of every breaker
+    breakers: tuple[tuple[int, str, str], ...]  # (allData index, line, relay) per breaker
     sources: tuple[tuple[int, str], ...]    # (allData index, source name)
 
 
@@ -89,8 +89,8 @@ def relay_wiring(config: IedConfiguration) -> RelayWiring:
     if grid_subs:
         grid = GridInput(
             _goose_stream(grid_subs[0].stream, f"{name}: grid condition"),
-            tuple((s.positions[0].entry, s.tag("line") or "") for s in grid_subs
-                  if s.tag("sig") == "breaker"),
+            tuple((s.positions[0].entry, s.tag("line") or "", s.tag("relay") or "")
+                  for s in grid_subs if s.tag("sig") == "breaker"),
             tuple((s.positions[0].entry, s.tag("source") or "") for s in grid_subs
                   if s.tag("sig") == "source"))
     currents = [s for s in config.by_role(MEASUREMENT) if s.tag("sig") == "current"]

@@ -50,15 +50,15 @@ def mark_path(status_socket: Path) -> Path:
     return status_socket.with_suffix(".pace")
 
 
-def processed_index(mark: int, sent: int, rate: int) -> int:
+def processed_index(mark: int, sent: int, rate: int, first: int = 0) -> int:
     """The index of the last sample a relay processed, from its mark (smpCnt + 1, which
-    wraps every `rate` samples) and the number of samples sent so far; -1 for none. A paced
-    relay is never a whole second behind, so the nearest index not after the last sent is
-    the one."""
+    wraps every `rate` samples) and the number of samples sent so far; -1 for none. Sample
+    index i carries smpCnt (i + first) mod rate. A paced relay is never a whole second
+    behind, so the nearest index not after the last sent is the one."""
     if mark == 0:
         return -1
     last = sent - 1
-    return last - (last - (mark - 1)) % rate
+    return last - (last + first - (mark - 1)) % rate
 
 
 def _map(path: Path, size: int, *, write: bool) -> mmap.mmap:
@@ -206,11 +206,14 @@ class FleetClock:
 class RelayMarks:
     """The simulator's view of the paced relays' progress."""
 
-    def __init__(self, run_dir: Path, relays: Iterable[str], *, rate: int, lead: int) -> None:
+    def __init__(self, run_dir: Path, relays: Iterable[str], *, rate: int, lead: int,
+                 first_sample: int = 0) -> None:
+        """`first_sample`: the smpCnt the simulator's first sample carries."""
         if lead < 1:
             raise ValueError("the simulator may lead by 1 sample or more")
         self.rate = rate
         self.lead = lead
+        self.first_sample = first_sample
         self._paths: dict[str, Path] = {}
         self._views: dict[str, memoryview] = {}
         self._maps: list[mmap.mmap] = []
@@ -239,7 +242,8 @@ class RelayMarks:
             self._checked_for, self._behind = sent, list(self._views)
         need = sent - self.lead
         self._behind = [name for name in self._behind
-                        if processed_index(self._views[name][0], sent, self.rate) < need]
+                        if processed_index(self._views[name][0], sent, self.rate,
+                                           self.first_sample) < need]
         return self._behind
 
     def gone(self) -> list[str]:

@@ -30,16 +30,19 @@ class _Template(NamedTuple):
 class SvPublisher:
     def __init__(self, config: SvStreamConfig, src_mac: bytes, *, start: float = 0.0,
                  smp_synch: int = 1, simulation: bool = False,
-                 announce_rate: bool = False) -> None:
+                 announce_rate: bool = False, first_sample: int = 0) -> None:
         """`announce_rate` sends the optional smpRate field (samples per second), so a
-        subscriber learns the rate actually used when it differs from the SCL's."""
+        subscriber learns the rate actually used when it differs from the SCL's.
+        `first_sample` numbers the first sample (its smpCnt, before the wrap): a source
+        whose first measurement is taken one period after its time 0 starts at 1, so that
+        smpCnt / smpRate is the instant each sample was measured."""
         self.config = config
         self.announce_rate = announce_rate
         self.src_mac = src_mac
         self.smp_synch = smp_synch
         self.simulation = simulation
-        self._start = start
-        self._sent = 0
+        self._start = start - first_sample / config.smp_rate
+        self._sent = first_sample
         self._pending: list[SvAsdu] = []
         self._template: _Template | None = None
 
@@ -47,6 +50,10 @@ class SvPublisher:
     def smp_cnt(self) -> int:
         """The smpCnt the next sample will carry."""
         return self._sent % self.config.smp_rate
+
+    def skip(self, samples: int) -> None:
+        """Leave `samples` samples out: the next one carries a smpCnt that far ahead."""
+        self._sent += samples
 
     def next_deadline(self) -> float:
         return self._start + self._sent / self.config.smp_rate

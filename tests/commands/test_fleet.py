@@ -1,7 +1,8 @@
-"""The closed loop in namespaces: `ied fleet` with the grid-state publisher and the R12
-neighbourhood of relay daemons (R12, R21, R23, R24, R25, R32, R42, R52) at 4800 SV samples/s,
-through the paper's fault cases. What is asserted comes from the processes' own logs and
-from the capture of the bridge."""
+"""The closed loop in namespaces: `ied fleet` with the grid-state publisher and relay
+daemons. The R12 neighbourhood (R12, R21, R23, R24, R25, R32, R42, R52) at 4800 SV
+samples/s, idle and with every core busy; then every shipped scenario on the whole fleet
+at the SCD's rate, against the scenario's own `expect`. What is asserted comes from the
+processes' own logs and from the capture of the bridge."""
 
 from __future__ import annotations
 
@@ -15,23 +16,20 @@ import pytest
 import yaml
 
 from ied.fleet.run import read_log
+from ied.grid.scenario import load_scenario
+from ied.grid.topology import load_grid
 
 pytestmark = [pytest.mark.netns]
 
 REPO = Path(__file__).resolve().parents[2]
 NEIGHBOURHOOD = "R12,R21,R23,R24,R25,R32,R42,R52"
-# As in test_relay.py: the paper's 5 ms between a downstream breaker opening (24 ms) and the
-# delayed trip (29 ms) must also hold the trip GOOSE's way through a loaded 2-core host.
-RELAY_RESET_MS = 30
+SCENARIOS = sorted((REPO / "configs" / "scenarios").glob("*.yaml"))
 
 
 @pytest.fixture(scope="module")
-def config(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    data = yaml.safe_load((REPO / "configs" / "microgrid.yaml").read_text())
-    data["protection"]["coordination_ms"]["t_relay_reset"] = RELAY_RESET_MS
-    path = tmp_path_factory.mktemp("config") / "microgrid.yaml"
-    path.write_text(yaml.safe_dump(data))
-    return path
+def config() -> Path:
+    """The shipped configuration, the paper's 5 ms t_reset included."""
+    return REPO / "configs" / "microgrid.yaml"
 
 
 def fleet(lab_tools: None, tmp_path: Path, config: Path, scenario: dict[str, Any]
@@ -80,33 +78,6 @@ def test_l12_fault_trips_r12_and_r21_and_the_current_ends(
     assert "no expert information" in report or "tshark is not installed" in report
 
 
-def test_l23_fault_with_r23_healthy_is_cleared_by_r23_and_r32(
-        lab_tools: None, tmp_path: Path, config: Path) -> None:
-    logs, _ = fleet(lab_tools, tmp_path, config, scenario("L23"))
-    tripped = trips(logs)
-    assert tripped.get("R23") == 1 and tripped.get("R32") == 1, tripped
-    assert "R12" not in tripped, tripped
-    assert {"R23", "R32"} <= opened(logs)
-
-
-def test_l23_fault_with_r23_silent_trips_r12_as_backup(
-        lab_tools: None, tmp_path: Path, config: Path) -> None:
-    logs, _ = fleet(lab_tools, tmp_path, config,
-                    scenario("L23", silenced_relays=["R23"]))
-    assert "R23" not in logs  # silenced: never started
-    tripped = trips(logs)
-    assert tripped.get("R12") == 3, tripped
-    assert "R12" in opened(logs)
-
-
-def test_pole_ground_fault_on_l12_trips_r12(lab_tools: None, tmp_path: Path,
-                                            config: Path) -> None:
-    logs, _ = fleet(lab_tools, tmp_path, config, scenario("L12", kind="pole_ground"))
-    tripped = trips(logs)
-    assert "R12" in tripped, tripped
-    assert "R12" in opened(logs)
-
-
 def test_decisions_and_breakers_are_the_same_with_every_core_busy(
         lab_tools: None, tmp_path: Path, config: Path) -> None:
     """The fleet's outcome is a function of the scenario alone (docs/pacing.md): the L23
@@ -125,3 +96,23 @@ def test_decisions_and_breakers_are_the_same_with_every_core_busy(
     assert trips(busy_logs) == trips(idle_logs)
     assert opened(busy_logs) == opened(idle_logs)
     assert trips(idle_logs).get("R23") == 1, trips(idle_logs)
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_every_shipped_scenario_does_what_it_says_on_the_whole_fleet(
+        lab_tools: None, tmp_path: Path, path: Path) -> None:
+    """The scenario file's `expect` (which its comment puts in words) against the whole
+    fleet's logs, on the shipped configuration and settings, as `ied fleet` runs it."""
+    grid = load_grid(REPO / "configs" / "microgrid.yaml")
+    case = load_scenario(path, grid)
+    assert case.expected_trips is not None and case.expected_breakers is not None, \
+        f"{path.name} states no expectation"
+    out = tmp_path / "out"
+    done = subprocess.run([sys.executable, "-m", "ied", "fleet", "--scenario", str(path),
+                           "--out", str(out)],
+                          cwd=REPO, capture_output=True, text=True, timeout=600, check=False)
+    assert done.returncode == 0, done.stderr
+    logs = {p.stem: read_log(p) for p in (out / "logs").glob("*.jsonl")}
+    assert trips(logs) == dict(case.expected_trips)
+    assert opened(logs) == case.expected_breakers
+    assert "**As expected.**" in (out / "report.md").read_text()

@@ -13,6 +13,7 @@ from ied.grid.contingency import (
     format_comparison,
     paper_table,
     peak_forward_currents,
+    remote_lines,
     zone_end_fault,
 )
 from ied.grid.faults import FaultKind
@@ -116,8 +117,30 @@ def test_map_fn_spreads_the_conditions(grid: Grid, r12_table) -> None:  # type: 
 
     again = fault_current_tables(grid, ["R12", "R21"], rows=[NONE, "L12", "L15", "L25"],
                                  columns=[NONE, "S1", "S2"], map_fn=counting_map)
-    assert len(calls) == 12
+    assert len(calls) == 12 + len(grid.lines) * 3  # conditions, then one clearing per line
     assert np.array_equal(again["R12"].values, r12_table["R12"].values, equal_nan=True)
+
+
+def test_after_a_clearing_s1_carries_the_load_of_the_blocked_pv(
+        r12_table) -> None:  # type: ignore[no-untyped-def]
+    """R12 after L15 was cleared: S1's output has only L12 left, while the PV converters
+    ride out their undervoltage block; far above its steady share, still below the fault."""
+    table = r12_table["R12"]
+    at = table.rows.index("L15"), table.columns.index(NONE)
+    assert table.recovery_a[at] > 3 * table.load_a[at]
+    assert table.recovery_a[at] < table.values[at]
+    assert np.isnan(table.recovery_a[table.rows.index(NONE)]).all()
+
+
+def test_remote_fault_currents_fill_the_no_outage_row_only(
+        grid: Grid, r12_table) -> None:  # type: ignore[no-untyped-def]
+    table = r12_table["R12"]
+    none_row = table.rows.index(NONE)
+    assert np.isfinite(table.through_a[none_row]).all()
+    assert table.through_a[none_row, 0] < table.values[none_row, 0]
+    assert np.isnan(np.delete(table.through_a, none_row, axis=0)).all()
+    assert "L23" not in remote_lines(grid, "R12") and "L12" not in remote_lines(grid, "R12")
+    assert "L34" in remote_lines(grid, "R12")
 
 
 def test_comparison_with_the_paper_prints_both(r12_table) -> None:  # type: ignore[no-untyped-def]

@@ -56,6 +56,10 @@ def test_only_duration_is_required(grid: Grid) -> None:
     ({"fault": {"type": "pole_pole", "line": "L12", "position_pct": 150}}, "position"),
     ({"fault": {"type": "pole_ground", "line": "L12", "pole": "x"}}, "pole"),
     ({"fault": {"type": "pole_pole", "line": "L12", "inception_ms": 500}}, "after the end"),
+    ({"expect": {"trips": {"R99": 1}}}, "expect.trips: unknown key 'R99'"),
+    ({"expect": {"trips": {"R12": 4}}}, "rule must be 1, 2 or 3"),
+    ({"expect": {"breakers_open": ["R99"]}}, "expect.breakers_open: unknown name 'R99'"),
+    ({"expect": {"tripped": []}}, "expect: unknown key 'tripped'"),
 ])
 def test_bad_scenarios_say_what_is_wrong(grid: Grid, patch: dict[str, Any],
                                          message: str) -> None:
@@ -82,3 +86,23 @@ def test_unreadable_or_malformed_scenario_files(grid: Grid, tmp_path: Path) -> N
     listed.write_text("- 1\n")
     with pytest.raises(ScenarioError, match="expected a mapping"):
         load_scenario(listed, grid)
+
+
+def test_a_scenario_states_what_it_expects(grid: Grid) -> None:
+    s = scenario_from_mapping({**EXAMPLE, "expect": {"trips": {"R32": 3, "R12": 3},
+                                                     "breakers_open": ["R32", "R12"]}}, grid)
+    assert s.expected_trips == {"R32": 3, "R12": 3}
+    assert s.expected_breakers == frozenset({"R12", "R32"})
+    quiet = scenario_from_mapping({**EXAMPLE, "expect": {"trips": {}, "breakers_open": []}},
+                                  grid)
+    assert quiet.expected_trips == {} and quiet.expected_breakers == frozenset()
+    assert scenario_from_mapping(EXAMPLE, grid).expected_trips is None
+
+
+def test_every_shipped_scenario_states_what_it_expects(grid: Grid) -> None:
+    shipped = sorted((Path(__file__).resolve().parents[2] / "configs" / "scenarios")
+                     .glob("*.yaml"))
+    assert shipped
+    for path in shipped:
+        s = load_scenario(path, grid)
+        assert s.expected_trips is not None and s.expected_breakers is not None, path.name

@@ -36,8 +36,8 @@ def test_every_transition_is_drawn() -> None:
 
 
 def test_priorities_count_within_each_state() -> None:
-    assert "neighbour window over / Trip rule 3 (4)" in mermaid()
-    assert "dt over / Trip rule 2 (3)" in mermaid()
+    assert "neighbour window over / Trip rule 3 (5)" in mermaid()
+    assert "dt over / Trip rule 2 (4)" in mermaid()
 
 
 def test_every_state_is_reachable_and_can_return_to_idle() -> None:

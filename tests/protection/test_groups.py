@@ -13,6 +13,7 @@ from ied.protection.groups import (
     derive_setting_groups,
     group_width,
     min_fault_table,
+    to_step,
 )
 
 RULES = PAPER["relay_rules"]
@@ -188,6 +189,7 @@ tables = st.dictionaries(
 
 @given(tables, st.floats(0.05, 0.3))
 def test_groups_partition_any_table(table: dict, tolerance: float) -> None:
+    table = {c: to_step(v) for c, v in table.items()}  # what the groups hold: 0.01 A steps
     top = max(table.values())
     g = derive_setting_groups("Rx", table, tolerance=tolerance)
     assert g.width_a <= tolerance * top * (1 + 1e-9) and g.width_a % 5 == 0
@@ -202,6 +204,40 @@ def test_groups_partition_any_table(table: dict, tolerance: float) -> None:
         assert chosen.lower_a < value <= chosen.upper_a + 1e-9
     assert SettingGroups.from_dict(g.to_dict()) == g
     assert math.isclose(g.groups[0].upper_a, top)
+
+
+floors = st.floats(0.0, 6000.0, allow_nan=False)
+
+
+@given(tables, st.data())
+def test_load_floors_are_never_undercut(table: dict, data: st.DataObject) -> None:
+    floor = {c: data.draw(floors) for c in table}
+    g = derive_setting_groups("Rx", table, floors=floor)
+    for entry in g.selection:
+        chosen = g.group(entry.group)
+        assert chosen.pickup_a >= floor[entry.condition] - 1e-9
+        if not entry.blind:
+            assert chosen.pickup_a < entry.min_fault_a
+            assert chosen.lower_a < entry.min_fault_a <= chosen.upper_a + 1e-9
+    assert {e.condition for e in g.selection} == set(table)
+    assert SettingGroups.from_dict(g.to_dict()) == g
+
+
+def test_a_condition_whose_fault_is_below_its_floor_is_blind_and_kept_quiet() -> None:
+    quiet, loud = GridCondition.of(("L1",)), GridCondition()
+    g = derive_setting_groups("Rx", {loud: 1000.0, quiet: 600.0},
+                              floors={loud: 100.0, quiet: 700.0})
+    assert [e.condition for e in g.blind] == [quiet]
+    assert g.select(quiet).pickup_a >= 700.0
+    assert g.select(loud).pickup_a == 450.0  # half its bin's lower bound, above its floor
+
+
+def test_settings_are_in_setting_steps() -> None:
+    g = derive_setting_groups("Rx", {GridCondition(): 1000.123456789},
+                              floors={GridCondition(): 333.333333}, time_multiplier=0.0261)
+    assert g.selection[0].min_fault_a == 1000.12
+    assert g.selection[0].floor_a == 333.34
+    assert g.groups[0].time_multiplier == 0.025
 
 
 def test_a_bin_reaching_0_a_ends_below_its_smallest_member() -> None:

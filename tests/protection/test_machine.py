@@ -12,6 +12,7 @@ DT = SETTINGS.coordination.dt
 GROUPS = r12_groups()
 SENSITIVE = GROUPS.fallback            # all lines in service is not in Table III
 L15_OUT = GridCondition.of(("L15",))   # group 1, the least sensitive
+SEAL_IN = SETTINGS.trip_seal_in
 FAULT = 600.0
 T0 = 100.0                              # monotonic clocks do not start at zero
 
@@ -60,7 +61,7 @@ def test_rule_1_trips_when_the_opposite_relay_picks_up() -> None:
     assert m.neighbour("R21", True, at) == [
         Trip(at, Rule.OPPOSITE_ADJACENT, FAULT, SENSITIVE.number, ("R21",))
     ]
-    assert m.tripped and m.next_deadline() is None
+    assert m.tripped and m.next_deadline() == at + SEAL_IN
 
 
 def test_rule_1_already_known_at_pickup_trips_at_once() -> None:
@@ -172,13 +173,63 @@ def test_polling_an_instant_before_feeding_it_closes_the_window() -> None:
     assert m.neighbour("R21", True, T0 + WINDOW) == []
 
 
-def test_after_a_trip_the_relay_resets_when_the_current_goes() -> None:
+def test_after_a_trip_the_relay_resets_when_the_current_goes_and_the_seal_in_is_over() -> None:
     m = picked_up()
     m.neighbour("R21", True, T0 + 1e-4)
     assert m.current(FAULT, T0 + 1e-3) == []
-    assert m.current(0.0, T0 + 0.03) == [Drop(T0 + 0.03, 0.0)]
-    m.neighbour("R21", False, T0 + 0.031)
-    assert m.current(FAULT, T0 + 1.0) == [Pickup(T0 + 1.0, FAULT, 7)]
+    assert m.current(0.0, T0 + 0.03) == []          # sealed in: still tripped
+    assert m.tripped and m.next_deadline() == T0 + 1e-4 + SEAL_IN
+    assert m.poll(T0 + 1.0) == [Drop(T0 + 1e-4 + SEAL_IN, 0.0)]
+    m.neighbour("R21", False, T0 + 1.0)
+    assert m.current(FAULT, T0 + 2.0) == [Pickup(T0 + 2.0, FAULT, 7)]
+
+
+def test_a_trip_whose_current_drops_on_the_same_input_stays_tripped() -> None:
+    """The rule-2 delay ends on the sample on which the current falls below drop-off: the
+    deadline fires first (at its own time), and the trip must not vanish in the same input."""
+    m = picked_up()
+    m.neighbour("R23", True, T0 + 1e-4)
+    m.neighbour("R32", True, T0 + 1e-4)
+    assert m.state is State.DELAYED
+    events = m.current(0.0, T0 + 1e-4 + DT + 1e-3)
+    assert [type(e) for e in events] == [Trip]
+    assert m.tripped and m.picked_up
+
+
+def test_the_seal_in_ends_when_the_own_breaker_is_seen_open() -> None:
+    m = picked_up()
+    m.neighbour("R21", True, T0 + 1e-4)
+    m.current(0.0, T0 + 0.01)
+    assert m.tripped
+    events = m.grid_condition(GridCondition.of(("L12",)), T0 + 0.025,
+                              frozenset({"R12", "R21"}))
+    assert [type(e) for e in events] == [Drop]
+    assert m.state is State.IDLE
+
+
+def test_a_downstream_line_cleared_at_both_ends_resets_an_armed_rule_2() -> None:
+    """The current after the clearing is load: the relay takes the new condition's group
+    instead of tripping on it when dt ends."""
+    m = picked_up()
+    m.neighbour("R23", True, T0 + 1e-4)
+    m.neighbour("R32", True, T0 + 1e-4)
+    assert m.state is State.DELAYED
+    after = 1.02 * SENSITIVE.pickup_a
+    m.current(after, T0 + 0.02)
+    events = m.grid_condition(GridCondition.of(("L23",)), T0 + 0.021,
+                              frozenset({"R23", "R32"}))
+    assert [type(e) for e in events] == [Drop, GroupChange]
+    assert m.active_group == GROUPS.select(GridCondition.of(("L23",)))
+    assert m.poll(T0 + 1.0) == []
+    assert not m.tripped
+
+
+def test_a_downstream_line_open_at_one_end_only_keeps_the_backup_running() -> None:
+    m = picked_up()
+    m.neighbour("R23", True, T0 + 1e-4)
+    m.neighbour("R32", True, T0 + 1e-4)
+    assert m.grid_condition(GridCondition.of(("L23",)), T0 + 0.021, frozenset({"R32"})) == []
+    assert [type(e) for e in m.poll(T0 + 1.0)] == [Trip]
 
 
 def test_group_change_while_idle_applies_at_once() -> None:

@@ -131,3 +131,35 @@ def test_a_stale_neighbour_counts_as_failed(r12: tuple[RelayNode, Peers]) -> Non
     out = node.poll(0.001 + tal + 0.001, 1.7e9)
     assert any(w.kind == "stale" for w in out.wire)
     assert node.status()["stale_streams"] == [node.wiring.neighbours[0].stream.gocb_ref]
+
+
+def test_a_trip_due_on_the_sample_that_drops_off_still_reaches_the_wire(
+        r12: tuple[RelayNode, Peers]) -> None:
+    """Rule 2's dt ends between two samples and the next one is below drop-off: the trip
+    that fell due is sealed in, so the status published for that sample says trip."""
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    pickup = node.machine.active_group.pickup_a
+    decisions, _ = feed(node, [peers.current(2 * pickup)], 0.010)
+    armed_at = next(d.time for d in decisions)
+    feed(node, [peers.neighbour("R23", True, 0.0101), peers.neighbour("R32", True, 0.0101)],
+         0.0101)
+    before = round(PROTECTION.coordination.dt / SAMPLE) - 1
+    samples(node, peers, 2 * pickup, before * SAMPLE, 0.02)
+    assert node.gate.time < armed_at + PROTECTION.coordination.dt  # not yet due
+    peers.mu.skip(1)  # the next sample comes after the deadline
+    decisions, sent = feed(node, [peers.current(0.0)], 0.05)
+    assert [d.rule for d in decisions if isinstance(d, Trip)] == [2]
+    assert published(sent)[-1] == (True, True)
+
+
+def test_the_sample_clock_reads_the_first_samples_smpcnt(r12: tuple[RelayNode, Peers]) -> None:
+    """A merging unit that numbers its samples by the instant they were measured puts the
+    relay's clock on the same time axis (the grid's sample n is measured at n / rate)."""
+    node, peers = r12
+    node.start(0.0, 1.7e9)
+    peers.mu.skip(7)
+    feed(node, [peers.current(10.0)], 0.0)
+    assert node.gate.time == pytest.approx(7 * SAMPLE)
+    feed(node, [peers.current(10.0)], 0.0)
+    assert node.gate.time == pytest.approx(8 * SAMPLE)

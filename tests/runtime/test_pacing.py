@@ -42,6 +42,13 @@ def test_processed_index_of_a_relay_that_has_seen_no_sample() -> None:
     assert processed_index(0, 10, 1000) == -1
 
 
+def test_processed_index_when_the_first_sample_carries_smpcnt_1() -> None:
+    """The grid numbers sample i with smpCnt i + 1 (measured one period after time 0)."""
+    assert processed_index(1 + 1, 1, 1000, first=1) == 0
+    assert processed_index(999 + 1, 1000, 1000, first=1) == 998
+    assert processed_index(0 + 1, 1000, 1000, first=1) == 999
+
+
 def test_relays_behind_are_named_until_their_marks_catch_up(tmp_path: Path) -> None:
     marks_written = {name: ProgressMark(tmp_path / f"{name}.pace") for name in ("R12", "R21")}
     marks = RelayMarks(tmp_path, ["R12", "R21", "R99"], rate=1000, lead=1)

@@ -99,3 +99,13 @@ def test_frames_after_the_first_equal_a_full_encode(channels: int, dat_set: str 
                     samples=tuple(zip(values, qualities, strict=True)), dat_set=dat_set),),
             config.dst_mac, bytes(6), config.appid, 20, 4, False)
         assert frame == expected, k
+
+
+def test_first_sample_and_skip_number_samples_by_their_instant() -> None:
+    pub = SvPublisher(CONFIG, SRC, start=100.0, first_sample=1)
+    assert pub.smp_cnt == 1 and pub.next_deadline() == pytest.approx(100.0)
+    first = pub.sample(VALUES)
+    assert first is not None and decode_frame(first).asdus[0].smp_cnt == 1
+    pub.skip(3)
+    later = pub.sample(VALUES)
+    assert later is not None and decode_frame(later).asdus[0].smp_cnt == 5
