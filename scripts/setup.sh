@@ -19,9 +19,9 @@ if [ ${#need_apt[@]} -gt 0 ]; then
 fi
 
 PY=${PYTHON:-python3}
-if ! "$PY" -c "import ied, pytest, hypothesis, pyiec61850, open61850" 2>/dev/null \
+if ! "$PY" -c "import ied, pytest, hypothesis, pyiec61850, open61850, matplotlib" 2>/dev/null \
    || ! "$PY" -m pip show ied >/dev/null 2>&1 \
    || [ "$("$PY" -c 'import ied,os;print(os.path.realpath(os.path.dirname(ied.__file__)))')" != "$(realpath ied)" ]; then
   echo "setup: installing the ied package with its test extras"
-  "$PY" -m pip install -q --disable-pip-version-check -e '.[test]'
+  "$PY" -m pip install -q --disable-pip-version-check -e '.[test,plot]'
 fi

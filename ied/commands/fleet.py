@@ -4,7 +4,7 @@ processes in network namespaces, one fault scenario, a capture and a report.
     ied fleet [--scenario configs/scenarios/l12-pole-pole.yaml] [--relays R12,R21,...]
 
 Silenced relays of the scenario are not started, so their neighbours hear nothing from
-them. Output: out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.svg.
+them. Output: out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.png (.svg).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from ied.cli import UsageError
-from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS
+from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
 from ied.fleet.lab import LabError
 from ied.fleet.report import write_report
 from ied.fleet.run import run_scenario
@@ -78,8 +78,9 @@ def run(args: argparse.Namespace) -> int:
                               out=args.out, progress=_progress)
     except LabError as exc:
         raise UsageError(f"lab: {exc}") from None
-    report = write_report(result, wiring, scenario, args.out, watch)
+    groups = {r: load_groups(args.settings, r) for r in watch if r in running}
+    report = write_report(result, wiring, scenario, args.out, watch, groups)
     print(report.read_text())
-    _progress(f"report: {report}, picture: {args.out / 'currents.svg'}, "
+    _progress(f"report: {report}, picture: {args.out / 'currents.png'}, "
               f"capture: {result.capture}")
     return 0

@@ -22,7 +22,7 @@ import yaml
 
 from ied.cli import UsageError
 from ied.commands.fleet import DEFAULT_SCL, RELAY_TYPE
-from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS
+from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
 from ied.fleet.lab import LabError
 from ied.fleet.report import outcome, wire_view, write_report
 from ied.fleet.run import run_scenario
@@ -95,7 +95,8 @@ def run(args: argparse.Namespace) -> int:
             raise UsageError(str(exc)) from None
         except LabError as exc:
             raise UsageError(f"lab: {exc}") from None
-        write_report(fleet, wiring, scenario, out, ends)
+        write_report(fleet, wiring, scenario, out, ends,
+                     {r: load_groups(args.settings, r) for r in ends})
         trips, opened = outcome(fleet, wiring.name)
         view = wire_view(fleet.capture, wiring, ends)
         cleared = all(view.currents.get(r) and abs(view.currents[r][-1][1]) < CLEARED_A

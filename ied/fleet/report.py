@@ -17,11 +17,12 @@ from pathlib import Path
 from typing import Any
 
 from ied.commands.decode import decode_packet
-from ied.fleet.plot import Series, svg_plot
+from ied.fleet.figure import Panel, draw, idmt_trip_ms
 from ied.fleet.run import FleetRun, read_log
 from ied.grid.scenario import Scenario
 from ied.gridied.wiring import GridWiring
 from ied.link.pcap import PcapReader
+from ied.protection.groups import SettingGroups
 
 
 @dataclass(frozen=True, slots=True)
@@ -30,6 +31,7 @@ class WireView:
     malformed: int
     currents: dict[str, list[tuple[float, float]]]   # relay -> (model time, amps)
     first_trip_frame: dict[str, float]                # relay -> model time it was seen at
+    first_pickup_frame: dict[str, float]              # relay -> model time, pickup set
 
 
 def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireView:
@@ -42,6 +44,7 @@ def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireVi
     malformed = 0
     currents: dict[str, list[tuple[float, float]]] = {r: [] for r in watch}
     trips: dict[str, float] = {}
+    pickups: dict[str, float] = {}
     counted: dict[str, tuple[int, int]] = {}   # svID -> (samples so far, last smpCnt)
     now = 0.0                                  # model time of the latest sample seen
     with PcapReader(capture) as reader:
@@ -66,10 +69,13 @@ def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireVi
                         relay = channel.get((asdu["svID"], i))
                         if relay is not None:
                             currents[relay].append((total / rate, sample["value"] / 1000))
-            elif record["gocbRef"].endswith("$GO$gcbStatus") and record["allData"][2]["value"]:
+            elif record["gocbRef"].endswith("$GO$gcbStatus"):
                 relay = record["gocbRef"].split("PROT/")[0]
-                trips.setdefault(relay, now)
-    return WireView(frames, malformed, currents, trips)
+                if record["allData"][0]["value"]:
+                    pickups.setdefault(relay, now)
+                if record["allData"][2]["value"]:
+                    trips.setdefault(relay, now)
+    return WireView(frames, malformed, currents, trips, pickups)
 
 
 def tshark_summary(capture: Path) -> str:
@@ -118,8 +124,47 @@ def _pairs(trips: Mapping[str, int]) -> str:
     return ", ".join(f"{r}: {rule}" for r, rule in sorted(trips.items())) or "none"
 
 
+def figure_panels(run: FleetRun, wiring: GridWiring, view: WireView, relays: Sequence[str],
+                  groups: Mapping[str, SettingGroups], t0: float | None) -> list[Panel]:
+    """Per watched relay: its captured current, active pickup and the instants that matter,
+    in ms from inception, with the IDMT relay's trip and breaker instants beside them."""
+    start = t0 or 0.0
+    grid_log = read_log(run.logs[wiring.name])
+    panels = []
+    for relay in relays:
+        if relay not in run.logs or relay not in groups:
+            continue
+        log = read_log(run.logs[relay])
+        running = next((r for r in log if r.get("event") == "relay running"), {})
+        pickup = next((r for r in log if r.get("decision") == "Pickup"), None)
+        group = groups[relay].group(int((pickup or running).get("group", 1)))
+        ms = [((t - start) * 1000, a) for t, a in view.currents.get(relay, [])]
+        events = []
+        if pickup is not None:
+            events.append((f"{relay} pickup", (pickup["time"] - start) * 1000))
+        for name in running.get("neighbours", []):
+            if name in view.first_pickup_frame and view.first_pickup_frame[name] >= start:
+                events.append((f"neighbour {name} pickup GOOSE",
+                               (view.first_pickup_frame[name] - start) * 1000))
+        if relay in view.first_trip_frame:
+            events.append((f"{relay} trip GOOSE", (view.first_trip_frame[relay] - start) * 1000))
+        opened = next((r for r in grid_log if r.get("event") == "breaker open"
+                       and r.get("relay") == relay), None)
+        received = next((r for r in grid_log if r.get("event") == "trip received"), None)
+        open_ms = None if opened is None else (opened["model_time_s"] - start) * 1000
+        if open_ms is not None:
+            events.append((f"{relay} breaker open", open_ms))
+        idmt = idmt_trip_ms(ms, group.pickup_a, group.time_multiplier, group.curve, open_ms)
+        clearing_ms = (None if received is None else
+                       (received["opens_at_s"] - received["model_time_s"]) * 1000)
+        panels.append(Panel(relay, ms, group.pickup_a, events, idmt,
+                            None if idmt is None or clearing_ms is None else idmt + clearing_ms))
+    return panels
+
+
 def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Path,
-                 fault_line_relays: Sequence[str]) -> Path:
+                 fault_line_relays: Sequence[str],
+                 groups: Mapping[str, SettingGroups]) -> Path:
     grid_log = read_log(run.logs[wiring.name])
     inception = next((r for r in grid_log if r.get("event") == "fault inception"), None)
     t0 = inception["model_time_s"] if inception else None
@@ -182,18 +227,20 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         if samples:
             peak = max(abs(a) for _, a in samples)
             lines.append(f"- {relay}: peak {peak:.0f} A, last sample {samples[-1][1]:.1f} A")
-    lines += ["", "![currents](currents.svg)", "",
-              "## On the wire", "",
+    drawn = draw(figure_panels(run, wiring, view, fault_line_relays, groups, t0),
+                 scenario.name, out / "currents.png", out / "currents.svg")
+    lines += ["", "![currents](currents.png)" if drawn else
+              "(no picture: install the `plot` extra, `pip install -e '.[plot]'`)", ""]
+    if drawn:
+        lines += ["The IDMT instants are those of a standard-inverse relay with the same "
+                  "pickup and TMS on the same captured current, held at its value at the "
+                  "breaker opening as if nothing had cleared the fault.", ""]
+    lines += ["## On the wire", "",
               f"- Capture `{run.capture.name}`: {run.captured} frames captured, "
               f"{run.dropped} dropped by the kernel",
               f"- GOOSE frames: {view.frames['goose']}, SV frames: {view.frames['sv']}, "
               f"other: {view.frames['other']}, malformed: {view.malformed}",
               "", "```", tshark_summary(run.capture), "```", ""]
-    series = [Series(relay, view.currents[relay])
-              for relay in fault_line_relays if view.currents.get(relay)]
-    marks = [(f"{relay} trip frame", t) for relay, t in sorted(view.first_trip_frame.items())
-             if relay in fault_line_relays]
-    (out / "currents.svg").write_text(svg_plot(series, marks, title=scenario.name))
     report = out / "report.md"
     report.write_text("\n".join(lines))
     return report

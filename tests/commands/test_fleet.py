@@ -115,4 +115,7 @@ def test_every_shipped_scenario_does_what_it_says_on_the_whole_fleet(
     logs = {p.stem: read_log(p) for p in (out / "logs").glob("*.jsonl")}
     assert trips(logs) == dict(case.expected_trips)
     assert opened(logs) == case.expected_breakers
-    assert "**As expected.**" in (out / "report.md").read_text()
+    report = (out / "report.md").read_text()
+    assert "**As expected.**" in report
+    assert "![currents](currents.png)" in report  # the figure, drawn from this run
+    assert (out / "currents.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
