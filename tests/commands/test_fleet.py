@@ -44,7 +44,15 @@ def fleet(lab_tools: None, tmp_path: Path, config: Path, scenario: dict[str, Any
         cwd=REPO, capture_output=True, text=True, timeout=300, check=False)
     assert done.returncode == 0, done.stderr
     logs = {p.stem: read_log(p) for p in (out / "logs").glob("*.jsonl")}
+    assert_paced_throughout(logs)
     return logs, (out / "report.md").read_text()
+
+
+def assert_paced_throughout(logs: dict[str, list[dict[str, Any]]]) -> None:
+    """No relay was dropped from the pacing: the outcome is then the scenario's alone."""
+    dropped = [r for r in logs["GRID"] if r.get("event") == "relays not advancing: no "
+               "longer paced"]
+    assert not dropped, dropped
 
 
 def trips(logs: dict[str, list[dict[str, Any]]]) -> dict[str, int]:
@@ -113,6 +121,7 @@ def test_every_shipped_scenario_does_what_it_says_on_the_whole_fleet(
                           cwd=REPO, capture_output=True, text=True, timeout=600, check=False)
     assert done.returncode == 0, done.stderr
     logs = {p.stem: read_log(p) for p in (out / "logs").glob("*.jsonl")}
+    assert_paced_throughout(logs)
     assert trips(logs) == dict(case.expected_trips)
     assert opened(logs) == case.expected_breakers
     report = (out / "report.md").read_text()
