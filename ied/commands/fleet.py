@@ -79,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     except LabError as exc:
         raise UsageError(f"lab: {exc}") from None
     groups = {r: load_groups(args.settings, r) for r in watch if r in running}
-    report = write_report(result, wiring, scenario, args.out, watch, groups)
+    report = write_report(result, wiring, scenario, args.out, watch, groups).path
     print(report.read_text())
     _progress(f"report: {report}, picture: {args.out / 'currents.png'}, "
               f"capture: {result.capture}")

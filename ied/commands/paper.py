@@ -24,7 +24,7 @@ from ied.cli import UsageError
 from ied.commands.fleet import DEFAULT_SCL, RELAY_TYPE
 from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
 from ied.fleet.lab import LabError
-from ied.fleet.report import outcome, wire_view, write_report
+from ied.fleet.report import write_report
 from ied.fleet.run import run_scenario
 from ied.grid.scenario import ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
@@ -34,7 +34,6 @@ from ied.scl.loader import load
 
 INCEPTION_MS = 100
 DURATION_MS = 250
-CLEARED_A = 1.0  # the faulted line's currents at the end of the run, at both ends
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -95,12 +94,9 @@ def run(args: argparse.Namespace) -> int:
             raise UsageError(str(exc)) from None
         except LabError as exc:
             raise UsageError(f"lab: {exc}") from None
-        write_report(fleet, wiring, scenario, out, ends,
-                     {r: load_groups(args.settings, r) for r in ends})
-        trips, opened = outcome(fleet, wiring.name)
-        view = wire_view(fleet.capture, wiring, ends)
-        cleared = all(view.currents.get(r) and abs(view.currents[r][-1][1]) < CLEARED_A
-                      for r in ends)
+        written = write_report(fleet, wiring, scenario, out, ends,
+                               {r: load_groups(args.settings, r) for r in ends})
+        trips, opened, cleared = written.trips, written.opened, written.cleared
         selective = opened == frozenset(ends) and set(trips) == set(ends) and cleared
         results.append({"line": line, "trips": dict(sorted(trips.items())),
                         "breakers_open": sorted(opened), "cleared": cleared,

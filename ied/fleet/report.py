@@ -86,15 +86,28 @@ def tshark_summary(capture: Path) -> str:
     return done.stdout.strip() or "tshark: no expert information (no warnings, no errors)"
 
 
-def outcome(run: FleetRun, grid_name: str) -> tuple[dict[str, int], frozenset[str]]:
+Log = list[dict[str, Any]]
+CLEARED_A = 1.0  # a watched relay's last captured sample below this: the fault current ended
+
+
+@dataclass(frozen=True, slots=True)
+class WrittenReport:
+    """What the report found, for callers that judge the run (`ied paper`)."""
+
+    path: Path
+    trips: dict[str, int]          # relay -> rule of its first trip
+    opened: frozenset[str]         # breakers the grid opened
+    cleared: bool                  # every watched relay's current ended
+
+
+def outcome(logs: Mapping[str, Log], grid_name: str) -> tuple[dict[str, int], frozenset[str]]:
     """Each relay's first trip rule (from its log) and the breakers the grid opened."""
     trips = {}
-    for name, path in run.logs.items():
-        trip = next((r for r in read_log(path) if r.get("decision") == "Trip"), None)
+    for name, records in logs.items():
+        trip = next((r for r in records if r.get("decision") == "Trip"), None)
         if name != grid_name and trip is not None:
             trips[name] = int(trip["rule"])
-    opened = frozenset(r["relay"] for r in read_log(run.logs[grid_name])
-                       if r.get("event") == "breaker open")
+    opened = frozenset(r["relay"] for r in logs[grid_name] if r.get("event") == "breaker open")
     return trips, opened
 
 
@@ -124,17 +137,18 @@ def _pairs(trips: Mapping[str, int]) -> str:
     return ", ".join(f"{r}: {rule}" for r, rule in sorted(trips.items())) or "none"
 
 
-def figure_panels(run: FleetRun, wiring: GridWiring, view: WireView, relays: Sequence[str],
-                  groups: Mapping[str, SettingGroups], t0: float | None) -> list[Panel]:
+def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
+                  relays: Sequence[str], groups: Mapping[str, SettingGroups],
+                  t0: float | None) -> list[Panel]:
     """Per watched relay: its captured current, active pickup and the instants that matter,
     in ms from inception, with the IDMT relay's trip and breaker instants beside them."""
     start = t0 or 0.0
-    grid_log = read_log(run.logs[wiring.name])
+    grid_log = logs[grid_name]
     panels = []
     for relay in relays:
-        if relay not in run.logs or relay not in groups:
+        if relay not in logs or relay not in groups:
             continue
-        log = read_log(run.logs[relay])
+        log = logs[relay]
         running = next((r for r in log if r.get("event") == "relay running"), {})
         pickup = next((r for r in log if r.get("decision") == "Pickup"), None)
         group = groups[relay].group(int((pickup or running).get("group", 1)))
@@ -164,8 +178,9 @@ def figure_panels(run: FleetRun, wiring: GridWiring, view: WireView, relays: Seq
 
 def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Path,
                  fault_line_relays: Sequence[str],
-                 groups: Mapping[str, SettingGroups]) -> Path:
-    grid_log = read_log(run.logs[wiring.name])
+                 groups: Mapping[str, SettingGroups]) -> WrittenReport:
+    logs = {name: read_log(path) for name, path in run.logs.items()}
+    grid_log = logs[wiring.name]
     inception = next((r for r in grid_log if r.get("event") == "fault inception"), None)
     t0 = inception["model_time_s"] if inception else None
 
@@ -175,6 +190,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         t = record.get("model_time_s", record.get("time"))
         return f"{(t - t0) * 1000:.2f} ms" if t0 is not None and t is not None else "-"
 
+    trips, breakers = outcome(logs, wiring.name)
     lines = [f"# Fleet run: {scenario.name}", ""]
     started = next((r for r in grid_log if r.get("event") == "grid running"), {})
     stopped = next((r for r in grid_log if r.get("event") == "grid stopped"), {})
@@ -192,17 +208,17 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         f"{started.get('lead_samples')} sample(s) behind, docs/pacing.md)",
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
         "",
-        *expectation_lines(scenario, *outcome(run, wiring.name)),
+        *expectation_lines(scenario, trips, breakers),
         "## Protection decisions", "",
         "Model time from fault inception: each relay's decision on its merging unit's sample "
         "clock, from its own log.", "",
         "| relay | picked up | rule 2 armed | tripped | rule | neighbours that decided |",
         "|---|---|---|---|---|---|",
     ]
-    for name, path in sorted(run.logs.items()):
+    for name, log in sorted(logs.items()):
         if name == wiring.name:
             continue
-        records = [r for r in read_log(path) if "decision" in r]
+        records = [r for r in log if "decision" in r]
         pickup = next((r for r in records if r["decision"] == "Pickup"), None)
         armed = next((r for r in records if r["decision"] == "TripDelayed"), None)
         trip = next((r for r in records if r["decision"] == "Trip"), None)
@@ -227,7 +243,9 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         if samples:
             peak = max(abs(a) for _, a in samples)
             lines.append(f"- {relay}: peak {peak:.0f} A, last sample {samples[-1][1]:.1f} A")
-    drawn = draw(figure_panels(run, wiring, view, fault_line_relays, groups, t0),
+    cleared = all(view.currents.get(r) and abs(view.currents[r][-1][1]) < CLEARED_A
+                  for r in fault_line_relays)
+    drawn = draw(figure_panels(logs, wiring.name, view, fault_line_relays, groups, t0),
                  scenario.name, out / "currents.png", out / "currents.svg")
     lines += ["", "![currents](currents.png)" if drawn else
               "(no picture: install the `plot` extra, `pip install -e '.[plot]'`)", ""]
@@ -243,4 +261,4 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
               "", "```", tshark_summary(run.capture), "```", ""]
     report = out / "report.md"
     report.write_text("\n".join(lines))
-    return report
+    return WrittenReport(report, trips, breakers, cleared)
