@@ -1,13 +1,20 @@
-"""`ied paper --selectivity`: a pole-pole fault in the middle of every line, one after
-another on the whole fleet, and whether exactly that line's two breakers cleared it.
+"""`ied paper`: the paper's experiment on the live fleet.
 
+    ied paper [--tables iv,v] [--fault pole-pole|pole-ground] [--columns none,S1,...]
+              [--lines L12,...] [--fleet neighbourhood|full] [--out out/paper]
     ied paper --selectivity [--lines L12,L23,...] [--out out/paper]
 
-Each line runs as its own `ied fleet` scenario (no outage, fault at 100 ms, 250 ms) with its
-report, capture and logs under DIR/<line>/. DIR/results.json holds one object per line
-(line, trips, breakers_open, cleared, selective) and DIR/report.md the table. Exit code 1
-when a line was not cleared by exactly its own two breakers. The Tables IV/V replay
-(`--tables`) is not built yet.
+The tables replay runs every cell of Tables IV and V (ied/fleet/paper_tables.py) as its own
+`ied fleet` scenario, with its report, figure, capture and logs under DIR/<cell>/. DIR/
+results.json holds one object per cell (table, line, outage, case, r12_ms, si_ms, paper_ms,
+paper_si_ms, rule, breakers_open, cleared, ...) and DIR/report.md both tables laid out as
+the paper's, ours beside theirs.
+
+The selectivity run puts a pole-pole fault in the middle of every line (no outage, fault at
+100 ms, 250 ms) on the whole fleet: DIR/results.json holds one object per line (line, trips,
+breakers_open, cleared, selective) and DIR/report.md the table.
+
+Exit code 1 when a cell or line did not do what the scheme should.
 """
 
 from __future__ import annotations
@@ -23,12 +30,13 @@ import yaml
 from ied.cli import UsageError
 from ied.commands.fleet import DEFAULT_SCL, RELAY_TYPE
 from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
+from ied.fleet import paper_tables
 from ied.fleet.lab import LabError
-from ied.fleet.report import write_report
+from ied.fleet.report import WrittenReport, write_report
 from ied.fleet.run import run_scenario
-from ied.grid.scenario import ScenarioError, load_scenario
-from ied.grid.topology import GridConfigError, load_grid
-from ied.gridied.wiring import grid_wiring
+from ied.grid.scenario import Scenario, ScenarioError, load_scenario
+from ied.grid.topology import Grid, GridConfigError, load_grid
+from ied.gridied.wiring import GridWiring, grid_wiring
 from ied.scl.errors import SclError
 from ied.scl.loader import load
 
@@ -40,7 +48,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("paper", help="the paper's experiment on the live fleet")
     p.add_argument("--selectivity", action="store_true",
                    help="a mid-line pole-pole fault on every line, full fleet, no outage")
-    p.add_argument("--lines", default=None, help="comma-separated subset (default: all 20)")
+    p.add_argument("--tables", default="iv,v",
+                   help="which of the paper's tables to replay (default: %(default)s)")
+    p.add_argument("--fault", choices=sorted(paper_tables.FAULTS), default="pole-pole")
+    p.add_argument("--columns", default=None,
+                   help="comma-separated source outages (default: the paper's six)")
+    p.add_argument("--fleet", choices=("neighbourhood", "full"), default="neighbourhood",
+                   help="relays to run for the tables: R12 and the relays of the lines at "
+                        "its far bus (default), or all 40")
+    p.add_argument("--lines", default=None,
+                   help="comma-separated subset of the faulted lines (default: the tables' "
+                        "four rows, or all 20 with --selectivity)")
+    p.add_argument("--paper", type=Path, default=Path("configs/paper_tables.yaml"),
+                   help="the paper's tables (default: %(default)s)")
     p.add_argument("--scl", type=Path, default=DEFAULT_SCL)
     p.add_argument("--settings", type=Path, default=DEFAULT_SETTINGS)
     p.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
@@ -60,9 +80,40 @@ def fault_scenario(line: str, ends: list[str]) -> dict[str, Any]:
             "expect": {"breakers_open": sorted(ends)}}
 
 
+def _subset(text: str | None, known: list[str], what: str) -> list[str]:
+    if text is None:
+        return known
+    chosen = [x.strip() for x in text.split(",") if x.strip()]
+    unknown = sorted(set(chosen) - set(known))
+    if unknown or not chosen:
+        raise UsageError(f"unknown {what}: {', '.join(unknown) or '(none given)'}; "
+                         f"known: {', '.join(known)}")
+    return chosen
+
+
+def _run_one(args: argparse.Namespace, grid: Grid, wiring: GridWiring, spec: dict[str, Any],
+             out: Path, relays: list[str], watch: list[str],
+             also_watch: list[str]) -> tuple[Scenario, WrittenReport]:
+    """One scenario on the fleet, into its own folder with its report."""
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "scenario.yaml"
+    path.write_text(yaml.safe_dump(spec, sort_keys=False))
+    try:
+        scenario = load_scenario(path, grid)
+        fleet = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
+                             scenario=path, relays=relays, rate=None, out=out,
+                             progress=lambda text: None)
+    except ScenarioError as exc:
+        raise UsageError(str(exc)) from None
+    except LabError as exc:
+        raise UsageError(f"lab: {exc}") from None
+    shown = [*watch, *also_watch]
+    written = write_report(fleet, wiring, scenario, out, watch,
+                           {r: load_groups(args.settings, r) for r in shown}, also_watch)
+    return scenario, written
+
+
 def run(args: argparse.Namespace) -> int:
-    if not args.selectivity:
-        raise UsageError("only --selectivity is built so far; the Tables IV/V replay is not")
     try:
         doc = load(args.scl)
         grid = load_grid(args.config)
@@ -71,31 +122,77 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     if not args.settings.exists():
         raise UsageError(f"{args.settings}: no such settings file (run `ied settings derive`)")
-    known = [ln.name for ln in grid.lines]
-    lines = known if args.lines is None else [x.strip() for x in args.lines.split(",")]
-    unknown = sorted(set(lines) - set(known))
-    if unknown:
-        raise UsageError(f"unknown lines: {', '.join(unknown)}")
     relays = [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
+    if args.selectivity:
+        lines = _subset(args.lines, [ln.name for ln in grid.lines], "lines")
+        return _selectivity(args, grid, wiring, relays, lines)
+    return _tables(args, grid, wiring, relays)
+
+
+def _tables(args: argparse.Namespace, grid: Grid, wiring: GridWiring,
+            relays: list[str]) -> int:
+    try:
+        times = yaml.safe_load(args.paper.read_text())["R12_operation_time_ms"]
+    except (OSError, yaml.YAMLError, KeyError, TypeError) as exc:
+        raise UsageError(f"{args.paper}: no R12_operation_time_ms table ({exc})") from None
+    tables = _subset(args.tables.upper(), list(paper_tables.TABLES), "tables")
+    columns = _subset(args.columns, list(times["columns"]), "columns")
+    rows = _subset(args.lines, list(paper_tables.ROWS), "lines")
+    fleet = paper_tables.neighbourhood(grid) if args.fleet == "neighbourhood" else relays
+    cells = paper_tables.cells(tables, columns, args.fault, rows)
+    results = []
+    for k, cell in enumerate(cells, start=1):
+        spec = paper_tables.scenario(cell, grid)
+        running = [r for r in fleet if r not in spec.get("silenced_relays", [])]
+        ends = sorted(r.name for r in grid.relays if r.line == cell.line)
+        _progress(f"[{k}/{len(cells)}] {spec['name']}: {len(running)} relays")
+        _, written = _run_one(args, grid, wiring, spec, args.out / cell.slug, running, ends,
+                              [paper_tables.WATCHED])
+        paper_ms, paper_si_ms = paper_tables.paper_values(cell, times)
+        expected = paper_tables.expected_breakers(cell, grid, running)
+        watched = paper_tables.WATCHED
+        result: dict[str, Any] = {
+            "table": cell.table, "line": cell.line, "outage": cell.outage, "case": cell.case,
+            "fault": cell.fault,
+            "r12_ms": (None if watched not in written.trips
+                       else _rounded(written.trip_frames_ms.get(watched))),
+            "si_ms": _rounded(written.idmt_ms.get(watched)),
+            "r12_peak_a": round(written.peak_a.get(watched, 0.0), 2),
+            "r12_pickup_a": written.pickup_a.get(watched),
+            "paper_ms": paper_ms, "paper_si_ms": paper_si_ms,
+            "rule": written.trips.get(watched),
+            "trips": dict(sorted(written.trips.items())),
+            "breakers_open": sorted(written.opened), "expected_open": sorted(expected),
+            "failed_relay": paper_tables.failed_relay(cell, grid),
+            "cleared": written.cleared,
+        }
+        ok, why = paper_tables.judge(cell, result, expected, paper_ms)
+        result.update(as_expected=ok, why=why)
+        results.append(result)
+        _progress(f"[{k}/{len(cells)}] {cell.slug}: "
+                  + ("as expected" if ok else f"NOT as expected ({why})")
+                  + f"; R12 {paper_tables.fmt_ms(result['r12_ms'])} ms; trips "
+                  + f"{_trips(written.trips)}; breakers open "
+                  + (", ".join(sorted(written.opened)) or "none"))
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "results.json").write_text(json.dumps(results, indent=1) + "\n")
+    label = (f"R12 and the relays of the lines at {paper_tables.bus_of_adjacent(grid)} "
+             f"({', '.join(fleet)})" if args.fleet == "neighbourhood"
+             else f"all {len(relays)} relays")
+    text = paper_tables.report(results, columns, label)
+    (args.out / "report.md").write_text(text)
+    print(text)
+    return 0 if all(r["as_expected"] for r in results) else 1
+
+
+def _selectivity(args: argparse.Namespace, grid: Grid, wiring: GridWiring,
+                 relays: list[str], lines: list[str]) -> int:
     results = []
     for k, line in enumerate(lines, start=1):
         ends = sorted(r.name for r in grid.relays if r.line == line)
-        out = args.out / line
-        out.mkdir(parents=True, exist_ok=True)
-        path = out / "scenario.yaml"
-        path.write_text(yaml.safe_dump(fault_scenario(line, ends), sort_keys=False))
-        try:
-            scenario = load_scenario(path, grid)
-            _progress(f"[{k}/{len(lines)}] {scenario.name}: {len(relays)} relays")
-            fleet = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
-                                 scenario=path, relays=relays, rate=None, out=out,
-                                 progress=lambda text: None)
-        except ScenarioError as exc:
-            raise UsageError(str(exc)) from None
-        except LabError as exc:
-            raise UsageError(f"lab: {exc}") from None
-        written = write_report(fleet, wiring, scenario, out, ends,
-                               {r: load_groups(args.settings, r) for r in ends})
+        spec = fault_scenario(line, ends)
+        _progress(f"[{k}/{len(lines)}] {spec['name']}: {len(relays)} relays")
+        _, written = _run_one(args, grid, wiring, spec, args.out / line, relays, ends, [])
         trips, opened, cleared = written.trips, written.opened, written.cleared
         selective = opened == frozenset(ends) and set(trips) == set(ends) and cleared
         results.append({"line": line, "trips": dict(sorted(trips.items())),
@@ -110,6 +207,10 @@ def run(args: argparse.Namespace) -> int:
     (args.out / "report.md").write_text(report)
     print(report)
     return 0 if all(r["selective"] for r in results) else 1
+
+
+def _rounded(ms: float | None) -> float | None:
+    return None if ms is None else round(ms, 3)
 
 
 def _trips(trips: dict[str, int]) -> str:

@@ -97,7 +97,11 @@ class WrittenReport:
     path: Path
     trips: dict[str, int]          # relay -> rule of its first trip
     opened: frozenset[str]         # breakers the grid opened
-    cleared: bool                  # every watched relay's current ended
+    cleared: bool                  # every fault-line relay's current ended
+    trip_frames_ms: dict[str, float]  # relay -> its first trip GOOSE on the wire, from inception
+    idmt_ms: dict[str, float | None]  # watched relay -> standard-inverse trip, same waveform
+    peak_a: dict[str, float]          # watched relay -> its highest current after inception
+    pickup_a: dict[str, float | None]  # watched relay -> the pickup its picture shows
 
 
 def outcome(logs: Mapping[str, Log], grid_name: str) -> tuple[dict[str, int], frozenset[str]]:
@@ -151,7 +155,9 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
         log = logs[relay]
         running = next((r for r in log if r.get("event") == "relay running"), {})
         pickup = next((r for r in log if r.get("decision") == "Pickup"), None)
-        group = groups[relay].group(int((pickup or running).get("group", 1)))
+        active = next((r["group"] for r in reversed(log) if r.get("decision") == "GroupChange"
+                       and r["time"] <= start), running.get("group", 1))
+        group = groups[relay].group(int(pickup["group"] if pickup else active))
         ms = [((t - start) * 1000, a) for t, a in view.currents.get(relay, [])]
         events = []
         if pickup is not None:
@@ -177,8 +183,10 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
 
 
 def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Path,
-                 fault_line_relays: Sequence[str],
-                 groups: Mapping[str, SettingGroups]) -> WrittenReport:
+                 fault_line_relays: Sequence[str], groups: Mapping[str, SettingGroups],
+                 also_watch: Sequence[str] = ()) -> WrittenReport:
+    """`fault_line_relays` decide whether the fault was cleared; they and `also_watch` (a
+    backup relay such as R12) get a panel in the picture and an IDMT comparison."""
     logs = {name: read_log(path) for name, path in run.logs.items()}
     grid_log = logs[wiring.name]
     inception = next((r for r in grid_log if r.get("event") == "fault inception"), None)
@@ -236,7 +244,8 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         done = opened.get(relay)
         lines.append(f"| {relay} | {rel(received[relay])} | {rel(done)} |" if done else
                      f"| {relay} | {rel(received[relay])} | not yet |")
-    view = wire_view(run.capture, wiring, fault_line_relays)
+    watch = [*fault_line_relays, *(r for r in also_watch if r not in fault_line_relays)]
+    view = wire_view(run.capture, wiring, watch)
     lines += ["", "## Was the fault cleared?", ""]
     for relay in fault_line_relays:
         samples = view.currents.get(relay, [])
@@ -245,8 +254,8 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
             lines.append(f"- {relay}: peak {peak:.0f} A, last sample {samples[-1][1]:.1f} A")
     cleared = all(view.currents.get(r) and abs(view.currents[r][-1][1]) < CLEARED_A
                   for r in fault_line_relays)
-    drawn = draw(figure_panels(logs, wiring.name, view, fault_line_relays, groups, t0),
-                 scenario.name, out / "currents.png", out / "currents.svg")
+    panels = figure_panels(logs, wiring.name, view, watch, groups, t0)
+    drawn = draw(panels, scenario.name, out / "currents.png", out / "currents.svg")
     lines += ["", "![currents](currents.png)" if drawn else
               "(no picture: install the `plot` extra, `pip install -e '.[plot]'`)", ""]
     if drawn:
@@ -261,4 +270,11 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
               "", "```", tshark_summary(run.capture), "```", ""]
     report = out / "report.md"
     report.write_text("\n".join(lines))
-    return WrittenReport(report, trips, breakers, cleared)
+    start = t0 or 0.0
+    trip_frames = {relay: (t - start) * 1000 for relay, t in view.first_trip_frame.items()
+                   if t >= start}
+    peaks = {relay: max((abs(a) for t, a in samples if t >= start), default=0.0)
+             for relay, samples in view.currents.items()}
+    return WrittenReport(report, trips, breakers, cleared, trip_frames,
+                         {panel.relay: panel.idmt_trip_ms for panel in panels}, peaks,
+                         {panel.relay: panel.pickup_a for panel in panels})

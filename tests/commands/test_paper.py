@@ -1,5 +1,6 @@
-"""`ied paper --selectivity` on the whole fleet, for the line whose far end cannot see its
-zone-end fault (R126 is blind there: R612 and R126 must still clear L612 alone)."""
+"""`ied paper` live: one cell per row of Tables IV and V on R12's neighbourhood, and
+`--selectivity` on the whole fleet for the line whose far end cannot see its zone-end fault
+(R126 is blind there: R612 and R126 must still clear L612 alone)."""
 
 from __future__ import annotations
 
@@ -28,12 +29,38 @@ def test_l612_is_cleared_by_exactly_its_own_breakers(lab_tools: None, tmp_path: 
     assert (tmp_path / "L612" / "capture.pcap").stat().st_size > 0
 
 
-def test_the_tables_replay_is_refused_with_a_reason() -> None:
-    done = subprocess.run([sys.executable, "-m", "ied", "paper"], cwd=REPO,
-                          capture_output=True, text=True, timeout=60, check=False)
+@pytest.mark.netns
+def test_one_cell_per_row_of_both_tables(lab_tools: None, tmp_path: Path) -> None:
+    """CI's subset of `ied paper`: the no-outage column, both tables, all four rows."""
+    done = subprocess.run(
+        [sys.executable, "-m", "ied", "paper", "--columns", "none", "--out", str(tmp_path)],
+        cwd=REPO, capture_output=True, text=True, timeout=900, check=False)
+    assert done.returncode == 0, done.stdout + done.stderr[-4000:]
+    results = json.loads((tmp_path / "results.json").read_text())
+    assert [(r["table"], r["line"]) for r in results] == [
+        (t, line) for t in ("IV", "V") for line in ("L12", "L23", "L24", "L25")]
+    for r in results:
+        assert r["as_expected"], r
+        assert set(r["breakers_open"]) <= set(r["expected_open"])
+        if r["table"] == "IV":
+            assert r["breakers_open"] == r["expected_open"]
+            assert (r["r12_ms"] is not None) is (r["line"] == "L12")
+        if r["paper_ms"] is not None:  # timed: faster than standard inverse, or SI never
+            assert r["r12_ms"] is not None
+            assert r["si_ms"] is None or r["r12_ms"] < r["si_ms"]
+    text = (tmp_path / "report.md").read_text()
+    assert "## Table IV" in text and "## Table V" in text
+    assert "paper 0.51 (SI 4.52)" in text  # the paper's L12 / no-outage cell beside ours
+    cell = tmp_path / "V-L23-none-pole-pole"
+    assert (cell / "capture.pcap").stat().st_size > 0
+    assert (cell / "currents.png").stat().st_size > 0
+
+
+def test_bad_columns_are_bad_input() -> None:
+    done = subprocess.run([sys.executable, "-m", "ied", "paper", "--columns", "S9"],
+                          cwd=REPO, capture_output=True, text=True, timeout=60, check=False)
     assert done.returncode == 2
-    assert "only --selectivity is built so far" in done.stderr
-    assert "Traceback" not in done.stderr
+    assert "unknown columns: S9" in done.stderr and "Traceback" not in done.stderr
 
 
 def test_an_unknown_line_is_bad_input() -> None:
