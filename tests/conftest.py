@@ -1,5 +1,6 @@
-"""Fixtures for the whole suite: the namespace lab, and a guard that fails any test which would
-put a raw frame on an interface of the root network namespace."""
+"""Fixtures for the whole suite: the namespace lab, a guard that fails any test which would
+put a raw frame on an interface of the root network namespace, and Hypothesis without its
+per-example deadline (a busy host slows an example down; speed is the benches' business)."""
 
 from __future__ import annotations
 
@@ -11,9 +12,13 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
+from hypothesis import settings
 
 from ied.fleet.lab import Lab, remove_stale_labs
 from ied.link.netns import root_netns_inode, socket_netns_inode
+
+settings.register_profile("ied", deadline=None)
+settings.load_profile("ied")
 
 _GUARDED_EVENTS = frozenset({"socket.bind", "socket.sendto", "socket.sendmsg"})
 

@@ -1,7 +1,9 @@
 """Reading and writing packet captures, so frames can come from Wireshark/tcpdump files and
 our own traffic can be inspected by them.
 
-The reader takes classic pcap (either byte order, micro- or nanosecond) and pcapng (either
+The reader takes classic pcap (either byte order, micro- or nanosecond, and the "modified"
+pcap of Alexey Kuznetzov's patched libpcap, magic a1b2cd34, whose records carry 8 more
+bytes: interface index, protocol, packet type) and pcapng (either
 byte order per section, per-interface timestamp resolution and offset; EPB, SPB and the
 obsolete PB), with Ethernet, Linux cooked SLL and SLL2 link types. Anything truncated or
 garbled raises PcapError with a reason, never another exception, because captures are input
@@ -28,6 +30,8 @@ _MAX_BLOCK = 16 * 1024 * 1024 + MAX_PACKET
 
 _PCAP_MAGIC_US = 0xA1B2C3D4
 _PCAP_MAGIC_NS = 0xA1B23C4D
+_PCAP_MAGIC_MODIFIED = 0xA1B2CD34  # microseconds; records: ifindex u32, protocol u16, type, pad
+_MODIFIED_EXTRA = 8
 _PCAPNG_SHB = 0x0A0D0D0A
 _PCAPNG_BOM = 0x1A2B3C4D
 _IDB, _PB, _SPB, _EPB = 1, 2, 3, 6
@@ -35,11 +39,13 @@ _IDB, _PB, _SPB, _EPB = 1, 2, 3, 6
 # export and custom blocks. They are not yielded but counted, so indexes match Wireshark's.
 _COUNTED_NON_PACKETS = frozenset({0x00000009, 0x00000BAD, 0x40000BAD})
 _OPT_END, _OPT_IF_TSRESOL, _OPT_IF_TSOFFSET = 0, 9, 14
-# The four classic file magics as they appear on disk -> (byte order, timestamp units/s)
+# The classic file magics as they appear on disk -> (byte order, timestamp units/s, bytes
+# each record header has beyond the standard 16)
 _CLASSIC_MAGICS = {
-    struct.pack(f"{bo}I", magic): (bo, units)
+    struct.pack(f"{bo}I", magic): (bo, units, extra)
     for bo in "<>"
-    for magic, units in ((_PCAP_MAGIC_US, 10**6), (_PCAP_MAGIC_NS, 10**9))
+    for magic, units, extra in ((_PCAP_MAGIC_US, 10**6, 0), (_PCAP_MAGIC_NS, 10**9, 0),
+                                (_PCAP_MAGIC_MODIFIED, 10**6, _MODIFIED_EXTRA))
 }
 
 Source: TypeAlias = str | os.PathLike[str] | BinaryIO
@@ -151,13 +157,13 @@ class PcapReader:
         return CapturedPacket(self._count, timestamp, link_type, data)
 
     def _classic(self, magic: bytes) -> Iterator[CapturedPacket]:
-        bo, units = _CLASSIC_MAGICS[magic]
+        bo, units, extra = _CLASSIC_MAGICS[magic]
         header = self._read(20, "file header")
         major, minor, _zone, _sigfigs, _snaplen, network = struct.unpack(f"{bo}HHiIII", header)
         if major != 2:
             raise self._error(f"unsupported pcap version {major}.{minor}")
         link_type = network & 0x0FFFFFFF  # the upper bits describe FCS presence
-        record = struct.Struct(f"{bo}IIII")
+        record = struct.Struct(f"{bo}IIII{extra}x")
         return self._classic_records(record, units, link_type)
 
     def _classic_records(

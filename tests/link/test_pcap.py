@@ -101,6 +101,16 @@ def classic(bo: str, nanosecond: bool, records: list[tuple[int, int, bytes]]) ->
     return out
 
 
+def modified(bo: str, records: list[tuple[int, int, bytes]]) -> bytes:
+    """Kuznetzov's modified pcap: magic a1b2cd34, microseconds, and after each standard
+    record header the interface index, protocol (EtherType) and packet type."""
+    out = struct.pack(f"{bo}IHHiIII", 0xA1B2CD34, 2, 4, 0, 0, 65535, LINKTYPE_ETHERNET)
+    for seconds, fraction, data in records:
+        out += struct.pack(f"{bo}IIIIIHBx", seconds, fraction, len(data), len(data), 3,
+                           0x88B8, 0) + data
+    return out
+
+
 def block(bo: str, block_type: int, body: bytes) -> bytes:
     body += b"\x00" * (-len(body) % 4)
     total = len(body) + 12
@@ -167,6 +177,31 @@ def test_classic_pcap_in_both_byte_orders_and_resolutions(bo: str, nanosecond: b
     assert {p.link_type for p in packets} == {LINKTYPE_ETHERNET}
     assert packets[0].timestamp == 1700000000.25
     assert packets[1].timestamp == pytest.approx(1700000001 + 7 / units, abs=1e-9)
+
+
+@pytest.mark.parametrize("bo", ["<", ">"])
+def test_modified_pcap_records_carry_eight_more_bytes(bo: str) -> None:
+    raw = modified(bo, [(1700000000, 250000, TAGGED), (1700000001, 7, PLAIN)])
+    with PcapReader(io.BytesIO(raw)) as reader:
+        assert reader.format == "pcap"
+        packets = list(reader)
+    assert [p.data for p in packets] == [TAGGED, PLAIN]
+    assert packets[0].timestamp == 1700000000.25
+    assert packets[1].timestamp == pytest.approx(1700000001.000007, abs=1e-9)
+
+
+@pytest.mark.parametrize("kind", ["modified", "nanosecond"])
+def test_pcap_variants_read_the_same_in_tshark(kind: str, tmp_path: Path) -> None:
+    records = [(1700000000, 250000, TAGGED), (1700000001, 7, PLAIN), (1700000002, 0, TAGGED)]
+    path = tmp_path / f"{kind}.pcap"
+    path.write_bytes(modified("<", records) if kind == "modified"
+                     else classic(">", True, records))
+    expected = tshark_fields(path, "frame.number", "frame.cap_len", "frame.time_epoch")
+    packets = read_pcap(path)
+    assert [(p.index, len(p.data)) for p in packets] == [
+        (int(number), int(length)) for number, length, _ in expected]
+    for packet, (_, _, epoch) in zip(packets, expected, strict=True):
+        assert packet.timestamp == pytest.approx(float(epoch), abs=1e-6)
 
 
 def pcapng_section(bo: str) -> bytes:
