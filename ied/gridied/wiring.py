@@ -49,6 +49,7 @@ class GridWiring:
 
 def grid_wiring(doc: SclDocument, name: str) -> GridWiring:
     config = resolve_ied(doc, name)
+    config.require_bound()
     if not config.goose or config.goose[0].stream is None:
         raise SclError(f"{name} publishes no grid-condition GOOSE with an address")
     publication = config.goose[0]

@@ -69,6 +69,7 @@ def _goose_stream(stream: object, what: str) -> GooseStreamConfig:
 def relay_wiring(config: IedConfiguration) -> RelayWiring:
     """SclError with a one-line reason when the IED is not a relay as the generator writes."""
     name = config.name
+    config.require_bound()
     if not config.goose or config.goose[0].stream is None:
         raise SclError(f"{name} publishes no GOOSE status with an address")
     status = config.goose[0]

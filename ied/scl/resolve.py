@@ -162,6 +162,16 @@ class IedConfiguration:
         return _distinct(s.stream for s in self.subscriptions
                          if isinstance(s.stream, SvStreamConfig))
 
+    def require_bound(self) -> None:
+        """For a daemon that acts on these inputs: every ExtRef that names a GOOSE/SV source
+        must be bound. `inspect` lists unbound ones; a relay missing a neighbour would
+        protect wrongly, so it refuses to start."""
+        for u in self.unbound:
+            ext = u.ext_ref
+            if ext.ied_name not in (None, "@") and ext.service_type not in ("Report", "Poll"):
+                raise SclError(f"{self.name}: an ExtRef cannot be bound: {u.reason}",
+                               line=ext.line, element="ExtRef")
+
     def by_role(self, role: str) -> tuple[Subscription, ...]:
         return tuple(s for s in self.subscriptions if s.role == role)
 
@@ -235,7 +245,10 @@ class Resolver:
                 for ln in ld.all_lns:
                     ln_ref = f"{ld.inst}/{ln.name}"
                     for ext in ln.inputs:
-                        bound = self.bind(ext, ln_ref)
+                        try:
+                            bound = self.bind(ext, ln_ref)
+                        except SclError as exc:  # one dangling input does not refuse the file
+                            bound = UnboundInput(ext, ln_ref, exc.message)
                         if isinstance(bound, Subscription):
                             subs.append(bound)
                         else:
@@ -254,25 +267,33 @@ class Resolver:
                    for svcb in ld.ln0.smv_controls)
         return goose, sv
 
-    def members(self, ied: str, ld_inst: str, ds: DataSet) -> tuple[Member, ...]:
-        out = []
+    def members(self, ied: str, ld_inst: str,
+                ds: DataSet) -> tuple[tuple[Member, ...], tuple[str, ...]]:
+        """The data set's members, and an issue per FCDA whose type cannot be resolved (it
+        keeps its place with type "unknown": one bad FCDA does not refuse the file)."""
+        out, issues = [], []
         for i, f in enumerate(ds.fcdas):
-            node = self.types.fcda_type(ied, f)
+            try:
+                node = self.types.fcda_type(ied, f)
+            except SclError as exc:
+                issues.append(f"member {i} (line {f.line}): {exc.message}")
+                node = TypeNode(f.da_name or f.do_name or "?", "", "unknown")
             data = ".".join(p for p in (f.do_name, f.da_name) if p)
             ln = "LLN0" if f.ln_class == LLN0 else f"{f.prefix}{f.ln_class}{f.ln_inst or ''}"
             out.append(Member(i, f"{ied}{f.ld_inst or ld_inst}/{ln}{'.' + data if data else ''}",
                               f.fc, node))
-        return tuple(out)
+        return tuple(out), tuple(issues)
 
-    def _dataset(self, ied: str, ld_inst: str, name: str, dat_set: str | None,
-                 line: int | None, element: str) -> tuple[str | None, tuple[Member, ...]]:
+    def _dataset(self, ied: str, ld_inst: str, name: str, dat_set: str | None, line: int | None,
+                 element: str) -> tuple[str | None, tuple[Member, ...], tuple[str, ...]]:
         if dat_set is None:
-            return None, ()
+            return None, (), ()
+        ref = f"{ied}{ld_inst}/LLN0${dat_set}"
         ds = self.index.ln0_dataset(ied, ld_inst, dat_set)
         if ds is None:
-            raise self.error(f"{element} {name!r} names data set {dat_set!r}, which "
-                             f"{ied}/{ld_inst}/LLN0 does not have", line, element)
-        return f"{ied}{ld_inst}/LLN0${dat_set}", self.members(ied, ld_inst, ds)
+            return ref, (), (f"{element} {name!r} (line {line}) names data set {dat_set!r}, "
+                             f"which {ied}/{ld_inst}/LLN0 does not have",)
+        return (ref, *self.members(ied, ld_inst, ds))
 
     def goose(self, ied: str, ld_inst: str, cb_name: str) -> GoosePublication:
         key = (ied, ld_inst, cb_name)
@@ -280,12 +301,12 @@ class Resolver:
             return self._goose[key]
         gcb = self.index.gse_controls[key]
         ap = self.index.ldevices[(ied, ld_inst)].access_point.name
-        ds_ref, members = self._dataset(ied, ld_inst, gcb.name, gcb.dat_set, gcb.line,
-                                        "GSEControl")
+        ds_ref, members, member_issues = self._dataset(ied, ld_inst, gcb.name, gcb.dat_set,
+                                                       gcb.line, "GSEControl")
         found = self.index.gse_address(ied, ld_inst, cb_name)
         subnetwork, gse = found if found is not None else (None, None)
         cb_ref = f"{ied}{ld_inst}/LLN0$GO${cb_name}"
-        issues = _address_issues("GSE", gse, ds_ref)
+        issues = _address_issues("GSE", gse, ds_ref) + member_issues
         stream = None
         if not issues and gse is not None and gse.address is not None and ds_ref is not None:
             a = gse.address
@@ -308,12 +329,12 @@ class Resolver:
             return self._sv[key]
         svcb = self.index.smv_controls[key]
         ap = self.index.ldevices[(ied, ld_inst)].access_point.name
-        ds_ref, members = self._dataset(ied, ld_inst, svcb.name, svcb.dat_set, svcb.line,
-                                        "SampledValueControl")
+        ds_ref, members, member_issues = self._dataset(ied, ld_inst, svcb.name, svcb.dat_set,
+                                                       svcb.line, "SampledValueControl")
         found = self.index.smv_address(ied, ld_inst, cb_name)
         subnetwork, smv = found if found is not None else (None, None)
         cb_ref = f"{ied}{ld_inst}/LLN0${'MS' if svcb.multicast else 'US'}${cb_name}"
-        issues = list(_address_issues("SMV", smv, ds_ref))
+        issues = [*_address_issues("SMV", smv, ds_ref), *member_issues]
         rate = _samples_per_second(svcb, self.nominal_frequency)
         if rate is None:
             issues.append(f"smpRate {svcb.smp_rate} with smpMod {svcb.smp_mod!r} is not a "
@@ -342,16 +363,14 @@ class Resolver:
             return UnboundInput(ext, ln_ref, "iedName '@' (own IED): not a GOOSE/SV input")
         names = ext.ied_name, ext.ld_inst, ext.ln_class, ext.do_name
         if any(n is None for n in names):
-            raise self.error("ExtRef names an IED but lacks ldInst, lnClass or doName",
-                             ext.line, "ExtRef")
+            return UnboundInput(ext, ln_ref, "names an IED but lacks ldInst, lnClass or doName")
         ied, ld_inst, ln_class = ext.ied_name, ext.ld_inst, ext.ln_class
-        if ied not in self.index.ieds:
-            raise self.error(f"ExtRef names IED {ied!r}, which is not in this file",
-                             ext.line, "ExtRef")
+        if ied not in self.index.ieds:  # an SED or a partial SCD: the source is elsewhere
+            return UnboundInput(ext, ln_ref, f"IED {ied!r} is not in this file")
         key = ln_key(ied, ld_inst, ext.prefix, ln_class, ext.ln_inst)  # type: ignore[arg-type]
         if key not in self.index.lns:
-            raise self.error(f"ExtRef names {ied}{ld_inst}/{key.ln_name()}, which does not exist",
-                             ext.line, "ExtRef")
+            return UnboundInput(ext, ln_ref,
+                                f"{ied}{ld_inst}/{key.ln_name()} does not exist in this file")
         if ext.service_type in ("Report", "Poll"):
             return UnboundInput(ext, ln_ref, f"{ext.service_type} input: not GOOSE or SV")
         for publication in self._candidates(ext):
@@ -359,6 +378,9 @@ class Resolver:
             if positions:
                 return Subscription(ext, ln_ref, publication, positions,
                                     parse_int_addr(ext.int_addr))
+            if ext.src_cb_name is not None and publication.issues:
+                raise self.error(f"source {ied}/{ext.src_cb_name} does not resolve: "
+                                 f"{'; '.join(publication.issues)}", ext.line, "ExtRef")
             if ext.src_cb_name is not None:
                 data = ".".join(p for p in (ext.do_name, ext.da_name) if p)
                 raise self.error(

@@ -149,7 +149,18 @@ class TypeResolver:
         da = next((c for c in do_type.children
                    if isinstance(c, DaDef) and c.name == first), None)
         if da is None:
-            raise self._error(fcda, f"FCDA {where}: {do_type.id} has no DA {first!r}")
+            sdo = next((c for c in do_type.children
+                        if isinstance(c, SdoDef) and c.name == first), None)
+            if sdo is None:
+                raise self._error(fcda, f"FCDA {where}: {do_type.id} has no DA {first!r}")
+            # Ed. 1 tools put a sub-data object (an array element, phsAHar(3)) in daName
+            sub = self._do_type(fcda, sdo.type, where)
+            if len(names) > 1:
+                return self._da_path(fcda, sub, names[1:], where)
+            node = self._do_node(first, sub.id, fcda.fc)
+            if node is None:
+                raise self._error(fcda, f"FCDA {where}: no attribute with FC {fcda.fc}")
+            return node
         if da.fc != fcda.fc:
             raise self._error(fcda, f"FCDA {where}: DA {first!r} has FC {da.fc}, not {fcda.fc}")
         node = self._da_node(da, indexed=indexed)

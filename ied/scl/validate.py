@@ -10,7 +10,8 @@ Semantic checks (each finding names file, line and element):
            names a control block, IED or access point that does not exist
   warning  a control block without data set, or without a GSE/SMV address
   error    an FCDA or an LN whose type does not resolve in the DataTypeTemplates
-  error    an ExtRef to an IED, LN, control block or value that does not exist
+  error    an ExtRef to an LN, control block or value that does not exist
+  warning  an ExtRef to an IED that is not in the file (an SED or a partial SCD)
 """
 
 from __future__ import annotations
@@ -24,8 +25,8 @@ from lxml import etree
 from ied.scl import address as addr
 from ied.scl.errors import SclError
 from ied.scl.loader import from_tree, parse_xml
-from ied.scl.model import Address, Gse, LogicalNode, SclDocument, Smv
-from ied.scl.resolve import Resolver
+from ied.scl.model import Address, ExtRef, Gse, LogicalNode, SclDocument, Smv
+from ied.scl.resolve import Resolver, Subscription, UnboundInput
 
 ERROR, WARNING = "error", "warning"
 
@@ -211,13 +212,27 @@ class _Checker:
                     for ln in ld.all_lns:
                         for ext in ln.inputs:
                             try:
-                                self.resolver.bind(ext, f"{ld.inst}/{ln.name}")
+                                bound = self.resolver.bind(ext, f"{ld.inst}/{ln.name}")
                             except SclError as exc:
                                 if exc.line != ext.line:  # the source is broken, not the ExtRef
                                     exc = SclError(f"source {ext.ied_name}/{ext.src_cb_name or '?'}"
                                                    f" does not resolve: {exc.message}",
                                                    line=ext.line, element="ExtRef")
                                 self.add_error(exc, "dangling-reference")
+                            else:
+                                self.unbound_input(ext, bound)
+
+    def unbound_input(self, ext: ExtRef, bound: Subscription | UnboundInput) -> None:
+        """An ExtRef to an IED outside the file is what an SED or a partial SCD holds: a
+        warning. One to an LN missing from an IED that is here is an error."""
+        if isinstance(bound, Subscription) or ext.ied_name in (None, "@") \
+                or ext.service_type in ("Report", "Poll"):
+            return
+        if ext.ied_name not in self.index.ieds:
+            self.add(WARNING, ext.line, "ExtRef", f"{bound.reason}: bound in another file "
+                     "(an SED or a partial SCD)", "outside-reference")
+        else:
+            self.add(ERROR, ext.line, "ExtRef", bound.reason, "dangling-reference")
 
     def logical_node(self, ied: str, ld_inst: str, ln: LogicalNode) -> None:
         if ln.ln_type not in self.index.lnode_types:

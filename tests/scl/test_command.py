@@ -88,7 +88,12 @@ def entry_in(fcdas: list[dict[str, str]], ext: dict[str, str]) -> int:
     raise AssertionError(f"{ext} in no FCDA")
 
 
-@pytest.mark.parametrize("path", interop_files(), ids=lambda p: p.name)
+FIXTURES = Path(__file__).parent / "fixtures"
+SDO_ARRAY = FIXTURES / "sdo-array-fcda.scd"        # daName="phsAHar(3).cVal", SISCO's shape
+SED = FIXTURES / "sed-external-extref.scd"         # ExtRefs to IEDs outside the file
+
+
+@pytest.mark.parametrize("path", [*interop_files(), SDO_ARRAY, SED], ids=lambda p: p.name)
 def test_inspect_reports_what_the_file_says(run_cli: Run, path: Path) -> None:
     result = run_cli("inspect", path, "--json")
     assert result.code == 0, result.err
@@ -119,6 +124,35 @@ def test_inspect_reports_what_the_file_says(run_cli: Run, path: Path) -> None:
                 assert sub["cb_ref"] == f"{ext['iedName']}{ld}/LLN0${kind}${ext['srcCBName']}"
             block = blocks_by_ref[sub["cb_ref"]]
             assert sub["positions"][0]["entry"] == entry_in(block["fcdas"], ext)
+
+
+def test_an_fcda_may_address_an_sdo_array_element(run_cli: Run, xsd_dir: Path) -> None:
+    assert run_cli("validate", SDO_ARRAY, "--xsd", xsd_dir).code == 0
+    result = run_cli("inspect", SDO_ARRAY, "--json")
+    assert result.code == 0, result.err
+    (ied,) = json.loads(result.out)["ieds"]
+    (block,) = ied["goose"]
+    assert block["issues"] == [] and block["stream"]["num_entries"] == 2
+    value, quality = block["members"]
+    assert value["ref"] == "PQMMEAS/MHAI1.HA.phsAHar(3).cVal"
+    assert value["type"]["type_id"] == "Vector_T"
+    assert value["type"]["children"][0]["children"][0]["b_type"] == "FLOAT32"
+    assert quality["type"]["b_type"] == "Quality"
+    assert block["stream"]["member_types"] == ["structure", "bit-string"]
+
+
+def test_an_sed_names_ieds_elsewhere_unbound_and_warned(run_cli: Run, xsd_dir: Path) -> None:
+    result = run_cli("inspect", SED, "--json")
+    assert result.code == 0, result.err
+    (ied,) = json.loads(result.out)["ieds"]
+    (unbound,) = ied["unbound"]
+    assert unbound["reason"] == "IED 'OTHERVENDOR_IED' is not in this file"
+    assert unbound["line"] == 13
+    checked = run_cli("validate", SED, "--xsd", xsd_dir, "--json")
+    assert checked.code == 0, checked.out
+    (finding,) = json.loads(checked.out)["findings"]
+    assert (finding["severity"], finding["check"], finding["line"]) == (
+        "warning", "outside-reference", 13)
 
 
 def test_inspect_microgrid_r12(run_cli: Run) -> None:
@@ -195,11 +229,6 @@ SCL_HEAD = b'<SCL xmlns="http://www.iec.ch/61850/2003/SCL"><Header id="x"/>'
      b'<GSE ldInst="L" cbName="c"><Address><P type="APPID">01G0</P></Address></GSE>'
      b"</ConnectedAP></SubNetwork></Communication></SCL>",
      "<P> APPID: APPID '01G0' is not hexadecimal"),
-    (SCL_HEAD + b'<IED name="A"><AccessPoint name="P"><Server><Authentication/>'
-     b'<LDevice inst="L"><LN0 lnClass="LLN0" inst="" lnType="T"><Inputs>'
-     b'<ExtRef iedName="B" ldInst="L" lnClass="GGIO" lnInst="1" doName="Ind1"/>'
-     b"</Inputs></LN0></LDevice></Server></AccessPoint></IED></SCL>",
-     "<ExtRef> ExtRef names IED 'B', which is not in this file"),
 ])
 @pytest.mark.parametrize("command", ["inspect", "extract"])
 def test_broken_input_is_one_line_and_exit_2(run_cli: Run, tmp_path: Path, content: bytes,

@@ -5,6 +5,7 @@ from typing import Any
 import pytest
 
 from ied.goose.stream import GooseStreamConfig
+from ied.relay.wiring import relay_wiring
 from ied.scl.errors import SclError
 from ied.scl.loader import loads
 from ied.scl.model import SclDocument
@@ -118,27 +119,33 @@ R21_PICKUP = (b'iedName="R21" ldInst="PROT" lnClass="PTOC" lnInst="1" doName="St
               b'daName="general"')
 
 
-@pytest.mark.parametrize(("old", "new", "match"), [
+@pytest.mark.parametrize(("old", "new", "reason"), [
     (b'srcCBName="gcbStatus"/>', b'srcCBName="gcbNope"/>', "has no GOOSE control block"),
-    (R21_PICKUP, R21_PICKUP.replace(b"R21", b"R99"), "IED 'R99', which is not in this file"),
     (R21_PICKUP, R21_PICKUP.replace(b'"general"', b'"neutral"'), "is not in data set"),
-    (R21_PICKUP, R21_PICKUP.replace(b'lnInst="1"', b'lnInst="7"'), "PTOC7, which does not"),
+    (R21_PICKUP, R21_PICKUP.replace(b"R21", b"R99"), "IED 'R99' is not in this file"),
+    (R21_PICKUP, R21_PICKUP.replace(b'lnInst="1"', b'lnInst="7"'),
+     "PTOC7 does not exist in this file"),
 ])
-def test_dangling_references(microgrid_xml: bytes, old: bytes, new: bytes,
-                             match: str) -> None:
+def test_dangling_references_are_unbound_and_a_relay_refuses_them(
+        microgrid_xml: bytes, old: bytes, new: bytes, reason: str) -> None:
+    """One unresolvable ExtRef does not refuse the file (an SED or partial SCD names IEDs
+    that are elsewhere): it is listed as unbound, at its line. The relay daemon, which would
+    miss a neighbour, does not start on it."""
     start = microgrid_xml.index(b'<IED name="R12"')
-    head, tail = microgrid_xml[:start], microgrid_xml[start:]
-    xml = head + edit(tail, old, new)
-    with pytest.raises(SclError, match=match) as info:
-        resolve_ied(loads(xml, "g.scd"), "R12")
-    assert info.value.file == "g.scd" and info.value.element == "ExtRef"
-    assert xml.splitlines()[info.value.line - 1].strip().startswith(b"<ExtRef")  # type: ignore[operator]
+    xml = microgrid_xml[:start] + edit(microgrid_xml[start:], old, new)
+    config = resolve_ied(loads(xml, "g.scd"), "R12")
+    (unbound,) = [u for u in config.unbound if reason in u.reason]
+    assert xml.splitlines()[unbound.ext_ref.line - 1].strip().startswith(b"<ExtRef")  # type: ignore[operator]
+    with pytest.raises(SclError, match=reason):
+        relay_wiring(config)
 
 
-def test_missing_dataset_is_dangling(microgrid_xml: bytes) -> None:
+def test_missing_dataset_is_an_issue_of_its_block(microgrid_xml: bytes) -> None:
     xml = edit(microgrid_xml, b'datSet="dsStatus"', b'datSet="dsGone"')
-    with pytest.raises(SclError, match="names data set 'dsGone'"):
-        resolve_ied(loads(xml), "R12")
+    config = resolve_ied(loads(xml), "R12")
+    (status, *_) = config.goose
+    assert status.stream is None
+    assert any("names data set 'dsGone'" in issue for issue in status.issues)
 
 
 def test_unknown_ied() -> None:
