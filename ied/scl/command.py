@@ -123,6 +123,8 @@ def _validate(args: argparse.Namespace) -> int:
     else:
         for finding in report.findings:
             print(finding)
+        if report.note:
+            print(f"{args.file}: note: {report.note}")
         checked = "schema and semantic checks" if xsd_dir else "semantic checks"
         print(f"{args.file}: {checked}: {len(report.errors)} errors, "
               f"{len(report.findings) - len(report.errors)} warnings")

@@ -132,6 +132,9 @@ def report_json(report: Report, source: str) -> dict[str, Any]:
     return {
         "file": source,
         "schema": None if report.schema_dir is None else str(report.schema_dir),
+        "schema_edition": report.schema_edition,
+        "file_edition": report.file_edition,
+        "note": report.note or None,
         "errors": len(report.errors),
         "warnings": len(report.findings) - len(report.errors),
         "findings": [asdict(f) for f in report.findings],

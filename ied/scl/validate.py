@@ -49,6 +49,9 @@ class Finding:
 class Report:
     findings: tuple[Finding, ...]
     schema_dir: Path | None   # None when schema validation was skipped
+    schema_edition: str | None = None  # the schema's version, e.g. "2007B4"
+    file_edition: str | None = None    # what the file's <SCL> declares, e.g. "2007B"
+    note: str = ""                     # why a finding may be an edition difference
 
     @property
     def errors(self) -> tuple[Finding, ...]:
@@ -71,15 +74,62 @@ def load_schema(xsd_dir: Path) -> etree.XMLSchema:
         raise SclError(f"cannot use schema: {exc}", file=str(path)) from None
 
 
+def file_edition(root: etree._Element) -> str | None:
+    """The edition the file's <SCL> declares: version, revision, release ("2007B4")."""
+    parts = [root.get(name) or "" for name in ("version", "revision", "release")]
+    return "".join(parts) or None
+
+
+def schema_edition(xsd_dir: Path) -> str | None:
+    """The version the schema's SCL.xsd states (xs:schema/@version), e.g. "2007B4"."""
+    try:
+        return etree.parse(str(xsd_dir / "SCL.xsd")).getroot().get("version")
+    except (OSError, etree.XMLSyntaxError):
+        return None
+
+
+def choose_schema(xsd_dir: Path, edition: str | None) -> Path:
+    """The schema folder for the file's edition: `xsd_dir`, or a sibling folder of schemas
+    (SCL2007B, SCL2003, ...) whose version is the file's; `xsd_dir` when none is."""
+    siblings = sorted(p.parent for p in xsd_dir.parent.glob("*/SCL.xsd"))
+    return next((d for d in [xsd_dir, *siblings] if schema_edition(d) == edition), xsd_dir)
+
+
+# Attributes an older edition's <SCL> does not carry: missing them is no error there.
+_EDITION_ATTRIBUTES = ("'version'", "'revision'", "'release'")
+
+
 def validate_bytes(data: bytes, source: str, xsd_dir: Path | None) -> Report:
     """Schema findings (when `xsd_dir` is given) and semantic findings of one file.
-    SclError when the file cannot be read as SCL at all (bad XML, unparseable fields)."""
+    SclError when the file cannot be read as SCL at all (bad XML, unparseable fields).
+    The schema is the one of the file's edition where there is one; otherwise the note
+    says which was used, and the <SCL> attributes only a newer edition requires are
+    warnings ("edition"), not errors."""
     root = parse_xml(data, source)
+    edition = file_edition(root)
     findings: list[Finding] = []
+    used, note = None, ""
     if xsd_dir is not None:
-        findings += schema_findings(root, source, load_schema(xsd_dir))
+        xsd_dir = choose_schema(xsd_dir, edition)
+        used = schema_edition(xsd_dir)
+        found = schema_findings(root, source, load_schema(xsd_dir))
+        if edition != used:
+            note = (f"the file declares edition {edition or 'none (no version attribute)'}; "
+                    f"no schema of that edition at hand, so it was checked against {used}: a "
+                    "finding may be an edition difference")
+            found = [_as_edition_difference(f) for f in found]
+        findings += found
     findings += semantic_findings(from_tree(root, source))
-    return Report(tuple(findings), xsd_dir)
+    return Report(tuple(findings), xsd_dir, used, edition, note)
+
+
+def _as_edition_difference(finding: Finding) -> Finding:
+    if finding.element == "SCL" and "is required" in finding.message and any(
+            a in finding.message for a in _EDITION_ATTRIBUTES):
+        return Finding(WARNING, finding.file, finding.line, finding.element,
+                       f"{finding.message} (by the newer schema: an edition difference)",
+                       "edition")
+    return finding
 
 
 def schema_findings(root: etree._Element, source: str,

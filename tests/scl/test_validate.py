@@ -99,3 +99,38 @@ def test_schema_findings_have_lines_and_elements(microgrid_xml: bytes, xsd_dir: 
     assert "srcLNInst" in f.message
     assert b'srcLNInst=""' in xml.splitlines()[f.line - 1]  # type: ignore[operator]
     assert str(f).startswith(f"m.scd:{f.line}: error: <ExtRef> ")
+
+
+SED_2007B4 = (Path(__file__).parent / "fixtures" / "sed-external-extref.scd").read_bytes()
+
+
+def test_an_older_editions_missing_release_is_an_edition_difference(xsd_dir: Path) -> None:
+    """A 2007 revision B file has no `release`; the 2007B4 schema requires one. With no
+    2007B schema at hand that is a warning, and the report says which schema it used."""
+    xml = SED_2007B4.replace(b' release="4"', b"")
+    report = validate_bytes(xml, "b.scd", xsd_dir)
+    assert (report.file_edition, report.schema_edition) == ("2007B", "2007B4")
+    assert "a finding may be an edition difference" in report.note
+    edition = [f for f in report.findings if f.check == "edition"]
+    assert len(edition) == 1 and edition[0].severity == WARNING
+    assert "'release' is required" in edition[0].message
+    assert report.errors == ()
+    same = validate_bytes(SED_2007B4, "b4.scd", xsd_dir)
+    assert same.note == "" and not [f for f in same.findings if f.check == "edition"]
+
+
+def test_the_schema_of_the_files_edition_is_chosen(xsd_dir: Path, tmp_path: Path) -> None:
+    """Beside the given schema folder, a folder whose SCL.xsd states the file's edition
+    wins."""
+    for edition in ("2007B4", "2007B"):
+        folder = tmp_path / f"SCL{edition}"
+        folder.mkdir()
+        for xsd in xsd_dir.glob("*.xsd"):
+            text = xsd.read_text(encoding="utf-8")
+            if xsd.name == "SCL.xsd":
+                text = text.replace('version="2007B4"', f'version="{edition}"', 1)
+            (folder / xsd.name).write_text(text, encoding="utf-8")
+    report = validate_bytes(SED_2007B4.replace(b' release="4"', b""), "b.scd",
+                            tmp_path / "SCL2007B4")
+    assert report.schema_dir == tmp_path / "SCL2007B"
+    assert (report.file_edition, report.schema_edition, report.note) == ("2007B", "2007B", "")
