@@ -1,14 +1,20 @@
 """Decoded GOOSE and SV frames as JSON-ready dicts: the shapes `ied decode` and
-`ied subscribe` print (documented in the README). Field names follow IEC 61850-8-1/9-2."""
+`ied subscribe` print (documented in the README), and the fleet report reads. Field names
+follow IEC 61850-8-1/9-2."""
 
 from __future__ import annotations
 
 from typing import Any
 
+from ied.ber import DecodeError
 from ied.data import BitString, Data, UtcTime
 from ied.ethernet import Header, mac_text
+from ied.goose import pdu as goose
 from ied.goose.pdu import GooseFrame
+from ied.goose.stream import GOOSE_ETHERTYPE
+from ied.sv import pdu as sv
 from ied.sv.pdu import SvFrame
+from ied.sv.stream import SV_ETHERTYPE
 
 
 def data_json(item: Data) -> dict[str, Any]:
@@ -92,3 +98,28 @@ def sv_json(frame_no: int | None, frame: SvFrame) -> dict[str, Any]:
         ],
     })
     return out
+
+
+def ethertype_of(rest: bytes) -> int | None:
+    """The EtherType behind an optional 802.1Q tag."""
+    offset = 4 if rest[:2] == b"\x81\x00" else 0
+    if len(rest) < offset + 2:
+        return None
+    return int.from_bytes(rest[offset : offset + 2], "big")
+
+
+def decode_packet(index: int, dst: bytes | None, src: bytes | None, rest: bytes
+                  ) -> dict[str, Any] | None:
+    """A captured frame's record: GOOSE or SV, `{"frame", "protocol", "error", "detail"}`
+    when malformed, None for other protocols."""
+    kind = ethertype_of(rest)
+    try:
+        if kind == GOOSE_ETHERTYPE:
+            return goose_json(index, goose.decode_l2(dst, src, rest))
+        if kind == SV_ETHERTYPE:
+            return sv_json(index, sv.decode_l2(dst, src, rest))
+    except DecodeError as exc:
+        protocol = "goose" if kind == GOOSE_ETHERTYPE else "sv"
+        return {"frame": index, "protocol": protocol, "error": exc.reason,
+                "detail": str(exc)}
+    return None

@@ -1,16 +1,21 @@
-"""Helpers the wire commands share: argument types and opening a raw link for the operator."""
+"""Helpers the wire commands share: argument types, opening a raw link for the operator, and
+an SCL file's data-set names."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
+from pathlib import Path
 from typing import Any
 
-from ied.cli import LinkFailure
+from ied.cli import LinkFailure, UsageError
 from ied.ethernet import parse_mac
 from ied.link.base import LinkError
 from ied.link.raw import RawLink
+from ied.scl.errors import SclError
+from ied.scl.loader import load
+from ied.scl.naming import DataSetNames
 
 
 def mac_arg(text: str) -> bytes:
@@ -47,3 +52,13 @@ def emit(record: dict[str, Any]) -> None:
     """One JSON line on stdout, flushed so a reader sees it at once."""
     sys.stdout.write(json.dumps(record, separators=(",", ":")) + "\n")
     sys.stdout.flush()
+
+
+def scl_names(path: Path | None) -> DataSetNames | None:
+    """`--scl FILE` of decode and subscribe: the file's data sets by control block."""
+    if path is None:
+        return None
+    try:
+        return DataSetNames.from_document(load(path))
+    except (SclError, OSError) as exc:
+        raise UsageError(f"{path}: {exc}") from None

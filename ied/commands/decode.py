@@ -1,4 +1,5 @@
-"""`ied decode CAPTURE`: every GOOSE and SV frame of a pcap/pcapng file, one object each.
+"""`ied decode CAPTURE [--scl FILE]`: every GOOSE and SV frame of a pcap/pcapng file, one
+object each; with --scl, every value named by the data set of its control block.
 
 A malformed frame yields `{"frame": N, "error": REASON, "detail": ...}` and the run goes on;
 `--strict` turns any malformed frame into exit code 1. Frames of other protocols are skipped.
@@ -11,15 +12,11 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ied.ber import DecodeError
 from ied.cli import EXIT_CHECK_FAILED, UsageError
-from ied.commands.common import emit
-from ied.goose import pdu as goose
-from ied.goose.stream import GOOSE_ETHERTYPE
+from ied.commands.common import emit, scl_names
 from ied.link.pcap import PcapError, PcapReader
-from ied.render import goose_json, sv_json
-from ied.sv import pdu as sv
-from ied.sv.stream import SV_ETHERTYPE
+from ied.render import decode_packet
+from ied.scl import naming
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -27,30 +24,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("capture", type=Path)
     p.add_argument("--json", action="store_true", help="one JSON object per line")
     p.add_argument("--strict", action="store_true", help="exit 1 if any frame is malformed")
+    p.add_argument("--scl", type=Path, default=None,
+                   help="SCD/CID/ICD: name every value by its control block's data set")
     p.set_defaults(func=run)
-
-
-def ethertype_of(rest: bytes) -> int | None:
-    """The EtherType behind an optional 802.1Q tag."""
-    offset = 4 if rest[:2] == b"\x81\x00" else 0
-    if len(rest) < offset + 2:
-        return None
-    return int.from_bytes(rest[offset : offset + 2], "big")
-
-
-def decode_packet(index: int, dst: bytes | None, src: bytes | None, rest: bytes
-                  ) -> dict[str, Any] | None:
-    kind = ethertype_of(rest)
-    try:
-        if kind == GOOSE_ETHERTYPE:
-            return goose_json(index, goose.decode_l2(dst, src, rest))
-        if kind == SV_ETHERTYPE:
-            return sv_json(index, sv.decode_l2(dst, src, rest))
-    except DecodeError as exc:
-        protocol = "goose" if kind == GOOSE_ETHERTYPE else "sv"
-        return {"frame": index, "protocol": protocol, "error": exc.reason,
-                "detail": str(exc)}
-    return None
 
 
 def _summary(record: dict[str, Any]) -> str:
@@ -68,6 +44,7 @@ def _summary(record: dict[str, Any]) -> str:
 
 def run(args: argparse.Namespace) -> int:
     malformed = 0
+    names = scl_names(args.scl)
     try:
         with PcapReader(args.capture) as reader:
             for packet in reader:
@@ -75,10 +52,14 @@ def run(args: argparse.Namespace) -> int:
                 if record is None:
                     continue
                 malformed += "error" in record
+                if names is not None:
+                    names.name(record)
                 if args.json:
                     emit(record)
                 else:
                     print(_summary(record))
+                    for line in naming.lines(record) if names is not None else ():
+                        print(line)
     except FileNotFoundError:
         raise UsageError(f"{args.capture}: no such file") from None
     except PcapError as exc:

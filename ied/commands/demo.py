@@ -17,9 +17,9 @@ from pathlib import Path
 from typing import Any
 
 from ied.cli import UsageError
-from ied.commands.decode import decode_packet
 from ied.fleet.lab import Lab, LabError
 from ied.link.pcap import PcapReader
+from ied.render import decode_packet
 
 PUBLISHERS = (
     ("pub1", ["--appid", "0x1001", "--dst", "01-0C-CD-01-00-01", "--vlan-id", "10",

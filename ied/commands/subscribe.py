@@ -1,15 +1,20 @@
 """`ied subscribe`: receive and supervise GOOSE streams on an interface.
 
-Without SCL, a stream is learned from its first frame that passes the filters: its datSet,
-confRev and numDatSetEntries become the expectation every later frame is checked against.
+With --scl, the file's GOOSE control blocks that pass the filters are the streams, checked
+against their datSet, confRev and entry count, and every accepted value is named by its
+data set ("ref", "fc"; "scl" says which control block). A stream that is not in the file,
+or without SCL every stream, is learned from its first frame that passes the filters: its
+datSet, confRev and numDatSetEntries become the expectation every later frame is checked
+against, and its records carry "scl": null.
 """
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from ied.cli import UsageError
-from ied.commands.common import add_iface_args, emit, int_arg, mac_arg, open_link
+from ied.commands.common import add_iface_args, emit, int_arg, mac_arg, open_link, scl_names
 from ied.ethernet import HEADER_LEN
 from ied.goose.pdu import GooseFrame, decode_frame
 from ied.goose.stream import GooseStreamConfig
@@ -30,6 +35,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="JSON lines (the only output format)")
     p.add_argument("--count", type=int, default=None, help="stop after N accepted messages")
     p.add_argument("--duration", type=float, default=None, help="stop after S seconds")
+    p.add_argument("--scl", type=Path, default=None,
+                   help="SCD/CID: subscribe to its GOOSE control blocks, name every value")
     p.set_defaults(func=run)
 
 
@@ -41,18 +48,25 @@ def _event_json(event: Event) -> dict[str, object]:
 def run(args: argparse.Namespace) -> int:
     if args.count is not None and args.count < 1:
         raise UsageError("--count must be at least 1")
+    names = scl_names(args.scl)
     configure()
     log = get_logger(command="subscribe")
     subscriber = GooseSubscriber([], simulation_mode=args.simulation)
+
+    def passes(appid: int, gocb_ref: str, dst: bytes | None) -> bool:
+        return ((args.appid is None or appid == args.appid)
+                and (args.gocbref is None or gocb_ref == args.gocbref)
+                and (args.dst is None or dst == args.dst))
+
+    for stream in names.goose_streams if names is not None else ():
+        if passes(stream.appid, stream.gocb_ref, stream.dst_mac):
+            subscriber.add_stream(stream)
     accepted = 0
     loop = Loop()
     loop.install_signal_handlers()
 
     def wanted(frame: GooseFrame) -> bool:
-        h, pdu = frame.header, frame.pdu
-        return ((args.appid is None or h.appid == args.appid)
-                and (args.gocbref is None or pdu.gocb_ref == args.gocbref)
-                and (args.dst is None or h.dst == args.dst))
+        return passes(frame.header.appid, frame.pdu.gocb_ref, frame.header.dst)
 
     def learn(frame: bytes) -> None:
         """Add a stream on its first frame, if it passes the filters and decodes."""
@@ -76,7 +90,7 @@ def run(args: argparse.Namespace) -> int:
                 accepted += 1
                 record = goose_json(accepted, event.message)  # type: ignore[arg-type]
                 record.update(event="accepted", reason=event.reason)
-                emit(record)
+                emit(names.name(record) if names is not None else record)
                 if args.count is not None and accepted >= args.count:
                     loop.stop()
             elif event.reason != "not-subscribed":

@@ -16,13 +16,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ied.commands.decode import decode_packet
 from ied.fleet.figure import Panel, draw, idmt_trip_ms
 from ied.fleet.run import FleetRun, read_log
 from ied.grid.scenario import Scenario
 from ied.gridied.wiring import GridWiring
 from ied.link.pcap import PcapReader
 from ied.protection.groups import SettingGroups
+from ied.render import decode_packet
 
 
 @dataclass(frozen=True, slots=True)

@@ -6,6 +6,7 @@ processes' own logs and from the capture of the bridge."""
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -84,6 +85,25 @@ def test_l12_fault_trips_r12_and_r21_and_the_current_ends(
     assert {"R12", "R21"} <= opened(logs)
     assert abs(last_current(report, "R12")) < 1.0 and abs(last_current(report, "R21")) < 1.0
     assert "no expert information" in report or "tshark is not installed" in report
+    assert_every_value_named(tmp_path / "out" / "capture.pcap")
+
+
+def assert_every_value_named(capture: Path) -> None:
+    """`ied decode --scl` names every value of the fleet's own capture from the SCD, and
+    no frame disagrees with its control block."""
+    done = subprocess.run([sys.executable, "-m", "ied", "decode", str(capture), "--json",
+                           "--scl", str(REPO / "scl" / "microgrid.scd")],
+                          cwd=REPO, capture_output=True, text=True, timeout=300, check=False)
+    assert done.returncode == 0, done.stderr
+    records = [json.loads(line) for line in done.stdout.splitlines()]
+    assert {r["protocol"] for r in records} == {"goose", "sv"}
+    for r in records:
+        blocks = [r] if r["protocol"] == "goose" else r["asdus"]
+        for block in blocks:
+            assert block["scl"] is not None and block["scl"]["mismatch"] == [], block
+        values = r["allData"] if r["protocol"] == "goose" else [
+            s for a in r["asdus"] for s in a["samples"]]
+        assert all("ref" in v for v in values), r
 
 
 def test_decisions_and_breakers_are_the_same_with_every_core_busy(
