@@ -1,0 +1,57 @@
+"""`ied subscribe --scl` on a live link: `ied publish` sends R12's status GOOSE as the SCD
+describes it, and the subscriber, configured from the SCD, names every value."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from ied.bench.process import LineReader, has_event
+from ied.ethernet import mac_text
+from ied.fleet.lab import Lab
+from ied.scl.loader import load
+from ied.scl.naming import DataSetNames
+
+REPO = Path(__file__).resolve().parents[2]
+SCD = REPO / "scl" / "microgrid.scd"
+TIMEOUT = 60.0
+
+pytestmark = pytest.mark.netns
+
+
+def test_subscribe_names_the_values_of_a_stream_the_scd_describes(lab: Lab) -> None:
+    stream = next(s for s in DataSetNames.from_document(load(SCD)).goose_streams
+                  if s.gocb_ref == "R12PROT/LLN0$GO$gcbStatus")
+    pub, sub = lab.add_host("pub"), lab.add_host("sub")
+    subscriber = sub.popen([sys.executable, "-m", "ied", "subscribe", "--iface", "eth0",
+                            "--scl", str(SCD), "--gocbref", stream.gocb_ref, "--json",
+                            "--count", "2"], cwd=REPO, stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE)
+    LineReader(subscriber.stderr, "ied subscribe").expect(has_event("listening"), TIMEOUT)
+    publisher = pub.popen(
+        [sys.executable, "-m", "ied", "publish", "--iface", "eth0",
+         "--dst", mac_text(stream.dst_mac), "--appid", hex(stream.appid),
+         "--gocbref", stream.gocb_ref, "--datset", stream.dat_set, "--goid", stream.go_id or "",
+         "--conf-rev", str(stream.conf_rev), "--vlan-id", str(stream.vlan_id),
+         "--values", "bool:true,int:1,bool:false,int:2,int:1", "--count", "1",
+         "--max-time", "50"],
+        cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        out, err = subscriber.communicate(timeout=TIMEOUT)
+    finally:
+        publisher.kill()
+        publisher.wait()
+    assert subscriber.returncode == 0, err
+    records = [json.loads(line) for line in out.decode().splitlines()]
+    assert [r["event"] for r in records] == ["accepted", "accepted"]
+    for record in records:
+        assert record["scl"] == {"cb_ref": stream.gocb_ref, "dat_set": stream.dat_set,
+                                 "conf_rev": stream.conf_rev, "mismatch": []}
+        assert [(e["ref"], e["value"]) for e in record["allData"]] == [
+            ("R12PROT/PTOC1.Str.general", True), ("R12PROT/PTOC1.Str.dirGeneral", 1),
+            ("R12PROT/PTOC1.Op.general", False), ("R12PROT/GGIO1.IntIn1.stVal", 2),
+            ("R12PROT/LLN0.Health.stVal", 1)]
