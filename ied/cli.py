@@ -24,7 +24,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.fleet",
     "ied.commands.paper",
     "ied.commands.settings",
-    "ied.scl.command",
+    "ied.commands.scl",
     "ied.commands.status",
 )
 

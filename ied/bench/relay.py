@@ -32,12 +32,12 @@ from ied.bench.echo import ECHO_APPID, FLOOR_PICKUP_MA, FLOOR_STATUS, FLOOR_SV
 from ied.bench.figures import Figure
 from ied.bench.latency import BenchError, percentile
 from ied.bench.process import LineReader, has_event
-from ied.commands.status import query
 from ied.fleet.lab import Lab
 from ied.fleet.run import wait_for_event
 from ied.goose.pdu import decode_frame, encode_frame
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
+from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.heap import settle_heap
 from ied.scl.loader import load

@@ -21,12 +21,12 @@ import yaml
 
 from ied.cli import UsageError
 from ied.commands.common import add_iface_args, open_link
-from ied.commands.relay import STATUS_DIR
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
 from ied.gridied.node import FIRST_SAMPLE, GridNode, GridOutput
 from ied.gridied.wiring import grid_wiring
 from ied.protection.settings import ProtectionSettings
+from ied.relay.status import STATUS_DIR
 from ied.runtime.logging import configure, get_logger
 from ied.runtime.loop import Loop
 from ied.runtime.pacing import MAX_HOLD, RelayMarks, SimulatorBoard, board_path

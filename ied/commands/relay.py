@@ -12,10 +12,6 @@ the simulator publishes there (docs/pacing.md). Exit codes: 2 configuration, 3 l
 from __future__ import annotations
 
 import argparse
-import contextlib
-import json
-import os
-import socket
 import time
 from dataclasses import asdict
 from functools import partial
@@ -29,6 +25,7 @@ from ied.commands.common import add_iface_args, open_link
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
 from ied.relay.node import NOTHING, Output, RelayNode
+from ied.relay.status import STATUS_DIR, StatusServer, socket_path
 from ied.relay.wiring import relay_wiring
 from ied.runtime.logging import DeferredRecords, configure, get_logger
 from ied.runtime.loop import Loop
@@ -38,7 +35,6 @@ from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.supervision import Event as WireEvent
 
-STATUS_DIR = Path(os.environ.get("IED_RUN_DIR", "/run/ied"))
 DEFAULT_CONFIG = Path("configs/microgrid.yaml")
 DEFAULT_SETTINGS = Path("configs/settings.yaml")
 
@@ -100,33 +96,6 @@ def supervision_record(event: WireEvent) -> dict[str, Any]:
             "detail": event.detail or None}
 
 
-class StatusServer:
-    """Answers every connection with one JSON status object, then closes it."""
-
-    def __init__(self, path: Path, node: RelayNode) -> None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with contextlib.suppress(FileNotFoundError):
-            path.unlink()
-        self.path = path
-        self.node = node
-        self.sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-        self.sock.bind(str(path))
-        self.sock.listen(4)
-        self.sock.setblocking(False)
-
-    def serve(self, now: float) -> None:
-        with contextlib.suppress(BlockingIOError):
-            conn, _ = self.sock.accept()
-            with conn:
-                conn.setblocking(True)
-                conn.sendall(json.dumps(self.node.status()).encode() + b"\n")
-
-    def close(self) -> None:
-        self.sock.close()
-        with contextlib.suppress(FileNotFoundError):
-            self.path.unlink()
-
-
 def run(args: argparse.Namespace) -> int:
     try:
         doc = load(args.scl)
@@ -139,11 +108,11 @@ def run(args: argparse.Namespace) -> int:
     log = get_logger(ied=args.ied)
     link = open_link(args)
     node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation)
-    status_path = args.status_socket or STATUS_DIR / f"{args.ied}.sock"
+    status_path = args.status_socket or socket_path(args.ied)
     # Communication runs on the fleet's clock: the simulator's holds are taken out of it.
     loop = Loop(clock=FleetClock(board_path(status_path.parent)))
     loop.install_signal_handlers()
-    server = StatusServer(status_path, node)
+    server = StatusServer(status_path, node.status)
     progress = ProgressMark(mark_path(status_path))
     node.gate.mark = progress.buffer  # an at-rest sample is marked in C, without Python
 

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import socket
 from pathlib import Path
 
 from ied.cli import UsageError
-from ied.commands.relay import STATUS_DIR
+from ied.relay.status import STATUS_DIR, query, socket_path
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -19,18 +18,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def query(path: Path, timeout: float = 2.0) -> dict[str, object]:
-    with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
-        sock.settimeout(timeout)
-        sock.connect(str(path))
-        data = b""
-        while chunk := sock.recv(65536):
-            data += chunk
-    return json.loads(data)
-
-
 def run(args: argparse.Namespace) -> int:
-    path = args.socket or STATUS_DIR / f"{args.ied}.sock"
+    path = args.socket or socket_path(args.ied)
     try:
         status = query(path)
     except (FileNotFoundError, ConnectionRefusedError):

@@ -441,7 +441,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         description="Run docker-compose.yml with podman (root): the compose arguments as "
                     "given, then everything is taken down again.")
     parser.add_argument("--capture", type=Path, help="write a pcap of the compose network")
-    parser.add_argument("--project", default="ied-neighbourhood", help="compose project name")
+    parser.add_argument("--project", default="ied-microgrid", help="compose project name")
     parser.add_argument("compose_args", nargs=argparse.REMAINDER,
                         help="compose command and options (default: up)")
     args = parser.parse_args(argv)

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
-from ied.commands.status import query
 from ied.fleet.lab import Lab, LabError, wait_until
 from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
 from ied.gridied.wiring import grid_wiring
+from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied

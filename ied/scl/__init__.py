@@ -5,4 +5,5 @@ publisher configure themselves from.
   resolve.resolve_ied        one IED's publications and subscriptions as stream configs
   validate.validate_bytes    schema and semantic findings     extract.extract  SCD -> CID
   generate.generate          configs/microgrid.yaml -> the microgrid SCD model
+  compose.compose_text       SCD -> docker-compose.yml        naming.DataSetNames  values by name
 """

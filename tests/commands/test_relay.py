@@ -18,13 +18,13 @@ from typing import Any
 import pytest
 import yaml
 
-from ied.commands.status import query
 from ied.data import Data
 from ied.fleet.lab import Host, Lab
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.protection.groups import GridCondition, derive_setting_groups
 from ied.protection.settings import ProtectionSettings
+from ied.relay.status import query
 from ied.relay.wiring import RelayWiring
 from ied.runtime.pacing import RelayMarks, SimulatorBoard, board_path
 from ied.scl.loader import load

@@ -15,6 +15,7 @@ import shlex
 import shutil
 import subprocess
 import sys
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -37,10 +38,12 @@ CHANGES = 5  # state changes the publisher makes
 HEARD = 12  # messages the subscriber takes before it exits: fewer than the publisher sends
 
 
-def compose_config(binary: Path) -> dict[str, Any]:
-    """docker-compose.yml as Compose itself resolves it (anchors, interpolation, defaults)."""
+def compose_config(binary: Path, env: dict[str, str] | None = None) -> dict[str, Any]:
+    """docker-compose.yml as Compose itself resolves it (anchors, interpolation, defaults,
+    the profile of .env or of `env`)."""
     done = subprocess.run([str(binary), "-f", str(COMPOSE_FILE), "config", "--format", "json"],
-                          capture_output=True, text=True, check=False, env=os.environ)
+                          capture_output=True, text=True, check=False,
+                          env={**os.environ, **(env or {})}, cwd=REPO)
     assert done.returncode == 0, done.stderr
     return json.loads(done.stdout)
 
@@ -81,27 +84,47 @@ def grid_script(service: dict[str, Any]) -> tuple[list[str], list[str]]:
     return waits.group(1).split(), shlex.split(runs.group(1))
 
 
-def test_compose_file_is_the_neighbourhood_from_one_scd(compose_bin: Path) -> None:
-    config = compose_config(compose_bin)
-    services = config["services"]
-    relays = {name.lower() for name in NEIGHBOURHOOD}
-    assert set(services) == {"grid"} | relays
-    awaited, grid_command = grid_script(services["grid"])
-    assert awaited == list(NEIGHBOURHOOD)
-    for name, service in services.items():
-        command = grid_command if name == "grid" else service["command"]
-        assert command[0] == ("grid" if name == "grid" else "relay"), name
-        assert command[command.index("--scl") + 1] == "scl/microgrid.scd", name
-        assert command[command.index("--iface") + 1] == "eth0", name
-        assert service["init"] is True and {"NET_RAW", "NET_ADMIN"} <= set(service["cap_add"])
-        assert "network_mode" not in service and list(service["networks"]) == ["substation"]
-        mounts = {(m["source"], m["target"]) for m in service["volumes"]}
-        assert (str(REPO / "scl"), "/opt/ied/scl") in mounts, name
-        if name != "grid":
-            assert command[command.index("--ied") + 1] == name.upper()
-    assert grid_command[grid_command.index("--scenario") + 1].startswith("configs/scenarios/")
-    assert set(services["grid"]["depends_on"]) == relays
-    assert config["networks"]["substation"]["internal"] is True
+def test_the_committed_compose_file_is_a_fresh_generation(tmp_path: Path) -> None:
+    """`ied scl compose` writes docker-compose.yml from the SCD, and the .env that makes
+    the whole fleet the default profile."""
+    out = tmp_path / "docker-compose.yml"
+    done = subprocess.run([sys.executable, "-m", "ied", "scl", "compose", "scl/microgrid.scd",
+                           "-o", str(out)], cwd=REPO, capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 0, done.stderr
+    assert out.read_text() == COMPOSE_FILE.read_text()
+    assert (tmp_path / ".env").read_text() == (REPO / ".env").read_text()
+
+
+def test_compose_file_is_the_whole_fleet_from_one_scd(compose_bin: Path) -> None:
+    relays = [ied.name for ied in load(REPO / "scl" / "microgrid.scd").ieds
+              if ied.type == "relay"]
+    assert len(relays) == 40
+    fleet = compose_config(compose_bin)  # the .env's default profile
+    hood = compose_config(compose_bin, {"COMPOSE_PROFILES": "neighbourhood"})
+    for config, grid, members in ((fleet, "grid", relays),
+                                  (hood, "grid-neighbourhood", list(NEIGHBOURHOOD))):
+        services = config["services"]
+        assert set(services) == {grid} | {name.lower() for name in members}
+        awaited, grid_command = grid_script(services[grid])
+        assert sorted(awaited) == sorted(members)
+        for name, service in services.items():
+            command = grid_command if name == grid else service["command"]
+            assert command[0] == ("grid" if name == grid else "relay"), name
+            assert command[command.index("--scl") + 1] == "scl/microgrid.scd", name
+            assert command[command.index("--iface") + 1] == "eth0", name
+            assert service["init"] is True and {"NET_RAW", "NET_ADMIN"} <= set(
+                service["cap_add"])
+            assert "network_mode" not in service and list(service["networks"]) == [
+                "substation"]
+            mounts = {(m["source"], m["target"]) for m in service["volumes"]}
+            assert (str(REPO / "scl"), "/opt/ied/scl") in mounts, name
+            if name != grid:
+                assert command[command.index("--ied") + 1] == name.upper()
+        assert grid_command[grid_command.index("--scenario") + 1].startswith(
+            "configs/scenarios/")
+        assert set(services[grid]["depends_on"]) == {m.lower() for m in members}
+        assert config["networks"]["substation"]["internal"] is True
 
 
 @pytest.fixture(scope="module")
@@ -226,27 +249,33 @@ def test_engine_close_takes_everything_down(engine: Engine, tmp_path: Path) -> N
     assert not (containers.CNI_LEASES / network).exists()
 
 
-def test_neighbourhood_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> None:
-    """`docker compose up` of docker-compose.yml itself, on its default scenario (pole-pole
-    fault on L12): R12 and R21 trip, no other relay does, the grid opens exactly their
-    breakers, and their trip GOOSE is in a capture of the bridge."""
+def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> None:
+    """`docker compose up` of docker-compose.yml itself, on its default profile (the grid
+    and all 40 relays) and scenario (pole-pole fault on L12): R12 and R21 trip by rule 1,
+    no other relay does, the grid opens exactly their breakers, and their trip GOOSE is in a
+    capture of the bridge."""
     if not (REPO / "configs" / "settings.yaml").exists():
         pytest.skip("the relays need configs/settings.yaml (`ied settings derive`)")
-    project = containers.project_name("iednb")
-    relays = [name.lower() for name in NEIGHBOURHOOD]
-    engine.compose(project, "create")  # so that the capture runs before the first frame
-    capture = engine.capture(project, tmp_path / "neighbourhood.pcap")
+    project = containers.project_name("iedfleet")
+    relays = [ied.name.lower() for ied in load(REPO / "scl" / "microgrid.scd").ieds
+              if ied.type == "relay"]
+    engine.compose(project, "create", timeout=600)  # the capture runs before the first frame
+    capture = engine.capture(project, tmp_path / "fleet.pcap")
+    started = time.monotonic()
     up = engine.compose(project, "up", "--abort-on-container-exit", "--exit-code-from", "grid",
-                        check=False, timeout=300)
+                        check=False, timeout=900)
+    took = time.monotonic() - started
     text = {svc: engine.compose(project, "logs", "--no-color", "--no-log-prefix", svc).stdout
             for svc in ("grid", *relays)}
     engine.down(project)
     capture.stop()
 
     assert up.returncode == 0, text["grid"][-2000:]
+    print(f"whole fleet in containers: up to the grid's stop in {took:.0f} s")
     logs = {svc: json_lines(out) for svc, out in text.items()}
-    tripped = {r.upper() for r in relays if any(x.get("decision") == "Trip" for x in logs[r])}
-    assert tripped == {"R12", "R21"}
+    tripped = {r.upper(): next(x["rule"] for x in logs[r] if x.get("decision") == "Trip")
+               for r in relays if any(x.get("decision") == "Trip" for x in logs[r])}
+    assert tripped == {"R12": 1, "R21": 1}
     stopped = [x for x in logs["grid"] if x.get("event") == "grid stopped"]
     assert [sorted(x["breakers_open"]) for x in stopped] == [["R12", "R21"]]
     decoded = subprocess.run([sys.executable, "-m", "ied", "decode", "--strict",

@@ -64,7 +64,7 @@ class CliResult:
 @pytest.fixture
 def run_cli(monkeypatch: pytest.MonkeyPatch) -> Callable[..., CliResult]:
     """`ied scl ...` through the real dispatcher, with this package registered."""
-    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", ("ied.scl.command",))
+    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", ("ied.commands.scl",))
 
     def run(*argv: str | Path) -> CliResult:
         out, err = io.StringIO(), io.StringIO()

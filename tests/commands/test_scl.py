@@ -11,10 +11,9 @@ from typing import Any
 import pytest
 import yaml
 
-from ied.scl import command as scl_command
+from ied.commands import scl as scl_command
 from ied.scl.loader import load
-
-from .conftest import MICROGRID_SCD, MICROGRID_YAML, REPO, CliResult, interop_files
+from tests.scl.conftest import MICROGRID_SCD, MICROGRID_YAML, REPO, CliResult, interop_files
 
 Run = Callable[..., CliResult]
 S = "{http://www.iec.ch/61850/2003/SCL}"
@@ -88,7 +87,7 @@ def entry_in(fcdas: list[dict[str, str]], ext: dict[str, str]) -> int:
     raise AssertionError(f"{ext} in no FCDA")
 
 
-FIXTURES = Path(__file__).parent / "fixtures"
+FIXTURES = REPO / "tests" / "scl" / "fixtures"
 SDO_ARRAY = FIXTURES / "sdo-array-fcda.scd"        # daName="phsAHar(3).cVal", SISCO's shape
 SED = FIXTURES / "sed-external-extref.scd"         # ExtRefs to IEDs outside the file
 
@@ -262,7 +261,7 @@ def test_bad_config_and_missing_files(run_cli: Run, tmp_path: Path) -> None:
 def test_no_traceback_from_a_real_process(tmp_path: Path) -> None:
     path = tmp_path / "broken.scd"
     path.write_bytes(b"<SCL xmlns='http://www.iec.ch/61850/2003/SCL'><Header/><IED>")
-    code = ("import sys, ied.cli as c; c.COMMAND_MODULES = ('ied.scl.command',); "
+    code = ("import sys, ied.cli as c; c.COMMAND_MODULES = ('ied.commands.scl',); "
             "sys.exit(c.main(sys.argv[1:]))")
     proc = subprocess.run([sys.executable, "-c", code, "scl", "inspect", str(path)],
                           capture_output=True, text=True, cwd=REPO, timeout=60)

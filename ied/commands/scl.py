@@ -1,4 +1,4 @@
-"""`ied scl inspect|validate|generate|extract`: the SCL tools on the command line.
+"""`ied scl inspect|validate|generate|extract|compose`: the SCL tools on the command line.
 
 Bad input (unreadable or malformed files, dangling references, bad config) is reported as
 one line with exit code 2; `validate` exits 1 when it finds errors.
@@ -16,6 +16,7 @@ import yaml
 
 from ied.cli import EXIT_CHECK_FAILED, EXIT_OK, UsageError
 from ied.scl import render
+from ied.scl.compose import ENV_FILE, compose_text
 from ied.scl.errors import ConfigError, SclError
 from ied.scl.extract import extract
 from ied.scl.generate import generate, group_settings_from
@@ -58,6 +59,15 @@ def register(subparsers: Any) -> None:
     p.add_argument("--ied", required=True)
     p.add_argument("-o", "--output", type=Path, required=True, help="CID file to write")
     p.set_defaults(func=_extract)
+
+    p = sub.add_parser("compose", help="docker-compose.yml for the SCD's grid and relays")
+    p.add_argument("file", type=Path, help="the SCD, e.g. scl/microgrid.scd")
+    p.add_argument("-o", "--output", type=Path, required=True,
+                   help="compose file to write; a .env choosing the `fleet` profile is "
+                        "written beside it when there is none")
+    p.add_argument("--neighbourhood-of", default="R12",
+                   help="the relay whose neighbourhood is the `neighbourhood` profile")
+    p.set_defaults(func=_compose)
 
 
 def _load(path: Path) -> Any:
@@ -146,6 +156,24 @@ def _generate(args: argparse.Namespace) -> int:
     except ConfigError as exc:
         raise UsageError(f"{args.config}: {exc}") from None
     _write(doc, args.output)
+    return EXIT_OK
+
+
+def _compose(args: argparse.Namespace) -> int:
+    doc = _load(args.file)
+    if args.neighbourhood_of not in {ied.name for ied in doc.ieds}:
+        raise UsageError(f"{args.file}: no IED {args.neighbourhood_of!r}")
+    try:
+        text = compose_text(doc, args.file.as_posix(), args.neighbourhood_of)
+    except SclError as exc:
+        raise UsageError(str(exc)) from None
+    try:
+        args.output.write_text(text)
+        env = args.output.parent / ".env"
+        if not env.exists():
+            env.write_text(ENV_FILE)
+    except OSError as exc:
+        raise UsageError(f"{args.output}: cannot write: {exc.strerror or exc}") from None
     return EXIT_OK
 
 
