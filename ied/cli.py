@@ -26,6 +26,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.settings",
     "ied.commands.scl",
     "ied.commands.status",
+    "ied.commands.top",
 )
 
 EXIT_OK = 0
