@@ -235,18 +235,20 @@ class RelayNode:
             if event.kind == "stale":
                 self._current_lost = True
             return
-        asdu = event.message.asdus[0] if isinstance(event.message, SvFrame) else None
-        gate = self.gate
-        if asdu is None or len(asdu.samples) <= gate.channel:
+        if not isinstance(event.message, SvFrame):
             return
-        gate.advance(asdu.smp_cnt, asdu.smp_rate)
-        value, quality = asdu.samples[gate.channel]
-        if quality & QUALITY_VALIDITY_MASK:
-            out.decisions += self.machine.poll(gate.time)
-            return  # invalid or questionable: a relay does not act on it
-        self._current_lost = False
-        gate.current = value * MILLIAMPS
-        out.decisions += self.machine.current(gate.current, gate.time)
+        gate = self.gate
+        for asdu in event.message.asdus:  # noASDU > 1: every sample, in order, at its time
+            if len(asdu.samples) <= gate.channel:
+                continue
+            gate.advance(asdu.smp_cnt, asdu.smp_rate)
+            value, quality = asdu.samples[gate.channel]
+            if quality & QUALITY_VALIDITY_MASK:
+                out.decisions += self.machine.poll(gate.time)
+                continue  # invalid or questionable: a relay does not act on it
+            self._current_lost = False
+            gate.current = value * MILLIAMPS
+            out.decisions += self.machine.current(gate.current, gate.time)
 
     def _on_goose(self, event: WireEvent, now: float, out: Output) -> None:
         if event.kind != "accepted":

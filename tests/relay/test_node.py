@@ -4,14 +4,16 @@ sample is one period of the SCD's smpRate, whatever the wall clock does."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import pytest
 
 from ied.goose.pdu import decode_frame
-from ied.protection.events import Trip, TripDelayed
+from ied.protection.events import Pickup, Trip, TripDelayed
 from ied.relay.node import HEALTH_ALARM, HEALTH_OK, RelayNode
 from ied.scl.loader import load
+from ied.sv.pdu import decode_frame as sv_decode
 from tests.relay.peers import PROTECTION, SCD, Peers, r12_groups, wiring_of
 
 SAMPLE = 1 / wiring_of(load(SCD), "R12").measurement.stream.smp_rate  # the SCD's rate
@@ -163,3 +165,29 @@ def test_the_sample_clock_reads_the_first_samples_smpcnt(r12: tuple[RelayNode, P
     assert node.gate.time == pytest.approx(7 * SAMPLE)
     feed(node, [peers.current(10.0)], 0.0)
     assert node.gate.time == pytest.approx(8 * SAMPLE)
+
+
+def test_every_asdu_of_a_frame_is_a_sample_at_its_own_time(scd: Any) -> None:
+    """A merging unit whose SCL gives noASDU 4 packs four samples per frame: the relay runs
+    its protection on each, at each one's smpCnt, so it picks up on the third sample of a
+    frame at that sample's time, not at the frame's first or last."""
+    wiring = wiring_of(scd, "R12")
+    stream = replace(wiring.measurement.stream, no_asdu=4)
+    wiring = replace(wiring, measurement=replace(wiring.measurement, stream=stream))
+    node = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"))
+    peers = Peers(scd, wiring)
+    node.start(0.0, 1.7e9)
+    pickup = node.machine.active_group.pickup_a
+    def sample(amps: float) -> bytes | None:
+        values = [0] * peers.channels
+        values[peers.channel] = round(amps * 1000)
+        return peers.mu.sample(tuple(values))
+
+    made = [sample(a) for a in (10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 2 * pickup, 2 * pickup)]
+    frames = [f for f in made if f is not None]
+    assert len(frames) == 2
+    decisions, _ = feed(node, frames, 0.01)
+    (pick,) = [d for d in decisions if isinstance(d, Pickup)]
+    last = sv_decode(frames[-1]).asdus[-1].smp_cnt
+    assert node.last_smp_cnt == last
+    assert pick.time == pytest.approx(node.gate.time - SAMPLE)  # the 7th of 8 samples
