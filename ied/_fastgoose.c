@@ -945,7 +945,7 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
  * current as _on_sv moves them, the progress mark is written, and the answer is True.
  * Otherwise nothing is touched and the answer is False: the reference takes the frame. */
 static PyObject *N_samples_seen, *N_last, *N_time, *N_current, *N_unsynced, *N_mark,
-    *N_pickup_a, *N_channel, *N_rate, *KEY_accepted_sample;
+    *N_pickup_a, *N_channel, *N_rate, *N_clock_rate, *KEY_accepted_sample;
 
 static int set_new(PyObject *obj, PyObject *name, PyObject *value) { /* steals value */
     if (value == NULL) return -1;
@@ -1055,12 +1055,16 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
     PyObject *next = PyErr_Occurred() ? NULL : PyLong_FromLong(so_far + 1);
     if (next == NULL) { Py_DECREF(cnt); return -1; }
     long long samples = (long long)seen_count;
-    double last_gate;
+    double last_gate, clock_d;
     int gate_none = attr_double(gate, N_last, &last_gate);
     if (gate_none < 0 || PyErr_Occurred()) { Py_DECREF(cnt); Py_DECREF(next); return -1; }
+    int clock_none = attr_double(gate, N_clock_rate, &clock_d);
+    if (clock_none < 0) { Py_DECREF(cnt); Py_DECREF(next); return -1; }
+    /* the clock keeps the rate of its first sample: a damaged smpRate never turns it back */
+    long clock = clock_none ? rate : (long)clock_d;
     if (!gate_none) {
-        long long step = (((long long)smp_cnt - (long long)last_gate) % rate + rate) % rate;
-        samples += step ? step : rate;
+        long long step = (((long long)smp_cnt - (long long)last_gate) % clock + clock) % clock;
+        samples += step ? step : clock;
     } else {
         samples = smp_cnt;  /* the clock starts at the first sample's instant */
     }
@@ -1069,7 +1073,8 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
               PyDict_SetItem(counts, KEY_accepted_sample, next) < 0 ||
               set_new(gate, N_samples_seen, PyLong_FromLongLong(samples)) ||
               PyObject_SetAttr(gate, N_last, cnt) ||
-              set_new(gate, N_time, PyFloat_FromDouble((double)samples / (double)rate)) ||
+              set_new(gate, N_clock_rate, PyLong_FromLong(clock)) ||
+              set_new(gate, N_time, PyFloat_FromDouble((double)samples / (double)clock)) ||
               set_new(gate, N_current, PyFloat_FromDouble(current)) ||
               PyObject_SetAttr(gate, N_unsynced, Py_True);
     Py_DECREF(cnt);
@@ -1575,6 +1580,7 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     N_pickup_a = PyUnicode_InternFromString("pickup_a");
     N_channel = PyUnicode_InternFromString("channel");
     N_rate = PyUnicode_InternFromString("rate");
+    N_clock_rate = PyUnicode_InternFromString("clock_rate");
     N_samples_seen = PyUnicode_InternFromString("count");
     N_last = PyUnicode_InternFromString("last_smp_cnt");
     N_time = PyUnicode_InternFromString("time");

@@ -61,12 +61,13 @@ class SampleGate:
     moves the clock and the current, so the C fast path (`at_rest_taker`) takes it without the
     machine; `unsynced` says the machine has not yet been told the latest current."""
 
-    __slots__ = ("channel", "count", "current", "last_smp_cnt", "mark", "now", "pickup_a",
-                 "rate", "time", "unsynced")
+    __slots__ = ("channel", "clock_rate", "count", "current", "last_smp_cnt", "mark", "now",
+                 "pickup_a", "rate", "time", "unsynced")
 
     def __init__(self, channel: int, rate: int) -> None:
         self.channel = channel
         self.rate = rate                       # the configured smpRate, if none is announced
+        self.clock_rate: int | None = None     # the rate of the first sample: the clock's
         self.count = 0                         # smpCnt of the first sample + samples since
         self.last_smp_cnt: int | None = None
         self.time = 0.0                        # the protection's clock, seconds
@@ -77,8 +78,12 @@ class SampleGate:
         self.now = 0.0                         # the wake-up's communication clock reading
 
     def advance(self, smp_cnt: int, announced_rate: int | None) -> None:
-        """One more sample on the clock (what the C taker does alike)."""
-        rate = announced_rate or self.rate
+        """One more sample on the clock (what the C taker does alike). The clock keeps the
+        rate of its first sample: a stream's smpRate is fixed, and one a damaged frame
+        announces must not turn the protection's clock back."""
+        if self.clock_rate is None:
+            self.clock_rate = announced_rate or self.rate
+        rate = self.clock_rate
         if self.last_smp_cnt is None:  # the clock starts at the first sample's instant
             self.count = smp_cnt
         else:

@@ -14,6 +14,7 @@ from ied.protection.events import Pickup, Trip, TripDelayed
 from ied.relay.node import HEALTH_ALARM, HEALTH_OK, RelayNode
 from ied.scl.loader import load
 from ied.sv.pdu import decode_frame as sv_decode
+from ied.sv.pdu import encode_frame as sv_encode
 from tests.relay.peers import PROTECTION, SCD, Peers, r12_groups, wiring_of
 
 SAMPLE = 1 / wiring_of(load(SCD), "R12").measurement.stream.smp_rate  # the SCD's rate
@@ -191,3 +192,24 @@ def test_every_asdu_of_a_frame_is_a_sample_at_its_own_time(scd: Any) -> None:
     last = sv_decode(frames[-1]).asdus[-1].smp_cnt
     assert node.last_smp_cnt == last
     assert pick.time == pytest.approx(node.gate.time - SAMPLE)  # the 7th of 8 samples
+
+
+def test_a_frame_announcing_another_smp_rate_never_turns_the_clock_back(
+        r12: tuple[RelayNode, Peers]) -> None:
+    """A stream's smpRate is fixed. A damaged frame that announces another one moves the
+    protection's clock one sample on at the stream's rate, and raises nothing (it used to
+    turn the clock back, and the machine refused the time)."""
+    node, peers = r12
+    peers.mu.announce_rate = True
+    node.start(0.0, 1.7e9)
+    feed(node, [peers.current(10.0) for _ in range(3)], 0.01)
+    before = node.gate.time
+    frame = sv_decode(peers.current(10.0))
+    (asdu,) = frame.asdus
+    h = frame.header
+    damaged = sv_encode((replace(asdu, smp_rate=asdu.smp_rate + 4),), h.dst, h.src, h.appid,
+                        h.vlan_id, h.vlan_priority)
+    feed(node, [damaged], 0.02)
+    assert node.gate.time == pytest.approx(before + SAMPLE)
+    feed(node, [peers.current(10.0)], 0.03)
+    assert node.gate.time == pytest.approx(before + 2 * SAMPLE)
