@@ -2,6 +2,7 @@
 
     libiec61850_peer.py subscribe --iface eth0 --gocbref REF --appid 0x1000
     libiec61850_peer.py publish --iface eth0 --gocbref REF --appid 0x1001 --changes 3 ...
+    libiec61850_peer.py publish ... --relay-status picked-up   # a relay's dsStatus instead
 
 It speaks JSON lines on stdout: {"event": "ready"} once its socket is bound, then one
 {"event": "frame", ...} per message its subscriber delivered, or one {"event": "sent", ...}
@@ -159,6 +160,19 @@ def _state_values(change: int) -> list[tuple[Any, dict[str, Any]]]:
     ]
 
 
+def _relay_status(picked_up: bool) -> list[tuple[Any, dict[str, Any]]]:
+    """A relay's status data set (dsStatus of the SCD): pickup, direction, trip, active
+    group, health (1: ok)."""
+    return [
+        (iec.MmsValue_newBoolean(picked_up), {"type": "boolean", "value": picked_up}),
+        (iec.MmsValue_newIntegerFromInt32(1 if picked_up else 0),
+         {"type": "integer", "value": 1 if picked_up else 0}),
+        (iec.MmsValue_newBoolean(False), {"type": "boolean", "value": False}),
+        (iec.MmsValue_newIntegerFromInt32(1), {"type": "integer", "value": 1}),
+        (iec.MmsValue_newIntegerFromInt32(1), {"type": "integer", "value": 1}),
+    ]
+
+
 def publish(args: argparse.Namespace) -> int:
     params = iec.CommParameters()
     params.appId = args.appid
@@ -179,7 +193,8 @@ def publish(args: argparse.Namespace) -> int:
     st_num, sq_num = 1, 0  # libiec61850 starts at stNum 1, sqNum 0
     try:
         for change in range(args.changes):
-            members = _state_values(change)
+            members = (_state_values(change) if args.relay_status is None
+                       else _relay_status(args.relay_status == "picked-up"))
             data_set = iec.LinkedList_create()
             for value, _ in members:
                 iec.LinkedList_add(data_set, value)
@@ -223,6 +238,8 @@ def main() -> int:
     p.add_argument("--changes", type=int, default=3)
     p.add_argument("--repeats", type=int, default=2, help="retransmissions per state")
     p.add_argument("--interval", type=float, default=5.0, help="ms between frames")
+    p.add_argument("--relay-status", choices=("picked-up", "quiet"), default=None,
+                   help="publish a relay's five-member status data set instead")
     args = parser.parse_args()
     return subscribe(args) if args.mode == "subscribe" else publish(args)
 
