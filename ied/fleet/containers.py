@@ -20,7 +20,7 @@ The recipe (docs/containers.md, DESIGN section 4), step by step:
    first frame; podman's network plugin takes the existing bridge over.
 8. Teardown: `compose down` per project, the service stopped, the namespace deleted.
 
-    python3 -m ied.fleet.containers --capture out/neighbourhood.pcap up
+    python3 -m ied.fleet.containers --capture out/fleet.pcap up
 """
 
 from __future__ import annotations
