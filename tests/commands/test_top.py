@@ -76,7 +76,15 @@ def test_top_shows_the_running_relays_and_their_counters_move(
                     if not counts or sv > counts[-1]:
                         counts.append(sv)
         top.send_signal(signal.SIGINT)
-        assert top.wait(timeout=20) == 0
+        # Read on while it stops: its last redraw must not block on a full terminal.
+        deadline = time.monotonic() + TIMEOUT
+        while top.poll() is None and time.monotonic() < deadline:
+            if select.select([main], [], [], 0.2)[0]:
+                try:
+                    seen += os.read(main, 65536).decode(errors="replace")
+                except OSError:  # the last writer closed the terminal
+                    break
+        assert top.wait(timeout=10) == 0
         os.close(main)
     finally:
         fleet.wait(timeout=300)
