@@ -104,13 +104,16 @@ def run(args: argparse.Namespace) -> int:
         nonlocal stopping
         stopping = True
 
+    # Both explicitly: a process started in the background of a non-interactive shell
+    # inherits SIGINT ignored, and Python then installs no KeyboardInterrupt for it.
     signal.signal(signal.SIGTERM, stop)
+    signal.signal(signal.SIGINT, stop)
     try:
         with Live(table(statuses(args.run_dir), args.run_dir), console=console,
                   refresh_per_second=4, screen=False) as live:
             while not stopping:
                 time.sleep(args.interval)
                 live.update(table(statuses(args.run_dir), args.run_dir))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # Ctrl-C before the handlers were in place
         pass
     return 0
