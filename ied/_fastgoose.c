@@ -1073,7 +1073,7 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
               PyDict_SetItem(counts, KEY_accepted_sample, next) < 0 ||
               set_new(gate, N_samples_seen, PyLong_FromLongLong(samples)) ||
               PyObject_SetAttr(gate, N_last, cnt) ||
-              set_new(gate, N_clock_rate, PyLong_FromLong(clock)) ||
+              (clock_none && set_new(gate, N_clock_rate, PyLong_FromLong(clock))) ||
               set_new(gate, N_time, PyFloat_FromDouble((double)samples / (double)clock)) ||
               set_new(gate, N_current, PyFloat_FromDouble(current)) ||
               PyObject_SetAttr(gate, N_unsynced, Py_True);

@@ -23,6 +23,7 @@ import os
 import signal
 import sys
 import time
+from collections.abc import Callable
 from typing import Any
 
 import pyiec61850.pyiec61850 as iec
@@ -36,6 +37,36 @@ _OUT = sys.stdout  # replaced in main() by a private copy of fd 1
 def emit(record: dict[str, Any]) -> None:
     _OUT.write(json.dumps(record) + "\n")
     _OUT.flush()
+
+
+def claim_stdout() -> None:
+    """The JSON lines get fd 1 to themselves; C-level printf (SWIG, libiec61850 debug) now
+    lands on stderr. The SV peer (libiec61850_sv_peer.py) shares this and the helpers below."""
+    global _OUT
+    _OUT = os.fdopen(os.dup(1), "w")
+    os.dup2(2, 1)
+
+
+def stop_on_sigterm() -> Callable[[], bool]:
+    """A predicate that turns true once SIGTERM arrived."""
+    stopped = False
+
+    def on_signal(*_: object) -> None:
+        nonlocal stopped
+        stopped = True
+
+    signal.signal(signal.SIGTERM, on_signal)
+    return lambda: stopped
+
+
+def comm_parameters(args: argparse.Namespace) -> Any:
+    """libiec61850's CommParameters from --appid, --vlan-id, --vlan-priority and --dst."""
+    params = iec.CommParameters()
+    params.appId = args.appid
+    params.vlanId = args.vlan_id or 0
+    params.vlanPriority = args.vlan_priority
+    iec.CommParameters_setDstAddress(params, *bytes.fromhex(args.dst.replace(":", "")))
+    return params
 
 
 def mms_json(value: Any) -> dict[str, Any]:
@@ -98,13 +129,7 @@ class _Listener(iec.GooseHandler):
 
 
 def subscribe(args: argparse.Namespace) -> int:
-    stop = False
-
-    def on_signal(*_: object) -> None:
-        nonlocal stop
-        stop = True
-
-    signal.signal(signal.SIGTERM, on_signal)
+    stopped = stop_on_sigterm()
     receiver = iec.GooseReceiver_create()
     iec.GooseReceiver_setInterfaceId(receiver, args.iface)
     # dataSetValues None: libiec61850 builds the data set from each frame it receives.
@@ -122,7 +147,7 @@ def subscribe(args: argparse.Namespace) -> int:
     iec.GooseReceiver_tick(receiver)  # binds the socket; frames before this are lost
     emit({"event": "ready"})
     try:
-        while not stop:
+        while not stopped():
             if not iec.GooseReceiver_tick(receiver):
                 time.sleep(IDLE_SLEEP)
     finally:
@@ -174,11 +199,7 @@ def _relay_status(picked_up: bool) -> list[tuple[Any, dict[str, Any]]]:
 
 
 def publish(args: argparse.Namespace) -> int:
-    params = iec.CommParameters()
-    params.appId = args.appid
-    params.vlanId = args.vlan_id or 0
-    params.vlanPriority = args.vlan_priority
-    iec.CommParameters_setDstAddress(params, *bytes.fromhex(args.dst.replace(":", "")))
+    params = comm_parameters(args)
     publisher = iec.GoosePublisher_createEx(params, args.iface, args.vlan_id is not None)
     if not publisher:
         print(f"libiec61850 publisher cannot open {args.iface}", file=sys.stderr)
@@ -216,9 +237,7 @@ def publish(args: argparse.Namespace) -> int:
 
 
 def main() -> int:
-    global _OUT
-    _OUT = os.fdopen(os.dup(1), "w")
-    os.dup2(2, 1)  # C-level printf (SWIG, libiec61850 debug) now lands on stderr
+    claim_stdout()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="mode", required=True)
     for mode in ("subscribe", "publish"):

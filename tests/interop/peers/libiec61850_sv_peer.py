@@ -7,29 +7,20 @@ JSON lines on stdout: {"event": "ready"} once its socket is bound, then one
 {"event": "sample", "svID", "smpCnt", "confRev", "smpRate", "samples": [[INT32, quality],
 ...]} per ASDU its subscriber delivered (`--count` of them, then it exits), or one
 {"event": "sent", "smpCnt"} per ASDU it published. Channels are INT32 + Quality pairs, as
-9-2LE and the project's merging units lay them out. As in libiec61850_peer.py, C-level
-output goes to stderr so the JSON lines have stdout to themselves.
+9-2LE and the project's merging units lay them out. Output, signals and link parameters
+are handled as in libiec61850_peer.py, whose helpers this uses.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-import os
-import signal
 import sys
 import time
-from typing import Any
 
 import pyiec61850.pyiec61850 as iec
+from libiec61850_peer import claim_stdout, comm_parameters, emit, stop_on_sigterm
 
 IDLE_SLEEP = 0.0002
-_OUT = sys.stdout
-
-
-def emit(record: dict[str, Any]) -> None:
-    _OUT.write(json.dumps(record) + "\n")
-    _OUT.flush()
 
 
 class _Listener(iec.SVHandler):
@@ -85,18 +76,8 @@ def subscribe(args: argparse.Namespace) -> int:
 
 
 def publish(args: argparse.Namespace) -> int:
-    stop = False
-
-    def on_signal(*_: object) -> None:
-        nonlocal stop
-        stop = True
-
-    signal.signal(signal.SIGTERM, on_signal)
-    params = iec.CommParameters()
-    params.appId = args.appid
-    params.vlanId = args.vlan_id or 0
-    params.vlanPriority = args.vlan_priority
-    iec.CommParameters_setDstAddress(params, *bytes.fromhex(args.dst.replace(":", "")))
+    stopped = stop_on_sigterm()
+    params = comm_parameters(args)
     publisher = iec.SVPublisher_createEx(params, args.iface, args.vlan_id is not None)
     if not publisher:
         print(f"libiec61850 SV publisher cannot open {args.iface}", file=sys.stderr)
@@ -114,7 +95,7 @@ def publish(args: argparse.Namespace) -> int:
     due = time.monotonic()
     smp_cnt = 0
     try:
-        while not stop:
+        while not stopped():
             iec.SVPublisher_ASDU_setINT32(asdu, value_at, args.milliamps)
             iec.SVPublisher_ASDU_setSmpCnt(asdu, smp_cnt)
             iec.SVPublisher_publish(publisher)
@@ -127,9 +108,7 @@ def publish(args: argparse.Namespace) -> int:
 
 
 def main() -> int:
-    global _OUT
-    _OUT = os.fdopen(os.dup(1), "w")
-    os.dup2(2, 1)
+    claim_stdout()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="mode", required=True)
     for mode in ("subscribe", "publish"):
