@@ -3,7 +3,7 @@
 For people who work in scapy (dissecting captures, crafting frames by hand) and for fuzz
 tests that want structure-aware random PDUs (`scapy.packet.fuzz(GOOSEPDU())`). The PDUs are
 written with scapy's own ASN.1 machinery, independent of ied.goose.pdu, so the two decoders
-can check each other. This is far too slow for the hot path (DESIGN section 7) and nothing
+can check each other. This is far too slow for the hot path (docs/bench.md) and nothing
 in the daemon imports it.
 
     Ether(dst=..., type=0x88B8) / GOOSE(appid=1) / GOOSEPDU(gocbRef=b"LD/LLN0$GO$gcb", ...)

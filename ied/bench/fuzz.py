@@ -1,177 +1,62 @@
-"""Mutation fuzzing of the GOOSE and SV decoders and subscribers.
-
-The contract under test: `decode_frame` (GOOSE and SV) raises nothing but `DecodeError`, and
-a subscriber's `receive()` never raises. Inputs are real frames mutated the way broken
-devices and attackers break them (bit flips, boundary octets on tags and lengths, cuts,
-insertions, deletions, splices) plus plain random bytes. The subscribers are configured for
-the seed streams, so mutated frames also reach supervision, not only the decoder.
-
-`fuzz()` is deterministic for a seed apart from its timing and memory figures. The test suite
-runs a few thousand cases; the benchmark command runs a million and reports the figures.
-"""
+"""Fuzz throughput and memory flatness of the GOOSE/SV decoders and subscribers, through
+ied.bench.mutation (`fuzz(frames, count, seed) -> FuzzStats`): one long run (1,000,000 inputs
+unless --quick) that must not crash and must not grow the process's RSS."""
 
 from __future__ import annotations
 
-import os
-import random
-import resource
-import time
+import importlib
 from collections.abc import Callable
-from dataclasses import dataclass
 
-from ied.ber import DecodeError
-from ied.goose import pdu as goose
-from ied.goose.stream import GooseStreamConfig
-from ied.goose.subscriber import GooseSubscriber
-from ied.sv import pdu as sv
-from ied.sv.stream import SvStreamConfig
-from ied.sv.subscriber import SvSubscriber
+from ied.bench.codec import DST, SRC, bench_frame, bench_pdu
+from ied.bench.figures import Figure
+from ied.goose.pdu import encode_frame
+from ied.sv.pdu import SvAsdu
+from ied.sv.pdu import encode_frame as encode_sv_frame
 
-# Octets that sit on BER boundaries: short/long-form lengths, tag classes, sign bits.
-_BOUNDARY = (0x00, 0x01, 0x02, 0x1F, 0x30, 0x60, 0x61, 0x7F, 0x80, 0x81, 0x82, 0x83, 0x84,
-             0x85, 0x87, 0x88, 0xA1, 0xA2, 0xAB, 0xFE, 0xFF)
-_RANDOM_SHARE = 16           # one input in 16 is random bytes rather than a mutated frame
-_MAX_RANDOM_LEN = 200
-_ETHER_PREFIXES = (b"\x88\xb8", b"\x88\xba", b"\x81\x00\x80\x00\x88\xb8")
+LONG_RUN = 1_000_000
+QUICK_RUN = 20_000
+WARM_UP = 5_000  # first: imports, caches, allocator arenas, so growth means a leak
+RSS_GROWTH_LIMIT_KIB = 2048  # flat: allocator noise, not a per-input leak (2 B/input at 1 M)
+SEED = 61850
+NAMES = ("GOOSE/SV fuzz throughput", "GOOSE/SV fuzz run, memory")
 
 
-@dataclass(frozen=True, slots=True)
-class FuzzStats:
-    cases: int
-    seconds: float
-    frames_per_s: float
-    decoded: int                  # inputs some decoder accepted
-    rejected: int                 # DecodeErrors raised (GOOSE and SV decoders together)
-    crashes: int                  # anything else raised, by a decoder or a subscriber
-    first_crash: bytes | None     # the first offending input, to replay
-    first_crash_error: str | None
-    rss_before_kb: int
-    rss_after_kb: int
+def seed_frames() -> list[bytes]:
+    """The bench frame, the same message tagged (VID 0x105 and priority-tagged VID 0) with
+    other counters, and a Sampled Values frame, as mutation seeds."""
+    pdu = bench_pdu()
+    sv_asdu = SvAsdu("MU01", smp_cnt=7, conf_rev=1, smp_synch=1,
+                     samples=tuple((1000 * i, 0) for i in range(8)), dat_set="MU01LD/LLN0$PhsMeas1")
+    return [bench_frame(), encode_frame(pdu, DST, SRC, 0x0012, vlan_id=0x105, vlan_priority=4),
+            encode_frame(pdu.with_state(70000, 3), DST, SRC, 0x3FFF, vlan_id=0),
+            encode_sv_frame((sv_asdu,), bytes.fromhex("010ccd040001"), SRC, 0x4000)]
 
 
-def rss_kb() -> int:
-    """Resident set size now (Linux /proc), else the peak the kernel reports."""
+def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
     try:
-        with open("/proc/self/statm") as statm:
-            return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") // 1024
-    except (OSError, ValueError, IndexError):
-        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-
-
-def _flip_bit(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    if data:
-        data[rng.randrange(len(data))] ^= 1 << rng.randrange(8)
-
-
-def _random_octet(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    if data:
-        data[rng.randrange(len(data))] = rng.randrange(256)
-
-
-def _boundary_octet(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    if data:
-        data[rng.randrange(len(data))] = rng.choice(_BOUNDARY)
-
-
-def _cut(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    del data[rng.randrange(len(data) + 1):]
-
-
-def _insert(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    at = rng.randrange(len(data) + 1)
-    data[at:at] = rng.randbytes(rng.randint(1, 8))
-
-
-def _delete(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    if data:
-        at = rng.randrange(len(data))
-        del data[at:at + rng.randint(1, 8)]
-
-
-def _duplicate(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    if data:
-        at = rng.randrange(len(data))
-        data[at:at] = data[at:at + rng.randint(1, 16)]
-
-
-def _splice(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
-    other = rng.choice(frames)
-    data[rng.randrange(len(data) + 1):] = other[rng.randrange(len(other) + 1):]
-
-
-_MUTATIONS: tuple[Callable[[random.Random, bytearray, list[bytes]], None], ...] = (
-    _flip_bit, _random_octet, _boundary_octet, _boundary_octet, _cut, _insert, _delete,
-    _duplicate, _splice,
-)
-
-
-def mutate(rng: random.Random, frames: list[bytes]) -> bytes:
-    """One fuzz input: a seed frame with one to three mutations, or random bytes."""
-    if not frames or rng.randrange(_RANDOM_SHARE) == 0:
-        body = rng.randbytes(rng.randrange(_MAX_RANDOM_LEN))
-        if rng.randrange(2):  # half of them get far enough to reach an APDU decoder
-            body = rng.randbytes(12) + rng.choice(_ETHER_PREFIXES) + body
-        return body
-    data = bytearray(rng.choice(frames))
-    for _ in range(rng.randint(1, 3)):
-        rng.choice(_MUTATIONS)(rng, data, frames)
-    return bytes(data)
-
-
-def _subscribers(frames: list[bytes]) -> tuple[GooseSubscriber, SvSubscriber]:
-    """Subscribers that expect every stream found among the seed frames."""
-    goose_streams: dict[tuple[bytes, int, str], GooseStreamConfig] = {}
-    sv_streams: dict[tuple[bytes, int, str], SvStreamConfig] = {}
-    for raw in frames:
-        try:
-            g = goose.decode_frame(raw)
-        except DecodeError:
-            pass
-        else:
-            h, p = g.header, g.pdu
-            goose_streams[(raw[:6], h.appid, p.gocb_ref)] = GooseStreamConfig(
-                raw[:6], h.appid, p.gocb_ref, p.dat_set, p.conf_rev, num_entries=len(p.all_data))
-        try:
-            s = sv.decode_frame(raw)
-        except DecodeError:
-            continue
-        for asdu in s.asdus:
-            config = SvStreamConfig(raw[:6], s.header.appid, asdu.sv_id, conf_rev=asdu.conf_rev,
-                                    smp_rate=max(asdu.smp_rate or 4800, asdu.smp_cnt + 1))
-            sv_streams[(raw[:6], s.header.appid, asdu.sv_id)] = config
-    return GooseSubscriber(goose_streams.values()), SvSubscriber(sv_streams.values())
-
-
-def fuzz(frames: list[bytes], count: int, seed: int) -> FuzzStats:
-    """Run `count` fuzz inputs derived from `frames` (whole Ethernet frames) with `seed`."""
-    rng = random.Random(seed)
-    goose_sub, sv_sub = _subscribers(frames)
-    decoded = rejected = crashes = 0
-    first_crash: bytes | None = None
-    first_error: str | None = None
-    rss_before = rss_kb()
-    start = time.perf_counter()
-    for i in range(count):
-        data = mutate(rng, frames)
-        now = i * 0.001  # a fake clock, so TAL and loss timers fire during the run
-        try:
-            for decode in (goose.decode_frame, sv.decode_frame):
-                try:
-                    decode(data)
-                    decoded += 1
-                except DecodeError:
-                    rejected += 1
-            goose_sub.receive(data, now)
-            sv_sub.receive(data, now)
-            goose_sub.poll(now)
-            sv_sub.poll(now)
-        except Exception as exc:  # finding these is the point
-            crashes += 1
-            if first_crash is None:
-                first_crash, first_error = data, f"{type(exc).__name__}: {exc}"
-    seconds = time.perf_counter() - start
-    return FuzzStats(
-        cases=count, seconds=seconds, frames_per_s=count / seconds if seconds else 0.0,
-        decoded=decoded, rejected=rejected, crashes=crashes, first_crash=first_crash,
-        first_crash_error=first_error, rss_before_kb=rss_before, rss_after_kb=rss_kb(),
-    )
+        fuzz = importlib.import_module("ied.bench.mutation").fuzz
+    except (ImportError, AttributeError) as exc:
+        why = f"not measured: ied.bench.mutation.fuzz is not available ({exc})"
+        return [Figure(NAMES[0], None, "frames/s", target="no crash", detail=why),
+                Figure(NAMES[1], None, "KiB", detail=why)]
+    seeds = seed_frames()
+    count = QUICK_RUN if quick else LONG_RUN
+    fuzz(seeds, WARM_UP, SEED)
+    progress(f"fuzz: {count:,} inputs")
+    stats = fuzz(seeds, count, SEED + 1)
+    crash = (f"; first crash {stats.first_crash_error} on {stats.first_crash.hex()}"
+             if stats.crashes else "")
+    growth = stats.rss_after_kb - stats.rss_before_kb
+    return [
+        Figure(NAMES[0], stats.frames_per_s, "frames/s", target="no crash",
+               met=stats.crashes == 0,
+               detail=(f"{stats.cases:,} inputs mutated from {len(seeds)} seeds in "
+                       f"{stats.seconds:.1f} s, each through both decoders and both subscribers:"
+                       f" {stats.decoded:,} decoded, {stats.rejected:,} DecodeErrors, "
+                       f"{stats.crashes} crashes{crash}")),
+        Figure(NAMES[1], float(growth), "KiB", reference="RSS before the run",
+               reference_value=float(stats.rss_before_kb),
+               target=f"growth <= {RSS_GROWTH_LIMIT_KIB} KiB", met=growth <= RSS_GROWTH_LIMIT_KIB,
+               detail=(f"RSS {stats.rss_before_kb:,} KiB before and {stats.rss_after_kb:,} KiB "
+                       f"after {stats.cases:,} inputs (after a {WARM_UP:,}-input warm-up)")),
+    ]

@@ -14,7 +14,7 @@ import platform
 import sys
 from collections.abc import Callable
 
-from ied.bench import codec, fleet, fuzzing, latency, model, relay
+from ied.bench import codec, fleet, fuzz, latency, model, relay
 from ied.bench.figures import Figure, render_text
 from ied.cli import LinkFailure
 from ied.commands.common import emit
@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
     parts: dict[str, Callable[[], list[Figure]]] = {
         "codec": lambda: codec.run(args.quick),
         "latency": lambda: latency.run(args.quick, _progress),
-        "fuzz": lambda: fuzzing.run(args.quick, _progress),
+        "fuzz": lambda: fuzz.run(args.quick, _progress),
         "relay": lambda: relay.run(args.quick, _progress),
         "model": lambda: model.run(args.quick),
         "fleet": lambda: fleet.run(args.quick, _progress),

@@ -1,7 +1,7 @@
 """docker-compose.yml run for real without a Docker engine: podman behind the real Docker
 Compose v2 binary, with the container network inside a namespace the project created.
 
-The recipe (docs/containers.md, DESIGN section 4), step by step:
+The recipe (docs/containers.md), step by step:
 
 1. Debian's podman, runc, catatonit (for `init: true`) and debootstrap, installed on demand.
 2. A private containers.conf (CONTAINERS_CONF; /etc is left alone): runc, and default

@@ -1,6 +1,6 @@
 """What a subscription is for, written into an ExtRef's `intAddr` as `key=value;...`.
 
-The generator records each relay's neighbour roles (DESIGN.md section 6) this way and the
+The generator records each relay's neighbour roles (docs/design.md section 4) this way and the
 relay reads them back from SCL: e.g. "role=opposite_adjacent;line=L12;sig=pickup". `intAddr`
 is free text in the schema (xs:normalizedString) and meant for the subscriber's internal
 address, which is what this is. Keys: role, sig, and where they apply line, relay, source.

@@ -1,5 +1,5 @@
 """The relays of the microgrid and their neighbour roles, derived from the `buses` and
-`lines` of configs/microgrid.yaml (DESIGN.md section 6).
+`lines` of configs/microgrid.yaml (docs/design.md section 4).
 
 Relay R<i><j> sits at bus i on line L(i,j) looking towards j; relays are numbered in line
 order, the from-end first (R12, R21, R15, R51, ...). For relay Rij: opposite adjacent Rji;

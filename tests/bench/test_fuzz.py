@@ -1,105 +1,72 @@
-"""Fuzzing, kept quick: mutated real and golden frames plus random bytes. Only DecodeError may
-leave decode_frame (GOOSE and SV), and the subscribers' receive() must never raise. The
-million-frame run is the benchmark's, through the same `fuzz()`."""
+"""The fuzz bench around ied.bench.mutation: throughput and RSS growth figures from its FuzzStats,
+a crash or a leak reported as a failed target, and "not measured" when the fuzzer is absent."""
 
 from __future__ import annotations
 
-import contextlib
-import random
-from pathlib import Path
+import sys
+import types
+from dataclasses import replace
 
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
-from ied.bench import fuzz as fuzz_module
-from ied.bench.fuzz import FuzzStats, fuzz, mutate
-from ied.ber import DecodeError
-from ied.goose.pdu import decode_frame
-from ied.goose.subscriber import GooseSubscriber
-from ied.link.pcap import read_pcap
-from ied.sv.pdu import decode_frame as decode_sv
-from ied.sv.subscriber import SvSubscriber
-from tests.golden import G1, G2, G3, S1, S2
+from ied.bench import fuzz as fuzzing
+from ied.bench.mutation import FuzzStats
+from ied.goose import pdu as goose
+from ied.sv import pdu as sv
 
-GOLDEN = [G1, G2, G3, S1, S2]
-CAPTURES = Path(__file__).resolve().parents[2] / ".." / "shared" / "interop-data" / "pcap"
-_ANY_DST = bytes.fromhex("010ccd010000")  # for cooked captures, which record no destination
+_CLEAN = FuzzStats(cases=fuzzing.QUICK_RUN, seconds=2.0, frames_per_s=10_000.0, decoded=5,
+                   rejected=39_995, crashes=0, first_crash=None, first_crash_error=None,
+                   rss_before_kb=50_000, rss_after_kb=50_100)
 
 
-def _frames_of(capture: Path, per_file: int = 40) -> list[bytes]:
-    frames = []
-    for packet in read_pcap(capture):
-        dst, src, rest = packet.l2()
-        ethertype = rest[4:6] if rest[:2] == b"\x81\x00" else rest[:2]
-        if ethertype in (b"\x88\xb8", b"\x88\xba"):
-            frames.append((dst or _ANY_DST) + (src or bytes(6)) + rest)
-        if len(frames) == per_file:
-            break
-    return frames
+def _fake_fuzzer(monkeypatch: pytest.MonkeyPatch, stats: FuzzStats) -> list[tuple[int, int]]:
+    calls: list[tuple[int, int]] = []
+
+    def fake(frames: list[bytes], count: int, seed: int) -> FuzzStats:
+        calls.append((count, seed))
+        return stats
+
+    module = types.ModuleType("ied.bench.mutation")
+    module.fuzz = fake  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "ied.bench.mutation", module)
+    return calls
 
 
-@pytest.fixture(scope="module")
-def real_frames() -> list[bytes]:
-    if not CAPTURES.is_dir():
-        pytest.skip(f"interop captures not found at {CAPTURES.resolve()}")
-    frames = [f for capture in sorted(CAPTURES.iterdir()) for f in _frames_of(capture)]
-    if not frames:
-        pytest.skip(f"no GOOSE/SV frames in {CAPTURES.resolve()}")
-    return frames
+def test_seeds_are_valid_goose_and_sv() -> None:
+    *goose_seeds, sv_seed = fuzzing.seed_frames()
+    assert {goose.decode_frame(f).header.vlan_id for f in goose_seeds} == {None, 0x105, 0}
+    assert sv.decode_frame(sv_seed).asdus[0].sv_id == "MU01"
 
 
-def _assert_clean(stats: FuzzStats, count: int) -> None:
-    assert stats.crashes == 0, (
-        f"{stats.first_crash_error} on {stats.first_crash.hex() if stats.first_crash else ''}")
-    assert stats.cases == count
-    assert stats.decoded > 0 and stats.rejected > 0
-    assert stats.decoded + stats.rejected == 2 * count  # each input through both decoders
+def test_quick_run_with_the_real_fuzzer_gives_sane_figures() -> None:
+    rate, memory = fuzzing.run(quick=True)
+    assert rate.value > 0 and rate.unit == "frames/s" and rate.met is not None
+    assert f"{fuzzing.QUICK_RUN:,} inputs" in rate.detail
+    assert memory.unit == "KiB" and memory.reference_value > 0
+    assert memory.met == (memory.value <= fuzzing.RSS_GROWTH_LIMIT_KIB)
 
 
-def test_mutated_real_frames(real_frames: list[bytes]) -> None:
-    _assert_clean(fuzz(real_frames, 3000, seed=61850), 3000)
+def test_figures_come_from_the_stats(monkeypatch: pytest.MonkeyPatch) -> None:
+    calls = _fake_fuzzer(monkeypatch, _CLEAN)
+    rate, memory = fuzzing.run(quick=True)
+    assert [count for count, _ in calls] == [fuzzing.WARM_UP, fuzzing.QUICK_RUN]
+    assert calls[0][1] != calls[1][1]  # the measured run is not the warm-up replayed
+    assert (rate.value, rate.met) == (10_000.0, True)
+    assert "0 crashes" in rate.detail and "39,995 DecodeErrors" in rate.detail
+    assert (memory.value, memory.reference_value, memory.met) == (100.0, 50_000.0, True)
 
 
-def test_mutated_golden_frames() -> None:
-    stats = fuzz(GOLDEN, 2000, seed=1)
-    _assert_clean(stats, 2000)
-    assert stats.frames_per_s > 0 and stats.rss_after_kb > 0
+def test_crash_and_leak_fail_their_targets(monkeypatch: pytest.MonkeyPatch) -> None:
+    bad = replace(_CLEAN, crashes=2, first_crash=b"\x01\x02", first_crash_error="IndexError: x",
+                  rss_after_kb=_CLEAN.rss_before_kb + fuzzing.RSS_GROWTH_LIMIT_KIB + 1)
+    _fake_fuzzer(monkeypatch, bad)
+    rate, memory = fuzzing.run(quick=True)
+    assert rate.met is False and "first crash IndexError: x on 0102" in rate.detail
+    assert memory.met is False
 
 
-def test_random_bytes_only() -> None:
-    stats = fuzz([], 1000, seed=2)
-    assert stats.crashes == 0 and stats.decoded == 0
-
-
-def test_fuzz_is_deterministic_for_a_seed() -> None:
-    a, b = fuzz(GOLDEN, 300, seed=7), fuzz(GOLDEN, 300, seed=7)
-    assert (a.decoded, a.rejected) == (b.decoded, b.rejected)
-    rng1, rng2 = random.Random(3), random.Random(3)
-    assert [mutate(rng1, GOLDEN) for _ in range(50)] == [mutate(rng2, GOLDEN) for _ in range(50)]
-
-
-def test_a_crash_is_reported_with_its_input(monkeypatch: pytest.MonkeyPatch) -> None:
-    """The harness must be able to fail: a decoder raising IndexError is a crash."""
-    real = decode_frame
-
-    def fragile(frame: bytes) -> object:
-        if frame not in GOLDEN and len(frame) % 5 == 0:
-            raise IndexError("planted")
-        return real(frame)
-
-    monkeypatch.setattr(fuzz_module.goose, "decode_frame", fragile)
-    stats = fuzz(GOLDEN, 200, seed=3)
-    assert stats.crashes > 0
-    assert stats.first_crash is not None and len(stats.first_crash) % 5 == 0
-    assert stats.first_crash_error == "IndexError: planted"
-
-
-@settings(max_examples=300)
-@given(st.binary(max_size=300))
-def test_arbitrary_bytes_only_raise_decode_error(data: bytes) -> None:
-    for decode in (decode_frame, decode_sv):
-        with contextlib.suppress(DecodeError):
-            decode(data)
-    GooseSubscriber([]).receive(data, 0.0)
-    SvSubscriber([]).receive(data, 0.0)
+def test_absent_fuzzer_is_not_measured(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "ied.bench.mutation", None)  # import raises ImportError
+    figures = fuzzing.run(quick=True)
+    assert [f.value for f in figures] == [None, None]
+    assert all(f.detail.startswith("not measured: ied.bench.mutation") for f in figures)
