@@ -8,9 +8,12 @@ stable code that is counted and reported.
 
 from __future__ import annotations
 
+from ied.errors import UsageError
 
-class DecodeError(ValueError):
-    """Bytes that are not a valid encoding; `reason` is a stable short code."""
+
+class DecodeError(UsageError, ValueError):
+    """Bytes that are not a valid encoding; `reason` is a stable short code. Bad input
+    (exit 2): the bytes came from a file or the wire."""
 
     def __init__(self, reason: str, detail: str = "", offset: int | None = None) -> None:
         self.reason = reason

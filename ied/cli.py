@@ -2,8 +2,8 @@
 
 Each area registers its subcommands in `COMMAND_MODULES`; a module exposes
 `register(subparsers)` and sets `func` on its parsers. A handler returns the exit code.
-Exit codes: 0 ok, 1 a check failed (e.g. --strict), 2 bad input or configuration,
-3 link (network interface) error.
+Exit codes (ied.errors): 0 ok, 1 a check or the run failed, 2 bad input or configuration,
+3 link or lab error.
 """
 
 from __future__ import annotations
@@ -12,6 +12,8 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+
+from ied.errors import IedError
 
 COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.decode",
@@ -27,28 +29,8 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.scl",
     "ied.commands.status",
     "ied.commands.top",
+    "ied.commands.containers",
 )
-
-EXIT_OK = 0
-EXIT_CHECK_FAILED = 1
-EXIT_BAD_INPUT = 2
-EXIT_LINK_ERROR = 3
-
-
-class CommandError(Exception):
-    """A failure reported to the operator as one line, with the command's exit code."""
-
-    exit_code = EXIT_BAD_INPUT
-
-
-class UsageError(CommandError):
-    """Bad input or configuration from the operator: exit code 2."""
-
-
-class LinkFailure(CommandError):
-    """The network interface could not be opened or used: exit code 3."""
-
-    exit_code = EXIT_LINK_ERROR
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -63,7 +45,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args) or 0)
-    except CommandError as exc:
+    except IedError as exc:  # every deliberate error: one line, its exit code
         print(f"ied {args.command}: {exc}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:

@@ -6,4 +6,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-exec python3 -m ied.fleet.containers "$@"
+exec python3 -m ied containers "$@"

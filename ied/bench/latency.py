@@ -39,6 +39,7 @@ from ied.bench.echo import (
 )
 from ied.bench.figures import Figure, Timing, time_call
 from ied.bench.process import LineReader, has_event
+from ied.errors import LinkFailure
 from ied.fleet.lab import Lab
 from ied.goose.pdu import decode_frame, encode_frame
 from ied.goose.publisher import GoosePublisher
@@ -52,8 +53,8 @@ TARGET = 1.3
 _PACKAGE_ROOT = Path(__file__).resolve().parents[2]  # so the peer imports this same ied
 
 
-class BenchError(RuntimeError):
-    """The latency bench could not run (peer silent, lab failure)."""
+class BenchError(LinkFailure, RuntimeError):
+    """The latency bench could not run (peer silent, lab failure): exit 3, like the lab."""
 
 
 def percentile(samples: list[float], q: float) -> float:

@@ -18,9 +18,12 @@ from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
+from ied.errors import LinkFailure
 
-class LibiecUnavailable(RuntimeError):
-    """pyiec61850-ng (and so libiec61850) is not installed or its library cannot be loaded."""
+
+class LibiecUnavailable(LinkFailure, RuntimeError):
+    """pyiec61850-ng (and so libiec61850) is not installed or its library cannot be loaded:
+    a tool the host lacks (exit 3), as for the container engine."""
 
 
 @cache

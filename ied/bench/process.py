@@ -11,9 +11,12 @@ import time
 from collections.abc import Callable
 from typing import IO, Any
 
+from ied.errors import LinkFailure
 
-class ProcessLineError(RuntimeError):
-    """The expected line did not come in time, or the stream ended first."""
+
+class ProcessLineError(LinkFailure, RuntimeError):
+    """The expected line did not come in time, or the stream ended first: a peer process of
+    a lab that failed, as a BenchError (exit 3)."""
 
 
 class LineReader:

@@ -16,10 +16,7 @@ from collections.abc import Callable
 
 from ied.bench import codec, fleet, fuzzing, latency, model, relay
 from ied.bench.figures import Figure, render_text
-from ied.cli import LinkFailure
 from ied.commands.common import emit
-from ied.fleet.lab import LabError
-from ied.link.base import LinkError
 
 PARTS = ("codec", "latency", "fuzz", "relay", "model", "fleet")
 
@@ -54,11 +51,8 @@ def run(args: argparse.Namespace) -> int:
     }
     figures: list[Figure] = []
     for name in dict.fromkeys(args.only or ([args.part] if args.part else PARTS)):
-        _progress(f"{name} ...")
-        try:
-            figures += parts[name]()
-        except (latency.BenchError, LabError, LinkError) as exc:
-            raise LinkFailure(f"{name}: {exc}") from None
+        _progress(f"{name} ...")  # so that a failure's one line follows the part's name
+        figures += parts[name]()
     if args.json:
         for figure in figures:
             emit(figure.as_json())

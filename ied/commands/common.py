@@ -9,11 +9,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ied.cli import LinkFailure, UsageError
 from ied.ethernet import parse_mac
-from ied.link.base import LinkError
 from ied.link.raw import RawLink
-from ied.scl.errors import SclError
 from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
 
@@ -42,10 +39,8 @@ def add_iface_args(parser: argparse.ArgumentParser) -> None:
 
 
 def open_link(args: argparse.Namespace) -> RawLink:
-    try:
-        return RawLink(args.iface, allow_root_namespace=args.allow_root_namespace)
-    except LinkError as exc:
-        raise LinkFailure(str(exc)) from None
+    """The raw link of `--iface`; a LinkError (exit 3) says why it cannot be had."""
+    return RawLink(args.iface, allow_root_namespace=args.allow_root_namespace)
 
 
 def emit(record: dict[str, Any]) -> None:
@@ -58,7 +53,4 @@ def scl_names(path: Path | None) -> DataSetNames | None:
     """`--scl FILE` of decode and subscribe: the file's data sets by control block."""
     if path is None:
         return None
-    try:
-        return DataSetNames.from_document(load(path))
-    except (SclError, OSError) as exc:
-        raise UsageError(f"{path}: {exc}") from None
+    return DataSetNames.from_document(load(path))  # or SclError (exit 2), saying where

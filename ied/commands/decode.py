@@ -12,9 +12,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ied.cli import EXIT_CHECK_FAILED, UsageError
 from ied.commands.common import emit, scl_names
-from ied.link.pcap import PcapError, PcapReader
+from ied.errors import EXIT_CHECK_FAILED
+from ied.link.pcap import PcapReader
 from ied.render import decode_packet
 from ied.scl import naming
 
@@ -45,25 +45,20 @@ def _summary(record: dict[str, Any]) -> str:
 def run(args: argparse.Namespace) -> int:
     malformed = 0
     names = scl_names(args.scl)
-    try:
-        with PcapReader(args.capture) as reader:
-            for packet in reader:
-                record = decode_packet(packet.index, *packet.l2())
-                if record is None:
-                    continue
-                malformed += "error" in record
-                if names is not None:
-                    names.name(record)
-                if args.json:
-                    emit(record)
-                else:
-                    print(_summary(record))
-                    for line in naming.lines(record) if names is not None else ():
-                        print(line)
-    except FileNotFoundError:
-        raise UsageError(f"{args.capture}: no such file") from None
-    except PcapError as exc:
-        raise UsageError(str(exc)) from None
+    with PcapReader(args.capture) as reader:  # an unreadable capture: PcapError, exit 2
+        for packet in reader:
+            record = decode_packet(packet.index, *packet.l2())
+            if record is None:
+                continue
+            malformed += "error" in record
+            if names is not None:
+                names.name(record)
+            if args.json:
+                emit(record)
+            else:
+                print(_summary(record))
+                for line in naming.lines(record) if names is not None else ():
+                    print(line)
     if malformed:
         print(f"ied decode: {malformed} malformed frame(s)", file=sys.stderr)
     return EXIT_CHECK_FAILED if args.strict and malformed else 0

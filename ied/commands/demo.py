@@ -16,7 +16,7 @@ from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Any
 
-from ied.cli import UsageError
+from ied.errors import UsageError
 from ied.fleet.lab import Lab, LabError
 from ied.link.pcap import PcapReader
 from ied.render import decode_packet
@@ -89,30 +89,27 @@ def run(args: argparse.Namespace) -> int:
     events_path = args.out / "demo-subscriber.jsonl"
     me = [sys.executable, "-m", "ied"]
     _progress("building the lab: a bridge and three host namespaces")
-    try:
-        with Lab("demo") as lab, events_path.open("wb") as events_file:
-            hosts = {name: lab.add_host(name) for name in ("pub1", "pub2", "sub")}
-            capture = lab.capture(capture_path)
-            _progress(f"capturing the bridge to {capture_path}")
-            sub = hosts["sub"].popen([*me, "subscribe", "--iface", "eth0", "--json"],
-                                     stdout=events_file, stderr=subprocess.PIPE)
-            _wait_for_line(sub, b"listening")
-            _progress("subscriber listening; starting the publishers")
-            pubs = [hosts[name].popen([*me, "publish", "--iface", "eth0", "--vary",
-                                       "--count", str(args.changes),
-                                       "--change-every", str(args.change_every), *flags],
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-                    for name, flags in PUBLISHERS]
-            for proc in pubs:
-                _, err = proc.communicate(timeout=args.changes * args.change_every / 1000 + 30)
-                if proc.returncode:
-                    raise LabError(f"publisher failed: {err.decode().strip()}")
-            _progress("publishers done; stopping the subscriber and the capture")
-            sub.terminate()
-            sub.wait(timeout=10)
-            stats = capture.stop()
-    except LabError as exc:
-        raise UsageError(f"lab: {exc}") from None
+    with Lab("demo") as lab, events_path.open("wb") as events_file:
+        hosts = {name: lab.add_host(name) for name in ("pub1", "pub2", "sub")}
+        capture = lab.capture(capture_path)
+        _progress(f"capturing the bridge to {capture_path}")
+        sub = hosts["sub"].popen([*me, "subscribe", "--iface", "eth0", "--json"],
+                                 stdout=events_file, stderr=subprocess.PIPE)
+        _wait_for_line(sub, b"listening")
+        _progress("subscriber listening; starting the publishers")
+        pubs = [hosts[name].popen([*me, "publish", "--iface", "eth0", "--vary",
+                                   "--count", str(args.changes),
+                                   "--change-every", str(args.change_every), *flags],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                for name, flags in PUBLISHERS]
+        for proc in pubs:
+            _, err = proc.communicate(timeout=args.changes * args.change_every / 1000 + 30)
+            if proc.returncode:
+                raise LabError(f"publisher failed: {err.decode().strip()}")
+        _progress("publishers done; stopping the subscriber and the capture")
+        sub.terminate()
+        sub.wait(timeout=10)
+        stats = capture.stop()
     summary = summarise(capture_path)
     events = [json.loads(line) for line in events_path.read_text().splitlines() if line]
     kinds = Counter(f"{e['event']}:{e['reason']}" for e in events)

@@ -13,15 +13,13 @@ import argparse
 import sys
 from pathlib import Path
 
-from ied.cli import UsageError
 from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
-from ied.fleet.lab import LabError
+from ied.errors import UsageError
 from ied.fleet.report import write_report
 from ied.fleet.run import run_scenario
-from ied.grid.scenario import ScenarioError, load_scenario
-from ied.grid.topology import GridConfigError, load_grid
+from ied.grid.scenario import load_scenario
+from ied.grid.topology import load_grid
 from ied.gridied.wiring import grid_wiring
-from ied.scl.errors import SclError
 from ied.scl.loader import load
 
 DEFAULT_SCENARIO = Path("configs/scenarios/l12-pole-pole.yaml")
@@ -49,13 +47,10 @@ def _progress(text: str) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    try:
-        doc = load(args.scl)
-        grid = load_grid(args.config)
-        scenario = load_scenario(args.scenario, grid)
-        wiring = grid_wiring(doc, "GRID")
-    except (SclError, GridConfigError, ScenarioError, OSError) as exc:
-        raise UsageError(str(exc)) from None
+    doc = load(args.scl)
+    grid = load_grid(args.config)
+    scenario = load_scenario(args.scenario, grid)
+    wiring = grid_wiring(doc, "GRID")
     if not args.settings.exists():
         raise UsageError(f"{args.settings}: no such settings file (run `ied settings derive`)")
     known = [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
@@ -72,12 +67,9 @@ def run(args: argparse.Namespace) -> int:
     _progress(f"scenario: {scenario.name}; {len(running)} relays"
               + (f" ({', '.join(scenario.silenced_relays)} silent)"
                  if scenario.silenced_relays else ""))
-    try:
-        result = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
-                              scenario=args.scenario, relays=running, rate=args.rate,
-                              out=args.out, progress=_progress)
-    except LabError as exc:
-        raise UsageError(f"lab: {exc}") from None
+    result = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
+                          scenario=args.scenario, relays=running, rate=args.rate,
+                          out=args.out, progress=_progress)
     groups = {r: load_groups(args.settings, r) for r in watch if r in running}
     report = write_report(result, wiring, scenario, args.out, watch, groups).path
     print(report.read_text())

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import yaml
 
-from ied.cli import UsageError
 from ied.commands.common import add_iface_args, open_link
+from ied.errors import UsageError
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
 from ied.gridied.node import FIRST_SAMPLE, GridNode, GridOutput

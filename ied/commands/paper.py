@@ -27,17 +27,15 @@ from typing import Any
 
 import yaml
 
-from ied.cli import UsageError
 from ied.commands.fleet import DEFAULT_SCL, RELAY_TYPE
 from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
+from ied.errors import UsageError
 from ied.fleet import paper_tables
-from ied.fleet.lab import LabError
 from ied.fleet.report import WrittenReport, write_report
 from ied.fleet.run import run_scenario
-from ied.grid.scenario import Scenario, ScenarioError, load_scenario
-from ied.grid.topology import Grid, GridConfigError, load_grid
+from ied.grid.scenario import Scenario, load_scenario
+from ied.grid.topology import Grid, load_grid
 from ied.gridied.wiring import GridWiring, grid_wiring
-from ied.scl.errors import SclError
 from ied.scl.loader import load
 
 INCEPTION_MS = 100
@@ -98,15 +96,10 @@ def _run_one(args: argparse.Namespace, grid: Grid, wiring: GridWiring, spec: dic
     out.mkdir(parents=True, exist_ok=True)
     path = out / "scenario.yaml"
     path.write_text(yaml.safe_dump(spec, sort_keys=False))
-    try:
-        scenario = load_scenario(path, grid)
-        fleet = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
-                             scenario=path, relays=relays, rate=None, out=out,
-                             progress=lambda text: None)
-    except ScenarioError as exc:
-        raise UsageError(str(exc)) from None
-    except LabError as exc:
-        raise UsageError(f"lab: {exc}") from None
+    scenario = load_scenario(path, grid)
+    fleet = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
+                         scenario=path, relays=relays, rate=None, out=out,
+                         progress=lambda text: None)
     shown = [*watch, *also_watch]
     written = write_report(fleet, wiring, scenario, out, watch,
                            {r: load_groups(args.settings, r) for r in shown}, also_watch)
@@ -114,12 +107,9 @@ def _run_one(args: argparse.Namespace, grid: Grid, wiring: GridWiring, spec: dic
 
 
 def run(args: argparse.Namespace) -> int:
-    try:
-        doc = load(args.scl)
-        grid = load_grid(args.config)
-        wiring = grid_wiring(doc, "GRID")
-    except (SclError, GridConfigError, OSError) as exc:
-        raise UsageError(str(exc)) from None
+    doc = load(args.scl)
+    grid = load_grid(args.config)
+    wiring = grid_wiring(doc, "GRID")
     if not args.settings.exists():
         raise UsageError(f"{args.settings}: no such settings file (run `ied settings derive`)")
     relays = [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]

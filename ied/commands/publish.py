@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 import time
 
-from ied.cli import UsageError
 from ied.commands.common import add_iface_args, emit, int_arg, mac_arg, open_link
 from ied.commands.values import parse_values, varied
+from ied.errors import UsageError
 from ied.goose.pdu import decode_frame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.stream import GooseStreamConfig

@@ -20,8 +20,8 @@ from typing import Any
 
 import yaml
 
-from ied.cli import UsageError
 from ied.commands.common import add_iface_args, open_link
+from ied.errors import UsageError
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
 from ied.relay.node import NOTHING, Output, RelayNode

@@ -7,17 +7,19 @@ one line with exit code 2; `validate` exits 1 when it finds errors.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from ied.cli import EXIT_CHECK_FAILED, EXIT_OK, UsageError
+from ied.errors import EXIT_CHECK_FAILED, EXIT_OK, UsageError
 from ied.scl import render
 from ied.scl.compose import ENV_FILE, compose_text
-from ied.scl.errors import ConfigError, SclError
+from ied.scl.errors import ConfigError
 from ied.scl.extract import extract
 from ied.scl.generate import generate, group_settings_from
 from ied.scl.loader import load
@@ -70,37 +72,34 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=_compose)
 
 
-def _load(path: Path) -> Any:
+@contextlib.contextmanager
+def _file(path: Path, doing: str) -> Iterator[None]:
+    """An OSError on `path` as the operator's line: `PATH: cannot DOING: REASON`."""
     try:
-        return load(path)
-    except SclError as exc:
-        raise UsageError(str(exc)) from None
+        yield
+    except OSError as exc:
+        raise UsageError(f"{path}: cannot {doing}: {exc.strerror or exc}") from None
 
 
 def _yaml(path: Path) -> Any:
+    with _file(path, "read"):
+        text = path.read_bytes()
     try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise UsageError(f"{path}: cannot read: {exc.strerror or exc}") from None
+        return yaml.safe_load(text.decode("utf-8"))
     except (yaml.YAMLError, UnicodeDecodeError) as exc:
         raise UsageError(f"{path}: not valid YAML: {' '.join(str(exc).split())}") from None
 
 
 def _write(doc: Any, path: Path) -> None:
-    try:
+    with _file(path, "write"):
         write(doc, path)
-    except OSError as exc:
-        raise UsageError(f"{path}: cannot write: {exc.strerror or exc}") from None
 
 
 def _inspect(args: argparse.Namespace) -> int:
-    doc = _load(args.file)
-    try:
-        resolver = Resolver(doc, nominal_frequency=args.frequency)
-        names = [args.ied] if args.ied else [ied.name for ied in doc.ieds]
-        configs = tuple(resolver.ied(name) for name in names)
-    except SclError as exc:
-        raise UsageError(str(exc)) from None
+    doc = load(args.file)
+    resolver = Resolver(doc, nominal_frequency=args.frequency)
+    names = [args.ied] if args.ied else [ied.name for ied in doc.ieds]
+    configs = tuple(resolver.ied(name) for name in names)
     if args.json:
         json.dump(render.inspect_json(doc, configs), sys.stdout, indent=2)
         print()
@@ -119,14 +118,9 @@ def _validate(args: argparse.Namespace) -> int:
             print(f"ied scl validate: schema folder {xsd_dir} not found: schema validation "
                   "skipped, semantic checks only (use --xsd DIR)", file=sys.stderr)
             xsd_dir = None
-    try:
+    with _file(args.file, "read"):
         data = args.file.read_bytes()
-    except OSError as exc:
-        raise UsageError(f"{args.file}: cannot read: {exc.strerror or exc}") from None
-    try:
-        report = validate_bytes(data, str(args.file), xsd_dir)
-    except SclError as exc:
-        raise UsageError(str(exc)) from None
+    report = validate_bytes(data, str(args.file), xsd_dir)
     if args.json:
         json.dump(render.report_json(report, str(args.file)), sys.stdout, indent=2)
         print()
@@ -160,28 +154,18 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _compose(args: argparse.Namespace) -> int:
-    doc = _load(args.file)
+    doc = load(args.file)
     if args.neighbourhood_of not in {ied.name for ied in doc.ieds}:
         raise UsageError(f"{args.file}: no IED {args.neighbourhood_of!r}")
-    try:
-        text = compose_text(doc, args.file.as_posix(), args.neighbourhood_of)
-    except SclError as exc:
-        raise UsageError(str(exc)) from None
-    try:
+    text = compose_text(doc, args.file.as_posix(), args.neighbourhood_of)
+    with _file(args.output, "write"):
         args.output.write_text(text)
         env = args.output.parent / ".env"
         if not env.exists():
             env.write_text(ENV_FILE)
-    except OSError as exc:
-        raise UsageError(f"{args.output}: cannot write: {exc.strerror or exc}") from None
     return EXIT_OK
 
 
 def _extract(args: argparse.Namespace) -> int:
-    doc = _load(args.file)
-    try:
-        cid = extract(doc, args.ied)
-    except SclError as exc:
-        raise UsageError(str(exc)) from None
-    _write(cid, args.output)
+    _write(extract(load(args.file), args.ied), args.output)
     return EXIT_OK

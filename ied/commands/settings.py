@@ -20,8 +20,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ied.cli import UsageError
 from ied.commands.relay import DEFAULT_SETTINGS
+from ied.errors import UsageError
 from ied.grid.contingency import (
     NONE,
     FaultCurrentTable,

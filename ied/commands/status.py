@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from ied.cli import UsageError
+from ied.errors import UsageError
 from ied.relay.status import STATUS_DIR, query, socket_path
 
 

@@ -13,8 +13,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ied.cli import UsageError
 from ied.commands.common import add_iface_args, emit, int_arg, mac_arg, open_link, scl_names
+from ied.errors import UsageError
 from ied.ethernet import HEADER_LEN
 from ied.goose.pdu import GooseFrame, decode_frame
 from ied.goose.stream import GooseStreamConfig

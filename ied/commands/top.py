@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ied.cli import UsageError
+from ied.errors import UsageError
 from ied.relay.status import STATUS_DIR, SUFFIX, query
 
 if TYPE_CHECKING:

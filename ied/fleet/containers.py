@@ -20,12 +20,11 @@ The recipe (docs/containers.md, DESIGN section 4), step by step:
    first frame; podman's network plugin takes the existing bridge over.
 8. Teardown: `compose down` per project, the service stopped, the namespace deleted.
 
-    python3 -m ied.fleet.containers --capture out/fleet.pcap up
+    sudo ied containers --capture out/fleet.pcap up    (ied/commands/containers.py)
 """
 
 from __future__ import annotations
 
-import argparse
 import atexit
 import contextlib
 import importlib.util
@@ -36,7 +35,6 @@ import selectors
 import shutil
 import socket
 import subprocess
-import sys
 import tempfile
 import time
 from collections.abc import Iterator, Sequence
@@ -44,9 +42,10 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any, Self
 
+from ied.errors import LinkFailure
 from ied.fleet.lab import Capture, Lab, LabError, stop_process, wait_until
 from ied.link.netns import NETNS_DIR
-from ied.runtime.logging import configure, get_logger
+from ied.runtime.logging import get_logger
 
 REPO = Path(__file__).resolve().parents[2]
 BASE_IMAGE = "localhost/pybase:bookworm"
@@ -79,12 +78,14 @@ _PROJECT_LABEL = "com.docker.compose.project"
 log = get_logger(component="containers")
 
 
-class ContainerError(Exception):
-    """A step of the recipe failed; the message names the step and the reason."""
+class ContainerError(LinkFailure):
+    """A step of the recipe failed; the message names the step and the reason. The host's
+    engine, not the input (exit 3)."""
 
 
 class Unavailable(ContainerError):
-    """This machine cannot run the recipe at all (not root, no apt, no compose-go)."""
+    """This machine cannot run the recipe at all (not root, no apt, no compose-go): exit 3,
+    as a missing interface or permission is."""
 
 
 def _run(argv: Sequence[str], *, env: dict[str, str] | None = None,
@@ -433,52 +434,3 @@ def engine() -> Iterator[Engine]:
 def project_name(prefix: str = "ied") -> str:
     """A compose project name of its own per run, so parallel runs never share a network."""
     return f"{prefix}-{os.getpid():x}{secrets.token_hex(2)}"
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(
-        prog="python3 -m ied.fleet.containers",
-        description="Run docker-compose.yml with podman (root): the compose arguments as "
-                    "given, then everything is taken down again.")
-    parser.add_argument("--capture", type=Path, help="write a pcap of the compose network")
-    parser.add_argument("--project", default="ied-microgrid", help="compose project name")
-    parser.add_argument("compose_args", nargs=argparse.REMAINDER,
-                        help="compose command and options (default: up)")
-    args = parser.parse_args(argv)
-    compose_args = args.compose_args[1:] if args.compose_args[:1] == ["--"] else \
-        args.compose_args
-    compose_args = compose_args or ["up"]
-    configure()
-    problem = None
-    if os.geteuid() != 0:
-        problem = "needs root (network namespaces, podman)"
-    elif {"-d", "--detach"} & set(compose_args):
-        problem = "no --detach: everything is taken down as soon as compose returns"
-    elif "--build" in compose_args or compose_args[:1] == ["build"]:
-        problem = "no compose build here: the image is built before compose runs"
-    if problem:
-        print(f"containers: {problem}", file=sys.stderr)
-        return 2
-    try:
-        with engine() as eng:
-            if args.capture:
-                eng.compose(args.project, "create")
-                args.capture.parent.mkdir(parents=True, exist_ok=True)
-                eng.capture(args.project, args.capture.resolve())
-            proc = subprocess.Popen(eng.compose_command(args.project, *compose_args),
-                                    env=eng.env)
-            try:
-                return proc.wait()
-            except KeyboardInterrupt:  # compose had the terminal's SIGINT too: it is stopping
-                try:
-                    return proc.wait(COMPOSE_TIMEOUT)
-                except subprocess.TimeoutExpired:
-                    proc.terminate()
-                    return proc.wait()
-    except ContainerError as exc:
-        print(f"containers: {exc}", file=sys.stderr)
-        return 2 if isinstance(exc, Unavailable) else 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())

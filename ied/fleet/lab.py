@@ -25,6 +25,7 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any, Self
 
+from ied.errors import LinkFailure
 from ied.link.base import LinkError
 from ied.link.netns import enter_netns
 from ied.link.pcap import PcapError, PcapReader
@@ -41,8 +42,9 @@ _IFNAMSIZ = 15
 _RING = ("-s", "4096", "-B", "16384")
 
 
-class LabError(Exception):
-    """Setting up or tearing down the lab failed; the message names the command and why."""
+class LabError(LinkFailure):
+    """Setting up or tearing down the lab failed, or a process in it did; the message names
+    the command and why. The host's network, not the input (exit 3)."""
 
 
 def _run(argv: Sequence[str]) -> str:

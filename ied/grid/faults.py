@@ -10,11 +10,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import StrEnum
 
+from ied.errors import UsageError
 from ied.grid.topology import POLES
 
 
-class FaultError(ValueError):
-    """A fault that cannot exist on this grid (unknown line, position outside 0-100 %)."""
+class FaultError(UsageError, ValueError):
+    """A fault that cannot exist on this grid (unknown line, position outside 0-100 %):
+    a scenario's mistake (exit 2)."""
 
 
 class FaultKind(StrEnum):

@@ -22,6 +22,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from ied.errors import UsageError
 from ied.grid.circuit import (
     FAULT_TERMINAL,
     FROM_SIDE,
@@ -42,8 +43,9 @@ _CACHE_SIZE = 64
 FloatArray = NDArray[np.float64]
 
 
-class GridModelError(ValueError):
-    """An unknown breaker, source or line name, or a step that is not a whole multiple."""
+class GridModelError(UsageError, ValueError):
+    """An unknown breaker, source or line name, or a step that is not a whole multiple:
+    names and steps come from configuration (exit 2)."""
 
 
 class GridSample(NamedTuple):

@@ -22,6 +22,7 @@ from typing import Any
 
 import yaml
 
+from ied.errors import UsageError
 from ied.grid.faults import Fault, FaultError
 from ied.grid.model import GridModel
 from ied.grid.topology import Grid
@@ -32,8 +33,9 @@ _FAULT_KEYS = {"type", "line", "position_pct", "resistance_ohm", "inception_ms",
 _OUTAGE_KEYS = {"lines", "sources"}
 
 
-class ScenarioError(ValueError):
-    """A scenario that does not fit the grid or is malformed; the message is one line."""
+class ScenarioError(UsageError, ValueError):
+    """A scenario that does not fit the grid or is malformed; the message is one line
+    (exit 2)."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from ied.errors import UsageError
 from ied.grid.circuit import Network
 from ied.grid.converters import Converters
 
@@ -19,8 +20,9 @@ _MAX_ITER = 200
 _MAX_STEP_PU = 0.05  # Newton steps are limited: the curtailment knee stops plain Newton
 
 
-class OperatingPointError(RuntimeError):
-    """No steady state exists within the converters' limits."""
+class OperatingPointError(UsageError, RuntimeError):
+    """No steady state exists within the converters' limits. Bad configuration (exit 2):
+    the grid as described, with its outages, cannot be at rest."""
 
 
 def operating_point(network: Network, converters: Converters, enabled: NDArray[np.bool_],

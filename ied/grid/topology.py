@@ -14,6 +14,8 @@ from typing import Any, Protocol, TypeVar
 
 import yaml
 
+from ied.errors import UsageError
+
 DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "configs" / "microgrid.yaml"
 
 HIGH_SIDE = "hv"  # suffix of the terminal where lines land on a DC/DC stage's high side
@@ -28,8 +30,8 @@ class _HasName(Protocol):
 _T = TypeVar("_T", bound=_HasName)
 
 
-class GridConfigError(ValueError):
-    """The grid description is missing a key or holds an inconsistent value."""
+class GridConfigError(UsageError, ValueError):
+    """The grid description is missing a key or holds an inconsistent value (exit 2)."""
 
 
 @dataclass(frozen=True, slots=True)

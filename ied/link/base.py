@@ -6,9 +6,12 @@ from __future__ import annotations
 from types import TracebackType
 from typing import Protocol, Self, runtime_checkable
 
+from ied.errors import LinkFailure
 
-class LinkError(Exception):
-    """A link could not be opened or used; the message is one line for the operator."""
+
+class LinkError(LinkFailure):
+    """A link could not be opened or used; the message is one line for the operator
+    (exit 3)."""
 
 
 @runtime_checkable

@@ -21,6 +21,8 @@ from dataclasses import dataclass
 from types import TracebackType
 from typing import BinaryIO, Self, TypeAlias
 
+from ied.errors import UsageError
+
 LINKTYPE_ETHERNET = 1
 LINKTYPE_LINUX_SLL = 113
 LINKTYPE_LINUX_SLL2 = 276
@@ -51,8 +53,8 @@ _CLASSIC_MAGICS = {
 Source: TypeAlias = str | os.PathLike[str] | BinaryIO
 
 
-class PcapError(Exception):
-    """The capture cannot be read; the message says where and why."""
+class PcapError(UsageError):
+    """The capture cannot be read; the message says where and why. Bad input (exit 2)."""
 
 
 @dataclass(frozen=True, slots=True)

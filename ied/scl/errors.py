@@ -3,9 +3,11 @@
 
 from __future__ import annotations
 
+from ied.errors import UsageError
 
-class SclError(ValueError):
-    """A file that cannot be read, or a reference in it that cannot be resolved."""
+
+class SclError(UsageError, ValueError):
+    """A file that cannot be read, or a reference in it that cannot be resolved (exit 2)."""
 
     def __init__(
         self, message: str, *, file: str | None = None, line: int | None = None,
@@ -23,5 +25,5 @@ class SclError(ValueError):
         return f"{where}: {what}{self.message}" if where else f"{what}{self.message}"
 
 
-class ConfigError(ValueError):
-    """A grid description or settings file the generator cannot turn into SCL."""
+class ConfigError(UsageError, ValueError):
+    """A grid description or settings file the generator cannot turn into SCL (exit 2)."""

@@ -65,15 +65,6 @@ def test_compose_file_matches_the_compose_specification() -> None:
     assert done.returncode == 0, done.stdout + done.stderr
 
 
-@pytest.mark.parametrize("args", [["up", "--detach"], ["--", "up", "-d"], ["up", "--build"],
-                                  ["build"]])
-def test_runner_refuses_what_it_cannot_do(args: list[str]) -> None:
-    done = subprocess.run([sys.executable, "-m", "ied.fleet.containers", *args],
-                          capture_output=True, text=True, check=False)
-    assert done.returncode == 2
-    assert done.stderr.startswith("containers: ") and len(done.stderr.splitlines()) == 1
-
-
 def grid_script(service: dict[str, Any]) -> tuple[list[str], list[str]]:
     """The grid's shell entry: the relays it waits for, and the ied command it then runs."""
     assert service["entrypoint"] == ["sh", "-ec"]

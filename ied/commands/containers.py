@@ -1,0 +1,67 @@
+"""`ied containers`: docker-compose.yml run with podman behind the Docker Compose binary,
+without a Docker engine (ied.fleet.containers), then everything taken down again.
+
+    sudo ied containers [--capture out/fleet.pcap] [--project NAME] [COMPOSE ARGS (up)]
+
+Exit codes as every command's: 2 for compose arguments it cannot honour, 3 when the host
+cannot run the recipe (not root, podman or compose missing, a step failing), 1 when
+compose itself exits non-zero.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+from pathlib import Path
+
+from ied.errors import EXIT_OK, IedError, UsageError
+from ied.fleet.containers import COMPOSE_TIMEOUT, Unavailable, engine
+from ied.runtime.logging import configure
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "containers", help="run docker-compose.yml with podman (root), then take it down",
+        description="Run docker-compose.yml with podman (root): the compose arguments as "
+                    "given, then everything is taken down again.")
+    p.add_argument("--capture", type=Path, help="write a pcap of the compose network")
+    p.add_argument("--project", default="ied-microgrid", help="compose project name")
+    p.add_argument("compose_args", nargs=argparse.REMAINDER,
+                   help="compose command and options (default: up)")
+    p.set_defaults(func=run)
+
+
+def compose_arguments(given: list[str]) -> list[str]:
+    """The compose command line to run (`up` when none is given); UsageError for one that
+    would outlive the run or build the image compose must not build here."""
+    args = (given[1:] if given[:1] == ["--"] else given) or ["up"]
+    if {"-d", "--detach"} & set(args):
+        raise UsageError("no --detach: everything is taken down as soon as compose returns")
+    if "--build" in args or args[:1] == ["build"]:
+        raise UsageError("no compose build here: the image is built before compose runs")
+    return args
+
+
+def run(args: argparse.Namespace) -> int:
+    compose_args = compose_arguments(args.compose_args)
+    if os.geteuid() != 0:
+        raise Unavailable("needs root (network namespaces, podman)")
+    configure()
+    with engine() as eng:
+        if args.capture:
+            eng.compose(args.project, "create")
+            args.capture.parent.mkdir(parents=True, exist_ok=True)
+            eng.capture(args.project, args.capture.resolve())
+        proc = subprocess.Popen(eng.compose_command(args.project, *compose_args), env=eng.env)
+        try:
+            code = proc.wait()
+        except KeyboardInterrupt:  # compose had the terminal's SIGINT too: it is stopping
+            try:
+                code = proc.wait(COMPOSE_TIMEOUT)
+            except subprocess.TimeoutExpired:
+                proc.terminate()
+                code = proc.wait()
+    if code != 0:
+        raise IedError(f"compose exited with code {code}")
+    return EXIT_OK

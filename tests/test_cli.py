@@ -1,0 +1,90 @@
+"""`ied`'s one error path: a handler's IedError becomes `ied COMMAND: message` on stderr and
+its exit code; and every subcommand refuses bad input with exit 2, one line, no traceback,
+before it opens a link or builds a lab (so none of this needs root)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import types
+from pathlib import Path
+
+import pytest
+
+import ied.cli
+from ied.errors import EXIT_BAD_INPUT, IedError, LinkFailure, UsageError
+from ied.link.base import LinkError
+from ied.scl.errors import SclError
+
+REPO = Path(__file__).resolve().parents[1]
+MISSING = "no-such-dir"  # relative to the checkout, where nothing has this name
+
+# A bad input per subcommand, and words its message must hold.
+BAD_INPUT: dict[str, tuple[list[str], str]] = {
+    "decode": (["decode", f"{MISSING}/none.pcap"], "none.pcap"),
+    "demo": (["demo", "--changes", "0"], "--changes"),
+    "bench": (["bench", "nope"], "invalid choice: 'nope'"),
+    "publish": (["publish", "--iface", "eth0", "--appid", "0x4000"], "APPID 0x4000"),
+    "subscribe": (["subscribe", "--iface", "eth0", "--count", "0"], "--count"),
+    "relay": (["relay", "--scl", f"{MISSING}/none.scd", "--ied", "R12", "--iface", "eth0"],
+              "none.scd"),
+    "grid": (["grid", "--scl", f"{MISSING}/none.scd", "--iface", "eth0"], "none.scd"),
+    "fleet": (["fleet", "--scenario", f"{MISSING}/none.yaml"], "none.yaml"),
+    "paper": (["paper", "--tables", "x"], "unknown tables: X"),
+    "settings": (["settings", "derive", "--relays", "R99"], "unknown relays: R99"),
+    "scl": (["scl", "inspect", f"{MISSING}/none.scd"], "none.scd"),
+    "status": (["status", "NOPE", "--socket", f"{MISSING}/NOPE.sock"], "NOPE is not running"),
+    "top": (["top", "--run-dir", MISSING], "no such folder"),
+    "containers": (["containers", "up", "--detach"], "--detach"),
+}
+ARGPARSE_REFUSES = {"bench"}  # no input of its own to check: argparse's usage, then one line
+
+
+def subcommands() -> set[str]:
+    (action,) = [a for a in ied.cli.build_parser()._actions
+                 if isinstance(a, argparse._SubParsersAction)]
+    return set(action.choices)
+
+
+def test_every_subcommand_has_a_bad_input_case() -> None:
+    assert set(BAD_INPUT) == subcommands()
+
+
+@pytest.mark.parametrize("command", sorted(BAD_INPUT))
+def test_bad_input_is_exit_2_and_one_line(command: str) -> None:
+    argv, words = BAD_INPUT[command]
+    done = subprocess.run([sys.executable, "-m", "ied", *argv], cwd=REPO, capture_output=True,
+                          text=True, timeout=120, check=False,
+                          env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert done.returncode == EXIT_BAD_INPUT, done.stderr
+    assert "Traceback" not in done.stderr
+    lines = done.stderr.strip().splitlines()
+    if command in ARGPARSE_REFUSES:
+        assert lines[0].startswith(f"usage: ied {command}")
+        lines = lines[-1:]
+    assert len(lines) == 1, done.stderr
+    assert lines[0].startswith(f"ied {command}: ") and words in lines[0], done.stderr
+    assert done.stdout == ""
+
+
+@pytest.mark.parametrize("error", [
+    IedError("the run failed"), UsageError("bad flag"), LinkFailure("no interface"),
+    SclError("no IED 'X'", file="a.scd", line=3), LinkError("eth9: no such device"),
+], ids=lambda error: type(error).__name__)
+def test_main_reports_an_ied_error_as_one_line_with_its_code(
+        error: IedError, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
+    def register(subparsers: argparse._SubParsersAction) -> None:
+        def fail(args: argparse.Namespace) -> int:
+            raise error
+        subparsers.add_parser("probe").set_defaults(func=fail)
+
+    module = types.ModuleType("probe_command")
+    module.register = register  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, module.__name__, module)
+    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", (module.__name__,))
+    assert ied.cli.main(["probe"]) == error.exit_code
+    captured = capsys.readouterr()
+    assert (captured.out, captured.err) == ("", f"ied probe: {error}\n")
