@@ -30,6 +30,7 @@ from ied.fleet.run import FleetRun, read_log, run_scenario, wait_for_event
 from ied.fleet.usage import machine_jiffies, session_cpu_seconds, session_cpu_split
 from ied.grid.topology import load_grid
 from ied.relay.wiring import relay_wiring
+from ied.runtime.log_events import FAULT_INCEPTION, GRID_RUNNING, GRID_STOPPED, SUPERVISION
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
@@ -53,19 +54,19 @@ def _scenario(folder: Path, name: str, steady_s: float, fault: bool) -> Path:
 
 
 def _grid_stopped(run: FleetRun) -> dict[str, object]:
-    return next(r for r in read_log(run.logs["GRID"]) if r.get("event") == "grid stopped")
+    return next(r for r in read_log(run.logs["GRID"]) if r.get("event") == GRID_STOPPED)
 
 
 def _steady_supervision(run: FleetRun) -> int:
     """Supervision events the relays logged between the grid's start and fault inception
     (or its stop): what a steady fleet should not have."""
     grid = read_log(run.logs["GRID"])
-    start = next(r["timestamp"] for r in grid if r.get("event") == "grid running")
-    end = next((r["timestamp"] for r in grid if r.get("event") == "fault inception"),
-               next(r["timestamp"] for r in grid if r.get("event") == "grid stopped"))
+    start = next(r["timestamp"] for r in grid if r.get("event") == GRID_RUNNING)
+    end = next((r["timestamp"] for r in grid if r.get("event") == FAULT_INCEPTION),
+               next(r["timestamp"] for r in grid if r.get("event") == GRID_STOPPED))
     return sum(1 for name, path in run.logs.items() if name != "GRID"
                for r in read_log(path)
-               if r.get("event") == "supervision" and r.get("kind") in ("stale", "recovered")
+               if r.get("event") == SUPERVISION and r.get("kind") in ("stale", "recovered")
                and start <= r["timestamp"] <= end)
 
 
@@ -137,7 +138,7 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
             while grid.poll() is None:  # its CPU while it lives (a session ends with it)
                 grid_cpu = max(grid_cpu, session_cpu_split([grid.pid])[grid.pid], key=sum)
                 time.sleep(0.05)
-            wait_for_event(log, "grid stopped", grid, timeout=seconds * 20 + 60)
+            wait_for_event(log, GRID_STOPPED, grid, timeout=seconds * 20 + 60)
             cpu1 = session_cpu_seconds(p.pid for p in procs.values())
             idle1 = machine_jiffies()
         frames = {}
@@ -147,7 +148,7 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
             frames[name] = json.loads(out.strip().splitlines()[-1])["frames"]
     cpu = {name: cpu1[p.pid] - cpu0[p.pid] for name, p in procs.items()}
     idle = (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1])
-    model_s = float(next(r for r in read_log(log) if r.get("event") == "grid stopped")
+    model_s = float(next(r for r in read_log(log) if r.get("event") == GRID_STOPPED)
                     ["model_time_s"])
     return (_per_frame_us(cpu, frames), sum(cpu.values()) / model_s,
             (grid_cpu[0] / model_s, grid_cpu[1] / model_s), idle)

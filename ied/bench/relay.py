@@ -40,6 +40,7 @@ from ied.protection.settings import ProtectionSettings
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.heap import settle_heap
+from ied.runtime.log_events import RELAY_RUNNING
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.sv.publisher import SvPublisher
@@ -222,7 +223,7 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
                      "--status-socket", str(logs / f"{name}.sock")],
                     cwd=ROOT, stdout=subprocess.DEVNULL, stderr=log)
         for name in NEIGHBOURHOOD:
-            wait_for_event(logs / f"{name}.jsonl", "relay running", procs[name], START_TIMEOUT)
+            wait_for_event(logs / f"{name}.jsonl", RELAY_RUNNING, procs[name], START_TIMEOUT)
         progress(f"relay: {len(NEIGHBOURHOOD)} daemons running (logs in {logs})")
         deadline = time.monotonic() + START_TIMEOUT
         while "R21" not in query(r12_socket)["neighbours_picked_up"]:  # type: ignore[operator]

@@ -14,7 +14,7 @@ breaker operation are logged with model and wall-clock time.
 from __future__ import annotations
 
 import argparse
-import time
+from functools import partial
 from pathlib import Path
 
 import yaml
@@ -23,12 +23,12 @@ from ied.cli import UsageError
 from ied.commands.common import add_iface_args, open_link
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
-from ied.gridied.node import FIRST_SAMPLE, GridNode, GridOutput
+from ied.gridied.node import FIRST_SAMPLE, GridNode
 from ied.gridied.wiring import grid_wiring
 from ied.protection.settings import ProtectionSettings
 from ied.relay.status import STATUS_DIR
-from ied.runtime.logging import configure, get_logger
-from ied.runtime.loop import Loop
+from ied.runtime.daemon import Daemon
+from ied.runtime.log_events import GRID_RUNNING, GRID_STOPPED
 from ied.runtime.pacing import MAX_HOLD, RelayMarks, SimulatorBoard, board_path
 from ied.scl.errors import SclError
 from ied.scl.loader import load
@@ -62,6 +62,82 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
+class PacedSamples:
+    """The grid's timer: one sample per call, so the loop reads the relays' frames in
+    between; never more than `marks.lead` samples ahead of the slowest paced relay (the
+    fleet is held until it catches up); slowed down, never skipping a sample, when the host
+    cannot keep the wall clock's pace."""
+
+    def __init__(self, daemon: Daemon, node: GridNode, marks: RelayMarks,
+                 board: SimulatorBoard, duration: float) -> None:
+        self.daemon = daemon
+        self.node = node
+        self.marks = marks
+        self.board = board
+        self.duration = duration
+        self.given_up = self.held = 0.0   # seconds: slowed down for the host, held for relays
+        self.holds = 0
+        self._hold_since: float | None = None
+        self._last_warning = -REPORT_EVERY
+        self._retry_at = self._gone_at = 0.0
+
+    def next_deadline(self) -> float:
+        """The node's deadlines, with the next sample put off while the fleet is held."""
+        node = self.node
+        return min(max(node.next_sample(), self._retry_at), node.condition.next_deadline())
+
+    def fire(self, now: float) -> None:
+        node, daemon = self.node, self.daemon
+        if node.next_sample() <= now and now >= self._retry_at:
+            behind = self.marks.laggards(node.samples_sent)
+            if behind:
+                self._wait_for(behind, now)
+                daemon.emit(node.poll(now, daemon.utc()))
+                return
+            self._release(now)
+            # Every frame the relays sent for the samples they processed is here by now;
+            # it counts at this model instant however late the host delivered it.
+            daemon.receive_waiting(node, now)
+            lag = now - node.next_sample()
+            if lag > MAX_LAG:
+                self.given_up += node.rebase(now)
+                if now - self._last_warning >= REPORT_EVERY:
+                    self._last_warning = now
+                    daemon.log.warning("behind real time: slowing the simulation down",
+                                       lag_ms=round(lag * 1000, 1),
+                                       model_time_s=node.model.time_s,
+                                       seconds_given_up=round(self.given_up, 3))
+            daemon.emit(node.sample(now, daemon.utc()))
+            self.board.tick(node.model.time_s, daemon.loop.clock())
+            if node.model.time_s >= self.duration:
+                daemon.loop.stop()
+        daemon.emit(node.poll(now, daemon.utc()))
+
+    def _wait_for(self, behind: list[str], now: float) -> None:
+        """Hold the fleet for relays that have not processed the sample `lead` back."""
+        marks = self.marks
+        if now >= self._gone_at:  # a stat per relay: not on every poll
+            self._gone_at = now + GONE_EVERY
+            if gone := marks.gone():
+                marks.drop(gone)
+                self.daemon.log.info("relays stopped: no longer paced", relays=gone)
+        if self._hold_since is None:
+            self._hold_since, self.holds = now, self.holds + 1
+        elif now - self._hold_since >= MAX_HOLD:
+            marks.drop(behind)
+            self.daemon.log.warning("relays not advancing: no longer paced", relays=behind,
+                                    held_s=round(now - self._hold_since, 3),
+                                    model_time_s=self.node.model.time_s)
+            self.held, self._hold_since = self.held + now - self._hold_since, now
+        self._retry_at = now + HOLD_POLL
+
+    def _release(self, now: float) -> None:
+        if self._hold_since is not None:
+            self.held += now - self._hold_since
+            self._hold_since = None
+            self.node.rebase(now)  # the hold is the fleet's time, not lag to catch up
+
+
 def run(args: argparse.Namespace) -> int:
     try:
         grid = load_grid(args.config)
@@ -84,14 +160,11 @@ def run(args: argparse.Namespace) -> int:
         if unknown:
             raise UsageError(f"unknown merging units: {', '.join(unknown)}")
     duration = args.duration if args.duration is not None else scenario.duration_s
-    configure()
-    log = get_logger(ied=args.ied, scenario=scenario.name)
-    link = open_link(args)
-    loop = Loop()
-    loop.install_signal_handlers()
+    daemon = Daemon.open(partial(open_link, args), running=GRID_RUNNING, stopped=GRID_STOPPED,
+                         ied=args.ied, scenario=scenario.name)
     try:
-        node = GridNode(wiring, scenario.build_model(grid), link.mac, sample_rate=rate,
-                        clearing=protection.coordination.clearing, start=loop.clock(),
+        node = GridNode(wiring, scenario.build_model(grid), daemon.link.mac, sample_rate=rate,
+                        clearing=protection.coordination.clearing, start=daemon.loop.clock(),
                         silent=frozenset(scenario.silenced_relays), simulation=args.simulation,
                         merging_units=units)
     except ValueError as exc:
@@ -100,102 +173,25 @@ def run(args: argparse.Namespace) -> int:
                     if units is None or mu.name in units for r in mu.relays})
     marks = RelayMarks(args.run_dir, paced, rate=round(rate), lead=lead,
                        first_sample=FIRST_SAMPLE)
+    daemon.closing(marks.close)
     board = SimulatorBoard(board_path(args.run_dir), 1 / rate)
-    given_up = held = 0.0
-    holds = 0
-    hold_since: float | None = None
-    last_warning = -REPORT_EVERY
-    retry_at = gone_at = 0.0
-
-    def emit(out: GridOutput) -> None:
-        link.send_all(out.frames)  # a sample's merging-unit frames in one syscall
-        for event in out.events:
-            log.info(event.pop("event"), **event)
-
-    def receive_waiting() -> None:
-        while (frame := link.recv(0)) is not None:
-            emit(node.receive(frame, loop.clock()))
-
-    def wait_for(behind: list[str], now: float) -> None:
-        """Hold the fleet for relays that have not processed the sample `lead` back."""
-        nonlocal retry_at, hold_since, holds, held, gone_at
-        if now >= gone_at:  # a stat per relay: not on every poll
-            gone_at = now + GONE_EVERY
-            if gone := marks.gone():
-                marks.drop(gone)
-                log.info("relays stopped: no longer paced", relays=gone)
-        if hold_since is None:
-            hold_since, holds = now, holds + 1
-        elif now - hold_since >= MAX_HOLD:
-            marks.drop(behind)
-            log.warning("relays not advancing: no longer paced", relays=behind,
-                        held_s=round(now - hold_since, 3), model_time_s=node.model.time_s)
-            held, hold_since = held + now - hold_since, now
-        retry_at = now + HOLD_POLL
-
-    def release(now: float) -> None:
-        nonlocal hold_since, held
-        if hold_since is not None:
-            held += now - hold_since
-            hold_since = None
-            node.rebase(now)  # the hold is the fleet's time, not lag to catch up
-
-    def on_timer(now: float) -> None:
-        """One sample per call, so the loop reads the relays' frames in between."""
-        nonlocal given_up, last_warning
-        if node.next_sample() <= now and now >= retry_at:
-            behind = marks.laggards(node.samples_sent)
-            if behind:
-                wait_for(behind, now)
-                emit(node.poll(now, time.time()))
-                return
-            release(now)
-            # Every frame the relays sent for the samples they processed is here by now;
-            # it counts at this model instant however late the host delivered it.
-            receive_waiting()
-            lag = now - node.next_sample()
-            if lag > MAX_LAG:
-                given_up += node.rebase(now)
-                if now - last_warning >= REPORT_EVERY:
-                    last_warning = now
-                    log.warning("behind real time: slowing the simulation down",
-                                lag_ms=round(lag * 1000, 1), model_time_s=node.model.time_s,
-                                seconds_given_up=round(given_up, 3))
-            emit(node.sample(now, time.time()))
-            board.tick(node.model.time_s, loop.clock())
-            if node.model.time_s >= duration:
-                loop.stop()
-        emit(node.poll(now, time.time()))
-
-    class Schedule:
-        """The node's deadlines, with the next sample put off while the fleet is held."""
-
-        @staticmethod
-        def next_deadline() -> float:
-            return min(max(node.next_sample(), retry_at), node.condition.next_deadline())
-
-    loop.add_link(link, lambda frame, now: emit(node.receive(frame, now)))
-    loop.add_timer(Schedule, on_timer)
-    board.tick(node.model.time_s, loop.clock())  # from here the relays' clocks follow ours
-    emit(node.start(loop.clock(), time.time()))
-    log.info("grid running", iface=args.iface, rate=rate, steps_per_sample=node.steps,
-             merging_units=len(units) if units is not None else len(wiring.merging_units),
-             outages={
-                 "lines": list(scenario.line_outages), "sources": list(scenario.source_outages)},
-             fault=str(scenario.fault) if scenario.fault else None,
-             fault_inception_s=scenario.fault_inception_s if scenario.fault else None,
-             lead_samples=lead, paced_relays=marks.paced, unpaced_relays=marks.missing)
-    started = time.monotonic()
-    try:
-        loop.run()
-    finally:
-        board.close()
-        marks.close()
-        link.close()
-    wall = time.monotonic() - started
-    log.info("grid stopped", model_time_s=round(node.model.time_s, 6), wall_time_s=round(wall, 3),
-             real_time_factor=round(node.model.time_s / wall, 3) if wall else None,
-             seconds_given_up=round(given_up, 3), seconds_held=round(held, 3),
-             holds=holds, breakers_open=sorted(
-                 r for r, closed in node.model.breakers.items() if not closed))
-    return 0
+    daemon.closing(board.close)
+    schedule = PacedSamples(daemon, node, marks, board, duration)
+    board.tick(node.model.time_s, daemon.loop.clock())  # from here the relays' clocks follow ours
+    return daemon.run(
+        node, timer=schedule,
+        running={"iface": args.iface, "rate": rate, "steps_per_sample": node.steps,
+                 "merging_units": len(units) if units is not None else len(wiring.merging_units),
+                 "outages": {"lines": list(scenario.line_outages),
+                             "sources": list(scenario.source_outages)},
+                 "fault": str(scenario.fault) if scenario.fault else None,
+                 "fault_inception_s": scenario.fault_inception_s if scenario.fault else None,
+                 "lead_samples": lead, "paced_relays": marks.paced,
+                 "unpaced_relays": marks.missing},
+        stopped=lambda wall: {
+            "model_time_s": round(node.model.time_s, 6), "wall_time_s": round(wall, 3),
+            "real_time_factor": round(node.model.time_s / wall, 3) if wall else None,
+            "seconds_given_up": round(schedule.given_up, 3),
+            "seconds_held": round(schedule.held, 3), "holds": schedule.holds,
+            "breakers_open": sorted(r for r, closed in node.model.breakers.items()
+                                    if not closed)})

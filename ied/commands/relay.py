@@ -12,11 +12,8 @@ the simulator publishes there (docs/pacing.md). Exit codes: 2 configuration, 3 l
 from __future__ import annotations
 
 import argparse
-import time
-from dataclasses import asdict
 from functools import partial
 from pathlib import Path
-from typing import Any
 
 import yaml
 
@@ -24,16 +21,15 @@ from ied.cli import UsageError
 from ied.commands.common import add_iface_args, open_link
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
-from ied.relay.node import NOTHING, Output, RelayNode
+from ied.relay.node import NOTHING, RelayNode
 from ied.relay.status import STATUS_DIR, StatusServer, socket_path
 from ied.relay.wiring import relay_wiring
-from ied.runtime.logging import DeferredRecords, configure, get_logger
-from ied.runtime.loop import Loop
+from ied.runtime.daemon import Daemon
+from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
 from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path
 from ied.scl.errors import SclError
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
-from ied.supervision import Event as WireEvent
 
 DEFAULT_CONFIG = Path("configs/microgrid.yaml")
 DEFAULT_SETTINGS = Path("configs/settings.yaml")
@@ -82,20 +78,6 @@ def load_protection(path: Path) -> ProtectionSettings:
         raise UsageError(f"{path}: protection section unusable: {exc}") from None
 
 
-def decision_record(event: Any) -> dict[str, Any]:
-    record = {"decision": type(event).__name__, **asdict(event)}
-    if "rule" in record:
-        record["rule"] = int(record["rule"])
-    if "condition" in record:
-        record["condition"] = event.condition.to_dict()
-    return record
-
-
-def supervision_record(event: WireEvent) -> dict[str, Any]:
-    return {"kind": event.kind, "reason": event.reason, "stream": event.stream,
-            "detail": event.detail or None}
-
-
 def run(args: argparse.Namespace) -> int:
     try:
         doc = load(args.scl)
@@ -104,34 +86,24 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"{args.scl}: {exc}") from None
     groups = load_groups(args.settings, args.ied)
     protection = load_protection(args.config)
-    configure()
-    log = get_logger(ied=args.ied)
-    link = open_link(args)
-    node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation)
     status_path = args.status_socket or socket_path(args.ied)
     # Communication runs on the fleet's clock: the simulator's holds are taken out of it.
-    loop = Loop(clock=FleetClock(board_path(status_path.parent)))
-    loop.install_signal_handlers()
+    daemon = Daemon.open(partial(open_link, args), running=RELAY_RUNNING, stopped=RELAY_STOPPED,
+                         clock=FleetClock(board_path(status_path.parent)), ied=args.ied)
+    link = daemon.link
+    node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation)
     server = StatusServer(status_path, node.status)
+    daemon.closing(server.close)
+    daemon.loop.add_reader(server.sock.fileno(), server.serve)
     progress = ProgressMark(mark_path(status_path))
+    daemon.closing(progress.close)
     node.gate.mark = progress.buffer  # an at-rest sample is marked in C, without Python
 
-    records = DeferredRecords(log)
-
-    def emit(out: Output) -> None:
-        for frame in out.frames:  # the frames first: a trip never waits for its log line
-            link.send(frame)
-        for event in out.decisions:
-            records.add("info", "decision", partial(decision_record, event))
-        for wire in out.wire:
-            records.add("debug" if wire.kind == "rejected" else "info", "supervision",
-                        partial(supervision_record, wire))
-
     def on_frame(frame: bytes, now: float) -> bool:
-        out = node.receive(frame, now, time.time())
+        out = node.receive(frame, now, daemon.utc())
         if out is NOTHING:
             return False  # an at-rest sample: only the stream-loss deadline moved, later
-        emit(out)
+        daemon.emit(out)
         progress.write(node.last_smp_cnt)  # after its frames: the simulator may go on
         return True
 
@@ -147,19 +119,8 @@ def run(args: argparse.Namespace) -> int:
             changed = on_frame(frame, now) or changed
         return changed
 
-    loop.add_reader(link.fileno(), drain)
-    loop.add_reader(server.sock.fileno(), server.serve)
-    loop.add_timer(node, lambda now: emit(node.poll(now, time.time())))
-    loop.add_timer(records, records.flush)
-    emit(node.start(loop.clock(), time.time()))
-    log.info("relay running", iface=args.iface, neighbours=sorted(wiring.roles.names),
-             group=node.machine.active_group.number, status_socket=str(server.path))
-    try:
-        loop.run()
-    finally:
-        records.flush()
-        progress.close()
-        server.close()
-        link.close()
-        log.info("relay stopped", counters=node.status()["counters"])
-    return 0
+    return daemon.run(
+        node, reader=drain,
+        running={"iface": args.iface, "neighbours": sorted(wiring.roles.names),
+                 "group": node.machine.active_group.number, "status_socket": str(server.path)},
+        stopped=lambda _: {"counters": node.status()["counters"]})

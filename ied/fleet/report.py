@@ -23,6 +23,14 @@ from ied.gridied.wiring import GridWiring
 from ied.link.pcap import PcapReader
 from ied.protection.groups import SettingGroups
 from ied.render import decode_packet
+from ied.runtime.log_events import (
+    BREAKER_OPEN,
+    FAULT_INCEPTION,
+    GRID_RUNNING,
+    GRID_STOPPED,
+    RELAY_RUNNING,
+    TRIP_RECEIVED,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -111,7 +119,7 @@ def outcome(logs: Mapping[str, Log], grid_name: str) -> tuple[dict[str, int], fr
         trip = next((r for r in records if r.get("decision") == "Trip"), None)
         if name != grid_name and trip is not None:
             trips[name] = int(trip["rule"])
-    opened = frozenset(r["relay"] for r in logs[grid_name] if r.get("event") == "breaker open")
+    opened = frozenset(r["relay"] for r in logs[grid_name] if r.get("event") == BREAKER_OPEN)
     return trips, opened
 
 
@@ -153,7 +161,7 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
         if relay not in logs or relay not in groups:
             continue
         log = logs[relay]
-        running = next((r for r in log if r.get("event") == "relay running"), {})
+        running = next((r for r in log if r.get("event") == RELAY_RUNNING), {})
         pickup = next((r for r in log if r.get("decision") == "Pickup"), None)
         active = next((r["group"] for r in reversed(log) if r.get("decision") == "GroupChange"
                        and r["time"] <= start), running.get("group", 1))
@@ -168,9 +176,9 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
                                (view.first_pickup_frame[name] - start) * 1000))
         if relay in view.first_trip_frame:
             events.append((f"{relay} trip GOOSE", (view.first_trip_frame[relay] - start) * 1000))
-        opened = next((r for r in grid_log if r.get("event") == "breaker open"
+        opened = next((r for r in grid_log if r.get("event") == BREAKER_OPEN
                        and r.get("relay") == relay), None)
-        received = next((r for r in grid_log if r.get("event") == "trip received"), None)
+        received = next((r for r in grid_log if r.get("event") == TRIP_RECEIVED), None)
         open_ms = None if opened is None else (opened["model_time_s"] - start) * 1000
         if open_ms is not None:
             events.append((f"{relay} breaker open", open_ms))
@@ -189,7 +197,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
     backup relay such as R12) get a panel in the picture and an IDMT comparison."""
     logs = {name: read_log(path) for name, path in run.logs.items()}
     grid_log = logs[wiring.name]
-    inception = next((r for r in grid_log if r.get("event") == "fault inception"), None)
+    inception = next((r for r in grid_log if r.get("event") == FAULT_INCEPTION), None)
     t0 = inception["model_time_s"] if inception else None
 
     def rel(record: dict[str, Any]) -> str:
@@ -200,8 +208,8 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
 
     trips, breakers = outcome(logs, wiring.name)
     lines = [f"# Fleet run: {scenario.name}", ""]
-    started = next((r for r in grid_log if r.get("event") == "grid running"), {})
-    stopped = next((r for r in grid_log if r.get("event") == "grid stopped"), {})
+    started = next((r for r in grid_log if r.get("event") == GRID_RUNNING), {})
+    stopped = next((r for r in grid_log if r.get("event") == GRID_STOPPED), {})
     lines += [
         f"- IEDs: {len(run.logs) - 1} relays and the grid-state publisher, one process and "
         "one network namespace each",
@@ -238,8 +246,8 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
             f"{', '.join(trip['neighbours']) if trip else '-'} |")
     lines += ["", "## Breaker operations (grid-state publisher)", "",
               "| relay | trip GOOSE received | breaker open |", "|---|---|---|"]
-    received = {r["relay"]: r for r in grid_log if r.get("event") == "trip received"}
-    opened = {r["relay"]: r for r in grid_log if r.get("event") == "breaker open"}
+    received = {r["relay"]: r for r in grid_log if r.get("event") == TRIP_RECEIVED}
+    opened = {r["relay"]: r for r in grid_log if r.get("event") == BREAKER_OPEN}
     for relay in sorted(received):
         done = opened.get(relay)
         lines.append(f"| {relay} | {rel(received[relay])} | {rel(done)} |" if done else

@@ -22,6 +22,7 @@ from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_
 from ied.gridied.wiring import grid_wiring
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
+from ied.runtime.log_events import RELAY_RUNNING
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
@@ -139,7 +140,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                 procs[name] = hosts[name].popen([*me, *relay_argv(name)],
                                                 stdout=subprocess.DEVNULL, stderr=files[-1])
             for n, name in enumerate(relays, 1):
-                wait_for_event(logs[name], "relay running", procs[name])
+                wait_for_event(logs[name], RELAY_RUNNING, procs[name])
                 if n % 10 == 0 or n == len(relays):
                     progress(f"{n}/{len(relays)} relays running")
             _wait_until_heard(wirings, status_socket, START_TIMEOUT)

@@ -9,8 +9,8 @@ advances only by samples, so a late host slows the simulation down but never ski
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
-from typing import Any
 
 from ied.data import Data
 from ied.goose.pdu import GooseFrame
@@ -18,6 +18,7 @@ from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel
 from ied.gridied.wiring import GridWiring
+from ied.runtime.log_events import BreakerOpen, FaultInception, GridEvent, LogRecord, TripReceived
 from ied.supervision import MIN_TAL
 from ied.sv.publisher import SvPublisher
 
@@ -28,8 +29,13 @@ INT32_MAX = 2**31 - 1
 
 @dataclass(slots=True)
 class GridOutput:
+    """What one input produced: frames to send, then what happened to the grid."""
+
     frames: list[bytes] = field(default_factory=list)
-    events: list[dict[str, Any]] = field(default_factory=list)  # for the log
+    events: list[GridEvent] = field(default_factory=list)
+
+    def records(self) -> Iterator[LogRecord]:
+        return map(GridEvent.record, self.events)
 
 
 class GridNode:
@@ -104,14 +110,12 @@ class GridNode:
         fault_before = model.fault
         measured = model.advance(self.steps)
         if fault_before is None and model.fault is not None:
-            out.events.append({"event": "fault inception", "model_time_s": model.time_s,
-                               "fault": str(model.fault)})
+            out.events.append(FaultInception(model.time_s, str(model.fault)))
         due = [r for r, at in self._openings.items() if at <= model.time_s]
         for relay in due:
             del self._openings[relay]
             model.open_breaker(relay)
-            out.events.append({"event": "breaker open", "relay": relay,
-                               "model_time_s": model.time_s})
+            out.events.append(BreakerOpen(model.time_s, relay))
         currents = measured.relay_current
         for publisher, indices in self._channels:
             values = tuple(max(-INT32_MAX, min(INT32_MAX, round(currents[i] * MILLIAMPS_PER_AMP)))
@@ -129,7 +133,9 @@ class GridNode:
         out.frames += self.condition.poll(now)
         return out
 
-    def receive(self, frame: bytes, now: float) -> GridOutput:
+    def receive(self, frame: bytes, now: float, utc: float) -> GridOutput:
+        """A relay's trip GOOSE schedules its breaker's opening (`utc` is not needed: the
+        condition is published when the breaker opens, at a sample)."""
         out = GridOutput()
         for event in self.trips_in.receive(frame, now):
             if event.kind != "accepted" or not isinstance(event.message, GooseFrame):
@@ -145,8 +151,7 @@ class GridNode:
                 continue
             opens_at = self.model.time_s + self.clearing
             self._openings[relay] = opens_at
-            out.events.append({"event": "trip received", "relay": relay,
-                               "model_time_s": self.model.time_s, "opens_at_s": opens_at})
+            out.events.append(TripReceived(self.model.time_s, relay, opens_at))
         return out
 
     def _publish(self, out: GridOutput, now: float, utc: float) -> None:

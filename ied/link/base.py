@@ -3,6 +3,7 @@ travel over a raw socket, an in-memory hub in tests, or anything else."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from types import TracebackType
 from typing import Protocol, Self, runtime_checkable
 
@@ -28,6 +29,20 @@ class Link(Protocol):
     def fileno(self) -> int: ...
 
     def close(self) -> None: ...
+
+    def send_all(self, frames: list[bytes]) -> None:
+        """Every frame, in order (a link may pass them to the kernel in one call)."""
+        for frame in frames:
+            self.send(frame)
+
+    def recv_absorbing(self, absorb: Callable[[bytes], bool]) -> bytes | None:
+        """The next waiting frame that `absorb` does not take (every frame is offered to it
+        first), or None once none is waiting: a reader's fast path takes what it can
+        without the caller seeing it (RawLink does it in C)."""
+        while (frame := self.recv(0)) is not None:
+            if not absorb(frame):
+                return frame
+        return None
 
     def recv_many(self, max_frames: int = 64, timeout: float | None = None) -> list[bytes]:
         """Wait like recv() for the first frame, then take what is already queued, so a busy

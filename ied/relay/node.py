@@ -14,9 +14,9 @@ wall clock slows the protection down with it instead of breaking its selectivity
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, partial
 from typing import Any
 
 from ied.data import Data
@@ -29,6 +29,13 @@ from ied.protection.groups import GridCondition, SettingGroups
 from ied.protection.machine import RelayMachine, State
 from ied.protection.settings import ProtectionSettings
 from ied.relay.wiring import MILLIAMPS, RelayWiring
+from ied.runtime.log_events import (
+    DECISION,
+    SUPERVISION,
+    LogRecord,
+    decision_record,
+    supervision_record,
+)
 from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT
 from ied.supervision import Event as WireEvent
 from ied.sv.pdu import SvFrame
@@ -52,6 +59,15 @@ class Output:
     frames: list[bytes] = field(default_factory=list)
     decisions: list[pe.Event] = field(default_factory=list)
     wire: list[WireEvent] = field(default_factory=list)
+
+    def records(self) -> Iterator[LogRecord]:
+        """What to log once the frames are sent: the decisions, then the wire events
+        (rejected frames at debug level)."""
+        for decision in self.decisions:
+            yield LogRecord("info", DECISION, partial(decision_record, decision))
+        for wire in self.wire:
+            yield LogRecord("debug" if wire.kind == "rejected" else "info", SUPERVISION,
+                            partial(supervision_record, wire))
 
 
 class SampleGate:

@@ -1,0 +1,135 @@
+"""The grid-state publisher without I/O, from the SCD and the shipped grid: its condition
+GOOSE, one SV frame per merging unit per sample on the model's clock, fault inception, and a
+relay's breaker opening `clearing` model seconds after its trip GOOSE arrives."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from ied.goose.pdu import decode_frame
+from ied.goose.publisher import GoosePublisher
+from ied.grid.scenario import Scenario, load_scenario
+from ied.grid.topology import load_grid
+from ied.gridied.node import FIRST_SAMPLE, GridNode
+from ied.gridied.wiring import grid_wiring
+from ied.runtime.log_events import BREAKER_OPEN, BreakerOpen, FaultInception, TripReceived
+from ied.scl.loader import load
+from ied.scl.model import SclDocument
+from ied.sv.pdu import decode_frame as sv_decode
+from tests.relay.peers import PROTECTION, REPO, SCD, status, wiring_of
+
+L12 = REPO / "configs" / "scenarios" / "l12-pole-pole.yaml"
+CLEARING = PROTECTION.coordination.clearing
+
+
+@pytest.fixture(scope="module")
+def scd() -> SclDocument:
+    return load(SCD)
+
+
+def grid_node(scd: SclDocument, scenario: Path | None = None, **options: Any) -> GridNode:
+    grid = load_grid(REPO / "configs" / "microgrid.yaml")
+    case = load_scenario(scenario, grid) if scenario else Scenario("steady", float("inf"))
+    wiring = grid_wiring(scd, "GRID")
+    return GridNode(wiring, case.build_model(grid), bytes.fromhex("020000000001"),
+                    sample_rate=wiring.merging_units[0].stream.smp_rate, clearing=CLEARING,
+                    start=10.0, **options)
+
+
+def trip(scd: SclDocument, relay: str, tripped: bool = True) -> bytes:
+    publisher = GoosePublisher(wiring_of(scd, relay).status, bytes(6))
+    return publisher.change(status(True, tripped), 10.0, 1.7e9)
+
+
+def sample_until(node: GridNode, model_time_s: float) -> list[object]:
+    events: list[object] = []
+    while node.model.time_s < model_time_s - 1e-9:
+        events += node.sample(node.next_sample(), 1.7e9).events
+    return events
+
+
+def test_start_publishes_every_breaker_closed_and_every_source_in_service(
+        scd: SclDocument) -> None:
+    node = grid_node(scd)
+    frames = node.start(10.0, 1.7e9).frames
+    assert len(frames) == 1
+    frame = decode_frame(frames[0])
+    assert frame.pdu.gocb_ref == node.wiring.condition.gocb_ref
+    values = [d.value for d in frame.pdu.all_data]
+    assert len(values) == len(node.wiring.breakers) + len(node.wiring.sources)
+    assert all(values)
+
+
+def test_each_sample_sends_one_frame_per_merging_unit_on_the_model_clock(
+        scd: SclDocument) -> None:
+    units = frozenset({"MU1", "MU2"})
+    node = grid_node(scd, merging_units=units)
+    node.start(10.0, 1.7e9)
+    assert node.next_sample() == 10.0
+    first = [sv_decode(f) for f in node.sample(10.0, 1.7e9).frames]
+    second = [sv_decode(f) for f in node.sample(node.next_sample(), 1.7e9).frames]
+    ids = {mu.stream.sv_id for mu in node.wiring.merging_units if mu.name in units}
+    assert {f.asdus[0].sv_id for f in first} == ids
+    assert {a.smp_cnt for f in first for a in f.asdus} == {FIRST_SAMPLE}
+    assert {a.smp_cnt for f in second for a in f.asdus} == {FIRST_SAMPLE + 1}
+    assert node.samples_sent == 2
+    assert node.next_sample() == pytest.approx(10.0 + 2 / node.rate)
+    assert node.model.time_s == pytest.approx(2 / node.rate)
+
+
+def test_fault_inception_is_one_typed_event_at_its_sample(scd: SclDocument) -> None:
+    node = grid_node(scd, L12)
+    events = sample_until(node, 0.2)
+    inceptions = [e for e in events if isinstance(e, FaultInception)]
+    assert len(inceptions) == 1
+    assert "L12" in inceptions[0].fault
+    assert inceptions[0].model_time_s == pytest.approx(0.1, abs=1 / node.rate)
+
+
+def test_a_trip_opens_its_breaker_after_the_clearing_time_and_publishes_it(
+        scd: SclDocument) -> None:
+    node = grid_node(scd)
+    node.start(10.0, 1.7e9)
+    sample_until(node, 0.05)
+    received = node.receive(trip(scd, "R12"), 10.05, 1.7e9)
+    assert received.events == [TripReceived(node.model.time_s, "R12",
+                                            node.model.time_s + CLEARING)]
+    assert node.receive(trip(scd, "R12"), 10.05, 1.7e9).events == []  # already due to open
+    opened_at = node.model.time_s + CLEARING
+    before = sample_until(node, opened_at - 1 / node.rate)
+    assert not [e for e in before if isinstance(e, BreakerOpen)]
+    assert node.model.breaker_closed("R12")
+    out = node.sample(node.next_sample(), 1.7e9)
+    assert out.events == [BreakerOpen(node.model.time_s, "R12")]
+    assert not node.model.breaker_closed("R12")
+    condition = decode_frame(out.frames[-1])
+    closed = dict(zip(node.wiring.breakers, (d.value for d in condition.pdu.all_data),
+                      strict=False))
+    assert closed["R12"] is False and closed["R21"] is True
+    assert [(r.event, r.fields()) for r in out.records()] == [
+        (BREAKER_OPEN, {"model_time_s": node.model.time_s, "relay": "R12"})]
+
+
+def test_status_without_trip_and_a_silent_relays_trip_change_nothing(
+        scd: SclDocument) -> None:
+    node = grid_node(scd, silent=frozenset({"R21"}))
+    node.start(10.0, 1.7e9)
+    node.sample(10.0, 1.7e9)
+    assert node.receive(trip(scd, "R12", tripped=False), 10.0, 1.7e9).events == []
+    assert node.receive(trip(scd, "R21"), 10.0, 1.7e9).events == []
+    sample_until(node, 0.1)
+    assert node.model.breaker_closed("R12") and node.model.breaker_closed("R21")
+
+
+def test_rebase_puts_the_next_sample_now_and_says_how_much_was_given_up(
+        scd: SclDocument) -> None:
+    node = grid_node(scd)
+    node.sample(10.0, 1.7e9)
+    due = node.next_sample()
+    assert node.rebase(due - 0.5) == 0.0 and node.next_sample() == due  # early: nothing
+    assert node.rebase(due + 0.25) == pytest.approx(0.25)
+    assert node.next_sample() == pytest.approx(due + 0.25)
+    assert node.next_deadline() <= node.next_sample()
