@@ -2,8 +2,10 @@
 namespaces or timing noise.
 
 Every link on a hub receives what any other link sends (not its own frames), like stations on
-a flooding switch. Each link has an eventfd that is readable while frames are queued, so it
-works with selectors and the runtime's event loop exactly like a socket.
+a flooding switch; a link attached with `groups` receives only frames to those destinations,
+like a port of a managed switch with static multicast entries (the lab's bridge). Each link
+has an eventfd that is readable while frames are queued, so it works with selectors and the
+runtime's event loop exactly like a socket.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import os
 import select
 import threading
 import time
+from collections.abc import Iterable
 
 from ied.link.base import Link, LinkError
 
@@ -26,13 +29,15 @@ class MemoryHub:
         self._links: list[MemoryLink] = []
         self._macs = itertools.count(1)
 
-    def link(self, mac: bytes | None = None) -> MemoryLink:
-        """Attach a new station; without a MAC it gets a locally administered one."""
+    def link(self, mac: bytes | None = None, groups: Iterable[bytes] | None = None
+             ) -> MemoryLink:
+        """Attach a new station; without a MAC it gets a locally administered one. With
+        `groups` it receives only frames whose destination is one of them."""
         if mac is None:
             mac = b"\x02\x00" + next(self._macs).to_bytes(4, "big")
         elif len(mac) != 6:
             raise ValueError(f"a MAC address has 6 bytes, got {len(mac)}")
-        station = MemoryLink(self, mac)
+        station = MemoryLink(self, mac, None if groups is None else frozenset(groups))
         with self._lock:
             self._links.append(station)
         return station
@@ -41,7 +46,8 @@ class MemoryHub:
         # Under the lock, so a station cannot close its eventfd while a frame is on its way.
         with self._lock:
             for station in self._links:
-                if station is not sender:
+                if station is not sender and (station.groups is None
+                                              or frame[:6] in station.groups):
                     station._enqueue(frame)
 
     def _detach(self, station: MemoryLink) -> None:
@@ -53,8 +59,9 @@ class MemoryHub:
 class MemoryLink(Link):
     """One station on a MemoryHub. Create it with MemoryHub.link()."""
 
-    def __init__(self, hub: MemoryHub, mac: bytes) -> None:
+    def __init__(self, hub: MemoryHub, mac: bytes, groups: frozenset[bytes] | None) -> None:
         self.mac = mac
+        self.groups = groups  # the destinations it receives; None: every one
         self._hub = hub
         self._queue: collections.deque[bytes] = collections.deque()
         # Semaphore mode: the counter is the number of queued frames; each read takes one.

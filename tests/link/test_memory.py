@@ -94,3 +94,33 @@ def test_closed_station_leaves_the_hub_and_refuses_use() -> None:
 def test_send_refuses_a_runt() -> None:
     with pytest.raises(LinkError, match="shorter than an Ethernet header"):
         MemoryHub().link().send(b"\x01")
+
+
+def test_a_station_with_groups_receives_only_frames_to_them() -> None:
+    hub = MemoryHub()
+    sender, everything = hub.link(), hub.link()
+    wanted = frame(1)[:6]
+    port = hub.link(groups=[wanted])
+    other = b"\x01\x0c\xcd\x01\x00\x99" + frame(2)[6:]
+    sender.send(frame(1))
+    sender.send(other)
+    assert port.recv_many(10, timeout=0) == [frame(1)]
+    assert everything.recv_many(10, timeout=0) == [frame(1), other]
+
+
+def test_send_all_sends_in_order_and_recv_absorbing_hands_back_what_is_not_taken() -> None:
+    hub = MemoryHub()
+    a, b = hub.link(), hub.link()
+    a.send_all([frame(n) for n in range(4)])
+    taken: list[bytes] = []
+
+    def absorb(f: bytes) -> bool:
+        if f[-1] % 2 == 0:
+            taken.append(f)
+            return True
+        return False
+
+    assert b.recv_absorbing(absorb) == frame(1)
+    assert b.recv_absorbing(absorb) == frame(3)
+    assert b.recv_absorbing(absorb) is None
+    assert taken == [frame(0), frame(2)]

@@ -1,0 +1,106 @@
+"""The fleet in one process on a model clock, without root: R12's neighbourhood and the
+grid node through the shipped L12 fault make the decisions the namespace fleet makes
+(tests/commands/test_fleet.py), and every shipped scenario on the whole fleet does what its
+file expects."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from ied.fleet.memory import MemoryFleet
+from ied.fleet.report import outcome
+from ied.grid.scenario import load_scenario
+from ied.grid.topology import Grid, load_grid
+from ied.protection.groups import SettingGroups
+from ied.protection.settings import ProtectionSettings
+from ied.runtime.log_events import DECISION
+from ied.scl.loader import load
+from ied.scl.model import SclDocument
+
+REPO = Path(__file__).resolve().parents[2]
+CONFIG = REPO / "configs" / "microgrid.yaml"
+L12 = REPO / "configs" / "scenarios" / "l12-pole-pole.yaml"
+SCENARIOS = sorted((REPO / "configs" / "scenarios").glob("*.yaml"))
+NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
+Logs = dict[str, list[dict[str, object]]]
+_sockets: list[tuple[Any, ...]] | None = None  # sockets made while a test watches
+
+
+def _watch_sockets(event: str, args: tuple[Any, ...]) -> None:
+    if event == "socket.__new__" and _sockets is not None:
+        _sockets.append(args)
+
+
+sys.addaudithook(_watch_sockets)  # for the test process's life: hooks cannot be removed
+
+
+@pytest.fixture(autouse=True)
+def no_sockets() -> Iterator[None]:
+    """The fleet runs without opening a socket of any kind."""
+    global _sockets
+    _sockets = []
+    try:
+        yield
+        assert _sockets == [], _sockets
+    finally:
+        _sockets = None
+
+
+@pytest.fixture(scope="module")
+def scd() -> SclDocument:
+    return load(REPO / "scl" / "microgrid.scd")
+
+
+@pytest.fixture(scope="module")
+def grid() -> Grid:
+    return load_grid(CONFIG)
+
+
+@pytest.fixture(scope="module")
+def groups() -> dict[str, SettingGroups]:
+    """The shipped setting groups of every relay, as `ied relay --settings` reads them."""
+    text = (REPO / "configs" / "settings.yaml").read_text()
+    relays = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))["relays"]
+    return {name: SettingGroups.from_dict(spec) for name, spec in relays.items()}
+
+
+def run(scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups], scenario: Path,
+        relays: tuple[str, ...] | list[str]) -> Logs:
+    protection = ProtectionSettings.from_mapping(yaml.safe_load(CONFIG.read_text())["protection"])
+    return MemoryFleet(scd, relays, groups, protection, grid,
+                       load_scenario(scenario, grid)).run()
+
+
+def test_l12_fault_trips_r12_and_r21_by_rule_1_and_opens_exactly_their_breakers(
+        scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups]) -> None:
+    logs = run(scd, grid, groups, L12, NEIGHBOURHOOD)
+    trips, opened = outcome(logs, "GRID")
+    assert trips == {"R12": 1, "R21": 1}  # nobody else trips, before or after the clearing
+    assert opened == {"R12", "R21"}
+    case = load_scenario(L12, grid)
+    assert (trips, opened) == (case.expected_trips, case.expected_breakers)
+    supervision = [r for name in NEIGHBOURHOOD for r in logs[name] if r["event"] != DECISION]
+    assert supervision == []  # no frame rejected, no stream lost on the way
+
+
+def test_the_same_inputs_give_the_same_run_to_the_record(
+        scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups]) -> None:
+    assert run(scd, grid, groups, L12, NEIGHBOURHOOD) == run(scd, grid, groups, L12,
+                                                             NEIGHBOURHOOD)
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_every_shipped_scenario_does_what_it_says_on_the_whole_fleet(
+        scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups], path: Path) -> None:
+    case = load_scenario(path, grid)
+    assert case.expected_trips is not None and case.expected_breakers is not None
+    relays = [ied.name for ied in scd.ieds if ied.type == "relay"]
+    trips, opened = outcome(run(scd, grid, groups, path, relays), "GRID")
+    assert trips == dict(case.expected_trips)
+    assert opened == case.expected_breakers
