@@ -27,7 +27,6 @@ from ied.relay.wiring import relay_wiring
 from ied.runtime.daemon import Daemon
 from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
 from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path
-from ied.scl.errors import SclError
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
@@ -79,11 +78,7 @@ def load_protection(path: Path) -> ProtectionSettings:
 
 
 def run(args: argparse.Namespace) -> int:
-    try:
-        doc = load(args.scl)
-        wiring = relay_wiring(resolve_ied(doc, args.ied))
-    except (SclError, OSError) as exc:
-        raise UsageError(f"{args.scl}: {exc}") from None
+    wiring = relay_wiring(resolve_ied(load(args.scl), args.ied))  # SclError names the file
     groups = load_groups(args.settings, args.ied)
     protection = load_protection(args.config)
     status_path = args.status_socket or socket_path(args.ied)
