@@ -56,4 +56,4 @@ class Trip:
     neighbours: tuple[str, ...]  # the picked-up neighbours that decided it (none for rule 3)
 
 
-Event = Pickup | Drop | GroupChange | TripDelayed | Trip
+Decision = Pickup | Drop | GroupChange | TripDelayed | Trip

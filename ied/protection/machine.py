@@ -38,8 +38,8 @@ from dataclasses import dataclass
 from enum import Enum
 
 from ied.protection.events import (
+    Decision,
     Drop,
-    Event,
     GroupChange,
     Pickup,
     Rule,
@@ -151,7 +151,7 @@ class RelayMachine:
             Guard.WINDOW_EXPIRED: lambda: _due(self._window_end, self._now),
             Guard.DELAY_EXPIRED: lambda: _due(self._delay_end, self._now),
         }
-        actions: dict[Action, Callable[[], Event]] = {
+        actions: dict[Action, Callable[[], Decision]] = {
             Action.APPLY_GROUP: self._apply_group,
             Action.PICKUP: self._pickup,
             Action.DROP: self._drop,
@@ -164,7 +164,7 @@ class RelayMachine:
         }
         # TRANSITIONS bound to this relay once, per state: a sample then costs a few calls,
         # not a lookup per guard (this runs for every sample of the merging unit).
-        self._rows: dict[State, tuple[tuple[Callable[[], bool], Callable[[], Event], State],
+        self._rows: dict[State, tuple[tuple[Callable[[], bool], Callable[[], Decision], State],
                                       ...]] = {
             s: tuple((guards[t.guard], actions[t.action], t.next_state)
                      for t in TRANSITIONS if t.state is s)
@@ -214,7 +214,7 @@ class RelayMachine:
 
     # -- inputs ------------------------------------------------------------------------
 
-    def current(self, amps: float, now: float) -> list[Event]:
+    def current(self, amps: float, now: float) -> list[Decision]:
         """A measured DC current sample, signed: positive flows into the protected line."""
         events = self._advance(now)
         self._current = amps
@@ -222,7 +222,7 @@ class RelayMachine:
 
     def neighbour(
         self, name: str, picked_up: bool, now: float, *, healthy: bool = True
-    ) -> list[Event]:
+    ) -> list[Decision]:
         """A neighbour's pickup status; `healthy=False` when its stream went stale."""
         if name not in self._picked:
             raise ValueError(f"{self.name}: {name!r} is not a configured neighbour")
@@ -231,7 +231,7 @@ class RelayMachine:
         return events + self._run()
 
     def grid_condition(self, condition: GridCondition, now: float,
-                       open_breakers: frozenset[str] = frozenset()) -> list[Event]:
+                       open_breakers: frozenset[str] = frozenset()) -> list[Decision]:
         """The lines and sources out of service, from the grid-condition GOOSE, and the
         breakers (named by their relays) that are open."""
         events = self._advance(now)
@@ -247,27 +247,27 @@ class RelayMachine:
         finally:
             self._newly_cleared = False
 
-    def poll(self, now: float) -> list[Event]:
+    def poll(self, now: float) -> list[Decision]:
         """Let timers due by `now` fire."""
         return self._advance(now) + self._run()
 
     # -- engine ------------------------------------------------------------------------
 
-    def _advance(self, now: float) -> list[Event]:
+    def _advance(self, now: float) -> list[Decision]:
         """Fire deadlines that passed before `now`, each at its own time."""
         if now < self._now:
             raise ValueError(f"{self.name}: time went backwards: {now!r} < {self._now!r}")
-        events: list[Event] = []
+        events: list[Decision] = []
         while (deadline := self.next_deadline()) is not None and deadline < now:
             self._now = deadline
             events += self._run()
         self._now = now
         return events
 
-    def _run(self) -> list[Event]:
+    def _run(self) -> list[Decision]:
         # Terminates: the only self-loop clears its own guard, and a drop leaves the current
         # below pickup, so no row can fire twice on unchanged inputs.
-        events: list[Event] = []
+        events: list[Decision] = []
         while True:
             for row in self._state_rows:
                 if row[0]():  # the guard
@@ -286,29 +286,29 @@ class RelayMachine:
 
     # -- actions -----------------------------------------------------------------------
 
-    def _apply_group(self) -> Event:
+    def _apply_group(self) -> Decision:
         assert self._pending is not None
         previous, self._group, self._pending = self._group, self._pending, None
         return GroupChange(self._now, previous.number, self._group.number, self._condition)
 
-    def _pickup(self) -> Event:
+    def _pickup(self) -> Decision:
         self._window_end = self._now + self.window
         return Pickup(self._now, self._current, self._group.number)
 
-    def _drop(self) -> Event:
+    def _drop(self) -> Decision:
         self._window_end = self._delay_end = self._armed_pair = None
         return Drop(self._now, self._current)
 
-    def _reset(self) -> Event:
+    def _reset(self) -> Decision:
         self._newly_cleared = False
         return self._drop()
 
-    def _arm_delay(self) -> Event:
+    def _arm_delay(self) -> Decision:
         self._armed_pair = self._picked_pair()
         self._delay_end = self._now + self.delay
         return TripDelayed(self._now, self._delay_end, self._armed_pair or ())
 
-    def _trip(self, rule: Rule, neighbours: tuple[str, ...]) -> Event:
+    def _trip(self, rule: Rule, neighbours: tuple[str, ...]) -> Decision:
         self._window_end = self._delay_end = None
         self._seal_end = self._now + self.seal_in
         return Trip(self._now, rule, self._current, self._group.number, neighbours)

@@ -57,7 +57,7 @@ class Output:
     """What one input produced: frames to send, protection decisions, wire events."""
 
     frames: list[bytes] = field(default_factory=list)
-    decisions: list[pe.Event] = field(default_factory=list)
+    decisions: list[pe.Decision] = field(default_factory=list)
     wire: list[WireEvent] = field(default_factory=list)
 
     def records(self) -> Iterator[LogRecord]:

@@ -67,7 +67,7 @@ class BreakerOpen(GridEvent):
     relay: str
 
 
-def decision_record(event: pe.Event) -> dict[str, Any]:
+def decision_record(event: pe.Decision) -> dict[str, Any]:
     """A decision's fields: its type's name as `decision`, the rule as a number."""
     record = {"decision": type(event).__name__, **asdict(event)}
     if isinstance(event, pe.Trip):

@@ -46,12 +46,12 @@ from ied.scl.model import (
     Fcda,
     Gse,
     GseControl,
-    Header,
     Ied,
     LDevice,
     LNodeType,
     LogicalNode,
     SclDocument,
+    SclHeader,
     Sdi,
     SettingControl,
     Smv,
@@ -141,7 +141,7 @@ def generate(config: Mapping[str, Any],
                         desc="process bus: GOOSE and Sampled Values", bit_rate=100.0,
                         connected_aps=tuple(aps))
     return SclDocument(
-        header=Header(id=str(config.get("name", "microgrid")), tool_id="ied scl generate",
+        header=SclHeader(id=str(config.get("name", "microgrid")), tool_id="ied scl generate",
                       name_structure="IEDName"),
         version="2007", revision="B", release="4",
         communication=Communication((subnet,)), ieds=tuple(ieds), templates=_templates())

@@ -40,12 +40,12 @@ from ied.scl.model import (
     Fcda,
     Gse,
     GseControl,
-    Header,
     Ied,
     LDevice,
     LNodeType,
     LogicalNode,
     SclDocument,
+    SclHeader,
     Sdi,
     SdoDef,
     SettingControl,
@@ -165,7 +165,7 @@ class _Reader:
         comm = self.one(root, "Communication")
         dtt = self.one(root, "DataTypeTemplates")
         return SclDocument(
-            header=Header(id=header.get("id", ""), version=header.get("version"),
+            header=SclHeader(id=header.get("id", ""), version=header.get("version"),
                           revision=header.get("revision"), tool_id=header.get("toolID"),
                           name_structure=header.get("nameStructure")),
             version=root.get("version"), revision=root.get("revision"),

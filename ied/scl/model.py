@@ -359,7 +359,7 @@ class DataTypeTemplates:
 # --- Document ------------------------------------------------------------------------------
 
 @dataclass(frozen=True, slots=True)
-class Header:
+class SclHeader:
     id: str
     version: str | None = None
     revision: str | None = None
@@ -369,7 +369,7 @@ class Header:
 
 @dataclass(frozen=True, slots=True)
 class SclDocument:
-    header: Header
+    header: SclHeader
     version: str | None = None    # SCL@version: None for edition 2003
     revision: str | None = None
     release: str | None = None

@@ -3,7 +3,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from protection_paper import R12_ROLES, SETTINGS, r12_groups
 
-from ied.protection.events import Drop, Event, GroupChange, Pickup, Rule, Trip, TripDelayed
+from ied.protection.events import Decision, Drop, GroupChange, Pickup, Rule, Trip, TripDelayed
 from ied.protection.groups import GridCondition
 from ied.protection.machine import RelayMachine, State
 
@@ -302,7 +302,7 @@ inputs = st.lists(
 @given(inputs)
 def test_invariants_under_any_input_sequence(steps: list) -> None:
     m, now = machine(), T0
-    events: list[Event] = []
+    events: list[Decision] = []
     for gap, item in steps:
         now += gap
         kind = item[0]

@@ -11,7 +11,7 @@ import pytest
 from protection_paper import PAPER, R12_ROLES, R12_TABLE, SETTINGS, r12_groups
 
 from ied.protection.conventional import ConventionalSetting
-from ied.protection.events import Drop, Event, Rule, Trip, TripDelayed
+from ied.protection.events import Decision, Drop, Rule, Trip, TripDelayed
 from ied.protection.groups import GridCondition
 from ied.protection.machine import RelayMachine
 from ied.protection.settings import ProtectionSettings
@@ -75,7 +75,7 @@ def conditions(fault_line: str, column: str) -> list[tuple[GridCondition, float]
 
 def simulate(
     fault: Fault, settings: ProtectionSettings = SETTINGS
-) -> tuple[list[Event], list[tuple[float, float]]]:
+) -> tuple[list[Decision], list[tuple[float, float]]]:
     """Run R12 through the fault; returns its events and the current profile it saw."""
     relay = RelayMachine("R12", R12_ROLES, GROUPS, settings, fault.condition)
     updates: list[tuple[float, str, bool, bool]] = []   # (arrival, neighbour, picked, healthy)
@@ -102,7 +102,7 @@ def simulate(
         profile.append((now, fault.current if INCEPTION <= now < cleared else LOAD))
         k += 1
     inputs = sorted([(t, 0, u) for t, *u in updates] + [(t, 1, (i,)) for t, i in profile])
-    events: list[Event] = []
+    events: list[Decision] = []
     for now, kind, data in inputs:
         # An event loop: timers due strictly earlier first, inputs of an instant before it.
         while (due := relay.next_deadline()) is not None and due < now:
@@ -115,7 +115,7 @@ def simulate(
     return events + relay.poll(END), profile
 
 
-def trips(events: list[Event]) -> list[Trip]:
+def trips(events: list[Decision]) -> list[Trip]:
     return [e for e in events if isinstance(e, Trip)]
 
 

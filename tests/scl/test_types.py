@@ -13,12 +13,12 @@ from ied.scl.model import (
     DoDef,
     DoType,
     Fcda,
-    Header,
     Ied,
     LDevice,
     LNodeType,
     LogicalNode,
     SclDocument,
+    SclHeader,
     SdoDef,
 )
 from ied.scl.types import DATA_TYPE_OF_BTYPE, TypeNode, TypeResolver
@@ -46,7 +46,7 @@ def resolver() -> TypeResolver:
     )
     ld = LDevice("LD", LogicalNode(LLN0, "", "L0"),
                  (LogicalNode("MMXU", "1", "LM"), LogicalNode("MMXU", "2", "missing")))
-    doc = SclDocument(Header("t"), ieds=(Ied("I", (AccessPoint("P", (ld,)),)),),
+    doc = SclDocument(SclHeader("t"), ieds=(Ied("I", (AccessPoint("P", (ld,)),)),),
                       templates=templates)
     return TypeResolver(SclIndex(doc))
 

@@ -19,11 +19,11 @@ from ied.scl.model import (
     Fcda,
     Gse,
     GseControl,
-    Header,
     Ied,
     LDevice,
     LogicalNode,
     SclDocument,
+    SclHeader,
     SettingControl,
     SubNetwork,
     Val,
@@ -76,7 +76,7 @@ def documents(draw: st.DrawFn) -> SclDocument:
     comm = Communication((SubNetwork("N", connected_aps=(
         ConnectedAp("A", "AP1", address=draw(st.none() | addresses), gses=tuple(gses)),)),))
     ied = Ied("A", (AccessPoint("AP1", (LDevice("LD", ln0),)),), desc=draw(opt_text))
-    return SclDocument(Header(id=draw(text)), version="2007", revision="B", release="4",
+    return SclDocument(SclHeader(id=draw(text)), version="2007", revision="B", release="4",
                        communication=comm, ieds=(ied,))
 
 
@@ -95,7 +95,7 @@ def test_setting_group_values_round_trip(vals: list[tuple[str, int | None]]) -> 
     from ied.scl.model import Dai, Doi, Sdi
     doi = Doi("StrVal", (Sdi("setMag", (Dai("f", tuple(Val(t, g) for t, g in vals)),)),))
     ln0 = LogicalNode(LLN0, "", "T", dois=(doi,))
-    doc = SclDocument(Header("h"), ieds=(Ied("A", (AccessPoint("P", (LDevice("L", ln0),)),)),))
+    doc = SclDocument(SclHeader("h"), ieds=(Ied("A", (AccessPoint("P", (LDevice("L", ln0),)),)),))
     assert loads(to_xml(doc)) == doc
 
 
