@@ -19,8 +19,8 @@ from ied.fleet.report import write_report
 from ied.fleet.run import run_scenario
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
-from ied.gridied.wiring import grid_wiring
 from ied.scl.loader import load
+from ied.simulator.wiring import grid_wiring
 
 DEFAULT_SCENARIO = Path("configs/scenarios/l12-pole-pole.yaml")
 DEFAULT_SCL = Path("scl/microgrid.scd")

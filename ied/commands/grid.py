@@ -23,8 +23,6 @@ from ied.commands.common import add_iface_args, open_link
 from ied.errors import UsageError
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
-from ied.gridied.node import FIRST_SAMPLE, GridNode
-from ied.gridied.wiring import grid_wiring
 from ied.protection.settings import ProtectionSettings
 from ied.relay.status import STATUS_DIR
 from ied.runtime.daemon import Daemon
@@ -32,6 +30,8 @@ from ied.runtime.log_events import GRID_RUNNING, GRID_STOPPED
 from ied.runtime.pacing import MAX_HOLD, RelayMarks, SimulatorBoard, board_path
 from ied.scl.errors import SclError
 from ied.scl.loader import load
+from ied.simulator.node import FIRST_SAMPLE, GridNode
+from ied.simulator.wiring import grid_wiring
 
 MAX_LAG = 0.020       # seconds behind schedule before the simulation slows down
 REPORT_EVERY = 1.0    # seconds between "behind real time" warnings

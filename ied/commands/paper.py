@@ -35,8 +35,8 @@ from ied.fleet.report import WrittenReport, write_report
 from ied.fleet.run import run_scenario
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import Grid, load_grid
-from ied.gridied.wiring import GridWiring, grid_wiring
 from ied.scl.loader import load
+from ied.simulator.wiring import GridWiring, grid_wiring
 
 INCEPTION_MS = 100
 DURATION_MS = 250

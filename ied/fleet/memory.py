@@ -18,8 +18,6 @@ from typing import Any
 
 from ied.grid.scenario import Scenario
 from ied.grid.topology import Grid
-from ied.gridied.node import GridNode
-from ied.gridied.wiring import grid_wiring
 from ied.link.memory import MemoryHub, MemoryLink
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
@@ -28,6 +26,8 @@ from ied.relay.wiring import relay_wiring
 from ied.runtime.node import Node, NodeOutput
 from ied.scl.model import SclDocument
 from ied.scl.resolve import resolve_ied
+from ied.simulator.node import GridNode
+from ied.simulator.wiring import grid_wiring
 
 EPOCH = 1_700_000_000.0  # UTC at model time 0: a fixed instant, so every run is the same
 

@@ -19,7 +19,6 @@ from typing import Any
 from ied.fleet.figure import Panel, draw, idmt_trip_ms
 from ied.fleet.run import FleetRun, read_log
 from ied.grid.scenario import Scenario
-from ied.gridied.wiring import GridWiring
 from ied.link.pcap import PcapReader
 from ied.protection.groups import SettingGroups
 from ied.render import decode_packet
@@ -31,6 +30,7 @@ from ied.runtime.log_events import (
     RELAY_RUNNING,
     TRIP_RECEIVED,
 )
+from ied.simulator.wiring import GridWiring
 
 
 @dataclass(frozen=True, slots=True)

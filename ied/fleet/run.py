@@ -19,12 +19,12 @@ from typing import IO, Any
 
 from ied.fleet.lab import Lab, LabError, wait_until
 from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
-from ied.gridied.wiring import grid_wiring
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.log_events import RELAY_RUNNING
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
+from ied.simulator.wiring import grid_wiring
 
 START_TIMEOUT = 60.0  # seconds for every relay to come up (41 Python processes on 2 cores)
 # The simulator must keep the wall clock's pace while 40 relay processes compete for two

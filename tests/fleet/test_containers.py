@@ -26,9 +26,9 @@ import yaml
 from ied.fleet import containers
 from ied.fleet.containers import COMPOSE_FILE, REPO, Engine, Unavailable
 from ied.fleet.report import wire_view
-from ied.gridied.wiring import grid_wiring
 from ied.link.netns import NETNS_DIR
 from ied.scl.loader import load
+from ied.simulator.wiring import grid_wiring
 
 pytestmark = pytest.mark.netns
 

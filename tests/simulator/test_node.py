@@ -13,11 +13,11 @@ from ied.goose.pdu import decode_frame
 from ied.goose.publisher import GoosePublisher
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import load_grid
-from ied.gridied.node import FIRST_SAMPLE, GridNode
-from ied.gridied.wiring import grid_wiring
 from ied.runtime.log_events import BREAKER_OPEN, BreakerOpen, FaultInception, TripReceived
 from ied.scl.loader import load
 from ied.scl.model import SclDocument
+from ied.simulator.node import FIRST_SAMPLE, GridNode
+from ied.simulator.wiring import grid_wiring
 from ied.sv.pdu import decode_frame as sv_decode
 from tests.relay.peers import PROTECTION, REPO, SCD, status, wiring_of
 

@@ -17,8 +17,8 @@ from ied.goose.pdu import GooseFrame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel
-from ied.gridied.wiring import GridWiring
 from ied.runtime.log_events import BreakerOpen, FaultInception, GridEvent, LogRecord, TripReceived
+from ied.simulator.wiring import GridWiring
 from ied.supervision import MIN_TAL
 from ied.sv.publisher import SvPublisher
 
