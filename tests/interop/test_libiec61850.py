@@ -10,7 +10,11 @@ import sys
 from pathlib import Path
 
 import pytest
-from interop_support import (
+
+from ied.bench.process import LineReader, has_event
+from ied.fleet.lab import Host, Lab
+from ied.goose.pdu import decode_frame
+from tests.interop.interop_support import (
     ALL_VALUES,
     TIMEOUT,
     finish,
@@ -20,10 +24,6 @@ from interop_support import (
     stop_after,
     values_with_ms,
 )
-
-from ied.bench.process import LineReader, has_event
-from ied.fleet.lab import Host, Lab
-from ied.goose.pdu import decode_frame
 
 pytestmark = [pytest.mark.interop, pytest.mark.netns]
 pytest.importorskip("pyiec61850.pyiec61850", reason="pyiec61850-ng (libiec61850) not installed")

@@ -12,11 +12,11 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from interop_support import ALL_VALUES, TIMEOUT, finish, ied, stop_after
 
 from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Lab
 from ied.link.netns import enter_netns
+from tests.interop.interop_support import ALL_VALUES, TIMEOUT, finish, ied, stop_after
 
 pytestmark = [pytest.mark.interop, pytest.mark.netns]
 o61850 = pytest.importorskip("open61850", reason="open61850 not installed")

@@ -16,12 +16,12 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from interop_support import ALL_VALUES, REPO, TIMEOUT, finish, ied, stop_after
 
 from ied.data import BitString
 from ied.fleet.lab import Lab
 from ied.sv.publisher import SvPublisher
 from ied.sv.stream import SvStreamConfig
+from tests.interop.interop_support import ALL_VALUES, REPO, TIMEOUT, finish, ied, stop_after
 
 pytestmark = [pytest.mark.interop, pytest.mark.netns]
 

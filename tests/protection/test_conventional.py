@@ -1,10 +1,10 @@
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from protection_paper import R12_TABLE, SETTINGS
 
 from ied.protection.conventional import ConventionalSetting
 from ied.protection.timer import first_operate_time
+from tests.protection.protection_paper import R12_TABLE, SETTINGS
 
 DT = SETTINGS.coordination.dt
 BASE = ConventionalSetting.from_table(R12_TABLE)

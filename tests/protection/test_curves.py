@@ -3,7 +3,6 @@ import math
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from protection_paper import PAPER
 
 from ied.protection.curves import (
     CURVES,
@@ -12,6 +11,7 @@ from ied.protection.curves import (
     curve,
     validate_time_multiplier,
 )
+from tests.protection.protection_paper import PAPER
 
 TABLE_II = PAPER["idmt_curves"]
 KEYS = [f"{row['name']}/{row['standard']}" for row in TABLE_II]

@@ -3,10 +3,10 @@ import shutil
 import subprocess
 
 import pytest
-from protection_paper import REPO
 
 from ied.protection.diagram import dot, mermaid
 from ied.protection.machine import INITIAL_STATE, TRANSITIONS, State
+from tests.protection.protection_paper import REPO
 
 DOC = REPO / "docs" / "protection.md"
 

@@ -5,7 +5,6 @@ import pytest
 import yaml
 from hypothesis import given
 from hypothesis import strategies as st
-from protection_paper import PAPER, R12_TABLE, REPO, r12_groups
 
 from ied.protection.groups import (
     GridCondition,
@@ -15,6 +14,7 @@ from ied.protection.groups import (
     min_fault_table,
     to_step,
 )
+from tests.protection.protection_paper import PAPER, R12_TABLE, REPO, r12_groups
 
 RULES = PAPER["relay_rules"]
 HIGHEST = max(R12_TABLE.values())

@@ -1,11 +1,11 @@
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from protection_paper import R12_ROLES, SETTINGS, r12_groups
 
 from ied.protection.events import Decision, Drop, GroupChange, Pickup, Rule, Trip, TripDelayed
 from ied.protection.groups import GridCondition
 from ied.protection.machine import RelayMachine, State
+from tests.protection.protection_paper import R12_ROLES, SETTINGS, r12_groups
 
 WINDOW = SETTINGS.neighbour_window
 DT = SETTINGS.coordination.dt

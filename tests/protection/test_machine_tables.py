@@ -8,7 +8,6 @@ import dataclasses
 from dataclasses import dataclass
 
 import pytest
-from protection_paper import PAPER, R12_ROLES, R12_TABLE, SETTINGS, r12_groups
 
 from ied.protection.conventional import ConventionalSetting
 from ied.protection.events import Decision, Drop, Rule, Trip, TripDelayed
@@ -16,6 +15,7 @@ from ied.protection.groups import GridCondition
 from ied.protection.machine import RelayMachine
 from ied.protection.settings import ProtectionSettings
 from ied.protection.timer import first_operate_time
+from tests.protection.protection_paper import PAPER, R12_ROLES, R12_TABLE, SETTINGS, r12_groups
 
 GROUPS = r12_groups()
 TIMES = PAPER["R12_operation_time_ms"]

@@ -1,7 +1,7 @@
 import pytest
-from protection_paper import R12_ROLES
 
 from ied.protection.roles import NeighbourRoles
+from tests.protection.protection_paper import R12_ROLES
 
 
 def test_r12_pairs_match_lines() -> None:

@@ -1,7 +1,7 @@
 import pytest
-from protection_paper import MICROGRID, PAPER
 
 from ied.protection.settings import CoordinationTimes, ProtectionSettings
+from tests.protection.protection_paper import MICROGRID, PAPER
 
 
 def section(**changes: object) -> dict:
