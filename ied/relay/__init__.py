@@ -1,0 +1,9 @@
+"""A relay IED: its wiring from SCL, the pure RelayNode, and the status socket beside it."""
+
+from ied._exports import lazy_exports
+
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "wiring": ("RelayWiring", "relay_wiring"),
+    "node": ("HEALTH_ALARM", "HEALTH_OK", "NOTHING", "Output", "RelayNode"),
+    "status": ("STATUS_DIR", "StatusServer", "query", "socket_path"),
+})

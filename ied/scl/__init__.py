@@ -7,3 +7,20 @@ publisher configure themselves from.
   generate.generate          configs/microgrid.yaml -> the microgrid SCD model
   compose.compose_text       SCD -> docker-compose.yml        naming.DataSetNames  values by name
 """
+
+from ied._exports import lazy_exports
+
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "errors": ("ConfigError", "SclError"),
+    "model": ("SclDocument",),
+    "loader": ("load", "loads"),
+    "writer": ("to_xml", "write"),
+    "resolve": ("GoosePublication", "IedConfiguration", "Subscription", "SvPublication",
+                "resolve_all", "resolve_ied"),
+    "validate": ("Finding", "Report", "validate_bytes"),
+    "extract": ("extract",),
+    "generate": ("generate",),
+    "compose": ("compose_text",),
+    "naming": ("DataSetNames",),
+    "topology": ("Topology", "topology"),
+})
