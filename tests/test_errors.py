@@ -66,7 +66,7 @@ KINDS = [
     ("ied.fleet.lab.LabError", LinkFailure, Exception),
     ("ied.fleet.containers.ContainerError", LinkFailure, Exception),
     ("ied.fleet.containers.Unavailable", LinkFailure, Exception),
-    ("ied.bench.process.ProcessLineError", LinkFailure, RuntimeError),
+    ("ied.runtime.child_output.ProcessLineError", LinkFailure, RuntimeError),
     ("ied.bench.libiec.LibiecUnavailable", LinkFailure, RuntimeError),
     ("ied.bench.latency.BenchError", LinkFailure, RuntimeError),
 ]

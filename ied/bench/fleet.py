@@ -26,10 +26,11 @@ from statistics import median
 from ied.bench.figures import Figure
 from ied.bench.model import steps_per_second
 from ied.fleet.lab import Lab, LabError
-from ied.fleet.run import FleetRun, read_log, run_scenario, wait_for_event
+from ied.fleet.run import START_TIMEOUT, FleetRun, read_log, run_scenario, wait_for_event
 from ied.fleet.usage import machine_jiffies, session_cpu_seconds, session_cpu_split
 from ied.grid.topology import load_grid
 from ied.relay.wiring import relay_wiring
+from ied.runtime.child_output import LineReader, ProcessLineError, has_event
 from ied.runtime.log_events import FAULT_INCEPTION, GRID_RUNNING, GRID_STOPPED, SUPERVISION
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -122,9 +123,12 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
                                      cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                                      text=True)
         for name, proc in procs.items():
-            line = proc.stdout.readline() if proc.stdout else ""
-            if '"ready"' not in line:
-                raise LabError(f"floor receiver {name} did not start: {line!r}")
+            assert proc.stdout is not None  # read here only up to its ready line
+            try:
+                LineReader(proc.stdout, f"floor receiver {name}", proc).expect(
+                    has_event("ready"), START_TIMEOUT)
+            except ProcessLineError as exc:
+                raise LabError(str(exc)) from None
         log = folder / "floor-grid.jsonl"
         with log.open("wb") as err:
             idle0 = machine_jiffies()

@@ -38,13 +38,13 @@ from ied.bench.echo import (
     PEER_STREAM,
 )
 from ied.bench.figures import Figure, Timing, time_call
-from ied.bench.process import LineReader, has_event
 from ied.errors import LinkFailure
 from ied.fleet.lab import Lab
 from ied.goose.pdu import decode_frame, encode_frame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.link.raw import RawLink
+from ied.runtime.child_output import LineReader, has_event
 from ied.runtime.heap import settle_heap
 
 ANSWER_TIMEOUT = 2.0  # s for the peer to answer one round

@@ -31,7 +31,6 @@ from ied.bench.codec import bench_pdu
 from ied.bench.echo import ECHO_APPID, FLOOR_PICKUP_MA, FLOOR_STATUS, FLOOR_SV
 from ied.bench.figures import Figure
 from ied.bench.latency import BenchError, percentile
-from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Lab
 from ied.fleet.run import wait_for_event
 from ied.goose.pdu import decode_frame, encode_frame
@@ -39,6 +38,7 @@ from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
+from ied.runtime.child_output import LineReader, has_event
 from ied.runtime.heap import settle_heap
 from ied.runtime.log_events import RELAY_RUNNING
 from ied.scl.loader import load

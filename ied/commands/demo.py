@@ -20,6 +20,7 @@ from ied.errors import UsageError
 from ied.fleet.lab import Lab, LabError
 from ied.link.pcap import PcapReader
 from ied.render import decode_packet
+from ied.runtime.child_output import LineReader, has_event
 
 PUBLISHERS = (
     ("pub1", ["--appid", "0x1001", "--dst", "01-0C-CD-01-00-01", "--vlan-id", "10",
@@ -29,6 +30,7 @@ PUBLISHERS = (
               "--gocbref", "R21PROT/LLN0$GO$gcbStatus", "--datset", "R21PROT/LLN0$dsStatus",
               "--goid", "R21", "--values", "bool:false,bits:0110,uint:7,string:healthy"]),
 )
+LISTEN_TIMEOUT = 60.0  # seconds for the subscriber to start listening on a loaded machine
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -41,15 +43,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _progress(text: str) -> None:
     print(f"demo: {text}", file=sys.stderr, flush=True)
-
-
-def _wait_for_line(proc: subprocess.Popen[bytes], marker: bytes) -> None:
-    """Block until the process writes a stderr line containing marker (or exits)."""
-    assert proc.stderr is not None
-    for line in proc.stderr:
-        if marker in line:
-            return
-    raise LabError(f"process exited before it said {marker.decode()!r}")
 
 
 def summarise(capture: Path) -> dict[str, Any]:
@@ -95,7 +88,9 @@ def run(args: argparse.Namespace) -> int:
         _progress(f"capturing the bridge to {capture_path}")
         sub = hosts["sub"].popen([*me, "subscribe", "--iface", "eth0", "--json"],
                                  stdout=events_file, stderr=subprocess.PIPE)
-        _wait_for_line(sub, b"listening")
+        assert sub.stderr is not None
+        LineReader(sub.stderr, "the subscriber", sub).expect(has_event("listening"),
+                                                             LISTEN_TIMEOUT)
         _progress("subscriber listening; starting the publishers")
         pubs = [hosts[name].popen([*me, "publish", "--iface", "eth0", "--vary",
                                    "--count", str(args.changes),

@@ -31,7 +31,6 @@ import importlib.util
 import json
 import os
 import secrets
-import selectors
 import shutil
 import socket
 import subprocess
@@ -45,6 +44,7 @@ from typing import Any, Self
 from ied.errors import LinkFailure
 from ied.fleet.lab import Capture, Lab, LabError, stop_process, wait_until
 from ied.link.netns import NETNS_DIR
+from ied.runtime.child_output import LineReader, ProcessLineError
 from ied.runtime.logging import get_logger
 
 REPO = Path(__file__).resolve().parents[2]
@@ -303,24 +303,13 @@ class Engine:
                                    "--no-log-prefix", service, file=file,
                                    project_dir=project_dir)
         assert proc.stdout is not None
-        seen: list[str] = []
-        deadline = time.monotonic() + timeout
         try:
-            with selectors.DefaultSelector() as sel:
-                sel.register(proc.stdout, selectors.EVENT_READ)
-                while True:
-                    remaining = deadline - time.monotonic()
-                    if remaining <= 0 or not sel.select(remaining):
-                        break
-                    line = proc.stdout.readline()
-                    if not line:
-                        break
-                    if needle in line:
-                        return line.strip()
-                    seen.append(line.strip())
+            lines = LineReader(proc.stdout, f"compose logs {service}", proc)
+            return lines.expect(lambda line: needle in line, timeout).strip()
+        except ProcessLineError as exc:
+            raise ContainerError(f"{service} never logged {needle!r}: {exc}") from None
         finally:
             stop_process(proc)
-        raise ContainerError(f"{service} never logged {needle!r}; last: {seen[-3:]}")
 
     def exit_codes(self, project: str, *, file: Path = COMPOSE_FILE,
                    project_dir: Path = REPO) -> dict[str, int | None]:

@@ -15,7 +15,6 @@ import json
 import os
 import re
 import secrets
-import selectors
 import signal
 import subprocess
 import time
@@ -30,6 +29,7 @@ from ied.link.base import LinkError
 from ied.link.netns import enter_netns
 from ied.link.pcap import PcapError, PcapReader
 from ied.link.raw import DEFAULT_ETHERTYPES, DEFAULT_RING_BYTES, RawLink
+from ied.runtime.child_output import LineReader, ProcessLineError
 
 BRIDGE = "br0"
 HOST_IFACE = "eth0"
@@ -136,24 +136,16 @@ class Capture:
         self._proc = lab.popen(lab.bridge_netns, [*argv, "-w", str(path)], stderr=subprocess.PIPE)
         self._stderr = self._await_listening()
 
-    def _await_listening(self) -> bytes:
-        stderr = self._proc.stderr
-        assert stderr is not None
-        seen = b""
-        deadline = time.monotonic() + READY_TIMEOUT
-        with selectors.DefaultSelector() as sel:
-            sel.register(stderr, selectors.EVENT_READ)
-            while b"listening on" not in seen:
-                remaining = deadline - time.monotonic()
-                if remaining <= 0 or not sel.select(remaining):
-                    stop_process(self._proc, signal.SIGINT)
-                    raise LabError(f"tcpdump on {self.iface} did not start: {seen.decode()!r}")
-                chunk = os.read(stderr.fileno(), 4096)
-                if not chunk:
-                    self._proc.wait()
-                    raise LabError(f"tcpdump on {self.iface} failed: {seen.decode().strip()}")
-                seen += chunk
-        return seen
+    def _await_listening(self) -> str:
+        """tcpdump's stderr up to its "listening on" line; its counts at exit follow."""
+        assert self._proc.stderr is not None
+        lines = LineReader(self._proc.stderr, "tcpdump", self._proc)
+        try:
+            lines.expect(lambda line: "listening on" in line, READY_TIMEOUT)
+        except ProcessLineError as exc:
+            stop_process(self._proc, signal.SIGINT)
+            raise LabError(f"tcpdump on {self.iface} did not start: {exc}") from None
+        return lines.so_far()
 
     def packet_count(self) -> int:
         """Complete packets in the file so far (the tail may be mid-write)."""
@@ -196,7 +188,7 @@ class Capture:
             except subprocess.TimeoutExpired:
                 stop_process(self._proc, signal.SIGKILL)
                 raise LabError(f"tcpdump on {self.iface} did not stop on SIGINT") from None
-            text = (self._stderr + (rest or b"")).decode(errors="replace")
+            text = self._stderr + (rest or b"").decode(errors="replace")
 
             def number(label: str) -> int:
                 found = re.search(rf"(\d+) packets? {label}", text)

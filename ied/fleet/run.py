@@ -21,6 +21,7 @@ from ied.fleet.lab import Lab, LabError, wait_until
 from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
+from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
 from ied.runtime.log_events import RELAY_RUNNING
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -54,16 +55,12 @@ def read_log(path: Path) -> list[dict[str, Any]]:
 
 def wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
                    timeout: float = START_TIMEOUT) -> None:
-    """Until the process's JSON-lines log at `path` holds `event`; LabError if it exits."""
-    def ready() -> bool:
-        if any(r.get("event") == event for r in read_log(path)):
-            return True
-        if proc.poll() is not None:
-            tail = path.read_text(errors="replace").strip().splitlines()[-3:]
-            raise LabError(f"{path.stem} exited with code {proc.returncode}: {' | '.join(tail)}")
-        return False
-
-    wait_until(ready, f"{path.stem} logging {event!r}", timeout)
+    """Until the process's JSON-lines log at `path` holds `event`; LabError if the process
+    exits first or `timeout` s pass."""
+    try:
+        LogFollower(path, proc).expect(has_event(event), timeout)
+    except ProcessLineError as exc:
+        raise LabError(str(exc)) from None
 
 
 def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],

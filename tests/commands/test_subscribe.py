@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from ied.bench.process import LineReader, has_event
 from ied.ethernet import mac_text
 from ied.fleet.lab import Lab
+from ied.runtime.child_output import LineReader, has_event
 from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
 

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Host, Lab
 from ied.goose.pdu import decode_frame
+from ied.runtime.child_output import LineReader, has_event
 from tests.interop.interop_support import (
     ALL_VALUES,
     TIMEOUT,

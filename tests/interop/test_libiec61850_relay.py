@@ -13,9 +13,9 @@ from typing import Any
 
 import pytest
 
-from ied.bench.process import LineReader, has_event
 from ied.ethernet import mac_text
 from ied.fleet.lab import Lab
+from ied.runtime.child_output import LineReader, has_event
 from ied.scl.extract import extract
 from ied.scl.loader import load, loads
 from ied.scl.writer import to_xml

@@ -13,12 +13,12 @@ from pathlib import Path
 
 import pytest
 
-from ied.bench.process import LineReader, has_event
 from ied.ethernet import mac_text
 from ied.fleet.lab import Lab
 from ied.link.pcap import PcapReader
 from ied.relay.status import query
 from ied.render import decode_packet
+from ied.runtime.child_output import LineReader, has_event
 from ied.scl.loader import load
 from tests.commands.test_relay import CONFIG, Daemon, write_settings
 from tests.relay.peers import SCD, wiring_of

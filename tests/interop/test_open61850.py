@@ -13,9 +13,9 @@ from typing import Any
 
 import pytest
 
-from ied.bench.process import LineReader, has_event
 from ied.fleet.lab import Lab
 from ied.link.netns import enter_netns
+from ied.runtime.child_output import LineReader, has_event
 from tests.interop.interop_support import ALL_VALUES, TIMEOUT, finish, ied, stop_after
 
 pytestmark = [pytest.mark.interop, pytest.mark.netns]
