@@ -29,6 +29,8 @@ RUN python3 -m pip install --no-deps --no-build-isolation . && rm -rf build ./*.
 # The grid description and the SCD; docker-compose.yml mounts the checkout's over these.
 COPY configs ./configs
 COPY scl ./scl
+# The package is installed, not run from a checkout: name its folders (ied/config_paths.py).
+ENV IED_CONFIG_DIR=/opt/ied/configs IED_SCL_DIR=/opt/ied/scl
 
 ENTRYPOINT ["ied"]
 CMD ["--help"]

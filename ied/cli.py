@@ -13,6 +13,7 @@ import importlib
 import sys
 from collections.abc import Sequence
 
+from ied.config_paths import find_defaults
 from ied.errors import IedError
 
 COMMAND_MODULES: tuple[str, ...] = (
@@ -44,6 +45,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
+        find_defaults(args)
         return int(args.func(args) or 0)
     except IedError as exc:  # every deliberate error: one line, its exit code
         print(f"ied {args.command}: {exc}", file=sys.stderr)

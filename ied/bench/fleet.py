@@ -25,6 +25,7 @@ from statistics import median
 
 from ied.bench.figures import Figure
 from ied.bench.model import steps_per_second
+from ied.config_paths import CHECKOUT, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
 from ied.fleet.lab import Lab, LabError
 from ied.fleet.run import START_TIMEOUT, FleetRun, read_log, run_scenario, wait_for_event
 from ied.fleet.usage import machine_jiffies, session_cpu_seconds, session_cpu_split
@@ -35,10 +36,6 @@ from ied.runtime.log_events import FAULT_INCEPTION, GRID_RUNNING, GRID_STOPPED, 
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
-ROOT = Path(__file__).resolve().parents[2]
-SCL = ROOT / "scl" / "microgrid.scd"
-CONFIG = ROOT / "configs" / "microgrid.yaml"
-SETTINGS = ROOT / "configs" / "settings.yaml"
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
 RTF_TARGET = 0.95
 CPU_RATIO_TARGET = 1.5
@@ -80,7 +77,8 @@ def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: 
     scenario = _scenario(folder, label.replace(" ", "-"), steady_s, fault=True)
     progress(f"fleet: {label}: {len(relays)} relays at {rate:g}/s, {steady_s:g} s steady "
              "then an L12 fault")
-    run = run_scenario(scl=SCL, settings=SETTINGS, config=CONFIG, scenario=scenario,
+    run = run_scenario(scl=MICROGRID_SCD.find(), settings=RELAY_SETTINGS.find(),
+                       config=GRID_DESCRIPTION.find(), scenario=scenario,
                        relays=relays, rate=rate, out=folder / label.replace(" ", "-"),
                        progress=lambda text: progress(f"fleet: {label}: {text}"))
     stopped = _grid_stopped(run)
@@ -108,7 +106,8 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
     """CPU per received frame of minimal receivers at the full fleet's ports; the cores
     they, and the grid publisher feeding them, take per second of model time (what real
     time needs of them); and how idle the machine was."""
-    doc = load(SCL)
+    scl = MICROGRID_SCD.find()
+    doc = load(scl)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
     scenario = _scenario(folder, "floor", seconds, fault=False)
     me = [sys.executable, "-m"]
@@ -120,8 +119,8 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
             host = lab.add_host(name)
             lab.add_mdb(host, wiring.measurement.stream.dst_mac)
             procs[name] = host.popen([*me, "ied.bench.floor_receiver", "--iface", "eth0"],
-                                     cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                                     text=True)
+                                     cwd=CHECKOUT, stdout=subprocess.PIPE,
+                                     stderr=subprocess.DEVNULL, text=True)
         for name, proc in procs.items():
             assert proc.stdout is not None  # read here only up to its ready line
             try:
@@ -134,10 +133,10 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
             idle0 = machine_jiffies()
             cpu0 = session_cpu_seconds(p.pid for p in procs.values())
             grid = grid_host.popen(
-                [*me, "ied", "grid", "--scl", str(SCL), "--iface", "eth0", "--config",
-                 str(CONFIG), "--scenario", str(scenario), "--rate", str(rate),
-                 "--run-dir", str(folder / "floor-run")],
-                cwd=ROOT, stdout=subprocess.DEVNULL, stderr=err)
+                [*me, "ied", "grid", "--scl", str(scl), "--iface", "eth0",
+                 "--config", str(GRID_DESCRIPTION.find()), "--scenario", str(scenario),
+                 "--rate", str(rate), "--run-dir", str(folder / "floor-run")],
+                cwd=CHECKOUT, stdout=subprocess.DEVNULL, stderr=err)
             grid_cpu = (0.0, 0.0)
             while grid.poll() is None:  # its CPU while it lives (a session ends with it)
                 grid_cpu = max(grid_cpu, session_cpu_split([grid.pid])[grid.pid], key=sum)
@@ -176,7 +175,7 @@ def _real_time_floor(label: str, needed: float, detail: str) -> Figure:
 
 
 def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
-    relays = [ied.name for ied in load(SCL).ieds if ied.type == "relay"]
+    relays = [ied.name for ied in load(MICROGRID_SCD.find()).ieds if ied.type == "relay"]
     steady = 2.0 if quick else 10.0
     with tempfile.TemporaryDirectory(prefix="ied-bench-fleet-") as tmp:
         folder = Path(tmp)

@@ -27,7 +27,6 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 
 from ied.bench.codec import DST, bench_pdu
 from ied.bench.echo import (
@@ -38,6 +37,7 @@ from ied.bench.echo import (
     PEER_STREAM,
 )
 from ied.bench.figures import Figure, Timing, time_call
+from ied.config_paths import CHECKOUT
 from ied.errors import LinkFailure
 from ied.fleet.lab import Lab
 from ied.goose.pdu import decode_frame, encode_frame
@@ -50,7 +50,6 @@ from ied.runtime.heap import settle_heap
 ANSWER_TIMEOUT = 2.0  # s for the peer to answer one round
 READY_TIMEOUT = 15.0  # s for the peer process to start
 TARGET = 1.3
-_PACKAGE_ROOT = Path(__file__).resolve().parents[2]  # so the peer imports this same ied
 
 
 class BenchError(LinkFailure, RuntimeError):
@@ -137,7 +136,7 @@ def measure(rounds: int, gap: float, batch: int = 50,
     with Lab("bench") as lab:
         here, there = lab.add_host("meas"), lab.add_host("echo")
         peer = there.popen([sys.executable, "-m", "ied.bench.echo", "--iface", there.iface],
-                           cwd=_PACKAGE_ROOT, stdout=subprocess.PIPE,
+                           cwd=CHECKOUT, stdout=subprocess.PIPE,
                            stderr=subprocess.DEVNULL)
         LineReader(peer.stdout, "echo peer").expect(has_event("ready"), READY_TIMEOUT)
         measurer = _Rounds(here.socket())

@@ -31,6 +31,7 @@ from ied.bench.codec import bench_pdu
 from ied.bench.echo import ECHO_APPID, FLOOR_PICKUP_MA, FLOOR_STATUS, FLOOR_SV
 from ied.bench.figures import Figure
 from ied.bench.latency import BenchError, percentile
+from ied.config_paths import CHECKOUT, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
 from ied.fleet.lab import Lab
 from ied.fleet.run import wait_for_event
 from ied.goose.pdu import decode_frame, encode_frame
@@ -45,10 +46,6 @@ from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.sv.publisher import SvPublisher
 
-ROOT = Path(__file__).resolve().parents[2]
-SCD = ROOT / "scl" / "microgrid.scd"
-SETTINGS = ROOT / "configs" / "settings.yaml"
-CONFIG = ROOT / "configs" / "microgrid.yaml"
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
 ANSWER_TIMEOUT = 2.0
 START_TIMEOUT = 60.0
@@ -188,14 +185,15 @@ class Rounds:
 
 def seal_in() -> float:
     """How long R12 holds a trip (its machine's seal-in), from the shipped configuration."""
-    config = yaml.safe_load(CONFIG.read_text())
+    config = yaml.safe_load(GRID_DESCRIPTION.find().read_text())
     return ProtectionSettings.from_mapping(config["protection"]).trip_seal_in
 
 
 def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
-    doc = load(SCD)
+    scd, settings = MICROGRID_SCD.find(), RELAY_SETTINGS.find()
+    doc = load(scd)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in NEIGHBOURHOOD}
-    groups = yaml.load(SETTINGS.read_text(), Loader=getattr(yaml, "CSafeLoader",
+    groups = yaml.load(settings.read_text(), Loader=getattr(yaml, "CSafeLoader",
                                                             yaml.SafeLoader))["relays"]
     pickups = {n: max(g.pickup_a for g in SettingGroups.from_dict(groups[n]).groups)
                for n in NEIGHBOURHOOD}
@@ -205,7 +203,7 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
         lab.add_mdb(echo_host, ECHO_DST)
         lab.add_mdb(echo_host, FLOOR_SV.dst_mac)
         echo = echo_host.popen([sys.executable, "-m", "ied.bench.echo", "--iface", "eth0"],
-                               cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+                               cwd=CHECKOUT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
         LineReader(echo.stdout, "echo peer").expect(has_event("ready"), START_TIMEOUT)
         logs = Path(tempfile.mkdtemp(prefix="ied-bench-relay-"))
         r12_socket = logs / "R12.sock"  # status sockets and progress marks of this run only
@@ -218,10 +216,10 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
                 lab.add_mdb(host, FLOOR_STATUS.dst_mac)  # the floor's trip fans out alike
             with (logs / f"{name}.jsonl").open("wb") as log:  # a file: logs never block
                 procs[name] = host.popen(
-                    [sys.executable, "-m", "ied", "relay", "--scl", str(SCD), "--ied", name,
-                     "--iface", "eth0", "--settings", str(SETTINGS),
+                    [sys.executable, "-m", "ied", "relay", "--scl", str(scd), "--ied", name,
+                     "--iface", "eth0", "--settings", str(settings),
                      "--status-socket", str(logs / f"{name}.sock")],
-                    cwd=ROOT, stdout=subprocess.DEVNULL, stderr=log)
+                    cwd=CHECKOUT, stdout=subprocess.DEVNULL, stderr=log)
         for name in NEIGHBOURHOOD:
             wait_for_event(logs / f"{name}.jsonl", RELAY_RUNNING, procs[name], START_TIMEOUT)
         progress(f"relay: {len(NEIGHBOURHOOD)} daemons running (logs in {logs})")
@@ -292,8 +290,8 @@ def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[F
         why = "needs root to build the lab namespaces"
     elif shutil.which("ip") is None:
         why = "needs iproute2 (ip)"
-    elif not SETTINGS.exists():
-        why = f"{SETTINGS} is missing (run `ied settings derive`)"
+    elif not (settings := RELAY_SETTINGS.find()).exists():
+        why = f"{settings} is missing (run `ied settings derive`)"
     if why:
         return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
                        detail=f"not measured: {why}") for name in NAMES + FLOOR_NAMES]

@@ -13,7 +13,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
+from ied.commands.relay import load_groups
+from ied.config_paths import CONFIGS, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS, DefaultFile
 from ied.errors import UsageError
 from ied.fleet.report import write_report
 from ied.fleet.run import run_scenario
@@ -22,16 +23,15 @@ from ied.grid.topology import load_grid
 from ied.scl.loader import load
 from ied.simulator.wiring import grid_wiring
 
-DEFAULT_SCENARIO = Path("configs/scenarios/l12-pole-pole.yaml")
-DEFAULT_SCL = Path("scl/microgrid.scd")
+DEFAULT_SCENARIO = DefaultFile(CONFIGS, "scenarios/l12-pole-pole.yaml")
 RELAY_TYPE = "relay"
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("fleet", help="run the relay fleet through a fault scenario")
-    p.add_argument("--scl", type=Path, default=DEFAULT_SCL)
-    p.add_argument("--settings", type=Path, default=DEFAULT_SETTINGS)
-    p.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
+    p.add_argument("--scl", type=Path, default=MICROGRID_SCD)
+    p.add_argument("--settings", type=Path, default=RELAY_SETTINGS)
+    p.add_argument("--config", type=Path, default=GRID_DESCRIPTION)
     p.add_argument("--scenario", type=Path, default=DEFAULT_SCENARIO)
     p.add_argument("--relays", default=None,
                    help="comma-separated relays to run (default: every relay in the SCL)")

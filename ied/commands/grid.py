@@ -20,6 +20,7 @@ from pathlib import Path
 import yaml
 
 from ied.commands.common import add_iface_args, open_link
+from ied.config_paths import GRID_DESCRIPTION
 from ied.errors import UsageError
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
@@ -45,7 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--ied", default="GRID", help="the grid IED's name in the SCL")
     add_iface_args(p)
     p.add_argument("--scenario", type=Path, default=None, help="scenario YAML")
-    p.add_argument("--config", type=Path, default=Path("configs/microgrid.yaml"))
+    p.add_argument("--config", type=Path, default=GRID_DESCRIPTION)
     p.add_argument("--rate", type=float, default=None,
                    help="samples/s (default: the merging units' smpRate from SCL)")
     p.add_argument("--duration", type=float, default=None,

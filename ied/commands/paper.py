@@ -27,8 +27,9 @@ from typing import Any
 
 import yaml
 
-from ied.commands.fleet import DEFAULT_SCL, RELAY_TYPE
-from ied.commands.relay import DEFAULT_CONFIG, DEFAULT_SETTINGS, load_groups
+from ied.commands.fleet import RELAY_TYPE
+from ied.commands.relay import load_groups
+from ied.config_paths import GRID_DESCRIPTION, MICROGRID_SCD, PAPER_TABLES, RELAY_SETTINGS
 from ied.errors import UsageError
 from ied.fleet import paper_tables
 from ied.fleet.report import WrittenReport, write_report
@@ -57,11 +58,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--lines", default=None,
                    help="comma-separated subset of the faulted lines (default: the tables' "
                         "four rows, or all 20 with --selectivity)")
-    p.add_argument("--paper", type=Path, default=Path("configs/paper_tables.yaml"),
+    p.add_argument("--paper", type=Path, default=PAPER_TABLES,
                    help="the paper's tables (default: %(default)s)")
-    p.add_argument("--scl", type=Path, default=DEFAULT_SCL)
-    p.add_argument("--settings", type=Path, default=DEFAULT_SETTINGS)
-    p.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
+    p.add_argument("--scl", type=Path, default=MICROGRID_SCD)
+    p.add_argument("--settings", type=Path, default=RELAY_SETTINGS)
+    p.add_argument("--config", type=Path, default=GRID_DESCRIPTION)
     p.add_argument("--out", type=Path, default=Path("out/paper"))
     p.set_defaults(func=run)
 

@@ -18,6 +18,7 @@ from pathlib import Path
 import yaml
 
 from ied.commands.common import add_iface_args, open_link
+from ied.config_paths import GRID_DESCRIPTION, RELAY_SETTINGS
 from ied.errors import UsageError
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
@@ -30,19 +31,16 @@ from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
-DEFAULT_CONFIG = Path("configs/microgrid.yaml")
-DEFAULT_SETTINGS = Path("configs/settings.yaml")
-
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("relay", help="run one relay IED from SCL")
     p.add_argument("--scl", type=Path, required=True, help="SCD or CID file")
     p.add_argument("--ied", required=True, help="IED name, e.g. R12")
     add_iface_args(p)
-    p.add_argument("--settings", type=Path, default=DEFAULT_SETTINGS,
+    p.add_argument("--settings", type=Path, default=RELAY_SETTINGS,
                    help="setting groups and selection map, as `ied settings derive` writes "
                         "them (default: %(default)s)")
-    p.add_argument("--config", type=Path, default=DEFAULT_CONFIG,
+    p.add_argument("--config", type=Path, default=GRID_DESCRIPTION,
                    help="microgrid description with the protection section")
     p.add_argument("--simulation", action="store_true",
                    help="simulation mode: send and accept simulation frames")

@@ -16,6 +16,7 @@ from typing import Any
 
 import yaml
 
+from ied.config_paths import SCHEMA
 from ied.errors import EXIT_CHECK_FAILED, EXIT_OK, UsageError
 from ied.scl import render
 from ied.scl.compose import ENV_FILE, compose_text
@@ -24,7 +25,7 @@ from ied.scl.extract import extract
 from ied.scl.generate import generate, group_settings_from
 from ied.scl.loader import load
 from ied.scl.resolve import DEFAULT_NOMINAL_FREQUENCY, Resolver
-from ied.scl.validate import default_xsd_dir, validate_bytes
+from ied.scl.validate import validate_bytes
 from ied.scl.writer import write
 
 
@@ -43,8 +44,9 @@ def register(subparsers: Any) -> None:
 
     p = sub.add_parser("validate", help="IEC 61850-6 schema and semantic checks")
     p.add_argument("file", type=Path)
-    p.add_argument("--xsd", type=Path, help="folder with SCL.xsd (default: "
-                                            "../shared/interop-data/xsd/SCL2007B4)")
+    p.add_argument("--xsd", type=Path, help="folder with SCL.xsd (default: $IED_SCHEMA_DIR, "
+                                            "else ../shared/interop-data/xsd/SCL2007B4 "
+                                            "beside the checkout)")
     p.add_argument("--json", action="store_true", help="JSON (docs/scl-json.md)")
     p.set_defaults(func=_validate)
 
@@ -113,11 +115,10 @@ def _validate(args: argparse.Namespace) -> int:
     if xsd_dir is not None and not (xsd_dir / "SCL.xsd").is_file():
         raise UsageError(f"--xsd {xsd_dir}: no SCL.xsd there")
     if xsd_dir is None:
-        xsd_dir = default_xsd_dir()
-        if not (xsd_dir / "SCL.xsd").is_file():
-            print(f"ied scl validate: schema folder {xsd_dir} not found: schema validation "
-                  "skipped, semantic checks only (use --xsd DIR)", file=sys.stderr)
-            xsd_dir = None
+        xsd_dir = SCHEMA.search()
+        if xsd_dir is None:
+            print(f"ied scl validate: no schema folder ({SCHEMA.searched()}): schema "
+                  "validation skipped, semantic checks only (use --xsd DIR)", file=sys.stderr)
     with _file(args.file, "read"):
         data = args.file.read_bytes()
     report = validate_bytes(data, str(args.file), xsd_dir)

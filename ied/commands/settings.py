@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ied.commands.relay import DEFAULT_SETTINGS
+from ied.config_paths import GRID_DESCRIPTION, MICROGRID_SCD, PAPER_TABLES, RELAY_SETTINGS
 from ied.errors import UsageError
 from ied.grid.contingency import (
     NONE,
@@ -44,11 +44,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("settings", help="protection settings from the grid model")
     sub = p.add_subparsers(dest="settings_command", required=True)
     d = sub.add_parser("derive", help="sweep contingencies and form setting groups")
-    d.add_argument("--config", type=Path, default=Path("configs/microgrid.yaml"))
-    d.add_argument("--paper", type=Path, default=Path("configs/paper_tables.yaml"))
+    d.add_argument("--config", type=Path, default=GRID_DESCRIPTION)
+    d.add_argument("--paper", type=Path, default=PAPER_TABLES)
     d.add_argument("--relays", default=None, help="comma-separated subset (default: all)")
-    d.add_argument("--settings-out", type=Path, default=DEFAULT_SETTINGS)
-    d.add_argument("--scl-out", type=Path, default=Path("scl/microgrid.scd"))
+    d.add_argument("--settings-out", type=Path, default=RELAY_SETTINGS)
+    d.add_argument("--scl-out", type=Path, default=MICROGRID_SCD)
     d.add_argument("--jobs", type=int, default=2, help="worker processes for the sweep")
     d.set_defaults(func=run)
 

@@ -41,13 +41,13 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any, Self
 
+from ied.config_paths import CHECKOUT as REPO  # the build context and the compose file
 from ied.errors import LinkFailure
 from ied.fleet.lab import Capture, Lab, LabError, stop_process, wait_until
 from ied.link.netns import NETNS_DIR
 from ied.runtime.child_output import LineReader, ProcessLineError
 from ied.runtime.logging import get_logger
 
-REPO = Path(__file__).resolve().parents[2]
 BASE_IMAGE = "localhost/pybase:bookworm"
 IMAGE = "ied:latest"  # docker-compose.yml's image; podman stores it as localhost/ied:latest
 IMAGE_LABEL = "org.opencontainers.image.title=ied"  # the Dockerfile's

@@ -14,9 +14,8 @@ from typing import Any, Protocol, TypeVar
 
 import yaml
 
+from ied.config_paths import GRID_DESCRIPTION
 from ied.errors import UsageError
-
-DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "configs" / "microgrid.yaml"
 
 HIGH_SIDE = "hv"  # suffix of the terminal where lines land on a DC/DC stage's high side
 POLES = ("+", "-")  # every terminal has a positive and a negative pole node (midpoint earthed)
@@ -193,8 +192,10 @@ def _named(items: tuple[_T, ...], name: str, what: str) -> _T:
     raise KeyError(f"unknown {what} {name!r}")
 
 
-def load_grid(path: Path | str = DEFAULT_CONFIG) -> Grid:
-    """Read and validate the grid description; GridConfigError names the offending key."""
+def load_grid(path: Path | str | None = None) -> Grid:
+    """Read and validate the grid description (by default the one ied.config_paths finds);
+    GridConfigError names the offending key."""
+    path = GRID_DESCRIPTION.find() if path is None else path
     try:
         text = Path(path).read_text()
     except OSError as exc:

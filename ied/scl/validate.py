@@ -58,12 +58,6 @@ class Report:
         return tuple(f for f in self.findings if f.severity == ERROR)
 
 
-def default_xsd_dir() -> Path:
-    """<repo>/../shared/interop-data/xsd/SCL2007B4, next to the project checkout."""
-    return (Path(__file__).resolve().parents[2] / ".." / "shared" / "interop-data" / "xsd"
-            / "SCL2007B4").resolve()
-
-
 @lru_cache(maxsize=4)
 def load_schema(xsd_dir: Path) -> etree.XMLSchema:
     """The SCL schema of a folder holding SCL.xsd; SclError if it cannot be used."""

@@ -5,6 +5,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -12,6 +13,7 @@ import pytest
 import yaml
 
 from ied.commands import scl as scl_command
+from ied.config_paths import SCHEMA
 from ied.scl.loader import load
 from tests.scl.conftest import MICROGRID_SCD, MICROGRID_YAML, REPO, CliResult, interop_files
 
@@ -186,10 +188,12 @@ def test_validate_exit_codes(run_cli: Run, xsd_dir: Path, scl_dir: Path) -> None
 
 def test_validate_without_schema_folder(run_cli: Run, monkeypatch: pytest.MonkeyPatch,
                                         tmp_path: Path) -> None:
-    monkeypatch.setattr(scl_command, "default_xsd_dir", lambda: tmp_path / "none")
+    monkeypatch.delenv("IED_SCHEMA_DIR", raising=False)
+    monkeypatch.setattr(scl_command, "SCHEMA", replace(SCHEMA, in_checkout=tmp_path / "none"))
     result = run_cli("validate", MICROGRID_SCD)
     assert result.code == 0
     assert "schema validation skipped" in result.err
+    assert f"{tmp_path / 'none'} holds no SCL.xsd" in result.err  # what was searched
     assert result.out.strip().endswith("semantic checks: 0 errors, 0 warnings")
     missing = run_cli("validate", MICROGRID_SCD, "--xsd", tmp_path)
     assert missing.code == 2 and "no SCL.xsd" in missing.err

@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 import yaml
 
+from ied.config_paths import GRID_DESCRIPTION
 from ied.grid.circuit import Switching, build_network
 from ied.grid.converters import Converters
 from ied.grid.steady import OperatingPointError, operating_point
-from ied.grid.topology import DEFAULT_CONFIG, Grid, grid_from_mapping
+from ied.grid.topology import Grid, grid_from_mapping
 
 NORMAL = Switching()
 
@@ -49,7 +50,7 @@ def test_islanded_generator_curtails_instead_of_running_away(grid: Grid) -> None
 
 
 def test_a_slack_too_small_for_the_load_has_no_operating_point() -> None:
-    data: dict[str, Any] = yaml.safe_load(DEFAULT_CONFIG.read_text())
+    data: dict[str, Any] = yaml.safe_load(GRID_DESCRIPTION.find().read_text())
     data["sources"]["S1"]["current_limit_pu"] = 0.01
     data["model"]["converters"]["pv_boost"]["power_pu"] = 0.1  # S1 must carry the load
     grid = grid_from_mapping(data)

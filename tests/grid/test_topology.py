@@ -6,13 +6,14 @@ from typing import Any
 import pytest
 import yaml
 
-from ied.grid.topology import DEFAULT_CONFIG, Grid, GridConfigError, grid_from_mapping, load_grid
+from ied.config_paths import GRID_DESCRIPTION
+from ied.grid.topology import Grid, GridConfigError, grid_from_mapping, load_grid
 
 PAPER_TABLES = Path(__file__).resolve().parents[2] / "configs" / "paper_tables.yaml"
 
 
 def _config() -> dict[str, Any]:
-    return yaml.safe_load(DEFAULT_CONFIG.read_text())
+    return yaml.safe_load(GRID_DESCRIPTION.find().read_text())
 
 
 def test_fourteen_buses_twenty_lines_forty_relays(grid: Grid) -> None:

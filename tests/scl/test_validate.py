@@ -4,13 +4,14 @@ from pathlib import Path
 
 import pytest
 
-from ied.scl.validate import ERROR, WARNING, Finding, default_xsd_dir, validate_bytes
+from ied.config_paths import SCHEMA
+from ied.scl.validate import ERROR, WARNING, Finding, validate_bytes
 
 from .conftest import MICROGRID_SCD, XSD_DIR, Grid
 
 
 def test_default_schema_folder_is_next_to_the_checkout() -> None:
-    assert default_xsd_dir() == XSD_DIR.resolve()
+    assert SCHEMA.in_checkout == XSD_DIR.resolve()
 
 
 def test_generated_scd_has_no_findings(microgrid_xml: bytes, xsd_dir: Path) -> None:
