@@ -1,5 +1,7 @@
-"""Only for the optional C fast path of the GOOSE codec; everything else is in pyproject.toml.
-Where no compiler is available the build skips it and the pure-Python reference codec runs."""
+"""Only for the optional C accelerator (ied/_fastgoose.c: the GOOSE and SV codecs, supervision,
+a relay's at-rest sample, the receive ring and batch sends); everything else is in
+pyproject.toml. Where no compiler is available the build skips it and the Python reference
+runs (ied/_accel.py)."""
 
 from setuptools import Extension, setup
 

@@ -1,11 +1,23 @@
-/* Optional C fast path: the GOOSE and SV codecs, the subscribers' supervision, a relay's
- * at-rest sample and the receive ring.
+/* The optional C accelerator, what a daemon does per frame:
+ *   - the GOOSE codec: decode an APDU or a whole frame, encode a GoosePdu or a publisher's
+ *     fields into a frame, stamp a UtcTime (ied/goose/pdu.py, ied/data.py);
+ *   - the SV codec: decode a savPdu or a whole frame (ied/sv/pdu.py);
+ *   - the subscribers' supervision of a decoded frame (ied/goose/subscriber.py,
+ *     ied/sv/subscriber.py);
+ *   - a relay's at-rest sample taker (ied/relay/node.py);
+ *   - the TPACKET_V2 ring reader and the sendmmsg batch sender (ied/link/raw.py).
  *
- * The Python code (ied/goose/pdu.py, ied/data.py, ied/sv/, ied/relay/node.py,
- * ied/link/raw.py) is the reference and the only place that explains a rejection. This module handles the common, well-formed case quickly and answers
- * None whenever anything is unusual (an error, a rare Data type, an odd length form), so the
- * caller falls back to the reference, which then decodes or names the reason. It must never
- * accept what the reference rejects; tests check that differentially.
+ * The Python named beside each is the reference and the only place that explains a
+ * rejection. This module takes the common, well-formed case quickly and declines in one way
+ * only: its functions answer None, "not taken, run the Python reference", whenever anything
+ * is unusual (an error, a rare Data type, an odd length form), before any effect. It must
+ * never accept what the reference rejects; tests check that differentially.
+ *
+ * ied/_accel.py alone imports it (IED_PURE_PYTHON=1 keeps it out) and configures it once,
+ * on its first call that needs it: the Python types its results are made of (in the field
+ * order FIELDS below names, which ied/_accel.py checks) and the event kinds and reasons it
+ * reports, as the very str objects ied/supervision.py defines. It reads the Python state it
+ * is handed by public attribute names, which the classes there document.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -16,11 +28,114 @@
 #include <sys/socket.h>
 #include <errno.h>
 
-static PyObject *DataType, *BitStringType, *UtcTimeType;
+/* Declining: a function that returns an object answers decline() (a new reference to None);
+ * one that returns an int answers DECLINE, and 0 when done, -1 with an exception set. */
+static PyObject *decline(void) { Py_RETURN_NONE; }
+#define DECLINE 1
+
+/* ---- What ied/_accel.py hands over: configuration(), on the first call that needs it ---- */
+
+static PyObject *DataType, *BitStringType, *UtcTimeType, *HeaderType, *PduType, *FrameType,
+    *AsduType, *SvFrameType, *EventType;
+static PyObject *reference_encoder; /* ied.data.encode_data, for the rare types */
+static PyObject *K_accepted, *K_rejected, *K_gap, *K_recovered, *K_restart, *K_missed;
+static PyObject *R_first, *R_new_state, *R_retransmission, *R_sample, *R_not_subscribed,
+    *R_simulation, *R_dat_set, *R_conf_rev, *R_entries, *R_replay, *R_duplicate,
+    *R_out_of_order, *R_sqnum_reset, *R_stnum_reset, *R_stnum_gap, *R_smpcnt_gap,
+    *R_after_stale, *R_after_loss;
+static PyObject *KEY_accepted_sample; /* (Kind.ACCEPTED, Reason.SAMPLE) */
+
+/* configuration()[key], or that object's attribute `attribute` where one is named. */
+static const struct { const char *key, *attribute; PyObject **to; } HANDED[] = {
+    {"Data", NULL, &DataType}, {"BitString", NULL, &BitStringType},
+    {"UtcTime", NULL, &UtcTimeType}, {"Header", NULL, &HeaderType},
+    {"GoosePdu", NULL, &PduType}, {"GooseFrame", NULL, &FrameType},
+    {"SvAsdu", NULL, &AsduType}, {"SvFrame", NULL, &SvFrameType}, {"Event", NULL, &EventType},
+    {"encode_data", NULL, &reference_encoder},
+    {"Kind", "ACCEPTED", &K_accepted}, {"Kind", "REJECTED", &K_rejected},
+    {"Kind", "GAP", &K_gap}, {"Kind", "RECOVERED", &K_recovered},
+    {"Kind", "RESTART", &K_restart}, {"Kind", "MISSED_CHANGE", &K_missed},
+    {"Reason", "FIRST", &R_first}, {"Reason", "NEW_STATE", &R_new_state},
+    {"Reason", "RETRANSMISSION", &R_retransmission}, {"Reason", "SAMPLE", &R_sample},
+    {"Reason", "NOT_SUBSCRIBED", &R_not_subscribed}, {"Reason", "SIMULATION", &R_simulation},
+    {"Reason", "DAT_SET_MISMATCH", &R_dat_set}, {"Reason", "CONF_REV_MISMATCH", &R_conf_rev},
+    {"Reason", "ENTRIES_CONFIG_MISMATCH", &R_entries}, {"Reason", "REPLAY", &R_replay},
+    {"Reason", "DUPLICATE", &R_duplicate}, {"Reason", "OUT_OF_ORDER", &R_out_of_order},
+    {"Reason", "SQNUM_RESET", &R_sqnum_reset}, {"Reason", "STNUM_RESET", &R_stnum_reset},
+    {"Reason", "STNUM_GAP", &R_stnum_gap}, {"Reason", "SMPCNT_GAP", &R_smpcnt_gap},
+    {"Reason", "FRAME_AFTER_STALE", &R_after_stale},
+    {"Reason", "SAMPLE_AFTER_LOSS", &R_after_loss},
+};
+
+static PyObject *configuration; /* ied._accel.configuration, from configure_from */
+static int configured;
+
+static int configure_now(void) {
+    if (configuration == NULL) {
+        PyErr_SetString(PyExc_RuntimeError, "not configured: use this module through ied._accel");
+        return -1;
+    }
+    PyObject *handed = PyObject_CallNoArgs(configuration);
+    if (handed == NULL) return -1;
+    int rc = 0;
+    if (!PyDict_Check(handed)) {
+        PyErr_SetString(PyExc_TypeError, "configuration() must return a dict");
+        rc = -1;
+    }
+    for (size_t i = 0; rc == 0 && i < sizeof HANDED / sizeof *HANDED; i++) {
+        PyObject *obj = PyDict_GetItemString(handed, HANDED[i].key); /* borrowed */
+        if (obj == NULL) {
+            PyErr_Format(PyExc_KeyError, "configuration() hands over no %s", HANDED[i].key);
+            rc = -1;
+        } else if ((obj = HANDED[i].attribute ? PyObject_GetAttrString(obj, HANDED[i].attribute)
+                                               : Py_NewRef(obj)) == NULL) {
+            rc = -1;
+        } else {
+            Py_XSETREF(*HANDED[i].to, obj);
+        }
+    }
+    Py_DECREF(handed);
+    if (rc == 0) {
+        Py_XSETREF(KEY_accepted_sample, PyTuple_Pack(2, K_accepted, R_sample));
+        rc = KEY_accepted_sample == NULL ? -1 : 0;
+    }
+    configured = rc == 0;
+    return rc;
+}
+
+/* First in every entry point that builds Python objects: false (an exception set) unless the
+ * module is configured, which the first such call does. */
+#define CONFIGURED() (configured || configure_now() == 0)
+
+/* ---- The Python types read or built by position: their fields, in order (FIELDS) -------- */
+
+static const char *const HEADER_FIELDS[] = {
+    "dst", "src", "vlan_id", "vlan_priority", "vlan_dei", "ethertype", "appid", "length",
+    "reserved1", "reserved2", "apdu_start", "apdu_stop", NULL};
+enum { H_DST = 0, H_APPID = 6, H_RESERVED1 = 8, HEADER_SIZE = 12 };
+static const char *const GOOSE_FRAME_FIELDS[] = {"header", "pdu", NULL};
+static const char *const SV_FRAME_FIELDS[] = {"header", "asdus", "security", NULL};
+static const char *const EVENT_FIELDS[] = {
+    "kind", "reason", "stream", "time", "detail", "message", NULL};
+static const char *const DATA_FIELDS[] = {"type", "value", NULL};
+static const char *const UTC_TIME_FIELDS[] = {"seconds", "fraction", "quality", NULL};
+static const char *const BIT_STRING_FIELDS[] = {"bits", NULL};
+static const char *const GOOSE_PDU_FIELDS[] = {
+    "gocb_ref", "time_allowed_to_live", "dat_set", "t", "st_num", "sq_num", "conf_rev",
+    "all_data", "go_id", "simulation", "nds_com", "num_dat_set_entries", "security", NULL};
+static const char *const SV_ASDU_FIELDS[] = {
+    "sv_id", "smp_cnt", "conf_rev", "smp_synch", "samples", "dat_set", "refr_tm", "smp_rate",
+    "smp_mod", "gm_identity", NULL};
+static const struct { const char *type; const char *const *fields; } LAYOUTS[] = {
+    {"Header", HEADER_FIELDS}, {"GooseFrame", GOOSE_FRAME_FIELDS},
+    {"SvFrame", SV_FRAME_FIELDS}, {"Event", EVENT_FIELDS}, {"Data", DATA_FIELDS},
+    {"UtcTime", UTC_TIME_FIELDS}, {"BitString", BIT_STRING_FIELDS},
+    {"GoosePdu", GOOSE_PDU_FIELDS}, {"SvAsdu", SV_ASDU_FIELDS},
+};
+static PyObject *PduFields, *AsduFields; /* GOOSE_PDU_FIELDS, SV_ASDU_FIELDS as str tuples */
+
 static PyObject *S_boolean, *S_integer, *S_unsigned, *S_float32, *S_float64, *S_structure,
     *S_array, *S_bitstring, *S_octet, *S_visible, *S_utc;
-
-#define FALLBACK ((PyObject *)-1)
 
 /* Read tag+length at *pos; content in [*start, *stop). 0 on success, -1 on anything odd. */
 static int read_tlv(const unsigned char *b, Py_ssize_t pos, Py_ssize_t end, int *tag,
@@ -53,9 +168,6 @@ static int read_uint(const unsigned char *b, Py_ssize_t s, Py_ssize_t e, unsigne
     *out = v;
     return 0;
 }
-
-static PyObject *PduType, *PduFields, *HeaderType, *FrameType;
-static PyObject *AsduType, *AsduFields, *SvFrameType;
 
 /* An instance of a NamedTuple class, built the way tuple.__new__(cls, items) builds it.
  * Steals the references to the items; NULL items (a failed conversion) give NULL. */
@@ -90,10 +202,10 @@ static PyObject *decode_one(const unsigned char *b, int tag, Py_ssize_t s, Py_ss
     Py_ssize_t n = e - s;
     switch (tag) {
     case 0x83: /* boolean */
-        if (n != 1) return FALLBACK;
+        if (n != 1) return decline();
         return make_data(S_boolean, PyBool_FromLong(b[s] != 0));
     case 0x85: /* integer */
-        if (n < 1 || n > 8) return FALLBACK;
+        if (n < 1 || n > 8) return decline();
         {
             long long v = (signed char)b[s];
             for (Py_ssize_t i = s + 1; i < e; i++) v = (long long)(((unsigned long long)v << 8) | b[i]);
@@ -102,7 +214,7 @@ static PyObject *decode_one(const unsigned char *b, int tag, Py_ssize_t s, Py_ss
     case 0x86: /* unsigned */
         {
             unsigned long long v;
-            if (read_uint(b, s, e, &v)) return FALLBACK;
+            if (read_uint(b, s, e, &v)) return decline();
             return make_data(S_unsigned, PyLong_FromUnsignedLongLong(v));
         }
     case 0x87: /* floating-point */
@@ -119,13 +231,13 @@ static PyObject *decode_one(const unsigned char *b, int tag, Py_ssize_t s, Py_ss
             memcpy(&d, raw, 8);
             return make_data(S_float64, PyFloat_FromDouble(d));
         }
-        return FALLBACK;
+        return decline();
     case 0x84: /* bit-string */
         {
-            if (n < 1 || n > 9) return FALLBACK;
+            if (n < 1 || n > 9) return decline();
             int pad = b[s];
-            if (pad > 7 || (pad && n == 1)) return FALLBACK;
-            if (pad && (b[e - 1] & ((1 << pad) - 1))) return FALLBACK;
+            if (pad > 7 || (pad && n == 1)) return decline();
+            if (pad && (b[e - 1] & ((1 << pad) - 1))) return decline();
             int nbits = (int)(n - 1) * 8 - pad;
             char bits[64];
             for (int i = 0; i < nbits; i++) bits[i] = (b[s + 1 + i / 8] >> (7 - i % 8)) & 1 ? '1' : '0';
@@ -135,34 +247,34 @@ static PyObject *decode_one(const unsigned char *b, int tag, Py_ssize_t s, Py_ss
     case 0xA1: case 0xA2: /* array, structure */
         {
             PyObject *members = decode_data(b, s, e, depth + 1);
-            if (members == NULL || members == FALLBACK) return members;
+            if (members == NULL || members == Py_None) return members;
             return make_data(tag == 0xA2 ? S_structure : S_array, members);
         }
     case 0x89:
         return make_data(S_octet, PyBytes_FromStringAndSize((const char *)b + s, n));
     case 0x8A:
-        for (Py_ssize_t i = s; i < e; i++) if (b[i] & 0x80) return FALLBACK;
+        for (Py_ssize_t i = s; i < e; i++) if (b[i] & 0x80) return decline();
         return make_data(S_visible, PyUnicode_DecodeASCII((const char *)b + s, n, NULL));
     case 0x91:
         {
-            if (n != 8) return FALLBACK;
+            if (n != 8) return decline();
             return make_data(S_utc, make_utc(b + s));
         }
     default:
-        return FALLBACK;
+        return decline();
     }
 }
 
 static PyObject *decode_data(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop, int depth) {
-    if (depth > 16) return FALLBACK;
+    if (depth > 16) return decline();
     PyObject *list = PyList_New(0);
     if (!list) return NULL;
     while (pos < stop) {
         int tag;
         Py_ssize_t s, e;
-        if (read_tlv(b, pos, stop, &tag, &s, &e)) { Py_DECREF(list); return FALLBACK; }
+        if (read_tlv(b, pos, stop, &tag, &s, &e)) { Py_DECREF(list); return decline(); }
         PyObject *item = decode_one(b, tag, s, e, depth);
-        if (item == NULL || item == FALLBACK) { Py_DECREF(list); return item; }
+        if (item == NULL || item == Py_None) { Py_DECREF(list); return item; }
         int rc = PyList_Append(list, item);
         Py_DECREF(item);
         if (rc) { Py_DECREF(list); return NULL; }
@@ -194,22 +306,22 @@ static PyObject *ascii(const unsigned char *b, Py_ssize_t s, Py_ssize_t e) {
     return PyUnicode_DecodeASCII((const char *)b + s, e - s, NULL);
 }
 
-/* The GoosePdu in b[pos:stop], FALLBACK for the reference to decide, or NULL on error. */
+/* The GoosePdu in b[pos:stop], None for the reference to decide, or NULL on error. */
 static PyObject *apdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
     int tag;
     Py_ssize_t start, end;
-    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x61 || end != stop) return FALLBACK;
+    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x61 || end != stop) return decline();
     Py_ssize_t fs[12], fe[12];
     int seen = 0, last = -1;
     pos = start;
     while (pos < end) {
         Py_ssize_t s, e;
-        if (read_tlv(b, pos, end, &tag, &s, &e)) return FALLBACK;
+        if (read_tlv(b, pos, end, &tag, &s, &e)) return decline();
         int idx;
         if (tag >= 0x80 && tag <= 0x8A) idx = tag - 0x80;
         else if (tag == 0xAB) idx = 11;
-        else return FALLBACK; /* security or unknown: the reference handles it */
-        if (idx <= last) return FALLBACK;
+        else return decline(); /* security or unknown: the reference handles it */
+        if (idx <= last) return decline();
         last = idx;
         fs[idx] = s;
         fe[idx] = e;
@@ -219,29 +331,29 @@ static PyObject *apdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
     /* required: gocbRef TAL datSet t stNum sqNum confRev numDatSetEntries allData */
     const int required = (1 << 0) | (1 << 1) | (1 << 2) | (1 << 4) | (1 << 5) | (1 << 6) |
                          (1 << 8) | (1 << 10) | (1 << 11);
-    if ((seen & required) != required || fe[4] - fs[4] != 8) return FALLBACK;
+    if ((seen & required) != required || fe[4] - fs[4] != 8) return decline();
     unsigned long long tal, st, sq, cr, ne;
     if (read_uint(b, fs[1], fe[1], &tal) || read_uint(b, fs[5], fe[5], &st) ||
         read_uint(b, fs[6], fe[6], &sq) || read_uint(b, fs[8], fe[8], &cr) ||
         read_uint(b, fs[10], fe[10], &ne))
-        return FALLBACK;
+        return decline();
     int sim = 0, nds = 0;
-    if (seen & (1 << 7)) { if (fe[7] - fs[7] != 1) return FALLBACK; sim = b[fs[7]] != 0; }
-    if (seen & (1 << 9)) { if (fe[9] - fs[9] != 1) return FALLBACK; nds = b[fs[9]] != 0; }
+    if (seen & (1 << 7)) { if (fe[7] - fs[7] != 1) return decline(); sim = b[fs[7]] != 0; }
+    if (seen & (1 << 9)) { if (fe[9] - fs[9] != 1) return decline(); nds = b[fs[9]] != 0; }
     for (int f = 0; f <= 3; f++) {
         if (f == 1 || !(seen & (1 << f))) continue;
-        for (Py_ssize_t i = fs[f]; i < fe[f]; i++) if (b[i] & 0x80) return FALLBACK;
+        for (Py_ssize_t i = fs[f]; i < fe[f]; i++) if (b[i] & 0x80) return decline();
     }
     PyObject *data = decode_data(b, fs[11], fe[11], 0);
-    if (data == NULL || data == FALLBACK) return data;
-    if ((unsigned long long)PyTuple_GET_SIZE(data) != ne) { Py_DECREF(data); return FALLBACK; }
+    if (data == NULL || data == Py_None) return data;
+    if ((unsigned long long)PyTuple_GET_SIZE(data) != ne) { Py_DECREF(data); return decline(); }
     PyObject *goid = Py_None;
     if (seen & (1 << 3)) goid = ascii(b, fs[3], fe[3]);
     else Py_INCREF(goid);
     Py_INCREF(sim ? Py_True : Py_False);
     Py_INCREF(nds ? Py_True : Py_False);
     Py_INCREF(Py_None);
-    /* the order of GoosePdu's fields */
+    /* in GOOSE_PDU_FIELDS order */
     PyObject *values[13] = {
         ascii(b, fs[0], fe[0]), PyLong_FromUnsignedLongLong(tal), ascii(b, fs[2], fe[2]),
         make_utc(b + fs[4]), PyLong_FromUnsignedLongLong(st), PyLong_FromUnsignedLongLong(sq),
@@ -250,22 +362,17 @@ static PyObject *apdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
     return make_slots(PduType, PduFields, values, 13);
 }
 
-static PyObject *fallback_or(PyObject *obj) {
-    if (obj == FALLBACK) Py_RETURN_NONE;
-    return obj;
-}
-
 typedef PyObject *(*span_decoder)(const unsigned char *, Py_ssize_t, Py_ssize_t);
 
 /* (buf, start, stop) -> what `decode` makes of buf[start:stop], or None for the reference. */
 static PyObject *decode_span(PyObject *args, span_decoder decode) {
     Py_buffer view;
     Py_ssize_t pos, stop;
-    if (!PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
-    PyObject *result = FALLBACK;
-    if (pos >= 0 && stop <= view.len && pos <= stop) result = decode(view.buf, pos, stop);
+    if (!CONFIGURED() || !PyArg_ParseTuple(args, "y*nn", &view, &pos, &stop)) return NULL;
+    PyObject *result = pos >= 0 && stop <= view.len && pos <= stop
+                           ? decode(view.buf, pos, stop) : decline();
     PyBuffer_Release(&view);
-    return fallback_or(result);
+    return result;
 }
 
 /* decode_apdu(buf, start, stop) -> GoosePdu, or None to use the reference. */
@@ -277,25 +384,25 @@ static PyObject *mac(const unsigned char *b) {
     return PyBytes_FromStringAndSize((const char *)b, 6);
 }
 
-/* The Header of a whole frame whose EtherType is `ethertype`, FALLBACK, or NULL on error; the
+/* The Header of a whole frame whose EtherType is `ethertype`, None, or NULL on error; the
  * APDU's place in *apdu_start, *apdu_stop (from the frame's first byte). Offsets in the Header
  * count from the first EtherType field, as the reference's do. */
 static PyObject *frame_header(const unsigned char *b, Py_ssize_t len, int ethertype,
                               Py_ssize_t *apdu_start, Py_ssize_t *apdu_stop) {
     Py_ssize_t p = 12;
     long vid = -1, prio = -1, dei = -1;
-    if (len < 14) return FALLBACK;
+    if (len < 14) return decline();
     if (b[12] == 0x81 && b[13] == 0x00) {
-        if (len < 16) return FALLBACK;
+        if (len < 16) return decline();
         prio = b[14] >> 5; dei = (b[14] >> 4) & 1; vid = ((b[14] & 0x0F) << 8) | b[15];
         p = 16;
     }
-    if (len < p + 10 || ((b[p] << 8) | b[p + 1]) != ethertype) return FALLBACK;
+    if (len < p + 10 || ((b[p] << 8) | b[p + 1]) != ethertype) return decline();
     Py_ssize_t length = (b[p + 4] << 8) | b[p + 5];
     *apdu_start = p + 10;
     *apdu_stop = p + 2 + length;
-    if (length < 8 || *apdu_stop > len) return FALLBACK;
-    PyObject *h[12] = {
+    if (length < 8 || *apdu_stop > len) return decline();
+    PyObject *h[HEADER_SIZE] = { /* in HEADER_FIELDS order */
         mac(b), mac(b + 6),
         vid < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(vid),
         prio < 0 ? (Py_INCREF(Py_None), Py_None) : PyLong_FromLong(prio),
@@ -304,22 +411,22 @@ static PyObject *frame_header(const unsigned char *b, Py_ssize_t len, int ethert
         PyLong_FromSsize_t(length),
         PyLong_FromLong((b[p + 6] << 8) | b[p + 7]), PyLong_FromLong((b[p + 8] << 8) | b[p + 9]),
         PyLong_FromSsize_t(*apdu_start - 12), PyLong_FromSsize_t(*apdu_stop - 12)};
-    return named_tuple(HeaderType, 12, h);
+    return named_tuple(HeaderType, HEADER_SIZE, h);
 }
 
 /* decode_frame(frame) -> GooseFrame, or None to use the reference. */
 static PyObject *decode_frame(PyObject *self, PyObject *arg) {
     Py_buffer view;
-    if (PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
+    if (!CONFIGURED() || PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
     Py_ssize_t start, stop;
     PyObject *result = frame_header(view.buf, view.len, 0x88B8, &start, &stop);
-    if (result != NULL && result != FALLBACK) {
+    if (result != NULL && result != Py_None) {
         PyObject *frame[2] = {result, apdu(view.buf, start, stop)};
-        if (frame[1] == FALLBACK) { Py_DECREF(result); result = FALLBACK; }
+        if (frame[1] == Py_None) { Py_DECREF(result); result = frame[1]; }
         else result = named_tuple(FrameType, 2, frame);
     }
     PyBuffer_Release(&view);
-    return fallback_or(result);
+    return result;
 }
 
 /* ---- encoding ---------------------------------------------------------------------------- */
@@ -376,8 +483,6 @@ static int put_int(Buf *w, int tag, long long v) {
     return put_tlv(w, tag, c, k);
 }
 
-static PyObject *fallback_encoder; /* ied.data.encode_data, for the rare types */
-
 /* Data.type is usually an interned literal, so identity answers; else compare the text. */
 static int same(PyObject *kind, PyObject *name) {
     return kind == name || (PyUnicode_Check(kind) && PyUnicode_Compare(kind, name) == 0);
@@ -431,7 +536,7 @@ static int put_data(Buf *w, PyObject *item, int depth) {
     if ((same(kind, S_structure) || same(kind, S_array)) && PyTuple_Check(value))
         return put_sequence(w, same(kind, S_structure) ? 0xA2 : 0xA1, value, depth);
 slow:;
-    PyObject *raw = PyObject_CallOneArg(fallback_encoder, item);
+    PyObject *raw = PyObject_CallOneArg(reference_encoder, item);
     if (!raw) return -1;
     int rc = -1;
     if (grow(w, PyBytes_GET_SIZE(raw)) == 0) {
@@ -453,15 +558,14 @@ static int put_ascii(Buf *w, int tag, PyObject *s) {
     return c ? put_tlv(w, tag, (const unsigned char *)c, n) : -1;
 }
 
-/* The goosePdu TLV of a GoosePdu into w; -1 with an exception set on failure, or -2 when
- * the PDU needs the reference encoder (a security field). */
-/* The goosePdu TLV of GoosePdu's 13 field values v (borrowed, in GoosePdu's order) into w;
- * -1 with an exception set on failure, or -2 when the reference encoder is needed. */
+/* The goosePdu TLV of GoosePdu's 13 field values v (borrowed, in GOOSE_PDU_FIELDS order)
+ * into w; -1 with an exception set on failure, or DECLINE when the reference encoder is
+ * needed (a security field). */
 static int put_pdu_values(Buf *w, PyObject **v) {
     int rc = -1;
     /* fields: gocb_ref tal dat_set t st_num sq_num conf_rev all_data go_id simulation nds_com
      *         num_dat_set_entries security */
-    if (v[12] != Py_None) return -2;
+    if (v[12] != Py_None) return DECLINE;
     unsigned long long tal = PyLong_AsUnsignedLongLong(v[1]), st = PyLong_AsUnsignedLongLong(v[4]),
                        sq = PyLong_AsUnsignedLongLong(v[5]), cr = PyLong_AsUnsignedLongLong(v[6]);
     unsigned long long ne = v[11] == Py_None ? (unsigned long long)PyObject_Length(v[7])
@@ -508,13 +612,14 @@ out:
 
 static PyObject *bytes_of(Buf *w, int rc) {
     PyObject *result = rc == 0 ? PyBytes_FromStringAndSize((const char *)w->p, w->n)
-                       : rc == -2 ? (Py_INCREF(Py_None), Py_None) : NULL;
+                       : rc == DECLINE ? decline() : NULL;
     PyMem_Free(w->p);
     return result;
 }
 
 /* encode_apdu(pdu) -> bytes, or None to use the reference. */
 static PyObject *encode_apdu(PyObject *self, PyObject *pdu) {
+    if (!CONFIGURED()) return NULL;
     Buf w = {NULL, 0, 0};
     return bytes_of(&w, put_pdu(&w, pdu));
 }
@@ -550,6 +655,7 @@ static PyObject *encode_frame(PyObject *self, PyObject *args) {
     const char *dst, *src;
     Py_ssize_t dlen, slen;
     int appid, vid, prio, res1, res2;
+    if (!CONFIGURED()) return NULL;
     if (!PyArg_ParseTuple(args, "Oy#y#iiiii", &pdu, &dst, &dlen, &src, &slen, &appid, &vid,
                           &prio, &res1, &res2))
         return NULL;
@@ -570,6 +676,7 @@ static PyObject *encode_fields(PyObject *self, PyObject *args) {
     const char *dst, *src;
     Py_ssize_t dlen, slen;
     int appid, vid, prio, res1, res2;
+    if (!CONFIGURED()) return NULL;
     if (!PyArg_ParseTuple(args, "O!y#y#iiiii", &PyTuple_Type, &fields, &dst, &dlen, &src,
                           &slen, &appid, &vid, &prio, &res1, &res2))
         return NULL;
@@ -586,10 +693,7 @@ static PyObject *encode_fields(PyObject *self, PyObject *args) {
 /* utc_from_timestamp(ts) -> UtcTime with quality 0x0A, as UtcTime.from_timestamp(ts), which
  * answers for anything but a float in the 32-bit range of seconds. */
 static PyObject *utc_from_timestamp(PyObject *self, PyObject *arg) {
-    if (UtcTimeType == NULL) {
-        PyErr_SetString(PyExc_RuntimeError, "configure() first");
-        return NULL;
-    }
+    if (!CONFIGURED()) return NULL;
     double ts = PyFloat_Check(arg) ? PyFloat_AS_DOUBLE(arg) : -1.0;
     double seconds = floor(ts);
     double fraction = nearbyint((ts - seconds) * 16777216.0); /* half to even, as round() */
@@ -610,18 +714,18 @@ static unsigned long fixed(const unsigned char *b, Py_ssize_t s, Py_ssize_t n) {
     return v;
 }
 
-/* One ASDU in b[pos:stop] as an SvAsdu, FALLBACK, or NULL on error. Fields of the sizes
+/* One ASDU in b[pos:stop] as an SvAsdu, None, or NULL on error. Fields of the sizes
  * 9-2 gives them; refrTm, gmIdentity and anything odd go to the reference. */
 static PyObject *sv_asdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
-    static const int sizes[10] = {-1, -1, 2, 4, -2, 1, 2, -1, 2, -2}; /* -2: fallback */
+    static const int sizes[10] = {-1, -1, 2, 4, -2, 1, 2, -1, 2, -2}; /* -2: declined */
     Py_ssize_t fs[10], fe[10];
     int seen = 0, last = -1, tag;
     while (pos < stop) {
         Py_ssize_t s, e;
-        if (read_tlv(b, pos, stop, &tag, &s, &e) || tag < 0x80 || tag > 0x89) return FALLBACK;
+        if (read_tlv(b, pos, stop, &tag, &s, &e) || tag < 0x80 || tag > 0x89) return decline();
         int idx = tag - 0x80;
         if (idx <= last || sizes[idx] == -2 || (sizes[idx] > 0 && e - s != sizes[idx]))
-            return FALLBACK;
+            return decline();
         last = idx;
         fs[idx] = s;
         fe[idx] = e;
@@ -629,10 +733,10 @@ static PyObject *sv_asdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop
         pos = e;
     }
     const int required = (1 << 0) | (1 << 2) | (1 << 3) | (1 << 5) | (1 << 7);
-    if ((seen & required) != required || (fe[7] - fs[7]) % 8) return FALLBACK;
+    if ((seen & required) != required || (fe[7] - fs[7]) % 8) return decline();
     for (int f = 0; f <= 1; f++) {
         if (!(seen & (1 << f))) continue;
-        for (Py_ssize_t i = fs[f]; i < fe[f]; i++) if (b[i] & 0x80) return FALLBACK;
+        for (Py_ssize_t i = fs[f]; i < fe[f]; i++) if (b[i] & 0x80) return decline();
     }
     Py_ssize_t pairs = (fe[7] - fs[7]) / 8;
     PyObject *samples = PyTuple_New(pairs);
@@ -650,7 +754,7 @@ static PyObject *sv_asdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop
     }
     PyObject *none[4] = {Py_None, Py_None, Py_None, Py_None};
     for (int i = 0; i < 4; i++) Py_INCREF(Py_None);
-    /* the order of SvAsdu's fields */
+    /* in SV_ASDU_FIELDS order */
     PyObject *values[10] = {
         ascii(b, fs[0], fe[0]), PyLong_FromUnsignedLong(fixed(b, fs[2], 2)),
         PyLong_FromUnsignedLong(fixed(b, fs[3], 4)), PyLong_FromUnsignedLong(fixed(b, fs[5], 1)),
@@ -665,31 +769,31 @@ static PyObject *sv_asdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop
     return make_slots(AsduType, AsduFields, values, 10);
 }
 
-/* The ASDUs of the savPdu in b[pos:stop] as a tuple, FALLBACK, or NULL on error. */
+/* The ASDUs of the savPdu in b[pos:stop] as a tuple, None, or NULL on error. */
 static PyObject *sv_apdu(const unsigned char *b, Py_ssize_t pos, Py_ssize_t stop) {
-    PyObject *result = FALLBACK, *list = NULL;
+    PyObject *result = NULL, *list = NULL;
     int tag;
     Py_ssize_t start, end, s, e;
     unsigned long long count;
-    if (AsduType == NULL) return FALLBACK;
-    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x60 || end != stop) return FALLBACK;
+    if (read_tlv(b, pos, stop, &tag, &start, &end) || tag != 0x60 || end != stop) return decline();
     if (read_tlv(b, start, end, &tag, &s, &e) || tag != 0x80 || read_uint(b, s, e, &count) ||
         count == 0)
-        return FALLBACK;
-    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) return FALLBACK;
+        return decline();
+    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) return decline();
     list = PyList_New(0);
     if (list == NULL) return NULL;
     for (pos = s; pos < e;) {
         Py_ssize_t as, ae;
-        if (read_tlv(b, pos, e, &tag, &as, &ae) || tag != 0x30) goto done;
+        if (read_tlv(b, pos, e, &tag, &as, &ae) || tag != 0x30) { result = decline(); goto done; }
         PyObject *asdu = sv_asdu(b, as, ae);
-        if (asdu == NULL || asdu == FALLBACK) { result = asdu; goto done; }
+        if (asdu == NULL || asdu == Py_None) { result = asdu; goto done; }
         int rc = PyList_Append(list, asdu);
         Py_DECREF(asdu);
-        if (rc) { result = NULL; goto done; }
+        if (rc) goto done;
         pos = ae;
     }
-    if ((unsigned long long)PyList_GET_SIZE(list) == count) result = PyList_AsTuple(list);
+    result = (unsigned long long)PyList_GET_SIZE(list) == count ? PyList_AsTuple(list)
+                                                                : decline();
 done:
     Py_DECREF(list);
     return result;
@@ -703,34 +807,32 @@ static PyObject *decode_sv_apdu(PyObject *self, PyObject *args) {
 /* decode_sv_frame(frame) -> SvFrame, or None to use the reference. */
 static PyObject *decode_sv_frame(PyObject *self, PyObject *arg) {
     Py_buffer view;
-    if (PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
+    if (!CONFIGURED() || PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE)) return NULL;
     Py_ssize_t start, stop;
-    PyObject *result = SvFrameType == NULL ? FALLBACK
-                                           : frame_header(view.buf, view.len, 0x88BA, &start, &stop);
-    if (result != NULL && result != FALLBACK) {
+    PyObject *result = frame_header(view.buf, view.len, 0x88BA, &start, &stop);
+    if (result != NULL && result != Py_None) {
         PyObject *asdus = sv_apdu(view.buf, start, stop);
-        if (asdus == FALLBACK) { Py_DECREF(result); result = FALLBACK; }
+        if (asdus == Py_None) { Py_DECREF(result); result = asdus; }
         else {
             PyObject *frame[3] = {result, asdus, (Py_INCREF(Py_None), Py_None)};
             result = named_tuple(SvFrameType, 3, frame);
         }
     }
     PyBuffer_Release(&view);
-    return fallback_or(result);
+    return result;
 }
 
 /* ---- Supervision: SvSubscriber.supervise_reference and GooseSubscriber.supervise_reference
  * (ied/sv/subscriber.py, ied/goose/subscriber.py) are the reference --------------------------
  *
- * The same decisions in the same order, on the subscriber's own Python state (its table of
- * stream states and its counts by (kind, reason)), for frames the C decoder produced: every
- * frame a daemon receives passes here, often as the first work after waking from idle. */
+ * The same decisions in the same order, on the Python state the subscriber hands over (its
+ * public by_address, the stream states, and counts_by_key, its counts by (kind, reason)),
+ * for frames the C decoder produced: every frame a daemon receives passes here, often as
+ * the first work after waking from idle. The stream states' fields (GooseStreamState,
+ * SvStreamState) are read and written by the names below. */
 
-static PyObject *EventType;
 static PyObject *N_sv_id, *N_smp_cnt, *N_conf_rev, *N_smp_rate, *N_config, *N_loss_timeout,
-    *N_deadline, *N_stale;
-static PyObject *K_accepted, *K_rejected, *K_gap, *K_recovered, *R_sample, *R_not_subscribed,
-    *R_simulation, *R_conf_rev, *R_duplicate, *R_gap, *R_after_loss, *S_empty;
+    *N_deadline, *N_stale, *S_empty;
 
 /* Append Event(kind, reason, stream, now, detail, message) and count it; steals detail. */
 static int add_event(PyObject *events, PyObject *counts, PyObject *kind, PyObject *reason,
@@ -738,7 +840,7 @@ static int add_event(PyObject *events, PyObject *counts, PyObject *kind, PyObjec
     if (detail == NULL) return -1;
     Py_INCREF(kind); Py_INCREF(reason); Py_INCREF(stream); Py_INCREF(message);
     PyObject *items[6] = {kind, reason, stream, PyFloat_FromDouble(now), detail, message};
-    PyObject *event = named_tuple(EventType, 6, items);
+    PyObject *event = named_tuple(EventType, 6, items); /* in EVENT_FIELDS order */
     if (event == NULL) return -1;
     PyObject *key = PyTuple_Pack(2, kind, reason);
     int rc = -1;
@@ -768,14 +870,14 @@ typedef struct {
 
 static int supervision_args(PyObject *args, Supervision *a, Py_ssize_t message_size,
                             const char *need) {
+    if (!CONFIGURED()) return -1;
     if (!PyArg_ParseTuple(args, "O!O!pO!dO!", &PyDict_Type, &a->by_address, &PyDict_Type,
                           &a->counts, &a->simulation_mode, &PyTuple_Type, &a->message, &a->now,
                           &PyList_Type, &a->events))
         return -1;
     PyObject *header = PyTuple_GET_SIZE(a->message) == message_size
                            ? PyTuple_GET_ITEM(a->message, 0) : NULL;
-    if (EventType == NULL || header == NULL || !PyTuple_Check(header) ||
-        PyTuple_GET_SIZE(header) != 12) {
+    if (header == NULL || !PyTuple_Check(header) || PyTuple_GET_SIZE(header) != HEADER_SIZE) {
         PyErr_SetString(PyExc_TypeError, need);
         return -1;
     }
@@ -785,10 +887,10 @@ static int supervision_args(PyObject *args, Supervision *a, Py_ssize_t message_s
 /* The streams subscribed at the frame's (dst, APPID), borrowed from by_address; NULL with no
  * exception set when there are none. */
 static PyObject *streams_at(PyObject *by_address, PyObject *header) {
-    PyObject *dst = PyTuple_GET_ITEM(header, 0);
+    PyObject *dst = PyTuple_GET_ITEM(header, H_DST);
     PyObject *key = dst == Py_None ? PyBytes_FromStringAndSize("", 0) : (Py_INCREF(dst), dst);
     if (key == NULL) return NULL;
-    PyObject *address = PyTuple_Pack(2, key, PyTuple_GET_ITEM(header, 6));
+    PyObject *address = PyTuple_Pack(2, key, PyTuple_GET_ITEM(header, H_APPID));
     Py_DECREF(key);
     if (address == NULL) return NULL;
     PyObject *group = PyDict_GetItemWithError(by_address, address);
@@ -847,7 +949,7 @@ static int sv_asdu_supervise(PyObject *group, PyObject *counts, PyObject *messag
         }
         if (c != expected) {
             long long missing = ((c - expected) % r + r) % r;
-            if (add_event(events, counts, K_gap, R_gap, sv_id, now,
+            if (add_event(events, counts, K_gap, R_smpcnt_gap, sv_id, now,
                          PyUnicode_FromFormat("%lld samples missing before %lld", missing, c),
                          Py_None))
                 goto out;
@@ -894,8 +996,8 @@ out:
 static int supervise_sv_frame(PyObject *by_address, PyObject *counts, int simulation_mode,
                               PyObject *message, double now, PyObject *events) {
     PyObject *header = PyTuple_GET_ITEM(message, 0), *asdus = PyTuple_GET_ITEM(message, 1);
-    if (SvFrameType == NULL || !PyTuple_Check(asdus)) {
-        PyErr_SetString(PyExc_TypeError, "configure_sv() first; message must be an SvFrame");
+    if (!PyTuple_Check(asdus)) {
+        PyErr_SetString(PyExc_TypeError, "message must be an SvFrame");
         return -1;
     }
     PyObject *group = streams_at(by_address, header); /* borrowed */
@@ -904,7 +1006,7 @@ static int supervise_sv_frame(PyObject *by_address, PyObject *counts, int simula
         return add_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
                          Py_None);
     }
-    long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
+    long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, H_RESERVED1));
     if (reserved1 == -1 && PyErr_Occurred()) return -1;
     if ((reserved1 & 0x8000) && !simulation_mode)
         return add_event(events, counts, K_rejected, R_simulation, Py_None, now, NO_DETAIL,
@@ -921,31 +1023,31 @@ static int supervise_sv_frame(PyObject *by_address, PyObject *counts, int simula
     return 0;
 }
 
-/* sv_supervise(by_address, counts, simulation_mode, message, now, events) -> None */
+/* sv_supervise(by_address, counts, simulation_mode, message, now, events) -> True */
 static PyObject *sv_supervise(PyObject *self, PyObject *args) {
     Supervision a;
-    if (supervision_args(args, &a, 3, "configure_events() first; message must be an SvFrame"))
-        return NULL;
+    if (supervision_args(args, &a, 3, "message must be an SvFrame")) return NULL;
     if (supervise_sv_frame(a.by_address, a.counts, a.simulation_mode, a.message, a.now,
                            a.events))
         return NULL;
-    Py_RETURN_NONE;
+    Py_RETURN_TRUE;
 }
 
 /* ---- A relay's at-rest sample: SvSubscriber.receive + RelayNode._on_sv are the reference ----
  *
- * rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker; taker(frame) -> bool
- * `stream` is the relay's subscription as bytes: dst MAC (6), APPID (2), confRev (4, all
- * big-endian), then the svID; `state` its _SvState in the subscriber, `counts` the
- * subscriber's counts by (kind, reason). The frame is read in place, with the rules of
+ * rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker;
+ * taker(frame) -> True or None. `stream` is the relay's subscription as bytes: dst MAC (6),
+ * APPID (2), confRev (4, all big-endian), then the svID; `state` its SvStreamState in the
+ * subscriber, `counts` the subscriber's counts_by_key, `gate` the relay's SampleGate (whose
+ * slots, named below, it reads and writes). The frame is read in place, with the rules of
  * sv_asdu. Only when it carries exactly one ASDU of that stream, in sequence (the next
  * smpCnt, stream not lost), of good quality, at or below `gate.pickup_a` (a float while the
  * machine is idle, no group pending, the current not lost) does anything happen: the
  * subscriber's state and count move as for an accepted sample, the gate's sample clock and
  * current as _on_sv moves them, the progress mark is written, and the answer is True.
- * Otherwise nothing is touched and the answer is False: the reference takes the frame. */
+ * Otherwise nothing is touched and the answer is None: the reference takes the frame. */
 static PyObject *N_samples_seen, *N_last, *N_time, *N_current, *N_unsynced, *N_mark,
-    *N_pickup_a, *N_channel, *N_rate, *N_clock_rate, *KEY_accepted_sample;
+    *N_pickup_a, *N_channel, *N_rate, *N_clock_rate;
 
 static int set_new(PyObject *obj, PyObject *name, PyObject *value) { /* steals value */
     if (value == NULL) return -1;
@@ -991,59 +1093,60 @@ static int sv_asdu_fields(const unsigned char *b, Py_ssize_t pos, Py_ssize_t sto
     return 0;
 }
 
-/* 1: taken, 0: for the reference, -1: error. */
+/* 0: taken, DECLINE: for the reference, -1: error. */
 static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned char *want,
                        Py_ssize_t want_len, PyObject *state, PyObject *counts,
                        int simulation_mode, double now, PyObject *gate) {
     Py_ssize_t p = 12, start, stop, s, e, as, ae;
     int tag;
-    if (want_len < 12 || len < 14 || memcmp(b, want, 6)) return 0;
+    if (want_len < 12 || len < 14 || memcmp(b, want, 6)) return DECLINE;
     if (b[12] == 0x81 && b[13] == 0x00) p = 16;
     if (len < p + 10 || b[p] != 0x88 || b[p + 1] != 0xBA || memcmp(b + p + 2, want + 6, 2))
-        return 0;
+        return DECLINE;
     Py_ssize_t length = (b[p + 4] << 8) | b[p + 5];
     start = p + 10;
     stop = p + 2 + length;
-    if (length < 8 || stop > len) return 0;
-    if ((b[p + 6] & 0x80) && !simulation_mode) return 0;        /* the reference rejects it */
+    if (length < 8 || stop > len) return DECLINE;
+    if ((b[p + 6] & 0x80) && !simulation_mode) return DECLINE;  /* the reference rejects it */
     unsigned long long count;
-    if (read_tlv(b, start, stop, &tag, &s, &e) || tag != 0x60 || e != stop) return 0;
+    if (read_tlv(b, start, stop, &tag, &s, &e) || tag != 0x60 || e != stop) return DECLINE;
     Py_ssize_t end = e;
     if (read_tlv(b, s, end, &tag, &s, &e) || tag != 0x80 || read_uint(b, s, e, &count) ||
         count != 1)
-        return 0;
-    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) return 0;
-    if (read_tlv(b, s, e, &tag, &as, &ae) || tag != 0x30 || ae != e) return 0;
+        return DECLINE;
+    if (read_tlv(b, e, end, &tag, &s, &e) || tag != 0xA2 || e != end) return DECLINE;
+    if (read_tlv(b, s, e, &tag, &as, &ae) || tag != 0x30 || ae != e) return DECLINE;
     int seen;
     Py_ssize_t fs[10], fe[10];
-    if (sv_asdu_fields(b, as, ae, &seen, fs, fe)) return 0;
-    if (fe[0] - fs[0] != want_len - 12 || memcmp(b + fs[0], want + 12, want_len - 12)) return 0;
-    if (memcmp(b + fs[3], want + 8, 4)) return 0;                /* confRev */
+    if (sv_asdu_fields(b, as, ae, &seen, fs, fe)) return DECLINE;
+    if (fe[0] - fs[0] != want_len - 12 || memcmp(b + fs[0], want + 12, want_len - 12))
+        return DECLINE;
+    if (memcmp(b + fs[3], want + 8, 4)) return DECLINE;          /* confRev */
     long smp_cnt = (long)fixed(b, fs[2], 2);
     long announced = (seen & (1 << 6)) ? (long)fixed(b, fs[6], 2) : 0;
     /* the gate: at rest, this channel, good quality, not above pickup */
     double pickup, rate_cfg, loss_timeout, last, seen_count;
     int rc;
-    if ((rc = attr_double(gate, N_pickup_a, &pickup)) != 0) return rc < 0 ? -1 : 0;
+    if ((rc = attr_double(gate, N_pickup_a, &pickup)) != 0) return rc < 0 ? -1 : DECLINE;
     double channel_d;
     if (attr_double(gate, N_channel, &channel_d)) return -1;
     Py_ssize_t channel = (Py_ssize_t)channel_d, pairs = (fe[7] - fs[7]) / 8;
-    if (channel < 0 || channel >= pairs) return 0;
+    if (channel < 0 || channel >= pairs) return DECLINE;
     const unsigned char *q = b + fs[7] + 8 * channel;
     int32_t value = (int32_t)(((uint32_t)q[0] << 24) | (q[1] << 16) | (q[2] << 8) | q[3]);
-    if (fixed(q, 4, 4) & 0x3) return 0;                          /* QUALITY_VALIDITY_MASK */
+    if (fixed(q, 4, 4) & 0x3) return DECLINE;                    /* QUALITY_VALIDITY_MASK */
     double current = (double)value * 0.001;                      /* value * MILLIAMPS */
-    if (current > pickup) return 0;
+    if (current > pickup) return DECLINE;
     /* the stream: heard, not lost, and this is the next smpCnt */
     PyObject *stale = PyObject_GetAttr(state, N_stale);
     if (stale == NULL) return -1;
     int is_stale = PyObject_IsTrue(stale);
     Py_DECREF(stale);
-    if (is_stale) return is_stale < 0 ? -1 : 0;
-    if ((rc = attr_double(state, N_smp_cnt, &last)) != 0) return rc < 0 ? -1 : 0;
+    if (is_stale) return is_stale < 0 ? -1 : DECLINE;
+    if ((rc = attr_double(state, N_smp_cnt, &last)) != 0) return rc < 0 ? -1 : DECLINE;
     if (attr_double(gate, N_rate, &rate_cfg)) return -1;
     long rate = announced ? announced : (long)rate_cfg;           /* smpRate or SCL's */
-    if (rate <= 0 || smp_cnt != ((long)last + 1) % rate) return 0;
+    if (rate <= 0 || smp_cnt != ((long)last + 1) % rate) return DECLINE;
     if (attr_double(state, N_loss_timeout, &loss_timeout) ||
         attr_double(gate, N_samples_seen, &seen_count))
         return -1;
@@ -1090,7 +1193,7 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
         PyBuffer_Release(&view);
     }
     Py_DECREF(mark);
-    return 1;
+    return 0;
 }
 
 static PyObject *N_now;
@@ -1124,7 +1227,8 @@ static PyObject *rest_taker_call(RestTaker *t, PyObject *args, PyObject *kw) {
     PyBuffer_Release(&f);
     PyBuffer_Release(&w);
     if (rc < 0) return NULL;
-    return PyBool_FromLong(rc);
+    if (rc == DECLINE) return decline();
+    Py_RETURN_TRUE;
 }
 
 static PyTypeObject RestTakerType = {
@@ -1141,6 +1245,7 @@ static PyTypeObject RestTakerType = {
 static PyObject *rest_taker(PyObject *self, PyObject *args) {
     PyObject *state, *counts, *gate, *stream;
     int simulation_mode;
+    if (!CONFIGURED()) return NULL;
     if (!PyArg_ParseTuple(args, "OO!pOO!", &state, &PyDict_Type, &counts, &simulation_mode,
                           &gate, &PyBytes_Type, &stream))
         return NULL;
@@ -1267,26 +1372,8 @@ static PyObject *send_many(PyObject *self, PyObject *args) {
     Py_RETURN_NONE;
 }
 
-static PyObject *configure_sv(PyObject *self, PyObject *args) {
-    if (!PyArg_ParseTuple(args, "OO!OO", &AsduType, &PyTuple_Type, &AsduFields, &HeaderType,
-                          &SvFrameType))
-        return NULL;
-    if (PyTuple_GET_SIZE(AsduFields) != 10) {
-        PyErr_SetString(PyExc_ValueError, "SvAsdu must have the 10 fields decode_sv_apdu fills");
-        return NULL;
-    }
-    Py_INCREF(AsduType);
-    Py_INCREF(AsduFields);
-    Py_INCREF(HeaderType);
-    Py_INCREF(SvFrameType);
-    Py_RETURN_NONE;
-}
-
 static PyObject *N_gocb_ref, *N_dat_set, *N_t, *N_st_num, *N_sq_num, *N_simulation,
     *N_tal, *N_num_entries, *N_entries;
-static PyObject *K_restart, *K_missed, *R_first, *R_retransmission, *R_new_state, *R_replay,
-    *R_sqnum_reset, *R_out_of_order, *R_stnum_gap, *R_stnum_reset, *R_dat_set, *R_entries,
-    *R_after_stale;
 
 #define COUNTER_CYCLE 0xFFFFFFFFLL /* counters run 1..2^32-1 and wrap to 1 */
 
@@ -1294,7 +1381,7 @@ static long long ahead(long long last, long long value) {
     return ((value - last) % COUNTER_CYCLE + COUNTER_CYCLE) % COUNTER_CYCLE;
 }
 
-/* An int attribute as long long; 1 when it does not fit (the reference decides then). */
+/* An int attribute as long long; DECLINE when it does not fit (the reference decides). */
 static int attr_ll(PyObject *obj, PyObject *name, long long *out, int *none) {
     PyObject *v = PyObject_GetAttr(obj, name);
     if (v == NULL) return -1;
@@ -1303,7 +1390,7 @@ static int attr_ll(PyObject *obj, PyObject *name, long long *out, int *none) {
     *out = PyLong_AsLongLongAndOverflow(v, &overflow);
     Py_DECREF(v);
     if (*out == -1 && PyErr_Occurred()) return -1;
-    return overflow ? 1 : 0;
+    return overflow ? DECLINE : 0;
 }
 
 /* Compare attribute a of x with attribute b of y: 1 equal, 0 not, -1 error. */
@@ -1315,13 +1402,11 @@ static int attrs_equal(PyObject *x, PyObject *a, PyObject *y, PyObject *b, PyObj
     return eq;
 }
 
-/* goose_supervise(by_address, counts, simulation_mode, message, now, events) -> None, or
- * NotImplemented before any effect when a counter does not fit 64 bits (the reference then
- * decides). */
+/* goose_supervise(by_address, counts, simulation_mode, message, now, events) -> True, or
+ * None before any effect when a counter does not fit 64 bits (the reference decides). */
 static PyObject *goose_supervise(PyObject *self, PyObject *args) {
     Supervision a;
-    if (supervision_args(args, &a, 2, "configure_events() first; message must be a GooseFrame"))
-        return NULL;
+    if (supervision_args(args, &a, 2, "message must be a GooseFrame")) return NULL;
     PyObject *counts = a.counts, *message = a.message, *events = a.events;
     double now = a.now;
     PyObject *header = PyTuple_GET_ITEM(message, 0), *pdu = PyTuple_GET_ITEM(message, 1);
@@ -1332,7 +1417,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
         if (PyErr_Occurred()) goto out;
         if (add_event(events, counts, K_rejected, R_not_subscribed, Py_None, now, NO_DETAIL,
                       Py_None) == 0)
-            result = Py_None;
+            result = Py_True;
         goto out;
     }
     if (!(ref = PyObject_GetAttr(pdu, N_gocb_ref))) goto out;
@@ -1341,7 +1426,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
         if (PyErr_Occurred()) goto out;
         if (add_event(events, counts, K_rejected, R_not_subscribed, ref, now, NO_DETAIL,
                       Py_None) == 0)
-            result = Py_None;
+            result = Py_True;
         goto out;
     }
     Py_INCREF(state);
@@ -1353,7 +1438,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
         (fits = attr_ll(pdu, N_tal, &tal, NULL)) ||
         (fits = attr_ll(state, N_st_num, &last_st, &no_last)) ||
         (fits = attr_ll(state, N_sq_num, &last_sq, NULL))) {
-        if (fits == 1) { result = Py_NotImplemented; }
+        if (fits == DECLINE) result = Py_None;
         goto out;
     }
     PyObject *sim = PyObject_GetAttr(pdu, N_simulation);
@@ -1361,18 +1446,18 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
     int simulated = PyObject_IsTrue(sim);
     Py_DECREF(sim);
     if (simulated < 0) goto out;
-    long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, 8));
+    long reserved1 = PyLong_AsLong(PyTuple_GET_ITEM(header, H_RESERVED1));
     if (reserved1 == -1 && PyErr_Occurred()) goto out;
     if ((simulated || (reserved1 & 0x8000)) && !a.simulation_mode) {
         if (add_event(events, counts, K_rejected, R_simulation, ref, now, NO_DETAIL, Py_None) == 0)
-            result = Py_None;
+            result = Py_True;
         goto out;
     }
     int eq = attrs_equal(pdu, N_dat_set, config, N_dat_set, &detail_obj);
     if (eq < 0) goto out;
     if (!eq) { /* detail: the datSet received */
         if (add_event(events, counts, K_rejected, R_dat_set, ref, now, detail_obj, Py_None) == 0)
-            result = Py_None;
+            result = Py_True;
         detail_obj = NULL;
         goto out;
     }
@@ -1382,7 +1467,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
         PyObject *text = PyObject_Str(detail_obj);
         Py_CLEAR(detail_obj);
         if (add_event(events, counts, K_rejected, R_conf_rev, ref, now, text, Py_None) == 0)
-            result = Py_None;
+            result = Py_True;
         goto out;
     }
     PyObject *expected_entries = PyObject_GetAttr(config, N_num_entries);
@@ -1396,7 +1481,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
             Py_XDECREF(entries);
             if (eq == 0 && add_event(events, counts, K_rejected, R_entries, ref, now, text,
                                      Py_None) == 0)
-                result = Py_None;
+                result = Py_True;
             goto out;
         }
         Py_DECREF(entries);
@@ -1429,7 +1514,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
             if (add_event(events, counts, K_rejected, R_replay, ref, now,
                           PyUnicode_FromFormat("stNum %lld sqNum %lld with older t", st, sq),
                           Py_None) == 0)
-                result = Py_None;
+                result = Py_True;
             goto out;
         }
         long long step = ahead(last_sq, sq);
@@ -1444,13 +1529,13 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
         } else if (sq == last_sq) {
             if (add_event(events, counts, K_rejected, R_duplicate, ref, now,
                           PyUnicode_FromFormat("stNum %lld sqNum %lld", st, sq), Py_None) == 0)
-                result = Py_None;
+                result = Py_True;
             goto out;
         } else {
             if (add_event(events, counts, K_rejected, R_out_of_order, ref, now,
                           PyUnicode_FromFormat("sqNum %lld after %lld", sq, last_sq),
                           Py_None) == 0)
-                result = Py_None;
+                result = Py_True;
             goto out;
         }
     } else if (ahead(last_st, st) < half) {
@@ -1468,7 +1553,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
         if (add_event(events, counts, K_rejected, R_replay, ref, now,
                       PyUnicode_FromFormat("stNum %lld after %lld with no newer t", st, last_st),
                       Py_None) == 0)
-            result = Py_None;
+            result = Py_True;
         goto out;
     }
     PyObject *values[4] = {PyLong_FromLongLong(st), PyLong_FromLongLong(sq), PyFloat_FromDouble(t),
@@ -1489,7 +1574,7 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
                                 Py_None)))
         goto out;
     if (add_event(events, counts, K_accepted, reason, ref, now, NO_DETAIL, message) == 0)
-        result = Py_None;
+        result = Py_True;
 out:
     Py_XDECREF(ref); Py_XDECREF(state); Py_XDECREF(config);
     Py_XDECREF(detail_obj); Py_XDECREF(tobj); Py_XDECREF(stale);
@@ -1497,42 +1582,54 @@ out:
     return result;
 }
 
-/* configure_events(Event): the supervision events sv_supervise makes. */
-static PyObject *configure_events(PyObject *self, PyObject *event_type) {
-    Py_INCREF(event_type);
-    Py_XSETREF(EventType, event_type);
+/* configure_from(configuration): ied/_accel.py's configuration, called on the first call
+ * that needs what it hands over (HANDED). */
+static PyObject *configure_from(PyObject *self, PyObject *source) {
+    if (!PyCallable_Check(source)) {
+        PyErr_SetString(PyExc_TypeError, "configure_from needs a callable");
+        return NULL;
+    }
+    Py_XSETREF(configuration, Py_NewRef(source));
+    configured = 0;
     Py_RETURN_NONE;
 }
 
-static PyObject *configure(PyObject *self, PyObject *args) {
-    if (!PyArg_ParseTuple(args, "OOOOOO!OO", &DataType, &BitStringType, &UtcTimeType,
-                          &fallback_encoder, &PduType, &PyTuple_Type, &PduFields, &HeaderType,
-                          &FrameType))
-        return NULL;
-    if (PyTuple_GET_SIZE(PduFields) != 13) {
-        PyErr_SetString(PyExc_ValueError, "GoosePdu must have the 13 fields decode_apdu fills");
-        return NULL;
+/* FIELDS: {type name: its field names in order} of LAYOUTS; NULL with an exception set. */
+static PyObject *fields_by_type(void) {
+    PyObject *by_type = PyDict_New();
+    for (size_t i = 0; by_type != NULL && i < sizeof LAYOUTS / sizeof *LAYOUTS; i++) {
+        Py_ssize_t n = 0;
+        while (LAYOUTS[i].fields[n] != NULL) n++;
+        PyObject *names = PyTuple_New(n);
+        for (Py_ssize_t k = 0; names != NULL && k < n; k++) {
+            PyObject *name = PyUnicode_InternFromString(LAYOUTS[i].fields[k]);
+            if (name == NULL) Py_CLEAR(names);
+            else PyTuple_SET_ITEM(names, k, name);
+        }
+        if (names == NULL || PyDict_SetItemString(by_type, LAYOUTS[i].type, names)) {
+            Py_XDECREF(names);
+            Py_CLEAR(by_type);
+        } else {
+            Py_DECREF(names);
+        }
     }
-    PyObject *all[] = {DataType, BitStringType, UtcTimeType, fallback_encoder, PduType,
-                       PduFields, HeaderType, FrameType};
-    for (size_t i = 0; i < sizeof all / sizeof *all; i++) Py_INCREF(all[i]);
-    Py_RETURN_NONE;
+    return by_type;
 }
 
 static PyMethodDef methods[] = {
-    {"configure", configure, METH_VARARGS, "Hand over the Python types the results are made of."},
+    {"configure_from", configure_from, METH_O,
+     "Hand over ied._accel.configuration, called on first use."},
     {"decode_apdu", decode_apdu, METH_VARARGS, "A GoosePdu, or None to use the reference."},
     {"decode_frame", decode_frame, METH_O, "A GooseFrame, or None to use the reference."},
     {"encode_apdu", encode_apdu, METH_O, "The goosePdu TLV, or None to use the reference."},
-    {"configure_sv", configure_sv, METH_VARARGS, "Hand over SvAsdu and its field names."},
     {"decode_sv_apdu", decode_sv_apdu, METH_VARARGS, "SvAsdus, or None to use the reference."},
     {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
-    {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C."},
+    {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C: True."},
     {"ring_recv", ring_recv, METH_VARARGS, "The next frame of a TPACKET_V2 ring."},
     {"rest_taker", rest_taker, METH_VARARGS, "A relay's at-rest sample taker, for ring_recv."},
     {"send_many", send_many, METH_VARARGS, "Frames on a packet socket with one sendmmsg."},
-    {"configure_events", configure_events, METH_O, "Hand over the Event type."},
-    {"goose_supervise", goose_supervise, METH_VARARGS, "GooseSubscriber.supervise, in C."},
+    {"goose_supervise", goose_supervise, METH_VARARGS,
+     "GooseSubscriber.supervise, in C: True, or None to use the reference."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
     {"encode_fields", encode_fields, METH_VARARGS,
      "encode_frame of GoosePdu(*fields), or None to use the reference."},
@@ -1565,17 +1662,6 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     N_loss_timeout = PyUnicode_InternFromString("loss_timeout");
     N_deadline = PyUnicode_InternFromString("deadline");
     N_stale = PyUnicode_InternFromString("stale");
-    K_accepted = PyUnicode_InternFromString("accepted");
-    K_rejected = PyUnicode_InternFromString("rejected");
-    K_gap = PyUnicode_InternFromString("gap");
-    K_recovered = PyUnicode_InternFromString("recovered");
-    R_sample = PyUnicode_InternFromString("sample");
-    R_not_subscribed = PyUnicode_InternFromString("not-subscribed");
-    R_simulation = PyUnicode_InternFromString("simulation");
-    R_conf_rev = PyUnicode_InternFromString("conf-rev-mismatch");
-    R_duplicate = PyUnicode_InternFromString("duplicate");
-    R_gap = PyUnicode_InternFromString("smpcnt-gap");
-    R_after_loss = PyUnicode_InternFromString("sample-after-loss");
     S_empty = PyUnicode_InternFromString("");
     N_pickup_a = PyUnicode_InternFromString("pickup_a");
     N_channel = PyUnicode_InternFromString("channel");
@@ -1587,7 +1673,6 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     N_current = PyUnicode_InternFromString("current");
     N_unsynced = PyUnicode_InternFromString("unsynced");
     N_mark = PyUnicode_InternFromString("mark");
-    KEY_accepted_sample = PyTuple_Pack(2, K_accepted, R_sample);
     N_now = PyUnicode_InternFromString("now");
     N_gocb_ref = PyUnicode_InternFromString("gocb_ref");
     N_dat_set = PyUnicode_InternFromString("dat_set");
@@ -1598,19 +1683,15 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     N_tal = PyUnicode_InternFromString("time_allowed_to_live");
     N_num_entries = PyUnicode_InternFromString("num_entries");
     N_entries = PyUnicode_InternFromString("num_dat_set_entries");
-    K_restart = PyUnicode_InternFromString("restart");
-    K_missed = PyUnicode_InternFromString("missed-change");
-    R_first = PyUnicode_InternFromString("first");
-    R_retransmission = PyUnicode_InternFromString("retransmission");
-    R_new_state = PyUnicode_InternFromString("new-state");
-    R_replay = PyUnicode_InternFromString("replay");
-    R_sqnum_reset = PyUnicode_InternFromString("sqnum-reset");
-    R_out_of_order = PyUnicode_InternFromString("out-of-order");
-    R_stnum_gap = PyUnicode_InternFromString("stnum-gap");
-    R_stnum_reset = PyUnicode_InternFromString("stnum-reset");
-    R_dat_set = PyUnicode_InternFromString("dat-set-mismatch");
-    R_entries = PyUnicode_InternFromString("entries-config-mismatch");
-    R_after_stale = PyUnicode_InternFromString("frame-after-stale");
     if (PyType_Ready(&RestTakerType) < 0) return NULL;
-    return PyModule_Create(&module);
+    PyObject *fields = fields_by_type(), *mod = fields ? PyModule_Create(&module) : NULL;
+    if (mod == NULL || PyModule_AddObjectRef(mod, "FIELDS", fields)) {
+        Py_XDECREF(fields);
+        Py_XDECREF(mod);
+        return NULL;
+    }
+    PduFields = Py_NewRef(PyDict_GetItemString(fields, "GoosePdu"));
+    AsduFields = Py_NewRef(PyDict_GetItemString(fields, "SvAsdu"));
+    Py_DECREF(fields);
+    return mod;
 }

@@ -20,9 +20,52 @@ MIN_TAL = 0.050
 SV_LOSS_TIMEOUT = 0.050
 
 
+class Kind:
+    """What an event is (Event.kind). Spelled only here: the C supervision is handed these
+    very strings (ied._accel)."""
+
+    ACCEPTED = "accepted"
+    REJECTED = "rejected"
+    STALE = "stale"                  # no frame before the stream's deadline
+    RECOVERED = "recovered"          # a frame again after stale
+    RESTART = "restart"              # the publisher started its counters again
+    MISSED_CHANGE = "missed-change"  # GOOSE: stNum skipped
+    GAP = "gap"                      # SV: smpCnt skipped
+
+
+class Reason:
+    """Why (Event.reason), for what supervision decides; a rejection by the codec carries
+    its DecodeError's reason instead. Spelled only here, as Kind."""
+
+    FIRST = "first"                  # accepted: the first frame of a stream
+    NEW_STATE = "new-state"
+    RETRANSMISSION = "retransmission"
+    SAMPLE = "sample"                # accepted: an SV sample
+    NOT_SUBSCRIBED = "not-subscribed"
+    NOT_GOOSE = "not-goose"
+    NOT_SV = "not-sv"
+    TRUNCATED = "truncated"          # shorter than an Ethernet header
+    SIMULATION = "simulation"        # a simulation frame to a subscriber not in simulation
+    DAT_SET_MISMATCH = "dat-set-mismatch"
+    CONF_REV_MISMATCH = "conf-rev-mismatch"
+    ENTRIES_CONFIG_MISMATCH = "entries-config-mismatch"
+    REPLAY = "replay"
+    DUPLICATE = "duplicate"
+    OUT_OF_ORDER = "out-of-order"
+    SQNUM_RESET = "sqnum-reset"
+    STNUM_RESET = "stnum-reset"
+    STNUM_GAP = "stnum-gap"
+    SMPCNT_GAP = "smpcnt-gap"
+    FRAME_AFTER_STALE = "frame-after-stale"
+    SAMPLE_AFTER_LOSS = "sample-after-loss"
+    DEADLINE = "deadline"            # stale: the generic deadline passed
+    TAL_EXPIRED = "tal-expired"      # stale: GOOSE timeAllowedToLive
+    STREAM_LOST = "stream-lost"      # stale: no SV sample for the loss timeout
+
+
 class Event(NamedTuple):
-    kind: str        # accepted | rejected | stale | recovered | restart | missed-change | gap
-    reason: str      # e.g. new-state, retransmission, duplicate, truncated, tal-expired
+    kind: str        # a Kind
+    reason: str      # a Reason, or a DecodeError's reason for a frame the codec rejects
     stream: str | None  # gocbRef or svID; None when the frame could not be attributed
     time: float      # monotonic time the event was decided at
     detail: str = ""
@@ -34,14 +77,6 @@ class Event(NamedTuple):
 # woken from idle, where every Python frame costs microseconds.
 new_event: Callable[[tuple[str, str, str | None, float, str, object]], Event] = partial(
     tuple.__new__, Event)
-
-
-try:  # the C fast path of supervision (ied/_fastgoose.c); the subscribers keep the reference
-    from ied import _fastgoose as fast_supervision
-except ImportError:  # pragma: no cover - built wherever a compiler is available
-    fast_supervision = None
-else:
-    fast_supervision.configure_events(Event)
 
 
 class EventCounter:
@@ -62,6 +97,8 @@ class EventCounter:
 
 
 class SupervisedStream(Protocol):
+    """A subscribed stream's state. The C supervision reads and writes its fields by name."""
+
     deadline: float   # when the stream goes stale without another frame; inf once stale
     stale: bool
 
@@ -70,33 +107,28 @@ class FrameSubscriber:
     """What the GOOSE and SV subscribers share: counting; cutting a whole Ethernet frame into
     (dst, src, rest) for their `receive_l2`, which also takes captures without a destination
     (Linux cooked); and the timer that declares a stream stale when its deadline passes
-    (TAL for GOOSE, stream loss for SV), whatever the next frame does."""
+    (TAL for GOOSE, stream loss for SV), whatever the next frame does.
 
-    STALE_REASON = "deadline"
-    _by_address: dict[tuple[bytes, int], dict[str, SupervisedStream]]  # by (dst, APPID)
+    What the C supervision is handed, per frame, is public: `by_address`, the stream states
+    by (dst, APPID) by stream name, which it reads and updates, and `counts_by_key`, the
+    counts by (kind, reason), which it adds to."""
+
+    STALE_REASON = Reason.DEADLINE
+    by_address: dict[tuple[bytes, int], dict[str, SupervisedStream]]
 
     def __init__(self) -> None:
         self._counter = EventCounter()
-        self._by_address = {}
+        self.by_address = {}
+        self.counts_by_key = self._counter.by_key
         self._deadlines = attrgetter("deadline")
         self._states: list[SupervisedStream] = []
 
     def _register(self, address: tuple[bytes, int], name: str, state: SupervisedStream) -> None:
-        group = self._by_address.setdefault(address, {})
+        group = self.by_address.setdefault(address, {})
         if name in group:  # configured again: the new state replaces the old one
             self._states.remove(group[name])
         group[name] = state
         self._states.append(state)
-
-    @property
-    def by_address(self) -> dict[tuple[bytes, int], dict[str, SupervisedStream]]:
-        """The stream states by (dst, APPID), as the C supervision reads and updates them."""
-        return self._by_address
-
-    @property
-    def counts_by_key(self) -> dict[tuple[str, str], int]:
-        """The counts by (kind, reason), as the C supervision adds to them."""
-        return self._counter.by_key
 
     def next_deadline(self) -> float:
         """The earliest stream deadline (a stale or unheard stream's is infinite). The event
@@ -105,12 +137,12 @@ class FrameSubscriber:
 
     def poll(self, now: float) -> list[Event]:
         events: list[Event] = []
-        for group in self._by_address.values():
+        for group in self.by_address.values():
             for name, state in group.items():
                 if not state.stale and now >= state.deadline:
                     state.stale, state.deadline = True, float("inf")
                     self._went_stale(state)
-                    self._counter.add(events, Event("stale", self.STALE_REASON, name, now))
+                    self._counter.add(events, Event(Kind.STALE, self.STALE_REASON, name, now))
         return events
 
     def _went_stale(self, state: Any) -> None:
@@ -122,7 +154,7 @@ class FrameSubscriber:
 
     @staticmethod
     def decode_fast(frame: bytes) -> Any:
-        """The codec's C fast path for a whole frame, or None: not built, or declined."""
+        """The codec's C decoder for a whole frame, or None: not built, or declined."""
         return None
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
@@ -142,7 +174,7 @@ class FrameSubscriber:
         if decoded is not None:
             self.supervise(decoded, now, events)
         elif len(frame) < 14:
-            self._counter.add(events, Event("rejected", "truncated", None, now))
+            self._counter.add(events, Event(Kind.REJECTED, Reason.TRUNCATED, None, now))
         else:
             self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
         return events

@@ -7,13 +7,13 @@ simulation and ndsCom (as libiec61850 and vendor IEDs do); decoding accepts them
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
+from ied._accel import fast
 from ied.ber import DecodeError, decode_unsigned, encode_length, encode_unsigned, read_header
-from ied.data import BitString, Data, UtcTime, decode_data_sequence, encode_data
+from ied.data import Data, UtcTime, decode_data_sequence, encode_data
 from ied.ethernet import (
     HEADER_LEN,
     SIMULATION_BIT,
@@ -61,15 +61,6 @@ class GooseFrame(NamedTuple):
     pdu: GoosePdu
 
 
-try:  # the optional C fast path (ied/_fastgoose.c); this module stays the reference
-    from ied import _fastgoose
-except ImportError:  # pragma: no cover - built wherever a compiler is available
-    _fastgoose = None
-else:
-    _fastgoose.configure(Data, BitString, UtcTime, encode_data, GoosePdu,
-                         tuple(f.name for f in dataclasses.fields(GoosePdu)), Header, GooseFrame)
-
-
 def _text(tag: int, value: str) -> bytes:
     raw = value.encode("ascii")
     return bytes((tag,)) + encode_length(len(raw)) + raw
@@ -81,8 +72,8 @@ def _uint(tag: int, value: int) -> bytes:
 
 
 def encode_pdu(pdu: GoosePdu) -> bytes:
-    if _fastgoose is not None:
-        apdu = _fastgoose.encode_apdu(pdu)
+    if fast is not None:
+        apdu = fast.encode_apdu(pdu)
         if apdu is not None:
             return apdu
     return encode_pdu_reference(pdu)
@@ -127,9 +118,9 @@ def encode_frame(
 ) -> bytes:
     """A whole Ethernet frame. The S-bit follows `pdu.simulation` unless given."""
     sim = pdu.simulation if simulation_bit is None else simulation_bit
-    if _fastgoose is not None:
-        frame = _fastgoose.encode_frame(pdu, dst, src, appid, -1 if vlan_id is None else vlan_id,
-                                        vlan_priority, SIMULATION_BIT if sim else 0, reserved2)
+    if fast is not None:
+        frame = fast.encode_frame(pdu, dst, src, appid, -1 if vlan_id is None else vlan_id,
+                                  vlan_priority, SIMULATION_BIT if sim else 0, reserved2)
         if frame is not None:
             return frame
     apdu = encode_pdu(pdu)
@@ -141,21 +132,20 @@ def encode_frame(
 def encode_fields_frame(fields: tuple[object, ...], dst: bytes, src: bytes, appid: int,
                         vlan_id: int | None = None, vlan_priority: int = 4) -> bytes:
     """encode_frame(GoosePdu(*fields), ...) without making the GoosePdu where the C fast path
-    is built: a publisher encodes a state per frame and needs the dataclass only when asked.
+    is there: a publisher encodes a state per frame and needs the dataclass only when asked.
     `fields` are GoosePdu's 13 values in its field order."""
     sim = bool(fields[9])
-    if _fastgoose is not None:
-        frame = _fastgoose.encode_fields(fields, dst, src, appid,
-                                         -1 if vlan_id is None else vlan_id, vlan_priority,
-                                         SIMULATION_BIT if sim else 0, 0)
+    if fast is not None:
+        frame = fast.encode_fields(fields, dst, src, appid, -1 if vlan_id is None else vlan_id,
+                                   vlan_priority, SIMULATION_BIT if sim else 0, 0)
         if frame is not None:
             return frame
     return encode_frame(GoosePdu(*fields), dst, src, appid, vlan_id, vlan_priority)  # type: ignore[arg-type]
 
 
-# UtcTime.from_timestamp, in C where built (the publisher stamps every state change).
+# UtcTime.from_timestamp, in C where it runs (the publisher stamps every state change).
 utc_time: Callable[[float], UtcTime] = (
-    UtcTime.from_timestamp if _fastgoose is None else _fastgoose.utc_from_timestamp)
+    UtcTime.from_timestamp if fast is None else fast.utc_from_timestamp)
 
 
 def _visible(buf: bytes, start: int, stop: int, tag: int) -> str:
@@ -167,8 +157,8 @@ def _visible(buf: bytes, start: int, stop: int, tag: int) -> str:
 
 def decode_pdu(buf: bytes, pos: int, stop: int) -> GoosePdu:
     """Decode the APDU that must fill buf[pos:stop] exactly."""
-    if _fastgoose is not None:
-        pdu = _fastgoose.decode_apdu(buf, pos, stop)
+    if fast is not None:
+        pdu = fast.decode_apdu(buf, pos, stop)
         if pdu is not None:
             return pdu
     return decode_pdu_reference(buf, pos, stop)
@@ -259,14 +249,13 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> GooseFrame:
     return GooseFrame(header, decode_pdu(rest, header.apdu_start, header.apdu_stop))
 
 
-# The C fast path alone: None when it is not built or declines the frame (then only the
-# reference can say what is wrong with it). The C function itself where built: a Python
+# The C decoder alone: None when C does not run or declines the frame (then only the
+# reference can say what is wrong with it). The C function itself where C runs: a Python
 # wrapper would cost a frame on every frame received.
 decode_frame_fast: Callable[[bytes], GooseFrame | None] = (
-    no_fast_path if _fastgoose is None else _fastgoose.decode_frame)
+    no_fast_path if fast is None else fast.decode_frame)
 
 
 def decode_frame(frame: bytes) -> GooseFrame:
     """Decode a whole Ethernet frame; error offsets count from the frame's first byte."""
-    fast = no_fast_path if _fastgoose is None else decode_frame_fast  # tests switch C off
-    return decode_whole_frame(frame, fast, decode_l2)
+    return decode_whole_frame(frame, decode_frame_fast, decode_l2)

@@ -26,12 +26,13 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from ied._accel import fast
 from ied.ber import DecodeError
 from ied.ethernet import parse_header
 from ied.goose.pdu import GooseFrame, decode_frame_fast, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
-from ied.supervision import Event, FrameSubscriber, fast_supervision, new_event
+from ied.supervision import Event, FrameSubscriber, Kind, Reason, new_event
 
 _HALF_CYCLE = COUNTER_MAX // 2
 
@@ -42,7 +43,10 @@ def _ahead(last: int, value: int) -> int:
 
 
 @dataclass(slots=True)
-class _StreamState:
+class GooseStreamState:
+    """One subscribed stream's supervision state; goose_supervise (ied/_fastgoose.c) reads
+    and writes these fields by name."""
+
     config: GooseStreamConfig
     st_num: int | None = None
     sq_num: int = 0
@@ -52,8 +56,8 @@ class _StreamState:
 
 
 class GooseSubscriber(FrameSubscriber):
-    STALE_REASON = "tal-expired"
-    _by_address: dict[tuple[bytes, int], dict[str, _StreamState]]
+    STALE_REASON = Reason.TAL_EXPIRED
+    by_address: dict[tuple[bytes, int], dict[str, GooseStreamState]]
 
     def __init__(self, streams: Iterable[GooseStreamConfig], *, simulation_mode: bool = False):
         super().__init__()
@@ -62,19 +66,19 @@ class GooseSubscriber(FrameSubscriber):
             self.add_stream(config)
 
     def add_stream(self, config: GooseStreamConfig) -> None:
-        self._register((config.dst_mac, config.appid), config.gocb_ref, _StreamState(config))
+        self._register((config.dst_mac, config.appid), config.gocb_ref, GooseStreamState(config))
 
 
     def streams(self) -> list[GooseStreamConfig]:
-        return [s.config for group in self._by_address.values() for s in group.values()]
+        return [s.config for group in self.by_address.values() for s in group.values()]
 
     def unheard(self) -> list[str]:
         """The subscribed streams no frame has been accepted from yet."""
-        return sorted(ref for g in self._by_address.values() for ref, s in g.items()
+        return sorted(ref for g in self.by_address.values() for ref, s in g.items()
                       if s.st_num is None)
 
     def is_stale(self, gocb_ref: str) -> bool:
-        return any(s.stale or s.st_num is None for g in self._by_address.values()
+        return any(s.stale or s.st_num is None for g in self.by_address.values()
                    for ref, s in g.items() if ref == gocb_ref)
 
     decode_fast = staticmethod(decode_frame_fast)
@@ -85,94 +89,97 @@ class GooseSubscriber(FrameSubscriber):
         try:
             header = parse_header(dst, src, rest)
         except DecodeError as exc:
-            add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            add(events, Event(Kind.REJECTED, exc.reason, None, now, str(exc)))
             return
         if header.ethertype != GOOSE_ETHERTYPE:
-            add(events, Event("rejected", "not-goose", None, now))
+            add(events, Event(Kind.REJECTED, Reason.NOT_GOOSE, None, now))
             return
-        if (header.dst or b"", header.appid) not in self._by_address:
-            add(events, Event("rejected", "not-subscribed", None, now))
+        if (header.dst or b"", header.appid) not in self.by_address:
+            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
             return
         try:
             pdu = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
-            add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            add(events, Event(Kind.REJECTED, exc.reason, None, now, str(exc)))
             return
         self.supervise(GooseFrame(header, pdu), now, events)
 
     def supervise(self, message: GooseFrame, now: float, events: list[Event]) -> None:
         """Demultiplex and supervise one decoded frame: in C where built, else (and for
         counters beyond 64 bits) the reference below."""
-        if fast_supervision is None or fast_supervision.goose_supervise(
-                self._by_address, self._counter.by_key, self.simulation_mode, message, now,
-                events) is NotImplemented:
+        if fast is None or fast.goose_supervise(self.by_address, self.counts_by_key,
+                                                self.simulation_mode, message, now,
+                                                events) is None:
             self.supervise_reference(message, now, events)
 
     def supervise_reference(self, message: GooseFrame, now: float, events: list[Event]) -> None:
         """The decisions goose_supervise (ied/_fastgoose.c) must make alike."""
         add = self._counter.add
         header, pdu = message
-        group = self._by_address.get((header.dst or b"", header.appid))
+        group = self.by_address.get((header.dst or b"", header.appid))
         if group is None:
-            add(events, Event("rejected", "not-subscribed", None, now))
+            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
             return
         state = group.get(pdu.gocb_ref)
         if state is None:
-            add(events, Event("rejected", "not-subscribed", pdu.gocb_ref, now))
+            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, pdu.gocb_ref, now))
             return
         ref = pdu.gocb_ref
         config = state.config
         if (pdu.simulation or header.simulation_bit) and not self.simulation_mode:
-            add(events, Event("rejected", "simulation", ref, now))
+            add(events, Event(Kind.REJECTED, Reason.SIMULATION, ref, now))
             return
         if pdu.dat_set != config.dat_set:
-            add(events, Event("rejected", "dat-set-mismatch", ref, now, pdu.dat_set))
+            add(events, Event(Kind.REJECTED, Reason.DAT_SET_MISMATCH, ref, now, pdu.dat_set))
             return
         if pdu.conf_rev != config.conf_rev:
-            add(events, Event("rejected", "conf-rev-mismatch", ref, now, str(pdu.conf_rev)))
+            add(events, Event(Kind.REJECTED, Reason.CONF_REV_MISMATCH, ref, now,
+                              str(pdu.conf_rev)))
             return
         if config.num_entries is not None and pdu.num_dat_set_entries != config.num_entries:
-            add(events, Event("rejected", "entries-config-mismatch", ref, now,
+            add(events, Event(Kind.REJECTED, Reason.ENTRIES_CONFIG_MISMATCH, ref, now,
                               str(pdu.num_dat_set_entries)))
             return
         t = pdu.t.timestamp()
         st, sq = pdu.st_num, pdu.sq_num
         last_st = state.st_num
         if last_st is None:
-            reason = "first"
+            reason = Reason.FIRST
         elif st == last_st:
             if t < state.t:
-                add(events, Event("rejected", "replay", ref, now,
+                add(events, Event(Kind.REJECTED, Reason.REPLAY, ref, now,
                                   f"stNum {st} sqNum {sq} with older t"))
                 return
             if 0 < _ahead(state.sq_num, sq) < _HALF_CYCLE:
-                reason = "retransmission"
+                reason = Reason.RETRANSMISSION
             elif t > state.t:
-                add(events, Event("restart", "sqnum-reset", ref, now,
+                add(events, Event(Kind.RESTART, Reason.SQNUM_RESET, ref, now,
                                   f"stNum {st} sqNum {state.sq_num} -> {sq} with newer t"))
-                reason = "new-state"
+                reason = Reason.NEW_STATE
             elif sq == state.sq_num:
-                add(events, Event("rejected", "duplicate", ref, now, f"stNum {st} sqNum {sq}"))
+                add(events, Event(Kind.REJECTED, Reason.DUPLICATE, ref, now,
+                                  f"stNum {st} sqNum {sq}"))
                 return
             else:
-                add(events, Event("rejected", "out-of-order", ref, now,
+                add(events, Event(Kind.REJECTED, Reason.OUT_OF_ORDER, ref, now,
                                   f"sqNum {sq} after {state.sq_num}"))
                 return
         elif _ahead(last_st, st) < _HALF_CYCLE:
             if _ahead(last_st, st) > 1:
-                add(events, Event("missed-change", "stnum-gap", ref, now,
+                add(events, Event(Kind.MISSED_CHANGE, Reason.STNUM_GAP, ref, now,
                                   f"stNum {last_st} -> {st}"))
-            reason = "new-state"
+            reason = Reason.NEW_STATE
         elif t > state.t:
-            add(events, Event("restart", "stnum-reset", ref, now, f"stNum {last_st} -> {st}"))
-            reason = "new-state"
+            add(events, Event(Kind.RESTART, Reason.STNUM_RESET, ref, now,
+                              f"stNum {last_st} -> {st}"))
+            reason = Reason.NEW_STATE
         else:
-            add(events, Event("rejected", "replay", ref, now,
+            add(events, Event(Kind.REJECTED, Reason.REPLAY, ref, now,
                               f"stNum {st} after {last_st} with no newer t"))
             return
         state.st_num, state.sq_num, state.t = st, sq, t
         state.deadline = now + pdu.time_allowed_to_live / 1000.0
         if state.stale:
             state.stale = False
-            add(events, Event("recovered", "frame-after-stale", ref, now))
-        add(events, new_event(("accepted", reason, ref, now, "", message)))
+            add(events, Event(Kind.RECOVERED, Reason.FRAME_AFTER_STALE, ref, now))
+        add(events, new_event((Kind.ACCEPTED, reason, ref, now, "", message)))

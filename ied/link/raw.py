@@ -29,14 +29,8 @@ import threading
 import time
 from collections.abc import Callable
 
+from ied._accel import fast
 from ied.link.base import Link, LinkError
-
-try:  # the C ring reader and batch sender (ied/_fastgoose.c); take_reference below and
-    # send in a loop are what they must match
-    from ied._fastgoose import ring_recv as _ring_recv
-    from ied._fastgoose import send_many as _send_many
-except ImportError:  # pragma: no cover - built wherever a compiler is available
-    _ring_recv = _send_many = None
 from ied.link.netns import is_root_netns
 
 DEFAULT_ETHERTYPES = (0x88B8, 0x88BA)  # GOOSE, Sampled Values
@@ -76,6 +70,11 @@ _IFREQ_INT = struct.Struct(f"={_IFNAMSIZ}si20x")
 # ordered CPUs need an acquire between the two, which Python lacks; a lock release followed
 # by an acquire is ordered (RCsc) on arm64, so that stands in for it there.
 _FENCE_LOCK = threading.Lock()
+
+# The C ring reader and batch sender where C runs; take_reference below and send in a loop
+# are what they must match.
+_ring_recv = None if fast is None else fast.ring_recv
+_send_many = None if fast is None else fast.send_many
 
 
 def _lock_fence() -> None:
@@ -239,7 +238,7 @@ class RawLink(Link):
             raise LinkError(f"send on {self.iface!r} failed: {exc.strerror}") from None
 
     def send_all(self, frames: list[bytes]) -> None:
-        """Every frame, in order: one sendmmsg where the C fast path is built."""
+        """Every frame, in order: one sendmmsg where C runs."""
         if _send_many is None or len(frames) < 2:
             for frame in frames:
                 self.send(frame)
@@ -264,9 +263,10 @@ class RawLink(Link):
             if now >= deadline or not self._wait((deadline - now) * 1000.0):
                 return None
 
-    def recv_absorbing(self, absorb: Callable[[bytes], bool]) -> bytes | None:
-        """The next waiting frame that `absorb` does not take (every frame is offered to it
-        first), or None once the ring is empty. In C, a C `absorb` costs no Python frame."""
+    def recv_absorbing(self, absorb: Callable[[bytes], bool | None]) -> bytes | None:
+        """The next waiting frame that `absorb` does not take (True: taken; None or False:
+        left; every frame is offered to it first), or None once the ring is empty. In C, a C
+        `absorb` costs no Python frame."""
         if _ring_recv is None:
             while (frame := self.take_reference()) is not None:
                 if not absorb(frame):

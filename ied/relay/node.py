@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from functools import cache, partial
 from typing import Any
 
+from ied._accel import fast
 from ied.data import Data
 from ied.goose.pdu import GooseFrame
 from ied.goose.publisher import GoosePublisher
@@ -36,16 +37,11 @@ from ied.runtime.log_events import (
     decision_record,
     supervision_record,
 )
-from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT
+from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT, Kind, Reason
 from ied.supervision import Event as WireEvent
 from ied.sv.pdu import SvFrame
 from ied.sv.stream import SV_ETHERTYPE
 from ied.sv.subscriber import SvSubscriber
-
-try:  # a relay's at-rest sample in C (ied/_fastgoose.c); receive and _on_sv are the reference
-    from ied._fastgoose import rest_taker
-except ImportError:  # pragma: no cover - built wherever a compiler is available
-    rest_taker = None
 
 DIRECTION_UNKNOWN, DIRECTION_FORWARD, DIRECTION_BACKWARD = 0, 1, 2
 HEALTH_OK, HEALTH_WARNING, HEALTH_ALARM = 1, 2, 3
@@ -74,8 +70,9 @@ class SampleGate:
     """The relay's sample clock and current, and whether a sample could change anything
     else: `pickup_a` is the active pickup while the machine is idle with no group pending
     and the current not lost, else None. A sample at or below it, of good quality, only
-    moves the clock and the current, so the C fast path (`at_rest_taker`) takes it without the
-    machine; `unsynced` says the machine has not yet been told the latest current."""
+    moves the clock and the current, so the C rest taker (`at_rest_taker`) takes it without
+    the machine; `unsynced` says the machine has not yet been told the latest current. The
+    taker (ied/_fastgoose.c) reads and writes these slots by name."""
 
     __slots__ = ("channel", "clock_rate", "count", "current", "last_smp_cnt", "mark", "now",
                  "pickup_a", "rate", "time", "unsynced")
@@ -184,16 +181,16 @@ class RelayNode:
         """smpCnt of the last sample the protection has run on (None before the first)."""
         return self.gate.last_smp_cnt
 
-    def at_rest_taker(self) -> Callable[[bytes], bool] | None:
+    def at_rest_taker(self) -> Callable[[bytes], bool | None] | None:
         """A C callable that takes an at-rest sample (True) at `gate.now`, or leaves the
-        frame (False) for `receive`; None without the fast path. For RawLink's
+        frame (None) for `receive`; None where C does not run. For RawLink's
         recv_absorbing: a relay at rest then wakes without running Python per frame."""
-        if rest_taker is None:
+        if fast is None:
             return None
         sv = self.sv_in
-        taker: Callable[[bytes], bool] = rest_taker(self._rest_state, sv.counts_by_key,
-                                                    sv.simulation_mode, self.gate,
-                                                    self._rest_stream)
+        taker: Callable[[bytes], bool | None] = fast.rest_taker(
+            self._rest_state, sv.counts_by_key, sv.simulation_mode, self.gate,
+            self._rest_stream)
         return taker
 
     # -- inputs -----------------------------------------------------------------------
@@ -250,10 +247,10 @@ class RelayNode:
 
     def _on_sv(self, event: WireEvent, now: float, out: Output) -> None:
         """The reference for the C taker (ied/_fastgoose.c) on the samples it takes."""
-        if event.kind != "accepted":
-            if event.reason != "not-subscribed":
+        if event.kind != Kind.ACCEPTED:
+            if event.reason != Reason.NOT_SUBSCRIBED:
                 out.wire.append(event)
-            if event.kind == "stale":
+            if event.kind == Kind.STALE:
                 self._current_lost = True
             return
         if not isinstance(event.message, SvFrame):
@@ -272,10 +269,10 @@ class RelayNode:
             out.decisions += self.machine.current(gate.current, gate.time)
 
     def _on_goose(self, event: WireEvent, now: float, out: Output) -> None:
-        if event.kind != "accepted":
-            if event.reason != "not-subscribed":
+        if event.kind != Kind.ACCEPTED:
+            if event.reason != Reason.NOT_SUBSCRIBED:
                 out.wire.append(event)
-            if event.kind == "stale" and event.stream is not None:
+            if event.kind == Kind.STALE and event.stream is not None:
                 self._stale.add(event.stream)
                 neighbour = self._neighbours.get(event.stream)
                 if neighbour is not None:
@@ -295,7 +292,8 @@ class RelayNode:
                                                         self.gate.time)
             return
         grid = self.wiring.grid
-        if grid is not None and ref == grid.stream.gocb_ref and event.reason != "retransmission":
+        if (grid is not None and ref == grid.stream.gocb_ref
+                and event.reason != Reason.RETRANSMISSION):
             def off(entry: int) -> bool:
                 return entry < len(values) and values[entry].value is False
             condition = GridCondition.of(

@@ -10,12 +10,12 @@ of fixed size (2, 4, 1, 2, 2, 8), not BER INTEGERs, so other sizes are rejected.
 
 from __future__ import annotations
 
-import dataclasses
 import struct
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
+from ied._accel import fast
 from ied.ber import DecodeError, decode_unsigned, encode_length, encode_unsigned, read_header
 from ied.data import UtcTime
 from ied.ethernet import (
@@ -60,15 +60,6 @@ class SvFrame(NamedTuple):
     header: Header
     asdus: tuple[SvAsdu, ...]
     security: bytes | None
-
-
-try:  # the optional C fast path (ied/_fastgoose.c); this module stays the reference
-    from ied import _fastgoose
-except ImportError:  # pragma: no cover - built wherever a compiler is available
-    _fastgoose = None
-else:
-    _fastgoose.configure_sv(SvAsdu, tuple(f.name for f in dataclasses.fields(SvAsdu)), Header,
-                            SvFrame)
 
 
 def _field(tag: int, content: bytes) -> bytes:
@@ -180,8 +171,8 @@ def _octets_uint(buf: bytes, span: tuple[int, int]) -> int:
 
 def decode_pdu(buf: bytes, pos: int, stop: int) -> tuple[tuple[SvAsdu, ...], bytes | None]:
     """Decode the savPdu that must fill buf[pos:stop] exactly; returns (ASDUs, security)."""
-    if _fastgoose is not None:
-        asdus = _fastgoose.decode_sv_apdu(buf, pos, stop)
+    if fast is not None:
+        asdus = fast.decode_sv_apdu(buf, pos, stop)
         if asdus is not None:
             return asdus, None
     return decode_pdu_reference(buf, pos, stop)
@@ -245,14 +236,13 @@ def decode_l2(dst: bytes | None, src: bytes | None, rest: bytes) -> SvFrame:
     return SvFrame(header, asdus, security)
 
 
-# The C fast path alone: None when it is not built or declines the frame (then only the
-# reference can say what is wrong with it). The C function itself where built: a Python
+# The C decoder alone: None when C does not run or declines the frame (then only the
+# reference can say what is wrong with it). The C function itself where C runs: a Python
 # wrapper would cost a frame on every frame received.
 decode_frame_fast: Callable[[bytes], SvFrame | None] = (
-    no_fast_path if _fastgoose is None else _fastgoose.decode_sv_frame)
+    no_fast_path if fast is None else fast.decode_sv_frame)
 
 
 def decode_frame(frame: bytes) -> SvFrame:
     """Decode a whole Ethernet frame; error offsets count from the frame's first byte."""
-    fast = no_fast_path if _fastgoose is None else decode_frame_fast  # tests switch C off
-    return decode_whole_frame(frame, fast, decode_l2)
+    return decode_whole_frame(frame, decode_frame_fast, decode_l2)

@@ -8,15 +8,19 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from ied._accel import fast
 from ied.ber import DecodeError
 from ied.ethernet import SIMULATION_BIT, parse_header
-from ied.supervision import Event, FrameSubscriber, fast_supervision, new_event
+from ied.supervision import Event, FrameSubscriber, Kind, Reason, new_event
 from ied.sv.pdu import SvFrame, decode_frame_fast, decode_pdu
 from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
 
 
 @dataclass(slots=True)
-class _SvState:
+class SvStreamState:
+    """One subscribed stream's supervision state; sv_supervise and the relay's rest taker
+    (ied/_fastgoose.c) read and write these fields by name."""
+
     config: SvStreamConfig
     loss_timeout: float
     smp_cnt: int | None = None
@@ -25,8 +29,8 @@ class _SvState:
 
 
 class SvSubscriber(FrameSubscriber):
-    STALE_REASON = "stream-lost"
-    _by_address: dict[tuple[bytes, int], dict[str, _SvState]]
+    STALE_REASON = Reason.STREAM_LOST
+    by_address: dict[tuple[bytes, int], dict[str, SvStreamState]]
 
     def __init__(self, streams: Iterable[SvStreamConfig], *, loss_periods: int = 20,
                  min_loss_timeout: float = 0.0, simulation_mode: bool = False) -> None:
@@ -34,10 +38,10 @@ class SvSubscriber(FrameSubscriber):
         self.simulation_mode = simulation_mode
         for c in streams:
             timeout = max(loss_periods * max(1, c.no_asdu) / c.smp_rate, min_loss_timeout)
-            self._register((c.dst_mac, c.appid), c.sv_id, _SvState(c, timeout))
+            self._register((c.dst_mac, c.appid), c.sv_id, SvStreamState(c, timeout))
 
 
-    def _went_stale(self, state: _SvState) -> None:
+    def _went_stale(self, state: SvStreamState) -> None:
         state.smp_cnt = None  # the next sample starts a new count: no bogus gap
 
     decode_fast = staticmethod(decode_frame_fast)
@@ -49,62 +53,61 @@ class SvSubscriber(FrameSubscriber):
         try:
             header = parse_header(dst, src, rest)
             if header.ethertype != SV_ETHERTYPE:
-                add(events, Event("rejected", "not-sv", None, now))
+                add(events, Event(Kind.REJECTED, Reason.NOT_SV, None, now))
                 return
-            if (dst or b"", header.appid) not in self._by_address:
-                add(events, Event("rejected", "not-subscribed", None, now))
+            if (dst or b"", header.appid) not in self.by_address:
+                add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
                 return
             asdus, security = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
-            add(events, Event("rejected", exc.reason, None, now, str(exc)))
+            add(events, Event(Kind.REJECTED, exc.reason, None, now, str(exc)))
             return
         self.supervise(SvFrame(header, asdus, security), now, events)
 
     def supervise(self, message: SvFrame, now: float, events: list[Event]) -> None:
         """Demultiplex and supervise one decoded frame: in C where built (a frame per sample
         makes this a daemon's busiest code), else the reference below."""
-        if fast_supervision is None:
+        if fast is None or fast.sv_supervise(self.by_address, self.counts_by_key,
+                                             self.simulation_mode, message, now,
+                                             events) is None:
             self.supervise_reference(message, now, events)
-        else:
-            fast_supervision.sv_supervise(self._by_address, self._counter.by_key,
-                                          self.simulation_mode, message, now, events)
 
     def supervise_reference(self, message: SvFrame, now: float, events: list[Event]) -> None:
         """The decisions sv_supervise (ied/_fastgoose.c) must make alike."""
         add = self._counter.add
         header, asdus, _ = message
-        group = self._by_address.get((header.dst or b"", header.appid))
+        group = self.by_address.get((header.dst or b"", header.appid))
         if group is None:
-            add(events, Event("rejected", "not-subscribed", None, now))
+            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
             return
         if header.reserved1 & SIMULATION_BIT and not self.simulation_mode:  # inline: hot path
-            add(events, Event("rejected", "simulation", None, now))
+            add(events, Event(Kind.REJECTED, Reason.SIMULATION, None, now))
             return
         for asdu in asdus:
             s = group.get(asdu.sv_id)
             if s is None:
-                add(events, Event("rejected", "not-subscribed", asdu.sv_id, now))
+                add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, asdu.sv_id, now))
                 continue
             c = s.config
             if asdu.conf_rev != c.conf_rev:
-                add(events, Event("rejected", "conf-rev-mismatch", asdu.sv_id, now,
+                add(events, Event(Kind.REJECTED, Reason.CONF_REV_MISMATCH, asdu.sv_id, now,
                                   str(asdu.conf_rev)))
                 continue
             if s.smp_cnt is not None:
                 rate = asdu.smp_rate or c.smp_rate  # the announced rate wins over SCL's
                 expected = (s.smp_cnt + 1) % rate
                 if asdu.smp_cnt == s.smp_cnt:
-                    add(events, Event("rejected", "duplicate", asdu.sv_id, now,
+                    add(events, Event(Kind.REJECTED, Reason.DUPLICATE, asdu.sv_id, now,
                                       f"smpCnt {asdu.smp_cnt}"))
                     continue
                 if asdu.smp_cnt != expected:
                     missing = (asdu.smp_cnt - expected) % rate
-                    add(events, Event("gap", "smpcnt-gap", asdu.sv_id, now,
+                    add(events, Event(Kind.GAP, Reason.SMPCNT_GAP, asdu.sv_id, now,
                                       f"{missing} samples missing before {asdu.smp_cnt}"))
             s.smp_cnt = asdu.smp_cnt
             s.deadline = now + s.loss_timeout
             if s.stale:
                 s.stale = False
-                add(events, Event("recovered", "sample-after-loss", asdu.sv_id, now))
+                add(events, Event(Kind.RECOVERED, Reason.SAMPLE_AFTER_LOSS, asdu.sv_id, now))
             one = message if len(asdus) == 1 else SvFrame(header, (asdu,), None)
-            add(events, new_event(("accepted", "sample", asdu.sv_id, now, "", one)))
+            add(events, new_event((Kind.ACCEPTED, Reason.SAMPLE, asdu.sv_id, now, "", one)))

@@ -11,13 +11,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ied._accel import WHY_PYTHON, fast
 from ied.ber import DecodeError
 from ied.data import BitString, Data, UtcTime
 from ied.ethernet import split_ethernet
 from ied.goose import pdu as goose
 
-fast = goose._fastgoose
-pytestmark = pytest.mark.skipif(fast is None, reason="the C fast path is not built here")
+pytestmark = pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
 
 DST = bytes.fromhex("010ccd010001")
 SRC = bytes.fromhex("020000000001")

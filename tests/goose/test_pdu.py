@@ -1,14 +1,12 @@
 """GOOSE APDU and frames: golden byte vectors written out by hand from IEC 61850-8-1
 (IECGoosePdu, Annex C header) and the MMS Data tags, every strict check with its reason, and
-hypothesis round trips. Every test runs through the public codec twice: with the C fast path
-(where built) and with the pure-Python reference alone."""
+hypothesis round trips, through the public codec: with C in the suite's first pass and with
+the Python reference alone in its IED_PURE_PYTHON=1 pass (scripts/test.sh)."""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from dataclasses import replace
-from types import ModuleType
 
 import pytest
 from hypothesis import given
@@ -23,70 +21,61 @@ from tests.golden import G1, G1_PDU, G2, G2_PDU, G3
 from tests.strategies import goose_pdus, macs
 
 
-@pytest.fixture(params=["fast", "reference"])
-def codec(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> Iterator[ModuleType]:
-    if request.param == "reference":
-        monkeypatch.setattr(goose, "_fastgoose", None)
-    elif goose._fastgoose is None:
-        pytest.skip("the C fast path is not built here")
-    yield goose
-
-
 @pytest.mark.parametrize(("frame", "expected"), [(G1, G1_PDU), (G2, G2_PDU), (G3, G1_PDU)],
                          ids=["G1", "G2", "G3"])
-def test_golden_frames_decode(codec: ModuleType, frame: bytes, expected: GoosePdu) -> None:
-    decoded = codec.decode_frame(frame)
+def test_golden_frames_decode(frame: bytes, expected: GoosePdu) -> None:
+    decoded = goose.decode_frame(frame)
     assert decoded.pdu == expected
 
 
-def test_golden_headers(codec: ModuleType) -> None:
-    h1 = codec.decode_frame(G1).header
+def test_golden_headers() -> None:
+    h1 = goose.decode_frame(G1).header
     assert (h1.dst, h1.src, h1.vlan_id, h1.appid, h1.length) == (
         G1[:6], G1[6:12], None, 1, 87)
     assert (h1.reserved1, h1.reserved2, h1.simulation_bit) == (0, 0, False)
-    h2 = codec.decode_frame(G2).header
+    h2 = goose.decode_frame(G2).header
     assert (h2.vlan_id, h2.vlan_priority, h2.vlan_dei, h2.appid, h2.length) == (10, 4, 0, 0x1001,
                                                                               176)
     assert (h2.reserved1, h2.simulation_bit) == (0x8000, True)
-    h3 = codec.decode_frame(G3).header
+    h3 = goose.decode_frame(G3).header
     assert h3.apdu_stop == len(G3) - 12 - 6  # the trailer is left out
 
 
 @pytest.mark.parametrize(("frame", "pdu", "vlan"), [(G1, G1_PDU, None), (G2, G2_PDU, 10)],
                          ids=["G1", "G2"])
-def test_golden_frames_encode(codec: ModuleType, frame: bytes, pdu: GoosePdu,
+def test_golden_frames_encode(frame: bytes, pdu: GoosePdu,
                               vlan: int | None) -> None:
-    assert codec.encode_frame(pdu, frame[:6], frame[6:12], 0x0001 if vlan is None else 0x1001,
+    assert goose.encode_frame(pdu, frame[:6], frame[6:12], 0x0001 if vlan is None else 0x1001,
                               vlan_id=vlan) == frame
 
 
-def test_lenient_frame_re_encodes_minimal(codec: ModuleType) -> None:
-    pdu = codec.decode_frame(G3).pdu
-    assert codec.encode_frame(pdu, G3[:6], G3[6:12], 1) == G1
+def test_lenient_frame_re_encodes_minimal() -> None:
+    pdu = goose.decode_frame(G3).pdu
+    assert goose.encode_frame(pdu, G3[:6], G3[6:12], 1) == G1
 
 
-def test_num_dat_set_entries_none_means_the_entry_count(codec: ModuleType) -> None:
+def test_num_dat_set_entries_none_means_the_entry_count() -> None:
     pdu = replace(G1_PDU, num_dat_set_entries=None)
-    assert codec.encode_frame(pdu, G1[:6], G1[6:12], 1) == G1
+    assert goose.encode_frame(pdu, G1[:6], G1[6:12], 1) == G1
 
 
-def test_simulation_bit_can_differ_from_the_pdu_field(codec: ModuleType) -> None:
-    frame = codec.encode_frame(G1_PDU, G1[:6], G1[6:12], 1, simulation_bit=True, reserved2=7)
-    decoded = codec.decode_frame(frame)
+def test_simulation_bit_can_differ_from_the_pdu_field() -> None:
+    frame = goose.encode_frame(G1_PDU, G1[:6], G1[6:12], 1, simulation_bit=True, reserved2=7)
+    decoded = goose.decode_frame(frame)
     assert decoded.header.simulation_bit and not decoded.pdu.simulation
     assert decoded.header.reserved2 == 7
 
 
-def test_security_field_round_trips(codec: ModuleType) -> None:
+def test_security_field_round_trips() -> None:
     pdu = replace(G1_PDU, security=b"\x01\x02")
-    assert codec.decode_frame(codec.encode_frame(pdu, G1[:6], G1[6:12], 1)).pdu == pdu
+    assert goose.decode_frame(goose.encode_frame(pdu, G1[:6], G1[6:12], 1)).pdu == pdu
 
 
-def test_absent_simulation_and_nds_com_default_to_false(codec: ModuleType) -> None:
+def test_absent_simulation_and_nds_com_default_to_false() -> None:
     body = G1[22 + 2:].replace(bytes.fromhex("870100"), b"").replace(bytes.fromhex("890100"), b"")
     frame = G1[:16] + (len(body) + 10).to_bytes(2, "big") + G1[18:22] + b"\x61" + bytes(
         (len(body),)) + body
-    pdu = codec.decode_frame(frame).pdu
+    pdu = goose.decode_frame(frame).pdu
     assert pdu == G1_PDU
 
 
@@ -135,16 +124,16 @@ BAD = [
 
 @pytest.mark.parametrize(("frame", "reason", "offset"), [b[1:] for b in BAD],
                          ids=[b[0] for b in BAD])
-def test_strict_checks(codec: ModuleType, frame: bytes, reason: str, offset: int) -> None:
+def test_strict_checks(frame: bytes, reason: str, offset: int) -> None:
     with pytest.raises(DecodeError) as info:
-        codec.decode_frame(frame)
+        goose.decode_frame(frame)
     assert (info.value.reason, info.value.offset) == (reason, offset)
 
 
-def test_decode_l2_offsets_count_from_rest(codec: ModuleType) -> None:
+def test_decode_l2_offsets_count_from_rest() -> None:
     frame = _mutate(G1, "8a0103", "8a0102")
     with pytest.raises(DecodeError) as info:
-        codec.decode_l2(frame[:6], frame[6:12], frame[12:])
+        goose.decode_l2(frame[:6], frame[6:12], frame[12:])
     assert (info.value.reason, info.value.offset) == ("entries-mismatch", 91 - 12)
 
 

@@ -9,11 +9,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ied._accel import WHY_PYTHON, fast
 from ied.data import Data, UtcTime
 from ied.goose.pdu import GoosePdu, encode_frame
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
-from ied.supervision import fast_supervision
 from tests.supervision_twins import (
     as_reference,
     receive_without_reference,
@@ -21,8 +21,7 @@ from tests.supervision_twins import (
     timed,
 )
 
-pytestmark = pytest.mark.skipif(fast_supervision is None,
-                                reason="the C fast path is not built here")
+pytestmark = pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
 
 SRC = bytes.fromhex("020000000001")
 STREAMS = [

@@ -11,6 +11,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from ied._accel import WHY_PYTHON, fast
 from ied.fleet.lab import Host, Lab
 from ied.link import raw
 from ied.link.base import Link, LinkError
@@ -357,7 +358,7 @@ def _reader(ring: bytearray) -> RawLink:
     return link
 
 
-@pytest.mark.skipif(raw._ring_recv is None, reason="C fast path not built")
+@pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
 @given(frames=st.lists(_RING_FRAME, max_size=_SLOTS), start=st.integers(0, _SLOTS - 1))
 def test_the_c_ring_reader_takes_what_the_reference_takes(
         frames: list[tuple[bytes, bool, int | None, int, bool]], start: int) -> None:

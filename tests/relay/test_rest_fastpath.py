@@ -13,12 +13,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ied.relay import node as relay_node
+from ied._accel import WHY_PYTHON, fast
 from ied.relay.node import NOTHING, RelayNode
 from ied.sv.publisher import SvPublisher
 from tests.relay.peers import PROTECTION, Peers, r12_groups, wiring_of
 
-pytestmark = pytest.mark.skipif(relay_node.rest_taker is None, reason="C fast path not built")
+pytestmark = pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
 
 SAMPLE = 1 / 4800
 PICKUP = r12_groups().fallback.pickup_a

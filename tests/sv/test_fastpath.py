@@ -9,12 +9,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ied._accel import WHY_PYTHON, fast
 from ied.ber import DecodeError
 from ied.ethernet import parse_header
 from ied.sv import pdu as sv
 
-fast = sv._fastgoose
-pytestmark = pytest.mark.skipif(fast is None, reason="the C fast path is not built here")
+pytestmark = pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
 
 DST, SRC = bytes.fromhex("010ccd040001"), bytes.fromhex("020000000001")
 ascii_text = st.text(st.characters(min_codepoint=32, max_codepoint=126), max_size=40)

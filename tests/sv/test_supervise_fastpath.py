@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ied.sv import subscriber as sv_subscriber
+from ied._accel import WHY_PYTHON, fast
 from ied.sv.pdu import SvAsdu, encode_frame
 from ied.sv.stream import SvStreamConfig
 from ied.sv.subscriber import SvSubscriber
@@ -18,8 +18,7 @@ from tests.supervision_twins import (
     timed,
 )
 
-pytestmark = pytest.mark.skipif(sv_subscriber.fast_supervision is None,
-                                reason="the C fast path is not built here")
+pytestmark = pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
 
 SRC = bytes.fromhex("020000000004")
 STREAMS = [
