@@ -1,6 +1,13 @@
 """Fixtures for the whole suite: the namespace lab, a guard that fails any test which would
 put a raw frame on an interface of the root network namespace, and Hypothesis without its
-per-example deadline (a busy host slows an example down; speed is the benches' business)."""
+per-example deadline (a busy host slows an example down; speed is the benches' business).
+
+With IED_PURE_PYTHON=1 (the suite's second pass, scripts/test.sh) everything runs on the
+Python reference. That pass leaves out the namespace tests (marked netns) and the benches,
+which exercise and time the daemons the first pass runs on C, and the tests of what calls no
+C at all: the grid model and the protection machine (tests/test_accel.py checks that those
+packages never load the accelerator) and the settings derived from the grid model. They
+would run the same twice and double the suite's time."""
 
 from __future__ import annotations
 
@@ -9,11 +16,13 @@ import shutil
 import socket
 import sys
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
 from hypothesis import settings
 
+from ied import _accel
 from ied.fleet.lab import Lab, remove_stale_labs
 from ied.link.netns import root_netns_inode, socket_netns_inode
 
@@ -21,6 +30,37 @@ settings.register_profile("ied", deadline=None)
 settings.load_profile("ied")
 
 _GUARDED_EVENTS = frozenset({"socket.bind", "socket.sendto", "socket.sendmsg"})
+_TESTS = Path(__file__).parent
+_NOT_IN_PURE_PASS = (_TESTS / "bench", _TESTS / "grid", _TESTS / "protection",
+                     _TESTS / "commands" / "test_settings.py")
+
+
+def pytest_report_header(config: pytest.Config) -> str:
+    """Which pass this is: a run's output says what it tested on."""
+    if _accel.PURE_PYTHON:
+        left_out = ", ".join(str(p.relative_to(_TESTS.parent)) for p in _NOT_IN_PURE_PASS)
+        return (f"accelerator: Python ({_accel.WHY_PYTHON}); left out: netns-marked tests, "
+                f"{left_out}")
+    return f"accelerator: {_accel.BACKEND} {_accel.WHY_PYTHON}".rstrip()
+
+
+def _in_pure_pass(item: pytest.Item) -> bool:
+    return item.get_closest_marker("netns") is None and not any(
+        item.path.is_relative_to(p) for p in _NOT_IN_PURE_PASS)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """The pure pass deselects what it leaves out, even where named on the command line:
+    counted as deselected, not skipped, so a pass left with nothing says so (exit 5)."""
+    if not _accel.PURE_PYTHON:
+        return
+    kept: list[pytest.Item] = []
+    left: list[pytest.Item] = []
+    for item in items:
+        (kept if _in_pure_pass(item) else left).append(item)
+    if left:
+        config.hook.pytest_deselected(items=left)
+        items[:] = kept
 
 
 def _root_namespace_guard(event: str, args: tuple[Any, ...]) -> None:
