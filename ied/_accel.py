@@ -53,14 +53,14 @@ def configuration() -> dict[str, object]:
     from ied.data import BitString, Data, UtcTime, encode_data
     from ied.ethernet import Header
     from ied.goose.pdu import GooseFrame, GoosePdu
-    from ied.supervision import Event, Kind, Reason
+    from ied.supervision import Kind, Reason, WireEvent
     from ied.sv.pdu import SvAsdu, SvFrame
 
     assert fast is not None
     types: dict[str, type] = {
         "Data": Data, "BitString": BitString, "UtcTime": UtcTime, "Header": Header,
         "GoosePdu": GoosePdu, "GooseFrame": GooseFrame, "SvAsdu": SvAsdu, "SvFrame": SvFrame,
-        "Event": Event,
+        "WireEvent": WireEvent,
     }
     for name, cls in types.items():
         if _field_names(cls) != fast.FIELDS[name]:

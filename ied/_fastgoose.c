@@ -50,7 +50,8 @@ static const struct { const char *key, *attribute; PyObject **to; } HANDED[] = {
     {"Data", NULL, &DataType}, {"BitString", NULL, &BitStringType},
     {"UtcTime", NULL, &UtcTimeType}, {"Header", NULL, &HeaderType},
     {"GoosePdu", NULL, &PduType}, {"GooseFrame", NULL, &FrameType},
-    {"SvAsdu", NULL, &AsduType}, {"SvFrame", NULL, &SvFrameType}, {"Event", NULL, &EventType},
+    {"SvAsdu", NULL, &AsduType}, {"SvFrame", NULL, &SvFrameType},
+    {"WireEvent", NULL, &EventType},
     {"encode_data", NULL, &reference_encoder},
     {"Kind", "ACCEPTED", &K_accepted}, {"Kind", "REJECTED", &K_rejected},
     {"Kind", "GAP", &K_gap}, {"Kind", "RECOVERED", &K_recovered},
@@ -128,7 +129,7 @@ static const char *const SV_ASDU_FIELDS[] = {
     "smp_mod", "gm_identity", NULL};
 static const struct { const char *type; const char *const *fields; } LAYOUTS[] = {
     {"Header", HEADER_FIELDS}, {"GooseFrame", GOOSE_FRAME_FIELDS},
-    {"SvFrame", SV_FRAME_FIELDS}, {"Event", EVENT_FIELDS}, {"Data", DATA_FIELDS},
+    {"SvFrame", SV_FRAME_FIELDS}, {"WireEvent", EVENT_FIELDS}, {"Data", DATA_FIELDS},
     {"UtcTime", UTC_TIME_FIELDS}, {"BitString", BIT_STRING_FIELDS},
     {"GoosePdu", GOOSE_PDU_FIELDS}, {"SvAsdu", SV_ASDU_FIELDS},
 };
@@ -834,7 +835,7 @@ static PyObject *decode_sv_frame(PyObject *self, PyObject *arg) {
 static PyObject *N_sv_id, *N_smp_cnt, *N_conf_rev, *N_smp_rate, *N_config, *N_loss_timeout,
     *N_deadline, *N_stale, *S_empty;
 
-/* Append Event(kind, reason, stream, now, detail, message) and count it; steals detail. */
+/* Append WireEvent(kind, reason, stream, now, detail, message) and count it; steals detail. */
 static int add_event(PyObject *events, PyObject *counts, PyObject *kind, PyObject *reason,
                     PyObject *stream, double now, PyObject *detail, PyObject *message) {
     if (detail == NULL) return -1;

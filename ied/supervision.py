@@ -21,7 +21,7 @@ SV_LOSS_TIMEOUT = 0.050
 
 
 class Kind:
-    """What an event is (Event.kind). Spelled only here: the C supervision is handed these
+    """What an event is (WireEvent.kind). Spelled only here: the C supervision is handed these
     very strings (ied._accel)."""
 
     ACCEPTED = "accepted"
@@ -34,7 +34,7 @@ class Kind:
 
 
 class Reason:
-    """Why (Event.reason), for what supervision decides; a rejection by the codec carries
+    """Why (WireEvent.reason), for what supervision decides; a rejection by the codec carries
     its DecodeError's reason instead. Spelled only here, as Kind."""
 
     FIRST = "first"                  # accepted: the first frame of a stream
@@ -63,7 +63,7 @@ class Reason:
     STREAM_LOST = "stream-lost"      # stale: no SV sample for the loss timeout
 
 
-class Event(NamedTuple):
+class WireEvent(NamedTuple):
     kind: str        # a Kind
     reason: str      # a Reason, or a DecodeError's reason for a frame the codec rejects
     stream: str | None  # gocbRef or svID; None when the frame could not be attributed
@@ -72,11 +72,11 @@ class Event(NamedTuple):
     message: object = None  # the decoded frame for accepted events
 
 
-# Event((kind, reason, stream, time, detail, message)) without the Python-level __new__ of a
+# WireEvent((kind, reason, stream, time, detail, message)) without the Python-level __new__ of a
 # NamedTuple: one per accepted frame, and that frame is often the first work of a process
 # woken from idle, where every Python frame costs microseconds.
-new_event: Callable[[tuple[str, str, str | None, float, str, object]], Event] = partial(
-    tuple.__new__, Event)
+new_event: Callable[[tuple[str, str, str | None, float, str, object]], WireEvent] = partial(
+    tuple.__new__, WireEvent)
 
 
 class EventCounter:
@@ -86,7 +86,7 @@ class EventCounter:
     def __init__(self) -> None:
         self.by_key: dict[tuple[str, str], int] = {}
 
-    def add(self, events: list[Event], event: Event) -> None:
+    def add(self, events: list[WireEvent], event: WireEvent) -> None:
         key = event[:2]
         self.by_key[key] = self.by_key.get(key, 0) + 1
         events.append(event)
@@ -135,14 +135,14 @@ class FrameSubscriber:
         loop asks before every sleep, so this is one C-level pass."""
         return min(map(self._deadlines, self._states), default=float("inf"))
 
-    def poll(self, now: float) -> list[Event]:
-        events: list[Event] = []
+    def poll(self, now: float) -> list[WireEvent]:
+        events: list[WireEvent] = []
         for group in self.by_address.values():
             for name, state in group.items():
                 if not state.stale and now >= state.deadline:
                     state.stale, state.deadline = True, float("inf")
                     self._went_stale(state)
-                    self._counter.add(events, Event(Kind.STALE, self.STALE_REASON, name, now))
+                    self._counter.add(events, WireEvent(Kind.STALE, self.STALE_REASON, name, now))
         return events
 
     def _went_stale(self, state: Any) -> None:
@@ -158,23 +158,23 @@ class FrameSubscriber:
         return None
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
-                   events: list[Event]) -> None:
+                   events: list[WireEvent]) -> None:
         """Decode with the reference codec, which names every rejection, then supervise."""
         raise NotImplementedError
 
-    def supervise(self, message: Any, now: float, events: list[Event]) -> None:
+    def supervise(self, message: Any, now: float, events: list[WireEvent]) -> None:
         """Demultiplex and supervise one decoded frame."""
         raise NotImplementedError
 
-    def receive(self, frame: bytes, now: float) -> list[Event]:
+    def receive(self, frame: bytes, now: float) -> list[WireEvent]:
         """Feed one Ethernet frame; get the events it causes. A well-formed frame is decoded
         in one C call; anything the fast path declines goes the reference way."""
-        events: list[Event] = []
+        events: list[WireEvent] = []
         decoded = self.decode_fast(frame)
         if decoded is not None:
             self.supervise(decoded, now, events)
         elif len(frame) < 14:
-            self._counter.add(events, Event(Kind.REJECTED, Reason.TRUNCATED, None, now))
+            self._counter.add(events, WireEvent(Kind.REJECTED, Reason.TRUNCATED, None, now))
         else:
             self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
         return events

@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any, TypeVar
 
-from ied.supervision import Event, FrameSubscriber
+from ied.supervision import FrameSubscriber, WireEvent
 
 Spec = TypeVar("Spec")
 
@@ -42,7 +42,7 @@ def replay_on_both(fast: FrameSubscriber, ref: FrameSubscriber,
     assert fast.counts == ref.counts
 
 
-def receive_without_reference(sub: FrameSubscriber, raw: bytes) -> list[Event]:
+def receive_without_reference(sub: FrameSubscriber, raw: bytes) -> list[WireEvent]:
     """Receive one frame and check the reference supervision was not called for it."""
     calls: list[object] = []
     real = sub.supervise_reference  # type: ignore[attr-defined]

@@ -22,7 +22,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.render import goose_json
 from ied.runtime.logging import configure, get_logger
 from ied.runtime.loop import Loop
-from ied.supervision import Event
+from ied.supervision import WireEvent
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -40,7 +40,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _event_json(event: Event) -> dict[str, object]:
+def _event_json(event: WireEvent) -> dict[str, object]:
     return {"event": event.kind, "reason": event.reason, "stream": event.stream,
             "detail": event.detail or None}
 
@@ -83,7 +83,7 @@ def run(args: argparse.Namespace) -> int:
             ))
             log.info("stream learned", gocbRef=pdu.gocb_ref, appid=h.appid)
 
-    def report(events: list[Event]) -> None:
+    def report(events: list[WireEvent]) -> None:
         nonlocal accepted
         for event in events:
             if event.kind == "accepted":

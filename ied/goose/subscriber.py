@@ -32,7 +32,7 @@ from ied.ethernet import parse_header
 from ied.goose.pdu import GooseFrame, decode_frame_fast, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
-from ied.supervision import Event, FrameSubscriber, Kind, Reason, new_event
+from ied.supervision import FrameSubscriber, Kind, Reason, WireEvent, new_event
 
 _HALF_CYCLE = COUNTER_MAX // 2
 
@@ -84,27 +84,27 @@ class GooseSubscriber(FrameSubscriber):
     decode_fast = staticmethod(decode_frame_fast)
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
-                   events: list[Event]) -> None:
+                   events: list[WireEvent]) -> None:
         add = self._counter.add
         try:
             header = parse_header(dst, src, rest)
         except DecodeError as exc:
-            add(events, Event(Kind.REJECTED, exc.reason, None, now, str(exc)))
+            add(events, WireEvent(Kind.REJECTED, exc.reason, None, now, str(exc)))
             return
         if header.ethertype != GOOSE_ETHERTYPE:
-            add(events, Event(Kind.REJECTED, Reason.NOT_GOOSE, None, now))
+            add(events, WireEvent(Kind.REJECTED, Reason.NOT_GOOSE, None, now))
             return
         if (header.dst or b"", header.appid) not in self.by_address:
-            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
+            add(events, WireEvent(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
             return
         try:
             pdu = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
-            add(events, Event(Kind.REJECTED, exc.reason, None, now, str(exc)))
+            add(events, WireEvent(Kind.REJECTED, exc.reason, None, now, str(exc)))
             return
         self.supervise(GooseFrame(header, pdu), now, events)
 
-    def supervise(self, message: GooseFrame, now: float, events: list[Event]) -> None:
+    def supervise(self, message: GooseFrame, now: float, events: list[WireEvent]) -> None:
         """Demultiplex and supervise one decoded frame: in C where built, else (and for
         counters beyond 64 bits) the reference below."""
         if fast is None or fast.goose_supervise(self.by_address, self.counts_by_key,
@@ -112,32 +112,32 @@ class GooseSubscriber(FrameSubscriber):
                                                 events) is None:
             self.supervise_reference(message, now, events)
 
-    def supervise_reference(self, message: GooseFrame, now: float, events: list[Event]) -> None:
+    def supervise_reference(self, message: GooseFrame, now: float, events: list[WireEvent]) -> None:
         """The decisions goose_supervise (ied/_fastgoose.c) must make alike."""
         add = self._counter.add
         header, pdu = message
         group = self.by_address.get((header.dst or b"", header.appid))
         if group is None:
-            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
+            add(events, WireEvent(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
             return
         state = group.get(pdu.gocb_ref)
         if state is None:
-            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, pdu.gocb_ref, now))
+            add(events, WireEvent(Kind.REJECTED, Reason.NOT_SUBSCRIBED, pdu.gocb_ref, now))
             return
         ref = pdu.gocb_ref
         config = state.config
         if (pdu.simulation or header.simulation_bit) and not self.simulation_mode:
-            add(events, Event(Kind.REJECTED, Reason.SIMULATION, ref, now))
+            add(events, WireEvent(Kind.REJECTED, Reason.SIMULATION, ref, now))
             return
         if pdu.dat_set != config.dat_set:
-            add(events, Event(Kind.REJECTED, Reason.DAT_SET_MISMATCH, ref, now, pdu.dat_set))
+            add(events, WireEvent(Kind.REJECTED, Reason.DAT_SET_MISMATCH, ref, now, pdu.dat_set))
             return
         if pdu.conf_rev != config.conf_rev:
-            add(events, Event(Kind.REJECTED, Reason.CONF_REV_MISMATCH, ref, now,
+            add(events, WireEvent(Kind.REJECTED, Reason.CONF_REV_MISMATCH, ref, now,
                               str(pdu.conf_rev)))
             return
         if config.num_entries is not None and pdu.num_dat_set_entries != config.num_entries:
-            add(events, Event(Kind.REJECTED, Reason.ENTRIES_CONFIG_MISMATCH, ref, now,
+            add(events, WireEvent(Kind.REJECTED, Reason.ENTRIES_CONFIG_MISMATCH, ref, now,
                               str(pdu.num_dat_set_entries)))
             return
         t = pdu.t.timestamp()
@@ -147,39 +147,39 @@ class GooseSubscriber(FrameSubscriber):
             reason = Reason.FIRST
         elif st == last_st:
             if t < state.t:
-                add(events, Event(Kind.REJECTED, Reason.REPLAY, ref, now,
+                add(events, WireEvent(Kind.REJECTED, Reason.REPLAY, ref, now,
                                   f"stNum {st} sqNum {sq} with older t"))
                 return
             if 0 < _ahead(state.sq_num, sq) < _HALF_CYCLE:
                 reason = Reason.RETRANSMISSION
             elif t > state.t:
-                add(events, Event(Kind.RESTART, Reason.SQNUM_RESET, ref, now,
+                add(events, WireEvent(Kind.RESTART, Reason.SQNUM_RESET, ref, now,
                                   f"stNum {st} sqNum {state.sq_num} -> {sq} with newer t"))
                 reason = Reason.NEW_STATE
             elif sq == state.sq_num:
-                add(events, Event(Kind.REJECTED, Reason.DUPLICATE, ref, now,
+                add(events, WireEvent(Kind.REJECTED, Reason.DUPLICATE, ref, now,
                                   f"stNum {st} sqNum {sq}"))
                 return
             else:
-                add(events, Event(Kind.REJECTED, Reason.OUT_OF_ORDER, ref, now,
+                add(events, WireEvent(Kind.REJECTED, Reason.OUT_OF_ORDER, ref, now,
                                   f"sqNum {sq} after {state.sq_num}"))
                 return
         elif _ahead(last_st, st) < _HALF_CYCLE:
             if _ahead(last_st, st) > 1:
-                add(events, Event(Kind.MISSED_CHANGE, Reason.STNUM_GAP, ref, now,
+                add(events, WireEvent(Kind.MISSED_CHANGE, Reason.STNUM_GAP, ref, now,
                                   f"stNum {last_st} -> {st}"))
             reason = Reason.NEW_STATE
         elif t > state.t:
-            add(events, Event(Kind.RESTART, Reason.STNUM_RESET, ref, now,
+            add(events, WireEvent(Kind.RESTART, Reason.STNUM_RESET, ref, now,
                               f"stNum {last_st} -> {st}"))
             reason = Reason.NEW_STATE
         else:
-            add(events, Event(Kind.REJECTED, Reason.REPLAY, ref, now,
+            add(events, WireEvent(Kind.REJECTED, Reason.REPLAY, ref, now,
                               f"stNum {st} after {last_st} with no newer t"))
             return
         state.st_num, state.sq_num, state.t = st, sq, t
         state.deadline = now + pdu.time_allowed_to_live / 1000.0
         if state.stale:
             state.stale = False
-            add(events, Event(Kind.RECOVERED, Reason.FRAME_AFTER_STALE, ref, now))
+            add(events, WireEvent(Kind.RECOVERED, Reason.FRAME_AFTER_STALE, ref, now))
         add(events, new_event((Kind.ACCEPTED, reason, ref, now, "", message)))

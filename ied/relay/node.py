@@ -37,8 +37,7 @@ from ied.runtime.log_events import (
     decision_record,
     supervision_record,
 )
-from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT, Kind, Reason
-from ied.supervision import Event as WireEvent
+from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT, Kind, Reason, WireEvent
 from ied.sv.pdu import SvFrame
 from ied.sv.stream import SV_ETHERTYPE
 from ied.sv.subscriber import SvSubscriber

@@ -16,7 +16,7 @@ from functools import partial
 from typing import Any, ClassVar, NamedTuple
 
 from ied.protection import events as pe
-from ied.supervision import Event as WireEvent
+from ied.supervision import WireEvent
 
 RELAY_RUNNING = "relay running"
 RELAY_STOPPED = "relay stopped"

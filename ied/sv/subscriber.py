@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from ied._accel import fast
 from ied.ber import DecodeError
 from ied.ethernet import SIMULATION_BIT, parse_header
-from ied.supervision import Event, FrameSubscriber, Kind, Reason, new_event
+from ied.supervision import FrameSubscriber, Kind, Reason, WireEvent, new_event
 from ied.sv.pdu import SvFrame, decode_frame_fast, decode_pdu
 from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
 
@@ -47,24 +47,24 @@ class SvSubscriber(FrameSubscriber):
     decode_fast = staticmethod(decode_frame_fast)
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
-                   events: list[Event]) -> None:
+                   events: list[WireEvent]) -> None:
         """Feed a frame split as (dst, src, rest-from-EtherType), e.g. from a cooked capture."""
         add = self._counter.add
         try:
             header = parse_header(dst, src, rest)
             if header.ethertype != SV_ETHERTYPE:
-                add(events, Event(Kind.REJECTED, Reason.NOT_SV, None, now))
+                add(events, WireEvent(Kind.REJECTED, Reason.NOT_SV, None, now))
                 return
             if (dst or b"", header.appid) not in self.by_address:
-                add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
+                add(events, WireEvent(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
                 return
             asdus, security = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
-            add(events, Event(Kind.REJECTED, exc.reason, None, now, str(exc)))
+            add(events, WireEvent(Kind.REJECTED, exc.reason, None, now, str(exc)))
             return
         self.supervise(SvFrame(header, asdus, security), now, events)
 
-    def supervise(self, message: SvFrame, now: float, events: list[Event]) -> None:
+    def supervise(self, message: SvFrame, now: float, events: list[WireEvent]) -> None:
         """Demultiplex and supervise one decoded frame: in C where built (a frame per sample
         makes this a daemon's busiest code), else the reference below."""
         if fast is None or fast.sv_supervise(self.by_address, self.counts_by_key,
@@ -72,42 +72,42 @@ class SvSubscriber(FrameSubscriber):
                                              events) is None:
             self.supervise_reference(message, now, events)
 
-    def supervise_reference(self, message: SvFrame, now: float, events: list[Event]) -> None:
+    def supervise_reference(self, message: SvFrame, now: float, events: list[WireEvent]) -> None:
         """The decisions sv_supervise (ied/_fastgoose.c) must make alike."""
         add = self._counter.add
         header, asdus, _ = message
         group = self.by_address.get((header.dst or b"", header.appid))
         if group is None:
-            add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
+            add(events, WireEvent(Kind.REJECTED, Reason.NOT_SUBSCRIBED, None, now))
             return
         if header.reserved1 & SIMULATION_BIT and not self.simulation_mode:  # inline: hot path
-            add(events, Event(Kind.REJECTED, Reason.SIMULATION, None, now))
+            add(events, WireEvent(Kind.REJECTED, Reason.SIMULATION, None, now))
             return
         for asdu in asdus:
             s = group.get(asdu.sv_id)
             if s is None:
-                add(events, Event(Kind.REJECTED, Reason.NOT_SUBSCRIBED, asdu.sv_id, now))
+                add(events, WireEvent(Kind.REJECTED, Reason.NOT_SUBSCRIBED, asdu.sv_id, now))
                 continue
             c = s.config
             if asdu.conf_rev != c.conf_rev:
-                add(events, Event(Kind.REJECTED, Reason.CONF_REV_MISMATCH, asdu.sv_id, now,
+                add(events, WireEvent(Kind.REJECTED, Reason.CONF_REV_MISMATCH, asdu.sv_id, now,
                                   str(asdu.conf_rev)))
                 continue
             if s.smp_cnt is not None:
                 rate = asdu.smp_rate or c.smp_rate  # the announced rate wins over SCL's
                 expected = (s.smp_cnt + 1) % rate
                 if asdu.smp_cnt == s.smp_cnt:
-                    add(events, Event(Kind.REJECTED, Reason.DUPLICATE, asdu.sv_id, now,
+                    add(events, WireEvent(Kind.REJECTED, Reason.DUPLICATE, asdu.sv_id, now,
                                       f"smpCnt {asdu.smp_cnt}"))
                     continue
                 if asdu.smp_cnt != expected:
                     missing = (asdu.smp_cnt - expected) % rate
-                    add(events, Event(Kind.GAP, Reason.SMPCNT_GAP, asdu.sv_id, now,
+                    add(events, WireEvent(Kind.GAP, Reason.SMPCNT_GAP, asdu.sv_id, now,
                                       f"{missing} samples missing before {asdu.smp_cnt}"))
             s.smp_cnt = asdu.smp_cnt
             s.deadline = now + s.loss_timeout
             if s.stale:
                 s.stale = False
-                add(events, Event(Kind.RECOVERED, Reason.SAMPLE_AFTER_LOSS, asdu.sv_id, now))
+                add(events, WireEvent(Kind.RECOVERED, Reason.SAMPLE_AFTER_LOSS, asdu.sv_id, now))
             one = message if len(asdus) == 1 else SvFrame(header, (asdu,), None)
             add(events, new_event((Kind.ACCEPTED, Reason.SAMPLE, asdu.sv_id, now, "", one)))

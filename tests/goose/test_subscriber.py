@@ -13,7 +13,7 @@ from ied.goose.pdu import GoosePdu, encode_frame
 from ied.goose.publisher import COUNTER_MAX, GoosePublisher
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
-from ied.supervision import Event
+from ied.supervision import WireEvent
 
 DST = bytes.fromhex("010ccd010001")
 SRC = bytes.fromhex("020000000001")
@@ -33,7 +33,7 @@ def frame(st: int = 1, sq: int = 0, t: float = T0, dst: bytes = DST, appid: int 
     return encode_frame(pdu, dst, SRC, appid, simulation_bit=sbit)
 
 
-def kinds(events: list[Event]) -> list[tuple[str, str]]:
+def kinds(events: list[WireEvent]) -> list[tuple[str, str]]:
     return [(e.kind, e.reason) for e in events]
 
 
@@ -200,7 +200,7 @@ def test_counts_every_outcome(sub: GooseSubscriber) -> None:
 def test_receive_l2_without_destination_matches_an_empty_address() -> None:
     sub = GooseSubscriber([replace(CONFIG, dst_mac=b"")])
     raw = frame()
-    events: list[Event] = []
+    events: list[WireEvent] = []
     sub.receive_l2(None, raw[6:12], raw[12:], 1.0, events)
     assert kinds(events) == [("accepted", "first")]
 

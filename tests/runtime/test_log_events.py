@@ -18,7 +18,7 @@ from ied.runtime.log_events import (
     decision_record,
     supervision_record,
 )
-from ied.supervision import Event as WireEvent
+from ied.supervision import WireEvent
 
 
 def test_a_trip_record_names_its_type_and_carries_the_rule_as_a_number() -> None:

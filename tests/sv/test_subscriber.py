@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import pytest
 
-from ied.supervision import Event
+from ied.supervision import WireEvent
 from ied.sv.pdu import SvAsdu, encode_frame
 from ied.sv.stream import SvStreamConfig
 from ied.sv.subscriber import SvSubscriber
@@ -25,7 +25,7 @@ def frame(*counts: int, dst: bytes = CONFIG.dst_mac, appid: int = 0x4001, sbit: 
     return encode_frame(asdus, dst, SRC, appid, simulation_bit=sbit)
 
 
-def kinds(events: list[Event]) -> list[tuple[str, str]]:
+def kinds(events: list[WireEvent]) -> list[tuple[str, str]]:
     return [(e.kind, e.reason) for e in events]
 
 
@@ -117,7 +117,7 @@ def test_simulation_mode_accepts_simulated_samples() -> None:
 def test_receive_l2_for_cooked_captures() -> None:
     sub = SvSubscriber([replace(CONFIG, dst_mac=b"")])
     raw = frame(0)
-    events: list[Event] = []
+    events: list[WireEvent] = []
     sub.receive_l2(None, raw[6:12], raw[12:], 0.0, events)
     assert kinds(events) == [("accepted", "sample")]
 
