@@ -29,7 +29,7 @@ from ied.grid.contingency import (
     format_comparison,
     paper_table,
 )
-from ied.grid.topology import GridConfigError, load_grid
+from ied.grid.topology import load_grid
 from ied.protection.groups import (
     GridCondition,
     SettingGroups,
@@ -90,12 +90,12 @@ def groups_for(table: FaultCurrentTable, settings: ProtectionSettings) -> Settin
 
 
 def run(args: argparse.Namespace) -> int:
+    grid = load_grid(args.config)  # its GridConfigError names the file
     try:
         config: dict[str, Any] = yaml.safe_load(args.config.read_text())
-        grid = load_grid(args.config)
         protection = ProtectionSettings.from_mapping(config["protection"])
-    except (OSError, yaml.YAMLError, GridConfigError, KeyError, ValueError) as exc:
-        raise UsageError(f"{args.config}: {exc}") from None
+    except (OSError, KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"{args.config}: protection section unusable: {exc}") from None
     known = [r.name for r in grid.relays]
     relays = known if args.relays is None else [r.strip() for r in args.relays.split(",")]
     unknown = sorted(set(relays) - set(known))
