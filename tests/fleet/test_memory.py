@@ -5,6 +5,8 @@ file expects."""
 
 from __future__ import annotations
 
+import shutil
+import subprocess
 import sys
 from collections.abc import Iterator
 from pathlib import Path
@@ -104,3 +106,22 @@ def test_every_shipped_scenario_does_what_it_says_on_the_whole_fleet(
     trips, opened = outcome(run(scd, grid, groups, path, relays), "GRID")
     assert trips == dict(case.expected_trips)
     assert opened == case.expected_breakers
+
+
+DROP_ALL = ("setpriv", "--bounding-set=-all", "--inh-caps=-all", "--")
+
+
+@pytest.mark.skipif(shutil.which("setpriv") is None, reason="setpriv (util-linux) not installed")
+def test_the_l12_case_runs_in_a_process_without_any_privilege() -> None:
+    """Root here is not needed: the L12 case passes in a process holding no capability, where
+    a raw socket or a network namespace would be refused."""
+    caps = subprocess.run([*DROP_ALL, "grep", "^CapEff:", "/proc/self/status"],
+                          capture_output=True, text=True, check=True).stdout.split()
+    assert caps == ["CapEff:", "0000000000000000"]
+    l12 = test_l12_fault_trips_r12_and_r21_by_rule_1_and_opens_exactly_their_breakers
+    case = f"{__file__}::{l12.__name__}"
+    proc = subprocess.run([*DROP_ALL, sys.executable, "-m", "pytest", "-q", "-p",
+                           "no:cacheprovider", case], capture_output=True, text=True,
+                          cwd=REPO, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "1 passed" in proc.stdout
