@@ -32,6 +32,8 @@ def test_package_exports_resolve_to_their_modules(name: str) -> None:
         if home is not None and home.startswith("ied."):
             assert home.startswith(f"{name}."), f"{name}.{export} comes from {home}"
     assert set(package.__all__) <= set(dir(package))
+    submodules = {m.name for m in pkgutil.iter_modules(package.__path__)}
+    assert not submodules & set(package.__all__), "an export would hide a module of that name"
 
 
 @pytest.mark.parametrize("name", PACKAGES)

@@ -5,7 +5,7 @@ from ied._exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "figures": ("Figure", "Timing", "render_text"),
-    "mutation": ("FuzzStats", "fuzz", "mutate"),
+    "mutation": ("FuzzStats", "mutate"),
     "latency": ("BenchError",),
     "libiec": ("LibiecUnavailable",),
 })

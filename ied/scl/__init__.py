@@ -18,9 +18,7 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "resolve": ("GoosePublication", "IedConfiguration", "Subscription", "SvPublication",
                 "resolve_all", "resolve_ied"),
     "validate": ("Finding", "Report", "validate_bytes"),
-    "extract": ("extract",),
-    "generate": ("generate",),
     "compose": ("compose_text",),
     "naming": ("DataSetNames",),
-    "topology": ("Topology", "topology"),
+    "topology": ("Topology",),
 })
