@@ -10,7 +10,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from functools import partial
 from operator import attrgetter
-from typing import Any, NamedTuple, Protocol
+from typing import TYPE_CHECKING, Any, NamedTuple, Protocol
+
+from ied.ethernet import Header, no_fast_path
+
+if TYPE_CHECKING:
+    from ied.security.keys import KeyStore
 
 # Supervision floors for IEDs that are processes on a shared host, where a few milliseconds
 # of scheduling delay are normal: a status GOOSE lives at least MIN_TAL, and a merging unit
@@ -61,6 +66,14 @@ class Reason:
     DEADLINE = "deadline"            # stale: the generic deadline passed
     TAL_EXPIRED = "tal-expired"      # stale: GOOSE timeAllowedToLive
     STREAM_LOST = "stream-lost"      # stale: no SV sample for the loss timeout
+    # rejected by IEC 62351-6 authentication, on a stream whose config requires it
+    AUTH_MISSING = "auth-missing"            # no security extension (Reserved1 length 0)
+    AUTH_TRUNCATED = "auth-truncated"        # extension or tag shorter than announced
+    AUTH_MALFORMED = "auth-malformed"        # extension not of our layout (docs/security.md)
+    AUTH_WRONG_ALGORITHM = "auth-wrong-algorithm"  # not the stream's configured MAC
+    AUTH_UNKNOWN_KEY = "auth-unknown-key"    # key id not in the stream's key ring
+    AUTH_KEY_EXPIRED = "auth-key-expired"    # a known key, not valid at this time
+    AUTH_BAD_MAC = "auth-bad-mac"            # forged or tampered: the tag does not match
 
 
 class WireEvent(NamedTuple):
@@ -116,7 +129,8 @@ class FrameSubscriber:
     STALE_REASON = Reason.DEADLINE
     by_address: dict[tuple[bytes, int], dict[str, SupervisedStream]]
 
-    def __init__(self) -> None:
+    def __init__(self, keys: KeyStore | None = None) -> None:
+        self.keys = keys  # IEC 62351-6 keys of the streams that require a tag
         self._counter = EventCounter()
         self.by_address = {}
         self.counts_by_key = self._counter.by_key
@@ -129,6 +143,24 @@ class FrameSubscriber:
             self._states.remove(group[name])
         group[name] = state
         self._states.append(state)
+
+    def _require_authentication(self) -> None:
+        """Send every frame the reference way, where its bytes are at hand to check: the C
+        whole-frame decoder does not look past Length, where the security extension is."""
+        self.decode_fast = no_fast_path  # type: ignore[method-assign]
+
+    def _unauthentic(self, rest: bytes, header: Header, stream: str, now: float,
+                     events: list[WireEvent]) -> bool:
+        """Count and report a frame of `stream` without a valid IEC 62351-6 tag."""
+        from ied.security.extension import authenticate  # it imports Reason from here
+        from ied.security.keys import KeyStore
+
+        ring = (self.keys or KeyStore()).ring(stream)
+        reason = authenticate(rest, header, ring, now)
+        if reason is None:
+            return False
+        self._counter.add(events, WireEvent(Kind.REJECTED, reason, stream, now))
+        return True
 
     def next_deadline(self) -> float:
         """The earliest stream deadline (a stale or unheard stream's is infinite). The event

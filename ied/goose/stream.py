@@ -23,3 +23,4 @@ class GooseStreamConfig:
     max_time: float = 1.0             # heartbeat interval
     num_entries: int | None = None    # numDatSetEntries expected by a subscriber
     member_types: tuple[str, ...] = ()  # Data type names of allData members, if known
+    security_required: bool = False   # a subscriber accepts only IEC 62351-6 signed frames

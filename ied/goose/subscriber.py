@@ -18,7 +18,8 @@ that cycle (ahead: less than half of it forward):
 
 TAL expiry is driven by `poll(now)` at `next_deadline()`, so "stale" is raised by a timer,
 not only when a frame arrives. Simulation frames (S-bit or PDU field) are accepted only by a
-subscriber in simulation mode.
+subscriber in simulation mode. A stream whose config requires security accepts only frames
+with a valid IEC 62351-6 tag (ied.security) under its keys; each failure has its reason.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from ied.ethernet import parse_header
 from ied.goose.pdu import GooseFrame, decode_frame_fast, decode_pdu
 from ied.goose.publisher import COUNTER_MAX
 from ied.goose.stream import GOOSE_ETHERTYPE, GooseStreamConfig
+from ied.security.keys import KeyStore
 from ied.supervision import FrameSubscriber, Kind, Reason, WireEvent, new_event
 
 _HALF_CYCLE = COUNTER_MAX // 2
@@ -59,14 +61,17 @@ class GooseSubscriber(FrameSubscriber):
     STALE_REASON = Reason.TAL_EXPIRED
     by_address: dict[tuple[bytes, int], dict[str, GooseStreamState]]
 
-    def __init__(self, streams: Iterable[GooseStreamConfig], *, simulation_mode: bool = False):
-        super().__init__()
+    def __init__(self, streams: Iterable[GooseStreamConfig], *, simulation_mode: bool = False,
+                 keys: KeyStore | None = None):
+        super().__init__(keys)
         self.simulation_mode = simulation_mode
         for config in streams:
             self.add_stream(config)
 
     def add_stream(self, config: GooseStreamConfig) -> None:
         self._register((config.dst_mac, config.appid), config.gocb_ref, GooseStreamState(config))
+        if config.security_required:
+            self._require_authentication()
 
 
     def streams(self) -> list[GooseStreamConfig]:
@@ -101,6 +106,10 @@ class GooseSubscriber(FrameSubscriber):
             pdu = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
             add(events, WireEvent(Kind.REJECTED, exc.reason, None, now, str(exc)))
+            return
+        state = self.by_address[(header.dst or b"", header.appid)].get(pdu.gocb_ref)
+        if (state is not None and state.config.security_required
+                and self._unauthentic(rest, header, pdu.gocb_ref, now, events)):
             return
         self.supervise(GooseFrame(header, pdu), now, events)
 

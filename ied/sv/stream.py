@@ -19,3 +19,4 @@ class SvStreamConfig:
     vlan_priority: int = 4
     no_asdu: int = 1
     num_channels: int = 8             # quality+value pairs per ASDU
+    security_required: bool = False   # a subscriber accepts only IEC 62351-6 signed frames

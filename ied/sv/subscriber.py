@@ -1,7 +1,9 @@
 """Sampled Values subscriber (sans-I/O): demux by dst MAC, APPID and svID; supervises
 smpCnt continuity (gaps, duplicates) and stream loss (no frame for `loss_periods` frame
 periods, a frame carrying noASDU samples). After a loss the smpCnt reference is dropped:
-the count may have wrapped any number of times, so the first sample back is no gap."""
+the count may have wrapped any number of times, so the first sample back is no gap.
+A stream whose config requires security accepts only frames with a valid IEC 62351-6 tag
+(ied.security); the frame's tag is checked under the keys of its first ASDU's svID."""
 
 from __future__ import annotations
 
@@ -11,6 +13,7 @@ from dataclasses import dataclass
 from ied._accel import fast
 from ied.ber import DecodeError
 from ied.ethernet import SIMULATION_BIT, parse_header
+from ied.security.keys import KeyStore
 from ied.supervision import FrameSubscriber, Kind, Reason, WireEvent, new_event
 from ied.sv.pdu import SvFrame, decode_frame_fast, decode_pdu
 from ied.sv.stream import SV_ETHERTYPE, SvStreamConfig
@@ -33,12 +36,15 @@ class SvSubscriber(FrameSubscriber):
     by_address: dict[tuple[bytes, int], dict[str, SvStreamState]]
 
     def __init__(self, streams: Iterable[SvStreamConfig], *, loss_periods: int = 20,
-                 min_loss_timeout: float = 0.0, simulation_mode: bool = False) -> None:
-        super().__init__()
+                 min_loss_timeout: float = 0.0, simulation_mode: bool = False,
+                 keys: KeyStore | None = None) -> None:
+        super().__init__(keys)
         self.simulation_mode = simulation_mode
         for c in streams:
             timeout = max(loss_periods * max(1, c.no_asdu) / c.smp_rate, min_loss_timeout)
             self._register((c.dst_mac, c.appid), c.sv_id, SvStreamState(c, timeout))
+            if c.security_required:
+                self._require_authentication()
 
 
     def _went_stale(self, state: SvStreamState) -> None:
@@ -61,6 +67,10 @@ class SvSubscriber(FrameSubscriber):
             asdus, security = decode_pdu(rest, header.apdu_start, header.apdu_stop)
         except DecodeError as exc:
             add(events, WireEvent(Kind.REJECTED, exc.reason, None, now, str(exc)))
+            return
+        state = self.by_address[(dst or b"", header.appid)].get(asdus[0].sv_id) if asdus else None
+        if (state is not None and state.config.security_required
+                and self._unauthentic(rest, header, asdus[0].sv_id, now, events)):
             return
         self.supervise(SvFrame(header, asdus, security), now, events)
 

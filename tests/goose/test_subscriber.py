@@ -13,6 +13,9 @@ from ied.goose.pdu import GoosePdu, encode_frame
 from ied.goose.publisher import COUNTER_MAX, GoosePublisher
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
+from ied.security.extension import sign
+from ied.security.keys import Key, KeyRing, KeyStore
+from ied.security.mac import HMAC_SHA256_128
 from ied.supervision import WireEvent
 
 DST = bytes.fromhex("010ccd010001")
@@ -225,3 +228,55 @@ def test_publisher_to_subscriber_and_stale_when_it_stops() -> None:
     assert sub.next_deadline() == pytest.approx(0.5 + last_tal)
     assert sub.poll(0.5 + last_tal - 1e-6) == []
     assert kinds(sub.poll(sub.next_deadline())) == [("stale", "tal-expired")]
+
+
+# IEC 62351-6: a stream that requires security, under one key ring.
+SECURE = replace(CONFIG, security_required=True)
+KEY = Key(5, b"\x5a" * 16)
+OLD_KEY = Key(4, b"\x4b" * 16, valid_until=T0)
+KEYS = KeyStore({CONFIG.gocb_ref: KeyRing(HMAC_SHA256_128, {5: KEY, 4: OLD_KEY})})
+
+
+def signed(raw: bytes, key: Key = KEY) -> bytes:
+    return sign(raw, key, HMAC_SHA256_128)
+
+
+def _flip(raw: bytes, at: int) -> bytes:
+    return raw[:at] + bytes((raw[at] ^ 1,)) + raw[at + 1:]
+
+
+@pytest.mark.parametrize(("raw", "reason"), [
+    (frame(), "auth-missing"),
+    (signed(frame())[:-2], "auth-truncated"),
+    (signed(frame(), Key(5, b"\x00" * 16)), "auth-bad-mac"),         # forged
+    (_flip(signed(frame()), 60), "auth-bad-mac"),                    # tampered
+    (signed(frame(), Key(9, b"\x5a" * 16)), "auth-unknown-key"),
+    (signed(frame(), OLD_KEY), "auth-key-expired"),                 # rotated out at T0
+], ids=lambda value: value if isinstance(value, str) else None)
+def test_a_secure_stream_rejects_each_bad_tag_with_its_reason(raw: bytes, reason: str) -> None:
+    sub = GooseSubscriber([SECURE], keys=KEYS)
+    events = sub.receive(raw, T0)
+    assert kinds(events) == [("rejected", reason)]
+    assert events[0].stream == CONFIG.gocb_ref
+    assert sub.counts == {f"rejected:{reason}": 1}
+    assert sub.unheard() == [CONFIG.gocb_ref]
+
+
+def test_a_secure_stream_accepts_signed_frames_and_rejects_their_replay() -> None:
+    sub = GooseSubscriber([SECURE], keys=KEYS)
+    first, second = signed(frame(1, 0)), signed(frame(1, 1))
+    assert kinds(sub.receive(first, T0)) == [("accepted", "first")]
+    assert kinds(sub.receive(second, T0 + 1)) == [("accepted", "retransmission")]
+    assert kinds(sub.receive(first, T0 + 2)) == [("rejected", "out-of-order")]
+    assert kinds(sub.receive(second, T0 + 2)) == [("rejected", "duplicate")]
+
+
+def test_a_previous_key_is_accepted_while_valid() -> None:
+    sub = GooseSubscriber([SECURE], keys=KEYS)
+    assert kinds(sub.receive(signed(frame(), OLD_KEY), T0 - 1)) == [("accepted", "first")]
+
+
+def test_without_security_required_signed_and_plain_frames_are_accepted() -> None:
+    sub = GooseSubscriber([CONFIG])
+    assert kinds(sub.receive(signed(frame(1, 0)), T0)) == [("accepted", "first")]
+    assert kinds(sub.receive(frame(1, 1), T0)) == [("accepted", "retransmission")]

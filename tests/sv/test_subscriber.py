@@ -7,6 +7,9 @@ from dataclasses import replace
 
 import pytest
 
+from ied.security.extension import sign
+from ied.security.keys import Key, KeyRing, KeyStore
+from ied.security.mac import HMAC_SHA256_128
 from ied.supervision import WireEvent
 from ied.sv.pdu import SvAsdu, encode_frame
 from ied.sv.stream import SvStreamConfig
@@ -128,3 +131,28 @@ def test_min_loss_timeout_is_a_floor() -> None:
     assert sub.next_deadline() == pytest.approx(1.5)
     assert sub.poll(1.49) == []
     assert kinds(sub.poll(1.5)) == [("stale", "stream-lost")]
+
+
+SECURE = replace(CONFIG, security_required=True)
+KEY = Key(3, b"\x33" * 16)
+KEYS = KeyStore({CONFIG.sv_id: KeyRing(HMAC_SHA256_128, {3: KEY})})
+
+
+@pytest.mark.parametrize(("raw", "reason"), [
+    (frame(0), "auth-missing"),
+    (sign(frame(0), KEY, HMAC_SHA256_128)[:-1], "auth-truncated"),
+    (sign(frame(0), Key(3, b"\x00" * 16), HMAC_SHA256_128), "auth-bad-mac"),
+    (sign(frame(0), Key(8, b"\x33" * 16), HMAC_SHA256_128), "auth-unknown-key"),
+], ids=lambda value: value if isinstance(value, str) else None)
+def test_a_secure_stream_rejects_each_bad_tag_with_its_reason(raw: bytes, reason: str) -> None:
+    sub = SvSubscriber([SECURE], keys=KEYS)
+    assert kinds(sub.receive(raw, 0.0)) == [("rejected", reason)]
+    assert sub.counts == {f"rejected:{reason}": 1}
+
+
+def test_a_secure_stream_accepts_signed_samples_and_rejects_a_replay() -> None:
+    sub = SvSubscriber([SECURE], keys=KEYS)
+    first, second = (sign(frame(n), KEY, HMAC_SHA256_128) for n in (0, 1))
+    assert kinds(sub.receive(first, 0.0)) == [("accepted", "sample")]
+    assert kinds(sub.receive(second, PERIOD)) == [("accepted", "sample")]
+    assert kinds(sub.receive(second, 2 * PERIOD)) == [("rejected", "duplicate")]
