@@ -83,19 +83,28 @@ def run(args: argparse.Namespace) -> int:
             emit(goose_json(sent, decode_frame(frame)))
 
     class Changes:
-        """Timer owner for the state changes; the publisher owns the retransmissions."""
+        """Timer owner for the state changes, then for the end of the run one interval after
+        the last one; the publisher owns the retransmissions. Every change is sent however
+        late the host wakes the process: the end is counted from the last change made."""
 
         def __init__(self, start: float) -> None:
             self.done = 0
             self.start = start
+            self.last = start
 
         def next_deadline(self) -> float:
-            return self.start + self.done * interval if self.done < args.count else float("inf")
+            if self.done < args.count:
+                return self.start + self.done * interval
+            return self.last + interval
 
         def fire(self, now: float) -> None:
+            if self.done == args.count:
+                loop.stop()
+                return
             new = varied(values, self.done) if args.vary else values
             send(publisher.change(new, now, time.time()))
             self.done += 1
+            self.last = now
 
     start = loop.clock()
     changes = Changes(start)
@@ -103,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
     loop.add_timer(publisher, lambda now: [send(f) for f in publisher.poll(now)])
     log.info("publishing", iface=args.iface, count=args.count)
     try:
-        loop.run(until=start + args.count * interval)
+        loop.run()
     finally:
         link.close()
     log.info("done", frames_sent=sent, state_changes=changes.done)
