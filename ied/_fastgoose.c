@@ -42,7 +42,7 @@ static PyObject *K_accepted, *K_rejected, *K_gap, *K_recovered, *K_restart, *K_m
 static PyObject *R_first, *R_new_state, *R_retransmission, *R_sample, *R_not_subscribed,
     *R_simulation, *R_dat_set, *R_conf_rev, *R_entries, *R_replay, *R_duplicate,
     *R_out_of_order, *R_sqnum_reset, *R_stnum_reset, *R_stnum_gap, *R_smpcnt_gap,
-    *R_after_stale, *R_after_loss;
+    *R_after_stale, *R_after_loss, *R_ahead_older_t;
 static PyObject *KEY_accepted_sample; /* (Kind.ACCEPTED, Reason.SAMPLE) */
 
 /* configuration()[key], or that object's attribute `attribute` where one is named. */
@@ -66,6 +66,7 @@ static const struct { const char *key, *attribute; PyObject **to; } HANDED[] = {
     {"Reason", "STNUM_GAP", &R_stnum_gap}, {"Reason", "SMPCNT_GAP", &R_smpcnt_gap},
     {"Reason", "FRAME_AFTER_STALE", &R_after_stale},
     {"Reason", "SAMPLE_AFTER_LOSS", &R_after_loss},
+    {"Reason", "STNUM_AHEAD_OLDER_T", &R_ahead_older_t},
 };
 
 static PyObject *configuration; /* ied._accel.configuration, from configure_from */
@@ -1540,6 +1541,13 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
             goto out;
         }
     } else if (ahead(last_st, st) < half) {
+        if (t < last_t) {
+            if (add_event(events, counts, K_rejected, R_ahead_older_t, ref, now,
+                          PyUnicode_FromFormat("stNum %lld -> %lld with older t", last_st, st),
+                          Py_None) == 0)
+                result = Py_True;
+            goto out;
+        }
         if (ahead(last_st, st) > 1 &&
             add_event(events, counts, K_missed, R_stnum_gap, ref, now,
                       PyUnicode_FromFormat("stNum %lld -> %lld", last_st, st), Py_None))

@@ -55,6 +55,8 @@ class Reason:
     CONF_REV_MISMATCH = "conf-rev-mismatch"
     ENTRIES_CONFIG_MISMATCH = "entries-config-mismatch"
     REPLAY = "replay"
+    # a replay too: a publisher's t is the time of its last change and only moves forward
+    STNUM_AHEAD_OLDER_T = "stnum-ahead-older-t"
     DUPLICATE = "duplicate"
     OUT_OF_ORDER = "out-of-order"
     SQNUM_RESET = "sqnum-reset"

@@ -11,8 +11,9 @@ that cycle (ahead: less than half of it forward):
   same          not ahead  newer      publisher restart   accepted + restart event
   same          same       same       duplicate           rejected
   same          behind     same       out of order        rejected
-  last + 1      -          -          new state           accepted
-  ahead by > 1  -          -          missed change(s)    accepted + missed-change event
+  ahead         -          older      replay (older t)    rejected
+  last + 1      -          not older  new state           accepted
+  ahead by > 1  -          not older  missed change(s)    accepted + missed-change event
   behind        -          newer      publisher restart   accepted + restart event
   behind        -          not newer  replay / rollback   rejected
 
@@ -174,6 +175,10 @@ class GooseSubscriber(FrameSubscriber):
                                   f"sqNum {sq} after {state.sq_num}"))
                 return
         elif _ahead(last_st, st) < _HALF_CYCLE:
+            if t < state.t:
+                add(events, WireEvent(Kind.REJECTED, Reason.STNUM_AHEAD_OLDER_T, ref, now,
+                                  f"stNum {last_st} -> {st} with older t"))
+                return
             if _ahead(last_st, st) > 1:
                 add(events, WireEvent(Kind.MISSED_CHANGE, Reason.STNUM_GAP, ref, now,
                                   f"stNum {last_st} -> {st}"))

@@ -82,6 +82,9 @@ def test_streams_sharing_an_address_are_supervised_apart() -> None:
     (dict(st=5, sq=0, t=T0 + 1), [("missed-change", "stnum-gap"), ("accepted", "new-state")]),
     (dict(st=1, sq=0, t=T0 + 60), [("restart", "sqnum-reset"), ("accepted", "new-state")]),
     (dict(st=1, sq=5, t=T0 - 60), [("rejected", "replay")]),       # same state, older t
+    (dict(st=2, sq=0, t=T0 - 1), [("rejected", "stnum-ahead-older-t")]),  # replayed capture
+    (dict(st=5, sq=0, t=T0 - 1), [("rejected", "stnum-ahead-older-t")]),  # not a missed change
+    (dict(st=2, sq=0, t=T0), [("accepted", "new-state")]),          # t not older: accepted
 ])
 def test_sequence_after_st1_sq4(sub: GooseSubscriber, second: dict[str, float],
                                 expected: list[tuple[str, str]]) -> None:
@@ -106,6 +109,18 @@ def test_a_rejected_frame_does_not_move_the_reference(sub: GooseSubscriber) -> N
     sub.receive(frame(st=3, t=T0 - 60), 1.1)             # replay: rejected
     assert kinds(sub.receive(frame(st=10, sq=1), 1.2)) == [("accepted", "retransmission")]
     assert kinds(sub.receive(frame(st=4, t=T0 - 50), 1.3)) == [("rejected", "replay")]
+
+
+def test_a_replay_ahead_with_an_older_t_does_not_move_the_reference(sub: GooseSubscriber) -> None:
+    """A capture from before the publisher restarted has stNums ahead of its new sequence;
+    its older t gives it away, and the stream keeps the restarted state."""
+    sub.receive(frame(st=10, t=T0 + 10), 1.0)
+    sub.receive(frame(st=1, t=T0 + 20), 1.1)              # restart: stNum 1, newer t
+    assert kinds(sub.receive(frame(st=11, t=T0 + 11), 1.2)) == [
+        ("rejected", "stnum-ahead-older-t")]
+    assert kinds(sub.receive(frame(st=1, sq=1, t=T0 + 20), 1.3)) == [
+        ("accepted", "retransmission")]
+    assert sub.counts["rejected:stnum-ahead-older-t"] == 1
 
 
 @pytest.mark.parametrize(("first", "second", "expected"), [

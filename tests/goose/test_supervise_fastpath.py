@@ -102,7 +102,8 @@ def test_every_supervision_outcome_agrees() -> None:
 
     script = [frame(5, 0, 100), frame(5, 1, 100), frame(5, 1, 100), frame(5, 0, 100),
               frame(5, 0, 101), frame(5, 3, 100), frame(6, 0, 102), frame(9, 0, 103),
-              frame(2, 0, 104), frame(1, 0, 104), frame(2**32 - 1, 0, 105), frame(1, 0, 106)]
+              frame(2, 0, 104), frame(1, 0, 104), frame(2**32 - 1, 0, 105), frame(1, 0, 106),
+              frame(3, 0, 105)]
     fast, ref = GooseSubscriber([config]), as_reference(GooseSubscriber([config]))
     times = [0.01 * (i + 1) for i in range(len(script))]
     replay_on_both(fast, ref, [*zip(times, script, strict=True), (times[-1] + 1.0, None),
@@ -111,4 +112,4 @@ def test_every_supervision_outcome_agrees() -> None:
         "accepted:first", "accepted:retransmission", "rejected:duplicate",
         "rejected:out-of-order", "restart:sqnum-reset", "accepted:new-state",
         "rejected:replay", "missed-change:stnum-gap", "restart:stnum-reset",
-        "stale:tal-expired", "recovered:frame-after-stale"}
+        "stale:tal-expired", "recovered:frame-after-stale", "rejected:stnum-ahead-older-t"}
