@@ -1511,14 +1511,16 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
     const long long half = COUNTER_CYCLE / 2;
     if (no_last) {
         reason = R_first;
+    } else if (t < last_t && ahead(last_st, st) < half) {
+        /* the same stNum or one ahead with an older t: a replay (t only moves forward) */
+        int same = st == last_st;
+        if (add_event(events, counts, K_rejected, same ? R_replay : R_ahead_older_t, ref, now,
+                      same ? PyUnicode_FromFormat("stNum %lld sqNum %lld with older t", st, sq)
+                           : PyUnicode_FromFormat("stNum %lld -> %lld with older t", last_st, st),
+                      Py_None) == 0)
+            result = Py_True;
+        goto out;
     } else if (st == last_st) {
-        if (t < last_t) {
-            if (add_event(events, counts, K_rejected, R_replay, ref, now,
-                          PyUnicode_FromFormat("stNum %lld sqNum %lld with older t", st, sq),
-                          Py_None) == 0)
-                result = Py_True;
-            goto out;
-        }
         long long step = ahead(last_sq, sq);
         if (0 < step && step < half) {
             reason = R_retransmission;
@@ -1541,13 +1543,6 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
             goto out;
         }
     } else if (ahead(last_st, st) < half) {
-        if (t < last_t) {
-            if (add_event(events, counts, K_rejected, R_ahead_older_t, ref, now,
-                          PyUnicode_FromFormat("stNum %lld -> %lld with older t", last_st, st),
-                          Py_None) == 0)
-                result = Py_True;
-            goto out;
-        }
         if (ahead(last_st, st) > 1 &&
             add_event(events, counts, K_missed, R_stnum_gap, ref, now,
                       PyUnicode_FromFormat("stNum %lld -> %lld", last_st, st), Py_None))
