@@ -42,7 +42,7 @@ static PyObject *K_accepted, *K_rejected, *K_gap, *K_recovered, *K_restart, *K_m
 static PyObject *R_first, *R_new_state, *R_retransmission, *R_sample, *R_not_subscribed,
     *R_simulation, *R_dat_set, *R_conf_rev, *R_entries, *R_replay, *R_duplicate,
     *R_out_of_order, *R_sqnum_reset, *R_stnum_reset, *R_stnum_gap, *R_smpcnt_gap,
-    *R_after_stale, *R_after_loss;
+    *R_after_stale, *R_after_loss, *R_ahead_older_t;
 static PyObject *KEY_accepted_sample; /* (Kind.ACCEPTED, Reason.SAMPLE) */
 
 /* configuration()[key], or that object's attribute `attribute` where one is named. */
@@ -66,6 +66,7 @@ static const struct { const char *key, *attribute; PyObject **to; } HANDED[] = {
     {"Reason", "STNUM_GAP", &R_stnum_gap}, {"Reason", "SMPCNT_GAP", &R_smpcnt_gap},
     {"Reason", "FRAME_AFTER_STALE", &R_after_stale},
     {"Reason", "SAMPLE_AFTER_LOSS", &R_after_loss},
+    {"Reason", "STNUM_AHEAD_OLDER_T", &R_ahead_older_t},
 };
 
 static PyObject *configuration; /* ied._accel.configuration, from configure_from */
@@ -1510,14 +1511,16 @@ static PyObject *goose_supervise(PyObject *self, PyObject *args) {
     const long long half = COUNTER_CYCLE / 2;
     if (no_last) {
         reason = R_first;
+    } else if (t < last_t && ahead(last_st, st) < half) {
+        /* the same stNum or one ahead with an older t: a replay (t only moves forward) */
+        int same = st == last_st;
+        if (add_event(events, counts, K_rejected, same ? R_replay : R_ahead_older_t, ref, now,
+                      same ? PyUnicode_FromFormat("stNum %lld sqNum %lld with older t", st, sq)
+                           : PyUnicode_FromFormat("stNum %lld -> %lld with older t", last_st, st),
+                      Py_None) == 0)
+            result = Py_True;
+        goto out;
     } else if (st == last_st) {
-        if (t < last_t) {
-            if (add_event(events, counts, K_rejected, R_replay, ref, now,
-                          PyUnicode_FromFormat("stNum %lld sqNum %lld with older t", st, sq),
-                          Py_None) == 0)
-                result = Py_True;
-            goto out;
-        }
         long long step = ahead(last_sq, sq);
         if (0 < step && step < half) {
             reason = R_retransmission;
