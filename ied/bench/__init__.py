@@ -1,5 +1,6 @@
 """`ied bench`: each module measures one figure beside its reference (codec, latency,
-fuzz, relay, model, fleet); the mutation fuzzer and the figures' shared shape live here too."""
+fuzz, relay, model, security, fleet); the mutation fuzzer and the figures' shared shape live
+here too."""
 
 from ied._exports import lazy_exports
 

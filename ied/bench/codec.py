@@ -1,6 +1,7 @@
 """Codec speed on one 121-byte GOOSE frame (Ethernet header included, untagged): our encoder
 and decoder against open61850's (which must produce and read the very same bytes), scapy's
-dissection, and libiec61850's C parse as the floor."""
+dissection, and libiec61850's C parse as the floor. The bench's SV frame is made here too,
+for the parts that need one."""
 
 from __future__ import annotations
 
@@ -12,11 +13,15 @@ from ied.bench.figures import Figure, Timing, speedup, time_call, time_pair
 from ied.bench.libiec import LibiecParser, LibiecUnavailable
 from ied.data import BitString, Data, UtcTime
 from ied.goose.pdu import GoosePdu, decode_frame, encode_frame
+from ied.sv.pdu import SvAsdu
+from ied.sv.pdu import encode_frame as encode_sv_frame
 
 FRAME_LEN = 121
 DST = bytes.fromhex("010ccd010001")
 SRC = bytes.fromhex("020000000012")
 APPID = 0x0012
+SV_DST = bytes.fromhex("010ccd040001")
+SV_APPID = 0x4000
 _T = datetime(2026, 1, 1, tzinfo=UTC)
 _QUALITY = "0" * 13  # IEC 61850 Quality: 13 bits, all good
 
@@ -36,6 +41,13 @@ def bench_frame() -> bytes:
     if len(frame) != FRAME_LEN:
         raise AssertionError(f"the bench frame is {len(frame)} bytes, not {FRAME_LEN}")
     return frame
+
+
+def bench_sv_frame(appid: int = SV_APPID) -> bytes:
+    """One 9-2LE ASDU of merging unit MU01: eight channels, as the relays subscribe to."""
+    asdu = SvAsdu("MU01", smp_cnt=7, conf_rev=1, smp_synch=1,
+                  samples=tuple((1000 * i, 0) for i in range(8)), dat_set="MU01LD/LLN0$PhsMeas1")
+    return encode_sv_frame((asdu,), SV_DST, SRC, appid)
 
 
 def _open61850() -> tuple[Callable[[], bytes], Callable[[bytes], object]]:

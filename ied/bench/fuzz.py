@@ -1,17 +1,20 @@
 """Fuzz throughput and memory flatness of the GOOSE/SV decoders and subscribers, through
 ied.bench.mutation (`fuzz(frames, count, seed) -> FuzzStats`): one long run (1,000,000 inputs
-unless --quick) that must not crash and must not grow the process's RSS."""
+unless --quick) that must not crash and must not grow the process's RSS. Among the seeds are
+signed GOOSE and SV frames of secured streams, so mutations reach the IEC 62351-6 check."""
 
 from __future__ import annotations
 
 import importlib
 from collections.abc import Callable
 
-from ied.bench.codec import DST, SRC, bench_frame, bench_pdu
+from ied.bench.codec import DST, SRC, SV_APPID, bench_frame, bench_pdu, bench_sv_frame
 from ied.bench.figures import Figure
+from ied.bench.security import KEY, ring
 from ied.goose.pdu import encode_frame
-from ied.sv.pdu import SvAsdu
-from ied.sv.pdu import encode_frame as encode_sv_frame
+from ied.security.extension import sign
+from ied.security.keys import KeyStore
+from ied.security.mac import HMAC_SHA256, HMAC_SHA256_128
 
 LONG_RUN = 1_000_000
 QUICK_RUN = 20_000
@@ -21,15 +24,24 @@ SEED = 61850
 NAMES = ("GOOSE/SV fuzz throughput", "GOOSE/SV fuzz run, memory")
 
 
+SIGNED_GOOSE_APPID, SIGNED_SV_APPID = 0x0013, SV_APPID + 1  # streams of their own, secured
+
+
 def seed_frames() -> list[bytes]:
     """The bench frame, the same message tagged (VID 0x105 and priority-tagged VID 0) with
-    other counters, and a Sampled Values frame, as mutation seeds."""
+    other counters, and a Sampled Values frame; then the GOOSE message signed with
+    HMAC-SHA256-128 and the SV frame with HMAC-SHA256 (see seed_keys), as mutation seeds."""
     pdu = bench_pdu()
-    sv_asdu = SvAsdu("MU01", smp_cnt=7, conf_rev=1, smp_synch=1,
-                     samples=tuple((1000 * i, 0) for i in range(8)), dat_set="MU01LD/LLN0$PhsMeas1")
     return [bench_frame(), encode_frame(pdu, DST, SRC, 0x0012, vlan_id=0x105, vlan_priority=4),
             encode_frame(pdu.with_state(70000, 3), DST, SRC, 0x3FFF, vlan_id=0),
-            encode_sv_frame((sv_asdu,), bytes.fromhex("010ccd040001"), SRC, 0x4000)]
+            bench_sv_frame(),
+            sign(encode_frame(pdu, DST, SRC, SIGNED_GOOSE_APPID), KEY, HMAC_SHA256_128),
+            sign(bench_sv_frame(SIGNED_SV_APPID), KEY, HMAC_SHA256)]
+
+
+def seed_keys() -> KeyStore:
+    """The keys the signed seeds verify under."""
+    return KeyStore({bench_pdu().gocb_ref: ring(HMAC_SHA256_128), "MU01": ring(HMAC_SHA256)})
 
 
 def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
@@ -41,9 +53,10 @@ def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[F
                 Figure(NAMES[1], None, "KiB", detail=why)]
     seeds = seed_frames()
     count = QUICK_RUN if quick else LONG_RUN
-    fuzz(seeds, WARM_UP, SEED)
+    keys = seed_keys()
+    fuzz(seeds, WARM_UP, SEED, keys)
     progress(f"fuzz: {count:,} inputs")
-    stats = fuzz(seeds, count, SEED + 1)
+    stats = fuzz(seeds, count, SEED + 1, keys)
     crash = (f"; first crash {stats.first_crash_error} on {stats.first_crash.hex()}"
              if stats.crashes else "")
     growth = stats.rss_after_kb - stats.rss_before_kb
@@ -53,6 +66,7 @@ def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[F
                detail=(f"{stats.cases:,} inputs mutated from {len(seeds)} seeds in "
                        f"{stats.seconds:.1f} s, each through both decoders and both subscribers:"
                        f" {stats.decoded:,} decoded, {stats.rejected:,} DecodeErrors, "
+                       f"{stats.auth_rejected:,} refused by the tag check, "
                        f"{stats.crashes} crashes{crash}")),
         Figure(NAMES[1], float(growth), "KiB", reference="RSS before the run",
                reference_value=float(stats.rss_before_kb),

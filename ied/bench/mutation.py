@@ -4,7 +4,9 @@ The contract under test: `decode_frame` (GOOSE and SV) raises nothing but `Decod
 a subscriber's `receive()` never raises. Inputs are real frames mutated the way broken
 devices and attackers break them (bit flips, boundary octets on tags and lengths, cuts,
 insertions, deletions, splices) plus plain random bytes. The subscribers are configured for
-the seed streams, so mutated frames also reach supervision, not only the decoder.
+the seed streams, so mutated frames also reach supervision, not only the decoder; given
+keys, a seed stream whose frame carries an IEC 62351-6 extension is configured as secured,
+so its mutations reach authentication too.
 
 `fuzz()` is deterministic for a seed apart from its timing and memory figures. The test suite
 runs a few thousand cases; the benchmark command runs a million and reports the figures.
@@ -23,6 +25,8 @@ from ied.ber import DecodeError
 from ied.goose import pdu as goose
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
+from ied.security.extension import extension_length
+from ied.security.keys import KeyStore
 from ied.sv import pdu as sv
 from ied.sv.stream import SvStreamConfig
 from ied.sv.subscriber import SvSubscriber
@@ -47,6 +51,7 @@ class FuzzStats:
     first_crash_error: str | None
     rss_before_kb: int
     rss_after_kb: int
+    auth_rejected: int = 0        # frames of a secured stream the subscribers' tag check refused
 
 
 def rss_kb() -> int:
@@ -118,8 +123,10 @@ def mutate(rng: random.Random, frames: list[bytes]) -> bytes:
     return bytes(data)
 
 
-def _subscribers(frames: list[bytes]) -> tuple[GooseSubscriber, SvSubscriber]:
-    """Subscribers that expect every stream found among the seed frames."""
+def _subscribers(frames: list[bytes], keys: KeyStore | None
+                 ) -> tuple[GooseSubscriber, SvSubscriber]:
+    """Subscribers that expect every stream found among the seed frames; with `keys`, those
+    of signed seeds require a tag."""
     goose_streams: dict[tuple[bytes, int, str], GooseStreamConfig] = {}
     sv_streams: dict[tuple[bytes, int, str], SvStreamConfig] = {}
     for raw in frames:
@@ -130,22 +137,33 @@ def _subscribers(frames: list[bytes]) -> tuple[GooseSubscriber, SvSubscriber]:
         else:
             h, p = g.header, g.pdu
             goose_streams[(raw[:6], h.appid, p.gocb_ref)] = GooseStreamConfig(
-                raw[:6], h.appid, p.gocb_ref, p.dat_set, p.conf_rev, num_entries=len(p.all_data))
+                raw[:6], h.appid, p.gocb_ref, p.dat_set, p.conf_rev, num_entries=len(p.all_data),
+                security_required=keys is not None and extension_length(h) > 0)
         try:
             s = sv.decode_frame(raw)
         except DecodeError:
             continue
         for asdu in s.asdus:
-            config = SvStreamConfig(raw[:6], s.header.appid, asdu.sv_id, conf_rev=asdu.conf_rev,
-                                    smp_rate=max(asdu.smp_rate or 4800, asdu.smp_cnt + 1))
+            config = SvStreamConfig(
+                raw[:6], s.header.appid, asdu.sv_id, conf_rev=asdu.conf_rev,
+                smp_rate=max(asdu.smp_rate or 4800, asdu.smp_cnt + 1),
+                security_required=keys is not None and extension_length(s.header) > 0)
             sv_streams[(raw[:6], s.header.appid, asdu.sv_id)] = config
-    return GooseSubscriber(goose_streams.values()), SvSubscriber(sv_streams.values())
+    return (GooseSubscriber(goose_streams.values(), keys=keys),
+            SvSubscriber(sv_streams.values(), keys=keys))
 
 
-def fuzz(frames: list[bytes], count: int, seed: int) -> FuzzStats:
-    """Run `count` fuzz inputs derived from `frames` (whole Ethernet frames) with `seed`."""
+def _auth_rejections(*subscribers: GooseSubscriber | SvSubscriber) -> int:
+    return sum(n for sub in subscribers for (_, reason), n in sub.counts_by_key.items()
+               if reason.startswith("auth-"))
+
+
+def fuzz(frames: list[bytes], count: int, seed: int, keys: KeyStore | None = None
+         ) -> FuzzStats:
+    """Run `count` fuzz inputs derived from `frames` (whole Ethernet frames) with `seed`;
+    `keys` for the signed ones among them."""
     rng = random.Random(seed)
-    goose_sub, sv_sub = _subscribers(frames)
+    goose_sub, sv_sub = _subscribers(frames, keys)
     decoded = rejected = crashes = 0
     first_crash: bytes | None = None
     first_error: str | None = None
@@ -174,4 +192,5 @@ def fuzz(frames: list[bytes], count: int, seed: int) -> FuzzStats:
         cases=count, seconds=seconds, frames_per_s=count / seconds if seconds else 0.0,
         decoded=decoded, rejected=rejected, crashes=crashes, first_crash=first_crash,
         first_crash_error=first_error, rss_before_kb=rss_before, rss_after_kb=rss_kb(),
+        auth_rejected=_auth_rejections(goose_sub, sv_sub),
     )

@@ -12,6 +12,8 @@ import pytest
 from ied.bench import fuzz as fuzzing
 from ied.bench.mutation import FuzzStats
 from ied.goose import pdu as goose
+from ied.security.extension import verify
+from ied.security.keys import KeyStore
 from ied.sv import pdu as sv
 
 _CLEAN = FuzzStats(cases=fuzzing.QUICK_RUN, seconds=2.0, frames_per_s=10_000.0, decoded=5,
@@ -22,7 +24,8 @@ _CLEAN = FuzzStats(cases=fuzzing.QUICK_RUN, seconds=2.0, frames_per_s=10_000.0, 
 def _fake_fuzzer(monkeypatch: pytest.MonkeyPatch, stats: FuzzStats) -> list[tuple[int, int]]:
     calls: list[tuple[int, int]] = []
 
-    def fake(frames: list[bytes], count: int, seed: int) -> FuzzStats:
+    def fake(frames: list[bytes], count: int, seed: int, keys: KeyStore | None = None
+             ) -> FuzzStats:
         calls.append((count, seed))
         return stats
 
@@ -33,9 +36,15 @@ def _fake_fuzzer(monkeypatch: pytest.MonkeyPatch, stats: FuzzStats) -> list[tupl
 
 
 def test_seeds_are_valid_goose_and_sv() -> None:
-    *goose_seeds, sv_seed = fuzzing.seed_frames()
+    *goose_seeds, sv_seed, signed_goose, signed_sv = fuzzing.seed_frames()
     assert {goose.decode_frame(f).header.vlan_id for f in goose_seeds} == {None, 0x105, 0}
     assert sv.decode_frame(sv_seed).asdus[0].sv_id == "MU01"
+    keys = fuzzing.seed_keys()
+    assert goose.decode_frame(signed_goose).pdu.gocb_ref == goose.decode_frame(
+        goose_seeds[0]).pdu.gocb_ref
+    assert verify(signed_goose, keys.ring(goose.decode_frame(signed_goose).pdu.gocb_ref),
+                  0.0) is None
+    assert verify(signed_sv, keys.ring(sv.decode_frame(signed_sv).asdus[0].sv_id), 0.0) is None
 
 
 def test_quick_run_with_the_real_fuzzer_gives_sane_figures() -> None:
@@ -53,6 +62,7 @@ def test_figures_come_from_the_stats(monkeypatch: pytest.MonkeyPatch) -> None:
     assert calls[0][1] != calls[1][1]  # the measured run is not the warm-up replayed
     assert (rate.value, rate.met) == (10_000.0, True)
     assert "0 crashes" in rate.detail and "39,995 DecodeErrors" in rate.detail
+    assert "0 refused by the tag check" in rate.detail
     assert (memory.value, memory.reference_value, memory.met) == (100.0, 50_000.0, True)
 
 

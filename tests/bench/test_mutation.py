@@ -13,6 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ied.bench import mutation as fuzz_module
+from ied.bench.fuzz import seed_frames, seed_keys
 from ied.bench.mutation import FuzzStats, fuzz, mutate
 from ied.ber import DecodeError
 from ied.goose.pdu import decode_frame
@@ -65,6 +66,15 @@ def test_mutated_golden_frames() -> None:
     stats = fuzz(GOLDEN, 2000, seed=1)
     _assert_clean(stats, 2000)
     assert stats.frames_per_s > 0 and stats.rss_after_kb > 0
+
+
+def test_mutated_signed_frames_reach_authentication() -> None:
+    """Signed seeds of secured streams: mutations that keep dst and APPID are checked for a
+    tag, and refused there without a crash; the same seeds without keys are not."""
+    stats = fuzz(seed_frames(), 1500, seed=4, keys=seed_keys())
+    _assert_clean(stats, 1500)
+    assert stats.auth_rejected > 0
+    assert fuzz(seed_frames(), 300, seed=4).auth_rejected == 0
 
 
 def test_random_bytes_only() -> None:
