@@ -7,7 +7,8 @@ counters wrap to 1, never to 0 (IEC 61850-8-1). Every frame's timeAllowedtoLive 
 floor for receivers that are scheduled late, as processes on a busy host are). `t` is
 the time of the last change.
 The caller passes `now` (monotonic seconds, for the schedule) and `utc` (POSIX seconds, for
-`t`) and sends the bytes it gets back.
+`t`) and sends the bytes it gets back. Given a key ring, every frame is signed (IEC 62351-6,
+ied.security) with the ring's key current at `now`, the clock its subscribers check with.
 """
 
 from __future__ import annotations
@@ -17,6 +18,8 @@ from typing import Any
 from ied.data import Data, UtcTime
 from ied.goose.pdu import GoosePdu, encode_fields_frame, utc_time
 from ied.goose.stream import GooseStreamConfig
+from ied.security.extension import sign_current
+from ied.security.keys import KeyRing
 
 COUNTER_MAX = 0xFFFFFFFF
 
@@ -35,6 +38,7 @@ class GoosePublisher:
         nds_com: bool = False,
         tal_factor: float = 2.0,
         min_tal: float = 0.0,
+        keys: KeyRing | None = None,
     ) -> None:
         if config.min_time <= 0 or config.max_time < config.min_time:
             raise ValueError("need 0 < MinTime <= MaxTime")
@@ -42,6 +46,7 @@ class GoosePublisher:
         self.src_mac = src_mac
         self.tal_factor = tal_factor
         self.min_tal = min_tal
+        self.keys = keys
         # The state of the last frame; its GoosePdu is made only when asked.
         self._t = UtcTime(0, 0)
         self._st_num = 0  # 0: nothing sent yet
@@ -73,13 +78,14 @@ class GoosePublisher:
         return (c.gocb_ref, self._tal, c.dat_set, self._t, self._st_num, self._sq_num,
                 c.conf_rev, self._values, c.go_id, self._simulation, self._nds_com, None, None)
 
-    def _send(self, sq_num: int, interval: float) -> bytes:
+    def _send(self, sq_num: int, interval: float, now: float) -> bytes:
         """The frame of the current state, encoded straight from its fields (a GoosePdu per
         frame would cost more than the encoding: the publisher is on the trip path)."""
         c = self.config
         self._sq_num, self._tal, self._pdu = sq_num, self._tal_ms(interval), None
-        return encode_fields_frame(self._fields(), c.dst_mac, self.src_mac, c.appid, c.vlan_id,
-                                   c.vlan_priority)
+        frame = encode_fields_frame(self._fields(), c.dst_mac, self.src_mac, c.appid,
+                                    c.vlan_id, c.vlan_priority)
+        return frame if self.keys is None else sign_current(frame, self.keys, now)
 
     def change(self, values: tuple[Data, ...], now: float, utc: float) -> bytes:
         """A new state: the frame to send now. The first call starts at stNum 1."""
@@ -88,14 +94,14 @@ class GoosePublisher:
         self._st_num = 1 if not self._st_num else next_counter(self._st_num)
         self._t, self._values = utc_time(utc), tuple(values)
         self._deadline = now + c.min_time
-        return self._send(0, c.min_time)
+        return self._send(0, c.min_time, now)
 
     def poll(self, now: float) -> list[bytes]:
         """Retransmissions due by `now` (usually zero or one)."""
         frames: list[bytes] = []
         while self._st_num and now >= self._deadline:
             self._interval = min(self._interval * 2, self.config.max_time)
-            frames.append(self._send(next_counter(self._sq_num), self._interval))
+            frames.append(self._send(next_counter(self._sq_num), self._interval, now))
             # Anchored to the schedule; after a late poll, one frame and not a burst.
             self._deadline += self._interval
             if self._deadline <= now:

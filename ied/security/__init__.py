@@ -8,5 +8,5 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "mac": ("HMAC_SHA256", "HMAC_SHA256_128", "MacAlgorithm", "algorithm_named"),
     "keys": ("Key", "KeyRing", "KeyStore", "load_keystore", "parse_keystore"),
     "extension": ("EXTENSION_LENGTH_MASK", "authenticate", "extension_length", "sign",
-                  "verify"),
+                  "sign_current", "verify"),
 })

@@ -60,6 +60,15 @@ def sign(frame: bytes, key: Key, algorithm: MacAlgorithm) -> bytes:
     return frame[:12 + appid_at] + covered + tag
 
 
+def sign_current(frame: bytes, ring: KeyRing, now: float) -> bytes:
+    """sign() with the ring's current key at `now` (a publisher's; rotation picks the key);
+    ValueError when no key of the ring is valid then: an unsigned frame would be refused."""
+    key = ring.current(now)
+    if key is None:
+        raise ValueError(f"no key valid at {now}")
+    return sign(frame, key, ring.algorithm)
+
+
 def authenticate(rest: bytes, header: Header, ring: KeyRing, now: float) -> str | None:
     """None when the frame (`rest` from its first EtherType field, `header` parsed from it)
     carries a valid tag under a key of `ring` valid at `now`; else the Reason why not."""

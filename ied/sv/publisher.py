@@ -6,6 +6,8 @@ is due (`next_deadline()` follows the nominal rate from `start`) and passes the 
 Every field of a 9-2 ASDU has a fixed size, so once a frame of a given shape (one ASDU, so
 many channels) has been encoded, the next ones differ only in smpCnt and the sample: they
 are made by patching a copy of that frame, which the encoder's own output defines.
+Given a key ring, every frame is signed (IEC 62351-6, ied.security) after it is made, with
+the ring's key current at the frame's last sample's nominal time (`next_deadline()`).
 """
 
 from __future__ import annotations
@@ -13,6 +15,8 @@ from __future__ import annotations
 import struct
 from typing import NamedTuple
 
+from ied.security.extension import sign_current
+from ied.security.keys import KeyRing
 from ied.sv.pdu import SvAsdu, decode_frame, encode_frame
 from ied.sv.stream import SvStreamConfig
 
@@ -30,7 +34,8 @@ class _Template(NamedTuple):
 class SvPublisher:
     def __init__(self, config: SvStreamConfig, src_mac: bytes, *, start: float = 0.0,
                  smp_synch: int = 1, simulation: bool = False,
-                 announce_rate: bool = False, first_sample: int = 0) -> None:
+                 announce_rate: bool = False, first_sample: int = 0,
+                 keys: KeyRing | None = None) -> None:
         """`announce_rate` sends the optional smpRate field (samples per second), so a
         subscriber learns the rate actually used when it differs from the SCL's.
         `first_sample` numbers the first sample (its smpCnt, before the wrap): a source
@@ -41,6 +46,7 @@ class SvPublisher:
         self.src_mac = src_mac
         self.smp_synch = smp_synch
         self.simulation = simulation
+        self.keys = keys
         self._start = start - first_sample / config.smp_rate
         self._sent = first_sample
         self._pending: list[SvAsdu] = []
@@ -90,11 +96,12 @@ class SvPublisher:
                ) -> bytes | None:
         """Add one sample of every channel; returns a frame once noASDU samples are in."""
         c = self.config
+        now = self.next_deadline()
         q = qualities or (QUALITY_GOOD,) * len(values)
         fast = self._patched(values, q) if c.no_asdu == 1 else None
         if fast is not None:
             self._sent += 1
-            return fast
+            return self._signed(fast, now)
         self._pending.append(SvAsdu(
             sv_id=c.sv_id, smp_cnt=self.smp_cnt, conf_rev=c.conf_rev, smp_synch=self.smp_synch,
             samples=tuple(zip(values, q, strict=True)), dat_set=c.dat_set,
@@ -108,4 +115,7 @@ class SvPublisher:
                              c.vlan_priority, self.simulation)
         if c.no_asdu == 1 and self._template is None:
             self._learn(frame, len(values))
-        return frame
+        return self._signed(frame, now)
+
+    def _signed(self, frame: bytes, now: float) -> bytes:
+        return frame if self.keys is None else sign_current(frame, self.keys, now)

@@ -1,10 +1,12 @@
 """The GOOSE publisher state machine with a fake clock: stNum/sqNum rules and wrap-around,
 retransmission from MinTime doubling to the MaxTime heartbeat, TAL, `t` as the time of the
-last change, simulation (S-bit and PDU field), ndsCom, confRev and VLAN from the config."""
+last change, simulation (S-bit and PDU field), ndsCom, confRev and VLAN from the config;
+IEC 62351-6 signing with the current key, round-tripped to a secured subscriber."""
 
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 
 import pytest
 
@@ -12,6 +14,10 @@ from ied.data import Data, UtcTime
 from ied.goose.pdu import GooseFrame, decode_frame
 from ied.goose.publisher import COUNTER_MAX, GoosePublisher, next_counter
 from ied.goose.stream import GooseStreamConfig
+from ied.goose.subscriber import GooseSubscriber
+from ied.security.extension import verify
+from ied.security.keys import Key, KeyRing, KeyStore
+from ied.security.mac import HMAC_SHA256_128
 
 SRC = bytes.fromhex("020000000001")
 CONFIG = GooseStreamConfig(
@@ -165,3 +171,35 @@ def test_min_tal_is_a_floor_for_late_receivers() -> None:
     assert decoded(pub.change(ON, 0.0, UTC)).pdu.time_allowed_to_live == 50   # not 4
     tal = [f.pdu.time_allowed_to_live for _, f in run(pub, until=0.2)]
     assert tal[:5] == [50, 50, 50, 64, 64]  # 2 x 32 ms heartbeat is above the floor
+
+
+OLD_KEY = Key(1, b"\x11" * 16, valid_until=10.0)
+NEW_KEY = Key(2, b"\x22" * 16, valid_from=5.0)
+RING = KeyRing(HMAC_SHA256_128, {k.key_id: k for k in (OLD_KEY, NEW_KEY)})
+
+
+def test_signed_frames_round_trip_to_a_secured_subscriber_through_a_rotation() -> None:
+    """Every frame, change or retransmission, is signed with the key current at `now`: key 1
+    until key 2 becomes valid at 5 s. The subscriber requiring a tag accepts them all."""
+    secured = replace(CONFIG, security_required=True)
+    sub = GooseSubscriber([secured], keys=KeyStore({CONFIG.gocb_ref: RING}))
+    pub = GoosePublisher(CONFIG, SRC, keys=RING)
+    plain = GoosePublisher(CONFIG, SRC)
+    frames = [(0.0, pub.change(ON, 0.0, UTC))] + [
+        (now, pub.poll(now)[0]) for now in (0.002, 0.006)]
+    frames.append((6.0, pub.change(OFF, 6.0, UTC + 6)))
+    only = {k.key_id: KeyRing(HMAC_SHA256_128, {k.key_id: k}) for k in (OLD_KEY, NEW_KEY)}
+    for now, raw in frames:
+        assert [e.kind for e in sub.receive(raw, now)] == ["accepted"]
+        assert verify(raw, only[1 if now < 5 else 2], now) is None
+    assert decoded(frames[0][1]).pdu == decoded(plain.change(ON, 0.0, UTC)).pdu
+    assert decoded(frames[0][1]).header.reserved1 == 29  # the extension's length
+    tampered = bytearray(pub.poll(6.002)[0])
+    tampered[-30] ^= 1  # the APDU's last octet: the boolean, OFF turned ON
+    assert [e.reason for e in sub.receive(bytes(tampered), 6.002)] == ["auth-bad-mac"]
+
+
+def test_a_publisher_with_no_valid_key_refuses_to_send() -> None:
+    pub = GoosePublisher(CONFIG, SRC, keys=KeyRing(HMAC_SHA256_128, {1: OLD_KEY}))
+    with pytest.raises(ValueError, match="no key valid"):
+        pub.change(ON, 10.0, UTC)

@@ -1,15 +1,22 @@
 """The SV publisher: smpCnt numbering and its wrap at smpRate, the nominal sample schedule,
-noASDU batching, qualities and the simulation bit."""
+noASDU batching, qualities and the simulation bit; IEC 62351-6 signing with the current key,
+round-tripped to a secured subscriber."""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ied.security.extension import sign, verify
+from ied.security.keys import Key, KeyRing, KeyStore
+from ied.security.mac import HMAC_SHA256
 from ied.sv.pdu import SvAsdu, decode_frame, encode_frame
 from ied.sv.publisher import SvPublisher
 from ied.sv.stream import SvStreamConfig
+from ied.sv.subscriber import SvSubscriber
 
 SRC = bytes.fromhex("020000000004")
 CONFIG = SvStreamConfig(dst_mac=bytes.fromhex("010ccd040001"), appid=0x4001, sv_id="MU01",
@@ -109,3 +116,26 @@ def test_first_sample_and_skip_number_samples_by_their_instant() -> None:
     pub.skip(3)
     later = pub.sample(VALUES)
     assert later is not None and decode_frame(later).asdus[0].smp_cnt == 5
+
+
+def test_signed_samples_round_trip_to_a_secured_subscriber_through_a_rotation() -> None:
+    """Template-patched frames are signed too, each with the key current at its sample's
+    nominal time: key 1, then key 2 from 0.5 s (2000 samples at 4000/s)."""
+    old, new = Key(1, b"\x11" * 16, valid_until=1.0), Key(2, b"\x22" * 16, valid_from=0.5)
+    ring = KeyRing(HMAC_SHA256, {k.key_id: k for k in (old, new)})
+    sub = SvSubscriber([replace(CONFIG, security_required=True)],
+                       keys=KeyStore({CONFIG.sv_id: ring}))
+    pub, plain = SvPublisher(CONFIG, SRC, keys=ring), SvPublisher(CONFIG, SRC)
+    for n in range(2003):
+        now = pub.next_deadline()
+        raw, unsigned = pub.sample(VALUES), plain.sample(VALUES)
+        assert raw is not None and unsigned is not None
+        assert decode_frame(raw).asdus == decode_frame(unsigned).asdus
+        assert [e.kind for e in sub.receive(raw, now)] == ["accepted"]
+        if n in (0, 1, 1999, 2000, 2002):
+            key = old if now < 0.5 else new
+            assert verify(raw, KeyRing(HMAC_SHA256, {key.key_id: key}), now) is None
+    unsigned = plain.sample(VALUES)
+    assert unsigned is not None
+    forged = sign(unsigned, Key(2, b"\x33" * 16), HMAC_SHA256)
+    assert [e.reason for e in sub.receive(forged, pub.next_deadline())] == ["auth-bad-mac"]
