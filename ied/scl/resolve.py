@@ -8,7 +8,8 @@ Mapping from SCL (documented in docs/scl-json.md):
   dst MAC, APPID, VLAN-ID, VLAN-PRIORITY from the GSE/SMV Address; no VLAN-ID and no
   VLAN-PRIORITY = untagged, VLAN-PRIORITY alone = priority tagged (VLAN 0), priority 4 when
   absent; MinTime/MaxTime in seconds (the contract's defaults when absent); confRev 1 when
-  absent; SV smp_rate in samples per second (SmpPerPeriod x nominal frequency).
+  absent; SV smp_rate in samples per second (SmpPerPeriod x nominal frequency);
+  security_required when securityEnable is Signature or SignatureAndEncryption.
 
 An ExtRef binds to the control block srcCBName names, or (edition 1 style, no srcCBName) to
 the first GOOSE/SV control block of the named IED whose data set carries the value. A
@@ -317,7 +318,8 @@ class Resolver:
                 conf_rev=1 if gcb.conf_rev is None else gcb.conf_rev, go_id=gcb.app_id,
                 vlan_id=_vlan_id(a), vlan_priority=_vlan_priority(a),
                 num_entries=len(members),
-                member_types=tuple(m.type.data_type for m in members), **timing)
+                member_types=tuple(m.type.data_type for m in members),
+                security_required=_secured(gcb.security_enable), **timing)
         pub = GoosePublication(ied, ap, ld_inst, gcb, cb_ref, ds_ref, members, subnetwork, gse,
                                stream, issues)
         self._goose[key] = pub
@@ -347,7 +349,8 @@ class Resolver:
                 conf_rev=1 if svcb.conf_rev is None else svcb.conf_rev,
                 smp_rate=rate,  # type: ignore[arg-type]
                 vlan_id=_vlan_id(a), vlan_priority=_vlan_priority(a), no_asdu=svcb.nof_asdu,
-                num_channels=sum(1 for m in members if m.type.b_type != "Quality"))
+                num_channels=sum(1 for m in members if m.type.b_type != "Quality"),
+                security_required=_secured(svcb.security_enable))
         pub = SvPublication(ied, ap, ld_inst, svcb, cb_ref, ds_ref, members, subnetwork, smv,
                             stream, tuple(issues))
         self._sv[key] = pub
@@ -449,6 +452,12 @@ def _address_issues(kind: str, cb: Gse | Smv | None, ds_ref: str | None) -> tupl
                    for name, value in (("MAC-Address", cb.address.mac),
                                        ("APPID", cb.address.appid)) if value is None]
     return tuple(issues)
+
+
+def _secured(security_enable: str) -> bool:
+    """IEC 61850-6 securityEnable: Signature or SignatureAndEncryption both require a tag
+    (ied.security signs only; nothing is encrypted)."""
+    return security_enable != "None"
 
 
 def _vlan_id(a: Address) -> int | None:

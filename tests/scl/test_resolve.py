@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -7,7 +8,7 @@ import pytest
 from ied.goose.stream import GooseStreamConfig
 from ied.relay.wiring import relay_wiring
 from ied.scl.errors import SclError
-from ied.scl.loader import loads
+from ied.scl.loader import load, loads
 from ied.scl.model import SclDocument
 from ied.scl.resolve import IedConfiguration, resolve_all, resolve_ied
 from ied.scl.roles import NEIGHBOUR_ROLES
@@ -251,3 +252,22 @@ def test_unpaired_downstream_relays_are_refused(microgrid_xml: bytes) -> None:
                b"role=downstream_opposite;line=L99")
     with pytest.raises(SclError, match="do not pair up"):
         resolve_ied(loads(xml), "R12").neighbours()
+
+
+SECURED = Path(__file__).parent / "fixtures" / "secured-control-blocks.scd"
+
+
+def test_secure_control_blocks_require_a_tag_on_both_sides() -> None:
+    """securityEnable Signature or SignatureAndEncryption: the stream config requires IEC
+    62351-6 authentication, for the publisher and for the subscriber that binds to it."""
+    doc = load(SECURED)
+    publisher = resolve_ied(doc, "PUB")
+    required = {p.cb_ref: p.stream.security_required for p in (*publisher.goose, *publisher.sv)
+                if p.stream is not None}
+    assert required == {"PUBLD/LLN0$GO$gcbSigned": True, "PUBLD/LLN0$GO$gcbPlain": False,
+                        "PUBLD/LLN0$MS$svcbSigned": True}
+    subscriber = resolve_ied(doc, "SUB")
+    assert [(s.publication.cb_ref, s.stream.security_required) for s in subscriber.subscriptions
+            if s.stream is not None] == [("PUBLD/LLN0$GO$gcbSigned", True),
+                                         ("PUBLD/LLN0$GO$gcbPlain", False),
+                                         ("PUBLD/LLN0$MS$svcbSigned", True)]
