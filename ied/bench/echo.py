@@ -31,6 +31,7 @@ from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
 from ied.link.raw import RawLink
 from ied.runtime.heap import settle_heap
+from ied.supervision import Kind, Reason
 from ied.sv.pdu import decode_frame as decode_sv_frame
 from ied.sv.stream import SvStreamConfig
 
@@ -85,7 +86,7 @@ def serve(link: RawLink) -> None:
             continue
         now = time.monotonic()
         for event in subscriber.receive(frame, now):
-            if event.kind == "accepted" and event.reason in ("first", "new-state"):
+            if event.kind == Kind.ACCEPTED and event.reason in (Reason.FIRST, Reason.NEW_STATE):
                 pdu = event.message.pdu  # type: ignore[attr-defined]
                 send(publisher.change(pdu.all_data, now, time.time()))
 

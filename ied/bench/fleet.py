@@ -35,6 +35,7 @@ from ied.runtime.child_output import LineReader, ProcessLineError, has_event
 from ied.runtime.log_events import FAULT_INCEPTION, GRID_RUNNING, GRID_STOPPED, SUPERVISION
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
+from ied.supervision import Kind
 
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
 RTF_TARGET = 0.95
@@ -64,7 +65,7 @@ def _steady_supervision(run: FleetRun) -> int:
                next(r["timestamp"] for r in grid if r.get("event") == GRID_STOPPED))
     return sum(1 for name, path in run.logs.items() if name != "GRID"
                for r in read_log(path)
-               if r.get("event") == SUPERVISION and r.get("kind") in ("stale", "recovered")
+               if r.get("event") == SUPERVISION and r.get("kind") in (Kind.STALE, Kind.RECOVERED)
                and start <= r["timestamp"] <= end)
 
 

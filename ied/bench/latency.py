@@ -46,6 +46,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.link.raw import RawLink
 from ied.runtime.child_output import LineReader, has_event
 from ied.runtime.heap import settle_heap
+from ied.supervision import Kind
 
 ANSWER_TIMEOUT = 2.0  # s for the peer to answer one round
 READY_TIMEOUT = 15.0  # s for the peer process to start
@@ -122,7 +123,7 @@ class _Rounds:
             frame = self._recv()
             received = time.perf_counter_ns()
             events = self.subscriber.receive(frame, time.monotonic())
-            if any(e.kind == "accepted" for e in events):
+            if any(e.kind == Kind.ACCEPTED for e in events):
                 end = time.perf_counter_ns()
                 samples.goose.append((end - start) / 1000)
                 samples.publish.append((published - start) / 1000)

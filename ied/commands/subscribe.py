@@ -22,7 +22,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.render import goose_json
 from ied.runtime.logging import configure, get_logger
 from ied.runtime.loop import Loop
-from ied.supervision import WireEvent
+from ied.supervision import Kind, WireEvent
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -86,10 +86,10 @@ def run(args: argparse.Namespace) -> int:
     def report(events: list[WireEvent]) -> None:
         nonlocal accepted
         for event in events:
-            if event.kind == "accepted":
+            if event.kind == Kind.ACCEPTED:
                 accepted += 1
                 record = goose_json(accepted, event.message)  # type: ignore[arg-type]
-                record.update(event="accepted", reason=event.reason)
+                record.update(event=Kind.ACCEPTED, reason=event.reason)
                 emit(names.name(record) if names is not None else record)
                 if args.count is not None and accepted >= args.count:
                     loop.stop()

@@ -19,7 +19,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel
 from ied.runtime.log_events import BreakerOpen, FaultInception, GridEvent, LogRecord, TripReceived
 from ied.simulator.wiring import GridWiring
-from ied.supervision import MIN_TAL
+from ied.supervision import MIN_TAL, Kind
 from ied.sv.publisher import SvPublisher
 
 MILLIAMPS_PER_AMP = 1000
@@ -138,7 +138,7 @@ class GridNode:
         condition is published when the breaker opens, at a sample)."""
         out = GridOutput()
         for event in self.trips_in.receive(frame, now):
-            if event.kind != "accepted" or not isinstance(event.message, GooseFrame):
+            if event.kind != Kind.ACCEPTED or not isinstance(event.message, GooseFrame):
                 continue
             trip = self._trip_of[event.message.pdu.gocb_ref]
             values = event.message.pdu.all_data
