@@ -22,7 +22,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.render import goose_json
 from ied.runtime.logging import configure, get_logger
 from ied.runtime.loop import Loop
-from ied.supervision import Kind, WireEvent
+from ied.supervision import Kind, Reason, WireEvent
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -86,6 +86,8 @@ def run(args: argparse.Namespace) -> int:
     def report(events: list[WireEvent]) -> None:
         nonlocal accepted
         for event in events:
+            if args.count is not None and accepted >= args.count:
+                return  # done: frames still waiting in the same wake-up are not reported
             if event.kind == Kind.ACCEPTED:
                 accepted += 1
                 record = goose_json(accepted, event.message)  # type: ignore[arg-type]
@@ -93,12 +95,12 @@ def run(args: argparse.Namespace) -> int:
                 emit(names.name(record) if names is not None else record)
                 if args.count is not None and accepted >= args.count:
                     loop.stop()
-            elif event.reason != "not-subscribed":
+            elif event.reason != Reason.NOT_SUBSCRIBED:
                 emit(_event_json(event))
 
     def on_frame(frame: bytes, now: float) -> None:
         events = subscriber.receive(frame, now)
-        if events and events[0].reason == "not-subscribed":
+        if events and events[0].reason == Reason.NOT_SUBSCRIBED:
             learn(frame)
             events = subscriber.receive(frame, now)
         report(events)
