@@ -66,6 +66,9 @@ class KeyStore:
         """The stream's keys; an empty ring (every key id unknown) for a stream not listed."""
         return self.rings.get(stream, _EMPTY)
 
+    def lists(self, stream: str) -> bool:
+        return stream in self.rings
+
 
 _EMPTY = KeyRing()
 
@@ -119,6 +122,20 @@ def parse_keystore(text: str, source: str = "key file") -> KeyStore:
         raise UsageError(f"{source}: not YAML ({exc.__class__.__name__})") from None
     except UsageError as exc:
         raise UsageError(f"{source}: {exc}") from None
+
+
+def dump_keystore(store: KeyStore) -> str:
+    """The key file's YAML text for `store`: what parse_keystore reads back as it."""
+    def entry(key: Key) -> dict[str, object]:
+        fields: dict[str, object] = {"id": key.key_id, "key": key.secret.hex()}
+        for name, value in (("valid_from", key.valid_from), ("valid_until", key.valid_until)):
+            if math.isfinite(value):
+                fields[name] = value
+        return fields
+
+    return yaml.safe_dump({stream: {"algorithm": ring.algorithm.name,
+                                    "keys": [entry(k) for k in ring.keys.values()]}
+                           for stream, ring in store.rings.items()}, sort_keys=False)
 
 
 def load_keystore(path: Path) -> KeyStore:

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from ied.errors import UsageError
-from ied.security.keys import Key, load_keystore, parse_keystore
+from ied.security.keys import Key, dump_keystore, load_keystore, parse_keystore
 from ied.security.mac import HMAC_SHA256, HMAC_SHA256_128
 
 GOOD = """
@@ -58,3 +58,8 @@ def test_load_reads_the_file(tmp_path: Path) -> None:
 def test_bad_key_files_are_usage_errors(text: str, message: str) -> None:
     with pytest.raises(UsageError, match=message):
         parse_keystore(text)
+
+
+def test_a_dumped_key_file_reads_back_as_the_same_store() -> None:
+    store = parse_keystore(GOOD)
+    assert parse_keystore(dump_keystore(store)) == store

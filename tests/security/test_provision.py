@@ -1,0 +1,38 @@
+"""Key files for a whole SCD: one key per stream, derived keys the same from the same seed
+and unrelated across streams and seeds, random keys never the same twice."""
+
+from __future__ import annotations
+
+from ied.security.keys import MIN_KEY_OCTETS, dump_keystore, parse_keystore
+from ied.security.mac import HMAC_SHA256, HMAC_SHA256_128
+from ied.security.provision import FIRST_KEY_ID, provision
+
+STREAMS = ["R12PROT/LLN0$GO$gcbStatus", "R21PROT/LLN0$GO$gcbStatus", "MU1MU/smvMeas"]
+
+
+def secrets_of(store: object) -> list[bytes]:
+    return [ring.key(FIRST_KEY_ID).secret for ring in store.rings.values()]  # type: ignore[attr-defined]
+
+
+def test_every_stream_gets_one_key_valid_always_under_the_algorithm() -> None:
+    store = provision(STREAMS, HMAC_SHA256)
+    assert list(store.rings) == STREAMS
+    for ring in store.rings.values():
+        assert ring.algorithm == HMAC_SHA256
+        assert list(ring.keys) == [FIRST_KEY_ID]
+        assert ring.current(-1e12) == ring.current(1e12) == ring.key(FIRST_KEY_ID)
+    assert all(len(s) >= MIN_KEY_OCTETS for s in secrets_of(store))
+
+
+def test_a_seed_gives_the_same_file_twice_and_distinct_keys_per_stream() -> None:
+    one = provision(STREAMS, HMAC_SHA256_128, seed="lab")
+    assert dump_keystore(one) == dump_keystore(provision(STREAMS, HMAC_SHA256_128, seed="lab"))
+    assert len(set(secrets_of(one))) == len(STREAMS)
+    other = provision(STREAMS, HMAC_SHA256_128, seed="lab2")
+    assert not set(secrets_of(one)) & set(secrets_of(other))
+
+
+def test_random_keys_differ_between_runs_and_read_back() -> None:
+    one, two = provision(STREAMS, HMAC_SHA256_128), provision(STREAMS, HMAC_SHA256_128)
+    assert not set(secrets_of(one)) & set(secrets_of(two))
+    assert parse_keystore(dump_keystore(one)) == one
