@@ -1037,8 +1037,8 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
 
 /* ---- A relay's at-rest sample: SvSubscriber.receive + RelayNode._on_sv are the reference ----
  *
- * rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker;
- * taker(frame) -> True or None. `stream` is the relay's subscription as bytes: dst MAC (6),
+ * rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker (None for a stream
+ * that requires a tag); taker(frame) -> True or None. `stream` is the relay's subscription as bytes: dst MAC (6),
  * APPID (2), confRev (4, all big-endian), then the svID; `state` its SvStreamState in the
  * subscriber, `counts` the subscriber's counts_by_key, `gate` the relay's SampleGate (whose
  * slots, named below, it reads and writes). The frame is read in place, with the rules of
@@ -1243,7 +1243,9 @@ static PyTypeObject RestTakerType = {
     .tp_doc = "A relay's at-rest sample taker: call it with a frame.",
 };
 
-/* rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker */
+/* rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker, or None (declined)
+ * for a stream whose config requires security: a taker reads nothing past Length, where
+ * the IEC 62351-6 tag is, so such a stream's samples all take the reference's tag check. */
 static PyObject *rest_taker(PyObject *self, PyObject *args) {
     PyObject *state, *counts, *gate, *stream;
     int simulation_mode;
@@ -1251,6 +1253,15 @@ static PyObject *rest_taker(PyObject *self, PyObject *args) {
     if (!PyArg_ParseTuple(args, "OO!pOO!", &state, &PyDict_Type, &counts, &simulation_mode,
                           &gate, &PyBytes_Type, &stream))
         return NULL;
+    PyObject *config = PyObject_GetAttrString(state, "config");
+    if (config == NULL) return NULL;
+    PyObject *secured = PyObject_GetAttrString(config, "security_required");
+    Py_DECREF(config);
+    if (secured == NULL) return NULL;
+    int must_verify = PyObject_IsTrue(secured);
+    Py_DECREF(secured);
+    if (must_verify < 0) return NULL;
+    if (must_verify) return decline();
     RestTaker *t = PyObject_New(RestTaker, &RestTakerType);
     if (t == NULL) return NULL;
     Py_INCREF(state); Py_INCREF(counts); Py_INCREF(gate); Py_INCREF(stream);

@@ -26,6 +26,7 @@ from ied.relay.wiring import relay_wiring
 from ied.runtime.node import Node, NodeOutput
 from ied.scl.model import SclDocument
 from ied.scl.resolve import resolve_ied
+from ied.security.keys import KeyStore
 from ied.simulator.node import GridNode
 from ied.simulator.wiring import grid_wiring
 
@@ -49,12 +50,13 @@ class Station:
 class MemoryFleet:
     """`relays` (less the scenario's silenced ones, as `ied fleet` leaves them out) and the
     grid node, sending only the merging units some running relay listens to. Each station
-    receives what its port on the lab's bridge would: the streams its SCL wiring names."""
+    receives what its port on the lab's bridge would: the streams its SCL wiring names.
+    `keys` go to every node, as `ied fleet --keys` hands its key file to every process."""
 
     def __init__(self, doc: SclDocument, relays: Sequence[str],
                  groups: Mapping[str, SettingGroups], protection: ProtectionSettings,
                  grid: Grid, scenario: Scenario, *, rate: float | None = None,
-                 grid_name: str = "GRID") -> None:
+                 grid_name: str = "GRID", keys: KeyStore | None = None) -> None:
         self.scenario = scenario
         hub = MemoryHub()
         running = [r for r in relays if r not in scenario.silenced_relays]
@@ -63,7 +65,7 @@ class MemoryFleet:
         for name in running:
             wiring = relay_wiring(resolve_ied(doc, name))
             link = hub.link(groups=wiring.multicast_groups())
-            node = RelayNode(wiring, groups[name], protection, link.mac)
+            node = RelayNode(wiring, groups[name], protection, link.mac, keys=keys)
             self.stations.append(Station(name, node, link))
             statuses.append(wiring.status.dst_mac)
         wiring = grid_wiring(doc, grid_name)
@@ -74,7 +76,7 @@ class MemoryFleet:
             clearing=protection.coordination.clearing, start=0.0,
             silent=frozenset(scenario.silenced_relays),
             merging_units=frozenset(mu.name for mu in wiring.merging_units
-                                    if set(mu.relays) & set(running)))
+                                    if set(mu.relays) & set(running)), keys=keys)
         self.stations.append(Station(grid_name, self.grid, link))
 
     def run(self) -> dict[str, list[dict[str, Any]]]:

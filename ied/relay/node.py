@@ -37,6 +37,8 @@ from ied.runtime.log_events import (
     decision_record,
     supervision_record,
 )
+from ied.security.keys import KeyStore
+from ied.security.streams import requiring, signing_ring, stream_name
 from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT, Kind, Reason, WireEvent
 from ied.sv.pdu import SvFrame
 from ied.sv.stream import SV_ETHERTYPE
@@ -124,18 +126,23 @@ def ethertype(frame: bytes) -> int:
 class RelayNode:
     def __init__(self, wiring: RelayWiring, groups: SettingGroups,
                  settings: ProtectionSettings, src_mac: bytes, *,
-                 simulation: bool = False) -> None:
+                 simulation: bool = False, keys: KeyStore | None = None) -> None:
+        """`keys` (a key file's): the streams it lists are signed (the status) or must
+        carry a valid tag (everything subscribed), as ied.security.streams says."""
         self.wiring = wiring
         self.machine = RelayMachine(wiring.name, wiring.roles, groups, settings)
         self._neighbours = {n.stream.gocb_ref: n for n in wiring.neighbours}
         streams = [n.stream for n in wiring.neighbours]
         if wiring.grid is not None:
             streams.append(wiring.grid.stream)
-        self.goose_in = GooseSubscriber(streams, simulation_mode=simulation)
-        self.sv_in = SvSubscriber([wiring.measurement.stream], simulation_mode=simulation,
-                                  min_loss_timeout=SV_LOSS_TIMEOUT)
+        self.goose_in = GooseSubscriber([requiring(s, keys) for s in streams],
+                                        simulation_mode=simulation, keys=keys)
+        self.sv_in = SvSubscriber([requiring(wiring.measurement.stream, keys)],
+                                  simulation_mode=simulation, min_loss_timeout=SV_LOSS_TIMEOUT,
+                                  keys=keys)
         self.publisher = GoosePublisher(wiring.status, src_mac, simulation=simulation,
-                                        min_tal=MIN_TAL)
+                                        min_tal=MIN_TAL,
+                                        keys=signing_ring(wiring.status, keys))
         self._stale: set[str] = set()
         self._current_lost = True
         self.gate = SampleGate(wiring.measurement.channel, wiring.measurement.stream.smp_rate)
@@ -175,6 +182,13 @@ class RelayNode:
             "counters": {"goose": self.goose_in.counts, "sv": self.sv_in.counts},
         }
 
+    def authenticated(self) -> list[str]:
+        """The streams whose frames carry a tag here: the signed status, and every
+        subscribed stream that requires one."""
+        subscribed = [*self.goose_in.streams(), self._rest_state.config]
+        return sorted({*(stream_name(c) for c in subscribed if c.security_required),
+                       *([self.wiring.status.gocb_ref] if self.publisher.keys else [])})
+
     @property
     def last_smp_cnt(self) -> int | None:
         """smpCnt of the last sample the protection has run on (None before the first)."""
@@ -182,12 +196,14 @@ class RelayNode:
 
     def at_rest_taker(self) -> Callable[[bytes], bool | None] | None:
         """A C callable that takes an at-rest sample (True) at `gate.now`, or leaves the
-        frame (None) for `receive`; None where C does not run. For RawLink's
-        recv_absorbing: a relay at rest then wakes without running Python per frame."""
+        frame (None) for `receive`; None where C does not run, and for a merging unit whose
+        stream requires a tag (the C taker does not look past Length, where the tag is, so
+        it declines to be made). For RawLink's recv_absorbing: a relay at rest then wakes
+        without running Python per frame."""
         if fast is None:
             return None
         sv = self.sv_in
-        taker: Callable[[bytes], bool | None] = fast.rest_taker(
+        taker: Callable[[bytes], bool | None] | None = fast.rest_taker(
             self._rest_state, sv.counts_by_key, sv.simulation_mode, self.gate,
             self._rest_stream)
         return taker

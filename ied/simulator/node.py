@@ -18,6 +18,8 @@ from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel
 from ied.runtime.log_events import BreakerOpen, FaultInception, GridEvent, LogRecord, TripReceived
+from ied.security.keys import KeyStore
+from ied.security.streams import requiring, signing_ring
 from ied.simulator.wiring import GridWiring
 from ied.supervision import MIN_TAL, Kind
 from ied.sv.publisher import SvPublisher
@@ -42,8 +44,12 @@ class GridNode:
     def __init__(self, wiring: GridWiring, model: GridModel, src_mac: bytes, *,
                  sample_rate: float, clearing: float, start: float,
                  silent: frozenset[str] = frozenset(), simulation: bool = False,
-                 merging_units: frozenset[str] | None = None) -> None:
-        """`merging_units` limits the SV streams sent to those named (None: all of them)."""
+                 merging_units: frozenset[str] | None = None,
+                 keys: KeyStore | None = None) -> None:
+        """`merging_units` limits the SV streams sent to those named (None: all of them).
+        `keys` (a key file's): the streams it lists are signed (merging units, the grid
+        condition) or must carry a valid tag (the relays' trips), as
+        ied.security.streams says."""
         self.wiring = wiring
         self.model = model
         self.rate = sample_rate
@@ -55,13 +61,15 @@ class GridNode:
         # carries smpCnt n: the relays' sample clocks then read model time.
         self._channels = [(SvPublisher(replace(mu.stream, smp_rate=round(sample_rate)), src_mac,
                                        simulation=simulation, announce_rate=True,
-                                       first_sample=FIRST_SAMPLE),
+                                       first_sample=FIRST_SAMPLE,
+                                       keys=signing_ring(mu.stream, keys)),
                            [index[r] for r in mu.relays]) for mu in wiring.merging_units
                           if merging_units is None or mu.name in merging_units]
         self.condition = GoosePublisher(wiring.condition, src_mac, simulation=simulation,
-                                        min_tal=MIN_TAL)
-        self.trips_in = GooseSubscriber([t.stream for t in wiring.trips],
-                                        simulation_mode=simulation)
+                                        min_tal=MIN_TAL,
+                                        keys=signing_ring(wiring.condition, keys))
+        self.trips_in = GooseSubscriber([requiring(t.stream, keys) for t in wiring.trips],
+                                        simulation_mode=simulation, keys=keys)
         self._trip_of = {t.stream.gocb_ref: t for t in wiring.trips}
         self._start = start
         self._samples = 0

@@ -21,9 +21,14 @@ from ied.grid.scenario import load_scenario
 from ied.grid.topology import Grid, load_grid
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
+from ied.relay.node import RelayNode
 from ied.runtime.log_events import DECISION
 from ied.scl.loader import load
 from ied.scl.model import SclDocument
+from ied.scl.naming import DataSetNames
+from ied.security.keys import KeyStore
+from ied.security.mac import HMAC_SHA256_128
+from ied.security.provision import provision
 
 REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / "configs" / "microgrid.yaml"
@@ -72,11 +77,16 @@ def groups() -> dict[str, SettingGroups]:
     return {name: SettingGroups.from_dict(spec) for name, spec in relays.items()}
 
 
+def fleet(scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups], scenario: Path,
+          relays: tuple[str, ...] | list[str], keys: KeyStore | None = None) -> MemoryFleet:
+    protection = ProtectionSettings.from_mapping(yaml.safe_load(CONFIG.read_text())["protection"])
+    return MemoryFleet(scd, relays, groups, protection, grid, load_scenario(scenario, grid),
+                       keys=keys)
+
+
 def run(scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups], scenario: Path,
         relays: tuple[str, ...] | list[str]) -> Logs:
-    protection = ProtectionSettings.from_mapping(yaml.safe_load(CONFIG.read_text())["protection"])
-    return MemoryFleet(scd, relays, groups, protection, grid,
-                       load_scenario(scenario, grid)).run()
+    return fleet(scd, grid, groups, scenario, relays).run()
 
 
 def test_l12_fault_trips_r12_and_r21_by_rule_1_and_opens_exactly_their_breakers(
@@ -95,6 +105,25 @@ def test_the_same_inputs_give_the_same_run_to_the_record(
         scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups]) -> None:
     assert run(scd, grid, groups, L12, NEIGHBOURHOOD) == run(scd, grid, groups, L12,
                                                              NEIGHBOURHOOD)
+
+
+def test_with_every_stream_authenticated_the_run_is_the_same_to_the_record(
+        scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups]) -> None:
+    """A key file for every control block (as `ied keys generate` writes and `ied fleet
+    --keys` hands out): every stream is signed and checked, and the run logs exactly what
+    the plain run logs, so no frame was refused and every decision is the same."""
+    names = DataSetNames.from_document(scd)
+    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    secured = fleet(scd, grid, groups, L12, NEIGHBOURHOOD, keys)
+    logs = secured.run()
+    assert logs == run(scd, grid, groups, L12, NEIGHBOURHOOD)
+    for station in secured.stations[:-1]:
+        node = station.node
+        assert isinstance(node, RelayNode)
+        assert node.publisher.keys is not None
+        assert all(s.security_required for s in node.goose_in.streams())
+        assert node.sv_in.counts["accepted:sample"] > 0
+    assert secured.grid.trips_in.counts.get("accepted:new-state", 0) > 0
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])

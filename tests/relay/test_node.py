@@ -11,10 +11,16 @@ import pytest
 
 from ied.goose.pdu import decode_frame
 from ied.protection.events import Pickup, Trip, TripDelayed
-from ied.relay.node import HEALTH_ALARM, HEALTH_OK, RelayNode
+from ied.relay.node import HEALTH_ALARM, HEALTH_OK, NOTHING, RelayNode
 from ied.scl.loader import load
+from ied.scl.naming import DataSetNames
+from ied.security.extension import verify
+from ied.security.keys import Key, KeyRing, KeyStore
+from ied.security.mac import HMAC_SHA256_128
+from ied.security.provision import provision
 from ied.sv.pdu import decode_frame as sv_decode
 from ied.sv.pdu import encode_frame as sv_encode
+from ied.sv.publisher import SvPublisher
 from tests.relay.peers import PROTECTION, SCD, Peers, r12_groups, wiring_of
 
 SAMPLE = 1 / wiring_of(load(SCD), "R12").measurement.stream.smp_rate  # the SCD's rate
@@ -213,3 +219,75 @@ def test_a_frame_announcing_another_smp_rate_never_turns_the_clock_back(
     assert node.gate.time == pytest.approx(before + SAMPLE)
     feed(node, [peers.current(10.0)], 0.03)
     assert node.gate.time == pytest.approx(before + 2 * SAMPLE)
+
+
+def keyed_r12(scd: Any) -> tuple[RelayNode, Peers, KeyStore]:
+    """R12 given a key file for every control block of the SCD (as `ied fleet --keys`),
+    and peers that sign with it."""
+    names = DataSetNames.from_document(scd)
+    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    wiring = wiring_of(scd, "R12")
+    node = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"),
+                     keys=keys)
+    peers = Peers(scd, wiring)
+    peers.mu.keys = keys.ring(wiring.measurement.stream.sv_id)
+    for name, publisher in peers.goose.items():
+        publisher.keys = keys.ring(wiring_of(scd, name).status.gocb_ref)
+    return node, peers, keys
+
+
+def as_the_daemon(node: RelayNode, frame: bytes, now: float) -> Any:
+    """What `ied relay` does with a frame: its at-rest taker first where there is one."""
+    taker = node.at_rest_taker()
+    node.gate.now = now
+    return NOTHING if taker is not None and taker(frame) else node.receive(frame, now,
+                                                                           1.7e9 + now)
+
+
+def test_with_keys_r12_signs_its_status_and_requires_tags_on_all_it_hears(scd: Any) -> None:
+    node, _, keys = keyed_r12(scd)
+    status = node.start(0.0, 1.7e9).frames[0]
+    assert verify(status, keys.ring(node.wiring.status.gocb_ref), 0.0) is None
+    subscribed = [n.stream.gocb_ref for n in node.wiring.neighbours]
+    assert node.authenticated() == sorted({
+        node.wiring.status.gocb_ref, *subscribed, node.wiring.grid.stream.gocb_ref,  # type: ignore[union-attr]
+        node.wiring.measurement.stream.sv_id})
+
+
+def test_a_relay_requiring_tags_rejects_forged_and_untagged_samples_even_at_rest(
+        scd: Any) -> None:
+    """At rest, a plain relay's samples are taken in C past the subscriber (where built);
+    with a tag required every sample takes the tag check, so a forger's untagged or
+    wrongly keyed frame moves nothing: not the sample clock, not the current, no pickup."""
+    node, peers, _ = keyed_r12(scd)
+    assert node.at_rest_taker() is None  # the C taker declines a secured stream
+    node.start(0.0, 1.7e9)
+    for i in range(1, 6):
+        out = as_the_daemon(node, peers.current(10.0), i * SAMPLE)
+        assert out.wire == []
+    assert node.sv_in.counts == {"accepted:sample": 5}
+    before = (node.gate.last_smp_cnt, node.gate.current, node.gate.time)
+    stream = node.wiring.measurement.stream
+    wrong_key = KeyRing(HMAC_SHA256_128, {1: Key(1, b"\x55" * 32)})
+
+    def forged(amps: float, keys: KeyRing | None) -> bytes:
+        """The merging unit's next sample, as a forger without its key makes it."""
+        values = [0] * peers.channels
+        values[peers.channel] = round(amps * 1000)
+        frame = SvPublisher(stream, bytes(6), first_sample=peers.mu.smp_cnt,
+                            keys=keys).sample(tuple(values))
+        assert frame is not None
+        return frame
+
+    above = 3 * r12_groups().fallback.pickup_a
+    for frame, reason in ((forged(20.0, None), "auth-missing"),       # at rest: C would take
+                          (forged(20.0, wrong_key), "auth-bad-mac"),  # these two
+                          (forged(above, wrong_key), "auth-bad-mac")):
+        out = as_the_daemon(node, frame, 6 * SAMPLE)
+        assert [(e.kind, e.reason) for e in out.wire] == [("rejected", reason)]
+        assert out.decisions == []
+        assert (node.gate.last_smp_cnt, node.gate.current, node.gate.time) == before
+    assert node.sv_in.counts == {"accepted:sample": 5, "rejected:auth-missing": 1,
+                                 "rejected:auth-bad-mac": 2}
+    out = as_the_daemon(node, peers.current(10.0), 6 * SAMPLE)  # the real next sample
+    assert out.wire == [] and node.gate.last_smp_cnt == (before[0] + 1) % stream.smp_rate

@@ -16,6 +16,10 @@ from ied.grid.topology import load_grid
 from ied.runtime.log_events import BREAKER_OPEN, BreakerOpen, FaultInception, TripReceived
 from ied.scl.loader import load
 from ied.scl.model import SclDocument
+from ied.scl.naming import DataSetNames
+from ied.security.extension import verify
+from ied.security.mac import HMAC_SHA256_128
+from ied.security.provision import provision
 from ied.simulator.node import FIRST_SAMPLE, GridNode
 from ied.simulator.wiring import grid_wiring
 from ied.sv.pdu import decode_frame as sv_decode
@@ -133,3 +137,26 @@ def test_rebase_puts_the_next_sample_now_and_says_how_much_was_given_up(
     assert node.rebase(due + 0.25) == pytest.approx(0.25)
     assert node.next_sample() == pytest.approx(due + 0.25)
     assert node.next_deadline() <= node.next_sample()
+
+
+def test_with_keys_it_signs_what_it_sends_and_opens_no_breaker_on_an_unsigned_trip(
+        scd: SclDocument) -> None:
+    """Given a key file for the SCD's control blocks: every merging unit's frame and the
+    grid condition carry a valid tag, and a trip GOOSE without one (a forger's) is
+    rejected and schedules nothing, while the signed one does."""
+    names = DataSetNames.from_document(scd)
+    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    node = grid_node(scd, keys=keys)
+    condition = node.start(10.0, 1.7e9).frames[0]
+    assert verify(condition, keys.ring(node.wiring.condition.gocb_ref), 10.0) is None
+    frames = node.sample(node.next_sample(), 1.7e9).frames
+    assert len(frames) == len(node.wiring.merging_units)
+    for frame in frames:
+        sv_id = sv_decode(frame).asdus[0].sv_id
+        assert verify(frame, keys.ring(sv_id), 0.0) is None
+    assert node.receive(trip(scd, "R12"), 10.01, 1.7e9).events == []
+    assert node.trips_in.counts == {"rejected:auth-missing": 1}
+    r12 = wiring_of(scd, "R12").status
+    signed = GoosePublisher(r12, bytes(6), keys=keys.ring(r12.gocb_ref))
+    received = node.receive(signed.change(status(True, True), 10.0, 1.7e9), 10.01, 1.7e9)
+    assert [type(e) for e in received.events] == [TripReceived]
