@@ -28,6 +28,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.paper",
     "ied.commands.settings",
     "ied.commands.scl",
+    "ied.commands.keys",
     "ied.commands.status",
     "ied.commands.top",
     "ied.commands.containers",

@@ -35,6 +35,8 @@ BAD_INPUT: dict[str, tuple[list[str], str]] = {
     "paper": (["paper", "--tables", "x"], "unknown tables: X"),
     "settings": (["settings", "derive", "--relays", "R99"], "unknown relays: R99"),
     "scl": (["scl", "inspect", f"{MISSING}/none.scd"], "none.scd"),
+    "keys": (["keys", "generate", "--scl", f"{MISSING}/none.scd", "-o", f"{MISSING}/k.yaml"],
+             "none.scd"),
     "status": (["status", "NOPE", "--socket", f"{MISSING}/NOPE.sock"], "NOPE is not running"),
     "top": (["top", "--run-dir", MISSING], "no such folder"),
     "containers": (["containers", "up", "--detach"], "--detach"),
@@ -67,6 +69,39 @@ def test_bad_input_is_exit_2_and_one_line(command: str) -> None:
     assert len(lines) == 1, done.stderr
     assert lines[0].startswith(f"ied {command}: ") and words in lines[0], done.stderr
     assert done.stdout == ""
+
+
+# Every daemon that takes a key file, with inputs that are good but for that file.
+SCD = str(REPO / "scl" / "microgrid.scd")
+KEYED: dict[str, list[str]] = {
+    "relay": ["relay", "--scl", SCD, "--ied", "R12", "--iface", "eth0"],
+    "grid": ["grid", "--scl", SCD, "--iface", "eth0"],
+    "fleet": ["fleet", "--relays", "R12,R21"],
+    "publish": ["publish", "--iface", "eth0"],
+    "subscribe": ["subscribe", "--iface", "eth0"],
+}
+BAD_KEY_FILES = {
+    "missing": (None, "k.yaml"),
+    "not a mapping": ("[1, 2]", "expected a mapping"),
+    "short key": ("a: {keys: [{id: 1, key: '0011'}]}", "2 octets"),
+}
+
+
+@pytest.mark.parametrize("problem", sorted(BAD_KEY_FILES))
+@pytest.mark.parametrize("command", sorted(KEYED))
+def test_a_bad_key_file_is_exit_2_and_one_line(command: str, problem: str,
+                                               tmp_path: Path) -> None:
+    text, words = BAD_KEY_FILES[problem]
+    keys = tmp_path / "k.yaml"
+    if text is not None:
+        keys.write_text(text)
+    done = subprocess.run([sys.executable, "-m", "ied", *KEYED[command], "--keys", str(keys)],
+                          cwd=REPO, capture_output=True, text=True, timeout=120, check=False,
+                          env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert done.returncode == EXIT_BAD_INPUT, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in done.stderr, done.stderr
+    assert lines[0].startswith(f"ied {command}: ") and words in lines[0], done.stderr
 
 
 @pytest.mark.parametrize("error", [

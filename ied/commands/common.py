@@ -1,5 +1,5 @@
-"""Helpers the wire commands share: argument types, opening a raw link for the operator, and
-an SCL file's data-set names."""
+"""Helpers the wire commands share: argument types, opening a raw link for the operator, an
+SCL file's data-set names, and the IEC 62351-6 key file."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from ied.ethernet import parse_mac
 from ied.link.raw import RawLink
 from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
+from ied.security.keys import KeyStore, load_keystore
 
 
 def mac_arg(text: str) -> bytes:
@@ -31,11 +32,14 @@ def int_arg(text: str) -> int:
 
 
 def add_iface_args(parser: argparse.ArgumentParser) -> None:
+    """The arguments of a command on the wire: its interface, and the key file that
+    authenticates what it sends and hears."""
     parser.add_argument("--iface", required=True, help="network interface (inside a netns)")
     parser.add_argument(
         "--allow-root-namespace", action="store_true",
         help="permit a raw socket in the root network namespace (off: refused for safety)",
     )
+    add_keys_arg(parser)
 
 
 def open_link(args: argparse.Namespace) -> RawLink:
@@ -54,3 +58,15 @@ def scl_names(path: Path | None) -> DataSetNames | None:
     if path is None:
         return None
     return DataSetNames.from_document(load(path))  # or SclError (exit 2), saying where
+
+
+def add_keys_arg(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--keys", type=Path, default=None,
+        help="IEC 62351-6 key file (`ied keys generate`): the streams it lists are signed "
+             "and must carry a valid tag (docs/security.md)")
+
+
+def load_keys(args: argparse.Namespace) -> KeyStore | None:
+    """`--keys FILE`, or None; a bad file is a UsageError (exit 2) naming what is wrong."""
+    return None if args.keys is None else load_keystore(args.keys)

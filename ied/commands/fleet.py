@@ -2,9 +2,12 @@
 processes in network namespaces, one fault scenario, a capture and a report.
 
     ied fleet [--scenario configs/scenarios/l12-pole-pole.yaml] [--relays R12,R21,...]
+              [--keys FILE]
 
 Silenced relays of the scenario are not started, so their neighbours hear nothing from
-them. Output: out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.png (.svg).
+them. `--keys` goes to every process: the streams the key file lists are signed and must
+carry a valid IEC 62351-6 tag everywhere (`ied keys generate` writes one for the SCD).
+Output: out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.png (.svg).
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from ied.commands.common import add_keys_arg, load_keys
 from ied.commands.relay import load_groups
 from ied.config_paths import CONFIGS, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS, DefaultFile
 from ied.errors import UsageError
@@ -39,6 +43,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="SV samples/s per merging unit (default: the SCD's smpRate, 1000: "
                         "what 40 relay processes and the simulator hold on 2 cores)")
     p.add_argument("--out", type=Path, default=Path("out"))
+    add_keys_arg(p)
     p.set_defaults(func=run)
 
 
@@ -59,6 +64,7 @@ def run(args: argparse.Namespace) -> int:
     if unknown:
         raise UsageError(f"not relays of {args.scl}: {', '.join(unknown)}")
     running = [r for r in relays if r not in scenario.silenced_relays]
+    keys = load_keys(args)  # a bad file stops here, not in 40 processes
     if scenario.fault is not None:
         watch = [r.name for r in grid.relays if r.line == scenario.fault.line]
     else:
@@ -66,10 +72,12 @@ def run(args: argparse.Namespace) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     _progress(f"scenario: {scenario.name}; {len(running)} relays"
               + (f" ({', '.join(scenario.silenced_relays)} silent)"
-                 if scenario.silenced_relays else ""))
+                 if scenario.silenced_relays else "")
+              + (f"; authenticated: the {len(keys.rings)} streams of {args.keys}"
+                 if keys is not None else ""))
     result = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
                           scenario=args.scenario, relays=running, rate=args.rate,
-                          out=args.out, progress=_progress)
+                          out=args.out, progress=_progress, keys=args.keys)
     groups = {r: load_groups(args.settings, r) for r in watch if r in running}
     report = write_report(result, wiring, scenario, args.out, watch, groups).path
     print(report.read_text())

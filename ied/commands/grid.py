@@ -1,6 +1,6 @@
 """`ied grid`: the grid-state publisher, standing in for the paper's OPAL-RT simulator.
 
-    ied grid --scl scl/microgrid.scd --iface eth0 [--scenario FILE] [--rate N]
+    ied grid --scl scl/microgrid.scd --iface eth0 [--scenario FILE] [--rate N] [--keys FILE]
 
 It runs the grid model at the pace of the wall clock, sends every merging unit's currents as
 Sampled Values and the grid condition as GOOSE, and opens a relay's breaker 24 ms after its
@@ -8,7 +8,9 @@ trip GOOSE arrives. It never runs more than `emulation.max_lead_ms` ahead of the
 slowest relay that keeps a progress mark in `--run-dir` (ied.runtime.pacing), and holds
 the fleet until that relay catches up; when the host cannot keep pace it slows the
 simulation down, says so in the log, and never skips a sample. Fault inception and every
-breaker operation are logged with model and wall-clock time.
+breaker operation are logged with model and wall-clock time. With `--keys`, the merging
+units and the grid condition the key file lists are signed, and the relays' trips it lists
+must carry a valid IEC 62351-6 tag (ied.security.streams).
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from pathlib import Path
 
 import yaml
 
-from ied.commands.common import add_iface_args, open_link
+from ied.commands.common import add_iface_args, load_keys, open_link
 from ied.config_paths import GRID_DESCRIPTION
 from ied.errors import UsageError
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
@@ -161,13 +163,14 @@ def run(args: argparse.Namespace) -> int:
         if unknown:
             raise UsageError(f"unknown merging units: {', '.join(unknown)}")
     duration = args.duration if args.duration is not None else scenario.duration_s
+    keys = load_keys(args)
     daemon = Daemon.open(partial(open_link, args), running=GRID_RUNNING, stopped=GRID_STOPPED,
                          ied=args.ied, scenario=scenario.name)
     try:
         node = GridNode(wiring, scenario.build_model(grid), daemon.link.mac, sample_rate=rate,
                         clearing=protection.coordination.clearing, start=daemon.loop.clock(),
                         silent=frozenset(scenario.silenced_relays), simulation=args.simulation,
-                        merging_units=units)
+                        merging_units=units, keys=keys)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     paced = sorted({r for mu in wiring.merging_units

@@ -1,11 +1,12 @@
-"""`ied publish`: send GOOSE state changes with their retransmissions on an interface."""
+"""`ied publish`: send GOOSE state changes with their retransmissions on an interface; with
+`--keys`, signed (IEC 62351-6) with the key file's ring for `--gocbref`."""
 
 from __future__ import annotations
 
 import argparse
 import time
 
-from ied.commands.common import add_iface_args, emit, int_arg, mac_arg, open_link
+from ied.commands.common import add_iface_args, emit, int_arg, load_keys, mac_arg, open_link
 from ied.commands.values import parse_values, varied
 from ied.errors import UsageError
 from ied.goose.pdu import decode_frame
@@ -65,11 +66,15 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise UsageError(f"--values {exc}") from None
     config = _check(args)
+    keys = load_keys(args)
+    if keys is not None and not keys.lists(config.gocb_ref):
+        raise UsageError(f"{args.keys}: no keys for {config.gocb_ref}")
     configure()
     log = get_logger(command="publish", gocbRef=config.gocb_ref)
     link = open_link(args)
     publisher = GoosePublisher(config, link.mac, simulation=args.simulation,
-                               nds_com=args.nds_com)
+                               nds_com=args.nds_com,
+                               keys=keys.ring(config.gocb_ref) if keys is not None else None)
     loop = Loop()
     loop.install_signal_handlers()
     interval = args.change_every / 1000.0

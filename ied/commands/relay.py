@@ -1,12 +1,15 @@
 """`ied relay`: one relay IED as a process, configured from SCL.
 
     ied relay --scl scl/microgrid.scd --ied R12 --iface eth0 [--settings FILE] [--simulation]
+              [--keys FILE]
 
 It publishes its status GOOSE, subscribes to what its ExtRefs name, runs the Fig. 7 machine
 and logs every decision as a JSON line. SIGTERM stops it cleanly. A read-only status query
 is served on a Unix socket (`ied status R12`); beside it, `R12.pace` tells the simulator
 which sample the relay has processed, and the relay's communication runs on the fleet clock
-the simulator publishes there (docs/pacing.md). Exit codes: 2 configuration, 3 link.
+the simulator publishes there (docs/pacing.md). With `--keys`, the streams the key file lists
+are signed or must carry a valid IEC 62351-6 tag (ied.security.streams). Exit codes: 2
+configuration, 3 link.
 """
 
 from __future__ import annotations
@@ -17,7 +20,7 @@ from pathlib import Path
 
 import yaml
 
-from ied.commands.common import add_iface_args, open_link
+from ied.commands.common import add_iface_args, load_keys, open_link
 from ied.config_paths import GRID_DESCRIPTION, RELAY_SETTINGS
 from ied.errors import UsageError
 from ied.protection.groups import SettingGroups
@@ -79,12 +82,14 @@ def run(args: argparse.Namespace) -> int:
     wiring = relay_wiring(resolve_ied(load(args.scl), args.ied))  # SclError names the file
     groups = load_groups(args.settings, args.ied)
     protection = load_protection(args.config)
+    keys = load_keys(args)
     status_path = args.status_socket or socket_path(args.ied)
     # Communication runs on the fleet's clock: the simulator's holds are taken out of it.
     daemon = Daemon.open(partial(open_link, args), running=RELAY_RUNNING, stopped=RELAY_STOPPED,
                          clock=FleetClock(board_path(status_path.parent)), ied=args.ied)
     link = daemon.link
-    node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation)
+    node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation,
+                     keys=keys)
     server = StatusServer(status_path, node.status)
     daemon.closing(server.close)
     daemon.loop.add_reader(server.sock.fileno(), server.serve)
@@ -115,5 +120,6 @@ def run(args: argparse.Namespace) -> int:
     return daemon.run(
         node, reader=drain,
         running={"iface": args.iface, "neighbours": sorted(wiring.roles.names),
-                 "group": node.machine.active_group.number, "status_socket": str(server.path)},
+                 "group": node.machine.active_group.number, "status_socket": str(server.path),
+                 "authenticated": node.authenticated()},
         stopped=lambda _: {"counters": node.status()["counters"]})

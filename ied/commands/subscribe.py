@@ -5,7 +5,9 @@ against their datSet, confRev and entry count, and every accepted value is named
 data set ("ref", "fc"; "scl" says which control block). A stream that is not in the file,
 or without SCL every stream, is learned from its first frame that passes the filters: its
 datSet, confRev and numDatSetEntries become the expectation every later frame is checked
-against, and its records carry "scl": null.
+against, and its records carry "scl": null. With `--keys`, a stream the key file lists
+accepts only frames with a valid IEC 62351-6 tag (ied.security.streams); the others are
+rejected with their `auth-*` reason.
 """
 
 from __future__ import annotations
@@ -13,7 +15,15 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ied.commands.common import add_iface_args, emit, int_arg, mac_arg, open_link, scl_names
+from ied.commands.common import (
+    add_iface_args,
+    emit,
+    int_arg,
+    load_keys,
+    mac_arg,
+    open_link,
+    scl_names,
+)
 from ied.errors import UsageError
 from ied.ethernet import HEADER_LEN
 from ied.goose.pdu import GooseFrame, decode_frame
@@ -22,6 +32,7 @@ from ied.goose.subscriber import GooseSubscriber
 from ied.render import goose_json
 from ied.runtime.logging import configure, get_logger
 from ied.runtime.loop import Loop
+from ied.security.streams import requiring
 from ied.supervision import Kind, Reason, WireEvent
 
 
@@ -49,9 +60,10 @@ def run(args: argparse.Namespace) -> int:
     if args.count is not None and args.count < 1:
         raise UsageError("--count must be at least 1")
     names = scl_names(args.scl)
+    keys = load_keys(args)
     configure()
     log = get_logger(command="subscribe")
-    subscriber = GooseSubscriber([], simulation_mode=args.simulation)
+    subscriber = GooseSubscriber([], simulation_mode=args.simulation, keys=keys)
 
     def passes(appid: int, gocb_ref: str, dst: bytes | None) -> bool:
         return ((args.appid is None or appid == args.appid)
@@ -60,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
 
     for stream in names.goose_streams if names is not None else ():
         if passes(stream.appid, stream.gocb_ref, stream.dst_mac):
-            subscriber.add_stream(stream)
+            subscriber.add_stream(requiring(stream, keys))
     accepted = 0
     loop = Loop()
     loop.install_signal_handlers()
@@ -76,11 +88,11 @@ def run(args: argparse.Namespace) -> int:
             return  # the subscriber reports the reason
         if wanted(decoded) and decoded.header.length >= HEADER_LEN:
             h, pdu = decoded.header, decoded.pdu
-            subscriber.add_stream(GooseStreamConfig(
+            subscriber.add_stream(requiring(GooseStreamConfig(
                 dst_mac=h.dst or b"", appid=h.appid, gocb_ref=pdu.gocb_ref,
                 dat_set=pdu.dat_set, conf_rev=pdu.conf_rev, go_id=pdu.go_id,
                 vlan_id=h.vlan_id, num_entries=pdu.num_dat_set_entries,
-            ))
+            ), keys))
             log.info("stream learned", gocbRef=pdu.gocb_ref, appid=h.appid)
 
     def report(events: list[WireEvent]) -> None:

@@ -165,12 +165,13 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
 
 def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
                  relays: Sequence[str], rate: float | None, out: Path,
-                 progress: Callable[[str], None]) -> FleetRun:
+                 progress: Callable[[str], None], keys: Path | None = None) -> FleetRun:
     """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
-    settings and configuration, status sockets and progress marks under out/run, and only
-    the merging units some running relay listens to."""
+    settings, configuration and key file (if any), status sockets and progress marks under
+    out/run, and only the merging units some running relay listens to."""
     wiring = grid_wiring(load(scl), "GRID")
-    common = ["--scl", str(scl.resolve()), "--iface", "eth0"]
+    common = ["--scl", str(scl.resolve()), "--iface", "eth0",
+              *(["--keys", str(keys.resolve())] if keys is not None else [])]
     run_dir = (out / "run").resolve()
 
     def socket(name: str) -> Path:

@@ -1,8 +1,8 @@
 """The closed loop in namespaces: `ied fleet` with the grid-state publisher and relay
 daemons. The R12 neighbourhood (R12, R21, R23, R24, R25, R32, R42, R52) at 4800 SV
-samples/s, idle and with every core busy; then every shipped scenario on the whole fleet
-at the SCD's rate, against the scenario's own `expect`. What is asserted comes from the
-processes' own logs and from the capture of the bridge."""
+samples/s, idle, with every core busy and with every stream authenticated; then every
+shipped scenario on the whole fleet at the SCD's rate, against the scenario's own `expect`.
+What is asserted comes from the processes' own logs and from the capture of the bridge."""
 
 from __future__ import annotations
 
@@ -10,21 +10,35 @@ import json
 import os
 import subprocess
 import sys
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
 import pytest
 import yaml
 
+from ied.ethernet import parse_header
 from ied.fleet.run import read_log
+from ied.goose.pdu import decode_pdu as goose_pdu
+from ied.goose.stream import GOOSE_ETHERTYPE
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
+from ied.link.pcap import PcapReader
+from ied.relay.wiring import relay_wiring
+from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
+from ied.scl.loader import load
+from ied.scl.resolve import resolve_ied
+from ied.security.extension import authenticate
+from ied.security.keys import load_keystore
+from ied.sv.pdu import decode_pdu as sv_pdu
+from ied.sv.stream import SV_ETHERTYPE
 
 pytestmark = [pytest.mark.netns]
 
 REPO = Path(__file__).resolve().parents[2]
 NEIGHBOURHOOD = "R12,R21,R23,R24,R25,R32,R42,R52"
 SCENARIOS = sorted((REPO / "configs" / "scenarios").glob("*.yaml"))
+L12 = REPO / "configs" / "scenarios" / "l12-pole-pole.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -33,15 +47,15 @@ def config() -> Path:
     return REPO / "configs" / "microgrid.yaml"
 
 
-def fleet(lab_tools: None, tmp_path: Path, config: Path, scenario: dict[str, Any]
-          ) -> tuple[dict[str, list[dict[str, Any]]], str]:
+def fleet(lab_tools: None, tmp_path: Path, config: Path, scenario: dict[str, Any],
+          *options: str) -> tuple[dict[str, list[dict[str, Any]]], str]:
     tmp_path.mkdir(parents=True, exist_ok=True)
     path = tmp_path / "scenario.yaml"
     path.write_text(yaml.safe_dump(scenario))
     out = tmp_path / "out"
     done = subprocess.run(
         [sys.executable, "-m", "ied", "fleet", "--relays", NEIGHBOURHOOD, "--rate", "4800",
-         "--scenario", str(path), "--config", str(config), "--out", str(out)],
+         "--scenario", str(path), "--config", str(config), "--out", str(out), *options],
         cwd=REPO, capture_output=True, text=True, timeout=300, check=False)
     assert done.returncode == 0, done.stderr
     logs = {p.stem: read_log(p) for p in (out / "logs").glob("*.jsonl")}
@@ -124,6 +138,45 @@ def test_decisions_and_breakers_are_the_same_with_every_core_busy(
     assert trips(busy_logs) == trips(idle_logs)
     assert opened(busy_logs) == opened(idle_logs)
     assert trips(idle_logs).get("R23") == 1, trips(idle_logs)
+
+
+def test_with_every_stream_authenticated_the_l12_fault_is_decided_the_same(
+        lab_tools: None, tmp_path: Path, config: Path) -> None:
+    """`ied fleet --keys` with a key file for every control block of the SCD: the shipped
+    L12 case gives its expected trips (R12 and R21 by rule 1) and breakers, no relay refused
+    a frame for its tag, every relay required tags on all it subscribes to, and every
+    GOOSE and SV frame on the bridge carries a valid tag in its security extension."""
+    keys = tmp_path / "keys.yaml"
+    subprocess.run([sys.executable, "-m", "ied", "keys", "generate", "--seed", "fleet-test",
+                    "-o", str(keys)], cwd=REPO, check=True, capture_output=True, timeout=120)
+    case = load_scenario(L12, load_grid(config))
+    logs, report = fleet(lab_tools, tmp_path, config, yaml.safe_load(L12.read_text()),
+                         "--keys", str(keys))
+    assert trips(logs) == dict(case.expected_trips or {}) == {"R12": 1, "R21": 1}
+    assert opened(logs) == case.expected_breakers
+    doc = load(REPO / "scl" / "microgrid.scd")
+    for name in NEIGHBOURHOOD.split(","):
+        wiring = relay_wiring(resolve_ied(doc, name))
+        (running,) = [r for r in logs[name] if r.get("event") == RELAY_RUNNING]
+        assert set(running["authenticated"]) >= {
+            wiring.status.gocb_ref, wiring.measurement.stream.sv_id,
+            *(n.stream.gocb_ref for n in wiring.neighbours)}, running
+        (stopped,) = [r for r in logs[name] if r.get("event") == RELAY_STOPPED]
+        counters = {**stopped["counters"]["goose"], **stopped["counters"]["sv"]}
+        assert not [c for c in counters if c.startswith("rejected:auth-")], counters
+        assert counters["accepted:sample"] > 0
+    assert "no expert information" in report or "tshark is not installed" in report
+    store = load_keystore(keys)
+    verdicts: Counter[tuple[int, str | None]] = Counter()
+    with PcapReader(tmp_path / "out" / "capture.pcap") as capture:
+        for packet in capture:
+            dst, src, rest = packet.l2()
+            header = parse_header(dst, src, rest)
+            stream = (goose_pdu(rest, header.apdu_start, header.apdu_stop).gocb_ref
+                      if header.ethertype == GOOSE_ETHERTYPE else
+                      sv_pdu(rest, header.apdu_start, header.apdu_stop)[0][0].sv_id)
+            verdicts[header.ethertype, authenticate(rest, header, store.ring(stream), 0.0)] += 1
+    assert set(verdicts) == {(GOOSE_ETHERTYPE, None), (SV_ETHERTYPE, None)}, verdicts
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
