@@ -1,6 +1,6 @@
 """The authentication bench: a quick run gives one sign + verify figure per frame and
-algorithm plus the whole GOOSE hop, each against the 50 us target with its met flag
-consistent with its value (no timing asserted: the machine decides that)."""
+algorithm, the whole GOOSE hop and a relay's at-rest sample, each against the 50 us target
+with its met flag consistent with its value (no timing asserted: the machine decides that)."""
 
 from __future__ import annotations
 
@@ -8,11 +8,11 @@ from ied.bench import security
 from ied.security.extension import sign, verify
 
 
-def test_quick_run_gives_a_figure_per_frame_and_algorithm_and_the_hop() -> None:
+def test_quick_run_gives_a_figure_per_frame_and_algorithm_the_hop_and_at_rest() -> None:
     figures = security.run(quick=True)
     wanted = [f"sign + verify, {kind}, {a.name}" for kind, _ in security.FRAMES
               for a in security.ALGORITHMS]
-    assert [f.name for f in figures] == [*wanted, security.HOP]
+    assert [f.name for f in figures] == [*wanted, security.HOP, security.AT_REST]
     for f in figures:
         assert f.unit == "us/frame" and f.value is not None and f.value > 0
         assert f.target == "< 50 us added per hop"
