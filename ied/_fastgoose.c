@@ -1037,8 +1037,8 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
 
 /* ---- A relay's at-rest sample: SvSubscriber.receive + RelayNode._on_sv are the reference ----
  *
- * rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker (None for a stream
- * that requires a tag); taker(frame) -> True or None. `stream` is the relay's subscription as bytes: dst MAC (6),
+ * rest_taker(state, counts, simulation_mode, gate, stream[, check]) -> RestTaker;
+ * taker(frame) -> True or None. `stream` is the relay's subscription as bytes: dst MAC (6),
  * APPID (2), confRev (4, all big-endian), then the svID; `state` its SvStreamState in the
  * subscriber, `counts` the subscriber's counts_by_key, `gate` the relay's SampleGate (whose
  * slots, named below, it reads and writes). The frame is read in place, with the rules of
@@ -1047,7 +1047,11 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
  * machine is idle, no group pending, the current not lost) does anything happen: the
  * subscriber's state and count move as for an accepted sample, the gate's sample clock and
  * current as _on_sv moves them, the progress mark is written, and the answer is True.
- * Otherwise nothing is touched and the answer is None: the reference takes the frame. */
+ * Otherwise nothing is touched and the answer is None: the reference takes the frame.
+ * A stream whose config requires security is taken only with `check`, the reference's tag
+ * check (check(frame, now) -> None when the tag is valid, else its reason), called on a
+ * frame just before it would be taken: one it refuses goes to the reference, which rejects
+ * it with that reason. Without `check` there is no taker for such a stream (None). */
 static PyObject *N_samples_seen, *N_last, *N_time, *N_current, *N_unsynced, *N_mark,
     *N_pickup_a, *N_channel, *N_rate, *N_clock_rate;
 
@@ -1098,7 +1102,8 @@ static int sv_asdu_fields(const unsigned char *b, Py_ssize_t pos, Py_ssize_t sto
 /* 0: taken, DECLINE: for the reference, -1: error. */
 static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned char *want,
                        Py_ssize_t want_len, PyObject *state, PyObject *counts,
-                       int simulation_mode, double now, PyObject *gate) {
+                       int simulation_mode, double now, PyObject *gate, PyObject *frame,
+                       PyObject *check) {
     Py_ssize_t p = 12, start, stop, s, e, as, ae;
     int tag;
     if (want_len < 12 || len < 14 || memcmp(b, want, 6)) return DECLINE;
@@ -1152,6 +1157,13 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
     if (attr_double(state, N_loss_timeout, &loss_timeout) ||
         attr_double(gate, N_samples_seen, &seen_count))
         return -1;
+    if (check != NULL) {                                          /* the IEC 62351-6 tag */
+        PyObject *reason = PyObject_CallFunction(check, "Od", frame, now);
+        if (reason == NULL) return -1;
+        int valid = reason == Py_None;
+        Py_DECREF(reason);
+        if (!valid) return DECLINE;
+    }
     /* taken: the subscriber's bookkeeping, then the relay's, then the mark */
     PyObject *cnt = PyLong_FromLong(smp_cnt);
     if (cnt == NULL) return -1;
@@ -1204,12 +1216,13 @@ static PyObject *N_now;
  * from the gate (the wake-up's clock reading). ring_recv's absorb. */
 typedef struct {
     PyObject_HEAD
-    PyObject *state, *counts, *gate, *stream;
+    PyObject *state, *counts, *gate, *stream, *check;  /* check: NULL for a plain stream */
     int simulation_mode;
 } RestTaker;
 
 static void rest_taker_dealloc(RestTaker *t) {
     Py_XDECREF(t->state); Py_XDECREF(t->counts); Py_XDECREF(t->gate); Py_XDECREF(t->stream);
+    Py_XDECREF(t->check);
     Py_TYPE(t)->tp_free((PyObject *)t);
 }
 
@@ -1225,7 +1238,7 @@ static PyObject *rest_taker_call(RestTaker *t, PyObject *args, PyObject *kw) {
     if (PyObject_GetBuffer(frame, &f, PyBUF_SIMPLE)) return NULL;
     if (PyObject_GetBuffer(t->stream, &w, PyBUF_SIMPLE)) { PyBuffer_Release(&f); return NULL; }
     int rc = rest_sample(f.buf, f.len, w.buf, w.len, t->state, t->counts, t->simulation_mode,
-                         now, t->gate);
+                         now, t->gate, frame, t->check);
     PyBuffer_Release(&f);
     PyBuffer_Release(&w);
     if (rc < 0) return NULL;
@@ -1243,15 +1256,15 @@ static PyTypeObject RestTakerType = {
     .tp_doc = "A relay's at-rest sample taker: call it with a frame.",
 };
 
-/* rest_taker(state, counts, simulation_mode, gate, stream) -> RestTaker, or None (declined)
- * for a stream whose config requires security: a taker reads nothing past Length, where
- * the IEC 62351-6 tag is, so such a stream's samples all take the reference's tag check. */
+/* rest_taker(state, counts, simulation_mode, gate, stream[, check]) -> RestTaker, or None
+ * (declined) for a stream whose config requires security when no `check` is given: the
+ * taker reads nothing past Length, where the IEC 62351-6 tag is. */
 static PyObject *rest_taker(PyObject *self, PyObject *args) {
-    PyObject *state, *counts, *gate, *stream;
+    PyObject *state, *counts, *gate, *stream, *check = Py_None;
     int simulation_mode;
     if (!CONFIGURED()) return NULL;
-    if (!PyArg_ParseTuple(args, "OO!pOO!", &state, &PyDict_Type, &counts, &simulation_mode,
-                          &gate, &PyBytes_Type, &stream))
+    if (!PyArg_ParseTuple(args, "OO!pOO!|O", &state, &PyDict_Type, &counts, &simulation_mode,
+                          &gate, &PyBytes_Type, &stream, &check))
         return NULL;
     PyObject *config = PyObject_GetAttrString(state, "config");
     if (config == NULL) return NULL;
@@ -1261,11 +1274,13 @@ static PyObject *rest_taker(PyObject *self, PyObject *args) {
     int must_verify = PyObject_IsTrue(secured);
     Py_DECREF(secured);
     if (must_verify < 0) return NULL;
-    if (must_verify) return decline();
+    if (must_verify && check == Py_None) return decline();
     RestTaker *t = PyObject_New(RestTaker, &RestTakerType);
     if (t == NULL) return NULL;
     Py_INCREF(state); Py_INCREF(counts); Py_INCREF(gate); Py_INCREF(stream);
     t->state = state; t->counts = counts; t->gate = gate; t->stream = stream;
+    t->check = NULL;
+    if (must_verify) { Py_INCREF(check); t->check = check; }  /* a plain stream needs none */
     t->simulation_mode = simulation_mode;
     return (PyObject *)t;
 }

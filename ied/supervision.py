@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple, Protocol
 from ied.ethernet import Header, no_fast_path
 
 if TYPE_CHECKING:
-    from ied.security.keys import KeyStore
+    from ied.security.keys import KeyRing, KeyStore
 
 # Supervision floors for IEDs that are processes on a shared host, where a few milliseconds
 # of scheduling delay are normal: a status GOOSE lives at least MIN_TAL, and a merging unit
@@ -151,14 +151,18 @@ class FrameSubscriber:
         whole-frame decoder does not look past Length, where the security extension is."""
         self.decode_fast = no_fast_path  # type: ignore[method-assign]
 
+    def key_ring(self, stream: str) -> KeyRing:
+        """The keys a tag on `stream` is checked under (none without a key file)."""
+        from ied.security.keys import KeyStore  # it imports Reason from here
+
+        return (self.keys or KeyStore()).ring(stream)
+
     def _unauthentic(self, rest: bytes, header: Header, stream: str, now: float,
                      events: list[WireEvent]) -> bool:
         """Count and report a frame of `stream` without a valid IEC 62351-6 tag."""
         from ied.security.extension import authenticate  # it imports Reason from here
-        from ied.security.keys import KeyStore
 
-        ring = (self.keys or KeyStore()).ring(stream)
-        reason = authenticate(rest, header, ring, now)
+        reason = authenticate(rest, header, self.key_ring(stream), now)
         if reason is None:
             return False
         self._counter.add(events, WireEvent(Kind.REJECTED, reason, stream, now))

@@ -6,9 +6,9 @@ out because its HMAC cost 1.8 ms per frame; the target is under 50 us.
 A subscriber of a secured stream also gives up the C whole-frame decoder (the tag lies past
 Length, where it does not look), so one more figure times a whole GOOSE hop: sign, then a
 subscriber's receive of the signed frame, less the receive of the same frame unsigned. A
-relay gives up more: its C at-rest taker, which takes a quiet sample with no Python at all,
-declines a stream that requires a tag, so the last figure times R12 at rest, per merging-unit
-sample: sign, then the reference path with the tag check, less the plain sample as the
+relay's C at-rest taker, which takes a quiet sample with no Python at all, calls the
+reference's tag check on a stream that requires a tag, so the last figure times R12 at rest,
+per merging-unit sample: sign, then the secured sample, less the plain one, each as the
 daemon takes it (in C where built)."""
 
 from __future__ import annotations
@@ -124,8 +124,8 @@ def _at_rest(budget: float, repeat: int) -> Figure:
     unsigned = bench_sv_frame()
     signing = time_call(lambda: sign(unsigned, KEY, HMAC_SHA256_128), budget, repeat)
     return _added(AT_REST, signing.median_us + with_tag.median_us - without.median_us,
-                  f"sign {signing.text()}; sample with a tag required, Python path "
-                  f"{with_tag.text()}; plain sample as the daemon takes it {without.text()}")
+                  f"sign {signing.text()}; sample with a tag required {with_tag.text()}; "
+                  f"plain sample {without.text()}")
 
 
 def run(quick: bool) -> list[Figure]:

@@ -37,6 +37,7 @@ from ied.runtime.log_events import (
     decision_record,
     supervision_record,
 )
+from ied.security.extension import verify
 from ied.security.keys import KeyStore
 from ied.security.streams import requiring, signing_ring, stream_name
 from ied.supervision import MIN_TAL, SV_LOSS_TIMEOUT, Kind, Reason, WireEvent
@@ -196,16 +197,23 @@ class RelayNode:
 
     def at_rest_taker(self) -> Callable[[bytes], bool | None] | None:
         """A C callable that takes an at-rest sample (True) at `gate.now`, or leaves the
-        frame (None) for `receive`; None where C does not run, and for a merging unit whose
-        stream requires a tag (the C taker does not look past Length, where the tag is, so
-        it declines to be made). For RawLink's recv_absorbing: a relay at rest then wakes
-        without running Python per frame."""
+        frame (None) for `receive`; None where C does not run. For RawLink's
+        recv_absorbing: a relay at rest then wakes without running Python per frame. On a
+        merging-unit stream that requires a tag, the taker calls the reference's tag
+        check (ied.security.extension.verify) on each sample it would take, and leaves
+        one whose tag fails to `receive`, which rejects it with the reason."""
         if fast is None:
             return None
         sv = self.sv_in
-        taker: Callable[[bytes], bool | None] | None = fast.rest_taker(
+        config = self._rest_state.config
+        ring = sv.key_ring(config.sv_id)
+
+        def tag_check(frame: bytes, now: float) -> str | None:
+            return verify(frame, ring, now)
+
+        taker: Callable[[bytes], bool | None] = fast.rest_taker(
             self._rest_state, sv.counts_by_key, sv.simulation_mode, self.gate,
-            self._rest_stream)
+            self._rest_stream, tag_check if config.security_required else None)
         return taker
 
     # -- inputs -----------------------------------------------------------------------

@@ -9,6 +9,7 @@ from typing import Any
 
 import pytest
 
+from ied._accel import fast
 from ied.goose.pdu import decode_frame
 from ied.protection.events import Pickup, Trip, TripDelayed
 from ied.relay.node import HEALTH_ALARM, HEALTH_OK, NOTHING, RelayNode
@@ -256,15 +257,16 @@ def test_with_keys_r12_signs_its_status_and_requires_tags_on_all_it_hears(scd: A
 
 def test_a_relay_requiring_tags_rejects_forged_and_untagged_samples_even_at_rest(
         scd: Any) -> None:
-    """At rest, a plain relay's samples are taken in C past the subscriber (where built);
-    with a tag required every sample takes the tag check, so a forger's untagged or
-    wrongly keyed frame moves nothing: not the sample clock, not the current, no pickup."""
+    """At rest, a relay's samples are taken in C past the subscriber (where built); with a
+    tag required the C taker checks each tag first, so a forger's untagged or wrongly keyed
+    frame moves nothing: not the sample clock, not the current, no pickup."""
     node, peers, _ = keyed_r12(scd)
-    assert node.at_rest_taker() is None  # the C taker declines a secured stream
     node.start(0.0, 1.7e9)
     for i in range(1, 6):
         out = as_the_daemon(node, peers.current(10.0), i * SAMPLE)
         assert out.wire == []
+        if i > 1 and fast is not None:
+            assert out is NOTHING  # a valid tag at rest: taken in C
     assert node.sv_in.counts == {"accepted:sample": 5}
     before = (node.gate.last_smp_cnt, node.gate.current, node.gate.time)
     stream = node.wiring.measurement.stream
