@@ -7,11 +7,11 @@ One order for every default; the first that answers wins:
 2. the folder an environment variable names: IED_CONFIG_DIR (configs), IED_SCL_DIR (SCL),
    IED_SCHEMA_DIR (schema). A variable that names no such folder is an error, not a reason
    to look further: the operator asked for that folder;
-3. the checkout the package runs from: configs/ and scl/ beside the `ied` package; for the
-   schema, ../shared/interop-data/xsd/SCL2007B4 beside the checkout (third-party files,
-   never copied into the project);
-4. package data: none is shipped (pyproject.toml declares none), so an installed `ied`
-   outside a checkout needs (1) or (2); the container image sets (2).
+3. the checkout the package runs from: configs/ and scl/ beside the `ied` package;
+4. package data: only the schema ships inside the package (ied/scl/schema/SCL2007B4, the
+   IEC's own files under the IEC's licence, ied/scl/schema/README.md), so `ied scl validate`
+   works after a plain `pip install`; configs and SCL do not, so an installed `ied` outside
+   a checkout needs (1) or (2) for those; the container image sets (2).
 
 The working directory is not searched: a command finds the same files wherever it is
 started. A default that nothing answers for is a UsageError (exit 2) naming every place
@@ -38,7 +38,7 @@ class Folder:
 
     what: str          # "configs folder", for messages
     variable: str
-    in_checkout: Path
+    in_checkout: Path  # step 3, or the package data of step 4
     holds: str = ""    # a file the folder must hold to count, e.g. "SCL.xsd"
 
     def search(self) -> Path | None:
@@ -53,8 +53,7 @@ class Folder:
 
     def searched(self) -> str:
         """Steps 2 to 4 in words, for saying that none of them found the folder."""
-        return (f"${self.variable} is not set, {self.in_checkout} {self._lack} and no "
-                "package data is shipped")
+        return f"${self.variable} is not set and {self.in_checkout} {self._lack}"
 
     def _usable(self, path: Path) -> bool:
         return (path / self.holds).is_file() if self.holds else path.is_dir()
@@ -67,7 +66,7 @@ class Folder:
 CONFIGS = Folder("configs folder", "IED_CONFIG_DIR", CHECKOUT / "configs")
 SCL = Folder("SCL folder", "IED_SCL_DIR", CHECKOUT / "scl")
 SCHEMA = Folder("IEC 61850-6 schema folder", "IED_SCHEMA_DIR",
-                (CHECKOUT.parent / "shared" / "interop-data" / "xsd" / "SCL2007B4").resolve(),
+                Path(__file__).resolve().parent / "scl" / "schema" / "SCL2007B4",
                 holds="SCL.xsd")
 
 

@@ -35,8 +35,7 @@ def _no_folder_variables(monkeypatch: pytest.MonkeyPatch) -> None:
 def test_without_the_environment_the_checkout_answers() -> None:
     assert GRID_DESCRIPTION.find() == REPO / "configs" / "microgrid.yaml"
     assert MICROGRID_SCD.find() == REPO / "scl" / "microgrid.scd"
-    assert SCHEMA.in_checkout == (REPO / ".." / "shared" / "interop-data" / "xsd"
-                                  / "SCL2007B4").resolve()
+    assert SCHEMA.search() == REPO / "ied" / "scl" / "schema" / "SCL2007B4"
 
 
 def test_the_environment_comes_before_the_checkout(monkeypatch: pytest.MonkeyPatch,
@@ -60,9 +59,8 @@ def test_nothing_found_names_every_place_searched(tmp_path: Path) -> None:
     with pytest.raises(UsageError) as caught:
         nowhere.find(flag="--config")
     assert str(caught.value) == (
-        f"microgrid.yaml: no configs folder: $IED_CONFIG_DIR is not set, {tmp_path}/configs "
-        "is not a folder and no package data is shipped; give --config or set "
-        "$IED_CONFIG_DIR")
+        f"microgrid.yaml: no configs folder: $IED_CONFIG_DIR is not set and {tmp_path}/configs "
+        "is not a folder; give --config or set $IED_CONFIG_DIR")
 
 
 def test_a_schema_folder_counts_only_with_its_scl_xsd(monkeypatch: pytest.MonkeyPatch,

@@ -45,8 +45,7 @@ def register(subparsers: Any) -> None:
     p = sub.add_parser("validate", help="IEC 61850-6 schema and semantic checks")
     p.add_argument("file", type=Path)
     p.add_argument("--xsd", type=Path, help="folder with SCL.xsd (default: $IED_SCHEMA_DIR, "
-                                            "else ../shared/interop-data/xsd/SCL2007B4 "
-                                            "beside the checkout)")
+                                            "else the 2007B4 schema shipped in the package)")
     p.add_argument("--json", action="store_true", help="JSON (docs/scl-json.md)")
     p.set_defaults(func=_validate)
 

@@ -7,11 +7,35 @@ import pytest
 from ied.config_paths import SCHEMA
 from ied.scl.validate import ERROR, WARNING, Finding, validate_bytes
 
-from .conftest import MICROGRID_SCD, XSD_DIR, Grid
+from .conftest import MICROGRID_SCD, Grid
 
 
-def test_default_schema_folder_is_next_to_the_checkout() -> None:
-    assert SCHEMA.in_checkout == XSD_DIR.resolve()
+def test_the_shipped_schema_is_the_iec_files_unmodified(xsd_dir: Path) -> None:
+    """The package's copy (for `pip install` users) against the reference copy of
+    interop-data/SOURCES.md: the same files, byte for byte, and nothing else but the
+    licence and attribution beside them."""
+    shipped = SCHEMA.in_checkout
+    assert sorted(p.name for p in shipped.iterdir()) == sorted(p.name for p in xsd_dir.iterdir())
+    for reference in xsd_dir.iterdir():
+        assert (shipped / reference.name).read_bytes() == reference.read_bytes(), reference.name
+    notes = shipped.parent
+    assert sorted(p.name for p in notes.iterdir()) == ["LICENSE-IEC-CC-EULA.txt", "README.md",
+                                                       "SCL2007B4"]
+    assert "IEC 61850-6:2009/AMD1:2018" in (notes / "README.md").read_text()
+
+
+def test_the_package_declares_the_schema_as_package_data() -> None:
+    """Every file of ied/scl/schema matches a package-data pattern of pyproject.toml, so a
+    wheel carries the whole schema, its licence and its attribution."""
+    import tomllib
+    repo = Path(__file__).resolve().parents[2]
+    patterns = tomllib.loads((repo / "pyproject.toml").read_text())["tool"]["setuptools"][
+        "package-data"]["ied.scl"]
+    package = repo / "ied" / "scl"
+    files = [p for p in (package / "schema").rglob("*") if p.is_file()]
+    assert files
+    unshipped = [p for p in files if not any(p.relative_to(package).match(g) for g in patterns)]
+    assert unshipped == []
 
 
 def test_generated_scd_has_no_findings(microgrid_xml: bytes, xsd_dir: Path) -> None:
