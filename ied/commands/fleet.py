@@ -2,9 +2,12 @@
 processes in network namespaces, one fault scenario, a capture and a report.
 
     ied fleet [--scenario configs/scenarios/l12-pole-pole.yaml] [--relays R12,R21,...]
+              [--kill R21@fault+5ms ...] [--restart-after MS]
 
 Silenced relays of the scenario are not started, so their neighbours hear nothing from
-them. Output: out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.png (.svg).
+them. A relay that dies while the scenario runs is started again (ied.fleet.supervisor);
+`--kill` kills one with SIGKILL at a model instant to show what that does. Output:
+out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.png (.svg).
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from ied.config_paths import CONFIGS, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SET
 from ied.errors import UsageError
 from ied.fleet.report import write_report
 from ied.fleet.run import run_scenario
+from ied.fleet.supervisor import RESTART_LIMIT, parse_kill
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
 from ied.scl.loader import load
@@ -38,6 +42,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--rate", type=float, default=None,
                    help="SV samples/s per merging unit (default: the SCD's smpRate, 1000: "
                         "what 40 relay processes and the simulator hold on 2 cores)")
+    p.add_argument("--kill", action="append", default=[], metavar="RELAY@WHEN",
+                   help="SIGKILL a relay when the model time reaches WHEN: 100ms, fault, "
+                        "fault+5ms or fault-20ms (from the scenario's fault inception); "
+                        "repeatable")
+    p.add_argument("--restart-after", type=float, default=0.0, metavar="MS",
+                   help="model time between a relay's death and its restart (default 0: at "
+                        f"once; at most {RESTART_LIMIT} restarts per relay)")
     p.add_argument("--out", type=Path, default=Path("out"))
     p.set_defaults(func=run)
 
@@ -59,6 +70,13 @@ def run(args: argparse.Namespace) -> int:
     if unknown:
         raise UsageError(f"not relays of {args.scl}: {', '.join(unknown)}")
     running = [r for r in relays if r not in scenario.silenced_relays]
+    inception = scenario.fault_inception_s if scenario.fault is not None else None
+    kills = [parse_kill(text, inception) for text in args.kill]
+    not_running = sorted({k.relay for k in kills} - set(running))
+    if not_running:
+        raise UsageError(f"--kill: not running in this fleet: {', '.join(not_running)}")
+    if args.restart_after < 0:
+        raise UsageError("--restart-after must not be negative")
     if scenario.fault is not None:
         watch = [r.name for r in grid.relays if r.line == scenario.fault.line]
     else:
@@ -69,7 +87,8 @@ def run(args: argparse.Namespace) -> int:
                  if scenario.silenced_relays else ""))
     result = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
                           scenario=args.scenario, relays=running, rate=args.rate,
-                          out=args.out, progress=_progress)
+                          out=args.out, progress=_progress, kills=kills,
+                          restart_after=args.restart_after / 1000)
     groups = {r: load_groups(args.settings, r) for r in watch if r in running}
     report = write_report(result, wiring, scenario, args.out, watch, groups).path
     print(report.read_text())

@@ -27,7 +27,7 @@ from ied.relay.status import STATUS_DIR, StatusServer, socket_path
 from ied.relay.wiring import relay_wiring
 from ied.runtime.daemon import Daemon
 from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
-from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path
+from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path, model_time
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
@@ -91,6 +91,8 @@ def run(args: argparse.Namespace) -> int:
     progress = ProgressMark(mark_path(status_path))
     daemon.closing(progress.close)
     node.gate.mark = progress.buffer  # an at-rest sample is marked in C, without Python
+    # started while a grid runs (restarted by the fleet): its sample clock's whole seconds
+    node.gate.model_hint = model_time(board_path(status_path.parent))
 
     def on_frame(frame: bytes, now: float) -> bool:
         out = node.receive(frame, now, daemon.utc())

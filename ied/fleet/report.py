@@ -18,6 +18,7 @@ from typing import Any
 
 from ied.fleet.figure import Panel, draw, idmt_trip_ms
 from ied.fleet.run import FleetRun, read_log
+from ied.fleet.supervisor import Restart
 from ied.grid.scenario import Scenario
 from ied.link.pcap import PcapReader
 from ied.protection.groups import SettingGroups
@@ -145,6 +146,30 @@ def expectation_lines(scenario: Scenario, trips: Mapping[str, int],
     return [*lines, ""]
 
 
+def restart_lines(restarts: Sequence[Restart], t0: float | None) -> list[str]:
+    """The relays that died while the grid ran and what the fleet's supervisor did; empty
+    when none did."""
+    if not restarts:
+        return []
+
+    def at(t: float | None) -> str:
+        if t is None:
+            return "-"
+        return f"{t * 1000:.1f} ms" + ("" if t0 is None else f" ({(t - t0) * 1000:+.1f})")
+
+    lines = ["## Relays that died (fleet supervisor)", "",
+             "Model time, and in brackets from fault inception.", "",
+             "| relay | ended | found gone | started again | restart |", "|---|---|---|---|---|"]
+    for r in restarts:
+        how = f"{r.how}{' (--kill)' if r.killed else ''}"
+        again = at(r.restarted_at_s) if r.restarted else "no: it stays down"
+        lines.append(f"| {r.relay} | {how} | {at(r.died_at_s)} | {again} | {r.attempt} |")
+    counted = Counter(r.relay for r in restarts if r.restarted)
+    lines += ["", "Restarts: " + (", ".join(f"{relay} {n}x" for relay, n in
+                                            sorted(counted.items())) or "none"), ""]
+    return lines
+
+
 def _pairs(trips: Mapping[str, int]) -> str:
     return ", ".join(f"{r}: {rule}" for r, rule in sorted(trips.items())) or "none"
 
@@ -225,6 +250,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
         "",
         *expectation_lines(scenario, trips, breakers),
+        *restart_lines(run.restarts, t0),
         "## Protection decisions", "",
         "Model time from fault inception: each relay's decision on its merging unit's sample "
         "clock, from its own log.", "",

@@ -18,11 +18,13 @@ from pathlib import Path
 from typing import IO, Any
 
 from ied.fleet.lab import Lab, LabError, wait_until
+from ied.fleet.supervisor import Kill, Restart, Supervisor
 from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
-from ied.runtime.log_events import RELAY_RUNNING
+from ied.runtime.log_events import RELAY_RESTARTED, RELAY_RUNNING
+from ied.runtime.pacing import board_path, mark_path, model_time
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.simulator.wiring import grid_wiring
@@ -41,6 +43,7 @@ class FleetRun:
     captured: int
     dropped: int
     usage: Usage                   # from the grid's start to its end: the scenario itself
+    restarts: tuple[Restart, ...] = ()  # relays that died while the grid ran (ied.fleet.supervisor)
 
 
 def read_log(path: Path) -> list[dict[str, Any]]:
@@ -90,8 +93,9 @@ class _Reading:
                  sockets: Callable[[str], Path]) -> None:
         self.wall = time.monotonic()
         self.jiffies = machine_jiffies()
-        cpu = session_cpu_seconds(p.pid for p in procs.values())
-        self.cpu = {name: cpu[p.pid] for name, p in procs.items()}
+        self.pids = {name: p.pid for name, p in procs.items()}
+        cpu = session_cpu_seconds(self.pids.values())
+        self.cpu = {name: cpu[pid] for name, pid in self.pids.items()}
         self.frames = {}
         for name in procs:
             try:
@@ -102,16 +106,31 @@ class _Reading:
     def since(self, start: _Reading) -> Usage:
         idle = self.jiffies[0] - start.jiffies[0]
         total = max(1, self.jiffies[1] - start.jiffies[1])
+        # a relay started again is a new process: its CPU before the restart is not read
         return Usage(self.wall - start.wall, idle / total,
-                     {n: self.cpu[n] - start.cpu[n] for n in self.cpu},
+                     {n: self.cpu[n] - start.cpu[n] for n in self.cpu
+                      if start.pids.get(n) == self.pids[n]},
                      {n: self.frames[n] - start.frames[n] for n in self.frames
                       if n in start.frames})
 
 
+def _note_restart(log: Path, restart: Restart) -> None:
+    """The runner's line in a restarted relay's log, between its two lives."""
+    record = {"ied": restart.relay, "event": RELAY_RESTARTED, "level": "info",
+              "restart": restart.attempt, "ended": restart.how, "killed": restart.killed,
+              "died_at_model_time_s": restart.died_at_s,
+              "model_time_s": restart.restarted_at_s}
+    with log.open("a") as f:
+        f.write(json.dumps(record) + "\n")
+
+
 def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
               relay_argv: Callable[[str], list[str]], status_socket: Callable[[str], Path],
-              out: Path, progress: Callable[[str], None], grid_name: str = "GRID") -> FleetRun:
-    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does)."""
+              out: Path, progress: Callable[[str], None], grid_name: str = "GRID",
+              kills: Sequence[Kill] = (), restart_after: float = 0.0) -> FleetRun:
+    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does).
+    While it runs, a relay that dies is started again and `kills` are carried out
+    (ied.fleet.supervisor); the grid keeps its board beside the status sockets."""
     doc = load(scl)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
     log_dir = out / "logs"
@@ -130,12 +149,22 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
         capture_path = (out / "capture.pcap").resolve()
         capture = lab.capture(capture_path)
         progress(f"capturing the bridge to {capture_path}")
+
+        def launch(name: str, mode: str = "wb") -> subprocess.Popen[bytes]:
+            files.append(logs[name].open(mode))
+            return hosts[name].popen([*me, *relay_argv(name)],
+                                     stdout=subprocess.DEVNULL, stderr=files[-1])
+
+        def relaunch(name: str, death: Restart) -> subprocess.Popen[bytes]:
+            _note_restart(logs[name], death)
+            return launch(name, "ab")  # its log goes on
+
+        def gone(name: str) -> None:
+            """As a relay that stops does itself: the grid stops waiting for it."""
+            mark_path(status_socket(name)).unlink(missing_ok=True)
+
         try:
-            procs = {}
-            for name in relays:
-                files.append(logs[name].open("wb"))
-                procs[name] = hosts[name].popen([*me, *relay_argv(name)],
-                                                stdout=subprocess.DEVNULL, stderr=files[-1])
+            procs = {name: launch(name) for name in relays}
             for n, name in enumerate(relays, 1):
                 wait_for_event(logs[name], RELAY_RUNNING, procs[name])
                 if n % 10 == 0 or n == len(relays):
@@ -147,7 +176,10 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             start = _Reading(procs, status_socket)
             grid = grid_host.popen(["nice", "-n", SIMULATOR_NICE, *me, *grid_argv],
                                    stdout=subprocess.DEVNULL, stderr=files[-1])
-            if grid.wait() != 0:
+            board = board_path(status_socket(grid_name).parent)
+            supervisor = Supervisor(procs, relaunch, gone, lambda: model_time(board), progress,
+                                    kills=kills, restart_after=restart_after)
+            if supervisor.watch(grid) != 0:
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
             usage = _Reading(procs, status_socket).since(start)
@@ -160,12 +192,14 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             for f in files:
                 f.close()
         stats = capture.stop()
-    return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage)
+    return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage,
+                    tuple(supervisor.restarts))
 
 
 def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
                  relays: Sequence[str], rate: float | None, out: Path,
-                 progress: Callable[[str], None]) -> FleetRun:
+                 progress: Callable[[str], None], kills: Sequence[Kill] = (),
+                 restart_after: float = 0.0) -> FleetRun:
     """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
     settings and configuration, status sockets and progress marks under out/run, and only
     the merging units some running relay listens to."""
@@ -178,7 +212,8 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
 
     units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
     return run_fleet(
-        scl=scl, relays=relays, out=out, progress=progress,
+        scl=scl, relays=relays, out=out, progress=progress, kills=kills,
+        restart_after=restart_after,
         grid_argv=["grid", *common, "--scenario", str(scenario.resolve()),
                    "--config", str(config.resolve()),
                    *(["--rate", str(rate)] if rate is not None else []),

@@ -73,8 +73,8 @@ class SampleGate:
     the machine; `unsynced` says the machine has not yet been told the latest current. The
     taker (ied/_fastgoose.c) reads and writes these slots by name."""
 
-    __slots__ = ("channel", "clock_rate", "count", "current", "last_smp_cnt", "mark", "now",
-                 "pickup_a", "rate", "time", "unsynced")
+    __slots__ = ("channel", "clock_rate", "count", "current", "last_smp_cnt", "mark",
+                 "model_hint", "now", "pickup_a", "rate", "time", "unsynced")
 
     def __init__(self, channel: int, rate: int) -> None:
         self.channel = channel
@@ -88,6 +88,9 @@ class SampleGate:
         self.unsynced = False
         self.mark: Any = None                  # a writable buffer for the progress mark
         self.now = 0.0                         # the wake-up's communication clock reading
+        # The grid's model time about now, for a relay started while the grid runs (one the
+        # fleet restarted): smpCnt wraps every second, and this gives the whole seconds.
+        self.model_hint: float | None = None
 
     def advance(self, smp_cnt: int, announced_rate: int | None) -> None:
         """One more sample on the clock (what the C taker does alike). The clock keeps the
@@ -97,7 +100,10 @@ class SampleGate:
             self.clock_rate = announced_rate or self.rate
         rate = self.clock_rate
         if self.last_smp_cnt is None:  # the clock starts at the first sample's instant
+            # (the C taker never takes a first sample: it needs pickup_a, set after one)
             self.count = smp_cnt
+            if self.model_hint is not None:
+                self.count += rate * round(self.model_hint - smp_cnt / rate)
         else:
             self.count += (smp_cnt - self.last_smp_cnt) % rate or rate
         self.last_smp_cnt = smp_cnt

@@ -20,6 +20,7 @@ from ied.supervision import WireEvent
 
 RELAY_RUNNING = "relay running"
 RELAY_STOPPED = "relay stopped"
+RELAY_RESTARTED = "relay restarted"  # written by the fleet runner into the relay's log
 GRID_RUNNING = "grid running"
 GRID_STOPPED = "grid stopped"
 DECISION = "decision"          # a relay's protection decision; the field `decision` names it

@@ -133,6 +133,22 @@ class SimulatorBoard:
         self._map.close()
 
 
+def model_time(board: Path) -> float | None:
+    """The simulator's model time from its board, for a watcher outside the fleet (the fleet
+    runner, timing a `--kill`); None while no simulator runs."""
+    try:
+        view = _map(board, _BOARD.size, write=False)
+    except (OSError, ValueError):
+        return None
+    with view:
+        for _ in range(1000):  # seqlock, as FleetClock reads it; struct's pack_into zeroes
+            seq, model, _sent, period = _BOARD.unpack_from(view)  # first: 0 is mid-write
+            if seq and seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
+                return model if period > 0.0 else None
+            os.sched_yield()  # the writer was caught mid-write: let it finish
+    return None
+
+
 class FleetClock:
     """The clock of a relay's communication (retransmissions, TAL, stream loss): monotonic
     seconds that advance no faster than the simulator's model time while a simulator runs,

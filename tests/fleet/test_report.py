@@ -1,8 +1,10 @@
-"""The report's verdict on a scenario's `expect`, from what the fleet did."""
+"""The report's verdict on a scenario's `expect`, from what the fleet did, and its list of
+the relays that died while the grid ran."""
 
 from __future__ import annotations
 
-from ied.fleet.report import expectation_lines
+from ied.fleet.report import expectation_lines, restart_lines
+from ied.fleet.supervisor import Restart
 from ied.grid.scenario import Scenario
 
 CASE = Scenario("L12", 0.25, expected_trips={"R12": 1, "R21": 1},
@@ -24,3 +26,13 @@ def test_an_extra_trip_or_breaker_is_not_as_expected() -> None:
 
 def test_a_scenario_without_expectations_adds_nothing() -> None:
     assert expectation_lines(Scenario("free", 0.1), {}, frozenset()) == []
+
+
+def test_the_relays_that_died_are_listed_with_what_the_supervisor_did() -> None:
+    died = [Restart("R21", 0.052, -9, True, 1, True, 2.352),
+            Restart("R33", 2.5, 1, False, 4, False, None)]
+    lines = restart_lines(died, 2.151)
+    assert "| R21 | SIGKILL (--kill) | 52.0 ms (-2099.0) | 2352.0 ms (+201.0) | 1 |" in lines
+    assert "| R33 | exit 1 | 2500.0 ms (+349.0) | no: it stays down | 4 |" in lines
+    assert "Restarts: R21 1x" in lines
+    assert restart_lines([], 2.151) == []

@@ -153,6 +153,27 @@ def test_tal_expiry_is_raised_by_the_timer(sub: GooseSubscriber) -> None:
     assert sub.next_deadline() == pytest.approx(10.5)   # TAL 1000 ms of the new frame
 
 
+@pytest.mark.parametrize(("changes", "reason"), [(1, "sqnum-reset"), (3, "stnum-reset")])
+def test_a_restarted_publisher_is_seen_stale_then_restarted(changes: int, reason: str) -> None:
+    """A relay killed and started again (`ied fleet --kill`): its subscriber finds the stream
+    stale at its TAL, then the new process's publisher starts again at stNum 1 sqNum 0 with
+    a newer t, which is a restart, not a replay, on the C path and the reference alike."""
+    sub = GooseSubscriber([CONFIG])
+    before = GoosePublisher(CONFIG, SRC, min_tal=0.05)
+    frames = [before.change(PDU.all_data, 0.0 + n, T0 + n) for n in range(changes)]
+    frames += before.poll(changes + 0.01)                       # one retransmission
+    for n, raw in enumerate(frames):
+        sub.receive(raw, changes - 1 + n * 0.001)
+    last = sub.next_deadline()
+    assert [e.kind for e in sub.poll(last)] == ["stale"]
+    after = GoosePublisher(CONFIG, SRC, min_tal=0.05)           # the new process
+    first = after.change(PDU.all_data, last + 1, T0 + 60)
+    assert (after.pdu.st_num, after.pdu.sq_num) == (1, 0)     # type: ignore[union-attr]
+    assert kinds(sub.receive(first, last + 1)) == [
+        ("restart", reason), ("recovered", "frame-after-stale"), ("accepted", "new-state")]
+    assert not sub.is_stale(CONFIG.gocb_ref)
+
+
 def test_each_frame_extends_the_deadline_by_its_own_tal(sub: GooseSubscriber) -> None:
     sub.receive(frame(time_allowed_to_live=40), 1.0)
     sub.receive(frame(sq=1, time_allowed_to_live=2000), 1.02)

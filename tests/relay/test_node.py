@@ -168,6 +168,20 @@ def test_the_sample_clock_reads_the_first_samples_smpcnt(r12: tuple[RelayNode, P
     assert node.gate.time == pytest.approx(8 * SAMPLE)
 
 
+def test_a_relay_started_while_the_grid_runs_takes_the_whole_seconds_from_it(
+        r12: tuple[RelayNode, Peers]) -> None:
+    """smpCnt wraps every second: a relay the fleet restarted at model time 2.3 s, whose
+    first sample carries smpCnt 7, is at 2 s + 7 samples, not at 7 samples."""
+    node, peers = r12
+    node.gate.model_hint = 2.3
+    node.start(0.0, 1.7e9)
+    peers.mu.skip(7)
+    feed(node, [peers.current(10.0)], 0.0)
+    assert node.gate.time == pytest.approx(2 + 7 * SAMPLE)
+    feed(node, [peers.current(10.0)], 0.0)
+    assert node.gate.time == pytest.approx(2 + 8 * SAMPLE)
+
+
 def test_every_asdu_of_a_frame_is_a_sample_at_its_own_time(scd: Any) -> None:
     """A merging unit whose SCL gives noASDU 4 packs four samples per frame: the relay runs
     its protection on each, at each one's smpCnt, so it picks up on the third sample of a

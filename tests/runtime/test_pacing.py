@@ -17,6 +17,7 @@ from ied.runtime.pacing import (
     SimulatorBoard,
     board_path,
     mark_path,
+    model_time,
     processed_index,
 )
 
@@ -139,3 +140,16 @@ def test_without_a_board_the_fleet_clock_is_the_wall_clock(tmp_path: Path) -> No
 
 def test_a_mark_sits_beside_the_status_socket(tmp_path: Path) -> None:
     assert mark_path(tmp_path / "R12.sock") == tmp_path / "R12.pace"
+
+
+def test_a_watcher_reads_the_model_time_only_while_a_simulator_runs(tmp_path: Path) -> None:
+    """What the fleet runner times a `--kill` by: nothing before the board exists, nothing
+    before its first tick or after it stopped."""
+    path = board_path(tmp_path)
+    assert model_time(path) is None
+    board = SimulatorBoard(path, period=0.001)
+    assert model_time(path) is None                   # created, no sample yet
+    board.tick(2.151, 100.0)
+    assert model_time(path) == 2.151
+    board.close()
+    assert model_time(path) is None
