@@ -6,10 +6,12 @@ processes' own logs and from the capture of the bridge."""
 
 from __future__ import annotations
 
+import bisect
 import json
 import os
 import subprocess
 import sys
+from datetime import datetime
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +21,13 @@ import yaml
 from ied.fleet.run import read_log
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
+from ied.link.pcap import PcapReader
+from ied.relay.wiring import relay_wiring
+from ied.render import decode_packet
+from ied.runtime.log_events import RELAY_RESTARTED, RELAY_RUNNING
+from ied.scl.loader import load
+from ied.scl.resolve import resolve_ied
+from ied.supervision import Kind
 
 pytestmark = [pytest.mark.netns]
 
@@ -33,15 +42,15 @@ def config() -> Path:
     return REPO / "configs" / "microgrid.yaml"
 
 
-def fleet(lab_tools: None, tmp_path: Path, config: Path, scenario: dict[str, Any]
-          ) -> tuple[dict[str, list[dict[str, Any]]], str]:
+def fleet(lab_tools: None, tmp_path: Path, config: Path, scenario: dict[str, Any],
+          *extra: str, rate: str = "4800") -> tuple[dict[str, list[dict[str, Any]]], str]:
     tmp_path.mkdir(parents=True, exist_ok=True)
     path = tmp_path / "scenario.yaml"
     path.write_text(yaml.safe_dump(scenario))
     out = tmp_path / "out"
     done = subprocess.run(
-        [sys.executable, "-m", "ied", "fleet", "--relays", NEIGHBOURHOOD, "--rate", "4800",
-         "--scenario", str(path), "--config", str(config), "--out", str(out)],
+        [sys.executable, "-m", "ied", "fleet", "--relays", NEIGHBOURHOOD, "--rate", rate,
+         "--scenario", str(path), "--config", str(config), "--out", str(out), *extra],
         cwd=REPO, capture_output=True, text=True, timeout=300, check=False)
     assert done.returncode == 0, done.stderr
     logs = {p.stem: read_log(p) for p in (out / "logs").glob("*.jsonl")}
@@ -148,3 +157,125 @@ def test_every_shipped_scenario_does_what_it_says_on_the_whole_fleet(
     assert "**As expected.**" in report
     assert "![currents](currents.png)" in report  # the figure, drawn from this run
     assert (out / "currents.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+R21_STATUS = "R21PROT/LLN0$GO$gcbStatus"
+
+
+def wall(record: dict[str, Any]) -> float:
+    return datetime.fromisoformat(record["timestamp"]).timestamp()
+
+
+class Wire:
+    """The capture on the model's time axis: R21's status frames, and the model time of a
+    wall-clock instant (that of the last SV sample captured by then; before the grid's
+    first sample, the wall clock, which the relays' clocks then follow)."""
+
+    def __init__(self, capture: Path) -> None:
+        self.r21: list[tuple[float, dict[str, Any]]] = []   # (wall, record)
+        self._walls: list[float] = []
+        self._models: list[float] = []
+        counted: tuple[int, int] | None = None
+        sv_id: str | None = None
+        with PcapReader(capture) as reader:
+            for packet in reader:
+                record = decode_packet(packet.index, *packet.l2())
+                if record is None or "error" in record:
+                    continue
+                if record["protocol"] == "goose" and record["gocbRef"] == R21_STATUS:
+                    self.r21.append((packet.timestamp, record))
+                elif record["protocol"] == "sv":
+                    asdu = record["asdus"][-1]
+                    sv_id = sv_id or asdu["svID"]   # one merging unit's clock is the model's
+                    if asdu["svID"] != sv_id:
+                        continue
+                    rate = asdu["smpRate"]
+                    total, last = counted or (asdu["smpCnt"], asdu["smpCnt"])
+                    total += (asdu["smpCnt"] - last) % rate
+                    counted = (total, asdu["smpCnt"])
+                    self._walls.append(packet.timestamp)
+                    self._models.append(total / rate)
+
+    def model(self, at: float) -> float:
+        i = bisect.bisect_right(self._walls, at)
+        if i == 0:
+            return self._models[0] - (self._walls[0] - at)
+        return self._models[i - 1]
+
+
+def subscribers_of(relay: str) -> list[str]:
+    doc = load(REPO / "scl" / "microgrid.scd")
+    return [name for name in NEIGHBOURHOOD.split(",")
+            if relay in relay_wiring(resolve_ied(doc, name)).roles.names]
+
+
+def assert_killed_seen_stale_then_restarted(logs: dict[str, list[dict[str, Any]]],
+                                            capture: Path) -> float:
+    """R21 died once and came back in its configured state with a new stNum sequence; each
+    relay subscribed to it found it stale within the TAL of its last frame, then logged
+    its restart. Returns the wall time R21 said it was running again."""
+    lives = [r for r in logs["R21"] if r.get("event") == RELAY_RUNNING]
+    (note,) = [r for r in logs["R21"] if r.get("event") == RELAY_RESTARTED]
+    assert len(lives) == 2 and note["killed"] and note["ended"] == "SIGKILL", lives
+    assert lives[1]["group"] == lives[0]["group"]     # the configured group again
+    wire = Wire(capture)
+    counters = [(r["stNum"], r["sqNum"]) for _, r in wire.r21]
+    (anew,) = [i for i in range(1, len(counters)) if counters[i] < counters[i - 1]]
+    assert counters[anew] == (1, 0), counters[anew - 1:anew + 1]   # the new sequence
+    last_wall, last = wire.r21[anew - 1]
+    tal = last["timeAllowedtoLive"] / 1000
+    peers = subscribers_of("R21")
+    assert {"R12", "R32", "R42", "R52"} <= set(peers), peers
+    for peer in peers:
+        seen = [r for r in logs[peer] if r.get("stream") == R21_STATUS
+                and r.get("kind") in (Kind.STALE, Kind.RESTART)]
+        assert [r["kind"] for r in seen] == [Kind.STALE, Kind.RESTART], (peer, seen)
+        late = wire.model(wall(seen[0])) - wire.model(last_wall)
+        assert tal / 2 < late <= tal + 0.02, (peer, late, tal)
+    return wall(lives[1])
+
+
+def assert_nobody_tripped_after(logs: dict[str, list[dict[str, Any]]], back: float) -> None:
+    """No trip anywhere once R21 is running again, and none by R21 in its second life."""
+    late = [(name, r) for name, records in logs.items() for r in records
+            if r.get("decision") in ("Trip", "TripDelayed") and wall(r) >= back]
+    assert late == [], late
+
+
+def test_a_relay_killed_before_a_fault_is_backed_up_and_comes_back_without_a_trip(
+        lab_tools: None, tmp_path: Path, config: Path) -> None:
+    """R21 killed in steady state and started again only after the fault: its peers find it
+    stale at its heartbeat's TAL (2 s), so at the L12 fault R12 trips by rule 3 (its
+    opposite adjacent failed, Fig. 7), and bus 2's other infeeds back R21 up by rule 3,
+    which ends the fault. R21 then comes back; nobody trips."""
+    case = scenario("L12", duration_ms=4000)
+    case["fault"]["inception_ms"] = 2150
+    logs, report = fleet(lab_tools, tmp_path, config, case, "--kill", "R21@50ms",
+                         "--restart-after", "2100", rate="1000")
+    tripped = trips(logs)
+    assert tripped.get("R12") == 3, tripped
+    assert "R21" not in tripped and set(tripped.values()) == {3}, tripped
+    assert "R12" in opened(logs) and "R21" not in opened(logs)
+    assert abs(last_current(report, "R12")) < 1.0 and abs(last_current(report, "R21")) < 1.0
+    back = assert_killed_seen_stale_then_restarted(logs, tmp_path / "out" / "capture.pcap")
+    assert_nobody_tripped_after(logs, back)
+    assert "## Relays that died (fleet supervisor)" in report
+    assert "| R21 | SIGKILL (--kill) | " in report and "Restarts: R21 1x" in report
+    assert f"- Breakers open at the end: {', '.join(sorted(opened(logs)))}" in report
+
+
+def test_a_relay_killed_during_a_fault_is_backed_up_and_comes_back_without_a_trip(
+        lab_tools: None, tmp_path: Path, config: Path) -> None:
+    """R21 killed 5 ms into the L12 fault, after its pickup GOOSE and before its trip: R12
+    still trips by rule 1 (R21's pickup is valid until its TAL), R21's breaker stays closed,
+    and bus 2's other infeeds clear the fault by rule 3. R21 is started again at once."""
+    logs, report = fleet(lab_tools, tmp_path, config, scenario("L12", duration_ms=2000),
+                         "--kill", "R21@fault+5ms", rate="1000")
+    tripped = trips(logs)
+    assert tripped.get("R12") == 1, tripped
+    assert "R21" not in tripped and {r for r, rule in tripped.items() if rule != 3} == {"R12"}
+    assert "R12" in opened(logs) and "R21" not in opened(logs) and len(opened(logs)) > 1
+    assert abs(last_current(report, "R12")) < 1.0 and abs(last_current(report, "R21")) < 1.0
+    back = assert_killed_seen_stale_then_restarted(logs, tmp_path / "out" / "capture.pcap")
+    assert_nobody_tripped_after(logs, back)
+    assert "Restarts: R21 1x" in report
