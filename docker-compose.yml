@@ -79,162 +79,202 @@ services:
   r12:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R12 --iface eth0 --allow-root-namespace
   r21:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R21 --iface eth0 --allow-root-namespace
   r15:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R15 --iface eth0 --allow-root-namespace
   r51:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R51 --iface eth0 --allow-root-namespace
   r23:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R23 --iface eth0 --allow-root-namespace
   r32:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R32 --iface eth0 --allow-root-namespace
   r24:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R24 --iface eth0 --allow-root-namespace
   r42:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R42 --iface eth0 --allow-root-namespace
   r25:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R25 --iface eth0 --allow-root-namespace
   r52:
     <<: *ied
     profiles: [fleet, neighbourhood]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R52 --iface eth0 --allow-root-namespace
   r34:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R34 --iface eth0 --allow-root-namespace
   r43:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R43 --iface eth0 --allow-root-namespace
   r45:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R45 --iface eth0 --allow-root-namespace
   r54:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R54 --iface eth0 --allow-root-namespace
   r47:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R47 --iface eth0 --allow-root-namespace
   r74:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R74 --iface eth0 --allow-root-namespace
   r49:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R49 --iface eth0 --allow-root-namespace
   r94:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R94 --iface eth0 --allow-root-namespace
   r56:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R56 --iface eth0 --allow-root-namespace
   r65:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R65 --iface eth0 --allow-root-namespace
   r611:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R611 --iface eth0 --allow-root-namespace
   r116:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R116 --iface eth0 --allow-root-namespace
   r612:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R612 --iface eth0 --allow-root-namespace
   r126:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R126 --iface eth0 --allow-root-namespace
   r613:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R613 --iface eth0 --allow-root-namespace
   r136:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R136 --iface eth0 --allow-root-namespace
   r78:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R78 --iface eth0 --allow-root-namespace
   r87:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R87 --iface eth0 --allow-root-namespace
   r79:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R79 --iface eth0 --allow-root-namespace
   r97:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R97 --iface eth0 --allow-root-namespace
   r910:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R910 --iface eth0 --allow-root-namespace
   r109:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R109 --iface eth0 --allow-root-namespace
   r914:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R914 --iface eth0 --allow-root-namespace
   r149:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R149 --iface eth0 --allow-root-namespace
   r1011:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R1011 --iface eth0 --allow-root-namespace
   r1110:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R1110 --iface eth0 --allow-root-namespace
   r1213:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R1213 --iface eth0 --allow-root-namespace
   r1312:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R1312 --iface eth0 --allow-root-namespace
   r1314:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R1314 --iface eth0 --allow-root-namespace
   r1413:
     <<: *ied
     profiles: [fleet]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl scl/microgrid.scd --ied R1413 --iface eth0 --allow-root-namespace
 
 networks:

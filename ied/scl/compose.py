@@ -84,6 +84,7 @@ _RELAY = """\
   {service}:
     <<: *ied
     profiles: [{profiles}]
+    restart: on-failure:3  # as `ied fleet` restarts a relay that dies, at most 3 times
     command: relay --scl {scd} --ied {name} --iface eth0 --allow-root-namespace
 """
 
