@@ -1,8 +1,9 @@
 """The closed loop in namespaces: `ied fleet` with the grid-state publisher and relay
 daemons. The R12 neighbourhood (R12, R21, R23, R24, R25, R32, R42, R52) at 4800 SV
-samples/s, idle and with every core busy; then every shipped scenario on the whole fleet
-at the SCD's rate, against the scenario's own `expect`. What is asserted comes from the
-processes' own logs and from the capture of the bridge."""
+samples/s, idle and with every core busy; R21 killed with SIGKILL before and during an L12
+fault, and started again by the fleet's supervisor; then every shipped scenario on the whole
+fleet at the SCD's rate, against the scenario's own `expect`. What is asserted comes from
+the processes' own logs and from the capture of the bridge."""
 
 from __future__ import annotations
 
