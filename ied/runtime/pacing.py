@@ -39,6 +39,9 @@ LOOK_EVERY = 0.002  # seconds between looks for one while running on the wall cl
 _MARK = struct.Struct("<I")
 _SEQ = struct.Struct("<Q")
 _BOARD = struct.Struct("<Qddd")  # sequence, model time, monotonic time sent, sample period
+# The board's fields after the sequence, written on their own: pack_into clears the bytes it
+# packs first, so packing the whole board would show readers a sequence of 0 mid-write.
+_FIELDS = struct.Struct("<ddd")
 
 
 def board_path(run_dir: Path) -> Path:
@@ -116,7 +119,7 @@ class SimulatorBoard:
         # seqlock: readers retry while the sequence is odd or changed under them
         self._seq += 1
         _SEQ.pack_into(self._map, 0, self._seq)
-        _BOARD.pack_into(self._map, 0, self._seq, model, wall, period)
+        _FIELDS.pack_into(self._map, _SEQ.size, model, wall, period)
         self._seq += 1
         _SEQ.pack_into(self._map, 0, self._seq)
 
@@ -141,9 +144,9 @@ def model_time(board: Path) -> float | None:
     except (OSError, ValueError):
         return None
     with view:
-        for _ in range(1000):  # seqlock, as FleetClock reads it; struct's pack_into zeroes
-            seq, model, _sent, period = _BOARD.unpack_from(view)  # first: 0 is mid-write
-            if seq and seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
+        for _ in range(1000):  # seqlock, as FleetClock reads it
+            seq, model, _sent, period = _BOARD.unpack_from(view)
+            if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
                 return model if period > 0.0 else None
             os.sched_yield()  # the writer was caught mid-write: let it finish
     return None
