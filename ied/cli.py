@@ -25,6 +25,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.relay",
     "ied.commands.grid",
     "ied.commands.fleet",
+    "ied.commands.impair",
     "ied.commands.paper",
     "ied.commands.settings",
     "ied.commands.scl",

@@ -214,12 +214,16 @@ class Capture:
 class Host:
     """One station: a namespace whose `eth0` is plugged into the lab bridge."""
 
-    def __init__(self, lab: Lab, name: str, netns: str, port: str, mac: bytes) -> None:
+    def __init__(self, lab: Lab, name: str, netns: str, port: str, mac: bytes,
+                 impaired_ends: tuple[str, str] | None = None) -> None:
         self.name = name
         self.netns = netns
         self.iface = HOST_IFACE
-        self.port = port  # the bridge-side end of this host's veth
+        self.port = port  # the bridge port this host's frames enter by (its MDB entries)
         self.mac = mac
+        # (towards the host, towards the bridge port): the impairment stage's two
+        # interfaces in the bridge namespace, for a host added with impaired=True
+        self.impaired_ends = impaired_ends
         self._lab = lab
 
     def popen(self, argv: Sequence[str], **kw: Any) -> subprocess.Popen[Any]:
@@ -288,18 +292,32 @@ class Lab:
             raise LabError(f"cannot disable IPv6 in {name}: {exc}") from None
         _run(["ip", "-n", name, "link", "set", "lo", "up"])
 
-    def add_host(self, name: str) -> Host:
+    def add_host(self, name: str, impaired: bool = False) -> Host:
+        """A host namespace with eth0 plugged into the bridge. `impaired`: through two veth
+        pairs instead of one, host eth0 - h<n> and f<n> - bridge port p<n>, with h<n> and
+        f<n> left unconnected in the bridge namespace for the impairment stage to join
+        (ied.fleet.impaired); until it runs, nothing crosses."""
         if not _NAME.fullmatch(name):
             raise ValueError(f"host name {name!r}: use 1-32 of A-Z a-z 0-9 _ . -")
         if name in self.hosts:
             raise ValueError(f"host {name!r} already exists in this lab")
         netns = f"{self.bridge_netns}-{name}"
-        port = f"p{len(self.hosts) + 1}-{name}"[:_IFNAMSIZ]
+        number = len(self.hosts) + 1
+        port = f"p{number}-{name}"[:_IFNAMSIZ]
         self._add_netns(netns)
         # Run inside the bridge namespace and create the peer straight in the host namespace,
         # so no interface ever appears in the root namespace, even for a moment.
         br = ["ip", "-n", self.bridge_netns, "link"]
-        _run([*br, "add", port, "type", "veth", "peer", "name", HOST_IFACE, "netns", netns])
+        ends = None
+        if impaired:
+            ends = (f"h{number}-{name}"[:_IFNAMSIZ], f"f{number}-{name}"[:_IFNAMSIZ])
+            _run([*br, "add", ends[0], "type", "veth", "peer", "name", HOST_IFACE,
+                  "netns", netns])
+            _run([*br, "add", port, "type", "veth", "peer", "name", ends[1]])
+            for end in ends:
+                _run([*br, "set", end, "up"])
+        else:
+            _run([*br, "add", port, "type", "veth", "peer", "name", HOST_IFACE, "netns", netns])
         _run([*br, "set", port, "master", BRIDGE, "up"])
         _run(["ip", "-n", netns, "link", "set", HOST_IFACE, "up"])
         info: dict[str, Any] = {}
@@ -314,7 +332,8 @@ class Lab:
 
         wait_until(host_up, f"{netns} {HOST_IFACE}")
         wait_until(port_forwarding, f"bridge port {port}")
-        host = Host(self, name, netns, port, bytes.fromhex(info["address"].replace(":", "")))
+        host = Host(self, name, netns, port, bytes.fromhex(info["address"].replace(":", "")),
+                    ends)
         self.hosts[name] = host
         return host
 
@@ -328,6 +347,11 @@ class Lab:
             self._snooping = True
         entry = ["dev", BRIDGE, "port", host.port, "grp", group, "permanent"]
         _run(["bridge", "-n", self.bridge_netns, "mdb", "add", *entry])
+
+    def bridge_command(self, argv: Sequence[str]) -> str:
+        """Run `ip`, `tc` or `bridge` on the bridge namespace (their `-n` option); its
+        output, or LabError with the command's reason."""
+        return _run([argv[0], "-n", self.bridge_netns, *argv[1:]])
 
     def popen(self, netns: str, argv: Sequence[str], **kw: Any) -> subprocess.Popen[Any]:
         """Start argv in one of this lab's namespaces, in its own session so that stopping it

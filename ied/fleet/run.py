@@ -22,7 +22,7 @@ from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
-from ied.runtime.log_events import RELAY_RUNNING
+from ied.runtime.log_events import IMPAIRMENT_STOPPED, RELAY_RUNNING
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.simulator.wiring import grid_wiring
@@ -61,6 +61,14 @@ def wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
         LogFollower(path, proc).expect(has_event(event), timeout)
     except ProcessLineError as exc:
         raise LabError(str(exc)) from None
+
+
+def impairment_counters(log: Path) -> dict[str, dict[str, dict[str, float]]]:
+    """What the impairment stage did (port -> direction -> counter), from its last line."""
+    stopped = next((r for r in read_log(log) if r.get("event") == IMPAIRMENT_STOPPED), None)
+    if stopped is None:
+        raise LabError(f"the impairment stage left no counters (see {log})")
+    return stopped["counters"]  # type: ignore[no-any-return]
 
 
 def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],

@@ -27,6 +27,8 @@ SUPERVISION = "supervision"    # a frame a relay's subscribers did not accept, a
 FAULT_INCEPTION = "fault inception"
 TRIP_RECEIVED = "trip received"
 BREAKER_OPEN = "breaker open"
+IMPAIRMENT_RUNNING = "impairment running"  # the impairment stage (ied impair)
+IMPAIRMENT_STOPPED = "impairment stopped"
 
 
 class LogRecord(NamedTuple):

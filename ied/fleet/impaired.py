@@ -1,0 +1,68 @@
+"""The impairment stage in a lab: `ied impair` in the bridge namespace, between the hosts
+added with `impaired=True` and their bridge ports.
+
+Only what the spec impairs goes through the process: GOOSE, and Sampled Values only when
+asked (`sv=1`). Otherwise SV crosses in the kernel, redirected from one veth end to the other
+by a tc u32 filter with a mirred action (this kernel has those, not netem), so a Python
+process does not copy thousands of samples a second. Nothing else crosses an impaired port.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import IO
+
+from ied.fleet.lab import Host, Lab, LabError, stop_process
+from ied.fleet.usage import session_cpu_seconds
+from ied.link.impairment import ImpairmentSpec
+from ied.runtime.forwarder import SV_ETHERTYPE
+
+# The stage stands for the network: like the simulator it must not queue behind 40 relays.
+STAGE_NICE = "-15"
+
+
+def _bypass(lab: Lab, src: str, dst: str, ethertype: int) -> None:
+    """Frames of `ethertype` arriving on `src` leave by `dst`, in the kernel. u32 offsets
+    count from the network header: the EtherType is the 2 bytes before it (the kernel has
+    already moved a VLAN tag into the packet's metadata)."""
+    lab.bridge_command(["tc", "qdisc", "replace", "dev", src, "clsact"])
+    lab.bridge_command(["tc", "filter", "add", "dev", src, "ingress", "protocol", "all",
+                        "u32", "match", "u16", f"0x{ethertype:04x}", "0xffff", "at", "-2",
+                        "action", "mirred", "egress", "redirect", "dev", dst])
+
+
+class ImpairmentStage:
+    """The stage's process, started; it logs to `log` (JSON lines: "impairment running"
+    once its sockets are open, "impairment stopped" with its counters at the end)."""
+
+    def __init__(self, lab: Lab, hosts: Sequence[Host], spec: ImpairmentSpec, seed: int,
+                 log: Path) -> None:
+        ports = []
+        for host in hosts:
+            if host.impaired_ends is None:
+                raise LabError(f"{host.name} was not added with impaired=True")
+            host_end, bridge_end = host.impaired_ends
+            if not spec.sv:
+                _bypass(lab, host_end, bridge_end, SV_ETHERTYPE)
+                _bypass(lab, bridge_end, host_end, SV_ETHERTYPE)
+            ports += ["--port", f"{host.name}={host_end}:{bridge_end}"]
+        self.spec = spec
+        self.log = log
+        self._file: IO[bytes] = log.open("wb")
+        argv = ["nice", "-n", STAGE_NICE, sys.executable, "-m", "ied", "impair", *ports,
+                "--spec", spec.text(), "--seed", str(seed)]
+        try:
+            self.proc = lab.popen(lab.bridge_netns, argv, stdout=self._file,
+                                  stderr=self._file)
+        except LabError:
+            self._file.close()
+            raise
+
+    def stop(self) -> float:
+        """End the process (SIGTERM: it logs its counters) and return its CPU seconds."""
+        cpu_s = session_cpu_seconds([self.proc.pid])[self.proc.pid]
+        stop_process(self.proc)
+        self._file.close()
+        return cpu_s
