@@ -32,6 +32,7 @@ BAD_INPUT: dict[str, tuple[list[str], str]] = {
               "none.scd"),
     "grid": (["grid", "--scl", f"{MISSING}/none.scd", "--iface", "eth0"], "none.scd"),
     "fleet": (["fleet", "--scenario", f"{MISSING}/none.yaml"], "none.yaml"),
+    "impair": (["impair", "--port", "R12=h2-R12", "--spec", "loss=20%"], "--port 'R12=h2-R12'"),
     "paper": (["paper", "--tables", "x"], "unknown tables: X"),
     "settings": (["settings", "derive", "--relays", "R99"], "unknown relays: R99"),
     "scl": (["scl", "inspect", f"{MISSING}/none.scd"], "none.scd"),

@@ -2,6 +2,7 @@
 processes in network namespaces, one fault scenario, a capture and a report.
 
     ied fleet [--scenario configs/scenarios/l12-pole-pole.yaml] [--relays R12,R21,...]
+              [--impair loss=20%,duplicate=5%,reorder=25%,jitter_ms=5 [--baseline]]
 
 Silenced relays of the scenario are not started, so their neighbours hear nothing from
 them. Output: out/capture.pcap, out/logs/*.jsonl, out/report.md, out/currents.png (.svg).
@@ -16,10 +17,12 @@ from pathlib import Path
 from ied.commands.relay import load_groups
 from ied.config_paths import CONFIGS, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS, DefaultFile
 from ied.errors import UsageError
+from ied.fleet.impaired import ImpairmentPlan
 from ied.fleet.report import write_report
 from ied.fleet.run import run_scenario
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
+from ied.link.impairment import parse_spec
 from ied.scl.loader import load
 from ied.simulator.wiring import grid_wiring
 
@@ -38,12 +41,43 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--rate", type=float, default=None,
                    help="SV samples/s per merging unit (default: the SCD's smpRate, 1000: "
                         "what 40 relay processes and the simulator hold on 2 cores)")
+    p.add_argument("--impair", default=None, metavar="SPEC",
+                   help="run behind the impairment stage: e.g. loss=20%%,duplicate=5%%,"
+                        "reorder=25%%,jitter_ms=5 (also delay_ms, direction=to-host|"
+                        "from-host|both, sv=1 to impair Sampled Values too; default GOOSE "
+                        "only)")
+    p.add_argument("--impair-ports", default=None, metavar="IEDS",
+                   help="comma-separated IEDs whose ports are impaired (default: every "
+                        "running IED, GRID included)")
+    p.add_argument("--impair-seed", type=int, default=1)
+    p.add_argument("--baseline", action="store_true",
+                   help="with --impair: run the scenario unimpaired first (into "
+                        "OUT/unimpaired) and report decisions and operate times against it")
     p.add_argument("--out", type=Path, default=Path("out"))
     p.set_defaults(func=run)
 
 
 def _progress(text: str) -> None:
     print(f"fleet: {text}", file=sys.stderr, flush=True)
+
+
+def impairment_plan(args: argparse.Namespace, running: list[str]) -> ImpairmentPlan | None:
+    """--impair and its options, checked against the IEDs that run."""
+    if args.impair is None:
+        if args.impair_ports is not None or args.baseline:
+            raise UsageError("--impair-ports and --baseline go with --impair")
+        return None
+    try:
+        spec = parse_spec(args.impair)
+    except ValueError as exc:
+        raise UsageError(f"--impair: {exc}") from None
+    if args.impair_ports is None:
+        return ImpairmentPlan(spec, None, args.impair_seed)
+    ports = frozenset(p.strip() for p in args.impair_ports.split(","))
+    unknown = sorted(ports - set(running))
+    if unknown:
+        raise UsageError(f"--impair-ports: not running in this scenario: {', '.join(unknown)}")
+    return ImpairmentPlan(spec, ports, args.impair_seed)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -59,6 +93,7 @@ def run(args: argparse.Namespace) -> int:
     if unknown:
         raise UsageError(f"not relays of {args.scl}: {', '.join(unknown)}")
     running = [r for r in relays if r not in scenario.silenced_relays]
+    plan = impairment_plan(args, [wiring.name, *running])
     if scenario.fault is not None:
         watch = [r.name for r in grid.relays if r.line == scenario.fault.line]
     else:
@@ -67,11 +102,18 @@ def run(args: argparse.Namespace) -> int:
     _progress(f"scenario: {scenario.name}; {len(running)} relays"
               + (f" ({', '.join(scenario.silenced_relays)} silent)"
                  if scenario.silenced_relays else ""))
+    baseline = None
+    if args.baseline:
+        _progress("the unimpaired run first, for the comparison")
+        baseline = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
+                                scenario=args.scenario, relays=running, rate=args.rate,
+                                out=args.out / "unimpaired", progress=_progress)
     result = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
                           scenario=args.scenario, relays=running, rate=args.rate,
-                          out=args.out, progress=_progress)
+                          out=args.out, progress=_progress, impairment=plan)
     groups = {r: load_groups(args.settings, r) for r in watch if r in running}
-    report = write_report(result, wiring, scenario, args.out, watch, groups).path
+    report = write_report(result, wiring, scenario, args.out, watch, groups,
+                          baseline=baseline).path
     print(report.read_text())
     _progress(f"report: {report}, picture: {args.out / 'currents.png'}, "
               f"capture: {result.capture}")

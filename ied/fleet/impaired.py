@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
@@ -21,6 +22,19 @@ from ied.runtime.forwarder import SV_ETHERTYPE
 
 # The stage stands for the network: like the simulator it must not queue behind 40 relays.
 STAGE_NICE = "-15"
+
+
+@dataclass(frozen=True, slots=True)
+class ImpairmentPlan:
+    """What a fleet run impairs: `spec` on the ports of `hosts` (None: every host, the
+    grid-state publisher's too), each port and direction seeded from `seed`."""
+
+    spec: ImpairmentSpec
+    hosts: frozenset[str] | None = None
+    seed: int = 1
+
+    def ports_of(self, hosts: Sequence[str]) -> list[str]:
+        return [h for h in hosts if self.hosts is None or h in self.hosts]
 
 
 def _bypass(lab: Lab, src: str, dst: str, ethertype: int) -> None:

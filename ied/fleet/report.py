@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from ied.fleet.figure import Panel, draw, idmt_trip_ms
+from ied.fleet.impaired_report import comparison_lines, operations, run_operations, stage_lines
 from ied.fleet.run import FleetRun, read_log
 from ied.grid.scenario import Scenario
 from ied.link.pcap import PcapReader
@@ -192,9 +193,12 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
 
 def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Path,
                  fault_line_relays: Sequence[str], groups: Mapping[str, SettingGroups],
-                 also_watch: Sequence[str] = ()) -> WrittenReport:
+                 also_watch: Sequence[str] = (), baseline: FleetRun | None = None
+                 ) -> WrittenReport:
     """`fault_line_relays` decide whether the fault was cleared; they and `also_watch` (a
-    backup relay such as R12) get a panel in the picture and an IDMT comparison."""
+    backup relay such as R12) get a panel in the picture and an IDMT comparison. An impaired
+    run's report says what the impairment did; `baseline`, the same scenario unimpaired,
+    adds whether the decisions are the same and the operate-time cost."""
     logs = {name: read_log(path) for name, path in run.logs.items()}
     grid_log = logs[wiring.name]
     inception = next((r for r in grid_log if r.get("event") == FAULT_INCEPTION), None)
@@ -270,6 +274,12 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         lines += ["The IDMT instants are those of a standard-inverse relay with the same "
                   "pickup and TMS on the same captured current, held at its value at the "
                   "breaker opening as if nothing had cleared the fault.", ""]
+    if run.impairment is not None:
+        lines += stage_lines(run.impairment, run.goose_events,
+                             None if baseline is None else baseline.goose_events)
+    if baseline is not None:
+        lines += comparison_lines(operations(logs, wiring.name),
+                                  run_operations(baseline, wiring.name))
     lines += ["## On the wire", "",
               f"- Capture `{run.capture.name}`: {run.captured} frames captured, "
               f"{run.dropped} dropped by the kernel",

@@ -12,17 +12,19 @@ import json
 import subprocess
 import sys
 import time
+from collections import Counter
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
 
+from ied.fleet.impaired import ImpairmentPlan, ImpairmentStage
 from ied.fleet.lab import Lab, LabError, wait_until
 from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
-from ied.runtime.log_events import IMPAIRMENT_STOPPED, RELAY_RUNNING
+from ied.runtime.log_events import IMPAIRMENT_RUNNING, IMPAIRMENT_STOPPED, RELAY_RUNNING
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.simulator.wiring import grid_wiring
@@ -35,12 +37,25 @@ SIMULATOR_NICE = "-15"
 
 
 @dataclass(frozen=True, slots=True)
+class ImpairedRun:
+    """What the impairment stage did in a run, and what it cost."""
+
+    plan: ImpairmentPlan
+    ports: tuple[str, ...]
+    counters: dict[str, dict[str, dict[str, float]]]  # port -> direction -> counter
+    cpu_s: float                                      # the stage's CPU, over the whole run
+
+
+@dataclass(frozen=True, slots=True)
 class FleetRun:
     capture: Path
     logs: dict[str, Path]          # IED name -> its JSON-lines log
     captured: int
     dropped: int
     usage: Usage                   # from the grid's start to its end: the scenario itself
+    # the relays' GOOSE subscriber events during the scenario, summed ("kind:reason" -> n)
+    goose_events: dict[str, int] = field(default_factory=dict)
+    impairment: ImpairedRun | None = None
 
 
 def read_log(path: Path) -> list[dict[str, Any]]:
@@ -101,11 +116,14 @@ class _Reading:
         cpu = session_cpu_seconds(p.pid for p in procs.values())
         self.cpu = {name: cpu[p.pid] for name, p in procs.items()}
         self.frames = {}
+        self.goose_events: Counter[str] = Counter()
         for name in procs:
             try:
-                self.frames[name] = frames_counted(query(sockets(name))["counters"])  # type: ignore[arg-type]
+                counters = query(sockets(name))["counters"]  # type: ignore[arg-type]
             except (OSError, ValueError):
                 continue
+            self.frames[name] = frames_counted(counters)
+            self.goose_events.update(counters["goose"])
 
     def since(self, start: _Reading) -> Usage:
         idle = self.jiffies[0] - start.jiffies[0]
@@ -118,8 +136,10 @@ class _Reading:
 
 def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
               relay_argv: Callable[[str], list[str]], status_socket: Callable[[str], Path],
-              out: Path, progress: Callable[[str], None], grid_name: str = "GRID") -> FleetRun:
-    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does)."""
+              out: Path, progress: Callable[[str], None], grid_name: str = "GRID",
+              impairment: ImpairmentPlan | None = None) -> FleetRun:
+    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does).
+    With `impairment`, its ports (hosts) reach the bridge through the impairment stage."""
     doc = load(scl)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
     log_dir = out / "logs"
@@ -129,8 +149,9 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
     files: list[IO[bytes]] = []
     with Lab("fleet") as lab:
         progress(f"building the lab: a bridge and {len(relays) + 1} namespaces")
-        grid_host = lab.add_host(grid_name)
-        hosts = {name: lab.add_host(name) for name in relays}
+        impaired = [] if impairment is None else impairment.ports_of([grid_name, *relays])
+        grid_host = lab.add_host(grid_name, impaired=grid_name in impaired)
+        hosts = {name: lab.add_host(name, impaired=name in impaired) for name in relays}
         for name, wiring in wirings.items():
             for group in wiring.multicast_groups():
                 lab.add_mdb(hosts[name], group)
@@ -138,7 +159,15 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
         capture_path = (out / "capture.pcap").resolve()
         capture = lab.capture(capture_path)
         progress(f"capturing the bridge to {capture_path}")
+        stage = None
         try:
+            if impairment is not None:
+                every = {grid_name: grid_host, **hosts}
+                stage = ImpairmentStage(lab, [every[name] for name in impaired],
+                                        impairment.spec, impairment.seed,
+                                        log_dir / "impairment.jsonl")
+                wait_for_event(stage.log, IMPAIRMENT_RUNNING, stage.proc)
+                progress(f"impairing {', '.join(impaired)}: {impairment.spec.text()}")
             procs = {}
             for name in relays:
                 files.append(logs[name].open("wb"))
@@ -158,22 +187,30 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             if grid.wait() != 0:
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
-            usage = _Reading(procs, status_socket).since(start)
+            end = _Reading(procs, status_socket)
+            usage = end.since(start)
             progress("scenario over; stopping the relays")
             for proc in procs.values():
                 proc.terminate()
             for proc in procs.values():
                 proc.wait(timeout=10)
         finally:
+            stage_cpu_s = 0.0 if stage is None else stage.stop()
             for f in files:
                 f.close()
         stats = capture.stop()
-    return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage)
+    impaired_run = None
+    if stage is not None and impairment is not None:
+        impaired_run = ImpairedRun(impairment, tuple(impaired), impairment_counters(stage.log),
+                                   stage_cpu_s)
+    return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage,
+                    dict(end.goose_events - start.goose_events), impaired_run)
 
 
 def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
                  relays: Sequence[str], rate: float | None, out: Path,
-                 progress: Callable[[str], None]) -> FleetRun:
+                 progress: Callable[[str], None],
+                 impairment: ImpairmentPlan | None = None) -> FleetRun:
     """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
     settings and configuration, status sockets and progress marks under out/run, and only
     the merging units some running relay listens to."""
@@ -186,7 +223,7 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
 
     units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
     return run_fleet(
-        scl=scl, relays=relays, out=out, progress=progress,
+        scl=scl, relays=relays, out=out, progress=progress, impairment=impairment,
         grid_argv=["grid", *common, "--scenario", str(scenario.resolve()),
                    "--config", str(config.resolve()),
                    *(["--rate", str(rate)] if rate is not None else []),

@@ -1,21 +1,36 @@
 """The impairment stage in a lab: GOOSE through `ied impair` both ways with its tag kept,
 Sampled Values past it in the kernel, the bridge port's multicast entries still deciding
-who hears what, and counters that say what it did."""
+who hears what, and counters that say what it did. Then the R12 neighbourhood through the
+L12, L23 and L23-with-R23-silent scenarios with every IED's port impaired at once (20 %
+loss, 5 % duplication, 25 % reordering, 0-5 ms jitter on the frames each IED receives):
+the decisions are the unimpaired ones, and the report counts what the impairment did."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from ied.fleet.impaired import ImpairmentStage
 from ied.fleet.lab import Host, Lab
-from ied.fleet.run import impairment_counters, wait_for_event
+from ied.fleet.report import outcome
+from ied.fleet.run import impairment_counters, read_log, wait_for_event
+from ied.grid.scenario import load_scenario
+from ied.grid.topology import load_grid
 from ied.link.impairment import ImpairmentSpec
 from ied.link.raw import RawLink
 from ied.runtime.log_events import IMPAIRMENT_RUNNING
 
 pytestmark = pytest.mark.netns
+
+REPO = Path(__file__).resolve().parents[2]
+NEIGHBOURHOOD = "R12,R21,R23,R24,R25,R32,R42,R52"
+# The issue's impairments together. A frame crosses its sender's port (from-host) and each
+# receiver's (to-host): impairing to-host gives every receiver these rates end to end.
+IMPAIRMENT = "loss=20%,duplicate=5%,reorder=25%,jitter_ms=5,direction=to-host"
 
 GOOSE_GROUP = bytes.fromhex("010ccd010001")
 OTHER_GOOSE_GROUP = bytes.fromhex("010ccd010002")
@@ -77,3 +92,63 @@ def test_lost_goose_is_lost_and_the_sv_stream_is_not_touched(lab: Lab, tmp_path:
     counters = impairment_counters(stage.log)
     assert counters["R21"]["to-host"]["lost"] == 10
     assert counters["R21"]["from-host"]["lost"] == 0
+
+
+def impaired_fleet(tmp_path: Path, scenario: str, *extra: str
+                   ) -> tuple[dict[str, list[dict[str, Any]]], str]:
+    out = tmp_path / "out"
+    done = subprocess.run(
+        [sys.executable, "-m", "ied", "fleet", "--relays", NEIGHBOURHOOD,
+         "--scenario", str(REPO / "configs" / "scenarios" / f"{scenario}.yaml"),
+         "--impair", IMPAIRMENT, "--out", str(out), *extra],
+        cwd=REPO, capture_output=True, text=True, timeout=300, check=False)
+    assert done.returncode == 0, done.stderr
+    return {p.stem: read_log(p) for p in (out / "logs").glob("*.jsonl")}, \
+        (out / "report.md").read_text()
+
+
+def decided(logs: dict[str, list[dict[str, Any]]]) -> tuple[dict[str, int], frozenset[str]]:
+    return outcome(logs, "GRID")
+
+
+def assert_impaired(logs: dict[str, list[dict[str, Any]]], report: str) -> None:
+    """The stage did lose, duplicate, reorder and delay, within 5 ms, GOOSE only; and the
+    report says so, with what the subscribers counted."""
+    stopped = next(r for r in logs["impairment"] if r.get("event") == "impairment stopped")
+    ports = stopped["counters"]
+    assert set(ports) == set(logs) - {"impairment"}  # every IED that ran, the grid too
+    to_host = [by_direction["to-host"] for by_direction in ports.values()]
+    offered = sum(c["offered"] for c in to_host)
+    assert 0.15 < sum(c["lost"] for c in to_host) / offered < 0.25
+    assert sum(c["duplicated"] for c in to_host) > 0 and sum(c["reordered"] for c in to_host) > 0
+    assert 0 < max(c["delay_ms_max"] for c in to_host) <= 5.0
+    assert all(by_direction["from-host"]["lost"] == 0 for by_direction in ports.values())
+    assert "## Impaired network" in report and "GOOSE only" in report
+    assert "| rejected:duplicate |" in report
+
+
+@pytest.mark.parametrize("scenario", ["l12-pole-pole", "l23-pole-pole"])
+def test_a_fault_behind_an_impaired_network_is_decided_as_the_scenario_expects(
+        lab_tools: None, tmp_path: Path, scenario: str) -> None:
+    """The neighbourhood unimpaired decides these two as the scenario's `expect` says (as
+    the whole fleet does, tests/commands/test_fleet.py): so must it impaired."""
+    case = load_scenario(REPO / "configs" / "scenarios" / f"{scenario}.yaml",
+                         load_grid(REPO / "configs" / "microgrid.yaml"))
+    logs, report = impaired_fleet(tmp_path, scenario)
+    assert decided(logs) == (dict(case.expected_trips or {}), case.expected_breakers)
+    assert "**As expected.**" in report
+    assert_impaired(logs, report)
+
+
+def test_a_silent_relay_behind_an_impaired_network_gives_the_unimpaired_decisions(
+        lab_tools: None, tmp_path: Path) -> None:
+    """R23 silent: in the neighbourhood the remote backup differs from the whole fleet's
+    (R43 is not there), so the same run unimpaired (`--baseline`) is the reference."""
+    logs, report = impaired_fleet(tmp_path, "l23-r23-silent", "--baseline")
+    unimpaired = {p.stem: read_log(p)
+                  for p in (tmp_path / "out" / "unimpaired" / "logs").glob("*.jsonl")}
+    assert decided(logs) == decided(unimpaired)
+    assert decided(logs)[0].get("R32") == 3, decided(logs)
+    assert "**Same decisions**" in report
+    assert "| R32 | 3 / 3 |" in report  # with its operate-time cost beside it
+    assert_impaired(logs, report)
