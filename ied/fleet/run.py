@@ -83,7 +83,7 @@ def impairment_counters(log: Path) -> dict[str, dict[str, dict[str, float]]]:
     stopped = next((r for r in read_log(log) if r.get("event") == IMPAIRMENT_STOPPED), None)
     if stopped is None:
         raise LabError(f"the impairment stage left no counters (see {log})")
-    return stopped["counters"]  # type: ignore[no-any-return]
+    return stopped["counters"]
 
 
 def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],
