@@ -8,6 +8,9 @@
 #   docker compose up                                       # the whole fleet (.env's profile)
 #   COMPOSE_PROFILES=neighbourhood docker compose up        # R12's neighbourhood only
 #   IED_SCENARIO=configs/scenarios/l12-pole-ground.yaml docker compose up
+#   COMPOSE_PROFILES=fleet,tap docker compose up            # and a pcap in ./captures (tap)
+#   IED_LAN_PARENT=eth1 docker compose -f docker-compose.yml -f docker-compose.lan.yml up
+#                                           # the substation network on the NIC eth1 (macvlan)
 #
 # Without a Docker engine, scripts/containers.sh runs this same file with podman
 # (docs/containers.md). --allow-root-namespace: inside a container the container's own
@@ -52,9 +55,7 @@ services:
             sleep 0.1
           done
         done
-        exec ied grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace \
-          --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml} \
-          --rate ${IED_RATE:-1000}
+        exec ied grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml} --rate ${IED_RATE:-1000}
     depends_on: [r12, r21, r15, r51, r23, r32, r24, r42, r25, r52, r34, r43, r45, r54, r47, r74, r49, r94, r56, r65, r611, r116, r612, r126, r613, r136, r78, r87, r79, r97, r910, r109, r914, r149, r1011, r1110, r1213, r1312, r1314, r1413]
   grid-neighbourhood:
     <<: *ied
@@ -72,9 +73,7 @@ services:
             sleep 0.1
           done
         done
-        exec ied grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace \
-          --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml} \
-          --rate ${IED_RATE:-1000}
+        exec ied grid --scl scl/microgrid.scd --iface eth0 --allow-root-namespace --scenario ${IED_SCENARIO:-configs/scenarios/l12-pole-pole.yaml} --rate ${IED_RATE:-1000}
     depends_on: [r12, r21, r23, r32, r24, r42, r25, r52]
   r12:
     <<: *ied
@@ -236,6 +235,20 @@ services:
     <<: *ied
     profiles: [fleet]
     command: relay --scl scl/microgrid.scd --ied R1413 --iface eth0 --allow-root-namespace
+  tap:
+    <<: *ied
+    profiles: [tap]
+    # Every GOOSE and SV frame of the substation LAN, VLAN tags kept, into
+    # ${IED_CAPTURE_DIR:-./captures}/substation.pcap, written as it arrives and replaced by the
+    # next run. It listens before the grid starts its scenario (the grid waits for its
+    # relays), so the fault is in it; the relays' first GOOSE may not be. Open it with
+    #   wireshark captures/substation.pcap          (display filter: goose || sv)
+    #   tshark -r captures/substation.pcap -Y goose
+    #   ied decode captures/substation.pcap --scl scl/microgrid.scd     (every value by its SCL name)
+    # The file belongs to root (the container's user): chown it, or read it with sudo.
+    command: capture --iface eth0 --allow-root-namespace -w /captures/substation.pcap
+    volumes:
+      - ${IED_CAPTURE_DIR:-./captures}:/captures
 
 networks:
   substation:

@@ -22,6 +22,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.bench",
     "ied.commands.publish",
     "ied.commands.subscribe",
+    "ied.commands.capture",
     "ied.commands.relay",
     "ied.commands.grid",
     "ied.commands.fleet",

@@ -28,6 +28,7 @@ BAD_INPUT: dict[str, tuple[list[str], str]] = {
     "bench": (["bench", "nope"], "invalid choice: 'nope'"),
     "publish": (["publish", "--iface", "eth0", "--appid", "0x4000"], "APPID 0x4000"),
     "subscribe": (["subscribe", "--iface", "eth0", "--count", "0"], "--count"),
+    "capture": (["capture", "--iface", "eth0", "-w", "x.pcap", "--count", "0"], "--count"),
     "relay": (["relay", "--scl", f"{MISSING}/none.scd", "--ied", "R12", "--iface", "eth0"],
               "none.scd"),
     "grid": (["grid", "--scl", f"{MISSING}/none.scd", "--iface", "eth0"], "none.scd"),

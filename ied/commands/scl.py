@@ -19,10 +19,11 @@ import yaml
 from ied.config_paths import SCHEMA
 from ied.errors import EXIT_CHECK_FAILED, EXIT_OK, UsageError
 from ied.scl import render
-from ied.scl.compose import ENV_FILE, compose_text
+from ied.scl.compose import ENV_FILE, compose_text, lan_text
 from ied.scl.errors import ConfigError
 from ied.scl.extract import extract
 from ied.scl.generate import generate, group_settings_from
+from ied.scl.kubernetes import DEFAULT_PARENT, kubernetes_text
 from ied.scl.loader import load
 from ied.scl.resolve import DEFAULT_NOMINAL_FREQUENCY, Resolver
 from ied.scl.validate import validate_bytes
@@ -64,13 +65,29 @@ def register(subparsers: Any) -> None:
     p.add_argument("-o", "--output", type=Path, required=True, help="CID file to write")
     p.set_defaults(func=_extract)
 
-    p = sub.add_parser("compose", help="docker-compose.yml for the SCD's grid and relays")
+    p = sub.add_parser(
+        "compose", help="docker-compose.yml (or Kubernetes manifests) for the SCD's grid "
+                        "and relays",
+        description="The SCD's grid publisher and relays as containers: a compose file with "
+                    "the profiles fleet, neighbourhood and tap (a pcap for Wireshark), and "
+                    "beside it NAME.lan.yml, the override that puts the substation network "
+                    "on the host NIC $IED_LAN_PARENT (macvlan); or, with --format "
+                    "kubernetes, a Multus macvlan network, one Deployment per relay and a "
+                    "grid Pod (docs/containers.md, docs/multi-host.md).")
     p.add_argument("file", type=Path, help="the SCD, e.g. scl/microgrid.scd")
     p.add_argument("-o", "--output", type=Path, required=True,
-                   help="compose file to write; a .env choosing the `fleet` profile is "
-                        "written beside it when there is none")
+                   help="file to write. compose: also NAME.lan.yml beside it, and a .env "
+                        "choosing the `fleet` profile when there is none")
+    p.add_argument("--format", default="compose", metavar="{compose,kubernetes}",
+                   help="compose (default): docker-compose.yml and its LAN override; "
+                        "kubernetes: manifests for Multus, e.g. -o deploy/kubernetes.yaml")
     p.add_argument("--neighbourhood-of", default="R12",
-                   help="the relay whose neighbourhood is the `neighbourhood` profile")
+                   help="compose: the relay whose neighbourhood is the `neighbourhood` "
+                        "profile")
+    p.add_argument("--lan-parent", default=None, metavar="NIC",
+                   help="kubernetes: each node's NIC on the substation LAN, the macvlan "
+                        f"parent (default {DEFAULT_PARENT}); compose reads $IED_LAN_PARENT "
+                        "when it runs instead")
     p.set_defaults(func=_compose)
 
 
@@ -154,13 +171,32 @@ def _generate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _lan_override(output: Path) -> Path:
+    """docker-compose.yml -> docker-compose.lan.yml, beside it."""
+    return output.with_name(f"{output.stem}.lan{output.suffix}")
+
+
 def _compose(args: argparse.Namespace) -> int:
+    if args.format not in {"compose", "kubernetes"}:
+        raise UsageError(f"--format {args.format!r}: compose or kubernetes")
+    if args.format == "compose" and args.lan_parent is not None:
+        raise UsageError("--lan-parent is for --format kubernetes; a compose file reads "
+                         "IED_LAN_PARENT when it runs")
     doc = load(args.file)
+    scd = args.file.as_posix()
+    if args.format == "kubernetes":
+        text = kubernetes_text(doc, scd, args.output.as_posix(),
+                               args.lan_parent or DEFAULT_PARENT)
+        with _file(args.output, "write"):
+            args.output.write_text(text)
+        return EXIT_OK
     if args.neighbourhood_of not in {ied.name for ied in doc.ieds}:
         raise UsageError(f"{args.file}: no IED {args.neighbourhood_of!r}")
-    text = compose_text(doc, args.file.as_posix(), args.neighbourhood_of)
+    lan = _lan_override(args.output)
+    text = compose_text(doc, scd, args.neighbourhood_of, lan.name, args.output.name)
     with _file(args.output, "write"):
         args.output.write_text(text)
+        lan.write_text(lan_text(scd, args.output.name, lan.name))
         env = args.output.parent / ".env"
         if not env.exists():
             env.write_text(ENV_FILE)

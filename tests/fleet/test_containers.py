@@ -25,8 +25,11 @@ import yaml
 
 from ied.fleet import containers
 from ied.fleet.containers import COMPOSE_FILE, REPO, Engine, Unavailable
+from ied.fleet.lab import wait_until
 from ied.fleet.report import wire_view
 from ied.link.netns import NETNS_DIR
+from ied.link.pcap import PcapError, PcapReader
+from ied.runtime.child_output import LineReader, has_event
 from ied.scl.loader import load
 from ied.simulator.wiring import grid_wiring
 
@@ -36,13 +39,17 @@ NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
 GOCBREF = "PROBE/LLN0$GO$gcbProbe"
 CHANGES = 5  # state changes the publisher makes
 HEARD = 12  # messages the subscriber takes before it exits: fewer than the publisher sends
+LAN_FILE = REPO / "docker-compose.lan.yml"
+SCD = REPO / "scl" / "microgrid.scd"
 
 
-def compose_config(binary: Path, env: dict[str, str] | None = None) -> dict[str, Any]:
-    """docker-compose.yml as Compose itself resolves it (anchors, interpolation, defaults,
-    the profile of .env or of `env`)."""
-    done = subprocess.run([str(binary), "-f", str(COMPOSE_FILE), "config", "--format", "json"],
-                          capture_output=True, text=True, check=False,
+def compose_config(binary: Path, env: dict[str, str] | None = None,
+                   files: tuple[Path, ...] = (COMPOSE_FILE,)) -> dict[str, Any]:
+    """docker-compose.yml (and overrides) as Compose itself resolves it (anchors, merging,
+    interpolation, defaults, the profile of .env or of `env`)."""
+    argv = [str(binary), *(arg for file in files for arg in ("-f", str(file))), "config",
+            "--format", "json"]
+    done = subprocess.run(argv, capture_output=True, text=True, check=False,
                           env={**os.environ, **(env or {})}, cwd=REPO)
     assert done.returncode == 0, done.stderr
     return json.loads(done.stdout)
@@ -76,14 +83,15 @@ def grid_script(service: dict[str, Any]) -> tuple[list[str], list[str]]:
 
 
 def test_the_committed_compose_file_is_a_fresh_generation(tmp_path: Path) -> None:
-    """`ied scl compose` writes docker-compose.yml from the SCD, and the .env that makes
-    the whole fleet the default profile."""
+    """`ied scl compose` writes docker-compose.yml from the SCD, its LAN override, and the
+    .env that makes the whole fleet the default profile."""
     out = tmp_path / "docker-compose.yml"
     done = subprocess.run([sys.executable, "-m", "ied", "scl", "compose", "scl/microgrid.scd",
                            "-o", str(out)], cwd=REPO, capture_output=True, text=True,
                           check=False)
     assert done.returncode == 0, done.stderr
     assert out.read_text() == COMPOSE_FILE.read_text()
+    assert (tmp_path / LAN_FILE.name).read_text() == LAN_FILE.read_text()
     assert (tmp_path / ".env").read_text() == (REPO / ".env").read_text()
 
 
@@ -116,6 +124,28 @@ def test_compose_file_is_the_whole_fleet_from_one_scd(compose_bin: Path) -> None
             "configs/scenarios/")
         assert set(services[grid]["depends_on"]) == {m.lower() for m in members}
         assert config["networks"]["substation"]["internal"] is True
+
+
+def test_tap_and_lan_override_as_compose_resolves_them(compose_bin: Path) -> None:
+    """The `tap` profile is the capture alone, writing into the bind-mounted folder; the LAN
+    override makes `substation` a macvlan on $IED_LAN_PARENT and refuses to run without it."""
+    tap = compose_config(compose_bin, {"COMPOSE_PROFILES": "tap",
+                                       "IED_CAPTURE_DIR": "/srv/pcap"})["services"]
+    assert list(tap) == ["tap"]
+    command = tap["tap"]["command"]
+    assert command[:3] == ["capture", "--iface", "eth0"] and list(tap["tap"]["networks"]) == [
+        "substation"]
+    written = Path(command[command.index("-w") + 1])
+    assert [(m["source"], m["target"]) for m in tap["tap"]["volumes"]] == [
+        ("/srv/pcap", str(written.parent))]
+    lan = compose_config(compose_bin, {"IED_LAN_PARENT": "eth7"}, (COMPOSE_FILE, LAN_FILE))
+    assert lan["networks"]["substation"]["driver"] == "macvlan"
+    assert lan["networks"]["substation"]["driver_opts"] == {"parent": "eth7"}
+    assert not lan["networks"]["substation"].get("internal")
+    unset = subprocess.run([str(compose_bin), "-f", str(COMPOSE_FILE), "-f", str(LAN_FILE),
+                            "config"], capture_output=True, text=True, check=False, cwd=REPO,
+                           env={k: v for k, v in os.environ.items() if k != "IED_LAN_PARENT"})
+    assert unset.returncode != 0 and "IED_LAN_PARENT" in unset.stderr
 
 
 @pytest.fixture(scope="module")
@@ -275,3 +305,88 @@ def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> Non
     wiring = grid_wiring(load(REPO / "scl" / "microgrid.scd"), "GRID")
     view = wire_view(capture.path, wiring, NEIGHBOURHOOD)
     assert set(view.first_trip_frame) == {"R12", "R21"}
+
+
+def pcap_so_far(path: Path) -> list[bytes]:
+    """The frames of a capture still being written (its tail may be mid-record)."""
+    frames: list[bytes] = []
+    try:
+        with PcapReader(path) as reader:
+            frames.extend(packet.data for packet in reader)
+    except (PcapError, FileNotFoundError):
+        pass
+    return frames
+
+
+def test_lan_override_and_tap_open_the_fleet_to_outside_tools(
+        engine: Engine, compose_bin: Path, tmp_path: Path) -> None:
+    """docker-compose.lan.yml with a veth in the engine's namespace as the host NIC: a test
+    set on the veth's peer hears R12's and R21's GOOSE from their containers, named by the
+    SCD, and what it publishes reaches the containers' LAN; the `tap` service has both in
+    its pcap, which `ied decode --strict` and tshark read. Nothing is in the root namespace."""
+    parent, wire, ns = "lanparent", "lantestset", engine.netns
+    for args in (["add", parent, "type", "veth", "peer", "name", wire],
+                 ["set", parent, "up"], ["set", wire, "up"]):
+        subprocess.run(["ip", "-n", ns, "link", *args], check=True)
+    captures = tmp_path / "captures"
+    captures.mkdir()
+    config = compose_config(compose_bin, {"IED_LAN_PARENT": parent, "COMPOSE_PROFILES": "fleet,tap",
+                                          "IED_CAPTURE_DIR": str(captures)},
+                            (COMPOSE_FILE, LAN_FILE))
+    file = tmp_path / "lan.json"  # the merged file: the engine takes one
+    file.write_text(json.dumps(config))
+    project = containers.project_name("iedlan")
+    kw: dict[str, Any] = {"file": file, "project_dir": REPO}
+    ied = [sys.executable, "-m", "ied"]
+    try:
+        engine.compose(project, "create", "tap", "r12", "r21", **kw)
+        test_sets = {
+            name: engine.lab.popen(ns, [*ied, "subscribe", "--iface", wire, "--scl", str(SCD),
+                                        "--gocbref", f"{name}PROT/LLN0$GO$gcbStatus",
+                                        "--json", "--count", "1"],
+                                   cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                   text=True)
+            for name in ("R12", "R21")}
+        for name, proc in test_sets.items():
+            LineReader(proc.stderr, f"test set {name}", proc).expect(has_event("listening"),
+                                                                     60)
+        engine.compose(project, "start", "tap", **kw)
+        engine.wait_for_log(project, "tap", '"listening"', **kw)
+        assert parent not in link_names() and wire not in link_names()
+        engine.compose(project, "start", "r12", "r21", **kw)
+        heard = {name: proc.communicate(timeout=60) for name, proc in test_sets.items()}
+        said = subprocess.run(["ip", "netns", "exec", ns, *ied, "publish", "--iface", wire,
+                               "--gocbref", GOCBREF, "--count", "1", "--json"], cwd=REPO,
+                              capture_output=True, text=True, timeout=60, check=True)
+        test_set_mac = next(f["src"] for f in json_lines(said.stdout)
+                            if f.get("protocol") == "goose")
+        pcap = captures / "substation.pcap"
+        wait_until(lambda: any(bytes.fromhex(test_set_mac.replace(":", "")) == frame[6:12]
+                               for frame in pcap_so_far(pcap)),
+                   "the test set's frame in the tap's capture", 30)
+        engine.compose(project, "stop", "tap", **kw)
+        codes = engine.exit_codes(project, **kw)
+    finally:
+        engine.down(project)
+        subprocess.run(["ip", "-n", ns, "link", "del", parent], check=False)
+
+    assert codes["tap"] == 0
+    for name, (out, err) in heard.items():
+        (record,) = json_lines(out)
+        assert record["event"] == "accepted", err
+        assert record["gocbRef"] == f"{name}PROT/LLN0$GO$gcbStatus"
+        assert record["scl"]["mismatch"] == [] and record["src"] != test_set_mac
+        assert record["allData"][0]["ref"] == f"{name}PROT/PTOC1.Str.general"
+    decoded = subprocess.run([*ied, "decode", "--json", "--strict", "--scl", str(SCD),
+                              str(pcap)], cwd=REPO, capture_output=True, text=True, check=False)
+    assert decoded.returncode == 0, decoded.stderr
+    goose = [f for f in json_lines(decoded.stdout) if f["protocol"] == "goose"]
+    assert {f["gocbRef"] for f in goose} == {"R12PROT/LLN0$GO$gcbStatus",
+                                             "R21PROT/LLN0$GO$gcbStatus", GOCBREF}
+    assert {f["vlan_id"] for f in goose if f["gocbRef"] != GOCBREF} == {10}  # tags kept
+    tshark = shutil.which("tshark")
+    if tshark is not None:
+        shown = subprocess.run([tshark, "-r", str(pcap), "-Y", "goose", "-T", "fields",
+                                "-e", "goose.gocbRef"], capture_output=True, text=True,
+                               check=True)
+        assert shown.stdout.split() == [f["gocbRef"] for f in goose]
