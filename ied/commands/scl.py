@@ -81,9 +81,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("--format", default="compose", metavar="{compose,kubernetes}",
                    help="compose (default): docker-compose.yml and its LAN override; "
                         "kubernetes: manifests for Multus, e.g. -o deploy/kubernetes.yaml")
-    p.add_argument("--neighbourhood-of", default="R12",
+    p.add_argument("--neighbourhood-of", default=None, metavar="RELAY",
                    help="compose: the relay whose neighbourhood is the `neighbourhood` "
-                        "profile")
+                        "profile (default R12)")
     p.add_argument("--lan-parent", default=None, metavar="NIC",
                    help="kubernetes: each node's NIC on the substation LAN, the macvlan "
                         f"parent (default {DEFAULT_PARENT}); compose reads $IED_LAN_PARENT "
@@ -182,6 +182,9 @@ def _compose(args: argparse.Namespace) -> int:
     if args.format == "compose" and args.lan_parent is not None:
         raise UsageError("--lan-parent is for --format kubernetes; a compose file reads "
                          "IED_LAN_PARENT when it runs")
+    if args.format == "kubernetes" and args.neighbourhood_of is not None:
+        raise UsageError("--neighbourhood-of is for --format compose: the manifests are "
+                         "the whole fleet")
     doc = load(args.file)
     scd = args.file.as_posix()
     if args.format == "kubernetes":
@@ -190,10 +193,11 @@ def _compose(args: argparse.Namespace) -> int:
         with _file(args.output, "write"):
             args.output.write_text(text)
         return EXIT_OK
-    if args.neighbourhood_of not in {ied.name for ied in doc.ieds}:
-        raise UsageError(f"{args.file}: no IED {args.neighbourhood_of!r}")
+    hood_of = args.neighbourhood_of or "R12"
+    if hood_of not in {ied.name for ied in doc.ieds}:
+        raise UsageError(f"{args.file}: no IED {hood_of!r}")
     lan = _lan_override(args.output)
-    text = compose_text(doc, scd, args.neighbourhood_of, lan.name, args.output.name)
+    text = compose_text(doc, scd, hood_of, lan.name, args.output.name)
     with _file(args.output, "write"):
         args.output.write_text(text)
         lan.write_text(lan_text(scd, args.output.name, lan.name))

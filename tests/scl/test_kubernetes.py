@@ -99,6 +99,8 @@ def test_the_lan_parent_is_the_attachments_master(
     (["--format", "helm"], "--format 'helm': compose or kubernetes"),
     (["--lan-parent", "eth1"], "--lan-parent is for --format kubernetes; a compose file "
                                "reads IED_LAN_PARENT when it runs"),
+    (["--format", "kubernetes", "--neighbourhood-of", "R21"],
+     "--neighbourhood-of is for --format compose: the manifests are the whole fleet"),
 ])
 def test_bad_options_are_one_line(run_cli: Callable[..., Any], tmp_path: Path,
                                   argv: list[str], words: str) -> None:
