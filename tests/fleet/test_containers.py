@@ -339,7 +339,6 @@ def test_lan_override_and_tap_open_the_fleet_to_outside_tools(
     kw: dict[str, Any] = {"file": file, "project_dir": REPO}
     ied = [sys.executable, "-m", "ied"]
     try:
-        engine.compose(project, "create", "tap", "r12", "r21", **kw)
         test_sets = {
             name: engine.lab.popen(ns, [*ied, "subscribe", "--iface", wire, "--scl", str(SCD),
                                         "--gocbref", f"{name}PROT/LLN0$GO$gcbStatus",
@@ -347,19 +346,21 @@ def test_lan_override_and_tap_open_the_fleet_to_outside_tools(
                                    cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                    text=True)
             for name in ("R12", "R21")}
+        engine.compose(project, "create", "tap", "r12", "r21", **kw)
         for name, proc in test_sets.items():
             LineReader(proc.stderr, f"test set {name}", proc).expect(has_event("listening"),
                                                                      60)
         engine.compose(project, "start", "tap", **kw)
         engine.wait_for_log(project, "tap", '"listening"', **kw)
         assert parent not in link_names() and wire not in link_names()
+        publisher = engine.lab.popen(ns, [*ied, "publish", "--iface", wire, "--gocbref", GOCBREF,
+                                          "--count", "1", "--change-every", "100", "--json"],
+                                     cwd=REPO, stdout=subprocess.PIPE, text=True)
         engine.compose(project, "start", "r12", "r21", **kw)
+        said, _ = publisher.communicate(timeout=60)
+        assert publisher.returncode == 0
         heard = {name: proc.communicate(timeout=60) for name, proc in test_sets.items()}
-        said = subprocess.run(["ip", "netns", "exec", ns, *ied, "publish", "--iface", wire,
-                               "--gocbref", GOCBREF, "--count", "1", "--json"], cwd=REPO,
-                              capture_output=True, text=True, timeout=60, check=True)
-        test_set_mac = next(f["src"] for f in json_lines(said.stdout)
-                            if f.get("protocol") == "goose")
+        test_set_mac = next(f["src"] for f in json_lines(said) if f.get("protocol") == "goose")
         pcap = captures / "substation.pcap"
         wait_until(lambda: any(bytes.fromhex(test_set_mac.replace(":", "")) == frame[6:12]
                                for frame in pcap_so_far(pcap)),
