@@ -88,6 +88,17 @@ def test_every_ied_is_a_workload_on_the_substation_network() -> None:
     assert grid["kind"] == "Pod" and grid["spec"]["restartPolicy"] == "Never"
 
 
+def test_the_workloads_match_the_kubernetes_schemas() -> None:
+    """Every Deployment and Pod against the API's own schemas, unknown fields refused (the
+    NetworkAttachmentDefinition is Multus's CRD, which the schemas do not hold)."""
+    validator = pytest.importorskip("kubernetes_validate",
+                                    reason="test extra: pip install -e '.[test]'")
+    version = validator.latest_version()
+    for doc in yaml.safe_load_all(MANIFESTS.read_text()):
+        if doc["kind"] != "NetworkAttachmentDefinition":
+            validator.validate(doc, version, strict=True)
+
+
 def test_the_lan_parent_is_the_attachments_master(
         run_cli: Callable[..., Any], tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     fresh = generate(run_cli, tmp_path, monkeypatch, "--lan-parent", "enp3s0.10")
