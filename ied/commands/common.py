@@ -31,15 +31,16 @@ def int_arg(text: str) -> int:
         raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
 
 
-def add_iface_args(parser: argparse.ArgumentParser) -> None:
-    """The arguments of a command on the wire: its interface, and the key file that
-    authenticates what it sends and hears."""
+def add_iface_args(parser: argparse.ArgumentParser, *, keys: bool = False) -> None:
+    """The arguments of a command on the wire: its interface, and with `keys` the key file
+    that authenticates what it sends and hears."""
     parser.add_argument("--iface", required=True, help="network interface (inside a netns)")
     parser.add_argument(
         "--allow-root-namespace", action="store_true",
         help="permit a raw socket in the root network namespace (off: refused for safety)",
     )
-    add_keys_arg(parser)
+    if keys:
+        add_keys_arg(parser)
 
 
 def open_link(args: argparse.Namespace) -> RawLink:

@@ -46,7 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("grid", help="run the grid-state publisher (the simulator)")
     p.add_argument("--scl", type=Path, required=True)
     p.add_argument("--ied", default="GRID", help="the grid IED's name in the SCL")
-    add_iface_args(p)
+    add_iface_args(p, keys=True)
     p.add_argument("--scenario", type=Path, default=None, help="scenario YAML")
     p.add_argument("--config", type=Path, default=GRID_DESCRIPTION)
     p.add_argument("--rate", type=float, default=None,

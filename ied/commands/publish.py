@@ -19,7 +19,7 @@ from ied.runtime.loop import Loop
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("publish", help="publish GOOSE state changes")
-    add_iface_args(p)
+    add_iface_args(p, keys=True)
     p.add_argument("--dst", type=mac_arg, default=mac_arg("01-0C-CD-01-00-01"))
     p.add_argument("--appid", type=int_arg, default=0x1000)
     p.add_argument("--gocbref", default="IEDLD/LLN0$GO$gcb1")

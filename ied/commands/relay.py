@@ -30,7 +30,7 @@ from ied.relay.status import STATUS_DIR, StatusServer, socket_path
 from ied.relay.wiring import relay_wiring
 from ied.runtime.daemon import Daemon
 from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
-from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path
+from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path, model_time
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 
@@ -39,7 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("relay", help="run one relay IED from SCL")
     p.add_argument("--scl", type=Path, required=True, help="SCD or CID file")
     p.add_argument("--ied", required=True, help="IED name, e.g. R12")
-    add_iface_args(p)
+    add_iface_args(p, keys=True)
     p.add_argument("--settings", type=Path, default=RELAY_SETTINGS,
                    help="setting groups and selection map, as `ied settings derive` writes "
                         "them (default: %(default)s)")
@@ -96,6 +96,8 @@ def run(args: argparse.Namespace) -> int:
     progress = ProgressMark(mark_path(status_path))
     daemon.closing(progress.close)
     node.gate.mark = progress.buffer  # an at-rest sample is marked in C, without Python
+    # started while a grid runs (restarted by the fleet): its sample clock's whole seconds
+    node.gate.model_hint = model_time(board_path(status_path.parent))
 
     def on_frame(frame: bytes, now: float) -> bool:
         out = node.receive(frame, now, daemon.utc())

@@ -38,7 +38,7 @@ from ied.supervision import Kind, Reason, WireEvent
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("subscribe", help="receive and supervise GOOSE streams")
-    add_iface_args(p)
+    add_iface_args(p, keys=True)
     p.add_argument("--appid", type=int_arg, default=None)
     p.add_argument("--gocbref", default=None)
     p.add_argument("--dst", type=mac_arg, default=None)

@@ -17,7 +17,9 @@ from pathlib import Path
 from typing import Any
 
 from ied.fleet.figure import Panel, draw, idmt_trip_ms
+from ied.fleet.impaired_report import comparison_lines, operations, run_operations, stage_lines
 from ied.fleet.run import FleetRun, read_log
+from ied.fleet.supervisor import Restart
 from ied.grid.scenario import Scenario
 from ied.link.pcap import PcapReader
 from ied.protection.groups import SettingGroups
@@ -145,6 +147,30 @@ def expectation_lines(scenario: Scenario, trips: Mapping[str, int],
     return [*lines, ""]
 
 
+def restart_lines(restarts: Sequence[Restart], t0: float | None) -> list[str]:
+    """The relays that died while the grid ran and what the fleet's supervisor did; empty
+    when none did."""
+    if not restarts:
+        return []
+
+    def at(t: float | None) -> str:
+        if t is None:
+            return "-"
+        return f"{t * 1000:.1f} ms" + ("" if t0 is None else f" ({(t - t0) * 1000:+.1f})")
+
+    lines = ["## Relays that died (fleet supervisor)", "",
+             "Model time, and in brackets from fault inception.", "",
+             "| relay | ended | found gone | started again | restart |", "|---|---|---|---|---|"]
+    for r in restarts:
+        how = f"{r.how}{' (--kill)' if r.killed else ''}"
+        again = at(r.restarted_at_s) if r.restarted else "no: it stays down"
+        lines.append(f"| {r.relay} | {how} | {at(r.died_at_s)} | {again} | {r.attempt} |")
+    counted = Counter(r.relay for r in restarts if r.restarted)
+    lines += ["", "Restarts: " + (", ".join(f"{relay} {n}x" for relay, n in
+                                            sorted(counted.items())) or "none"), ""]
+    return lines
+
+
 def _pairs(trips: Mapping[str, int]) -> str:
     return ", ".join(f"{r}: {rule}" for r, rule in sorted(trips.items())) or "none"
 
@@ -192,9 +218,12 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
 
 def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Path,
                  fault_line_relays: Sequence[str], groups: Mapping[str, SettingGroups],
-                 also_watch: Sequence[str] = ()) -> WrittenReport:
+                 also_watch: Sequence[str] = (), baseline: FleetRun | None = None
+                 ) -> WrittenReport:
     """`fault_line_relays` decide whether the fault was cleared; they and `also_watch` (a
-    backup relay such as R12) get a panel in the picture and an IDMT comparison."""
+    backup relay such as R12) get a panel in the picture and an IDMT comparison. An impaired
+    run's report says what the impairment did; `baseline`, the same scenario unimpaired,
+    adds whether the decisions are the same and the operate-time cost."""
     logs = {name: read_log(path) for name, path in run.logs.items()}
     grid_log = logs[wiring.name]
     inception = next((r for r in grid_log if r.get("event") == FAULT_INCEPTION), None)
@@ -225,6 +254,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
         "",
         *expectation_lines(scenario, trips, breakers),
+        *restart_lines(run.restarts, t0),
         "## Protection decisions", "",
         "Model time from fault inception: each relay's decision on its merging unit's sample "
         "clock, from its own log.", "",
@@ -270,6 +300,12 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         lines += ["The IDMT instants are those of a standard-inverse relay with the same "
                   "pickup and TMS on the same captured current, held at its value at the "
                   "breaker opening as if nothing had cleared the fault.", ""]
+    if run.impairment is not None:
+        lines += stage_lines(run.impairment, run.goose_events,
+                             None if baseline is None else baseline.goose_events)
+    if baseline is not None:
+        lines += comparison_lines(operations(logs, wiring.name),
+                                  run_operations(baseline, wiring.name))
     lines += ["## On the wire", "",
               f"- Capture `{run.capture.name}`: {run.captured} frames captured, "
               f"{run.dropped} dropped by the kernel",
