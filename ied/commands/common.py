@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from ied.ethernet import parse_mac
-from ied.link.raw import RawLink
+from ied.link.raw import DEFAULT_ETHERTYPES, RawLink
 from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
 
@@ -38,9 +38,11 @@ def add_iface_args(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def open_link(args: argparse.Namespace) -> RawLink:
-    """The raw link of `--iface`; a LinkError (exit 3) says why it cannot be had."""
-    return RawLink(args.iface, allow_root_namespace=args.allow_root_namespace)
+def open_link(args: argparse.Namespace,
+              ethertypes: tuple[int, ...] = DEFAULT_ETHERTYPES) -> RawLink:
+    """The raw link of `--iface` for these EtherTypes; a LinkError (exit 3) says why it
+    cannot be had."""
+    return RawLink(args.iface, ethertypes, allow_root_namespace=args.allow_root_namespace)
 
 
 def emit(record: dict[str, Any]) -> None:

@@ -7,19 +7,28 @@ and logs every decision as a JSON line. SIGTERM stops it cleanly. A read-only st
 is served on a Unix socket (`ied status R12`); beside it, `R12.pace` tells the simulator
 which sample the relay has processed, and the relay's communication runs on the fleet clock
 the simulator publishes there (docs/pacing.md). Exit codes: 2 configuration, 3 link.
+
+GOOSE and SV arrive on two rings of their own (docs/flood.md): a GOOSE flood fills only the
+GOOSE ring, where the kernel drops what the relay cannot take, and each wake-up takes a
+bounded number of frames from either, so the merging unit's samples, the timers and the
+status socket get their turn whatever arrives.
 """
 
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 from functools import partial
 from pathlib import Path
+from typing import Any
 
 import yaml
 
 from ied.commands.common import add_iface_args, open_link
 from ied.config_paths import GRID_DESCRIPTION, RELAY_SETTINGS
 from ied.errors import UsageError
+from ied.goose.stream import GOOSE_ETHERTYPE
+from ied.link.raw import RawLink
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
 from ied.relay.node import NOTHING, RelayNode
@@ -30,6 +39,13 @@ from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
 from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
+from ied.sv.stream import SV_ETHERTYPE
+
+# Frames that need Python taken per wake-up from each ring: enough that a burst of a fault
+# goes through at one wake-up, few enough (about a millisecond of flood) that the other
+# ring, the timers and the status socket wait no longer.
+SV_BUDGET = 256
+GOOSE_BUDGET = 128
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -80,14 +96,28 @@ def run(args: argparse.Namespace) -> int:
     groups = load_groups(args.settings, args.ied)
     protection = load_protection(args.config)
     status_path = args.status_socket or socket_path(args.ied)
+    links: dict[str, RawLink] = {}
+
+    def open_links() -> RawLink:
+        """SV on a ring of its own, then GOOSE, on which the relay also sends."""
+        links["sv"] = open_link(args, (SV_ETHERTYPE,))
+        links["goose"] = open_link(args, (GOOSE_ETHERTYPE,))
+        return links["goose"]
+
     # Communication runs on the fleet's clock: the simulator's holds are taken out of it.
-    daemon = Daemon.open(partial(open_link, args), running=RELAY_RUNNING, stopped=RELAY_STOPPED,
+    daemon = Daemon.open(open_links, running=RELAY_RUNNING, stopped=RELAY_STOPPED,
                          clock=FleetClock(board_path(status_path.parent)), ied=args.ied)
-    link = daemon.link
-    node = RelayNode(wiring, groups, protection, link.mac, simulation=args.simulation)
-    server = StatusServer(status_path, node.status)
+    goose_link, sv_link = links["goose"], links["sv"]
+    daemon.closing(sv_link.close)
+    node = RelayNode(wiring, groups, protection, goose_link.mac, simulation=args.simulation)
+
+    def status() -> dict[str, Any]:
+        """The node's status and what each ring's kernel side let through and dropped."""
+        return {**node.status(),
+                "link": {name: link.statistics() for name, link in links.items()}}
+
+    server = StatusServer(status_path, status)
     daemon.closing(server.close)
-    daemon.loop.add_reader(server.sock.fileno(), server.serve)
     progress = ProgressMark(mark_path(status_path))
     daemon.closing(progress.close)
     node.gate.mark = progress.buffer  # an at-rest sample is marked in C, without Python
@@ -103,17 +133,26 @@ def run(args: argparse.Namespace) -> int:
     taker = node.at_rest_taker()
     gate = node.gate
 
-    def drain(now: float) -> bool:
-        """Every frame waiting, at one clock reading: at-rest samples are taken in C on the
-        way out of the ring, the rest go through the node."""
-        gate.now = now
-        changed = False
-        while (frame := link.recv_absorbing(taker) if taker else link.recv(0)) is not None:
-            changed = on_frame(frame, now) or changed
-        return changed
+    def reader(take: Callable[[], bytes | None], budget: int) -> Callable[[float], bool]:
+        """Up to `budget` frames that need Python, at one clock reading; what is left
+        keeps the ring readable, so the loop comes back to it after its other work."""
+        def drain(now: float) -> bool:
+            gate.now = now
+            changed = False
+            for _ in range(budget):
+                if (frame := take()) is None:
+                    break
+                changed = on_frame(frame, now) or changed
+            return changed
+        return drain
 
+    # Samples first: the loop serves its readers in the order they were added. At-rest
+    # samples are taken in C on the way out of the ring and do not count to the budget.
+    take_sample = partial(sv_link.recv_absorbing, taker) if taker else partial(sv_link.recv, 0)
+    daemon.loop.add_reader(sv_link.fileno(), reader(take_sample, SV_BUDGET))
+    daemon.loop.add_reader(server.sock.fileno(), server.serve)
     return daemon.run(
-        node, reader=drain,
+        node, reader=reader(partial(goose_link.recv, 0), GOOSE_BUDGET),
         running={"iface": args.iface, "neighbours": sorted(wiring.roles.names),
                  "group": node.machine.active_group.number, "status_socket": str(server.path)},
         stopped=lambda _: {"counters": node.status()["counters"]})

@@ -21,6 +21,11 @@ TAL expiry is driven by `poll(now)` at `next_deadline()`, so "stale" is raised b
 not only when a frame arrives. Simulation frames (S-bit or PDU field) are accepted only by a
 subscriber in simulation mode. A stream whose config requires security accepts only frames
 with a valid IEC 62351-6 tag (ied.security) under its keys; each failure has its reason.
+
+A byte-for-byte copy of a stream's last accepted frame is a duplicate whatever else the
+checks would look at (the same stNum, sqNum and `t`, and every field that was accepted), so
+`receive` counts it so without decoding it: a flood of one captured frame costs a lookup per
+frame. Streams that require a tag are left out, since a key can expire under the same bytes.
 """
 
 from __future__ import annotations
@@ -66,10 +71,13 @@ class GooseSubscriber(FrameSubscriber):
                  keys: KeyStore | None = None):
         super().__init__(keys)
         self.simulation_mode = simulation_mode
+        self._copies: dict[bytes, GooseStreamState] = {}  # last accepted frame -> its stream
+        self._last_frame: dict[tuple[bytes, int, str], bytes] = {}  # stream -> that frame
         for config in streams:
             self.add_stream(config)
 
     def add_stream(self, config: GooseStreamConfig) -> None:
+        self._forget((config.dst_mac, config.appid, config.gocb_ref))  # a new state: no copies
         self._register((config.dst_mac, config.appid), config.gocb_ref, GooseStreamState(config))
         if config.security_required:
             self._require_authentication()
@@ -88,6 +96,35 @@ class GooseSubscriber(FrameSubscriber):
                    for ref, s in g.items() if ref == gocb_ref)
 
     decode_fast = staticmethod(decode_frame_fast)
+
+    def receive(self, frame: bytes, now: float) -> list[WireEvent]:
+        state = self._copies.get(frame) if type(frame) is bytes else None
+        if state is not None:  # the last accepted frame again: what supervise would say
+            events: list[WireEvent] = []
+            self._counter.add(events, WireEvent(
+                Kind.REJECTED, Reason.DUPLICATE, state.config.gocb_ref, now,
+                f"stNum {state.st_num} sqNum {state.sq_num}"))
+            return events
+        events = super().receive(frame, now)
+        for event in events:
+            if event.kind == Kind.ACCEPTED and type(frame) is bytes:
+                self._remember(frame, event.message)
+        return events
+
+    def _remember(self, frame: bytes, message: GooseFrame) -> None:
+        """`frame` is the last accepted one of its stream (unless the stream needs a tag)."""
+        header, pdu = message
+        stream = (header.dst or b"", header.appid, pdu.gocb_ref)
+        state = self.by_address[stream[:2]][pdu.gocb_ref]
+        self._forget(stream)
+        if not state.config.security_required:
+            self._last_frame[stream] = frame
+            self._copies[frame] = state
+
+    def _forget(self, stream: tuple[bytes, int, str]) -> None:
+        previous = self._last_frame.pop(stream, None)
+        if previous is not None:
+            del self._copies[previous]
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
                    events: list[WireEvent]) -> None:

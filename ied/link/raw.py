@@ -9,6 +9,8 @@ Why it is built this way:
 - V2 rather than V3: V3 hands over whole blocks, which delays single frames.
 - A classic BPF filter keeps every other EtherType in the kernel, and our own outgoing copies
   are dropped there too, so the process wakes only for frames it wants.
+- When the ring is full the kernel drops what arrives (a flood): the process is never asked
+  for more than it can take, and `statistics()` reports the drops (PACKET_STATISTICS).
 - It refuses to open in the root network namespace: test and lab frames must never reach the
   machine's real network unless the operator asked for it.
 """
@@ -41,6 +43,7 @@ _SOL_PACKET = 263
 _PACKET_ADD_MEMBERSHIP = 1
 _PACKET_MR_ALLMULTI = 2
 _PACKET_RX_RING = 5
+_PACKET_STATISTICS = 6
 _PACKET_VERSION = 10
 _PACKET_IGNORE_OUTGOING = 23
 _TPACKET_V2 = 1
@@ -59,6 +62,7 @@ _POLL_FAILED = select.POLLERR | select.POLLHUP | select.POLLNVAL
 # tp_vlan_tci, tp_vlan_tpid, (padding)
 _TPACKET2_HDR = struct.Struct("=IIIH2x8xHH4x")
 _TPACKET_REQ = struct.Struct("=IIII")  # block size, block count, frame size, frame count
+_TPACKET_STATS = struct.Struct("=II")  # tp_packets (passed the filter, drops included), tp_drops
 _STATUS_LOW_BYTE = 0 if sys.byteorder == "little" else 3  # holds TP_STATUS_USER
 _KERNEL_OWNS = bytes(4)  # TP_STATUS_KERNEL: hand a ring slot back
 _FRAME_HEADROOM = 128  # ring slot bytes in front of the frame (header, sockaddr_ll, align)
@@ -183,6 +187,7 @@ class RawLink(Link):
         self._poller.register(self._fd, select.POLLIN)
         self._fence = _READ_FENCE
         self._slot = 0  # byte offset of the next ring slot to read
+        self._packets = self._drops = 0  # the kernel's counts so far (reading resets them)
 
     def _setup(self, name: bytes, ring_bytes: int) -> None:
         sock = self._sock
@@ -319,6 +324,18 @@ class RawLink(Link):
             self._slot = 0 if slot == self._ring_size else slot
             if snaplen == length and snaplen >= 12:
                 return frame
+
+    def statistics(self) -> dict[str, int]:
+        """Since the link opened: `packets` the filter let through to the ring, `drops` of
+        them the kernel dropped because the ring was full."""
+        try:
+            raw = self._sock.getsockopt(_SOL_PACKET, _PACKET_STATISTICS, _TPACKET_STATS.size)
+        except OSError as exc:
+            raise LinkError(f"statistics of {self.iface!r}: {exc.strerror}") from None
+        packets, drops = _TPACKET_STATS.unpack(raw)
+        self._packets += packets
+        self._drops += drops
+        return {"packets": self._packets, "drops": self._drops}
 
     def _wait(self, milliseconds: float) -> bool:
         """Sleep until the kernel hands over a slot; False on timeout."""

@@ -217,6 +217,10 @@ class RelayNode:
         else:
             return NOTHING
         out = Output()
+        if all(event.kind == Kind.REJECTED for event in events):
+            for event in events:  # a rejected frame changes nothing: only counted (a flood)
+                handle(event, now, out)
+            return out
         self._sync(out)
         for event in events:
             handle(event, now, out)

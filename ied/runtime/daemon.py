@@ -43,7 +43,7 @@ class Daemon:
         self.utc = utc
         self.loop = Loop(clock=clock)
         self.loop.install_signal_handlers()
-        self.records = DeferredRecords(log)
+        self.records = DeferredRecords(log, clock=clock)  # due on the clock the loop reads
         self._running_event = running
         self._stopped_event = stopped
         self._closers: list[Callable[[], None]] = []

@@ -3,7 +3,8 @@ console lines when it is; ISO 8601 UTC timestamps on every record.
 
 `DeferredRecords` holds a daemon's records back for a moment, so that writing them never
 delays the frames of the same input: a relay sends its trip first and reports it after, as
-a relay's event recorder does. Each record keeps the time it was made.
+a relay's event recorder does. Each record keeps the time it was made; one at a level the
+logger leaves out is not even kept (a flood's rejected frames are debug records).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import logging
 import sys
 import time
 from collections.abc import Callable
+from functools import cache
 from typing import Any
 
 import structlog
@@ -65,10 +67,15 @@ class DeferredRecords:
         self._clock = clock
         self._pending: list[tuple[str, str, str, Callable[[], dict[str, Any]]]] = []
         self._deadline = float("inf")
+        levels = logging.getLevelNamesMapping()
+        self._wanted: Callable[[str], bool] = cache(
+            lambda level: bool(log.is_enabled_for(levels[level.upper()])))
 
     def add(self, level: str, event: str, fields: Callable[[], dict[str, Any]]) -> None:
         """A record whose fields are made at flush time (turning decisions into dicts is
-        work too); its timestamp is taken now."""
+        work too); its timestamp is taken now. Left out if the logger would leave it out."""
+        if not self._wanted(level):
+            return
         if not self._pending:
             self._deadline = self._clock() + self._delay
         self._pending.append((level, event, timestamp(), fields))

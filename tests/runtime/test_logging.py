@@ -45,6 +45,21 @@ def test_records_wait_for_their_deadline_and_keep_their_order() -> None:
     assert records.next_deadline() == float("inf")
 
 
+def test_a_record_below_the_loggers_level_is_not_kept() -> None:
+    err = io.StringIO()
+    with redirect_stderr(err):
+        configure(level="info", json=True)
+        try:
+            records = DeferredRecords(get_logger())
+            records.add("debug", "supervision", lambda: {"n": 1})
+            assert records.next_deadline() == float("inf")  # nothing waits to be written
+            records.add("info", "decision", lambda: {"n": 2})
+            records.flush()
+        finally:
+            structlog.reset_defaults()
+    assert [json.loads(line)["n"] for line in err.getvalue().splitlines()] == [2]
+
+
 def test_the_json_record_carries_the_time_it_was_made() -> None:
     err = io.StringIO()
     with redirect_stderr(err):

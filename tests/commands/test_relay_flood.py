@@ -1,0 +1,149 @@
+"""A GOOSE flood at a live `ied relay`: R12 in its own namespace, paced by the grid stand-in,
+while a host of the lab sends it 60,000 frames/s (at least 50,000 measured at the sender) on
+the multicast group and APPID of R21's status, which only R12's port receives. The flood is
+three frames in turn: R21's last accepted frame replayed (a duplicate), a frame of a control
+block R12 does not subscribe to, and a truncated frame. Through it, R21 picks up and an L12
+fault comes: R12 must trip by rule 1 as without the flood, keep its merging unit's stream,
+and stay within a core and a few MiB of memory, with the flood in its counters."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from ied.fleet.lab import Host, Lab
+from ied.goose.publisher import GoosePublisher
+from ied.link.raw import RawLink
+from ied.scl.loader import load
+from ied.supervision import Kind, Reason
+from tests.commands.test_relay import (
+    CONFIG,
+    TIMEOUT,
+    Daemon,
+    GridStandIn,
+    wait_healthy,
+    write_settings,
+)
+from tests.relay.peers import SCD, status, wiring_of
+
+pytestmark = [pytest.mark.netns]
+
+RATE = 80_000       # frames/s asked of the flooder (it may fall behind on a busy host)
+MIN_RATE = 50_000   # frames/s it must reach, measured at the sender
+SECONDS = 60.0      # at most: the test stops the flood once R12 has decided
+BEFORE_FAULT = 100_000  # flood frames R12 rejects before R21 picks up: 2-3 s of flood
+RSS_GROWTH_KIB = 8 * 1024
+TAL = 30.0          # R21's frames here stay fresh for the whole test
+
+
+def _cpu_seconds(pid: int) -> float:
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / 100.0  # utime + stime, USER_HZ ticks
+
+
+def _rss_kib(pid: int) -> int:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1])
+    raise AssertionError(f"no VmRSS for {pid}")
+
+
+@dataclass
+class Site:
+    r12: Daemon
+    grid: GridStandIn
+    pickups: dict[str, float]
+    r21: GoosePublisher
+    r21_link: RawLink
+    flooder: Host
+    flood: list[bytes]
+
+
+@pytest.fixture
+def site(lab: Lab, tmp_path: Path) -> Iterator[Site]:
+    scd = load(SCD)
+    wiring = wiring_of(scd, "R12")
+    r21 = wiring_of(scd, "R21").status
+    pickups = write_settings(tmp_path / "settings.yaml")
+    grid_host, r12_host = lab.add_host("grid"), lab.add_host("R12")
+    r21_host, flooder = lab.add_host("r21"), lab.add_host("flooder")
+    for group in wiring.multicast_groups():
+        lab.add_mdb(r12_host, group)
+    with GridStandIn(grid_host, {"R12": wiring}, tmp_path) as grid:
+        r12 = Daemon(r12_host, "R12", tmp_path / "settings.yaml", CONFIG, tmp_path)
+        r12.wait_for(lambda r: r.get("event") == "relay running", "start-up")
+        grid.pace()
+        publisher = GoosePublisher(r21, r21_host.mac, min_tal=TAL)
+        link = r21_host.socket()
+        captured = publisher.change(status(False), time.monotonic(), time.time())
+        link.send(captured)
+        wait_healthy(r12, lambda s: r21.gocb_ref not in s["unheard_streams"], "R21 heard")
+        stranger = GoosePublisher(replace(r21, gocb_ref="R99PROT/LLN0$GO$gcbStatus"),
+                                  flooder.mac)
+        flood = [captured, stranger.change(status(False), 0.0, time.time()), captured[:-8]]
+        yield Site(r12, grid, pickups, publisher, link, flooder, flood)
+
+
+def test_a_goose_flood_leaves_the_sv_stream_and_the_rule_1_trip(site: Site) -> None:
+    pid = site.r12.proc.pid
+    before = wait_healthy(site.r12, lambda s: True, "a status")
+    cpu, rss, start = _cpu_seconds(pid), _rss_kib(pid), time.monotonic()
+    proc = site.flooder.popen(
+        [sys.executable, "-m", "ied.bench.flooder", "--iface", site.flooder.iface,
+         "--rate", str(RATE), "--seconds", str(SECONDS), *(f.hex() for f in site.flood)],
+        stdout=subprocess.PIPE)
+
+    def rejected(s: dict[str, Any]) -> int:
+        return sum(n for key, n in s["counters"]["goose"].items()
+                   if key.startswith(f"{Kind.REJECTED}:"))
+
+    wait_healthy(site.r12, lambda s: rejected(s) > rejected(before) + BEFORE_FAULT,
+                 "the flood counted")
+    # R21 picks up: its new state and retransmissions, as its publisher sends them, until
+    # R12 has it through the flood; then the fault on L12.
+    site.r21_link.send(site.r21.change(status(True), time.monotonic(), time.time()))
+    deadline = time.monotonic() + TIMEOUT
+    while "R21" not in wait_healthy(site.r12, lambda s: True, "a status")["neighbours_picked_up"]:
+        assert time.monotonic() < deadline, "R21's pickup never reached R12"
+        time.sleep(max(0.0, site.r21.next_deadline() - time.monotonic()))
+        site.r21_link.send_all(site.r21.poll(time.monotonic()))
+    site.grid.fault({"R12": 3 * site.pickups["R12"]}, {"R12": {"R12"}})
+    trip = site.r12.wait_for(lambda r: r.get("decision") == "Trip", "a trip")
+    assert trip["rule"] == 1, trip
+    during = wait_healthy(site.r12, lambda s: True, "a status")
+    assert proc.poll() is None, "the flood ended before the fault was decided"
+    proc.terminate()
+    out, _ = proc.communicate(timeout=TIMEOUT)
+    cpu = (_cpu_seconds(pid) - cpu) / (time.monotonic() - start)
+    rss = _rss_kib(pid) - rss
+    flooded = json.loads(out.splitlines()[-1])
+    assert flooded["frames"] / flooded["seconds"] >= MIN_RATE, flooded
+    # Every flood frame was either rejected by R12 or dropped by its kernel, once R12 has
+    # emptied its ring.
+    sent = flooded["frames"]
+
+    def drops(s: dict[str, Any]) -> int:
+        return int(s["link"]["goose"]["drops"])
+
+    after = wait_healthy(
+        site.r12, lambda s: rejected(s) - rejected(before) + drops(s) - drops(before) >= sent,
+        "every flood frame rejected or dropped")
+    goose, sv = after["counters"]["goose"], after["counters"]["sv"]
+    # The replayed frame is a duplicate until R21's pickup, a replay (older stNum) after.
+    for reason in (Reason.DUPLICATE, Reason.REPLAY, Reason.NOT_SUBSCRIBED):
+        assert goose[f"{Kind.REJECTED}:{reason}"] > 1_000, goose
+    assert f"{Kind.STALE}:{Reason.STREAM_LOST}" not in sv, sv
+    assert f"{Kind.STALE}:{Reason.TAL_EXPIRED}" not in goose, goose
+    assert after["link"]["sv"]["drops"] == 0, after["link"]
+    # The merging unit's samples kept coming through the flood: R12's clock moved on.
+    assert during["sample_time_s"] > before["sample_time_s"], (before, during)
+    assert cpu <= 1.0, f"R12 used {cpu:.2f} cores during the flood"
+    assert rss <= RSS_GROWTH_KIB, f"R12's RSS grew by {rss} KiB during the flood"
