@@ -245,6 +245,41 @@ def test_publisher_to_subscriber_and_stale_when_it_stops() -> None:
     assert kinds(sub.poll(sub.next_deadline())) == [("stale", "tal-expired")]
 
 
+class _Counting(GooseSubscriber):
+    """A subscriber that counts the frames it decodes."""
+
+    decoded = 0
+
+    def supervise(self, message: object, now: float, events: list[WireEvent]) -> None:
+        self.decoded += 1
+        super().supervise(message, now, events)  # type: ignore[arg-type]
+
+
+def test_a_copy_of_the_last_accepted_frame_is_a_duplicate_without_decoding_it() -> None:
+    """What a flood of one captured frame costs: a lookup, with the reference's outcome."""
+    sub = _Counting([CONFIG])
+    first, second = frame(1, 0), frame(1, 1)
+    assert kinds(sub.receive(first, 1.0)) == [("accepted", "first")]
+    (event,) = sub.receive(first, 1.1)
+    assert (event.kind, event.reason, event.stream, event.detail) == (
+        "rejected", "duplicate", CONFIG.gocb_ref, "stNum 1 sqNum 0")
+    assert sub.decoded == 1
+    # After the next accepted frame the old one is no copy: the reference names it.
+    assert kinds(sub.receive(second, 1.2)) == [("accepted", "retransmission")]
+    assert kinds(sub.receive(first, 1.3)) == [("rejected", "out-of-order")]
+    assert kinds(sub.receive(second, 1.4)) == [("rejected", "duplicate")]
+    assert sub.decoded == 3
+    assert sub.counts == {"accepted:first": 1, "accepted:retransmission": 1,
+                          "rejected:duplicate": 2, "rejected:out-of-order": 1}
+
+
+def test_a_stream_configured_again_forgets_its_last_frame() -> None:
+    sub = GooseSubscriber([CONFIG])
+    sub.receive(frame(), 1.0)
+    sub.add_stream(CONFIG)
+    assert kinds(sub.receive(frame(), 1.1)) == [("accepted", "first")]
+
+
 # IEC 62351-6: a stream that requires security, under one key ring.
 SECURE = replace(CONFIG, security_required=True)
 KEY = Key(5, b"\x5a" * 16)
@@ -284,6 +319,13 @@ def test_a_secure_stream_accepts_signed_frames_and_rejects_their_replay() -> Non
     assert kinds(sub.receive(second, T0 + 1)) == [("accepted", "retransmission")]
     assert kinds(sub.receive(first, T0 + 2)) == [("rejected", "out-of-order")]
     assert kinds(sub.receive(second, T0 + 2)) == [("rejected", "duplicate")]
+
+
+def test_a_secure_streams_copy_is_checked_again_as_its_key_may_have_expired() -> None:
+    sub = GooseSubscriber([SECURE], keys=KEYS)
+    old = signed(frame(), OLD_KEY)
+    assert kinds(sub.receive(old, T0 - 1)) == [("accepted", "first")]
+    assert kinds(sub.receive(old, T0 + 1)) == [("rejected", "auth-key-expired")]
 
 
 def test_a_previous_key_is_accepted_while_valid() -> None:

@@ -252,9 +252,11 @@ def test_ring_wraps_around_and_a_burst_beyond_it_loses_only_the_excess(lab: Lab)
     for frame in overflow:
         tx.send(frame)
     assert rx.recv_many(100, timeout=2.0) == overflow[:slots]
+    assert rx.statistics() == {"packets": 4 * slots + 10, "drops": 10}  # what was lost
     after = ethernet(a.mac, GOOSE, b"after the overflow".ljust(50))
     tx.send(after)
     assert rx.recv(2.0) == after
+    assert rx.statistics() == {"packets": 4 * slots + 11, "drops": 10}  # counts add up
 
 
 @pytest.mark.netns
