@@ -1,7 +1,7 @@
 """`ied bench`: codec speed, GOOSE latency over veth, fuzz throughput, relay decision latency,
-the grid model's speed, the cost of IEC 62351-6 authentication per hop and the whole fleet
-against real time, each figure against a reference measured in the same run, with its
-target and whether it is met.
+the grid model's speed, the cost of IEC 62351-6 authentication per hop, a relay under a
+GOOSE flood and the whole fleet against real time, each figure against a reference measured
+in the same run, with its target and whether it is met.
 
 Figures go to stdout (text, or one JSON object per line with --json); progress goes to
 stderr. Frames are sent only inside lab namespaces the bench creates and removes again.
@@ -15,11 +15,11 @@ import platform
 import sys
 from collections.abc import Callable
 
-from ied.bench import codec, fleet, fuzz, latency, model, relay, security
+from ied.bench import codec, fleet, flood, fuzz, latency, model, relay, security
 from ied.bench.figures import Figure, render_text
 from ied.commands.common import emit
 
-PARTS = ("codec", "latency", "fuzz", "relay", "model", "security", "fleet")
+PARTS = ("codec", "latency", "fuzz", "relay", "model", "security", "flood", "fleet")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -49,6 +49,7 @@ def run(args: argparse.Namespace) -> int:
         "relay": lambda: relay.run(args.quick, _progress),
         "model": lambda: model.run(args.quick),
         "security": lambda: security.run(args.quick),
+        "flood": lambda: flood.run(args.quick, _progress),
         "fleet": lambda: fleet.run(args.quick, _progress),
     }
     figures: list[Figure] = []
