@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -29,6 +28,7 @@ from typing import Any
 
 from ied.bench.figures import Figure
 from ied.bench.latency import BenchError
+from ied.bench.relay import why_not_here
 from ied.config_paths import CHECKOUT, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
 from ied.data import Data
 from ied.fleet.lab import Lab
@@ -200,13 +200,6 @@ def figures(flood: Flood) -> list[Figure]:
 
 
 def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
-    why = ""
-    if os.geteuid() != 0:
-        why = "needs root to build the lab namespaces"
-    elif shutil.which("ip") is None:
-        why = "needs iproute2 (ip)"
-    elif not (settings := RELAY_SETTINGS.find()).exists():
-        why = f"{settings} is missing (run `ied settings derive`)"
-    if why:
+    if why := why_not_here():
         return [Figure(name, None, "", detail=f"not measured: {why}") for name in NAMES]
     return figures(measure(2.0 if quick else 10.0, progress))

@@ -283,16 +283,20 @@ def figures(done: Rounds, gap: float) -> list[Figure]:
     return out
 
 
+def why_not_here() -> str:
+    """Why relay daemons in a lab cannot run on this host; empty when they can."""
+    if os.geteuid() != 0:
+        return "needs root to build the lab namespaces"
+    if shutil.which("ip") is None:
+        return "needs iproute2 (ip)"
+    if not (settings := RELAY_SETTINGS.find()).exists():
+        return f"{settings} is missing (run `ied settings derive`)"
+    return ""
+
+
 def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
     rounds, gap = (200, 0.001) if quick else (2000, 0.002)
-    why = ""
-    if os.geteuid() != 0:
-        why = "needs root to build the lab namespaces"
-    elif shutil.which("ip") is None:
-        why = "needs iproute2 (ip)"
-    elif not (settings := RELAY_SETTINGS.find()).exists():
-        why = f"{settings} is missing (run `ied settings derive`)"
-    if why:
+    if why := why_not_here():
         return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
                        detail=f"not measured: {why}") for name in NAMES + FLOOR_NAMES]
     return figures(measure(rounds, gap, progress), gap)

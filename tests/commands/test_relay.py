@@ -11,6 +11,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -205,6 +206,22 @@ class GridStandIn:
         self.board.close()
         if self.marks is not None:
             self.marks.close()
+
+
+@contextmanager
+def lone_r12(lab: Lab, run_dir: Path) -> Iterator[tuple[Daemon, GridStandIn, dict[str, float]]]:
+    """R12's daemon alone in the lab, paced by the grid stand-in, its port given every group
+    it subscribes to; with every relay's active pickup."""
+    wiring = wiring_of(load(SCD), "R12")
+    pickups = write_settings(run_dir / "settings.yaml")
+    grid_host, r12_host = lab.add_host("grid"), lab.add_host("R12")
+    for group in wiring.multicast_groups():
+        lab.add_mdb(r12_host, group)
+    with GridStandIn(grid_host, {"R12": wiring}, run_dir) as grid:
+        r12 = Daemon(r12_host, "R12", run_dir / "settings.yaml", CONFIG, run_dir)
+        r12.wait_for(lambda r: r.get("event") == "relay running", "start-up")
+        grid.pace()
+        yield r12, grid, pickups
 
 
 @pytest.fixture

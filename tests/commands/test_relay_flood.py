@@ -25,14 +25,7 @@ from ied.goose.publisher import GoosePublisher
 from ied.link.raw import RawLink
 from ied.scl.loader import load
 from ied.supervision import Kind, Reason
-from tests.commands.test_relay import (
-    CONFIG,
-    TIMEOUT,
-    Daemon,
-    GridStandIn,
-    wait_healthy,
-    write_settings,
-)
+from tests.commands.test_relay import TIMEOUT, Daemon, GridStandIn, lone_r12, wait_healthy
 from tests.relay.peers import SCD, status, wiring_of
 
 pytestmark = [pytest.mark.netns]
@@ -55,18 +48,9 @@ class Site:
 
 @pytest.fixture
 def site(lab: Lab, tmp_path: Path) -> Iterator[Site]:
-    scd = load(SCD)
-    wiring = wiring_of(scd, "R12")
-    r21 = wiring_of(scd, "R21").status
-    pickups = write_settings(tmp_path / "settings.yaml")
-    grid_host, r12_host = lab.add_host("grid"), lab.add_host("R12")
-    r21_host, flooder = lab.add_host("r21"), lab.add_host("flooder")
-    for group in wiring.multicast_groups():
-        lab.add_mdb(r12_host, group)
-    with GridStandIn(grid_host, {"R12": wiring}, tmp_path) as grid:
-        r12 = Daemon(r12_host, "R12", tmp_path / "settings.yaml", CONFIG, tmp_path)
-        r12.wait_for(lambda r: r.get("event") == "relay running", "start-up")
-        grid.pace()
+    r21 = wiring_of(load(SCD), "R21").status
+    with lone_r12(lab, tmp_path) as (r12, grid, pickups):
+        r21_host, flooder = lab.add_host("r21"), lab.add_host("flooder")
         publisher = GoosePublisher(r21, r21_host.mac, min_tal=TAL)
         link = r21_host.socket()
         captured = publisher.change(status(False), time.monotonic(), time.time())

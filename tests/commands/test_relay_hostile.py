@@ -16,7 +16,7 @@ from ied.goose.stream import GooseStreamConfig
 from ied.link.raw import RawLink
 from ied.scl.loader import load
 from ied.supervision import Kind, Reason
-from tests.commands.test_relay import CONFIG, Daemon, GridStandIn, wait_healthy, write_settings
+from tests.commands.test_relay import Daemon, lone_r12, wait_healthy
 from tests.relay.peers import SCD, status, wiring_of
 
 pytestmark = [pytest.mark.netns]
@@ -67,20 +67,10 @@ class Site:
 @pytest.fixture(scope="module")
 def site(lab_tools: None, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Site]:
     run_dir = tmp_path_factory.mktemp("hostile")
-    scd = load(SCD)
-    wiring = wiring_of(scd, "R12")
-    r21 = wiring_of(scd, "R21").status
-    write_settings(run_dir / "settings.yaml")
-    with Lab() as lab:
-        grid_host, r12_host = lab.add_host("grid"), lab.add_host("R12")
+    r21 = wiring_of(load(SCD), "R21").status
+    with Lab() as lab, lone_r12(lab, run_dir) as (r12, _, _):
         r21_host, rogue_host = lab.add_host("r21"), lab.add_host("rogue")
-        for group in wiring.multicast_groups():
-            lab.add_mdb(r12_host, group)
-        with GridStandIn(grid_host, {"R12": wiring}, run_dir) as grid:
-            r12 = Daemon(r12_host, "R12", run_dir / "settings.yaml", CONFIG, run_dir)
-            r12.wait_for(lambda r: r.get("event") == "relay running", "start-up")
-            grid.pace()
-            yield Site(r12, r21, r21_host, r21_host.socket(), rogue_host, rogue_host.socket())
+        yield Site(r12, r21, r21_host, r21_host.socket(), rogue_host, rogue_host.socket())
 
 
 def test_a_replayed_capture_is_rejected(site: Site) -> None:
