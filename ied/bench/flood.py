@@ -83,6 +83,8 @@ class Flood:
     rss_growth_kib: int
     streams_lost: int
     samples: int        # SV samples the relay accepted during the flood
+    samples_sent: int   # by the merging unit meanwhile
+    sv_dropped: int     # by the relay's kernel (SV ring full)
 
 
 class _MergingUnit:
@@ -93,6 +95,7 @@ class _MergingUnit:
         self.mu = SvPublisher(replace(stream, smp_rate=SAMPLE_RATE), link.mac,
                               announce_rate=True)
         self.zeros = (0,) * stream.num_channels
+        self.sent = 0
         self.stop = threading.Event()
         self.thread = threading.Thread(target=self._run, daemon=True)
 
@@ -102,6 +105,7 @@ class _MergingUnit:
             frame = self.mu.sample(self.zeros)
             if frame is not None:
                 self.link.send(frame)
+                self.sent += 1
             due += 1 / SAMPLE_RATE
             time.sleep(max(0.0, due - time.monotonic()))
 
@@ -144,6 +148,7 @@ def measure(seconds: float, progress: Callable[[str], None]) -> Flood:
             progress(f"flood: R12 running (log in {logs}); {RATE} frames/s for {seconds:g} s")
             pid = proc.pid
             cpu, rss, start = cpu_seconds(pid), rss_kib(pid), time.monotonic()
+            samples_before = mu.sent
             flood = flooder.popen(
                 [sys.executable, "-m", "ied.bench.flooder", "--iface", "eth0", "--rate",
                  str(RATE), "--seconds", str(seconds),
@@ -160,6 +165,7 @@ def measure(seconds: float, progress: Callable[[str], None]) -> Flood:
                 time.sleep(0.05)
                 after = query(sock)
             wall = time.monotonic() - start
+            samples_sent = mu.sent - samples_before
             cores, growth = (cpu_seconds(pid) - cpu) / wall, rss_kib(pid) - rss
         finally:
             mu.stop.set()
@@ -172,7 +178,9 @@ def measure(seconds: float, progress: Callable[[str], None]) -> Flood:
                  dropped=after["link"]["goose"]["drops"] - before["link"]["goose"]["drops"],
                  cpu_cores=cores, rss_growth_kib=growth,
                  streams_lost=sv_after.get(lost, 0) - sv_before.get(lost, 0),
-                 samples=sv_after.get(sample, 0) - sv_before.get(sample, 0))
+                 samples=sv_after.get(sample, 0) - sv_before.get(sample, 0),
+                 samples_sent=samples_sent,
+                 sv_dropped=after["link"]["sv"]["drops"] - before["link"]["sv"]["drops"])
 
 
 def figures(flood: Flood) -> list[Figure]:
@@ -180,7 +188,9 @@ def figures(flood: Flood) -> list[Figure]:
     detail = (f"{flood.sent} frames in {flood.seconds:.2f} s (duplicates of R21's status, an "
               "unsubscribed control block, a truncated frame, in turn) to R12's group; "
               f"R12 rejected {flood.taken}, its kernel dropped {flood.dropped}; "
-              f"{flood.samples} SV samples accepted meanwhile at {SAMPLE_RATE}/s")
+              f"meanwhile its merging unit sent {flood.samples_sent} samples (at "
+              f"{SAMPLE_RATE}/s when the host lets it), R12 accepted {flood.samples}, its SV "
+              f"ring dropped {flood.sv_dropped}")
     kept = flood.streams_lost == 0
     return [
         Figure(NAMES[0], rate, "frames/s", target=f">= {TARGET} frames/s",
@@ -195,7 +205,8 @@ def figures(flood: Flood) -> list[Figure]:
                met=flood.rss_growth_kib <= RSS_LIMIT_KIB, detail="VmRSS after - before"),
         Figure(NAMES[5], 1.0 if kept else 0.0, "yes (1) / no (0)",
                target="no stream-lost", met=kept,
-               detail=f"stream-lost {flood.streams_lost} times; {detail}"),
+               detail=f"stream-lost {flood.streams_lost} times (also when the merging unit "
+                      f"itself was held up 50 ms); {detail}"),
     ]
 
 
