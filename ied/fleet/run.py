@@ -12,17 +12,26 @@ import json
 import subprocess
 import sys
 import time
+from collections import Counter
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
 
+from ied.fleet.impaired import ImpairmentPlan, ImpairmentStage
 from ied.fleet.lab import Lab, LabError, wait_until
+from ied.fleet.supervisor import Kill, Restart, Supervisor
 from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
-from ied.runtime.log_events import RELAY_RUNNING
+from ied.runtime.log_events import (
+    IMPAIRMENT_RUNNING,
+    IMPAIRMENT_STOPPED,
+    RELAY_RESTARTED,
+    RELAY_RUNNING,
+)
+from ied.runtime.pacing import board_path, mark_path, model_time
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.simulator.wiring import grid_wiring
@@ -35,12 +44,26 @@ SIMULATOR_NICE = "-15"
 
 
 @dataclass(frozen=True, slots=True)
+class ImpairedRun:
+    """What the impairment stage did in a run, and what it cost."""
+
+    plan: ImpairmentPlan
+    ports: tuple[str, ...]
+    counters: dict[str, dict[str, dict[str, float]]]  # port -> direction -> counter
+    cpu_s: float                                      # the stage's CPU, over the whole run
+
+
+@dataclass(frozen=True, slots=True)
 class FleetRun:
     capture: Path
     logs: dict[str, Path]          # IED name -> its JSON-lines log
     captured: int
     dropped: int
     usage: Usage                   # from the grid's start to its end: the scenario itself
+    restarts: tuple[Restart, ...] = ()  # relays that died while the grid ran (ied.fleet.supervisor)
+    # the relays' GOOSE subscriber events during the scenario, summed ("kind:reason" -> n)
+    goose_events: dict[str, int] = field(default_factory=dict)
+    impairment: ImpairedRun | None = None
 
 
 def read_log(path: Path) -> list[dict[str, Any]]:
@@ -61,6 +84,14 @@ def wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
         LogFollower(path, proc).expect(has_event(event), timeout)
     except ProcessLineError as exc:
         raise LabError(str(exc)) from None
+
+
+def impairment_counters(log: Path) -> dict[str, dict[str, dict[str, float]]]:
+    """What the impairment stage did (port -> direction -> counter), from its last line."""
+    stopped = next((r for r in read_log(log) if r.get("event") == IMPAIRMENT_STOPPED), None)
+    if stopped is None:
+        raise LabError(f"the impairment stage left no counters (see {log})")
+    return stopped["counters"]
 
 
 def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],
@@ -90,28 +121,49 @@ class _Reading:
                  sockets: Callable[[str], Path]) -> None:
         self.wall = time.monotonic()
         self.jiffies = machine_jiffies()
-        cpu = session_cpu_seconds(p.pid for p in procs.values())
-        self.cpu = {name: cpu[p.pid] for name, p in procs.items()}
+        self.pids = {name: p.pid for name, p in procs.items()}
+        cpu = session_cpu_seconds(self.pids.values())
+        self.cpu = {name: cpu[pid] for name, pid in self.pids.items()}
         self.frames = {}
+        self.goose_events: Counter[str] = Counter()
         for name in procs:
             try:
-                self.frames[name] = frames_counted(query(sockets(name))["counters"])  # type: ignore[arg-type]
+                counters = query(sockets(name))["counters"]  # type: ignore[arg-type]
             except (OSError, ValueError):
                 continue
+            self.frames[name] = frames_counted(counters)
+            self.goose_events.update(counters["goose"])
 
     def since(self, start: _Reading) -> Usage:
         idle = self.jiffies[0] - start.jiffies[0]
         total = max(1, self.jiffies[1] - start.jiffies[1])
+        # a relay started again is a new process: its CPU before the restart is not read
         return Usage(self.wall - start.wall, idle / total,
-                     {n: self.cpu[n] - start.cpu[n] for n in self.cpu},
+                     {n: self.cpu[n] - start.cpu[n] for n in self.cpu
+                      if start.pids.get(n) == self.pids[n]},
                      {n: self.frames[n] - start.frames[n] for n in self.frames
                       if n in start.frames})
 
 
+def _note_restart(log: Path, restart: Restart) -> None:
+    """The runner's line in a restarted relay's log, between its two lives."""
+    record = {"ied": restart.relay, "event": RELAY_RESTARTED, "level": "info",
+              "restart": restart.attempt, "ended": restart.how, "killed": restart.killed,
+              "died_at_model_time_s": restart.died_at_s,
+              "model_time_s": restart.restarted_at_s}
+    with log.open("a") as f:
+        f.write(json.dumps(record) + "\n")
+
+
 def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
               relay_argv: Callable[[str], list[str]], status_socket: Callable[[str], Path],
-              out: Path, progress: Callable[[str], None], grid_name: str = "GRID") -> FleetRun:
-    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does)."""
+              out: Path, progress: Callable[[str], None], grid_name: str = "GRID",
+              kills: Sequence[Kill] = (), restart_after: float = 0.0,
+              impairment: ImpairmentPlan | None = None) -> FleetRun:
+    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does).
+    While it runs, a relay that dies is started again and `kills` are carried out
+    (ied.fleet.supervisor); the grid keeps its board beside the status sockets. With
+    `impairment`, its ports (hosts) reach the bridge through the impairment stage."""
     doc = load(scl)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
     log_dir = out / "logs"
@@ -121,8 +173,9 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
     files: list[IO[bytes]] = []
     with Lab("fleet") as lab:
         progress(f"building the lab: a bridge and {len(relays) + 1} namespaces")
-        grid_host = lab.add_host(grid_name)
-        hosts = {name: lab.add_host(name) for name in relays}
+        impaired = [] if impairment is None else impairment.ports_of([grid_name, *relays])
+        grid_host = lab.add_host(grid_name, impaired=grid_name in impaired)
+        hosts = {name: lab.add_host(name, impaired=name in impaired) for name in relays}
         for name, wiring in wirings.items():
             for group in wiring.multicast_groups():
                 lab.add_mdb(hosts[name], group)
@@ -130,12 +183,30 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
         capture_path = (out / "capture.pcap").resolve()
         capture = lab.capture(capture_path)
         progress(f"capturing the bridge to {capture_path}")
+
+        def launch(name: str, mode: str = "wb") -> subprocess.Popen[bytes]:
+            files.append(logs[name].open(mode))
+            return hosts[name].popen([*me, *relay_argv(name)],
+                                     stdout=subprocess.DEVNULL, stderr=files[-1])
+
+        def relaunch(name: str, death: Restart) -> subprocess.Popen[bytes]:
+            _note_restart(logs[name], death)
+            return launch(name, "ab")  # its log goes on
+
+        def gone(name: str) -> None:
+            """As a relay that stops does itself: the grid stops waiting for it."""
+            mark_path(status_socket(name)).unlink(missing_ok=True)
+
+        stage = None
         try:
-            procs = {}
-            for name in relays:
-                files.append(logs[name].open("wb"))
-                procs[name] = hosts[name].popen([*me, *relay_argv(name)],
-                                                stdout=subprocess.DEVNULL, stderr=files[-1])
+            if impairment is not None:
+                every = {grid_name: grid_host, **hosts}
+                stage = ImpairmentStage(lab, [every[name] for name in impaired],
+                                        impairment.spec, impairment.seed,
+                                        log_dir / "impairment.jsonl")
+                wait_for_event(stage.log, IMPAIRMENT_RUNNING, stage.proc)
+                progress(f"impairing {', '.join(impaired)}: {impairment.spec.text()}")
+            procs = {name: launch(name) for name in relays}
             for n, name in enumerate(relays, 1):
                 wait_for_event(logs[name], RELAY_RUNNING, procs[name])
                 if n % 10 == 0 or n == len(relays):
@@ -147,25 +218,38 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             start = _Reading(procs, status_socket)
             grid = grid_host.popen(["nice", "-n", SIMULATOR_NICE, *me, *grid_argv],
                                    stdout=subprocess.DEVNULL, stderr=files[-1])
-            if grid.wait() != 0:
+            board = board_path(status_socket(grid_name).parent)
+            supervisor = Supervisor(procs, relaunch, gone, lambda: model_time(board), progress,
+                                    kills=kills, restart_after=restart_after)
+            if supervisor.watch(grid) != 0:
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
-            usage = _Reading(procs, status_socket).since(start)
+            end = _Reading(procs, status_socket)
+            usage = end.since(start)
             progress("scenario over; stopping the relays")
             for proc in procs.values():
                 proc.terminate()
             for proc in procs.values():
                 proc.wait(timeout=10)
         finally:
+            stage_cpu_s = 0.0 if stage is None else stage.stop()
             for f in files:
                 f.close()
         stats = capture.stop()
-    return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage)
+    impaired_run = None
+    if stage is not None and impairment is not None:
+        impaired_run = ImpairedRun(impairment, tuple(impaired), impairment_counters(stage.log),
+                                   stage_cpu_s)
+    return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage,
+                    tuple(supervisor.restarts), dict(end.goose_events - start.goose_events),
+                    impaired_run)
 
 
 def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
                  relays: Sequence[str], rate: float | None, out: Path,
-                 progress: Callable[[str], None]) -> FleetRun:
+                 progress: Callable[[str], None], kills: Sequence[Kill] = (),
+                 restart_after: float = 0.0,
+                 impairment: ImpairmentPlan | None = None) -> FleetRun:
     """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
     settings and configuration, status sockets and progress marks under out/run, and only
     the merging units some running relay listens to."""
@@ -178,7 +262,8 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
 
     units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
     return run_fleet(
-        scl=scl, relays=relays, out=out, progress=progress,
+        scl=scl, relays=relays, out=out, progress=progress, kills=kills,
+        restart_after=restart_after, impairment=impairment,
         grid_argv=["grid", *common, "--scenario", str(scenario.resolve()),
                    "--config", str(config.resolve()),
                    *(["--rate", str(rate)] if rate is not None else []),
