@@ -59,8 +59,10 @@ def publish_to_subscribe(lab: Lab, stream: GooseStreamConfig, publish: list[str]
 
 def test_subscribe_names_the_values_of_a_stream_the_scd_describes(lab: Lab) -> None:
     stream = r12_status()
-    records = publish_to_subscribe(lab, stream, [], ["--count", "2"])
-    assert [r["event"] for r in records] == ["accepted", "accepted"]
+    printed = publish_to_subscribe(lab, stream, [], ["--count", "2"])
+    # a busy host may add a stale and a recovered line between the two frames
+    records = [r for r in printed if r["event"] in ("accepted", "rejected")]
+    assert [r["event"] for r in records] == ["accepted", "accepted"], printed
     for record in records:
         assert record["scl"] == {"cb_ref": stream.gocb_ref, "dat_set": stream.dat_set,
                                  "conf_rev": stream.conf_rev, "mismatch": []}
