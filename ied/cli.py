@@ -3,15 +3,19 @@
 Each area registers its subcommands in `COMMAND_MODULES`; a module exposes
 `register(subparsers)` and sets `func` on its parsers. A handler returns the exit code.
 Exit codes (ied.errors): 0 ok, 1 a check or the run failed, 2 bad input or configuration,
-3 link or lab error.
+3 link or lab error; 130 after SIGINT, 143 after SIGTERM.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
+from types import FrameType
 
 from ied.config_paths import find_defaults
 from ied.errors import IedError
@@ -45,11 +49,32 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _exit_on_sigterm(signum: int, _frame: FrameType | None) -> None:
+    raise SystemExit(128 + signum)
+
+
+@contextlib.contextmanager
+def sigterm_unwinds() -> Iterator[None]:
+    """SIGTERM as an exit that unwinds the stack, as Ctrl-C does: by default it ends the
+    process at once, so a `ied fleet` stopped by `timeout` or `kill` would leave its relays,
+    its capture and its namespaces behind; unwound, the Lab's cleanup runs. Daemons replace
+    it with their loop's own stop. The previous handler comes back afterwards."""
+    if threading.current_thread() is not threading.main_thread():
+        yield  # only the main thread may set handlers; the caller's stay
+        return
+    previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        find_defaults(args)
-        return int(args.func(args) or 0)
+        with sigterm_unwinds():
+            find_defaults(args)
+            return int(args.func(args) or 0)
     except IedError as exc:  # every deliberate error: one line, its exit code
         print(f"ied {args.command}: {exc}", file=sys.stderr)
         return exc.exit_code

@@ -30,6 +30,7 @@ from ied.grid.topology import load_grid
 from ied.link.pcap import PcapReader
 from ied.relay.wiring import relay_wiring
 from ied.render import decode_packet
+from ied.runtime.child_output import LineReader
 from ied.runtime.log_events import RELAY_RESTARTED, RELAY_RUNNING, RELAY_STOPPED
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -331,3 +332,47 @@ def test_a_relay_killed_during_a_fault_is_backed_up_and_comes_back_without_a_tri
     back = assert_killed_seen_stale_then_restarted(logs, tmp_path / "out" / "capture.pcap")
     assert_nobody_tripped_after(logs, back)
     assert "Restarts: R21 1x" in report
+
+
+def test_a_fleet_stopped_by_sigterm_removes_its_processes_and_namespaces(
+        lab_tools: None, tmp_path: Path) -> None:
+    """`timeout` or `kill` stops `ied fleet` as Ctrl-C does: its relays, grid and capture
+    end and its lab's namespaces go, and it exits 143."""
+    fleet_run = subprocess.Popen(
+        [sys.executable, "-m", "ied", "fleet", "--relays", "R12,R21", "--scenario", str(L12),
+         "--out", str(tmp_path / "out")],
+        cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        assert fleet_run.stderr is not None
+        LineReader(fleet_run.stderr, "ied fleet").expect(
+            lambda line: "every relay hears its neighbours" in line, 120)
+        lab = f"fleet-{fleet_run.pid}-"
+        started = [n for n in netns_names() if n.startswith(lab)]
+        assert len(started) == 4, started  # the bridge's, R12's, R21's and the grid's
+        children = child_pids(fleet_run.pid)
+        assert len(children) >= 3, children  # two relays and the capture at least
+        fleet_run.terminate()
+        assert fleet_run.wait(timeout=60) == 143
+    finally:
+        if fleet_run.poll() is None:
+            fleet_run.kill()
+    assert [n for n in netns_names() if n.startswith(lab)] == []
+    assert [pid for pid in children if Path(f"/proc/{pid}").exists()] == []
+
+
+def netns_names() -> list[str]:
+    listed = subprocess.run(["ip", "netns", "list"], capture_output=True, text=True, check=True)
+    return [line.split(" ", 1)[0] for line in listed.stdout.splitlines()]
+
+
+def child_pids(parent: int) -> list[int]:
+    """The processes whose parent is `parent` (from /proc: no psutil needed)."""
+    pids = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue  # ended while we looked
+        if int(fields[1]) == parent:
+            pids.append(int(stat.parent.name))
+    return pids
