@@ -158,11 +158,15 @@ class FrameSubscriber:
         return (self.keys or KeyStore()).ring(stream)
 
     def _unauthentic(self, rest: bytes, header: Header, stream: str, now: float,
-                     events: list[WireEvent]) -> bool:
-        """Count and report a frame of `stream` without a valid IEC 62351-6 tag."""
+                     utc: float | None, events: list[WireEvent]) -> bool:
+        """Count and report a frame of `stream` without a valid IEC 62351-6 tag, its key's
+        validity judged at `utc` (the key file's clock). ValueError without `utc`: a tag is
+        never checked on another clock."""
         from ied.security.extension import authenticate  # it imports Reason from here
 
-        reason = authenticate(rest, header, self.key_ring(stream), now)
+        if utc is None:
+            raise ValueError(f"{stream} requires a tag: receive it with utc (POSIX seconds)")
+        reason = authenticate(rest, header, self.key_ring(stream), utc)
         if reason is None:
             return False
         self._counter.add(events, WireEvent(Kind.REJECTED, reason, stream, now))
@@ -196,17 +200,20 @@ class FrameSubscriber:
         return None
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
-                   events: list[WireEvent]) -> None:
-        """Decode with the reference codec, which names every rejection, then supervise."""
+                   events: list[WireEvent], utc: float | None = None) -> None:
+        """Decode with the reference codec, which names every rejection, then supervise;
+        `utc` as `receive` takes it."""
         raise NotImplementedError
 
     def supervise(self, message: Any, now: float, events: list[WireEvent]) -> None:
         """Demultiplex and supervise one decoded frame."""
         raise NotImplementedError
 
-    def receive(self, frame: bytes, now: float) -> list[WireEvent]:
+    def receive(self, frame: bytes, now: float, utc: float | None = None) -> list[WireEvent]:
         """Feed one Ethernet frame; get the events it causes. A well-formed frame is decoded
-        in one C call; anything the fast path declines goes the reference way."""
+        in one C call; anything the fast path declines goes the reference way. `now` runs
+        the supervision; `utc` (POSIX seconds) judges the keys of a stream that requires a
+        tag, and only such a stream needs it (ValueError when it comes without)."""
         events: list[WireEvent] = []
         decoded = self.decode_fast(frame)
         if decoded is not None:
@@ -214,5 +221,5 @@ class FrameSubscriber:
         elif len(frame) < 14:
             self._counter.add(events, WireEvent(Kind.REJECTED, Reason.TRUNCATED, None, now))
         else:
-            self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events)
+            self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events, utc)
         return events

@@ -168,10 +168,11 @@ def fuzz(frames: list[bytes], count: int, seed: int, keys: KeyStore | None = Non
     first_crash: bytes | None = None
     first_error: str | None = None
     rss_before = rss_kb()
-    start = time.perf_counter()
+    start, utc_start = time.perf_counter(), time.time()  # keys are judged as of the run
     for i in range(count):
         data = mutate(rng, frames)
         now = i * 0.001  # a fake clock, so TAL and loss timers fire during the run
+        utc = utc_start + now
         try:
             for decode in (goose.decode_frame, sv.decode_frame):
                 try:
@@ -179,8 +180,8 @@ def fuzz(frames: list[bytes], count: int, seed: int, keys: KeyStore | None = Non
                     decoded += 1
                 except DecodeError:
                     rejected += 1
-            goose_sub.receive(data, now)
-            sv_sub.receive(data, now)
+            goose_sub.receive(data, now, utc)
+            sv_sub.receive(data, now, utc)
             goose_sub.poll(now)
             sv_sub.poll(now)
         except Exception as exc:  # finding these is the point

@@ -83,11 +83,11 @@ def _hop(budget: float, repeat: int) -> Figure:
     plain, signed = bench_frame(), sign(bench_frame(), KEY, HMAC_SHA256_128)
     secured, unsecured = _subscriber(True), _subscriber(False)
     first = [e.kind for sub, frame in ((secured, signed), (unsecured, plain))
-             for e in sub.receive(frame, 0.0)]
+             for e in sub.receive(frame, 0.0, 0.0)]
     if first != [Kind.ACCEPTED, Kind.ACCEPTED]:
         raise AssertionError("the hop's subscribers did not accept the bench frame")
-    with_tag, without = time_pair(lambda: secured.receive(signed, 0.0),
-                                  lambda: unsecured.receive(plain, 0.0), budget, repeat)
+    with_tag, without = time_pair(lambda: secured.receive(signed, 0.0, 0.0),
+                                  lambda: unsecured.receive(plain, 0.0, 0.0), budget, repeat)
     signing: Timing = time_call(lambda: sign(plain, KEY, HMAC_SHA256_128), budget, repeat)
     return _added(HOP, signing.median_us + with_tag.median_us - without.median_us,
                   f"sign {signing.text()}; receive signed, secured stream {with_tag.text()}; "
@@ -107,7 +107,8 @@ def _resting_r12(secured: bool) -> Callable[[], object]:
     values = [0] * stream.num_channels
     values[wiring.measurement.channel] = round(AT_REST_AMPS * 1000)
     # a second of samples: smpCnt wraps where it would, so the cycle is one steady stream
-    frames = cycle([mu.sample(tuple(values)) or b"" for _ in range(stream.smp_rate)])
+    frames = cycle([mu.sample(tuple(values), utc=0.0) or b""
+                    for _ in range(stream.smp_rate)])
     node.start(0.0, 0.0)
     node.receive(next(frames), 0.0, 0.0)  # the first sample starts the stream
     if node.gate.pickup_a is None:

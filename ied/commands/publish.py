@@ -114,7 +114,7 @@ def run(args: argparse.Namespace) -> int:
     start = loop.clock()
     changes = Changes(start)
     loop.add_timer(changes, changes.fire)
-    loop.add_timer(publisher, lambda now: [send(f) for f in publisher.poll(now)])
+    loop.add_timer(publisher, lambda now: [send(f) for f in publisher.poll(now, time.time())])
     log.info("publishing", iface=args.iface, count=args.count)
     try:
         loop.run()

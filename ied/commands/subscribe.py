@@ -13,6 +13,7 @@ rejected with their `auth-*` reason.
 from __future__ import annotations
 
 import argparse
+import time
 from pathlib import Path
 
 from ied.commands.common import (
@@ -111,10 +112,11 @@ def run(args: argparse.Namespace) -> int:
                 emit(_event_json(event))
 
     def on_frame(frame: bytes, now: float) -> None:
-        events = subscriber.receive(frame, now)
+        utc = time.time()  # what a tag's key is valid by
+        events = subscriber.receive(frame, now, utc)
         if events and events[0].reason == Reason.NOT_SUBSCRIBED:
             learn(frame)
-            events = subscriber.receive(frame, now)
+            events = subscriber.receive(frame, now, utc)
         report(events)
 
     link = open_link(args)

@@ -8,7 +8,8 @@ floor for receivers that are scheduled late, as processes on a busy host are). `
 the time of the last change.
 The caller passes `now` (monotonic seconds, for the schedule) and `utc` (POSIX seconds, for
 `t`) and sends the bytes it gets back. Given a key ring, every frame is signed (IEC 62351-6,
-ied.security) with the ring's key current at `now`, the clock its subscribers check with.
+ied.security) with the ring's key current at `utc`, the clock key files and subscribers
+use; `poll` then needs `utc` too (ValueError without it), a plain publisher does not.
 """
 
 from __future__ import annotations
@@ -78,14 +79,18 @@ class GoosePublisher:
         return (c.gocb_ref, self._tal, c.dat_set, self._t, self._st_num, self._sq_num,
                 c.conf_rev, self._values, c.go_id, self._simulation, self._nds_com, None, None)
 
-    def _send(self, sq_num: int, interval: float, now: float) -> bytes:
+    def _send(self, sq_num: int, interval: float, utc: float | None) -> bytes:
         """The frame of the current state, encoded straight from its fields (a GoosePdu per
         frame would cost more than the encoding: the publisher is on the trip path)."""
         c = self.config
         self._sq_num, self._tal, self._pdu = sq_num, self._tal_ms(interval), None
         frame = encode_fields_frame(self._fields(), c.dst_mac, self.src_mac, c.appid,
                                     c.vlan_id, c.vlan_priority)
-        return frame if self.keys is None else sign_current(frame, self.keys, now)
+        if self.keys is None:
+            return frame
+        if utc is None:
+            raise ValueError(f"{c.gocb_ref} is signed: poll it with utc (POSIX seconds)")
+        return sign_current(frame, self.keys, utc)
 
     def change(self, values: tuple[Data, ...], now: float, utc: float) -> bytes:
         """A new state: the frame to send now. The first call starts at stNum 1."""
@@ -94,14 +99,14 @@ class GoosePublisher:
         self._st_num = 1 if not self._st_num else next_counter(self._st_num)
         self._t, self._values = utc_time(utc), tuple(values)
         self._deadline = now + c.min_time
-        return self._send(0, c.min_time, now)
+        return self._send(0, c.min_time, utc)
 
-    def poll(self, now: float) -> list[bytes]:
-        """Retransmissions due by `now` (usually zero or one)."""
+    def poll(self, now: float, utc: float | None = None) -> list[bytes]:
+        """Retransmissions due by `now` (usually zero or one), signed at `utc` if keyed."""
         frames: list[bytes] = []
         while self._st_num and now >= self._deadline:
             self._interval = min(self._interval * 2, self.config.max_time)
-            frames.append(self._send(next_counter(self._sq_num), self._interval, now))
+            frames.append(self._send(next_counter(self._sq_num), self._interval, utc))
             # Anchored to the schedule; after a late poll, one frame and not a burst.
             self._deadline += self._interval
             if self._deadline <= now:

@@ -20,7 +20,8 @@ that cycle (ahead: less than half of it forward):
 TAL expiry is driven by `poll(now)` at `next_deadline()`, so "stale" is raised by a timer,
 not only when a frame arrives. Simulation frames (S-bit or PDU field) are accepted only by a
 subscriber in simulation mode. A stream whose config requires security accepts only frames
-with a valid IEC 62351-6 tag (ied.security) under its keys; each failure has its reason.
+with a valid IEC 62351-6 tag (ied.security) under its keys valid at the `utc` that
+`receive` is given; each failure has its reason.
 
 A byte-for-byte copy of a stream's last accepted frame is a duplicate whatever else the
 checks would look at (the same stNum, sqNum and `t`, and every field that was accepted), so
@@ -97,7 +98,7 @@ class GooseSubscriber(FrameSubscriber):
 
     decode_fast = staticmethod(decode_frame_fast)
 
-    def receive(self, frame: bytes, now: float) -> list[WireEvent]:
+    def receive(self, frame: bytes, now: float, utc: float | None = None) -> list[WireEvent]:
         state = self._copies.get(frame) if type(frame) is bytes else None
         if state is not None:  # the last accepted frame again: what supervise would say
             events: list[WireEvent] = []
@@ -105,7 +106,7 @@ class GooseSubscriber(FrameSubscriber):
                 Kind.REJECTED, Reason.DUPLICATE, state.config.gocb_ref, now,
                 f"stNum {state.st_num} sqNum {state.sq_num}"))
             return events
-        events = super().receive(frame, now)
+        events = super().receive(frame, now, utc)
         for event in events:
             if event.kind == Kind.ACCEPTED and type(frame) is bytes:
                 self._remember(frame, event.message)
@@ -127,7 +128,7 @@ class GooseSubscriber(FrameSubscriber):
             del self._copies[previous]
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
-                   events: list[WireEvent]) -> None:
+                   events: list[WireEvent], utc: float | None = None) -> None:
         add = self._counter.add
         try:
             header = parse_header(dst, src, rest)
@@ -147,7 +148,7 @@ class GooseSubscriber(FrameSubscriber):
             return
         state = self.by_address[(header.dst or b"", header.appid)].get(pdu.gocb_ref)
         if (state is not None and state.config.security_required
-                and self._unauthentic(rest, header, pdu.gocb_ref, now, events)):
+                and self._unauthentic(rest, header, pdu.gocb_ref, now, utc, events)):
             return
         self.supervise(GooseFrame(header, pdu), now, events)
 

@@ -6,8 +6,9 @@ publisher for its own status (pickup, direction, trip, active group, health). Ev
 change is published at once; a trip is one of them.
 
 Two clocks: the communication runs on `now` (monotonic, for retransmissions and TAL) and
-`utc` (POSIX, for GOOSE `t`); the protection runs on the sample clock of its merging unit
-(smpCnt at the announced or configured rate), as a sample-synchronous relay does. The
+`utc` (POSIX, for GOOSE `t` and the validity of IEC 62351-6 keys); the protection runs
+on the sample clock of its merging unit (smpCnt at the announced or configured rate), as a
+sample-synchronous relay does. The
 neighbour window and dt then elapse in the grid's time, so a simulator that falls behind the
 wall clock slows the protection down with it instead of breaking its selectivity.
 """
@@ -158,6 +159,8 @@ class RelayNode:
         self._rest_stream = (mu.dst_mac + mu.appid.to_bytes(2, "big")
                              + mu.conf_rev.to_bytes(4, "big") + mu.sv_id.encode("ascii"))
         self._published: tuple[bool, int, bool, int, int] | None = None
+        # utc - now at the latest input: the C rest taker is handed only `now`
+        self._utc_offset = 0.0
 
     # -- what the relay shows ---------------------------------------------------------
 
@@ -207,7 +210,11 @@ class RelayNode:
         recv_absorbing: a relay at rest then wakes without running Python per frame. On a
         merging-unit stream that requires a tag, the taker calls the reference's tag
         check (ied.security.extension.verify) on each sample it would take, and leaves
-        one whose tag fails to `receive`, which rejects it with the reason."""
+        one whose tag fails to `receive`, which rejects it with the reason. The C taker
+        passes the check `now`; the key's validity is judged at UTC now + (utc - now) of
+        the node's latest input (start, receive or poll, which come at least every
+        heartbeat and stream-loss deadline), so at the UTC clock within the drift of the
+        two clocks since then."""
         if fast is None:
             return None
         sv = self.sv_in
@@ -215,7 +222,7 @@ class RelayNode:
         ring = sv.key_ring(config.sv_id)
 
         def tag_check(frame: bytes, now: float) -> str | None:
-            return verify(frame, ring, now)
+            return verify(frame, ring, now + self._utc_offset)
 
         taker: Callable[[bytes], bool | None] = fast.rest_taker(
             self._rest_state, sv.counts_by_key, sv.simulation_mode, self.gate,
@@ -225,6 +232,7 @@ class RelayNode:
     # -- inputs -----------------------------------------------------------------------
 
     def start(self, now: float, utc: float) -> Output:
+        self._utc_offset = utc - now
         out = Output()
         self._publish(out, now, utc)
         return out
@@ -237,13 +245,14 @@ class RelayNode:
     def receive(self, frame: bytes, now: float, utc: float) -> Output:
         """One frame in, the reference way (an at-rest sample the C taker took never comes
         here). NOTHING for a frame that is neither SV nor GOOSE."""
+        self._utc_offset = utc - now
         if len(frame) < 18:
             return NOTHING
         kind = ethertype(frame)
         if kind == SV_ETHERTYPE:
-            events, handle = self.sv_in.receive(frame, now), self._on_sv
+            events, handle = self.sv_in.receive(frame, now, utc), self._on_sv
         elif kind == GOOSE_ETHERTYPE:
-            events, handle = self.goose_in.receive(frame, now), self._on_goose
+            events, handle = self.goose_in.receive(frame, now, utc), self._on_goose
         else:
             return NOTHING
         out = Output()
@@ -258,13 +267,14 @@ class RelayNode:
         return out
 
     def poll(self, now: float, utc: float) -> Output:
+        self._utc_offset = utc - now
         out = Output()
         self._sync(out)
         for event in self.goose_in.poll(now):
             self._on_goose(event, now, out)
         for event in self.sv_in.poll(now):
             self._on_sv(event, now, out)
-        out.frames += self.publisher.poll(now)
+        out.frames += self.publisher.poll(now, utc)
         self._publish(out, now, utc)
         return out
 

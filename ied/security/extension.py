@@ -60,18 +60,19 @@ def sign(frame: bytes, key: Key, algorithm: MacAlgorithm) -> bytes:
     return frame[:12 + appid_at] + covered + tag
 
 
-def sign_current(frame: bytes, ring: KeyRing, now: float) -> bytes:
-    """sign() with the ring's current key at `now` (a publisher's; rotation picks the key);
+def sign_current(frame: bytes, ring: KeyRing, utc: float) -> bytes:
+    """sign() with the ring's current key at `utc` (POSIX seconds; rotation picks the key);
     ValueError when no key of the ring is valid then: an unsigned frame would be refused."""
-    key = ring.current(now)
+    key = ring.current(utc)
     if key is None:
-        raise ValueError(f"no key valid at {now}")
+        raise ValueError(f"no key valid at UTC {utc}")
     return sign(frame, key, ring.algorithm)
 
 
-def authenticate(rest: bytes, header: Header, ring: KeyRing, now: float) -> str | None:
+def authenticate(rest: bytes, header: Header, ring: KeyRing, utc: float) -> str | None:
     """None when the frame (`rest` from its first EtherType field, `header` parsed from it)
-    carries a valid tag under a key of `ring` valid at `now`; else the Reason why not."""
+    carries a valid tag under a key of `ring` valid at `utc` (POSIX seconds, the receiver's
+    UTC clock); else the Reason why not."""
     length = extension_length(header)
     if length == 0:
         return Reason.AUTH_MISSING
@@ -95,7 +96,7 @@ def authenticate(rest: bytes, header: Header, ring: KeyRing, now: float) -> str 
     key = ring.key(key_id)
     if key is None:
         return Reason.AUTH_UNKNOWN_KEY
-    if not key.valid_at(now):
+    if not key.valid_at(utc):
         return Reason.AUTH_KEY_EXPIRED
     covered = rest[header.apdu_start - HEADER_LEN:start + _PREFIX.size]
     if not hmac.compare_digest(algorithm.tag(key.secret, covered), extension[_PREFIX.size:]):
@@ -103,7 +104,7 @@ def authenticate(rest: bytes, header: Header, ring: KeyRing, now: float) -> str 
     return None
 
 
-def verify(frame: bytes, ring: KeyRing, now: float) -> str | None:
+def verify(frame: bytes, ring: KeyRing, utc: float) -> str | None:
     """authenticate() on a whole Ethernet frame; a frame whose header does not parse has no
     extension to check (Reason.AUTH_MISSING is not said of it: its DecodeError is)."""
     dst, src, rest = split_ethernet(frame)
@@ -111,4 +112,4 @@ def verify(frame: bytes, ring: KeyRing, now: float) -> str | None:
         header = parse_header(dst, src, rest)
     except DecodeError as exc:
         return exc.reason
-    return authenticate(rest, header, ring, now)
+    return authenticate(rest, header, ring, utc)

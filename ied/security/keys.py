@@ -1,18 +1,21 @@
 """Keys per control block (gocbRef or svID), with key ids and rotation.
 
-A ring holds one stream's keys, each valid over [valid_from, valid_until) on the caller's
-clock (seconds; the times are arguments, so this stays pure). The publisher signs with the
-current key: of those valid now, the one valid from the latest. A subscriber accepts every
-key valid now, so the previous key, kept valid a while past the next one's start, covers a
-rotation during which publishers switch at slightly different moments.
+A ring holds one stream's keys, each valid over [valid_from, valid_until) in POSIX UTC
+seconds: the IED's own UTC clock (PTP/SNTP time), the clock IEC 62351-9 key management
+assumes, and the one every process on a host shares; the communication clock `now` differs
+per process and is never compared with a key's times. The times are arguments, so this
+stays pure. The publisher signs with the current key: of those valid at `utc`, the one
+valid from the latest. A subscriber accepts every key valid at `utc`, so the previous key,
+kept valid a while past the next one's start, covers a rotation during which publishers
+switch at slightly different moments.
 
 The key file is YAML, one entry per stream:
 
     "R12PROT/LLN0$GO$gcbStatus":
       algorithm: hmac-sha256-128        # or hmac-sha256
       keys:
-        - {id: 1, key: <hex, 16 octets or more>, valid_until: 1767225600}
-        - {id: 2, key: <hex>, valid_from: 1767222000}
+        - {id: 1, key: <hex, 16 octets or more>, valid_until: 1767225600}  # 2026-01-01Z
+        - {id: 2, key: <hex>, valid_from: 1767222000}   # an hour of overlap
 """
 
 from __future__ import annotations
@@ -38,8 +41,8 @@ class Key:
     valid_from: float = -math.inf
     valid_until: float = math.inf
 
-    def valid_at(self, now: float) -> bool:
-        return self.valid_from <= now < self.valid_until
+    def valid_at(self, utc: float) -> bool:
+        return self.valid_from <= utc < self.valid_until
 
 
 @dataclass(frozen=True, slots=True)
@@ -52,9 +55,9 @@ class KeyRing:
     def key(self, key_id: int) -> Key | None:
         return self.keys.get(key_id)
 
-    def current(self, now: float) -> Key | None:
-        """The key to sign with at `now`, or None when no key is valid then."""
-        valid = [k for k in self.keys.values() if k.valid_at(now)]
+    def current(self, utc: float) -> Key | None:
+        """The key to sign with at `utc`, or None when no key is valid then."""
+        valid = [k for k in self.keys.values() if k.valid_at(utc)]
         return max(valid, key=lambda k: (k.valid_from, k.key_id), default=None)
 
 

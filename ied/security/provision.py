@@ -1,37 +1,58 @@
-"""Key files for a whole substation: one key per control block (gocbRef or svID), fresh
-from the operating system's random source, or derived from a seed so that a test or a lab
-makes the same file twice. A derived key is only as secret as its seed: for labs, not for a
+"""Key files for a whole substation: keys per control block (gocbRef or svID), fresh from
+the operating system's random source, or derived from a seed so that a test or a lab makes
+the same file twice. A derived key is only as secret as its seed: for labs, not for a
 substation.
 
-The keys carry no validity times: each daemon checks validity on its own communication
-clock, and the processes of a fleet do not share one (docs/security.md)."""
+Validity times are POSIX UTC seconds, the clock every IED checks keys on (docs/security.md):
+a rotation schedule gives each stream successive keys, each kept valid a while past its
+successor's start, so that publishers and subscribers whose UTC clocks differ a little all
+accept each other's frames across the change."""
 
 from __future__ import annotations
 
 import hashlib
 import hmac
+import math
 import secrets
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 from ied.security.keys import Key, KeyRing, KeyStore
 from ied.security.mac import MacAlgorithm
 
 KEY_OCTETS = 32  # SHA-256's output: a longer HMAC key adds nothing, a shorter one weakens it
 FIRST_KEY_ID = 1
+ALWAYS = ((-math.inf, math.inf),)  # one key, valid at any time
 
 
-def derived_secret(seed: str, stream: str) -> bytes:
-    """The key of `stream` under `seed`: HMAC-SHA256(seed, stream name), so keys of
-    different streams are unrelated and none reveals the seed."""
-    return hmac.digest(seed.encode(), stream.encode(), hashlib.sha256)[:KEY_OCTETS]
+def derived_secret(seed: str, stream: str, key_id: int = FIRST_KEY_ID) -> bytes:
+    """The key `key_id` of `stream` under `seed`: HMAC-SHA256(seed, stream name, with
+    "#id" after it past the first key), so keys of different streams and ids are unrelated
+    and none reveals the seed."""
+    message = stream if key_id == FIRST_KEY_ID else f"{stream}#{key_id}"
+    return hmac.digest(seed.encode(), message.encode(), hashlib.sha256)[:KEY_OCTETS]
 
 
-def provision(streams: Iterable[str], algorithm: MacAlgorithm, *,
-              seed: str | None = None) -> KeyStore:
-    """A KeyStore with one key (id 1, valid always) for each of `streams`, in their order;
-    random keys unless `seed` is given."""
-    def secret(stream: str) -> bytes:
-        return secrets.token_bytes(KEY_OCTETS) if seed is None else derived_secret(seed, stream)
+def rotation(start: float, every: float, count: int, overlap: float
+             ) -> list[tuple[float, float]]:
+    """(valid_from, valid_until) of `count` successive keys from `start`, one every `every`
+    seconds; each but the last stays valid `overlap` past its successor's start."""
+    if every <= 0 or count < 1 or not 0 <= overlap < every:
+        raise ValueError("need every > 0, count >= 1 and 0 <= overlap < every")
+    return [(start + i * every, start + (i + 1) * every + (overlap if i < count - 1 else 0.0))
+            for i in range(count)]
 
-    return KeyStore({stream: KeyRing(algorithm, {FIRST_KEY_ID: Key(FIRST_KEY_ID, secret(stream))})
-                     for stream in dict.fromkeys(streams)})
+
+def provision(streams: Iterable[str], algorithm: MacAlgorithm, *, seed: str | None = None,
+              schedule: Sequence[tuple[float, float]] = ALWAYS) -> KeyStore:
+    """A KeyStore with a key per entry of `schedule` (ids 1, 2, ... valid over its times)
+    for each of `streams`, in their order; random keys unless `seed` is given."""
+    def secret(stream: str, key_id: int) -> bytes:
+        return (secrets.token_bytes(KEY_OCTETS) if seed is None
+                else derived_secret(seed, stream, key_id))
+
+    def ring(stream: str) -> KeyRing:
+        ids = range(FIRST_KEY_ID, FIRST_KEY_ID + len(schedule))
+        return KeyRing(algorithm, {key_id: Key(key_id, secret(stream, key_id), start, end)
+                                   for key_id, (start, end) in zip(ids, schedule, strict=True)})
+
+    return KeyStore({stream: ring(stream) for stream in dict.fromkeys(streams)})

@@ -128,7 +128,7 @@ class GridNode:
         for publisher, indices in self._channels:
             values = tuple(max(-INT32_MAX, min(INT32_MAX, round(currents[i] * MILLIAMPS_PER_AMP)))
                            for i in indices)  # 9-2LE INT32 channels saturate, never wrap
-            frame = publisher.sample(values)
+            frame = publisher.sample(values, utc=utc)
             if frame is not None:
                 out.frames.append(frame)
         self._samples += 1
@@ -138,14 +138,14 @@ class GridNode:
 
     def poll(self, now: float, utc: float) -> GridOutput:
         out = GridOutput()
-        out.frames += self.condition.poll(now)
+        out.frames += self.condition.poll(now, utc)
         return out
 
     def receive(self, frame: bytes, now: float, utc: float) -> GridOutput:
-        """A relay's trip GOOSE schedules its breaker's opening (`utc` is not needed: the
-        condition is published when the breaker opens, at a sample)."""
+        """A relay's trip GOOSE schedules its breaker's opening (`utc` judges its tag's key;
+        the condition is published when the breaker opens, at a sample)."""
         out = GridOutput()
-        for event in self.trips_in.receive(frame, now):
+        for event in self.trips_in.receive(frame, now, utc):
             if event.kind != Kind.ACCEPTED or not isinstance(event.message, GooseFrame):
                 continue
             trip = self._trip_of[event.message.pdu.gocb_ref]

@@ -7,7 +7,8 @@ Every field of a 9-2 ASDU has a fixed size, so once a frame of a given shape (on
 many channels) has been encoded, the next ones differ only in smpCnt and the sample: they
 are made by patching a copy of that frame, which the encoder's own output defines.
 Given a key ring, every frame is signed (IEC 62351-6, ied.security) after it is made, with
-the ring's key current at the frame's last sample's nominal time (`next_deadline()`).
+the ring's key current at the `utc` its last sample is given (the key file's clock; the
+sample schedule is not UTC): a keyed publisher needs `utc` (ValueError without it).
 """
 
 from __future__ import annotations
@@ -92,16 +93,15 @@ class SvPublisher:
         self._template = _Template(channels, bytes(frame), at + 2, sample_at + 2,
                                    struct.Struct(">" + "iI" * channels))
 
-    def sample(self, values: tuple[int, ...], qualities: tuple[int, ...] | None = None
-               ) -> bytes | None:
+    def sample(self, values: tuple[int, ...], qualities: tuple[int, ...] | None = None,
+               utc: float | None = None) -> bytes | None:
         """Add one sample of every channel; returns a frame once noASDU samples are in."""
         c = self.config
-        now = self.next_deadline()
         q = qualities or (QUALITY_GOOD,) * len(values)
         fast = self._patched(values, q) if c.no_asdu == 1 else None
         if fast is not None:
             self._sent += 1
-            return self._signed(fast, now)
+            return self._signed(fast, utc)
         self._pending.append(SvAsdu(
             sv_id=c.sv_id, smp_cnt=self.smp_cnt, conf_rev=c.conf_rev, smp_synch=self.smp_synch,
             samples=tuple(zip(values, q, strict=True)), dat_set=c.dat_set,
@@ -115,7 +115,11 @@ class SvPublisher:
                              c.vlan_priority, self.simulation)
         if c.no_asdu == 1 and self._template is None:
             self._learn(frame, len(values))
-        return self._signed(frame, now)
+        return self._signed(frame, utc)
 
-    def _signed(self, frame: bytes, now: float) -> bytes:
-        return frame if self.keys is None else sign_current(frame, self.keys, now)
+    def _signed(self, frame: bytes, utc: float | None) -> bytes:
+        if self.keys is None:
+            return frame
+        if utc is None:
+            raise ValueError(f"{self.config.sv_id} is signed: give each sample its utc")
+        return sign_current(frame, self.keys, utc)

@@ -3,7 +3,8 @@ smpCnt continuity (gaps, duplicates) and stream loss (no frame for `loss_periods
 periods, a frame carrying noASDU samples). After a loss the smpCnt reference is dropped:
 the count may have wrapped any number of times, so the first sample back is no gap.
 A stream whose config requires security accepts only frames with a valid IEC 62351-6 tag
-(ied.security); the frame's tag is checked under the keys of its first ASDU's svID."""
+(ied.security); the frame's tag is checked under the keys of its first ASDU's svID, valid
+at the `utc` that `receive` is given."""
 
 from __future__ import annotations
 
@@ -53,7 +54,7 @@ class SvSubscriber(FrameSubscriber):
     decode_fast = staticmethod(decode_frame_fast)
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
-                   events: list[WireEvent]) -> None:
+                   events: list[WireEvent], utc: float | None = None) -> None:
         """Feed a frame split as (dst, src, rest-from-EtherType), e.g. from a cooked capture."""
         add = self._counter.add
         try:
@@ -70,7 +71,7 @@ class SvSubscriber(FrameSubscriber):
             return
         state = self.by_address[(dst or b"", header.appid)].get(asdus[0].sv_id) if asdus else None
         if (state is not None and state.config.security_required
-                and self._unauthentic(rest, header, asdus[0].sv_id, now, events)):
+                and self._unauthentic(rest, header, asdus[0].sv_id, now, utc, events)):
             return
         self.supervise(SvFrame(header, asdus, security), now, events)
 

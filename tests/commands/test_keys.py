@@ -54,3 +54,40 @@ def test_bad_options_are_exit_2(tmp_path: Path, options: list[str], words: str,
     assert generate(tmp_path / "k.yaml", *options) == EXIT_BAD_INPUT
     assert words in capsys.readouterr().err
     assert not (tmp_path / "k.yaml").exists()
+
+
+def test_rotation_writes_successive_keys_in_utc_each_overlapping_the_next(
+        tmp_path: Path) -> None:
+    out = tmp_path / "keys.yaml"
+    assert generate(out, "--seed", "lab", "--valid-from", "2027-01-01T00:00:00Z",
+                    "--rotate-every", "30d", "--count", "3", "--overlap", "1h") == 0
+    start, day = 1_798_761_600.0, 86400.0  # 2027-01-01T00:00:00Z in POSIX seconds
+    ring = load_keystore(out).ring("MU1MU/smvMeas")
+    assert [(k.key_id, k.valid_from, k.valid_until) for k in ring.keys.values()] == [
+        (1, start, start + 30 * day + 3600), (2, start + 30 * day, start + 60 * day + 3600),
+        (3, start + 60 * day, start + 90 * day)]
+    assert len({k.secret for k in ring.keys.values()}) == 3
+    assert ring.current(start + 30 * day + 1).key_id == 2  # type: ignore[union-attr]
+    assert ring.current(start + 90 * day) is None           # no successor: none valid
+
+
+def test_valid_for_limits_the_one_key(tmp_path: Path) -> None:
+    out = tmp_path / "keys.yaml"
+    assert generate(out, "--valid-from", "1767225600", "--valid-for", "12h") == 0
+    ring = load_keystore(out).ring("MU1MU/smvMeas")
+    assert [(k.key_id, k.valid_from, k.valid_until) for k in ring.keys.values()] == [
+        (1, 1767225600.0, 1767225600.0 + 12 * 3600)]
+
+
+@pytest.mark.parametrize(("options", "words"), [
+    (["--count", "3"], "--rotate-every"),
+    (["--valid-from", "1767225600"], "--valid-for"),
+    (["--rotate-every", "1h", "--overlap", "2h"], "--overlap"),
+    (["--valid-for", "soon"], "duration"),
+    (["--valid-from", "2027-01-01T00:00:00", "--valid-for", "1h"], "UTC"),
+])
+def test_bad_validity_options_are_exit_2(tmp_path: Path, options: list[str], words: str,
+                                         capsys: pytest.CaptureFixture[str]) -> None:
+    assert generate(tmp_path / "k.yaml", *options) == EXIT_BAD_INPUT
+    assert words in capsys.readouterr().err
+    assert not (tmp_path / "k.yaml").exists()

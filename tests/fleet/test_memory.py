@@ -9,26 +9,29 @@ import shutil
 import subprocess
 import sys
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import pytest
 import yaml
 
-from ied.fleet.memory import MemoryFleet
+from ied.fleet.memory import EPOCH, MemoryFleet
 from ied.fleet.report import outcome
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import Grid, load_grid
 from ied.protection.groups import SettingGroups
 from ied.protection.settings import ProtectionSettings
 from ied.relay.node import RelayNode
+from ied.relay.wiring import relay_wiring
 from ied.runtime.log_events import DECISION
 from ied.scl.loader import load
 from ied.scl.model import SclDocument
 from ied.scl.naming import DataSetNames
-from ied.security.keys import KeyStore
+from ied.scl.resolve import resolve_ied
+from ied.security.keys import KeyRing, KeyStore
 from ied.security.mac import HMAC_SHA256_128
-from ied.security.provision import provision
+from ied.security.provision import provision, rotation
 
 REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / "configs" / "microgrid.yaml"
@@ -124,6 +127,48 @@ def test_with_every_stream_authenticated_the_run_is_the_same_to_the_record(
         assert all(s.security_required for s in node.goose_in.streams())
         assert node.sv_in.counts["accepted:sample"] > 0
     assert secured.grid.trips_in.counts.get("accepted:new-state", 0) > 0
+
+
+def test_keys_rotating_mid_fault_give_the_same_run_to_the_record(
+        scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups]) -> None:
+    """Every stream's key 1 ends at 110 ms of UTC (EPOCH + model time), 10 ms into the
+    fault, and key 2 starts 20 ms before: every publisher switches at 90 ms, and the run
+    logs what the plain run logs, so no frame was refused across the rotation."""
+    names = DataSetNames.from_document(scd)
+    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test",
+                     schedule=rotation(EPOCH - 1.0, 1.09, 2, 0.02))
+    ring = keys.ring(next(iter(names.sv)))
+    assert [(k.valid_from, k.valid_until) for k in ring.keys.values()] == [
+        (EPOCH - 1.0, pytest.approx(EPOCH + 0.11)), (pytest.approx(EPOCH + 0.09), EPOCH + 1.18)]
+    logs = fleet(scd, grid, groups, L12, NEIGHBOURHOOD, keys).run()
+    assert logs == run(scd, grid, groups, L12, NEIGHBOURHOOD)
+    key_1_only = KeyStore({name: KeyRing(HMAC_SHA256_128, {1: r.keys[1]})
+                           for name, r in keys.rings.items()})
+    with pytest.raises(ValueError, match="no key valid"):  # so key 2 did sign the end
+        fleet(scd, grid, groups, L12, NEIGHBOURHOOD, key_1_only).run()
+
+
+def test_a_key_that_ends_with_no_successor_is_refused_as_expired(
+        scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups]) -> None:
+    """R21's status key ends at 50 ms of UTC in its subscribers' file, while R21 (its file
+    not renewed) signs with it on: from then R12 refuses R21's frames as auth-key-expired,
+    judged on UTC, and R21 goes stale at R12 when its last frame's TAL runs out."""
+    names = DataSetNames.from_document(scd)
+    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    r21 = relay_wiring(resolve_ied(scd, "R21")).status.gocb_ref
+    kept = keys.ring(r21)
+    ending = replace(kept.keys[1], valid_until=EPOCH + 0.05)
+    secured = fleet(scd, grid, groups, L12, NEIGHBOURHOOD,
+                    KeyStore({**keys.rings, r21: KeyRing(HMAC_SHA256_128, {1: ending})}))
+    for station in secured.stations:
+        if station.name == "R21":
+            station.node.publisher.keys = kept  # type: ignore[attr-defined]
+    logs = secured.run()
+    refused = [r for r in logs["R12"] if r.get("stream") == r21 and r["kind"] != "accepted"]
+    assert refused and refused[0]["reason"] == "auth-key-expired"
+    assert {(r["kind"], r["reason"]) for r in refused} == {
+        ("rejected", "auth-key-expired"), ("stale", "tal-expired")}
+    assert not any(r.get("reason") == "auth-key-expired" for r in logs["R21"])
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])

@@ -173,33 +173,53 @@ def test_min_tal_is_a_floor_for_late_receivers() -> None:
     assert tal[:5] == [50, 50, 50, 64, 64]  # 2 x 32 ms heartbeat is above the floor
 
 
-OLD_KEY = Key(1, b"\x11" * 16, valid_until=10.0)
-NEW_KEY = Key(2, b"\x22" * 16, valid_from=5.0)
+OLD_KEY = Key(1, b"\x11" * 16, valid_until=UTC + 10)  # key times are UTC
+NEW_KEY = Key(2, b"\x22" * 16, valid_from=UTC + 5)
 RING = KeyRing(HMAC_SHA256_128, {k.key_id: k for k in (OLD_KEY, NEW_KEY)})
 
 
 def test_signed_frames_round_trip_to_a_secured_subscriber_through_a_rotation() -> None:
-    """Every frame, change or retransmission, is signed with the key current at `now`: key 1
+    """Every frame, change or retransmission, is signed with the key current at `utc`: key 1
     until key 2 becomes valid at 5 s. The subscriber requiring a tag accepts them all."""
     secured = replace(CONFIG, security_required=True)
     sub = GooseSubscriber([secured], keys=KeyStore({CONFIG.gocb_ref: RING}))
     pub = GoosePublisher(CONFIG, SRC, keys=RING)
     plain = GoosePublisher(CONFIG, SRC)
     frames = [(0.0, pub.change(ON, 0.0, UTC))] + [
-        (now, pub.poll(now)[0]) for now in (0.002, 0.006)]
+        (now, pub.poll(now, UTC + now)[0]) for now in (0.002, 0.006)]
     frames.append((6.0, pub.change(OFF, 6.0, UTC + 6)))
     only = {k.key_id: KeyRing(HMAC_SHA256_128, {k.key_id: k}) for k in (OLD_KEY, NEW_KEY)}
     for now, raw in frames:
-        assert [e.kind for e in sub.receive(raw, now)] == ["accepted"]
-        assert verify(raw, only[1 if now < 5 else 2], now) is None
+        assert [e.kind for e in sub.receive(raw, now, UTC + now)] == ["accepted"]
+        assert verify(raw, only[1 if now < 5 else 2], UTC + now) is None
     assert decoded(frames[0][1]).pdu == decoded(plain.change(ON, 0.0, UTC)).pdu
     assert decoded(frames[0][1]).header.reserved1 == 29  # the extension's length
-    tampered = bytearray(pub.poll(6.002)[0])
+    tampered = bytearray(pub.poll(6.002, UTC + 6.002)[0])
     tampered[-30] ^= 1  # the APDU's last octet: the boolean, OFF turned ON
-    assert [e.reason for e in sub.receive(bytes(tampered), 6.002)] == ["auth-bad-mac"]
+    assert [e.reason for e in sub.receive(bytes(tampered), 6.002, UTC + 6.002)] == [
+        "auth-bad-mac"]
+
+
+def test_the_key_is_chosen_by_utc_not_by_the_schedule_clock() -> None:
+    """`now` is the communication clock, near 0 in a fresh process: the key that signs is
+    the one current at `utc`, whatever `now` reads."""
+    pub = GoosePublisher(CONFIG, SRC, keys=RING)
+    raw = pub.change(ON, 0.0, UTC + 6)
+    assert verify(raw, KeyRing(HMAC_SHA256_128, {2: NEW_KEY}), UTC + 6) is None
+    assert verify(raw, KeyRing(HMAC_SHA256_128, {1: OLD_KEY}), UTC + 6) == "auth-unknown-key"
+
+
+def test_a_signed_publisher_polled_without_utc_fails_loudly() -> None:
+    pub = GoosePublisher(CONFIG, SRC, keys=RING)
+    pub.change(ON, 0.0, UTC)
+    with pytest.raises(ValueError, match="utc"):
+        pub.poll(1.0)
+    plain = GoosePublisher(CONFIG, SRC)
+    plain.change(ON, 0.0, UTC)
+    assert plain.poll(1.0)  # a plain publisher needs no utc
 
 
 def test_a_publisher_with_no_valid_key_refuses_to_send() -> None:
     pub = GoosePublisher(CONFIG, SRC, keys=KeyRing(HMAC_SHA256_128, {1: OLD_KEY}))
     with pytest.raises(ValueError, match="no key valid"):
-        pub.change(ON, 10.0, UTC)
+        pub.change(ON, 0.0, UTC + 10)

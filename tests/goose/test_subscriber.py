@@ -326,7 +326,7 @@ def _flip(raw: bytes, at: int) -> bytes:
 ], ids=lambda value: value if isinstance(value, str) else None)
 def test_a_secure_stream_rejects_each_bad_tag_with_its_reason(raw: bytes, reason: str) -> None:
     sub = GooseSubscriber([SECURE], keys=KEYS)
-    events = sub.receive(raw, T0)
+    events = sub.receive(raw, 1.0, T0)
     assert kinds(events) == [("rejected", reason)]
     assert events[0].stream == CONFIG.gocb_ref
     assert sub.counts == {f"rejected:{reason}": 1}
@@ -336,22 +336,37 @@ def test_a_secure_stream_rejects_each_bad_tag_with_its_reason(raw: bytes, reason
 def test_a_secure_stream_accepts_signed_frames_and_rejects_their_replay() -> None:
     sub = GooseSubscriber([SECURE], keys=KEYS)
     first, second = signed(frame(1, 0)), signed(frame(1, 1))
-    assert kinds(sub.receive(first, T0)) == [("accepted", "first")]
-    assert kinds(sub.receive(second, T0 + 1)) == [("accepted", "retransmission")]
-    assert kinds(sub.receive(first, T0 + 2)) == [("rejected", "out-of-order")]
-    assert kinds(sub.receive(second, T0 + 2)) == [("rejected", "duplicate")]
+    assert kinds(sub.receive(first, 1.0, T0)) == [("accepted", "first")]
+    assert kinds(sub.receive(second, 2.0, T0 + 1)) == [("accepted", "retransmission")]
+    assert kinds(sub.receive(first, 3.0, T0 + 2)) == [("rejected", "out-of-order")]
+    assert kinds(sub.receive(second, 3.0, T0 + 2)) == [("rejected", "duplicate")]
 
 
 def test_a_secure_streams_copy_is_checked_again_as_its_key_may_have_expired() -> None:
     sub = GooseSubscriber([SECURE], keys=KEYS)
     old = signed(frame(), OLD_KEY)
-    assert kinds(sub.receive(old, T0 - 1)) == [("accepted", "first")]
-    assert kinds(sub.receive(old, T0 + 1)) == [("rejected", "auth-key-expired")]
+    assert kinds(sub.receive(old, 1.0, T0 - 1)) == [("accepted", "first")]
+    assert kinds(sub.receive(old, 3.0, T0 + 1)) == [("rejected", "auth-key-expired")]
 
 
 def test_a_previous_key_is_accepted_while_valid() -> None:
     sub = GooseSubscriber([SECURE], keys=KEYS)
-    assert kinds(sub.receive(signed(frame(), OLD_KEY), T0 - 1)) == [("accepted", "first")]
+    assert kinds(sub.receive(signed(frame(), OLD_KEY), 1.0, T0 - 1)) == [("accepted", "first")]
+
+
+def test_a_keys_validity_is_judged_on_utc_not_on_the_supervision_clock() -> None:
+    """The same frame at the same `now`: accepted before the key's UTC end, expired after."""
+    old = signed(frame(), OLD_KEY)
+    before, after = (GooseSubscriber([SECURE], keys=KEYS) for _ in range(2))
+    assert kinds(before.receive(old, T0 + 5, T0 - 1)) == [("accepted", "first")]
+    assert kinds(after.receive(old, T0 - 5, T0)) == [("rejected", "auth-key-expired")]
+
+
+def test_a_secure_stream_received_without_utc_fails_loudly() -> None:
+    sub = GooseSubscriber([SECURE], keys=KEYS)
+    with pytest.raises(ValueError, match="utc"):
+        sub.receive(signed(frame()), 1.0)
+    assert kinds(GooseSubscriber([CONFIG]).receive(frame(), 1.0)) == [("accepted", "first")]
 
 
 def test_without_security_required_signed_and_plain_frames_are_accepted() -> None:

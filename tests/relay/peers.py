@@ -44,6 +44,9 @@ def status(picked_up: bool, tripped: bool = False) -> tuple[Data, ...]:
             Data("boolean", tripped), Data("integer", 1), Data("integer", 1))
 
 
+UTC = 1.7e9  # when the merging unit's samples are signed (a keyed stream's keys' clock)
+
+
 class Peers:
     """Publishers standing in for R12's neighbours and its bus's merging unit."""
 
@@ -60,6 +63,6 @@ class Peers:
     def current(self, amps: float) -> bytes:
         values = [0] * self.channels
         values[self.channel] = round(amps * 1000)
-        frame = self.mu.sample(tuple(values))
+        frame = self.mu.sample(tuple(values), utc=UTC)
         assert frame is not None
         return frame

@@ -22,7 +22,7 @@ from ied.security.provision import provision
 from ied.sv.pdu import decode_frame as sv_decode
 from ied.sv.pdu import encode_frame as sv_encode
 from ied.sv.publisher import SvPublisher
-from tests.relay.peers import PROTECTION, SCD, Peers, r12_groups, wiring_of
+from tests.relay.peers import PROTECTION, SCD, UTC, Peers, r12_groups, wiring_of
 
 SAMPLE = 1 / wiring_of(load(SCD), "R12").measurement.stream.smp_rate  # the SCD's rate
 
@@ -291,7 +291,7 @@ def test_a_relay_requiring_tags_rejects_forged_and_untagged_samples_even_at_rest
         values = [0] * peers.channels
         values[peers.channel] = round(amps * 1000)
         frame = SvPublisher(stream, bytes(6), first_sample=peers.mu.smp_cnt,
-                            keys=keys).sample(tuple(values))
+                            keys=keys).sample(tuple(values), utc=UTC)
         assert frame is not None
         return frame
 
@@ -307,3 +307,35 @@ def test_a_relay_requiring_tags_rejects_forged_and_untagged_samples_even_at_rest
                                  "rejected:auth-bad-mac": 2}
     out = as_the_daemon(node, peers.current(10.0), 6 * SAMPLE)  # the real next sample
     assert out.wire == [] and node.gate.last_smp_cnt == (before[0] + 1) % stream.smp_rate
+
+
+def test_the_at_rest_tag_check_judges_the_key_on_utc(scd: Any) -> None:
+    """The C taker hands its tag check only `now`: the key's validity is judged at now plus
+    the node's utc - now of its latest input. A key that has run out by then leaves the
+    sample to `receive`, which rejects it as expired; the communication clock, near 0,
+    would have found the key valid."""
+    wiring = wiring_of(scd, "R12")
+    sv_id = wiring.measurement.stream.sv_id
+    ends = UTC + 10.0
+    ring = KeyRing(HMAC_SHA256_128, {1: Key(1, b"\x42" * 32, valid_until=ends)})
+    node = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"),
+                     keys=KeyStore({sv_id: ring}))
+    peers = Peers(scd, wiring)
+    peers.mu.keys = ring
+
+    def fed(now: float, utc: float) -> Any:
+        taker = node.at_rest_taker()
+        node.gate.now = now
+        frame = peers.current(10.0)
+        return NOTHING if taker is not None and taker(frame) else node.receive(frame, now, utc)
+
+    node.start(0.0, ends - 1.0)
+    for i in range(1, 6):
+        out = fed(i * SAMPLE, ends - 1.0 + i * SAMPLE)
+        assert out.wire == []
+        if i > 1 and fast is not None:
+            assert out is NOTHING  # valid at UTC: taken in C
+    node.poll(6 * SAMPLE, ends + 6 * SAMPLE)  # the latest input: UTC is past the key's end
+    out = fed(7 * SAMPLE, ends + 7 * SAMPLE)
+    assert [(e.kind, e.reason) for e in out.wire] == [("rejected", "auth-key-expired")]
+    assert node.sv_in.counts == {"accepted:sample": 5, "rejected:auth-key-expired": 1}

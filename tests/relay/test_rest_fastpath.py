@@ -20,7 +20,7 @@ from ied.security.keys import Key, KeyRing
 from ied.security.mac import HMAC_SHA256_128
 from ied.security.provision import provision
 from ied.sv.publisher import SvPublisher
-from tests.relay.peers import PROTECTION, Peers, r12_groups, wiring_of
+from tests.relay.peers import PROTECTION, UTC, Peers, r12_groups, wiring_of
 
 pytestmark = pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
 
@@ -82,7 +82,7 @@ def frames_for(peers: Peers, step: tuple[Any, ...]) -> list[bytes]:
         qualities[peers.channel] = quality
         frames = []
         for _ in range(max(advance, 1)):
-            frame = peers.mu.sample(tuple(values), tuple(qualities))
+            frame = peers.mu.sample(tuple(values), tuple(qualities), utc=UTC)
             assert frame is not None
             frames.append(frame)
         if advance == 0:          # the same smpCnt again: a duplicate
@@ -93,7 +93,8 @@ def frames_for(peers: Peers, step: tuple[Any, ...]) -> list[bytes]:
         values = [0] * peers.channels
         values[peers.channel] = round(step[1] * 1000)
         frame = SvPublisher(mu.config, bytes(6), announce_rate=mu.announce_rate,
-                            first_sample=mu.smp_cnt, keys=WRONG_KEY).sample(tuple(values))
+                            first_sample=mu.smp_cnt, keys=WRONG_KEY).sample(tuple(values),
+                                                                             utc=UTC)
         assert frame is not None
         return [frame]
     if kind == "damaged":

@@ -3,9 +3,11 @@ and unrelated across streams and seeds, random keys never the same twice."""
 
 from __future__ import annotations
 
+import pytest
+
 from ied.security.keys import MIN_KEY_OCTETS, dump_keystore, parse_keystore
 from ied.security.mac import HMAC_SHA256, HMAC_SHA256_128
-from ied.security.provision import FIRST_KEY_ID, provision
+from ied.security.provision import FIRST_KEY_ID, provision, rotation
 
 STREAMS = ["R12PROT/LLN0$GO$gcbStatus", "R21PROT/LLN0$GO$gcbStatus", "MU1MU/smvMeas"]
 
@@ -36,3 +38,24 @@ def test_random_keys_differ_between_runs_and_read_back() -> None:
     one, two = provision(STREAMS, HMAC_SHA256_128), provision(STREAMS, HMAC_SHA256_128)
     assert not set(secrets_of(one)) & set(secrets_of(two))
     assert parse_keystore(dump_keystore(one)) == one
+
+
+def test_a_rotation_schedule_gives_successive_overlapping_keys_that_read_back() -> None:
+    schedule = rotation(1_800_000_000.0, 3600.0, 3, 60.0)
+    assert schedule == [(1_800_000_000.0, 1_800_003_660.0), (1_800_003_600.0, 1_800_007_260.0),
+                        (1_800_007_200.0, 1_800_010_800.0)]
+    store = provision(STREAMS, HMAC_SHA256_128, seed="lab", schedule=schedule)
+    ring = store.ring(STREAMS[0])
+    assert [(k.key_id, k.valid_from, k.valid_until) for k in ring.keys.values()] == [
+        (FIRST_KEY_ID + i, *times) for i, times in enumerate(schedule)]
+    assert len({k.secret for r in store.rings.values() for k in r.keys.values()}) == 9
+    plain = provision(STREAMS, HMAC_SHA256_128, seed="lab").ring(STREAMS[0])
+    assert ring.key(FIRST_KEY_ID).secret == plain.key(FIRST_KEY_ID).secret  # type: ignore[union-attr]
+    assert parse_keystore(dump_keystore(store)) == store
+
+
+@pytest.mark.parametrize(("every", "count", "overlap"), [(0.0, 2, 0.0), (60.0, 0, 0.0),
+                                                         (60.0, 2, 60.0), (60.0, 2, -1.0)])
+def test_a_rotation_that_cannot_be_is_refused(every: float, count: int, overlap: float) -> None:
+    with pytest.raises(ValueError):
+        rotation(0.0, every, count, overlap)

@@ -120,22 +120,27 @@ def test_first_sample_and_skip_number_samples_by_their_instant() -> None:
 
 def test_signed_samples_round_trip_to_a_secured_subscriber_through_a_rotation() -> None:
     """Template-patched frames are signed too, each with the key current at its sample's
-    nominal time: key 1, then key 2 from 0.5 s (2000 samples at 4000/s)."""
-    old, new = Key(1, b"\x11" * 16, valid_until=1.0), Key(2, b"\x22" * 16, valid_from=0.5)
+    `utc`: key 1, then key 2 from 0.5 s on (2000 samples at 4000/s)."""
+    utc0 = 1_765_500_000.0  # key times are UTC; the schedule starts at 0
+    old = Key(1, b"\x11" * 16, valid_until=utc0 + 1.0)
+    new = Key(2, b"\x22" * 16, valid_from=utc0 + 0.5)
     ring = KeyRing(HMAC_SHA256, {k.key_id: k for k in (old, new)})
     sub = SvSubscriber([replace(CONFIG, security_required=True)],
                        keys=KeyStore({CONFIG.sv_id: ring}))
     pub, plain = SvPublisher(CONFIG, SRC, keys=ring), SvPublisher(CONFIG, SRC)
     for n in range(2003):
         now = pub.next_deadline()
-        raw, unsigned = pub.sample(VALUES), plain.sample(VALUES)
+        raw, unsigned = pub.sample(VALUES, utc=utc0 + now), plain.sample(VALUES)
         assert raw is not None and unsigned is not None
         assert decode_frame(raw).asdus == decode_frame(unsigned).asdus
-        assert [e.kind for e in sub.receive(raw, now)] == ["accepted"]
+        assert [e.kind for e in sub.receive(raw, now, utc0 + now)] == ["accepted"]
         if n in (0, 1, 1999, 2000, 2002):
             key = old if now < 0.5 else new
-            assert verify(raw, KeyRing(HMAC_SHA256, {key.key_id: key}), now) is None
+            assert verify(raw, KeyRing(HMAC_SHA256, {key.key_id: key}), utc0 + now) is None
     unsigned = plain.sample(VALUES)
     assert unsigned is not None
     forged = sign(unsigned, Key(2, b"\x33" * 16), HMAC_SHA256)
-    assert [e.reason for e in sub.receive(forged, pub.next_deadline())] == ["auth-bad-mac"]
+    now = pub.next_deadline()
+    assert [e.reason for e in sub.receive(forged, now, utc0 + now)] == ["auth-bad-mac"]
+    with pytest.raises(ValueError, match="utc"):
+        pub.sample(VALUES)  # a signed sample needs the time its key is chosen by

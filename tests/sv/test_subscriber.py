@@ -136,6 +136,7 @@ def test_min_loss_timeout_is_a_floor() -> None:
 SECURE = replace(CONFIG, security_required=True)
 KEY = Key(3, b"\x33" * 16)
 KEYS = KeyStore({CONFIG.sv_id: KeyRing(HMAC_SHA256_128, {3: KEY})})
+UTC = 1_765_500_000.0  # what keys are judged by; `now` is the supervision's clock
 
 
 @pytest.mark.parametrize(("raw", "reason"), [
@@ -146,13 +147,25 @@ KEYS = KeyStore({CONFIG.sv_id: KeyRing(HMAC_SHA256_128, {3: KEY})})
 ], ids=lambda value: value if isinstance(value, str) else None)
 def test_a_secure_stream_rejects_each_bad_tag_with_its_reason(raw: bytes, reason: str) -> None:
     sub = SvSubscriber([SECURE], keys=KEYS)
-    assert kinds(sub.receive(raw, 0.0)) == [("rejected", reason)]
+    assert kinds(sub.receive(raw, 0.0, UTC)) == [("rejected", reason)]
     assert sub.counts == {f"rejected:{reason}": 1}
 
 
 def test_a_secure_stream_accepts_signed_samples_and_rejects_a_replay() -> None:
     sub = SvSubscriber([SECURE], keys=KEYS)
     first, second = (sign(frame(n), KEY, HMAC_SHA256_128) for n in (0, 1))
-    assert kinds(sub.receive(first, 0.0)) == [("accepted", "sample")]
-    assert kinds(sub.receive(second, PERIOD)) == [("accepted", "sample")]
-    assert kinds(sub.receive(second, 2 * PERIOD)) == [("rejected", "duplicate")]
+    assert kinds(sub.receive(first, 0.0, UTC)) == [("accepted", "sample")]
+    assert kinds(sub.receive(second, PERIOD, UTC + PERIOD)) == [("accepted", "sample")]
+    assert kinds(sub.receive(second, 2 * PERIOD, UTC + 2 * PERIOD)) == [
+        ("rejected", "duplicate")]
+
+
+def test_a_secure_streams_key_expires_on_utc() -> None:
+    ending = Key(3, KEY.secret, valid_until=UTC)
+    sub = SvSubscriber([SECURE], keys=KeyStore({CONFIG.sv_id: KeyRing(HMAC_SHA256_128,
+                                                                       {3: ending})}))
+    first, second = (sign(frame(n), ending, HMAC_SHA256_128) for n in (0, 1))
+    assert kinds(sub.receive(first, 0.0, UTC - PERIOD)) == [("accepted", "sample")]
+    assert kinds(sub.receive(second, PERIOD, UTC)) == [("rejected", "auth-key-expired")]
+    with pytest.raises(ValueError, match="utc"):
+        sub.receive(second, 2 * PERIOD)
