@@ -1,5 +1,6 @@
-"""Key files for a whole SCD: one key per stream, derived keys the same from the same seed
-and unrelated across streams and seeds, random keys never the same twice."""
+"""Key files for a whole SCD: a key per stream, or a rotation of them; derived keys the same
+from the same seed and unrelated across streams, ids and seeds, random keys never the same
+twice."""
 
 from __future__ import annotations
 
