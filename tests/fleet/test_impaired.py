@@ -3,7 +3,8 @@ Sampled Values past it in the kernel, the bridge port's multicast entries still 
 who hears what, and counters that say what it did. Then the R12 neighbourhood through the
 L12, L23 and L23-with-R23-silent scenarios with every IED's port impaired at once (20 %
 loss, 5 % duplication, 25 % reordering, 0-5 ms jitter on the frames each IED receives):
-the decisions are the unimpaired ones, and the report counts what the impairment did."""
+the decisions are the unimpaired ones (the scenario's `expect`, or the in-memory fleet's
+run of the neighbourhood), and the report counts what the impairment did."""
 
 from __future__ import annotations
 
@@ -19,10 +20,14 @@ from ied.fleet.lab import Host, Lab
 from ied.fleet.report import outcome
 from ied.fleet.run import impairment_counters, read_log, wait_for_event
 from ied.grid.scenario import load_scenario
-from ied.grid.topology import load_grid
+from ied.grid.topology import Grid, load_grid
 from ied.link.impairment import ImpairmentSpec
 from ied.link.raw import RawLink
+from ied.protection.groups import SettingGroups
 from ied.runtime.log_events import IMPAIRMENT_RUNNING
+from ied.scl.model import SclDocument
+
+from .conftest import run as run_in_memory
 
 pytestmark = pytest.mark.netns
 
@@ -141,14 +146,17 @@ def test_a_fault_behind_an_impaired_network_is_decided_as_the_scenario_expects(
 
 
 def test_a_silent_relay_behind_an_impaired_network_gives_the_unimpaired_decisions(
-        lab_tools: None, tmp_path: Path) -> None:
+        lab_tools: None, tmp_path: Path, scd: SclDocument, grid: Grid,
+        groups: dict[str, SettingGroups]) -> None:
     """R23 silent: in the neighbourhood the remote backup differs from the whole fleet's
-    (R43 is not there), so the same run unimpaired (`--baseline`) is the reference."""
-    logs, report = impaired_fleet(tmp_path, "l23-r23-silent", "--baseline")
-    unimpaired = {p.stem: read_log(p)
-                  for p in (tmp_path / "out" / "unimpaired" / "logs").glob("*.jsonl")}
-    assert decided(logs) == decided(unimpaired)
-    assert decided(logs)[0].get("R32") == 3, decided(logs)
-    assert "**Same decisions**" in report
-    assert "| R32 | 3 / 3 |" in report  # with its operate-time cost beside it
+    (R43 is not there), so the reference is the neighbourhood unimpaired, run by the
+    in-memory fleet: the nodes the daemons run, on a model clock, which decide as the
+    namespace fleet does (test_memory.py). The live `--baseline` comparison is the
+    command's, and its report part is tested in test_impaired_report.py."""
+    scenario = REPO / "configs" / "scenarios" / "l23-r23-silent.yaml"
+    unimpaired = outcome(run_in_memory(scd, grid, groups, scenario, NEIGHBOURHOOD.split(",")),
+                         "GRID")
+    assert unimpaired[0].get("R32") == 3, unimpaired
+    logs, report = impaired_fleet(tmp_path, "l23-r23-silent")
+    assert decided(logs) == unimpaired
     assert_impaired(logs, report)

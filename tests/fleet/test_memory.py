@@ -14,18 +14,15 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-import yaml
 
-from ied.fleet.memory import EPOCH, MemoryFleet
+from ied.fleet.memory import EPOCH
 from ied.fleet.report import outcome
 from ied.grid.scenario import load_scenario
-from ied.grid.topology import Grid, load_grid
+from ied.grid.topology import Grid
 from ied.protection.groups import SettingGroups
-from ied.protection.settings import ProtectionSettings
 from ied.relay.node import RelayNode
 from ied.relay.wiring import relay_wiring
 from ied.runtime.log_events import DECISION
-from ied.scl.loader import load
 from ied.scl.model import SclDocument
 from ied.scl.naming import DataSetNames
 from ied.scl.resolve import resolve_ied
@@ -33,12 +30,11 @@ from ied.security.keys import KeyRing, KeyStore
 from ied.security.mac import HMAC_SHA256_128
 from ied.security.provision import provision, rotation
 
-REPO = Path(__file__).resolve().parents[2]
-CONFIG = REPO / "configs" / "microgrid.yaml"
+from .conftest import REPO, fleet, run
+
 L12 = REPO / "configs" / "scenarios" / "l12-pole-pole.yaml"
 SCENARIOS = sorted((REPO / "configs" / "scenarios").glob("*.yaml"))
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
-Logs = dict[str, list[dict[str, object]]]
 _sockets: list[tuple[Any, ...]] | None = None  # sockets made while a test watches
 
 
@@ -60,36 +56,6 @@ def no_sockets() -> Iterator[None]:
         assert _sockets == [], _sockets
     finally:
         _sockets = None
-
-
-@pytest.fixture(scope="module")
-def scd() -> SclDocument:
-    return load(REPO / "scl" / "microgrid.scd")
-
-
-@pytest.fixture(scope="module")
-def grid() -> Grid:
-    return load_grid(CONFIG)
-
-
-@pytest.fixture(scope="module")
-def groups() -> dict[str, SettingGroups]:
-    """The shipped setting groups of every relay, as `ied relay --settings` reads them."""
-    text = (REPO / "configs" / "settings.yaml").read_text()
-    relays = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))["relays"]
-    return {name: SettingGroups.from_dict(spec) for name, spec in relays.items()}
-
-
-def fleet(scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups], scenario: Path,
-          relays: tuple[str, ...] | list[str], keys: KeyStore | None = None) -> MemoryFleet:
-    protection = ProtectionSettings.from_mapping(yaml.safe_load(CONFIG.read_text())["protection"])
-    return MemoryFleet(scd, relays, groups, protection, grid, load_scenario(scenario, grid),
-                       keys=keys)
-
-
-def run(scd: SclDocument, grid: Grid, groups: dict[str, SettingGroups], scenario: Path,
-        relays: tuple[str, ...] | list[str]) -> Logs:
-    return fleet(scd, grid, groups, scenario, relays).run()
 
 
 def test_l12_fault_trips_r12_and_r21_by_rule_1_and_opens_exactly_their_breakers(
