@@ -30,7 +30,7 @@ from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
 from ied.security.keys import dump_keystore
 from ied.security.mac import HMAC_SHA256_128, algorithm_named
-from ied.security.provision import ALWAYS, provision, rotation
+from ied.security.provision import ALWAYS, provision_keystore, rotation
 
 OWNER_ONLY = 0o600
 _UNIT_SECONDS = {"": 1, "s": 1, "m": 60, "h": 3600, "d": 86400}
@@ -115,7 +115,8 @@ def generate(args: argparse.Namespace) -> int:
         raise UsageError("--seed must not be empty")
     schedule = _schedule(args)
     names = DataSetNames.from_document(load(args.scl))  # SclError names the file
-    store = provision([*names.goose, *names.sv], algorithm, seed=args.seed, schedule=schedule)
+    store = provision_keystore([*names.goose, *names.sv], algorithm, seed=args.seed,
+                               schedule=schedule)
     try:
         fd = os.open(args.out, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, OWNER_ONLY)
         with os.fdopen(fd, "w") as out:

@@ -7,7 +7,7 @@ from ied._exports import lazy_exports
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "mac": ("HMAC_SHA256", "HMAC_SHA256_128", "MacAlgorithm", "algorithm_named"),
     "keys": ("Key", "KeyRing", "KeyStore", "dump_keystore", "load_keystore", "parse_keystore"),
-    "provision": ("derived_secret", "provision", "rotation"),
+    "provision": ("derived_secret", "provision_keystore", "rotation"),
     "streams": ("requiring", "signing_ring", "stream_name"),
     "extension": ("EXTENSION_LENGTH_MASK", "authenticate", "extension_length", "sign",
                   "sign_current", "verify"),

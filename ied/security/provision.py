@@ -42,7 +42,7 @@ def rotation(start: float, every: float, count: int, overlap: float
             for i in range(count)]
 
 
-def provision(streams: Iterable[str], algorithm: MacAlgorithm, *, seed: str | None = None,
+def provision_keystore(streams: Iterable[str], algorithm: MacAlgorithm, *, seed: str | None = None,
               schedule: Sequence[tuple[float, float]] = ALWAYS) -> KeyStore:
     """A KeyStore with a key per entry of `schedule` (ids 1, 2, ... valid over its times)
     for each of `streams`, in their order; random keys unless `seed` is given."""

@@ -28,7 +28,7 @@ from ied.scl.naming import DataSetNames
 from ied.scl.resolve import resolve_ied
 from ied.security.keys import KeyRing, KeyStore
 from ied.security.mac import HMAC_SHA256_128
-from ied.security.provision import provision, rotation
+from ied.security.provision import provision_keystore, rotation
 
 from .conftest import REPO, fleet, run
 
@@ -82,7 +82,7 @@ def test_with_every_stream_authenticated_the_run_is_the_same_to_the_record(
     --keys` hands out): every stream is signed and checked, and the run logs exactly what
     the plain run logs, so no frame was refused and every decision is the same."""
     names = DataSetNames.from_document(scd)
-    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    keys = provision_keystore([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
     secured = fleet(scd, grid, groups, L12, NEIGHBOURHOOD, keys)
     logs = secured.run()
     assert logs == run(scd, grid, groups, L12, NEIGHBOURHOOD)
@@ -101,7 +101,7 @@ def test_keys_rotating_mid_fault_give_the_same_run_to_the_record(
     fault, and key 2 starts 20 ms before: every publisher switches at 90 ms, and the run
     logs what the plain run logs, so no frame was refused across the rotation."""
     names = DataSetNames.from_document(scd)
-    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test",
+    keys = provision_keystore([*names.goose, *names.sv], HMAC_SHA256_128, seed="test",
                      schedule=rotation(EPOCH - 1.0, 1.09, 2, 0.02))
     ring = keys.ring(next(iter(names.sv)))
     assert [(k.valid_from, k.valid_until) for k in ring.keys.values()] == [
@@ -120,7 +120,7 @@ def test_a_key_that_ends_with_no_successor_is_refused_as_expired(
     not renewed) signs with it on: from then R12 refuses R21's frames as auth-key-expired,
     judged on UTC, and R21 goes stale at R12 when its last frame's TAL runs out."""
     names = DataSetNames.from_document(scd)
-    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    keys = provision_keystore([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
     r21 = relay_wiring(resolve_ied(scd, "R21")).status.gocb_ref
     kept = keys.ring(r21)
     ending = replace(kept.keys[1], valid_until=EPOCH + 0.05)

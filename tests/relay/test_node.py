@@ -18,7 +18,7 @@ from ied.scl.naming import DataSetNames
 from ied.security.extension import verify
 from ied.security.keys import Key, KeyRing, KeyStore
 from ied.security.mac import HMAC_SHA256_128
-from ied.security.provision import provision
+from ied.security.provision import provision_keystore
 from ied.sv.pdu import decode_frame as sv_decode
 from ied.sv.pdu import encode_frame as sv_encode
 from ied.sv.publisher import SvPublisher
@@ -240,7 +240,7 @@ def keyed_r12(scd: Any) -> tuple[RelayNode, Peers, KeyStore]:
     """R12 given a key file for every control block of the SCD (as `ied fleet --keys`),
     and peers that sign with it."""
     names = DataSetNames.from_document(scd)
-    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    keys = provision_keystore([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
     wiring = wiring_of(scd, "R12")
     node = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"),
                      keys=keys)

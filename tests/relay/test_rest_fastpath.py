@@ -18,7 +18,7 @@ from ied._accel import WHY_PYTHON, fast
 from ied.relay.node import NOTHING, RelayNode
 from ied.security.keys import Key, KeyRing
 from ied.security.mac import HMAC_SHA256_128
-from ied.security.provision import provision
+from ied.security.provision import provision_keystore
 from ied.sv.publisher import SvPublisher
 from tests.relay.peers import PROTECTION, UTC, Peers, r12_groups, wiring_of
 
@@ -45,7 +45,7 @@ def nodes(scd: Any, announced_rate: int | None = None, secured: bool = False
     announces `announced_rate` if given; `secured`: its stream requires a tag, and it signs."""
     wiring = wiring_of(scd, "R12")
     mu = wiring.measurement.stream
-    keys = provision([mu.sv_id], HMAC_SHA256_128, seed="test") if secured else None
+    keys = provision_keystore([mu.sv_id], HMAC_SHA256_128, seed="test") if secured else None
     fast, reference = (RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"),
                                  keys=keys) for _ in range(2))
     peers = Peers(scd, wiring)

@@ -8,7 +8,7 @@ import pytest
 
 from ied.security.keys import MIN_KEY_OCTETS, dump_keystore, parse_keystore
 from ied.security.mac import HMAC_SHA256, HMAC_SHA256_128
-from ied.security.provision import FIRST_KEY_ID, provision, rotation
+from ied.security.provision import FIRST_KEY_ID, provision_keystore, rotation
 
 STREAMS = ["R12PROT/LLN0$GO$gcbStatus", "R21PROT/LLN0$GO$gcbStatus", "MU1MU/smvMeas"]
 
@@ -18,7 +18,7 @@ def secrets_of(store: object) -> list[bytes]:
 
 
 def test_every_stream_gets_one_key_valid_always_under_the_algorithm() -> None:
-    store = provision(STREAMS, HMAC_SHA256)
+    store = provision_keystore(STREAMS, HMAC_SHA256)
     assert list(store.rings) == STREAMS
     for ring in store.rings.values():
         assert ring.algorithm == HMAC_SHA256
@@ -28,15 +28,17 @@ def test_every_stream_gets_one_key_valid_always_under_the_algorithm() -> None:
 
 
 def test_a_seed_gives_the_same_file_twice_and_distinct_keys_per_stream() -> None:
-    one = provision(STREAMS, HMAC_SHA256_128, seed="lab")
-    assert dump_keystore(one) == dump_keystore(provision(STREAMS, HMAC_SHA256_128, seed="lab"))
+    one = provision_keystore(STREAMS, HMAC_SHA256_128, seed="lab")
+    again = provision_keystore(STREAMS, HMAC_SHA256_128, seed="lab")
+    assert dump_keystore(one) == dump_keystore(again)
     assert len(set(secrets_of(one))) == len(STREAMS)
-    other = provision(STREAMS, HMAC_SHA256_128, seed="lab2")
+    other = provision_keystore(STREAMS, HMAC_SHA256_128, seed="lab2")
     assert not set(secrets_of(one)) & set(secrets_of(other))
 
 
 def test_random_keys_differ_between_runs_and_read_back() -> None:
-    one, two = provision(STREAMS, HMAC_SHA256_128), provision(STREAMS, HMAC_SHA256_128)
+    one = provision_keystore(STREAMS, HMAC_SHA256_128)
+    two = provision_keystore(STREAMS, HMAC_SHA256_128)
     assert not set(secrets_of(one)) & set(secrets_of(two))
     assert parse_keystore(dump_keystore(one)) == one
 
@@ -45,12 +47,12 @@ def test_a_rotation_schedule_gives_successive_overlapping_keys_that_read_back() 
     schedule = rotation(1_800_000_000.0, 3600.0, 3, 60.0)
     assert schedule == [(1_800_000_000.0, 1_800_003_660.0), (1_800_003_600.0, 1_800_007_260.0),
                         (1_800_007_200.0, 1_800_010_800.0)]
-    store = provision(STREAMS, HMAC_SHA256_128, seed="lab", schedule=schedule)
+    store = provision_keystore(STREAMS, HMAC_SHA256_128, seed="lab", schedule=schedule)
     ring = store.ring(STREAMS[0])
     assert [(k.key_id, k.valid_from, k.valid_until) for k in ring.keys.values()] == [
         (FIRST_KEY_ID + i, *times) for i, times in enumerate(schedule)]
     assert len({k.secret for r in store.rings.values() for k in r.keys.values()}) == 9
-    plain = provision(STREAMS, HMAC_SHA256_128, seed="lab").ring(STREAMS[0])
+    plain = provision_keystore(STREAMS, HMAC_SHA256_128, seed="lab").ring(STREAMS[0])
     assert ring.key(FIRST_KEY_ID).secret == plain.key(FIRST_KEY_ID).secret  # type: ignore[union-attr]
     assert parse_keystore(dump_keystore(store)) == store
 

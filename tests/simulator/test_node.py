@@ -19,7 +19,7 @@ from ied.scl.model import SclDocument
 from ied.scl.naming import DataSetNames
 from ied.security.extension import verify
 from ied.security.mac import HMAC_SHA256_128
-from ied.security.provision import provision
+from ied.security.provision import provision_keystore
 from ied.simulator.node import FIRST_SAMPLE, GridNode
 from ied.simulator.wiring import grid_wiring
 from ied.sv.pdu import decode_frame as sv_decode
@@ -145,7 +145,7 @@ def test_with_keys_it_signs_what_it_sends_and_opens_no_breaker_on_an_unsigned_tr
     grid condition carry a valid tag, and a trip GOOSE without one (a forger's) is
     rejected and schedules nothing, while the signed one does."""
     names = DataSetNames.from_document(scd)
-    keys = provision([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
+    keys = provision_keystore([*names.goose, *names.sv], HMAC_SHA256_128, seed="test")
     node = grid_node(scd, keys=keys)
     condition = node.start(10.0, 1.7e9).frames[0]
     assert verify(condition, keys.ring(node.wiring.condition.gocb_ref), 10.0) is None
