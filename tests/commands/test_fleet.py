@@ -2,9 +2,9 @@
 daemons. The R12 neighbourhood (R12, R21, R23, R24, R25, R32, R42, R52) at 4800 SV
 samples/s, idle, with every core busy and with every stream authenticated; R21 killed with
 SIGKILL before and during an L12 fault, and started again by the fleet's supervisor; then
-every shipped scenario on the whole fleet at the SCD's rate, against the scenario's own
-`expect`. What is asserted comes from the processes' own logs and from the capture of the
-bridge."""
+the main job's scenario on the whole fleet at the SCD's rate (every other shipped one with
+`pytest -m slow`), against the scenario's own `expect`. What is asserted comes from the
+processes' own logs and from the capture of the bridge."""
 
 from __future__ import annotations
 
@@ -46,6 +46,12 @@ REPO = Path(__file__).resolve().parents[2]
 NEIGHBOURHOOD = "R12,R21,R23,R24,R25,R32,R42,R52"
 SCENARIOS = sorted((REPO / "configs" / "scenarios").glob("*.yaml"))
 L12 = REPO / "configs" / "scenarios" / "l12-pole-pole.yaml"
+# The whole fleet live costs about 45 s a scenario: the test command runs the main job's
+# (L12), `pytest -m slow` the others. tests/fleet/test_memory.py runs every one of them on
+# the whole fleet in memory (the same nodes), and the neighbourhood runs above and in
+# tests/fleet/test_impaired.py take L23 and L23 with R23 silent live.
+WHOLE_FLEET = [pytest.param(p, id=p.stem, marks=() if p == L12 else pytest.mark.slow)
+               for p in SCENARIOS]
 
 
 @pytest.fixture(scope="module")
@@ -186,7 +192,7 @@ def test_with_every_stream_authenticated_the_l12_fault_is_decided_the_same(
     assert set(verdicts) == {(GOOSE_ETHERTYPE, None), (SV_ETHERTYPE, None)}, verdicts
 
 
-@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+@pytest.mark.parametrize("path", WHOLE_FLEET)
 def test_every_shipped_scenario_does_what_it_says_on_the_whole_fleet(
         lab_tools: None, tmp_path: Path, path: Path) -> None:
     """The scenario file's `expect` (which its comment puts in words) against the whole
