@@ -9,16 +9,13 @@ Exit codes (ied.errors): 0 ok, 1 a check or the run failed, 2 bad input or confi
 from __future__ import annotations
 
 import argparse
-import contextlib
 import importlib
-import signal
 import sys
-import threading
-from collections.abc import Iterator, Sequence
-from types import FrameType
+from collections.abc import Sequence
 
 from ied.config_paths import find_defaults
 from ied.errors import IedError
+from ied.runtime.termination import sigterm_unwinds
 
 COMMAND_MODULES: tuple[str, ...] = (
     "ied.commands.decode",
@@ -47,26 +44,6 @@ def build_parser() -> argparse.ArgumentParser:
     for name in COMMAND_MODULES:
         importlib.import_module(name).register(subparsers)
     return parser
-
-
-def _exit_on_sigterm(signum: int, _frame: FrameType | None) -> None:
-    raise SystemExit(128 + signum)
-
-
-@contextlib.contextmanager
-def sigterm_unwinds() -> Iterator[None]:
-    """SIGTERM as an exit that unwinds the stack, as Ctrl-C does: by default it ends the
-    process at once, so a `ied fleet` stopped by `timeout` or `kill` would leave its relays,
-    its capture and its namespaces behind; unwound, the Lab's cleanup runs. Daemons replace
-    it with their loop's own stop. The previous handler comes back afterwards."""
-    if threading.current_thread() is not threading.main_thread():
-        yield  # only the main thread may set handlers; the caller's stay
-        return
-    previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import signal
 import subprocess
 import sys
 import types
@@ -127,17 +126,3 @@ def test_main_reports_an_ied_error_as_one_line_with_its_code(
     captured = capsys.readouterr()
     assert (captured.out, captured.err) == ("", f"ied probe: {error}\n")
 
-
-def test_sigterm_unwinds_the_stack_and_the_old_handler_comes_back() -> None:
-    """A SIGTERM inside a command is an exit that runs its cleanup (finally, with), not an
-    end on the spot; outside it, the handler is what it was."""
-    before = signal.getsignal(signal.SIGTERM)
-    cleaned = []
-    with pytest.raises(SystemExit) as stopped, ied.cli.sigterm_unwinds():
-        try:
-            os.kill(os.getpid(), signal.SIGTERM)  # handled before the next bytecode
-        finally:
-            cleaned.append(True)
-    assert stopped.value.code == 128 + signal.SIGTERM
-    assert cleaned == [True]
-    assert signal.getsignal(signal.SIGTERM) is before

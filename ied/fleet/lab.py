@@ -30,6 +30,7 @@ from ied.link.netns import enter_netns
 from ied.link.pcap import PcapError, PcapReader
 from ied.link.raw import DEFAULT_ETHERTYPES, DEFAULT_RING_BYTES, RawLink
 from ied.runtime.child_output import LineReader, ProcessLineError
+from ied.runtime.termination import deferred
 
 BRIDGE = "br0"
 HOST_IFACE = "eth0"
@@ -360,11 +361,12 @@ class Lab:
             raise LabError(f"{netns!r} is not a namespace of this lab")
         kw.setdefault("start_new_session", True)
         kw.setdefault("stdin", subprocess.DEVNULL)
-        try:
-            proc = subprocess.Popen(["ip", "netns", "exec", netns, *argv], **kw)
-        except OSError as exc:
-            raise LabError(f"cannot start {argv[0]} in {netns}: {exc.strerror}") from None
-        self._processes.append(proc)
+        with deferred():  # a SIGTERM exits once the lab knows the child (ied.runtime.termination)
+            try:
+                proc = subprocess.Popen(["ip", "netns", "exec", netns, *argv], **kw)
+            except OSError as exc:
+                raise LabError(f"cannot start {argv[0]} in {netns}: {exc.strerror}") from None
+            self._processes.append(proc)
         return proc
 
     def capture(self, path: str | os.PathLike[str], host: Host | None = None) -> Capture:

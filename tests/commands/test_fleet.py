@@ -364,12 +364,27 @@ def test_a_fleet_stopped_by_sigterm_removes_its_processes_and_namespaces(
         if fleet_run.poll() is None:
             fleet_run.kill()
     assert [n for n in netns_names() if n.startswith(lab)] == []
-    assert [pid for pid in children if Path(f"/proc/{pid}").exists()] == []
+    # every process of the run (relays, capture, and the grid that starts just as the
+    # signal comes) names the run's folder on its command line
+    assert processes_naming(str(tmp_path)) == []
 
 
 def netns_names() -> list[str]:
     listed = subprocess.run(["ip", "netns", "list"], capture_output=True, text=True, check=True)
     return [line.split(" ", 1)[0] for line in listed.stdout.splitlines()]
+
+
+def processes_naming(text: str) -> list[str]:
+    """The command lines that contain `text` (from /proc)."""
+    found = []
+    for cmdline in Path("/proc").glob("[0-9]*/cmdline"):
+        try:
+            argv = cmdline.read_bytes().replace(b"\0", b" ").decode(errors="replace")
+        except OSError:
+            continue  # ended while we looked
+        if text in argv:
+            found.append(argv)
+    return found
 
 
 def child_pids(parent: int) -> list[int]:

@@ -1,0 +1,60 @@
+"""SIGTERM as an exit that unwinds the stack, as Ctrl-C does, and the moments it waits for.
+
+By default SIGTERM ends a process on the spot, so a `ied fleet` stopped by `kill` or
+`timeout` would leave its relays, its capture and its namespaces behind; unwound, the Lab's
+cleanup runs. A process spawn must not be cut in two, though: an exit raised between the
+fork and Popen's return leaves a child nobody knows of (Popen does not stop it). So the Lab
+spawns inside `deferred()`, and a SIGTERM that comes meanwhile exits once the child is on
+the Lab's list. Daemons replace the handler with their loop's own stop (ied.runtime.loop).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+from collections.abc import Iterator
+from types import FrameType
+
+_deferring = 0               # depth of deferred() blocks now running
+_pending: int | None = None  # a signal that came during one, to act on at its end
+
+
+def _exit(signum: int) -> None:
+    raise SystemExit(128 + signum)
+
+
+def _on_sigterm(signum: int, _frame: FrameType | None) -> None:
+    global _pending
+    if _deferring:
+        _pending = signum
+        return
+    _exit(signum)
+
+
+@contextlib.contextmanager
+def sigterm_unwinds() -> Iterator[None]:
+    """SIGTERM raises SystemExit(143) in the main thread while this block runs; the previous
+    handler comes back afterwards."""
+    if threading.current_thread() is not threading.main_thread():
+        yield  # only the main thread may set handlers; the caller's stay
+        return
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+@contextlib.contextmanager
+def deferred() -> Iterator[None]:
+    """A SIGTERM during this block exits at its end, not inside it (see the module)."""
+    global _deferring, _pending
+    _deferring += 1
+    try:
+        yield
+    finally:
+        _deferring -= 1
+    if not _deferring and _pending is not None:
+        signum, _pending = _pending, None
+        _exit(signum)
