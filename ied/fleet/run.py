@@ -114,35 +114,56 @@ def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], 
     wait_until(ready, "every relay hearing its running neighbours", timeout)
 
 
-class _Reading:
-    """One look at the relays' CPU and frame counters, and the machine's idle time."""
+@dataclass(frozen=True, slots=True)
+class Reading:
+    """One look at the relays' CPU and counters, and the machine's idle time."""
 
-    def __init__(self, procs: dict[str, subprocess.Popen[bytes]],
-                 sockets: Callable[[str], Path]) -> None:
-        self.wall = time.monotonic()
-        self.jiffies = machine_jiffies()
-        self.pids = {name: p.pid for name, p in procs.items()}
-        cpu = session_cpu_seconds(self.pids.values())
-        self.cpu = {name: cpu[pid] for name, pid in self.pids.items()}
-        self.frames = {}
-        self.goose_events: Counter[str] = Counter()
+    wall: float
+    jiffies: tuple[int, int]                 # machine_jiffies()
+    pids: dict[str, int]
+    cpu: dict[str, float]
+    frames: dict[str, int]                   # where the relay answered
+    goose_events: dict[str, Counter[str]]    # per relay, where it answered
+
+    @classmethod
+    def take(cls, procs: dict[str, subprocess.Popen[bytes]],
+             sockets: Callable[[str], Path]) -> Reading:
+        wall, jiffies = time.monotonic(), machine_jiffies()
+        pids = {name: p.pid for name, p in procs.items()}
+        cpu = session_cpu_seconds(pids.values())
+        frames, goose = {}, {}
         for name in procs:
             try:
                 counters = query(sockets(name))["counters"]  # type: ignore[arg-type]
             except (OSError, ValueError):
                 continue
-            self.frames[name] = frames_counted(counters)
-            self.goose_events.update(counters["goose"])
+            frames[name] = frames_counted(counters)
+            goose[name] = Counter(counters["goose"])
+        return cls(wall, jiffies, pids, {name: cpu[pid] for name, pid in pids.items()},
+                   frames, goose)
 
-    def since(self, start: _Reading) -> Usage:
+    def restarted(self, start: Reading, name: str) -> bool:
+        """A relay started again is a new process: its counters began at zero again, and
+        its CPU before the restart is not read."""
+        return start.pids.get(name) != self.pids[name]
+
+    def since(self, start: Reading) -> Usage:
         idle = self.jiffies[0] - start.jiffies[0]
         total = max(1, self.jiffies[1] - start.jiffies[1])
-        # a relay started again is a new process: its CPU before the restart is not read
         return Usage(self.wall - start.wall, idle / total,
                      {n: self.cpu[n] - start.cpu[n] for n in self.cpu
-                      if start.pids.get(n) == self.pids[n]},
-                     {n: self.frames[n] - start.frames[n] for n in self.frames
-                      if n in start.frames})
+                      if not self.restarted(start, n)},
+                     {n: n_end if self.restarted(start, n) else n_end - start.frames[n]
+                      for n, n_end in self.frames.items()
+                      if n in start.frames or self.restarted(start, n)})
+
+    def goose_events_since(self, start: Reading) -> dict[str, int]:
+        """The relays' GOOSE subscriber events between the two readings, summed."""
+        total: Counter[str] = Counter()
+        for name, events in self.goose_events.items():
+            total.update(events if self.restarted(start, name)
+                         else events - start.goose_events.get(name, Counter()))
+        return dict(+total)  # as Counter subtraction does: no zero entries
 
 
 def _note_restart(log: Path, restart: Restart) -> None:
@@ -215,7 +236,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             progress("every relay hears its neighbours")
             files.append(logs[grid_name].open("wb"))
             progress("starting the grid-state publisher; the scenario runs")
-            start = _Reading(procs, status_socket)
+            start = Reading.take(procs, status_socket)
             grid = grid_host.popen(["nice", "-n", SIMULATOR_NICE, *me, *grid_argv],
                                    stdout=subprocess.DEVNULL, stderr=files[-1])
             board = board_path(status_socket(grid_name).parent)
@@ -224,7 +245,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             if supervisor.watch(grid) != 0:
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
-            end = _Reading(procs, status_socket)
+            end = Reading.take(procs, status_socket)
             usage = end.since(start)
             progress("scenario over; stopping the relays")
             for proc in procs.values():
@@ -241,7 +262,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
         impaired_run = ImpairedRun(impairment, tuple(impaired), impairment_counters(stage.log),
                                    stage_cpu_s)
     return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage,
-                    tuple(supervisor.restarts), dict(end.goose_events - start.goose_events),
+                    tuple(supervisor.restarts), end.goose_events_since(start),
                     impaired_run)
 
 
