@@ -46,27 +46,42 @@ class Forwarder:
     def __init__(self, loop: Loop, ports: Sequence[ImpairedPort], spec: ImpairmentSpec,
                  seed: int, open_link: Callable[[str, tuple[int, ...]], Link]) -> None:
         ethertypes = impaired_ethertypes(spec)
-        self.models: dict[str, dict[str, Impairment]] = {}
+        self.counters_of: dict[str, dict[str, ImpairmentCounters]] = {}
         self.links: list[Link] = []
         for port in ports:
             host, bridge = open_link(port.host_end, ethertypes), open_link(port.bridge_end,
                                                                            ethertypes)
             self.links += [host, bridge]
-            self.models[port.name] = {}
+            self.counters_of[port.name] = {}
             for direction, rx, tx in ((TO_HOST, bridge, host), (FROM_HOST, host, bridge)):
-                applies = spec.direction in ("both", direction)
-                model = Impairment(spec if applies else ImpairmentSpec(),
-                                   seed_of(seed, port.name, direction))
-                self.models[port.name][direction] = model
-                loop.add_link(rx, self._pass_on(model, tx))
-                loop.add_timer(model, self._release(model, tx))
+                if spec.direction in ("both", direction):
+                    model = Impairment(spec, seed_of(seed, port.name, direction))
+                    self.counters_of[port.name][direction] = model.counters
+                    loop.add_link(rx, self._impair(model, tx))
+                    loop.add_timer(model, self._release(model, tx))
+                else:
+                    counters = ImpairmentCounters()
+                    self.counters_of[port.name][direction] = counters
+                    loop.add_link(rx, self._pass_through(counters, tx))
 
     @staticmethod
-    def _pass_on(model: Impairment, tx: Link) -> Callable[[bytes, float], None]:
-        def on_frame(frame: bytes, now: float) -> None:
+    def _impair(model: Impairment, tx: Link) -> Callable[[bytes, float], bool]:
+        def on_frame(frame: bytes, now: float) -> bool:
+            before = model.next_deadline()
             model.offer(frame, now)
             if model.next_deadline() <= now:
                 tx.send_all(model.due(now))
+            return model.next_deadline() < before  # whether the loop must look again
+        return on_frame
+
+    @staticmethod
+    def _pass_through(counters: ImpairmentCounters, tx: Link) -> Callable[[bytes, float], bool]:
+        """What a model of the empty spec would do (each frame offered, none held), without
+        its draws, queue or timer."""
+        def on_frame(frame: bytes, _now: float) -> bool:
+            counters.offered += 1
+            tx.send(frame)
+            return False
         return on_frame
 
     @staticmethod
@@ -76,8 +91,7 @@ class Forwarder:
         return on_due
 
     def counters(self) -> dict[str, dict[str, ImpairmentCounters]]:
-        return {port: {d: m.counters for d, m in by_direction.items()}
-                for port, by_direction in self.models.items()}
+        return self.counters_of
 
     def close(self) -> None:
         for link in self.links:
