@@ -58,8 +58,7 @@ def run(args: argparse.Namespace) -> int:
     log = get_logger()
     loop = Loop()
     loop.install_signal_handlers()
-    forwarder = Forwarder(loop, ports, spec, args.seed,
-                          lambda iface, ethertypes: RawLink(iface, ethertypes))
+    forwarder = Forwarder(loop, ports, spec, args.seed, RawLink)
     log.info(IMPAIRMENT_RUNNING, ports=[p.name for p in ports], spec=spec.text(),
              seed=args.seed)
     try:

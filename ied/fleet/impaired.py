@@ -18,7 +18,7 @@ from typing import IO
 from ied.fleet.lab import Host, Lab, LabError, stop_process
 from ied.fleet.usage import session_cpu_seconds
 from ied.link.impairment import ImpairmentSpec
-from ied.runtime.forwarder import SV_ETHERTYPE
+from ied.sv.stream import SV_ETHERTYPE
 
 # The stage stands for the network: like the simulator it must not queue behind 40 relays.
 STAGE_NICE = "-15"

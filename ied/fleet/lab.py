@@ -309,16 +309,14 @@ class Lab:
         # Run inside the bridge namespace and create the peer straight in the host namespace,
         # so no interface ever appears in the root namespace, even for a moment.
         br = ["ip", "-n", self.bridge_netns, "link"]
-        ends = None
-        if impaired:
-            ends = (f"h{number}-{name}"[:_IFNAMSIZ], f"f{number}-{name}"[:_IFNAMSIZ])
-            _run([*br, "add", ends[0], "type", "veth", "peer", "name", HOST_IFACE,
-                  "netns", netns])
+        ends = ((f"h{number}-{name}"[:_IFNAMSIZ], f"f{number}-{name}"[:_IFNAMSIZ])
+                if impaired else None)
+        _run([*br, "add", port if ends is None else ends[0], "type", "veth", "peer", "name",
+              HOST_IFACE, "netns", netns])
+        if ends is not None:  # the bridge port's veth ends at the forwarder, not the host
             _run([*br, "add", port, "type", "veth", "peer", "name", ends[1]])
             for end in ends:
                 _run([*br, "set", end, "up"])
-        else:
-            _run([*br, "add", port, "type", "veth", "peer", "name", HOST_IFACE, "netns", netns])
         _run([*br, "set", port, "master", BRIDGE, "up"])
         _run(["ip", "-n", netns, "link", "set", HOST_IFACE, "up"])
         info: dict[str, Any] = {}

@@ -15,12 +15,12 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from ied.goose.stream import GOOSE_ETHERTYPE
 from ied.link.base import Link
 from ied.link.impairment import Impairment, ImpairmentCounters, ImpairmentSpec
-from ied.link.raw import DEFAULT_ETHERTYPES
 from ied.runtime.loop import Loop
+from ied.sv.stream import SV_ETHERTYPE
 
-GOOSE_ETHERTYPE, SV_ETHERTYPE = DEFAULT_ETHERTYPES
 TO_HOST, FROM_HOST = "to-host", "from-host"
 
 
