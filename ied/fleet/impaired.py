@@ -18,10 +18,13 @@ from typing import IO
 from ied.fleet.lab import Host, Lab, LabError, stop_process
 from ied.fleet.usage import session_cpu_seconds
 from ied.link.impairment import ImpairmentSpec
+from ied.runtime.child_output import LogFollower, ProcessLineError, has_event, parse_json_line
+from ied.runtime.log_events import IMPAIRMENT_RUNNING, IMPAIRMENT_STOPPED
 from ied.sv.stream import SV_ETHERTYPE
 
 # The stage stands for the network: like the simulator it must not queue behind 40 relays.
 STAGE_NICE = "-15"
+START_TIMEOUT = 60.0  # seconds for its "impairment running", as a relay's in a fleet run
 
 
 @dataclass(frozen=True, slots=True)
@@ -48,11 +51,12 @@ def _bypass(lab: Lab, src: str, dst: str, ethertype: int) -> None:
 
 
 class ImpairmentStage:
-    """The stage's process, started; it logs to `log` (JSON lines: "impairment running"
-    once its sockets are open, "impairment stopped" with its counters at the end)."""
+    """The stage's process, started and running once constructed; it logs to `log` (JSON
+    lines: "impairment running" once its sockets are open, "impairment stopped" with its
+    counters at the end)."""
 
     def __init__(self, lab: Lab, hosts: Sequence[Host], spec: ImpairmentSpec, seed: int,
-                 log: Path) -> None:
+                 log: Path, timeout: float = START_TIMEOUT) -> None:
         ports = []
         for host in hosts:
             if host.impaired_ends is None:
@@ -62,7 +66,6 @@ class ImpairmentStage:
                 _bypass(lab, host_end, bridge_end, SV_ETHERTYPE)
                 _bypass(lab, bridge_end, host_end, SV_ETHERTYPE)
             ports += ["--port", f"{host.name}={host_end}:{bridge_end}"]
-        self.spec = spec
         self.log = log
         self._file: IO[bytes] = log.open("wb")
         argv = ["nice", "-n", STAGE_NICE, sys.executable, "-m", "ied", "impair", *ports,
@@ -73,6 +76,11 @@ class ImpairmentStage:
         except LabError:
             self._file.close()
             raise
+        try:
+            LogFollower(log, self.proc).expect(has_event(IMPAIRMENT_RUNNING), timeout)
+        except ProcessLineError as exc:
+            self.stop()
+            raise LabError(str(exc)) from None
 
     def stop(self) -> float:
         """End the process (SIGTERM: it logs its counters) and return its CPU seconds."""
@@ -80,3 +88,12 @@ class ImpairmentStage:
         stop_process(self.proc)
         self._file.close()
         return cpu_s
+
+    def counters(self) -> dict[str, dict[str, dict[str, float]]]:
+        """What the stage did (port -> direction -> counter), from its last line: after
+        stop()."""
+        stopped = has_event(IMPAIRMENT_STOPPED)
+        for line in self.log.read_text(errors="replace").splitlines():
+            if stopped(line):
+                return parse_json_line(line)["counters"]  # type: ignore[index]
+        raise LabError(f"the impairment stage left no counters (see {self.log})")

@@ -25,12 +25,7 @@ from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
-from ied.runtime.log_events import (
-    IMPAIRMENT_RUNNING,
-    IMPAIRMENT_STOPPED,
-    RELAY_RESTARTED,
-    RELAY_RUNNING,
-)
+from ied.runtime.log_events import RELAY_RESTARTED, RELAY_RUNNING
 from ied.runtime.pacing import board_path, mark_path, model_time
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -84,14 +79,6 @@ def wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
         LogFollower(path, proc).expect(has_event(event), timeout)
     except ProcessLineError as exc:
         raise LabError(str(exc)) from None
-
-
-def impairment_counters(log: Path) -> dict[str, dict[str, dict[str, float]]]:
-    """What the impairment stage did (port -> direction -> counter), from its last line."""
-    stopped = next((r for r in read_log(log) if r.get("event") == IMPAIRMENT_STOPPED), None)
-    if stopped is None:
-        raise LabError(f"the impairment stage left no counters (see {log})")
-    return stopped["counters"]
 
 
 def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],
@@ -225,7 +212,6 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                 stage = ImpairmentStage(lab, [every[name] for name in impaired],
                                         impairment.spec, impairment.seed,
                                         log_dir / "impairment.jsonl")
-                wait_for_event(stage.log, IMPAIRMENT_RUNNING, stage.proc)
                 progress(f"impairing {', '.join(impaired)}: {impairment.spec.text()}")
             procs = {name: launch(name) for name in relays}
             for n, name in enumerate(relays, 1):
@@ -258,9 +244,8 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                 f.close()
         stats = capture.stop()
     impaired_run = None
-    if stage is not None and impairment is not None:
-        impaired_run = ImpairedRun(impairment, tuple(impaired), impairment_counters(stage.log),
-                                   stage_cpu_s)
+    if stage is not None:
+        impaired_run = ImpairedRun(impairment, tuple(impaired), stage.counters(), stage_cpu_s)
     return FleetRun(capture_path, logs, stats.captured, stats.dropped, usage,
                     tuple(supervisor.restarts), end.goose_events_since(start),
                     impaired_run)

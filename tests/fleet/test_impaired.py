@@ -18,13 +18,12 @@ import pytest
 from ied.fleet.impaired import ImpairmentStage
 from ied.fleet.lab import Host, Lab
 from ied.fleet.report import outcome
-from ied.fleet.run import impairment_counters, read_log, wait_for_event
+from ied.fleet.run import read_log
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import Grid, load_grid
 from ied.link.impairment import ImpairmentSpec
 from ied.link.raw import RawLink
 from ied.protection.groups import SettingGroups
-from ied.runtime.log_events import IMPAIRMENT_RUNNING
 from ied.scl.model import SclDocument
 
 from .conftest import run as run_in_memory
@@ -56,9 +55,7 @@ def received(link: RawLink, want: int) -> list[bytes]:
 
 
 def start(lab: Lab, hosts: list[Host], spec: ImpairmentSpec, tmp_path: Path) -> ImpairmentStage:
-    stage = ImpairmentStage(lab, hosts, spec, seed=1, log=tmp_path / "impair.jsonl")
-    wait_for_event(stage.log, IMPAIRMENT_RUNNING, stage.proc, timeout=30)
-    return stage
+    return ImpairmentStage(lab, hosts, spec, seed=1, log=tmp_path / "impair.jsonl", timeout=30)
 
 
 def test_goose_crosses_the_stage_both_ways_and_sv_passes_in_the_kernel(
@@ -78,7 +75,7 @@ def test_goose_crosses_the_stage_both_ways_and_sv_passes_in_the_kernel(
     assert sorted(received(at_relay, 71)) == sorted(to_relay[:-1])
     assert sorted(received(at_grid, 20)) == sorted(from_relay)
     stage.stop()
-    counters = impairment_counters(stage.log)
+    counters = stage.counters()
     assert counters["R12"]["to-host"]["offered"] == 20  # GOOSE only: SV went past
     assert counters["R12"]["from-host"]["offered"] == 20
     assert counters["R12"]["to-host"]["delayed"] > 0
@@ -94,7 +91,7 @@ def test_lost_goose_is_lost_and_the_sv_stream_is_not_touched(lab: Lab, tmp_path:
     at_grid.send_all([frame(GOOSE_GROUP, grid.mac, 0x88B8, n) for n in range(10)] + sv)
     assert received(at_relay, 40) == sv
     stage.stop()
-    counters = impairment_counters(stage.log)
+    counters = stage.counters()
     assert counters["R21"]["to-host"]["lost"] == 10
     assert counters["R21"]["from-host"]["lost"] == 0
 
