@@ -26,6 +26,7 @@ from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
 from ied.runtime.log_events import RELAY_RESTARTED, RELAY_RUNNING
+from ied.runtime.logging import timestamp
 from ied.runtime.pacing import board_path, mark_path, model_time
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
@@ -156,6 +157,7 @@ class Reading:
 def _note_restart(log: Path, restart: Restart) -> None:
     """The runner's line in a restarted relay's log, between its two lives."""
     record = {"ied": restart.relay, "event": RELAY_RESTARTED, "level": "info",
+              "timestamp": timestamp(),
               "restart": restart.attempt, "ended": restart.how, "killed": restart.killed,
               "died_at_model_time_s": restart.died_at_s,
               "model_time_s": restart.restarted_at_s}
