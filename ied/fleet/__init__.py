@@ -6,7 +6,8 @@ from ied._exports import lazy_exports
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "lab": ("Capture", "Host", "Lab", "LabError", "remove_stale_labs"),
     "run": ("FleetRun", "read_log", "run_fleet", "run_scenario", "wait_for_event"),
-    "report": ("WrittenReport", "outcome", "write_report"),
+    "report": ("WrittenReport", "write_report"),
+    "decisions": ("outcome",),
     "figure": ("Panel", "draw"),
     "paper_tables": ("Cell", "cells"),
     "memory": ("MemoryFleet",),

@@ -7,12 +7,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
 
-from ied.fleet.run import FleetRun, ImpairedRun, read_log
-from ied.runtime.log_events import BREAKER_OPEN, FAULT_INCEPTION
+from ied.fleet.decisions import Log, first_trips, outcome
+from ied.fleet.run import ImpairedRun
+from ied.runtime.log_events import BREAKER_OPEN
 
-Log = list[dict[str, Any]]
 _COUNTERS = ("offered", "lost", "duplicated", "reordered", "delayed")
 
 
@@ -25,32 +24,21 @@ class Operation:
     open_ms: float | None
 
 
-def operations(logs: Mapping[str, Log], grid_name: str) -> dict[str, Operation]:
-    """Every tripping relay's operation, on the model time axis from fault inception."""
-    grid = logs[grid_name]
-    inception = next((r for r in grid if r.get("event") == FAULT_INCEPTION), None)
-    t0 = inception["model_time_s"] if inception else 0.0
-    opened = {r["relay"]: (r["model_time_s"] - t0) * 1000 for r in grid
+def operations(logs: Mapping[str, Log], grid_name: str, t0: float) -> dict[str, Operation]:
+    """Every tripping relay's operation, on the model time axis from `t0` (the inception)."""
+    opened = {r["relay"]: (r["model_time_s"] - t0) * 1000 for r in logs[grid_name]
               if r.get("event") == BREAKER_OPEN}
-    result = {}
-    for name, records in logs.items():
-        trip = next((r for r in records if r.get("decision") == "Trip"), None)
-        if name != grid_name and trip is not None:
-            result[name] = Operation(int(trip["rule"]), (trip["time"] - t0) * 1000,
-                                     opened.get(name))
-    return result
+    return {name: Operation(int(trip["rule"]), (trip["time"] - t0) * 1000, opened.get(name))
+            for name, trip in first_trips(logs, grid_name).items()}
 
 
-def run_operations(run: FleetRun, grid_name: str) -> dict[str, Operation]:
-    return operations({n: read_log(p) for n, p in run.logs.items()}, grid_name)
-
-
-def same_decisions(impaired: Mapping[str, Operation], unimpaired: Mapping[str, Operation]
+def same_decisions(impaired: Mapping[str, Log], unimpaired: Mapping[str, Log], grid_name: str
                    ) -> bool:
-    """The same relays tripped by the same rules, and the same breakers opened."""
-    def decided(ops: Mapping[str, Operation]) -> tuple[dict[str, int], set[str]]:
-        return ({r: o.rule for r, o in ops.items()},
-                {r for r, o in ops.items() if o.open_ms is not None})
+    """The same relays tripped by the same rules, and the same of their breakers opened (a
+    breaker opened for a relay that logged no trip is not compared)."""
+    def decided(logs: Mapping[str, Log]) -> tuple[dict[str, int], frozenset[str]]:
+        trips, opened = outcome(logs, grid_name)
+        return trips, opened & trips.keys()
     return decided(impaired) == decided(unimpaired)
 
 
@@ -104,16 +92,16 @@ def stage_lines(impairment: ImpairedRun, goose_events: Mapping[str, int],
     return [*lines, ""]
 
 
-def comparison_lines(impaired: Mapping[str, Operation], unimpaired: Mapping[str, Operation]
-                     ) -> list[str]:
-    """Decisions against the unimpaired run, and each operation's cost in ms."""
+def comparison_lines(impaired: Mapping[str, Operation], unimpaired: Mapping[str, Operation],
+                     same: bool) -> list[str]:
+    """Decisions against the unimpaired run (`same`: same_decisions), and each operation's
+    cost in ms."""
     def ms(value: float | None) -> str:
         return "-" if value is None else f"{value:.2f}"
 
     def cost(a: float | None, b: float | None) -> str:
         return "-" if a is None or b is None else f"{a - b:+.2f}"
 
-    same = same_decisions(impaired, unimpaired)
     lines = ["## Against the unimpaired run", "",
              f"**{'Same decisions' if same else 'DIFFERENT decisions'}** (relays, trip "
              "rules, breakers) as the same scenario without impairment.", "",

@@ -16,9 +16,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ied.fleet.decisions import Log, fault_inception, outcome
 from ied.fleet.figure import Panel, draw, idmt_trip_ms
-from ied.fleet.impaired_report import comparison_lines, operations, run_operations, stage_lines
-from ied.fleet.run import FleetRun, read_log
+from ied.fleet.impaired_report import comparison_lines, operations, same_decisions, stage_lines
+from ied.fleet.run import FleetRun, read_logs
 from ied.fleet.supervisor import Restart
 from ied.grid.scenario import Scenario
 from ied.link.pcap import PcapReader
@@ -26,7 +27,6 @@ from ied.protection.groups import SettingGroups
 from ied.render import decode_packet
 from ied.runtime.log_events import (
     BREAKER_OPEN,
-    FAULT_INCEPTION,
     GRID_RUNNING,
     GRID_STOPPED,
     RELAY_RUNNING,
@@ -96,7 +96,6 @@ def tshark_summary(capture: Path) -> str:
     return done.stdout.strip() or "tshark: no expert information (no warnings, no errors)"
 
 
-Log = list[dict[str, Any]]
 CLEARED_A = 1.0  # a watched relay's last captured sample below this: the fault current ended
 
 
@@ -112,17 +111,6 @@ class WrittenReport:
     idmt_ms: dict[str, float | None]  # watched relay -> standard-inverse trip, same waveform
     peak_a: dict[str, float]          # watched relay -> its highest current after inception
     pickup_a: dict[str, float | None]  # watched relay -> the pickup its picture shows
-
-
-def outcome(logs: Mapping[str, Log], grid_name: str) -> tuple[dict[str, int], frozenset[str]]:
-    """Each relay's first trip rule (from its log) and the breakers the grid opened."""
-    trips = {}
-    for name, records in logs.items():
-        trip = next((r for r in records if r.get("decision") == "Trip"), None)
-        if name != grid_name and trip is not None:
-            trips[name] = int(trip["rule"])
-    opened = frozenset(r["relay"] for r in logs[grid_name] if r.get("event") == BREAKER_OPEN)
-    return trips, opened
 
 
 def expectation_lines(scenario: Scenario, trips: Mapping[str, int],
@@ -224,9 +212,9 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
     backup relay such as R12) get a panel in the picture and an IDMT comparison. An impaired
     run's report says what the impairment did; `baseline`, the same scenario unimpaired,
     adds whether the decisions are the same and the operate-time cost."""
-    logs = {name: read_log(path) for name, path in run.logs.items()}
+    logs = read_logs(run)
     grid_log = logs[wiring.name]
-    inception = next((r for r in grid_log if r.get("event") == FAULT_INCEPTION), None)
+    inception = fault_inception(grid_log)
     t0 = inception["model_time_s"] if inception else None
 
     def rel(record: dict[str, Any]) -> str:
@@ -304,8 +292,13 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         lines += stage_lines(run.impairment, run.goose_events,
                              None if baseline is None else baseline.goose_events)
     if baseline is not None:
-        lines += comparison_lines(operations(logs, wiring.name),
-                                  run_operations(baseline, wiring.name))
+        unimpaired = read_logs(baseline)
+        base_inception = fault_inception(unimpaired[wiring.name])
+        lines += comparison_lines(
+            operations(logs, wiring.name, t0 or 0.0),
+            operations(unimpaired, wiring.name,
+                       base_inception["model_time_s"] if base_inception else 0.0),
+            same_decisions(logs, unimpaired, wiring.name))
     lines += ["## On the wire", "",
               f"- Capture `{run.capture.name}`: {run.captured} frames captured, "
               f"{run.dropped} dropped by the kernel",

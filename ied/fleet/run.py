@@ -72,6 +72,11 @@ def read_log(path: Path) -> list[dict[str, Any]]:
     return records
 
 
+def read_logs(run: FleetRun) -> dict[str, list[dict[str, Any]]]:
+    """Every IED's log of a run, read."""
+    return {name: read_log(path) for name, path in run.logs.items()}
+
+
 def wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
                    timeout: float = START_TIMEOUT) -> None:
     """Until the process's JSON-lines log at `path` holds `event`; LabError if the process

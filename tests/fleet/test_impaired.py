@@ -15,9 +15,9 @@ from typing import Any
 
 import pytest
 
+from ied.fleet.decisions import outcome
 from ied.fleet.impaired import ImpairmentStage
 from ied.fleet.lab import Host, Lab
-from ied.fleet.report import outcome
 from ied.fleet.run import read_log
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import Grid, load_grid

@@ -4,21 +4,17 @@ from inception, the verdict on decisions, and each operation's cost."""
 from __future__ import annotations
 
 from ied.fleet.impaired import ImpairmentPlan
-from ied.fleet.impaired_report import (
-    Operation,
-    comparison_lines,
-    operations,
-    same_decisions,
-    stage_lines,
-)
+from ied.fleet.impaired_report import comparison_lines, operations, same_decisions, stage_lines
 from ied.fleet.run import ImpairedRun
 from ied.link.impairment import ImpairmentCounters, ImpairmentSpec
 
 
-def logs(trip_s: float, open_s: float, rule: int = 1) -> dict[str, list[dict[str, object]]]:
+def logs(trip_s: float, open_s: float | None, rule: int = 1
+         ) -> dict[str, list[dict[str, object]]]:
+    opening = [] if open_s is None else [
+        {"event": "breaker open", "relay": "R12", "model_time_s": open_s}]
     return {
-        "GRID": [{"event": "fault inception", "model_time_s": 0.1},
-                 {"event": "breaker open", "relay": "R12", "model_time_s": open_s}],
+        "GRID": [{"event": "fault inception", "model_time_s": 0.1}, *opening],
         "R12": [{"decision": "Pickup", "time": 0.105},
                 {"decision": "Trip", "rule": rule, "time": trip_s}],
         "R21": [{"decision": "Pickup", "time": 0.106}],
@@ -26,27 +22,32 @@ def logs(trip_s: float, open_s: float, rule: int = 1) -> dict[str, list[dict[str
 
 
 def test_operations_are_first_trips_and_openings_from_inception() -> None:
-    ops = operations(logs(0.112, 0.136), "GRID")
+    ops = operations(logs(0.112, 0.136), "GRID", 0.1)
     assert set(ops) == {"R12"}
     assert ops["R12"].rule == 1
     assert abs(ops["R12"].trip_ms - 12.0) < 1e-9 and abs(ops["R12"].open_ms - 36.0) < 1e-9
 
 
 def test_decisions_are_the_same_only_with_the_same_rules_and_breakers() -> None:
-    base = {"R12": Operation(1, 12.0, 36.0)}
-    assert same_decisions({"R12": Operation(1, 15.0, 40.0)}, base)
-    assert not same_decisions({"R12": Operation(3, 12.0, 36.0)}, base)
-    assert not same_decisions({"R12": Operation(1, 12.0, None)}, base)
-    assert not same_decisions({**base, "R21": Operation(1, 12.0, 36.0)}, base)
+    base = logs(0.112, 0.136)
+    assert same_decisions(logs(0.115, 0.140), base, "GRID")
+    assert not same_decisions(logs(0.112, 0.136, rule=3), base, "GRID")
+    assert not same_decisions(logs(0.112, None), base, "GRID")
+    also_r21 = {**base, "R21": [{"decision": "Trip", "rule": 1, "time": 0.112}]}
+    assert not same_decisions(also_r21, base, "GRID")
 
 
 def test_the_comparison_gives_each_operation_its_cost() -> None:
-    lines = comparison_lines(operations(logs(0.115, 0.140), "GRID"),
-                             operations(logs(0.112, 0.136), "GRID"))
+    impaired, unimpaired = logs(0.115, 0.140), logs(0.112, 0.136)
+    lines = comparison_lines(operations(impaired, "GRID", 0.1),
+                             operations(unimpaired, "GRID", 0.1),
+                             same_decisions(impaired, unimpaired, "GRID"))
     assert "**Same decisions**" in lines[2]
     assert "| R12 | 1 / 1 | 12.00 | 15.00 | +3.00 | 36.00 | 40.00 | +4.00 |" in lines
-    different = comparison_lines(operations(logs(0.115, 0.140, rule=3), "GRID"),
-                                 operations(logs(0.112, 0.136), "GRID"))
+    other_rule = logs(0.115, 0.140, rule=3)
+    different = comparison_lines(operations(other_rule, "GRID", 0.1),
+                                 operations(unimpaired, "GRID", 0.1),
+                                 same_decisions(other_rule, unimpaired, "GRID"))
     assert "**DIFFERENT decisions**" in different[2]
 
 

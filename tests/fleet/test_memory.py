@@ -15,8 +15,8 @@ from typing import Any
 
 import pytest
 
+from ied.fleet.decisions import outcome
 from ied.fleet.memory import EPOCH
-from ied.fleet.report import outcome
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import Grid
 from ied.protection.groups import SettingGroups
