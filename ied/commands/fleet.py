@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from functools import partial
 from pathlib import Path
 
 from ied.commands.common import add_keys_arg, load_keys
@@ -128,18 +129,15 @@ def run(args: argparse.Namespace) -> int:
                  if scenario.silenced_relays else "")
               + (f"; authenticated: the {len(keys.rings)} streams of {args.keys}"
                  if keys is not None else ""))
+    this_fleet = partial(run_scenario, scl=args.scl, settings=args.settings, config=args.config,
+                         scenario=args.scenario, relays=running, rate=args.rate,
+                         progress=_progress, keys=args.keys)
     baseline = None
     if args.baseline:
         _progress("the unimpaired run first, for the comparison")
-        baseline = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
-                                scenario=args.scenario, relays=running, rate=args.rate,
-                                out=args.out / "unimpaired", progress=_progress,
-                                keys=args.keys)
-    result = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
-                          scenario=args.scenario, relays=running, rate=args.rate,
-                          out=args.out, progress=_progress, kills=kills,
-                          restart_after=args.restart_after / 1000, impairment=plan,
-                          keys=args.keys)
+        baseline = this_fleet(out=args.out / "unimpaired")
+    result = this_fleet(out=args.out, kills=kills, restart_after=args.restart_after / 1000,
+                        impairment=plan)
     groups = {r: load_groups(args.settings, r) for r in watch if r in running}
     report = write_report(result, wiring, scenario, args.out, watch, groups,
                           baseline=baseline).path
