@@ -1,4 +1,5 @@
-"""SIGTERM unwinds a command's stack, and waits for the end of a deferred block (a spawn)."""
+"""SIGTERM and SIGINT unwind a command's stack, and wait for the end of a deferred block (a
+spawn)."""
 
 from __future__ import annotations
 
@@ -40,3 +41,36 @@ def test_a_sigterm_during_a_deferred_block_exits_at_its_end() -> None:
 def test_a_deferred_block_without_a_signal_changes_nothing() -> None:
     with sigterm_unwinds(), deferred(), deferred():
         pass  # nested, as a spawn inside another deferred block would be
+
+
+def test_a_sigint_during_a_deferred_block_interrupts_at_its_end() -> None:
+    """Ctrl-C is held off the same way: a KeyboardInterrupt inside a spawn would orphan the
+    child just as an exit would. Outside the block it interrupts at once, as Python's own
+    handler does, and that handler comes back afterwards."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        done = []
+        with pytest.raises(KeyboardInterrupt), sigterm_unwinds():
+            with deferred():
+                os.kill(os.getpid(), signal.SIGINT)
+                done.append("registered")
+            done.append("after the block")
+        assert done == ["registered"]
+        with pytest.raises(KeyboardInterrupt), sigterm_unwinds():
+            os.kill(os.getpid(), signal.SIGINT)
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def test_a_sigint_the_process_ignores_stays_ignored() -> None:
+    """A background job starts with SIGINT ignored; the command must not start hearing it."""
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with sigterm_unwinds():
+            assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+            with deferred():
+                os.kill(os.getpid(), signal.SIGINT)
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, previous)
