@@ -27,7 +27,7 @@ from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
 from ied.runtime.log_events import RELAY_RESTARTED, RELAY_RUNNING
 from ied.runtime.logging import timestamp
-from ied.runtime.pacing import board_path, mark_path, model_time
+from ied.runtime.pacing import ModelTimeReader, board_path, mark_path
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.simulator.wiring import grid_wiring
@@ -232,10 +232,14 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
             start = Reading.take(procs, status_socket)
             grid = grid_host.popen(["nice", "-n", SIMULATOR_NICE, *me, *grid_argv],
                                    stdout=subprocess.DEVNULL, stderr=files[-1])
-            board = board_path(status_socket(grid_name).parent)
-            supervisor = Supervisor(procs, relaunch, gone, lambda: model_time(board), progress,
+            model_time = ModelTimeReader(board_path(status_socket(grid_name).parent))
+            supervisor = Supervisor(procs, relaunch, gone, model_time, progress,
                                     kills=kills, restart_after=restart_after)
-            if supervisor.watch(grid) != 0:
+            try:
+                grid_code = supervisor.watch(grid)
+            finally:
+                model_time.close()
+            if grid_code != 0:
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
             end = Reading.take(procs, status_socket)

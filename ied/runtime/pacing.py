@@ -136,20 +136,75 @@ class SimulatorBoard:
         self._map.close()
 
 
-def model_time(board: Path) -> float | None:
+class _BoardMap:
+    """The simulator's board, mapped while it exists, and mapped again when a new
+    simulator's board replaces it (a new file: a new inode)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.view: mmap.mmap | None = None
+        self.words: memoryview | None = None  # the board as u64 and as f64, for one read
+        self.reals: memoryview | None = None
+        self._inode: int | None = None
+
+    def refresh(self) -> None:
+        try:
+            inode: int | None = os.stat(self.path).st_ino
+        except OSError:  # none there (yet, or any more)
+            inode = None
+        if inode == self._inode and (inode is None) == (self.view is None):
+            return
+        self.close()
+        self._inode = inode
+        if inode is not None:
+            try:
+                self.view = _map(self.path, _BOARD.size, write=False)
+            except (OSError, ValueError):  # gone or not yet sized: look again later
+                self._inode = None
+            else:
+                self.words = memoryview(self.view).cast("Q")
+                self.reals = memoryview(self.view).cast("d")
+
+    def close(self) -> None:
+        if self.view is not None:
+            assert self.words is not None and self.reals is not None
+            self.words.release()
+            self.reals.release()
+            self.view.close()
+            self.view = self.words = self.reals = None
+
+
+class ModelTimeReader:
     """The simulator's model time from its board, for a watcher outside the fleet (the fleet
-    runner, timing a `--kill`); None while no simulator runs."""
-    try:
-        view = _map(board, _BOARD.size, write=False)
-    except (OSError, ValueError):
-        return None
-    with view:
+    runner, timing a `--kill`, asks every millisecond); None while no simulator runs. The
+    board is mapped once, not opened on every call."""
+
+    def __init__(self, board: Path) -> None:
+        self._board = _BoardMap(board)
+
+    def __call__(self) -> float | None:
+        self._board.refresh()
+        view = self._board.view
+        if view is None:
+            return None
         for _ in range(1000):  # seqlock, as FleetClock reads it
             seq, model, _sent, period = _BOARD.unpack_from(view)
             if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
                 return model if period > 0.0 else None
             os.sched_yield()  # the writer was caught mid-write: let it finish
-    return None
+        return None
+
+    def close(self) -> None:
+        self._board.close()
+
+
+def model_time(board: Path) -> float | None:
+    """ModelTimeReader's answer, once."""
+    reader = ModelTimeReader(board)
+    try:
+        return reader()
+    finally:
+        reader.close()
 
 
 class FleetClock:
@@ -160,47 +215,23 @@ class FleetClock:
     monotonic clock. It never goes backwards and does not jump when a simulator appears."""
 
     def __init__(self, board: Path, clock: Callable[[], float] = time.monotonic) -> None:
-        self._board_path = board
+        self._board = _BoardMap(board)
         self._clock = clock
-        self._view: mmap.mmap | None = None
-        self._words: memoryview | None = None  # the board as u64 and as f64, for one read
-        self._reals: memoryview | None = None
-        self._inode: int | None = None
         self._next_look = 0.0
         self._wall = clock()
         self._simulated: float | None = None
         self._value = self._wall
 
     def _look(self, wall: float) -> None:
-        try:
-            inode: int | None = os.stat(self._board_path).st_ino
-        except FileNotFoundError:
-            inode = None
-        if inode == self._inode and (inode is None) == (self._view is None):
-            self._next_look = wall + (ATTACH_EVERY if self._view is not None else LOOK_EVERY)
-            return
-        if self._view is not None:
-            assert self._words is not None and self._reals is not None
-            self._words.release()
-            self._reals.release()
-            self._view.close()
-            self._view = self._words = self._reals = None
-        self._inode = inode
-        if inode is not None:
-            try:
-                self._view = _map(self._board_path, _BOARD.size, write=False)
-            except (OSError, ValueError):  # gone or not yet sized: look again later
-                self._inode = None
-            else:
-                self._words = memoryview(self._view).cast("Q")
-                self._reals = memoryview(self._view).cast("d")
-        self._next_look = wall + (ATTACH_EVERY if self._view is not None else LOOK_EVERY)
+        self._board.refresh()
+        attached = self._board.view is not None
+        self._next_look = wall + (ATTACH_EVERY if attached else LOOK_EVERY)
 
     def __call__(self) -> float:
         wall = self._clock()
         if wall >= self._next_look:
             self._look(wall)
-        words, reals = self._words, self._reals
+        words, reals = self._board.words, self._board.reals
         simulated = None
         if words is not None and reals is not None:
             # The simulator's time now: its last sample's model time, running on for at most

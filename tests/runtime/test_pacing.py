@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from ied.runtime.pacing import (
     MAX_HOLD,
     FleetClock,
+    ModelTimeReader,
     ProgressMark,
     RelayMarks,
     SimulatorBoard,
@@ -153,3 +154,23 @@ def test_a_watcher_reads_the_model_time_only_while_a_simulator_runs(tmp_path: Pa
     assert model_time(path) == 2.151
     board.close()
     assert model_time(path) is None
+
+
+def test_a_reader_that_asks_often_follows_a_new_simulator_board(tmp_path: Path) -> None:
+    """The fleet runner's reader maps the board once: it still sees the simulator stop, and
+    a new simulator's board (a new file) after it."""
+    path = board_path(tmp_path)
+    reader = ModelTimeReader(path)
+    assert reader() is None
+    first = SimulatorBoard(path, period=0.001)
+    first.tick(1.5, 100.0)
+    assert reader() == 1.5
+    first.tick(1.75, 100.25)
+    assert reader() == 1.75
+    first.close()
+    assert reader() is None
+    second = SimulatorBoard(path, period=0.001)
+    second.tick(0.25, 200.0)
+    assert reader() == 0.25
+    second.close()
+    reader.close()
