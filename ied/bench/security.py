@@ -113,7 +113,7 @@ def _resting_r12(secured: bool) -> Callable[[], object]:
     node.receive(next(frames), 0.0, 0.0)  # the first sample starts the stream
     if node.gate.pickup_a is None:
         raise AssertionError("R12 is not at rest on the bench's samples")
-    taker, node.gate.now = node.at_rest_taker(), 0.0
+    taker, node.gate.now, node.gate.utc = node.at_rest_taker(), 0.0, 0.0
     if taker is not None:
         return lambda: taker(next(frames))
     return lambda: node.receive(next(frames), 0.0, 0.0)

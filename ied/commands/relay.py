@@ -129,8 +129,8 @@ def run(args: argparse.Namespace) -> int:
     # started while a grid runs (restarted by the fleet): its sample clock's whole seconds
     node.gate.model_hint = model_time(board_path(status_path.parent))
 
-    def on_frame(frame: bytes, now: float) -> bool:
-        out = node.receive(frame, now, daemon.utc())
+    def on_frame(frame: bytes, now: float, utc: float) -> bool:
+        out = node.receive(frame, now, utc)
         if out is NOTHING:
             return False  # an at-rest sample: only the stream-loss deadline moved, later
         daemon.emit(out)
@@ -144,12 +144,12 @@ def run(args: argparse.Namespace) -> int:
         """Up to `budget` frames that need Python, at one clock reading; what is left
         keeps the ring readable, so the loop comes back to it after its other work."""
         def drain(now: float) -> bool:
-            gate.now = now
+            gate.now, gate.utc = now, daemon.utc()
             changed = False
             for _ in range(budget):
                 if (frame := take()) is None:
                     break
-                changed = on_frame(frame, now) or changed
+                changed = on_frame(frame, now, gate.utc) or changed
             return changed
         return drain
 

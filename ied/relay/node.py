@@ -75,10 +75,11 @@ class SampleGate:
     and the current not lost, else None. A sample at or below it, of good quality, only
     moves the clock and the current, so the C rest taker (`at_rest_taker`) takes it without
     the machine; `unsynced` says the machine has not yet been told the latest current. The
-    taker (ied/_fastgoose.c) reads and writes these slots by name."""
+    taker (ied/_fastgoose.c) reads and writes these slots by name; `utc` is read only by
+    the taker's tag check (in Python)."""
 
     __slots__ = ("channel", "clock_rate", "count", "current", "last_smp_cnt", "mark",
-                 "model_hint", "now", "pickup_a", "rate", "time", "unsynced")
+                 "model_hint", "now", "pickup_a", "rate", "time", "unsynced", "utc")
 
     def __init__(self, channel: int, rate: int) -> None:
         self.channel = channel
@@ -92,6 +93,7 @@ class SampleGate:
         self.unsynced = False
         self.mark: Any = None                  # a writable buffer for the progress mark
         self.now = 0.0                         # the wake-up's communication clock reading
+        self.utc = 0.0                         # and its UTC reading, for keys' validity
         # The grid's model time about now, for a relay started while the grid runs (one the
         # fleet restarted): smpCnt wraps every second, and this gives the whole seconds.
         self.model_hint: float | None = None
@@ -159,8 +161,6 @@ class RelayNode:
         self._rest_stream = (mu.dst_mac + mu.appid.to_bytes(2, "big")
                              + mu.conf_rev.to_bytes(4, "big") + mu.sv_id.encode("ascii"))
         self._published: tuple[bool, int, bool, int, int] | None = None
-        # utc - now at the latest input: the C rest taker is handed only `now`
-        self._utc_offset = 0.0
 
     # -- what the relay shows ---------------------------------------------------------
 
@@ -210,19 +210,19 @@ class RelayNode:
         recv_absorbing: a relay at rest then wakes without running Python per frame. On a
         merging-unit stream that requires a tag, the taker calls the reference's tag
         check (ied.security.extension.verify) on each sample it would take, and leaves
-        one whose tag fails to `receive`, which rejects it with the reason. The C taker
-        passes the check `now`; the key's validity is judged at UTC now + (utc - now) of
-        the node's latest input (start, receive or poll, which come at least every
-        heartbeat and stream-loss deadline), so at the UTC clock within the drift of the
-        two clocks since then."""
+        one whose tag fails to `receive`, which rejects it with the reason. The key's
+        validity is judged at `gate.utc`, the wake-up's UTC reading (the C taker passes
+        the check only `now`)."""
         if fast is None:
             return None
         sv = self.sv_in
         config = self._rest_state.config
         ring = sv.key_ring(config.sv_id)
 
-        def tag_check(frame: bytes, now: float) -> str | None:
-            return verify(frame, ring, now + self._utc_offset)
+        gate = self.gate
+
+        def tag_check(frame: bytes, _now: float) -> str | None:
+            return verify(frame, ring, gate.utc)
 
         taker: Callable[[bytes], bool | None] = fast.rest_taker(
             self._rest_state, sv.counts_by_key, sv.simulation_mode, self.gate,
@@ -232,7 +232,6 @@ class RelayNode:
     # -- inputs -----------------------------------------------------------------------
 
     def start(self, now: float, utc: float) -> Output:
-        self._utc_offset = utc - now
         out = Output()
         self._publish(out, now, utc)
         return out
@@ -245,7 +244,6 @@ class RelayNode:
     def receive(self, frame: bytes, now: float, utc: float) -> Output:
         """One frame in, the reference way (an at-rest sample the C taker took never comes
         here). NOTHING for a frame that is neither SV nor GOOSE."""
-        self._utc_offset = utc - now
         if len(frame) < 18:
             return NOTHING
         kind = ethertype(frame)
@@ -267,7 +265,6 @@ class RelayNode:
         return out
 
     def poll(self, now: float, utc: float) -> Output:
-        self._utc_offset = utc - now
         out = Output()
         self._sync(out)
         for event in self.goose_in.poll(now):

@@ -254,9 +254,9 @@ def keyed_r12(scd: Any) -> tuple[RelayNode, Peers, KeyStore]:
 def as_the_daemon(node: RelayNode, frame: bytes, now: float) -> Any:
     """What `ied relay` does with a frame: its at-rest taker first where there is one."""
     taker = node.at_rest_taker()
-    node.gate.now = now
+    node.gate.now, node.gate.utc = now, 1.7e9 + now
     return NOTHING if taker is not None and taker(frame) else node.receive(frame, now,
-                                                                           1.7e9 + now)
+                                                                           node.gate.utc)
 
 
 def test_with_keys_r12_signs_its_status_and_requires_tags_on_all_it_hears(scd: Any) -> None:
@@ -310,10 +310,10 @@ def test_a_relay_requiring_tags_rejects_forged_and_untagged_samples_even_at_rest
 
 
 def test_the_at_rest_tag_check_judges_the_key_on_utc(scd: Any) -> None:
-    """The C taker hands its tag check only `now`: the key's validity is judged at now plus
-    the node's utc - now of its latest input. A key that has run out by then leaves the
-    sample to `receive`, which rejects it as expired; the communication clock, near 0,
-    would have found the key valid."""
+    """The C taker hands its tag check only `now`: the key's validity is judged at the
+    wake-up's UTC reading, `gate.utc`. A key that has run out by then leaves the sample to
+    `receive`, which rejects it as expired; the communication clock, near 0, would have
+    found the key valid."""
     wiring = wiring_of(scd, "R12")
     sv_id = wiring.measurement.stream.sv_id
     ends = UTC + 10.0
@@ -325,7 +325,7 @@ def test_the_at_rest_tag_check_judges_the_key_on_utc(scd: Any) -> None:
 
     def fed(now: float, utc: float) -> Any:
         taker = node.at_rest_taker()
-        node.gate.now = now
+        node.gate.now, node.gate.utc = now, utc
         frame = peers.current(10.0)
         return NOTHING if taker is not None and taker(frame) else node.receive(frame, now, utc)
 
@@ -335,7 +335,7 @@ def test_the_at_rest_tag_check_judges_the_key_on_utc(scd: Any) -> None:
         assert out.wire == []
         if i > 1 and fast is not None:
             assert out is NOTHING  # valid at UTC: taken in C
-    node.poll(6 * SAMPLE, ends + 6 * SAMPLE)  # the latest input: UTC is past the key's end
+    node.poll(6 * SAMPLE, ends + 6 * SAMPLE)  # UTC is past the key's end
     out = fed(7 * SAMPLE, ends + 7 * SAMPLE)
     assert [(e.kind, e.reason) for e in out.wire] == [("rejected", "auth-key-expired")]
     assert node.sv_in.counts == {"accepted:sample": 5, "rejected:auth-key-expired": 1}

@@ -60,8 +60,8 @@ def fed(node: RelayNode, frame: bytes, now: float) -> Any:
     """What the relay daemon does with a frame: its taker first, then the node."""
     taker = node.at_rest_taker()
     assert taker is not None
-    node.gate.now = now
-    return NOTHING if taker(frame) else node.receive(frame, now, 1.7e9 + now)
+    node.gate.now, node.gate.utc = now, 1.7e9 + now
+    return NOTHING if taker(frame) else node.receive(frame, now, node.gate.utc)
 
 
 def seen(node: RelayNode, out: Any) -> tuple[Any, ...]:
