@@ -99,7 +99,8 @@ class GooseSubscriber(FrameSubscriber):
     decode_fast = staticmethod(decode_frame_fast)
 
     def receive(self, frame: bytes, now: float, utc: float | None = None) -> list[WireEvent]:
-        state = self._copies.get(frame) if type(frame) is bytes else None
+        whole = type(frame) is bytes  # a bytearray or memoryview may change: no copy kept
+        state = self._copies.get(frame) if whole else None
         if state is not None:  # the last accepted frame again: what supervise would say
             events: list[WireEvent] = []
             self._counter.add(events, WireEvent(
@@ -108,17 +109,18 @@ class GooseSubscriber(FrameSubscriber):
             return events
         events = super().receive(frame, now, utc)
         for event in events:
-            if event.kind == Kind.ACCEPTED and type(frame) is bytes:
-                self._remember(frame, event.message)
+            if event.kind == Kind.ACCEPTED:
+                self._remember(frame if whole else None, event.message)
         return events
 
-    def _remember(self, frame: bytes, message: GooseFrame) -> None:
-        """`frame` is the last accepted one of its stream (unless the stream needs a tag)."""
+    def _remember(self, frame: bytes | None, message: GooseFrame) -> None:
+        """`frame` is the last accepted one of its stream (unless the stream needs a tag);
+        None (a frame not kept) still forgets the one before, which is no copy now."""
         header, pdu = message
         stream = (header.dst or b"", header.appid, pdu.gocb_ref)
         state = self.by_address[stream[:2]][pdu.gocb_ref]
         self._forget(stream)
-        if not state.config.security_required:
+        if frame is not None and not state.config.security_required:
             self._last_frame[stream] = frame
             self._copies[frame] = state
 

@@ -8,6 +8,7 @@ from dataclasses import replace
 
 import pytest
 
+from ied._accel import WHY_PYTHON, fast
 from ied.data import Data, UtcTime
 from ied.goose.pdu import GoosePdu, encode_frame
 from ied.goose.publisher import COUNTER_MAX, GoosePublisher
@@ -292,6 +293,23 @@ def test_a_copy_of_the_last_accepted_frame_is_a_duplicate_without_decoding_it() 
     assert sub.decoded == 3
     assert sub.counts == {"accepted:first": 1, "accepted:retransmission": 1,
                           "rejected:duplicate": 2, "rejected:out-of-order": 1}
+
+
+@pytest.mark.skipif(fast is None, reason=f"only C decodes a bytearray: {WHY_PYTHON}")
+def test_a_frame_accepted_from_a_bytearray_ends_the_copy_before_it() -> None:
+    """The frame kept as the last accepted is forgotten though the next one accepted is not
+    kept (not bytes): the older frame again gets the reference's outcome (a subscriber
+    fed only bytearrays, which never takes the copy lookup), not a stale duplicate."""
+    sub, reference = GooseSubscriber([CONFIG]), GooseSubscriber([CONFIG])
+    first, second = frame(1, 0), frame(1, 1)
+    outcomes = []
+    for now, raw in [(1.0, first), (1.1, bytearray(second)), (1.2, first)]:
+        got, want = sub.receive(raw, now), reference.receive(bytearray(raw), now)
+        assert [(e.kind, e.reason, e.detail) for e in got] == [
+            (e.kind, e.reason, e.detail) for e in want]
+        outcomes += kinds(got)
+    assert outcomes == [("accepted", "first"), ("accepted", "retransmission"),
+                        ("rejected", "out-of-order")]
 
 
 def test_a_stream_configured_again_forgets_its_last_frame() -> None:
