@@ -1279,8 +1279,8 @@ static PyObject *rest_taker(PyObject *self, PyObject *args) {
     if (t == NULL) return NULL;
     Py_INCREF(state); Py_INCREF(counts); Py_INCREF(gate); Py_INCREF(stream);
     t->state = state; t->counts = counts; t->gate = gate; t->stream = stream;
-    t->check = NULL;
-    if (must_verify) { Py_INCREF(check); t->check = check; }  /* a plain stream needs none */
+    t->check = check == Py_None ? NULL : check;  /* the caller gives one for a secured stream */
+    Py_XINCREF(t->check);
     t->simulation_mode = simulation_mode;
     return (PyObject *)t;
 }

@@ -217,16 +217,17 @@ class RelayNode:
             return None
         sv = self.sv_in
         config = self._rest_state.config
-        ring = sv.key_ring(config.sv_id)
+        check: Callable[[bytes, float], str | None] | None = None
+        if config.security_required:
+            ring, gate = sv.key_ring(config.sv_id), self.gate
 
-        gate = self.gate
+            def tag_check(frame: bytes, _now: float) -> str | None:
+                return verify(frame, ring, gate.utc)
 
-        def tag_check(frame: bytes, _now: float) -> str | None:
-            return verify(frame, ring, gate.utc)
-
+            check = tag_check
         taker: Callable[[bytes], bool | None] = fast.rest_taker(
             self._rest_state, sv.counts_by_key, sv.simulation_mode, self.gate,
-            self._rest_stream, tag_check if config.security_required else None)
+            self._rest_stream, check)
         return taker
 
     # -- inputs -----------------------------------------------------------------------
