@@ -10,12 +10,10 @@ from __future__ import annotations
 from collections.abc import Callable
 from functools import partial
 from operator import attrgetter
-from typing import TYPE_CHECKING, Any, NamedTuple, Protocol
+from typing import Any, NamedTuple, Protocol
 
 from ied.ethernet import Header, no_fast_path
-
-if TYPE_CHECKING:
-    from ied.security.keys import KeyRing, KeyStore
+from ied.security.keys import KeyRing, KeyStore
 
 # Supervision floors for IEDs that are processes on a shared host, where a few milliseconds
 # of scheduling delay are normal: a status GOOSE lives at least MIN_TAL, and a merging unit
@@ -138,6 +136,8 @@ class FrameSubscriber:
         self.counts_by_key = self._counter.by_key
         self._deadlines = attrgetter("deadline")
         self._states: list[SupervisedStream] = []
+        # stream -> authenticate(rest, header, utc=...) under its ring, for those needing a tag
+        self._tag_checks: dict[str, partial[str | None]] = {}
 
     def _register(self, address: tuple[bytes, int], name: str, state: SupervisedStream) -> None:
         group = self.by_address.setdefault(address, {})
@@ -146,15 +146,17 @@ class FrameSubscriber:
         group[name] = state
         self._states.append(state)
 
-    def _require_authentication(self) -> None:
+    def _require_authentication(self, stream: str) -> None:
         """Send every frame the reference way, where its bytes are at hand to check: the C
-        whole-frame decoder does not look past Length, where the security extension is."""
+        whole-frame decoder does not look past Length, where the security extension is.
+        `stream`'s tag check is bound to its key ring here, once, not per frame."""
+        from ied.security.extension import authenticate  # it imports Reason from here
+
         self.decode_fast = no_fast_path  # type: ignore[method-assign]
+        self._tag_checks[stream] = partial(authenticate, ring=self.key_ring(stream))
 
     def key_ring(self, stream: str) -> KeyRing:
         """The keys a tag on `stream` is checked under (none without a key file)."""
-        from ied.security.keys import KeyStore  # it imports Reason from here
-
         return (self.keys or KeyStore()).ring(stream)
 
     def _unauthentic(self, rest: bytes, header: Header, stream: str, now: float,
@@ -162,11 +164,9 @@ class FrameSubscriber:
         """Count and report a frame of `stream` without a valid IEC 62351-6 tag, its key's
         validity judged at `utc` (the key file's clock). ValueError without `utc`: a tag is
         never checked on another clock."""
-        from ied.security.extension import authenticate  # it imports Reason from here
-
         if utc is None:
             raise ValueError(f"{stream} requires a tag: receive it with utc (POSIX seconds)")
-        reason = authenticate(rest, header, self.key_ring(stream), utc)
+        reason = self._tag_checks[stream](rest, header, utc=utc)
         if reason is None:
             return False
         self._counter.add(events, WireEvent(Kind.REJECTED, reason, stream, now))

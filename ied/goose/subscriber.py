@@ -81,7 +81,7 @@ class GooseSubscriber(FrameSubscriber):
         self._forget((config.dst_mac, config.appid, config.gocb_ref))  # a new state: no copies
         self._register((config.dst_mac, config.appid), config.gocb_ref, GooseStreamState(config))
         if config.security_required:
-            self._require_authentication()
+            self._require_authentication(config.gocb_ref)
 
 
     def streams(self) -> list[GooseStreamConfig]:

@@ -45,7 +45,7 @@ class SvSubscriber(FrameSubscriber):
             timeout = max(loss_periods * max(1, c.no_asdu) / c.smp_rate, min_loss_timeout)
             self._register((c.dst_mac, c.appid), c.sv_id, SvStreamState(c, timeout))
             if c.security_required:
-                self._require_authentication()
+                self._require_authentication(c.sv_id)
 
 
     def _went_stale(self, state: SvStreamState) -> None:
