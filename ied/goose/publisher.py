@@ -19,7 +19,7 @@ from typing import Any
 from ied.data import Data, UtcTime
 from ied.goose.pdu import GoosePdu, encode_fields_frame, utc_time
 from ied.goose.stream import GooseStreamConfig
-from ied.security.extension import sign_current
+from ied.security.extension import sign_if_keyed
 from ied.security.keys import KeyRing
 
 COUNTER_MAX = 0xFFFFFFFF
@@ -86,11 +86,7 @@ class GoosePublisher:
         self._sq_num, self._tal, self._pdu = sq_num, self._tal_ms(interval), None
         frame = encode_fields_frame(self._fields(), c.dst_mac, self.src_mac, c.appid,
                                     c.vlan_id, c.vlan_priority)
-        if self.keys is None:
-            return frame
-        if utc is None:
-            raise ValueError(f"{c.gocb_ref} is signed: poll it with utc (POSIX seconds)")
-        return sign_current(frame, self.keys, utc)
+        return sign_if_keyed(frame, self.keys, utc, c.gocb_ref)
 
     def change(self, values: tuple[Data, ...], now: float, utc: float) -> bytes:
         """A new state: the frame to send now. The first call starts at stNum 1."""

@@ -10,5 +10,5 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "provision": ("derived_secret", "provision_keystore", "rotation"),
     "streams": ("requiring", "signing_ring", "stream_name"),
     "extension": ("EXTENSION_LENGTH_MASK", "authenticate", "extension_length", "sign",
-                  "sign_current", "verify"),
+                  "sign_current", "sign_if_keyed", "verify"),
 })

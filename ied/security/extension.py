@@ -69,6 +69,17 @@ def sign_current(frame: bytes, ring: KeyRing, utc: float) -> bytes:
     return sign(frame, key, ring.algorithm)
 
 
+def sign_if_keyed(frame: bytes, ring: KeyRing | None, utc: float | None, stream: str) -> bytes:
+    """What a publisher of `stream` sends: `frame` as it is without a ring, else signed
+    with the ring's current key (sign_current). ValueError for a signed stream without
+    `utc`: its key is chosen on the UTC clock only."""
+    if ring is None:
+        return frame
+    if utc is None:
+        raise ValueError(f"{stream} is signed: give each frame its utc (POSIX seconds)")
+    return sign_current(frame, ring, utc)
+
+
 def authenticate(rest: bytes, header: Header, ring: KeyRing, utc: float) -> str | None:
     """None when the frame (`rest` from its first EtherType field, `header` parsed from it)
     carries a valid tag under a key of `ring` valid at `utc` (POSIX seconds, the receiver's

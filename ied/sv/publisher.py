@@ -16,7 +16,7 @@ from __future__ import annotations
 import struct
 from typing import NamedTuple
 
-from ied.security.extension import sign_current
+from ied.security.extension import sign_if_keyed
 from ied.security.keys import KeyRing
 from ied.sv.pdu import SvAsdu, decode_frame, encode_frame
 from ied.sv.stream import SvStreamConfig
@@ -101,7 +101,7 @@ class SvPublisher:
         fast = self._patched(values, q) if c.no_asdu == 1 else None
         if fast is not None:
             self._sent += 1
-            return self._signed(fast, utc)
+            return sign_if_keyed(fast, self.keys, utc, c.sv_id)
         self._pending.append(SvAsdu(
             sv_id=c.sv_id, smp_cnt=self.smp_cnt, conf_rev=c.conf_rev, smp_synch=self.smp_synch,
             samples=tuple(zip(values, q, strict=True)), dat_set=c.dat_set,
@@ -115,11 +115,4 @@ class SvPublisher:
                              c.vlan_priority, self.simulation)
         if c.no_asdu == 1 and self._template is None:
             self._learn(frame, len(values))
-        return self._signed(frame, utc)
-
-    def _signed(self, frame: bytes, utc: float | None) -> bytes:
-        if self.keys is None:
-            return frame
-        if utc is None:
-            raise ValueError(f"{self.config.sv_id} is signed: give each sample its utc")
-        return sign_current(frame, self.keys, utc)
+        return sign_if_keyed(frame, self.keys, utc, c.sv_id)
