@@ -255,14 +255,14 @@ class RelayNode:
         else:
             return NOTHING
         out = Output()
-        if all(event.kind == Kind.REJECTED for event in events):
-            for event in events:  # a rejected frame changes nothing: only counted (a flood)
-                handle(event, now, out)
-            return out
-        self._sync(out)
+        # a rejected frame changes nothing: only counted (a flood), no sync, no publish
+        changes = any(event.kind != Kind.REJECTED for event in events)
+        if changes:
+            self._sync(out)
         for event in events:
             handle(event, now, out)
-        self._publish(out, now, utc)
+        if changes:
+            self._publish(out, now, utc)
         return out
 
     def poll(self, now: float, utc: float) -> Output:
