@@ -15,6 +15,7 @@ from ied.goose.stream import GooseStreamConfig
 from ied.render import goose_json
 from ied.runtime.logging import configure, get_logger
 from ied.runtime.loop import Loop
+from ied.security.streams import signing_ring
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -74,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
     link = open_link(args)
     publisher = GoosePublisher(config, link.mac, simulation=args.simulation,
                                nds_com=args.nds_com,
-                               keys=keys.ring(config.gocb_ref) if keys is not None else None)
+                               keys=signing_ring(config, keys))
     loop = Loop()
     loop.install_signal_handlers()
     interval = args.change_every / 1000.0
