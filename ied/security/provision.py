@@ -29,7 +29,7 @@ def derived_secret(seed: str, stream: str, key_id: int = FIRST_KEY_ID) -> bytes:
     "#id" after it past the first key), so keys of different streams and ids are unrelated
     and none reveals the seed."""
     message = stream if key_id == FIRST_KEY_ID else f"{stream}#{key_id}"
-    return hmac.digest(seed.encode(), message.encode(), hashlib.sha256)[:KEY_OCTETS]
+    return hmac.digest(seed.encode(), message.encode(), hashlib.sha256)
 
 
 def rotation(start: float, every: float, count: int, overlap: float
@@ -42,8 +42,9 @@ def rotation(start: float, every: float, count: int, overlap: float
             for i in range(count)]
 
 
-def provision_keystore(streams: Iterable[str], algorithm: MacAlgorithm, *, seed: str | None = None,
-              schedule: Sequence[tuple[float, float]] = ALWAYS) -> KeyStore:
+def provision_keystore(streams: Iterable[str], algorithm: MacAlgorithm, *,
+                       seed: str | None = None,
+                       schedule: Sequence[tuple[float, float]] = ALWAYS) -> KeyStore:
     """A KeyStore with a key per entry of `schedule` (ids 1, 2, ... valid over its times)
     for each of `streams`, in their order; random keys unless `seed` is given."""
     def secret(stream: str, key_id: int) -> bytes:
