@@ -119,6 +119,7 @@ def generate(args: argparse.Namespace) -> int:
                                schedule=schedule)
     try:
         fd = os.open(args.out, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, OWNER_ONLY)
+        os.fchmod(fd, OWNER_ONLY)  # open's mode applies only to a file it creates
         with os.fdopen(fd, "w") as out:
             out.write(dump_keystore(store))
     except OSError as exc:

@@ -35,6 +35,15 @@ def test_every_control_block_of_the_scd_gets_a_key_the_daemons_can_read(
     assert f"{len(names.goose)} GOOSE and {len(names.sv)} SV" in capsys.readouterr().err
 
 
+def test_an_existing_readable_key_file_becomes_the_owners_only(tmp_path: Path) -> None:
+    out = tmp_path / "keys.yaml"
+    out.write_text("old\n")
+    out.chmod(0o644)
+    assert generate(out, "--seed", "lab") == 0
+    assert stat.S_IMODE(out.stat().st_mode) == 0o600
+    assert load_keystore(out).ring("MU1MU/smvMeas")
+
+
 def test_a_seed_gives_the_same_file_and_no_seed_fresh_keys(tmp_path: Path) -> None:
     files = [tmp_path / f"{n}.yaml" for n in range(4)]
     for path, options in zip(files, (["--seed", "lab"], ["--seed", "lab"], [], []),
