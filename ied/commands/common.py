@@ -7,7 +7,7 @@ import argparse
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, overload
 
 from ied.ethernet import parse_mac
 from ied.link.raw import DEFAULT_ETHERTYPES, RawLink
@@ -56,8 +56,16 @@ def emit(record: dict[str, Any]) -> None:
     sys.stdout.flush()
 
 
+@overload
+def scl_names(path: Path) -> DataSetNames: ...
+
+
+@overload
+def scl_names(path: None) -> None: ...
+
+
 def scl_names(path: Path | None) -> DataSetNames | None:
-    """`--scl FILE` of decode and subscribe: the file's data sets by control block."""
+    """`--scl FILE` of decode, subscribe and keys: the file's data sets by control block."""
     if path is None:
         return None
     return DataSetNames.from_document(load(path))  # or SclError (exit 2), saying where

@@ -24,10 +24,9 @@ import time
 from datetime import datetime
 from pathlib import Path
 
+from ied.commands.common import scl_names
 from ied.config_paths import MICROGRID_SCD
 from ied.errors import UsageError
-from ied.scl.loader import load
-from ied.scl.naming import DataSetNames
 from ied.security.keys import dump_keystore
 from ied.security.mac import HMAC_SHA256_128, algorithm_named
 from ied.security.provision import ALWAYS, provision_keystore, rotation
@@ -114,7 +113,7 @@ def generate(args: argparse.Namespace) -> int:
     if args.seed == "":
         raise UsageError("--seed must not be empty")
     schedule = _schedule(args)
-    names = DataSetNames.from_document(load(args.scl))  # SclError names the file
+    names = scl_names(args.scl)  # SclError names the file
     store = provision_keystore([*names.goose, *names.sv], algorithm, seed=args.seed,
                                schedule=schedule)
     try:
