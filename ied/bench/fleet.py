@@ -34,6 +34,7 @@ from ied.relay.wiring import relay_wiring
 from ied.runtime.child_output import LineReader, ProcessLineError, has_event
 from ied.runtime.log_events import FAULT_INCEPTION, GRID_RUNNING, GRID_STOPPED, SUPERVISION
 from ied.scl.loader import load
+from ied.scl.model import relay_names
 from ied.scl.resolve import resolve_ied
 from ied.supervision import Kind
 
@@ -176,7 +177,7 @@ def _real_time_floor(label: str, needed: float, detail: str) -> Figure:
 
 
 def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
-    relays = [ied.name for ied in load(MICROGRID_SCD.find()).ieds if ied.type == "relay"]
+    relays = relay_names(load(MICROGRID_SCD.find()))
     steady = 2.0 if quick else 10.0
     with tempfile.TemporaryDirectory(prefix="ied-bench-fleet-") as tmp:
         folder = Path(tmp)

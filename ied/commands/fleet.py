@@ -32,10 +32,10 @@ from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
 from ied.link.impairment import parse_spec
 from ied.scl.loader import load
+from ied.scl.model import relay_names
 from ied.simulator.wiring import grid_wiring
 
 DEFAULT_SCENARIO = DefaultFile(CONFIGS, "scenarios/l12-pole-pole.yaml")
-RELAY_TYPE = "relay"
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -103,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
     wiring = grid_wiring(doc, "GRID")
     if not args.settings.exists():
         raise UsageError(f"{args.settings}: no such settings file (run `ied settings derive`)")
-    known = [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
+    known = relay_names(doc)
     relays = known if args.relays is None else [r.strip() for r in args.relays.split(",")]
     unknown = sorted(set(relays) - set(known))
     if unknown:

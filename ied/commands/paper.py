@@ -27,7 +27,6 @@ from typing import Any
 
 import yaml
 
-from ied.commands.fleet import RELAY_TYPE
 from ied.commands.relay import load_groups
 from ied.config_paths import GRID_DESCRIPTION, MICROGRID_SCD, PAPER_TABLES, RELAY_SETTINGS
 from ied.errors import UsageError
@@ -37,6 +36,7 @@ from ied.fleet.run import run_scenario
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import Grid, load_grid
 from ied.scl.loader import load
+from ied.scl.model import relay_names
 from ied.simulator.wiring import GridWiring, grid_wiring
 
 INCEPTION_MS = 100
@@ -113,7 +113,7 @@ def run(args: argparse.Namespace) -> int:
     wiring = grid_wiring(doc, "GRID")
     if not args.settings.exists():
         raise UsageError(f"{args.settings}: no such settings file (run `ied settings derive`)")
-    relays = [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
+    relays = relay_names(doc)
     if args.selectivity:
         lines = _subset(args.lines, [ln.name for ln in grid.lines], "lines")
         return _selectivity(args, grid, wiring, relays, lines)

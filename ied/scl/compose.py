@@ -15,10 +15,9 @@ sets and real IEDs on that LAN see the fleet; the internal bridge stays the defa
 from __future__ import annotations
 
 from ied.relay.wiring import relay_wiring
-from ied.scl.model import SclDocument
+from ied.scl.model import SclDocument, relay_names
 from ied.scl.resolve import resolve_ied
 
-RELAY_TYPE = "relay"
 SCENARIO = "configs/scenarios/l12-pole-pole.yaml"  # the grid's default, as `ied fleet`'s
 RATE = 1000  # SV samples/s per merging unit, as `ied fleet`
 TAP_FILE = "substation.pcap"
@@ -163,11 +162,6 @@ def neighbourhood(doc: SclDocument, relay: str) -> list[str]:
     return [ied.name for ied in doc.ieds if ied.name in names]
 
 
-def relays(doc: SclDocument) -> list[str]:
-    """The document's relay IEDs, in SCD order: one container (or pod) each."""
-    return [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
-
-
 def relay_command(scd: str, name: str, iface: str) -> list[str]:
     """`ied`'s arguments for one relay. --allow-root-namespace: inside a container its own
     network namespace looks like the root one to the link layer's guard."""
@@ -190,7 +184,7 @@ def compose_text(doc: SclDocument, scd: str, hood_of: str = "R12",
                  lan_file: str = "docker-compose.lan.yml",
                  file: str = "docker-compose.yml") -> str:
     """The compose file for the document's relays; `scd` is the path the containers use."""
-    names = relays(doc)
+    names = relay_names(doc)
     hood = neighbourhood(doc, hood_of)
     grid = " ".join(grid_command(scd, "eth0", f"${{IED_SCENARIO:-{SCENARIO}}}",
                                  f"${{IED_RATE:-{RATE}}}"))

@@ -28,6 +28,7 @@ from ied.scl import address as addr
 from ied.scl.errors import ConfigError
 from ied.scl.model import (
     LLN0,
+    RELAY_TYPE,
     AccessPoint,
     Address,
     Communication,
@@ -294,7 +295,7 @@ def _relay_ied(topo: Topology, relay: Relay, groups: tuple[GroupSetting, ...], g
     ptoc = _ln("PTOC", "PTOC_Dir", desc=f"directional overcurrent towards {remote}",
                dois=_setting_dois(groups), inputs=(*neighbours, *measurement))
     return _ied(relay.name, f"overcurrent relay at {relay.bus} on {relay.line}, looking "
-                f"towards {remote}", "relay", RELAY_LD, ln0,
+                f"towards {remote}", RELAY_TYPE, RELAY_LD, ln0,
                 (ptoc, _ln("GGIO", "GGIO_ActSG", desc="IntIn1: active setting group")))
 
 

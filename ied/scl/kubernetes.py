@@ -15,8 +15,8 @@ from typing import Any
 
 import yaml
 
-from ied.scl.compose import grid_command, relay_command, relays
-from ied.scl.model import SclDocument
+from ied.scl.compose import grid_command, relay_command
+from ied.scl.model import SclDocument, relay_names
 
 NETWORK = "substation"
 LAN_IFACE = "net1"  # the interface Multus gives the pod for NETWORK
@@ -106,7 +106,7 @@ def grid_pod(scd: str) -> dict[str, Any]:
 def kubernetes_text(doc: SclDocument, scd: str, out: str,
                     parent: str = DEFAULT_PARENT) -> str:
     """The manifests as one multi-document YAML file; `scd` is the path inside the image."""
-    docs = [network_attachment(parent), *(relay_deployment(scd, name) for name in relays(doc)),
+    docs = [network_attachment(parent), *(relay_deployment(scd, name) for name in relay_names(doc)),
             grid_pod(scd)]
     header = _HEADER.format(scd=scd, parent=parent, out=out, network=NETWORK,
                             iface=LAN_IFACE, component=_COMPONENT)

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 LLN0 = "LLN0"
+RELAY_TYPE = "relay"  # IED@type of a protection relay, as the generator writes it
 
 
 def _line() -> int | None:
@@ -387,3 +388,8 @@ class SclDocument:
 
     def ied(self, name: str) -> Ied | None:
         return next((ied for ied in self.ieds if ied.name == name), None)
+
+
+def relay_names(doc: SclDocument) -> list[str]:
+    """The document's relay IEDs, in SCD order: one process, container or pod each."""
+    return [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
