@@ -18,13 +18,15 @@ from itertools import cycle
 
 from ied.bench.codec import bench_frame, bench_sv_frame
 from ied.bench.figures import Figure, Timing, time_call, time_pair
-from ied.commands.relay import load_groups, load_protection
 from ied.config_paths import GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
 from ied.goose.pdu import decode_frame
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
+from ied.protection.groups import SettingGroups
+from ied.protection.settings import ProtectionSettings
 from ied.relay.node import RelayNode
-from ied.relay.wiring import relay_wiring
+from ied.relay.settings_files import load_groups, load_protection
+from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.security.extension import sign, verify
@@ -94,15 +96,13 @@ def _hop(budget: float, repeat: int) -> Figure:
                   f"receive unsigned, C fast path {without.text()}")
 
 
-def _resting_r12(secured: bool) -> Callable[[], object]:
-    """R12 from the shipped SCD and settings, at rest on its merging unit's samples (signed
-    if `secured`): a call that takes the next sample of a cycle as `ied relay` does (the C
-    taker first, where there is one)."""
-    wiring = relay_wiring(resolve_ied(load(MICROGRID_SCD.find()), "R12"))
+def _resting_r12(wiring: RelayWiring, groups: SettingGroups, protection: ProtectionSettings,
+                 secured: bool) -> Callable[[], object]:
+    """R12 at rest on its merging unit's samples (signed if `secured`): a call that takes the
+    next sample of a cycle as `ied relay` does (the C taker first, where there is one)."""
     stream = wiring.measurement.stream
     keys = KeyStore({stream.sv_id: ring(HMAC_SHA256_128)}) if secured else None
-    node = RelayNode(wiring, load_groups(RELAY_SETTINGS.find(), "R12"),
-                     load_protection(GRID_DESCRIPTION.find()), bytes(6), keys=keys)
+    node = RelayNode(wiring, groups, protection, bytes(6), keys=keys)
     mu = SvPublisher(stream, bytes(6), keys=keys.ring(stream.sv_id) if keys else None)
     values = [0] * stream.num_channels
     values[wiring.measurement.channel] = round(AT_REST_AMPS * 1000)
@@ -120,8 +120,12 @@ def _resting_r12(secured: bool) -> Callable[[], object]:
 
 
 def _at_rest(budget: float, repeat: int) -> Figure:
-    """sign + a secured sample at rest - a plain sample at rest."""
-    with_tag, without = time_pair(_resting_r12(True), _resting_r12(False), budget, repeat)
+    """sign + a secured sample at rest - a plain sample at rest, of R12 from the shipped SCD
+    and settings."""
+    r12 = (relay_wiring(resolve_ied(load(MICROGRID_SCD.find()), "R12")),
+           load_groups(RELAY_SETTINGS.find(), "R12"), load_protection(GRID_DESCRIPTION.find()))
+    with_tag, without = time_pair(_resting_r12(*r12, secured=True),
+                                  _resting_r12(*r12, secured=False), budget, repeat)
     unsigned = bench_sv_frame()
     signing = time_call(lambda: sign(unsigned, KEY, HMAC_SHA256_128), budget, repeat)
     return _added(AT_REST, signing.median_us + with_tag.median_us - without.median_us,

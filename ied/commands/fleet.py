@@ -21,7 +21,6 @@ import sys
 from pathlib import Path
 
 from ied.commands.common import add_keys_arg, load_keys
-from ied.commands.relay import load_groups
 from ied.config_paths import CONFIGS, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS, DefaultFile
 from ied.errors import UsageError
 from ied.fleet.impaired import ImpairmentPlan
@@ -31,6 +30,7 @@ from ied.fleet.supervisor import RESTART_LIMIT, parse_kill
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
 from ied.link.impairment import parse_spec
+from ied.relay.settings_files import load_groups
 from ied.scl.loader import load
 from ied.scl.model import relay_names
 from ied.simulator.wiring import grid_wiring

@@ -27,7 +27,6 @@ from typing import Any
 
 import yaml
 
-from ied.commands.relay import load_groups
 from ied.config_paths import GRID_DESCRIPTION, MICROGRID_SCD, PAPER_TABLES, RELAY_SETTINGS
 from ied.errors import UsageError
 from ied.fleet import paper_tables
@@ -35,6 +34,7 @@ from ied.fleet.report import WrittenReport, write_report
 from ied.fleet.run import run_scenario
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import Grid, load_grid
+from ied.relay.settings_files import load_groups
 from ied.scl.loader import load
 from ied.scl.model import relay_names
 from ied.simulator.wiring import GridWiring, grid_wiring

@@ -25,16 +25,12 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from ied.commands.common import add_iface_args, load_keys, open_link
 from ied.config_paths import GRID_DESCRIPTION, RELAY_SETTINGS
-from ied.errors import UsageError
 from ied.goose.stream import GOOSE_ETHERTYPE
 from ied.link.raw import RawLink
-from ied.protection.groups import SettingGroups
-from ied.protection.settings import ProtectionSettings
 from ied.relay.node import NOTHING, RelayNode
+from ied.relay.settings_files import load_groups, load_protection
 from ied.relay.status import STATUS_DIR, StatusServer, socket_path
 from ied.relay.wiring import relay_wiring
 from ied.runtime.daemon import Daemon
@@ -66,32 +62,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--status-socket", type=Path, default=None,
                    help=f"Unix socket for `ied status` (default {STATUS_DIR}/<IED>.sock)")
     p.set_defaults(func=run)
-
-
-def load_groups(path: Path, relay: str) -> SettingGroups:
-    try:  # libyaml where present: the file holds every relay's selection map
-        data = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-    except FileNotFoundError:
-        raise UsageError(f"{path}: no such settings file (run `ied settings derive`)") from None
-    except yaml.YAMLError as exc:
-        raise UsageError(f"{path}: not valid YAML ({exc.__class__.__name__})") from None
-    relays = (data or {}).get("relays") or {}
-    if relay not in relays:
-        raise UsageError(f"{path}: no setting groups for {relay}")
-    try:
-        return SettingGroups.from_dict(relays[relay])
-    except ValueError as exc:
-        raise UsageError(f"{path}: {exc}") from None
-
-
-def load_protection(path: Path) -> ProtectionSettings:
-    try:
-        data = yaml.safe_load(path.read_text())
-        return ProtectionSettings.from_mapping(data["protection"])
-    except FileNotFoundError:
-        raise UsageError(f"{path}: no such file") from None
-    except (yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
-        raise UsageError(f"{path}: protection section unusable: {exc}") from None
 
 
 def run(args: argparse.Namespace) -> int:
