@@ -15,7 +15,6 @@ and of /proc over the flood.
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 import tempfile
@@ -27,14 +26,14 @@ from pathlib import Path
 from typing import Any
 
 from ied.bench.figures import Figure
-from ied.bench.latency import BenchError
-from ied.bench.relay import why_not_here
-from ied.config_paths import CHECKOUT, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
-from ied.data import Data
-from ied.fleet.lab import Lab
+from ied.bench.relay import start_relay, why_not_here
+from ied.config_paths import CHECKOUT, MICROGRID_SCD, RELAY_SETTINGS
+from ied.fleet.lab import Lab, wait_until
 from ied.fleet.run import wait_for_event
+from ied.fleet.usage import rejected, rss_kib, session_cpu_seconds
 from ied.goose.publisher import GoosePublisher
 from ied.link.raw import RawLink
+from ied.relay.node import status_data
 from ied.relay.status import query
 from ied.relay.wiring import relay_wiring
 from ied.runtime.log_events import RELAY_RUNNING
@@ -49,28 +48,18 @@ RATE = 80_000           # frames/s asked of the flooder: it may fall behind on a
 SAMPLE_RATE = 1000      # R12's merging unit here
 RSS_LIMIT_KIB = 8 * 1024
 START_TIMEOUT = 60.0
+POLL_INTERVAL = 0.05    # s between status queries while waiting on R12's counters
+SAMPLE = f"{Kind.ACCEPTED}:{Reason.SAMPLE}"
 NAMES = ("GOOSE flood sent", "GOOSE flood taken by the relay", "GOOSE flood dropped by the "
          "relay's kernel", "relay CPU during the flood", "relay RSS growth during the flood",
          "SV stream kept through the flood")
 
 
-def cpu_seconds(pid: int) -> float:
-    """User + system CPU seconds of a process so far."""
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-
-
-def rss_kib(pid: int) -> int:
-    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1])
-    raise BenchError(f"no VmRSS for process {pid}")
-
-
-def rejected(status: dict[str, Any]) -> int:
-    """GOOSE frames the relay has rejected, for any reason."""
-    return sum(n for key, n in status["counters"]["goose"].items()
-               if key.startswith(f"{Kind.REJECTED}:"))
+def flood_fate(before: dict[str, Any], after: dict[str, Any]) -> tuple[int, int]:
+    """GOOSE frames R12 rejected and its kernel dropped (GOOSE ring full) between two of
+    its statuses: where each flood frame ends."""
+    return (rejected(after["counters"]["goose"]) - rejected(before["counters"]["goose"]),
+            after["link"]["goose"]["drops"] - before["link"]["goose"]["drops"])
 
 
 @dataclass(frozen=True)
@@ -111,7 +100,7 @@ class _MergingUnit:
 
 
 def measure(seconds: float, progress: Callable[[str], None]) -> Flood:
-    scd, settings = MICROGRID_SCD.find(), RELAY_SETTINGS.find()
+    scd = MICROGRID_SCD.find()
     doc = load(scd)
     r12 = relay_wiring(resolve_ied(doc, "R12"))
     r21 = relay_wiring(resolve_ied(doc, "R21")).status
@@ -121,33 +110,28 @@ def measure(seconds: float, progress: Callable[[str], None]) -> Flood:
         mu_host, r12_host, flooder = (lab.add_host(n) for n in ("mu", "R12", "flooder"))
         for group in r12.multicast_groups():
             lab.add_mdb(r12_host, group)
-        with (logs / "R12.jsonl").open("wb") as log:
-            proc = r12_host.popen(
-                [sys.executable, "-m", "ied", "relay", "--scl", str(scd), "--ied", "R12",
-                 "--iface", "eth0", "--settings", str(settings),
-                 "--config", str(GRID_DESCRIPTION.find()), "--status-socket", str(sock)],
-                cwd=CHECKOUT, stdout=subprocess.DEVNULL, stderr=log)
+        proc = start_relay(r12_host, "R12", scd, RELAY_SETTINGS.find(), logs)
         wait_for_event(logs / "R12.jsonl", RELAY_RUNNING, proc, START_TIMEOUT)
         mu = _MergingUnit(mu_host.socket(), r12.measurement.stream)
         mu.thread.start()
         try:
-            status = (Data("boolean", False), Data("integer", 0), Data("boolean", False),
-                      Data("integer", 1), Data("integer", 1))
+            status = status_data((False, 0, False, 1, 1))
             captured = GoosePublisher(r21, flooder.mac, min_tal=60.0).change(
                 status, time.monotonic(), time.time())
             stranger = GoosePublisher(replace(r21, gocb_ref="R99PROT/LLN0$GO$gcbStatus"),
                                       flooder.mac).change(status, 0.0, time.time())
             flooder.socket().send(captured)  # R21's state, accepted: its copies are duplicates
-            deadline = time.monotonic() + START_TIMEOUT
-            while (before := query(sock))["counters"]["sv"].get(
-                    f"{Kind.ACCEPTED}:{Reason.SAMPLE}", 0) < SAMPLE_RATE or r21.gocb_ref in \
-                    before["unheard_streams"]:
-                if time.monotonic() > deadline:
-                    raise BenchError(f"R12 never heard its merging unit and R21: {before}")
-                time.sleep(0.05)
+
+            def heard(reply: dict[str, Any]) -> bool:
+                return (reply["counters"]["sv"].get(SAMPLE, 0) >= SAMPLE_RATE
+                        and r21.gocb_ref not in reply["unheard_streams"])
+
+            wait_until(lambda: heard(query(sock)), "R12 hearing its merging unit and R21",
+                       START_TIMEOUT, POLL_INTERVAL)
+            before = query(sock)
             progress(f"flood: R12 running (log in {logs}); {RATE} frames/s for {seconds:g} s")
             pid = proc.pid
-            cpu, rss, start = cpu_seconds(pid), rss_kib(pid), time.monotonic()
+            cpu, rss, start = session_cpu_seconds([pid])[pid], rss_kib(pid), time.monotonic()
             samples_before = mu.sent
             flood = flooder.popen(
                 [sys.executable, "-m", "ied.bench.flooder", "--iface", "eth0", "--rate",
@@ -156,29 +140,24 @@ def measure(seconds: float, progress: Callable[[str], None]) -> Flood:
                 cwd=CHECKOUT, stdout=subprocess.PIPE)
             out, _ = flood.communicate(timeout=seconds + START_TIMEOUT)
             sent = json.loads(out.splitlines()[-1])
+            wait_until(lambda: sum(flood_fate(before, query(sock))) >= sent["frames"],
+                       "R12 accounting for every flood frame (its ring emptied)",
+                       START_TIMEOUT, POLL_INTERVAL)
             after = query(sock)
-            deadline = time.monotonic() + START_TIMEOUT
-            while (rejected(after) - rejected(before) + after["link"]["goose"]["drops"]
-                   - before["link"]["goose"]["drops"] < sent["frames"]):  # the ring emptied
-                if time.monotonic() > deadline:
-                    raise BenchError(f"R12 did not account for the flood: {after}")
-                time.sleep(0.05)
-                after = query(sock)
             wall = time.monotonic() - start
             samples_sent = mu.sent - samples_before
-            cores, growth = (cpu_seconds(pid) - cpu) / wall, rss_kib(pid) - rss
+            cores = (session_cpu_seconds([pid])[pid] - cpu) / wall
+            growth = rss_kib(pid) - rss
         finally:
             mu.stop.set()
             mu.thread.join(timeout=5)
     lost = f"{Kind.STALE}:{Reason.STREAM_LOST}"
-    sample = f"{Kind.ACCEPTED}:{Reason.SAMPLE}"
     sv_before, sv_after = before["counters"]["sv"], after["counters"]["sv"]
-    return Flood(sent=sent["frames"], seconds=sent["seconds"],
-                 taken=rejected(after) - rejected(before),
-                 dropped=after["link"]["goose"]["drops"] - before["link"]["goose"]["drops"],
+    taken, dropped = flood_fate(before, after)
+    return Flood(sent=sent["frames"], seconds=sent["seconds"], taken=taken, dropped=dropped,
                  cpu_cores=cores, rss_growth_kib=growth,
                  streams_lost=sv_after.get(lost, 0) - sv_before.get(lost, 0),
-                 samples=sv_after.get(sample, 0) - sv_before.get(sample, 0),
+                 samples=sv_after.get(SAMPLE, 0) - sv_before.get(SAMPLE, 0),
                  samples_sent=samples_sent,
                  sv_dropped=after["link"]["sv"]["drops"] - before["link"]["sv"]["drops"])
 

@@ -14,14 +14,13 @@ runs a few thousand cases; the benchmark command runs a million and reports the 
 
 from __future__ import annotations
 
-import os
 import random
-import resource
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
 from ied.ber import DecodeError
+from ied.fleet.usage import rss_kib
 from ied.goose import pdu as goose
 from ied.goose.stream import GooseStreamConfig
 from ied.goose.subscriber import GooseSubscriber
@@ -52,15 +51,6 @@ class FuzzStats:
     rss_before_kb: int
     rss_after_kb: int
     auth_rejected: int = 0        # frames of a secured stream the subscribers' tag check refused
-
-
-def rss_kb() -> int:
-    """Resident set size now (Linux /proc), else the peak the kernel reports."""
-    try:
-        with open("/proc/self/statm") as statm:
-            return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") // 1024
-    except (OSError, ValueError, IndexError):
-        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 
 
 def _flip_bit(rng: random.Random, data: bytearray, frames: list[bytes]) -> None:
@@ -167,7 +157,7 @@ def fuzz(frames: list[bytes], count: int, seed: int, keys: KeyStore | None = Non
     decoded = rejected = crashes = 0
     first_crash: bytes | None = None
     first_error: str | None = None
-    rss_before = rss_kb()
+    rss_before = rss_kib()
     start, utc_start = time.perf_counter(), time.time()  # keys are judged as of the run
     for i in range(count):
         data = mutate(rng, frames)
@@ -192,6 +182,6 @@ def fuzz(frames: list[bytes], count: int, seed: int, keys: KeyStore | None = Non
     return FuzzStats(
         cases=count, seconds=seconds, frames_per_s=count / seconds if seconds else 0.0,
         decoded=decoded, rejected=rejected, crashes=crashes, first_crash=first_crash,
-        first_crash_error=first_error, rss_before_kb=rss_before, rss_after_kb=rss_kb(),
+        first_crash_error=first_error, rss_before_kb=rss_before, rss_after_kb=rss_kib(),
         auth_rejected=_auth_rejections(goose_sub, sv_sub),
     )

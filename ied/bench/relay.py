@@ -32,7 +32,7 @@ from ied.bench.echo import ECHO_APPID, FLOOR_PICKUP_MA, FLOOR_STATUS, FLOOR_SV
 from ied.bench.figures import Figure
 from ied.bench.latency import BenchError, percentile
 from ied.config_paths import CHECKOUT, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
-from ied.fleet.lab import Lab
+from ied.fleet.lab import Host, Lab
 from ied.fleet.run import wait_for_event
 from ied.goose.pdu import decode_frame, encode_frame
 from ied.protection.groups import SettingGroups
@@ -189,6 +189,18 @@ def seal_in() -> float:
     return ProtectionSettings.from_mapping(config["protection"]).trip_seal_in
 
 
+def start_relay(host: Host, name: str, scd: Path, settings: Path, logs: Path
+                ) -> subprocess.Popen[bytes]:
+    """`ied relay` as IED `name` of `scd` on `host`'s eth0, its log in `logs`/<name>.jsonl
+    and its status socket `logs`/<name>.sock; RELAY_RUNNING in the log says it is up."""
+    with (logs / f"{name}.jsonl").open("wb") as log:  # a file: logs never block
+        return host.popen(
+            [sys.executable, "-m", "ied", "relay", "--scl", str(scd), "--ied", name,
+             "--iface", "eth0", "--settings", str(settings),
+             "--status-socket", str(logs / f"{name}.sock")],
+            cwd=CHECKOUT, stdout=subprocess.DEVNULL, stderr=log)
+
+
 def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
     scd, settings = MICROGRID_SCD.find(), RELAY_SETTINGS.find()
     doc = load(scd)
@@ -214,12 +226,7 @@ def measure(rounds: int, gap: float, progress: Callable[[str], None]) -> Rounds:
                 lab.add_mdb(host, group)
             if wirings["R12"].status.dst_mac in wirings[name].multicast_groups():
                 lab.add_mdb(host, FLOOR_STATUS.dst_mac)  # the floor's trip fans out alike
-            with (logs / f"{name}.jsonl").open("wb") as log:  # a file: logs never block
-                procs[name] = host.popen(
-                    [sys.executable, "-m", "ied", "relay", "--scl", str(scd), "--ied", name,
-                     "--iface", "eth0", "--settings", str(settings),
-                     "--status-socket", str(logs / f"{name}.sock")],
-                    cwd=CHECKOUT, stdout=subprocess.DEVNULL, stderr=log)
+            procs[name] = start_relay(host, name, scd, settings, logs)
         for name in NEIGHBOURHOOD:
             wait_for_event(logs / f"{name}.jsonl", RELAY_RUNNING, procs[name], START_TIMEOUT)
         progress(f"relay: {len(NEIGHBOURHOOD)} daemons running (logs in {logs})")

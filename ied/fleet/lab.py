@@ -82,13 +82,15 @@ def remove_stale_labs(prefix: str = "ied") -> list[str]:
     return removed
 
 
-def wait_until(ready: Callable[[], bool], what: str, timeout: float = READY_TIMEOUT) -> None:
-    """Poll a kernel state that has no event to wait on (link readiness), up to a deadline."""
+def wait_until(ready: Callable[[], bool], what: str, timeout: float = READY_TIMEOUT,
+               interval: float = 0.005) -> None:
+    """Poll a state that has no event to wait on (link readiness, a relay's counters), every
+    `interval` s up to a deadline."""
     deadline = time.monotonic() + timeout
     while not ready():
         if time.monotonic() > deadline:
             raise LabError(f"{what} not ready after {timeout:g} s")
-        time.sleep(0.005)
+        time.sleep(interval)
 
 
 def stop_process(proc: subprocess.Popen[Any], sig: int = signal.SIGTERM) -> None:

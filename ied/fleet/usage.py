@@ -1,6 +1,7 @@
 """What a fleet run costs the host, read from /proc: CPU seconds per process session (a
-process started through `ip netns exec` and whatever it spawned), frames a relay counted,
-and how idle the machine was. Linux only; the lab is Linux only too."""
+process started through `ip netns exec` and whatever it spawned), a process's resident
+memory, frames a relay counted or rejected, and how idle the machine was. Linux only; the
+lab is Linux only too."""
 
 from __future__ import annotations
 
@@ -9,7 +10,10 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from ied.supervision import Kind
+
 _TICKS = os.sysconf("SC_CLK_TCK")
+_PAGE_KIB = os.sysconf("SC_PAGE_SIZE") // 1024
 
 
 def session_cpu_seconds(sessions: Iterable[int]) -> dict[int, float]:
@@ -36,6 +40,12 @@ def session_cpu_split(sessions: Iterable[int]) -> dict[int, tuple[float, float]]
     return totals
 
 
+def rss_kib(pid: int | None = None) -> int:
+    """Resident set size of process `pid` (by default this one) now, in KiB."""
+    statm = Path(f"/proc/{'self' if pid is None else pid}/statm").read_text()
+    return int(statm.split()[1]) * _PAGE_KIB
+
+
 def machine_jiffies() -> tuple[int, int]:
     """(idle, total) jiffies of all CPUs since boot: idle share = d(idle) / d(total)."""
     values = [int(v) for v in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
@@ -46,6 +56,11 @@ def frames_counted(counters: Mapping[str, Mapping[str, int]]) -> int:
     """Frames a relay's subscribers looked at: each ends accepted or rejected exactly once."""
     return sum(n for counts in counters.values() for key, n in counts.items()
                if key.startswith(("accepted:", "rejected:")))
+
+
+def rejected(counts: Mapping[str, int]) -> int:
+    """Frames one kind of a relay's subscribers ("goose" or "sv") rejected, for any reason."""
+    return sum(n for key, n in counts.items() if key.startswith(f"{Kind.REJECTED}:"))
 
 
 @dataclass(frozen=True, slots=True)

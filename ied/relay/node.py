@@ -118,7 +118,7 @@ NOTHING = Output()  # what a frame that changes nothing produces; never added to
 
 
 @cache
-def _status_data(key: tuple[bool, int, bool, int, int]) -> tuple[Data, ...]:
+def status_data(key: tuple[bool, int, bool, int, int]) -> tuple[Data, ...]:
     """The status dataset's entries: pickup, direction, trip, active group, health. A relay
     has a few dozen distinct statuses, so each is built once (Data values are immutable)."""
     pickup, direction, trip, group, health = key
@@ -353,4 +353,4 @@ class RelayNode:
         key = self._status_key()
         if key != self._published:
             self._published = key
-            out.frames.append(self.publisher.change(_status_data(key), now, utc))
+            out.frames.append(self.publisher.change(status_data(key), now, utc))

@@ -15,12 +15,12 @@ import time
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
 
 import pytest
 
-from ied.bench.flood import RATE, RSS_LIMIT_KIB, TARGET, cpu_seconds, rejected, rss_kib
+from ied.bench.flood import RATE, RSS_LIMIT_KIB, TARGET, flood_fate
 from ied.fleet.lab import Host, Lab
+from ied.fleet.usage import rss_kib, session_cpu_seconds
 from ied.goose.publisher import GoosePublisher
 from ied.link.raw import RawLink
 from ied.scl.loader import load
@@ -65,13 +65,13 @@ def site(lab: Lab, tmp_path: Path) -> Iterator[Site]:
 def test_a_goose_flood_leaves_the_sv_stream_and_the_rule_1_trip(site: Site) -> None:
     pid = site.r12.proc.pid
     before = wait_healthy(site.r12, lambda s: True, "a status")
-    cpu, rss, start = cpu_seconds(pid), rss_kib(pid), time.monotonic()
+    cpu, rss, start = session_cpu_seconds([pid])[pid], rss_kib(pid), time.monotonic()
     proc = site.flooder.popen(
         [sys.executable, "-m", "ied.bench.flooder", "--iface", site.flooder.iface,
          "--rate", str(RATE), "--seconds", str(SECONDS), *(f.hex() for f in site.flood)],
         stdout=subprocess.PIPE)
 
-    wait_healthy(site.r12, lambda s: rejected(s) > rejected(before) + BEFORE_FAULT,
+    wait_healthy(site.r12, lambda s: flood_fate(before, s)[0] > BEFORE_FAULT,
                  "the flood counted")
     # R21 picks up: its new state and retransmissions, as its publisher sends them, until
     # R12 has it through the flood; then the fault on L12.
@@ -88,20 +88,15 @@ def test_a_goose_flood_leaves_the_sv_stream_and_the_rule_1_trip(site: Site) -> N
     assert proc.poll() is None, "the flood ended before the fault was decided"
     proc.terminate()
     out, _ = proc.communicate(timeout=TIMEOUT)
-    cpu = (cpu_seconds(pid) - cpu) / (time.monotonic() - start)
+    cpu = (session_cpu_seconds([pid])[pid] - cpu) / (time.monotonic() - start)
     rss = rss_kib(pid) - rss
     flooded = json.loads(out.splitlines()[-1])
     assert flooded["frames"] / flooded["seconds"] >= TARGET, flooded
     # Every flood frame was either rejected by R12 or dropped by its kernel, once R12 has
     # emptied its ring.
     sent = flooded["frames"]
-
-    def drops(s: dict[str, Any]) -> int:
-        return int(s["link"]["goose"]["drops"])
-
-    after = wait_healthy(
-        site.r12, lambda s: rejected(s) - rejected(before) + drops(s) - drops(before) >= sent,
-        "every flood frame rejected or dropped")
+    after = wait_healthy(site.r12, lambda s: sum(flood_fate(before, s)) >= sent,
+                         "every flood frame rejected or dropped")
     goose, sv = after["counters"]["goose"], after["counters"]["sv"]
     # The replayed frame is a duplicate until R21's pickup, a replay (older stNum) after.
     for reason in (Reason.DUPLICATE, Reason.REPLAY, Reason.NOT_SUBSCRIBED):

@@ -12,6 +12,7 @@ from ied.data import Data
 from ied.goose.publisher import GoosePublisher
 from ied.protection.groups import SettingGroups, derive_setting_groups, min_fault_table
 from ied.protection.settings import ProtectionSettings
+from ied.relay.node import status_data
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.scl.resolve import resolve_ied
 from ied.sv.publisher import SvPublisher
@@ -40,8 +41,7 @@ def r12_groups() -> SettingGroups:
 
 def status(picked_up: bool, tripped: bool = False) -> tuple[Data, ...]:
     """A neighbour's status data set, in dsStatus order."""
-    return (Data("boolean", picked_up), Data("integer", 1 if picked_up else 0),
-            Data("boolean", tripped), Data("integer", 1), Data("integer", 1))
+    return status_data((picked_up, 1 if picked_up else 0, tripped, 1, 1))
 
 
 UTC = 1.7e9  # when the merging unit's samples are signed (a keyed stream's keys' clock)
