@@ -219,14 +219,18 @@ def figures(samples: Samples, gap: float, hop: Timing) -> list[Figure]:
     return out
 
 
+def why_no_lab() -> str:
+    """Why lab namespaces cannot be built on this host; empty when they can."""
+    if os.geteuid() != 0:
+        return "needs root to build the lab namespaces"
+    if shutil.which("ip") is None:
+        return "needs iproute2 (ip)"
+    return ""
+
+
 def run(quick: bool, progress: Callable[[str], None] = lambda _: None) -> list[Figure]:
     rounds, gap = (300, 0.0005) if quick else (3000, 0.001)
-    why = ""
-    if os.geteuid() != 0:
-        why = "needs root to build the lab namespaces"
-    elif shutil.which("ip") is None:
-        why = "needs iproute2 (ip)"
-    if why:
+    if why := why_no_lab():
         return [Figure(name, None, "us", "bare AF_PACKET echo round trip",
                        target=f"<= {TARGET:g}x the echo", detail=f"not measured: {why}")
                 for name in NAMES + FLOOR_NAMES]

@@ -14,8 +14,6 @@ Both are round trips from the measurer's socket: like with like.
 from __future__ import annotations
 
 import math
-import os
-import shutil
 import statistics
 import subprocess
 import sys
@@ -30,7 +28,7 @@ import yaml
 from ied.bench.codec import bench_pdu
 from ied.bench.echo import ECHO_APPID, FLOOR_PICKUP_MA, FLOOR_STATUS, FLOOR_SV
 from ied.bench.figures import Figure
-from ied.bench.latency import BenchError, percentile
+from ied.bench.latency import BenchError, percentile, why_no_lab
 from ied.config_paths import CHECKOUT, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
 from ied.fleet.lab import Host, Lab
 from ied.fleet.run import wait_for_event
@@ -292,10 +290,8 @@ def figures(done: Rounds, gap: float) -> list[Figure]:
 
 def why_not_here() -> str:
     """Why relay daemons in a lab cannot run on this host; empty when they can."""
-    if os.geteuid() != 0:
-        return "needs root to build the lab namespaces"
-    if shutil.which("ip") is None:
-        return "needs iproute2 (ip)"
+    if why := why_no_lab():
+        return why
     if not (settings := RELAY_SETTINGS.find()).exists():
         return f"{settings} is missing (run `ied settings derive`)"
     return ""
