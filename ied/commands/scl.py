@@ -19,7 +19,7 @@ import yaml
 from ied.config_paths import SCHEMA
 from ied.errors import EXIT_CHECK_FAILED, EXIT_OK, UsageError
 from ied.scl import render
-from ied.scl.compose import ENV_FILE, compose_text, lan_text
+from ied.scl.compose import ENV_FILE, HOOD_OF, compose_text, lan_text
 from ied.scl.errors import ConfigError
 from ied.scl.extract import extract
 from ied.scl.generate import generate, group_settings_from
@@ -82,7 +82,7 @@ def register(subparsers: Any) -> None:
                         "kubernetes: manifests for Multus, e.g. -o deploy/kubernetes.yaml")
     p.add_argument("--neighbourhood-of", default=None, metavar="RELAY",
                    help="compose: the relay whose neighbourhood is the `neighbourhood` "
-                        "profile (default R12)")
+                        f"profile (default {HOOD_OF})")
     p.add_argument("--lan-parent", default=None, metavar="NIC",
                    help="kubernetes: each node's NIC on the substation LAN, the macvlan "
                         f"parent (default {DEFAULT_PARENT}); compose reads $IED_LAN_PARENT "
@@ -192,14 +192,14 @@ def _compose(args: argparse.Namespace) -> int:
         with _file(args.output, "write"):
             args.output.write_text(text)
         return EXIT_OK
-    hood_of = args.neighbourhood_of or "R12"
+    hood_of = args.neighbourhood_of or HOOD_OF
     if hood_of not in {ied.name for ied in doc.ieds}:
         raise UsageError(f"{args.file}: no IED {hood_of!r}")
     lan = _lan_override(args.output)
-    text = compose_text(doc, scd, hood_of, lan.name, args.output.name)
+    text = compose_text(doc, scd, hood_of=hood_of, lan_file=lan.name, file=args.output.name)
     with _file(args.output, "write"):
         args.output.write_text(text)
-        lan.write_text(lan_text(scd, args.output.name, lan.name))
+        lan.write_text(lan_text(scd, file=args.output.name, lan_file=lan.name))
         env = args.output.parent / ".env"
         if not env.exists():
             env.write_text(ENV_FILE)

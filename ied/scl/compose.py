@@ -18,6 +18,7 @@ from ied.relay.wiring import relay_wiring
 from ied.scl.model import SclDocument, relay_names
 from ied.scl.resolve import resolve_ied
 
+HOOD_OF = "R12"  # whose neighbourhood the `neighbourhood` profile is, unless told otherwise
 SCENARIO = "configs/scenarios/l12-pole-pole.yaml"  # the grid's default, as `ied fleet`'s
 RATE = 1000  # SV samples/s per merging unit, as `ied fleet`
 TAP_FILE = "substation.pcap"
@@ -180,10 +181,9 @@ def tap_command(folder: str, iface: str) -> list[str]:
     return ["capture", "--iface", iface, "--allow-root-namespace", "-w", f"{folder}/{TAP_FILE}"]
 
 
-def compose_text(doc: SclDocument, scd: str, hood_of: str = "R12",
-                 lan_file: str = "docker-compose.lan.yml",
-                 file: str = "docker-compose.yml") -> str:
-    """The compose file for the document's relays; `scd` is the path the containers use."""
+def compose_text(doc: SclDocument, scd: str, *, hood_of: str, lan_file: str, file: str) -> str:
+    """The compose file `file` for the document's relays, its `neighbourhood` profile that of
+    `hood_of`, with `lan_file` its LAN override; `scd` is the path the containers use."""
     names = relay_names(doc)
     hood = neighbourhood(doc, hood_of)
     grid = " ".join(grid_command(scd, "eth0", f"${{IED_SCENARIO:-{SCENARIO}}}",
@@ -204,6 +204,7 @@ def compose_text(doc: SclDocument, scd: str, hood_of: str = "R12",
     return "".join(parts) + _FOOTER
 
 
-def lan_text(scd: str, file: str, lan_file: str) -> str:
-    """The override that puts the compose file's `substation` network on a host NIC."""
+def lan_text(scd: str, *, file: str, lan_file: str) -> str:
+    """The override `lan_file` that puts compose file `file`'s `substation` network on a
+    host NIC."""
     return _LAN.format(scd=scd, file=file, lan_file=lan_file)

@@ -103,9 +103,9 @@ def grid_pod(scd: str) -> dict[str, Any]:
             "spec": _pod_spec(grid_command(scd, LAN_IFACE), "Never", None)}
 
 
-def kubernetes_text(doc: SclDocument, scd: str, out: str,
-                    parent: str = DEFAULT_PARENT) -> str:
-    """The manifests as one multi-document YAML file; `scd` is the path inside the image."""
+def kubernetes_text(doc: SclDocument, scd: str, out: str, parent: str) -> str:
+    """The manifests as one multi-document YAML file `out`, the macvlan on each node's NIC
+    `parent`; `scd` is the path inside the image."""
     docs = [network_attachment(parent), *(relay_deployment(scd, name) for name in relay_names(doc)),
             grid_pod(scd)]
     header = _HEADER.format(scd=scd, parent=parent, out=out, network=NETWORK,
