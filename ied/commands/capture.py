@@ -37,32 +37,28 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError("--duration must be positive")
     configure()
     log = get_logger(command="capture")
-    link = open_link(args)  # first: a refused link leaves no empty file behind
-    try:
-        pcap = PcapWriter(args.write, flush=True)
-    except OSError as exc:
-        link.close()
-        raise UsageError(f"{args.write}: cannot write: {exc.strerror}") from None
     written = 0
-    with pcap:
-        loop = Loop()
-        loop.install_signal_handlers()  # `docker compose stop tap` ends the file cleanly
-
-        def on_frame(frame: bytes, now: float) -> bool:
-            nonlocal written
-            if args.count is None or written < args.count:
-                pcap.write(frame)
-                written += 1
-            if args.count is not None and written >= args.count:
-                loop.stop()
-            return False  # no timers to re-arm
-
-        loop.add_link(link, on_frame)
-        log.info("listening", iface=args.iface, file=str(args.write))
-        until = loop.clock() + args.duration if args.duration else float("inf")
+    with open_link(args) as link:  # first: a refused link leaves no empty file behind
         try:
+            pcap = PcapWriter(args.write, flush=True)
+        except OSError as exc:
+            raise UsageError(f"{args.write}: cannot write: {exc.strerror}") from None
+        with pcap:
+            loop = Loop()
+            loop.install_signal_handlers()  # `docker compose stop tap` ends the file cleanly
+
+            def on_frame(frame: bytes, now: float) -> bool:
+                nonlocal written
+                if args.count is None or written < args.count:
+                    pcap.write(frame)
+                    written += 1
+                if args.count is not None and written >= args.count:
+                    loop.stop()
+                return False  # no timers to re-arm
+
+            loop.add_link(link, on_frame)
+            log.info("listening", iface=args.iface, file=str(args.write))
+            until = loop.clock() + args.duration if args.duration else float("inf")
             loop.run(until=until)
-        finally:
-            link.close()
     log.info("done", frames=written, file=str(args.write))
     return 0
