@@ -3,9 +3,9 @@
 
 The frames given (hex) are sent in turn, again and again, at `--rate` frames/s, in batches
 of one sendmmsg where C runs (a loop of send() otherwise). Pacing is per batch; a sender
-the host held up catches up at once (a flood may come in bursts), by at most CATCH_UP. Prints
-{"event": "flooding"} once its socket is open and, at the end (or on SIGTERM),
-{"event": "flooded", "frames": N, "seconds": S}, the rate as measured at the sender.
+the host held up catches up at once (a flood may come in bursts), by at most CATCH_UP. At the
+end (or on SIGTERM) prints {"event": "flooded", "frames": N, "seconds": S}, the rate as
+measured at the sender.
 """
 
 from __future__ import annotations
@@ -58,7 +58,6 @@ def main() -> int:
     signal.signal(signal.SIGTERM, stop)
     frames = [bytes.fromhex(text) for text in args.frames]
     with RawLink(args.iface, ethertypes=(0x88B8,)) as link:
-        print(json.dumps({"event": "flooding"}), flush=True)
         sent, seconds = flood(link, frames, args.rate, args.seconds, running)
     print(json.dumps({"event": "flooded", "frames": sent, "seconds": round(seconds, 6)}),
           flush=True)
