@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import secrets
 import sys
 import time
 from datetime import datetime
@@ -115,7 +116,7 @@ def generate(args: argparse.Namespace) -> int:
     schedule = _schedule(args)
     names = scl_names(args.scl)  # SclError names the file
     store = provision_keystore([*names.goose, *names.sv], algorithm, seed=args.seed,
-                               schedule=schedule)
+                               random_bytes=secrets.token_bytes, schedule=schedule)
     try:
         fd = os.open(args.out, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, OWNER_ONLY)
         os.fchmod(fd, OWNER_ONLY)  # open's mode applies only to a file it creates

@@ -1,5 +1,6 @@
 """Key files for a whole substation: keys per control block (gocbRef or svID), fresh from
-the operating system's random source, or derived from a seed so that a test or a lab makes
+a random source the caller passes in (`ied keys generate`: the operating system's), so the
+module itself stays pure, or derived from a seed so that a test or a lab makes
 the same file twice. A derived key is only as secret as its seed: for labs, not for a
 substation.
 
@@ -13,8 +14,7 @@ from __future__ import annotations
 import hashlib
 import hmac
 import math
-import secrets
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 from ied.security.keys import Key, KeyRing, KeyStore
 from ied.security.mac import MacAlgorithm
@@ -42,13 +42,19 @@ def rotation(start: float, every: float, count: int, overlap: float
             for i in range(count)]
 
 
-def provision_keystore(streams: Iterable[str], algorithm: MacAlgorithm, *, seed: str | None = None,
-              schedule: Sequence[tuple[float, float]] = ALWAYS) -> KeyStore:
+def provision_keystore(streams: Iterable[str], algorithm: MacAlgorithm, *,
+                       seed: str | None = None,
+                       random_bytes: Callable[[int], bytes] | None = None,
+                       schedule: Sequence[tuple[float, float]] = ALWAYS) -> KeyStore:
     """A KeyStore with a key per entry of `schedule` (ids 1, 2, ... valid over its times)
-    for each of `streams`, in their order; random keys unless `seed` is given."""
+    for each of `streams`, in their order; keys derived from `seed`, or without one drawn
+    from `random_bytes` (the caller's random source, e.g. secrets.token_bytes)."""
     def secret(stream: str, key_id: int) -> bytes:
-        return (secrets.token_bytes(KEY_OCTETS) if seed is None
-                else derived_secret(seed, stream, key_id))
+        if seed is not None:
+            return derived_secret(seed, stream, key_id)
+        if random_bytes is None:
+            raise ValueError("random keys need a random source (random_bytes) or a seed")
+        return random_bytes(KEY_OCTETS)
 
     def ring(stream: str) -> KeyRing:
         ids = range(FIRST_KEY_ID, FIRST_KEY_ID + len(schedule))

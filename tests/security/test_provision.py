@@ -4,6 +4,8 @@ twice."""
 
 from __future__ import annotations
 
+import secrets
+
 import pytest
 
 from ied.security.keys import MIN_KEY_OCTETS, dump_keystore, parse_keystore
@@ -18,7 +20,7 @@ def secrets_of(store: object) -> list[bytes]:
 
 
 def test_every_stream_gets_one_key_valid_always_under_the_algorithm() -> None:
-    store = provision_keystore(STREAMS, HMAC_SHA256)
+    store = provision_keystore(STREAMS, HMAC_SHA256, random_bytes=secrets.token_bytes)
     assert list(store.rings) == STREAMS
     for ring in store.rings.values():
         assert ring.algorithm == HMAC_SHA256
@@ -37,10 +39,27 @@ def test_a_seed_gives_the_same_file_twice_and_distinct_keys_per_stream() -> None
 
 
 def test_random_keys_differ_between_runs_and_read_back() -> None:
-    one = provision_keystore(STREAMS, HMAC_SHA256_128)
-    two = provision_keystore(STREAMS, HMAC_SHA256_128)
+    one = provision_keystore(STREAMS, HMAC_SHA256_128, random_bytes=secrets.token_bytes)
+    two = provision_keystore(STREAMS, HMAC_SHA256_128, random_bytes=secrets.token_bytes)
     assert not set(secrets_of(one)) & set(secrets_of(two))
     assert parse_keystore(dump_keystore(one)) == one
+
+
+def test_random_keys_come_from_the_callers_source_and_need_one() -> None:
+    drawn: list[int] = []
+
+    def counter(octets: int) -> bytes:
+        drawn.append(octets)
+        return len(drawn).to_bytes(octets, "big")
+
+    store = provision_keystore(STREAMS, HMAC_SHA256_128, random_bytes=counter)
+    assert secrets_of(store) == [n.to_bytes(32, "big") for n in (1, 2, 3)]
+    assert drawn == [32] * len(STREAMS)
+    seeded = provision_keystore(STREAMS, HMAC_SHA256_128, seed="lab", random_bytes=counter)
+    assert len(drawn) == len(STREAMS)  # a seed draws nothing
+    assert seeded == provision_keystore(STREAMS, HMAC_SHA256_128, seed="lab")
+    with pytest.raises(ValueError, match="random source"):
+        provision_keystore(STREAMS, HMAC_SHA256_128)
 
 
 def test_a_rotation_schedule_gives_successive_overlapping_keys_that_read_back() -> None:
