@@ -22,7 +22,6 @@ from functools import partial
 from pathlib import Path
 
 from ied.commands.common import add_keys_arg, load_keys
-from ied.commands.relay import load_groups
 from ied.config_paths import CONFIGS, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS, DefaultFile
 from ied.errors import UsageError
 from ied.fleet.impaired import ImpairmentPlan
@@ -32,11 +31,12 @@ from ied.fleet.supervisor import RESTART_LIMIT, parse_kill
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import load_grid
 from ied.link.impairment import parse_spec
+from ied.relay.settings_files import load_groups
 from ied.scl.loader import load
+from ied.scl.model import relay_names
 from ied.simulator.wiring import grid_wiring
 
 DEFAULT_SCENARIO = DefaultFile(CONFIGS, "scenarios/l12-pole-pole.yaml")
-RELAY_TYPE = "relay"
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -104,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
     wiring = grid_wiring(doc, "GRID")
     if not args.settings.exists():
         raise UsageError(f"{args.settings}: no such settings file (run `ied settings derive`)")
-    known = [ied.name for ied in doc.ieds if ied.type == RELAY_TYPE]
+    known = relay_names(doc)
     relays = known if args.relays is None else [r.strip() for r in args.relays.split(",")]
     unknown = sorted(set(relays) - set(known))
     if unknown:

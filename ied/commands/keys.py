@@ -19,15 +19,15 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import secrets
 import sys
 import time
 from datetime import datetime
 from pathlib import Path
 
+from ied.commands.common import scl_names
 from ied.config_paths import MICROGRID_SCD
 from ied.errors import UsageError
-from ied.scl.loader import load
-from ied.scl.naming import DataSetNames
 from ied.security.keys import dump_keystore
 from ied.security.mac import HMAC_SHA256_128, algorithm_named
 from ied.security.provision import ALWAYS, provision_keystore, rotation
@@ -114,11 +114,12 @@ def generate(args: argparse.Namespace) -> int:
     if args.seed == "":
         raise UsageError("--seed must not be empty")
     schedule = _schedule(args)
-    names = DataSetNames.from_document(load(args.scl))  # SclError names the file
+    names = scl_names(args.scl)  # SclError names the file
     store = provision_keystore([*names.goose, *names.sv], algorithm, seed=args.seed,
-                               schedule=schedule)
+                               random_bytes=secrets.token_bytes, schedule=schedule)
     try:
         fd = os.open(args.out, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, OWNER_ONLY)
+        os.fchmod(fd, OWNER_ONLY)  # open's mode applies only to a file it creates
         with os.fdopen(fd, "w") as out:
             out.write(dump_keystore(store))
     except OSError as exc:
