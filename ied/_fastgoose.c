@@ -1049,7 +1049,7 @@ static PyObject *sv_supervise(PyObject *self, PyObject *args) {
  * current as _on_sv moves them, the progress mark is written, and the answer is True.
  * Otherwise nothing is touched and the answer is None: the reference takes the frame.
  * A stream whose config requires security is taken only with `check`, the reference's tag
- * check (check(frame, now) -> None when the tag is valid, else its reason), called on a
+ * check (check(frame) -> None when the tag is valid, else its reason), called on a
  * frame just before it would be taken: one it refuses goes to the reference, which rejects
  * it with that reason. Without `check` there is no taker for such a stream (None). */
 static PyObject *N_samples_seen, *N_last, *N_time, *N_current, *N_unsynced, *N_mark,
@@ -1158,7 +1158,7 @@ static int rest_sample(const unsigned char *b, Py_ssize_t len, const unsigned ch
         attr_double(gate, N_samples_seen, &seen_count))
         return -1;
     if (check != NULL) {                                          /* the IEC 62351-6 tag */
-        PyObject *reason = PyObject_CallFunction(check, "Od", frame, now);
+        PyObject *reason = PyObject_CallOneArg(check, frame);
         if (reason == NULL) return -1;
         int valid = reason == Py_None;
         Py_DECREF(reason);

@@ -211,17 +211,16 @@ class RelayNode:
         merging-unit stream that requires a tag, the taker calls the reference's tag
         check (ied.security.extension.verify) on each sample it would take, and leaves
         one whose tag fails to `receive`, which rejects it with the reason. The key's
-        validity is judged at `gate.utc`, the wake-up's UTC reading (the C taker passes
-        the check only `now`)."""
+        validity is judged at `gate.utc`, the wake-up's UTC reading."""
         if fast is None:
             return None
         sv = self.sv_in
         config = self._rest_state.config
-        check: Callable[[bytes, float], str | None] | None = None
+        check: Callable[[bytes], str | None] | None = None
         if config.security_required:
             ring, gate = sv.key_ring(config.sv_id), self.gate
 
-            def tag_check(frame: bytes, _now: float) -> str | None:
+            def tag_check(frame: bytes) -> str | None:
                 return verify(frame, ring, gate.utc)
 
             check = tag_check
