@@ -2,7 +2,7 @@
 # R32 clears its end by rule 3 at once (its opposite adjacent is silent). Bus 2's other
 # infeeds are cleared by rule 3 as remote backup, one after another as the fault current
 # shifts onto them: R43 (it sees R32 picked up and R23 silent), R52, R42 and last R12, about
-# 200 ms after inception, against the paper's 0.66-1.01 ms. S2 keeps feeding the fault
+# 160 ms after inception, against the paper's 0.66-1.01 ms. S2 keeps feeding the fault
 # through R23's closed breaker: a breaker-failure scheme at bus 2 would be needed (README,
 # Known limits).
 name: pole-pole fault on L23 at 50 %, R23 silent

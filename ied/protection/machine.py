@@ -183,6 +183,11 @@ class RelayMachine:
         return self._group
 
     @property
+    def condition(self) -> GridCondition:
+        """The grid condition last heard: what selected the active or pending group."""
+        return self._condition
+
+    @property
     def pending_group(self) -> SettingGroup | None:
         """A group selected by the grid condition but held back while picked up."""
         return self._pending

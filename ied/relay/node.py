@@ -183,6 +183,7 @@ class RelayNode:
         return {
             "relay": self.wiring.name, "state": m.state.name, "picked_up": m.picked_up,
             "tripped": m.tripped, "active_group": m.active_group.number,
+            "condition": m.condition.to_dict(),
             "pickup_a": m.active_group.pickup_a, "current_a": self.gate.current,
             "sample_time_s": self.gate.time,
             "health": self.health(), "stale_streams": sorted(self._stale),
@@ -336,8 +337,12 @@ class RelayNode:
                 and event.reason != Reason.RETRANSMISSION):
             def off(entry: int) -> bool:
                 return entry < len(values) and values[entry].value is False
+            # A line is out of service once every breaker on it is open. With one end
+            # open it is still live from the other, and may still carry a fault: a
+            # failed relay's line (Table V) keeps the group of the condition before.
+            closed_lines = {line for entry, line, _ in grid.breakers if not off(entry)}
             condition = GridCondition.of(
-                {line for entry, line, _ in grid.breakers if off(entry)},
+                {line for _, line, _ in grid.breakers if line not in closed_lines},
                 {source for entry, source in grid.sources if off(entry)})
             open_breakers = frozenset(relay for entry, _, relay in grid.breakers if off(entry))
             out.decisions += self.machine.grid_condition(condition, self.gate.time,

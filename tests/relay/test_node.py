@@ -10,8 +10,11 @@ from typing import Any
 import pytest
 
 from ied._accel import fast
+from ied.data import Data
 from ied.goose.pdu import decode_frame
+from ied.goose.publisher import GoosePublisher
 from ied.protection.events import Pickup, Trip, TripDelayed
+from ied.protection.groups import GridCondition
 from ied.relay.node import HEALTH_ALARM, HEALTH_OK, NOTHING, RelayNode
 from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
@@ -161,6 +164,29 @@ def test_a_trip_due_on_the_sample_that_drops_off_still_reaches_the_wire(
     decisions, sent = feed(node, [peers.current(0.0)], 0.05)
     assert [d.rule for d in decisions if isinstance(d, Trip)] == [2]
     assert published(sent)[-1] == (True, True)
+
+
+def test_a_line_is_out_of_service_only_once_both_its_breakers_are_open(
+        r12: tuple[RelayNode, Peers]) -> None:
+    """One end open leaves the line live from the other, perhaps still faulted (Table V's
+    failed relay): the relay keeps the condition, and its group, of before."""
+    node, _ = r12
+    grid = node.wiring.grid
+    assert grid is not None
+    publisher = GoosePublisher(grid.stream, bytes(6))
+
+    def condition(open_relays: set[str], now: float) -> GridCondition:
+        values = [Data("boolean", True)] * (len(grid.breakers) + len(grid.sources))
+        for entry, _, relay in grid.breakers:
+            if relay in open_relays:
+                values[entry] = Data("boolean", False)
+        feed(node, [publisher.change(tuple(values), now, 1.7e9 + now)], now)
+        return node.machine.condition
+
+    assert {line for _, line, relay in grid.breakers if relay in ("R25", "R52")} == {"L25"}
+    assert condition({"R52"}, 0.01) == GridCondition()
+    assert condition({"R52", "R25"}, 0.02) == GridCondition.of(["L25"])
+    assert node.status()["condition"] == {"lines_out": ["L25"], "sources_out": []}
 
 
 def test_the_sample_clock_reads_the_first_samples_smpcnt(r12: tuple[RelayNode, Peers]) -> None:
