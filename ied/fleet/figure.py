@@ -24,10 +24,13 @@ class Panel:
 
     relay: str
     currents: Sequence[tuple[float, float]]          # (ms, A) from the capture
-    pickup_a: float | None                           # the active group's StrVal
+    pickup_a: float | None                           # the StrVal it picked up on (IDMT's)
     events: Sequence[tuple[str, float]] = field(default_factory=tuple)  # (label, ms)
     idmt_trip_ms: float | None = None
     idmt_breaker_ms: float | None = None
+    # the active group's StrVal over the run: (ms from which it holds, A), in time order;
+    # empty: pickup_a throughout
+    active_pickups: Sequence[tuple[float, float]] = field(default_factory=tuple)
 
 
 def idmt_trip_ms(currents: Sequence[tuple[float, float]], pickup_a: float,
@@ -63,7 +66,12 @@ def draw(panels: Sequence[Panel], title: str, png: Path, svg: Path | None = None
         if panel.currents:
             ax.plot([t for t, _ in panel.currents], [a for _, a in panel.currents],
                     color="tab:blue", lw=1.4, label=f"{panel.relay} current (SV)")
-        if panel.pickup_a is not None:
+        if len(panel.active_pickups) > 1 and panel.currents:
+            steps = [*panel.active_pickups, (panel.currents[-1][0], panel.active_pickups[-1][1])]
+            ax.step([t for t, _ in steps], [a for _, a in steps], where="post",
+                    color="tab:gray", ls="--", lw=1, label="active pickup: "
+                    + " -> ".join(f"{a:g} A" for _, a in panel.active_pickups))
+        elif panel.pickup_a is not None:
             ax.axhline(panel.pickup_a, color="tab:gray", ls="--", lw=1,
                        label=f"pickup {panel.pickup_a:g} A")
         events = list(panel.events)

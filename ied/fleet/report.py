@@ -181,6 +181,11 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
                        and r["time"] <= start), running.get("group", 1))
         group = groups[relay].group(int(pickup["group"] if pickup else active))
         ms = [((t - start) * 1000, a) for t, a in view.currents.get(relay, [])]
+        strval = groups[relay].group
+        active_pickups = [(ms[0][0] if ms else 0.0, strval(int(active)).pickup_a)]
+        active_pickups += [((r["time"] - start) * 1000, strval(int(r["group"])).pickup_a)
+                           for r in log if r.get("decision") == "GroupChange"
+                           and r["time"] > start]
         events = []
         if pickup is not None:
             events.append((f"{relay} pickup", (pickup["time"] - start) * 1000))
@@ -200,7 +205,8 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
         clearing_ms = (None if received is None else
                        (received["opens_at_s"] - received["model_time_s"]) * 1000)
         panels.append(Panel(relay, ms, group.pickup_a, events, idmt,
-                            None if idmt is None or clearing_ms is None else idmt + clearing_ms))
+                            None if idmt is None or clearing_ms is None else idmt + clearing_ms,
+                            active_pickups))
     return panels
 
 

@@ -40,3 +40,14 @@ def test_a_figure_is_drawn_with_every_instant(tmp_path: Path) -> None:
     for label in ("R12 current (SV)", "pickup 845.5 A", "neighbour R21 pickup GOOSE: 1.0 ms",
                   "R12 breaker open: 36.0 ms", "IDMT trip: 95.0 ms", "IDMT breaker open"):
         assert label in text, label
+
+
+def test_the_active_pickup_follows_the_relays_group_changes(tmp_path: Path) -> None:
+    pytest.importorskip("matplotlib")
+    panel = Panel("R12", [(float(t), 100.0) for t in range(-20, 80)], 62.32, (), None, None,
+                  [(-20.0, 62.32), (49.0, 106.7)])
+    png, svg = tmp_path / "f.png", tmp_path / "f.svg"
+    assert draw([panel], "L25", png, svg)
+    text = svg.read_text()
+    assert "active pickup: 62.32 A -&gt; 106.7 A" in text  # the SVG escapes ">"
+    assert "pickup 62.32 A" not in text  # one line that moves, not a fixed one
