@@ -75,8 +75,7 @@ class MemoryFleet:
             sample_rate=rate or wiring.merging_units[0].stream.smp_rate,
             clearing=protection.coordination.clearing, start=0.0,
             silent=frozenset(scenario.silenced_relays),
-            merging_units=frozenset(mu.name for mu in wiring.merging_units
-                                    if set(mu.relays) & set(running)), keys=keys)
+            merging_units=frozenset(wiring.units_heard_by(running)), keys=keys)
         self.stations.append(Station(grid_name, self.grid, link))
 
     def run(self) -> dict[str, list[dict[str, Any]]]:

@@ -279,14 +279,14 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
     def socket(name: str) -> Path:
         return run_dir / f"{name}.sock"
 
-    units = sorted({mu.name for mu in wiring.merging_units if set(mu.relays) & set(relays)})
     return run_fleet(
         scl=scl, relays=relays, out=out, progress=progress, kills=kills,
         restart_after=restart_after, impairment=impairment,
         grid_argv=["grid", *common, "--scenario", str(scenario.resolve()),
                    "--config", str(config.resolve()),
                    *(["--rate", str(rate)] if rate is not None else []),
-                   "--merging-units", ",".join(units), "--run-dir", str(run_dir)],
+                   "--merging-units", ",".join(wiring.units_heard_by(relays)),
+                   "--run-dir", str(run_dir)],
         relay_argv=lambda name: ["relay", *common, "--ied", name,
                                  "--settings", str(settings.resolve()),
                                  "--config", str(config.resolve()),

@@ -9,6 +9,7 @@ to every relay's trip (ExtRefs with role=trip).
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from ied.goose.stream import GooseStreamConfig
@@ -45,6 +46,12 @@ class GridWiring:
     sources: tuple[str, ...]    # source names, after the breakers
     trips: tuple[TripInput, ...]
     merging_units: tuple[MergingUnit, ...]
+
+    def units_heard_by(self, relays: Iterable[str]) -> list[str]:
+        """The merging units some of `relays` listen to, by name: all a run of just those
+        relays needs the grid to send."""
+        running = set(relays)
+        return sorted(mu.name for mu in self.merging_units if running & set(mu.relays))
 
 
 def grid_wiring(doc: SclDocument, name: str) -> GridWiring:
