@@ -1,14 +1,17 @@
 """`ied bench fleet`: the whole emulator against real time, in one go.
 
-Three runs on lab bridges with the SCL's static multicast entries:
+Two runs on lab bridges with the SCL's static multicast entries, each beside its floor:
 - the full fleet (40 relays and the grid), steady state then a pole-pole fault on L12, at
   1000 samples/s per merging unit;
 - the L12 neighbourhood (R12, R21, R23, R24, R25, R32, R42, R52 and the grid) at 4800/s;
-- the floor: one minimal receiver per relay (recv + C decode only, ied.bench.floor_receiver)
-  on the same bridge, with the same SV streams from an unpaced `ied grid`.
-Each gives its real-time factor (model time / wall time), the CPU a relay spends per frame
-it receives (from /proc over the frames its counters show) beside the floor's, the
-supervision events while the grid ran steady, and how idle the machine was.
+- a run's floor: one minimal receiver per relay of the run (recv + C decode only,
+  ied.bench.floor_receiver) on the same bridge, with the same SV streams at the same rate
+  from an unpaced `ied grid`.
+Each gives its real-time factor (model time / wall time), the cores real time needs at its
+floor (receivers and the grid feeding them: at or above the CPUs, the target is out of
+reach), the CPU a relay spends per frame it receives (from /proc over the frames its
+counters show) beside its floor's, the supervision events while the grid ran steady, and
+how idle the machine was.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from statistics import median
 
@@ -36,6 +40,7 @@ from ied.runtime.log_events import FAULT_INCEPTION, GRID_RUNNING, GRID_STOPPED, 
 from ied.scl.loader import load
 from ied.scl.model import relay_names
 from ied.scl.resolve import resolve_ied
+from ied.simulator.wiring import grid_wiring
 from ied.supervision import Kind
 
 NEIGHBOURHOOD = ("R12", "R21", "R23", "R24", "R25", "R32", "R42", "R52")
@@ -103,41 +108,61 @@ def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: 
     ], per_frame
 
 
-def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
-           progress: Callable[[str], None]) -> tuple[float, float, tuple[float, float], float]:
-    """CPU per received frame of minimal receivers at the full fleet's ports; the cores
-    they, and the grid publisher feeding them, take per second of model time (what real
-    time needs of them); and how idle the machine was."""
+@dataclass(frozen=True, slots=True)
+class Floor:
+    """What minimal receivers at a run's relay ports cost, fed by the grid publisher alone."""
+
+    per_frame_us: float          # median over receivers of CPU per received frame
+    receiver_cores: float        # CPU seconds per model second, all receivers
+    grid_cores: tuple[float, float]  # the grid publisher's: (user, kernel) per model second
+    idle: float                  # the machine's idle share meanwhile
+
+    @property
+    def cores(self) -> float:
+        """What real time needs at the floor: receivers and the grid feeding them."""
+        return self.receiver_cores + sum(self.grid_cores)
+
+
+def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: Path,
+           progress: Callable[[str], None]) -> Floor:
+    """Minimal receivers at `relays`' ports, with the SV streams those relays hear from an
+    unpaced `ied grid` (only those merging units, as `ied fleet` sends): CPU per received
+    frame, the cores they and the grid take per second of model time, how idle the
+    machine was."""
     scl = MICROGRID_SCD.find()
     doc = load(scl)
     wirings = {name: relay_wiring(resolve_ied(doc, name)) for name in relays}
-    scenario = _scenario(folder, "floor", seconds, fault=False)
+    units = grid_wiring(doc, "GRID").units_heard_by(relays)
+    name = f"floor-{label}"
+    scenario = _scenario(folder, name, seconds, fault=False)
     me = [sys.executable, "-m"]
-    progress(f"fleet: floor: {len(relays)} minimal receivers at {rate:g}/s for {seconds:g} s")
-    with Lab("floor") as lab:
+    progress(f"fleet: floor ({label}): {len(relays)} minimal receivers at {rate:g}/s for "
+             f"{seconds:g} s")
+    with Lab(name) as lab:
         grid_host = lab.add_host("GRID")
         procs = {}
-        for name, wiring in wirings.items():
-            host = lab.add_host(name)
+        for relay, wiring in wirings.items():
+            host = lab.add_host(relay)
             lab.add_mdb(host, wiring.measurement.stream.dst_mac)
-            procs[name] = host.popen([*me, "ied.bench.floor_receiver", "--iface", "eth0"],
-                                     cwd=CHECKOUT, stdout=subprocess.PIPE,
-                                     stderr=subprocess.DEVNULL, text=True)
-        for name, proc in procs.items():
+            procs[relay] = host.popen([*me, "ied.bench.floor_receiver", "--iface", "eth0"],
+                                      cwd=CHECKOUT, stdout=subprocess.PIPE,
+                                      stderr=subprocess.DEVNULL, text=True)
+        for relay, proc in procs.items():
             assert proc.stdout is not None  # read here only up to its ready line
             try:
-                LineReader(proc.stdout, f"floor receiver {name}", proc).expect(
+                LineReader(proc.stdout, f"floor receiver {relay}", proc).expect(
                     has_event("ready"), START_TIMEOUT)
             except ProcessLineError as exc:
                 raise LabError(str(exc)) from None
-        log = folder / "floor-grid.jsonl"
+        log = folder / f"{name}-grid.jsonl"
         with log.open("wb") as err:
             idle0 = machine_jiffies()
             cpu0 = session_cpu_seconds(p.pid for p in procs.values())
             grid = grid_host.popen(
                 [*me, "ied", "grid", "--scl", str(scl), "--iface", "eth0",
                  "--config", str(GRID_DESCRIPTION.find()), "--scenario", str(scenario),
-                 "--rate", str(rate), "--run-dir", str(folder / "floor-run")],
+                 "--rate", str(rate), "--merging-units", ",".join(units),
+                 "--run-dir", str(folder / f"{name}-run")],
                 cwd=CHECKOUT, stdout=subprocess.DEVNULL, stderr=err)
             grid_cpu = (0.0, 0.0)
             while grid.poll() is None:  # its CPU while it lives (a session ends with it)
@@ -147,16 +172,16 @@ def _floor(relays: list[str], rate: float, seconds: float, folder: Path,
             cpu1 = session_cpu_seconds(p.pid for p in procs.values())
             idle1 = machine_jiffies()
         frames = {}
-        for name, proc in procs.items():
+        for relay, proc in procs.items():
             proc.terminate()
             out, _ = proc.communicate(timeout=10)
-            frames[name] = json.loads(out.strip().splitlines()[-1])["frames"]
-    cpu = {name: cpu1[p.pid] - cpu0[p.pid] for name, p in procs.items()}
-    idle = (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1])
+            frames[relay] = json.loads(out.strip().splitlines()[-1])["frames"]
+    cpu = {relay: cpu1[p.pid] - cpu0[p.pid] for relay, p in procs.items()}
     model_s = float(next(r for r in read_log(log) if r.get("event") == GRID_STOPPED)
                     ["model_time_s"])
-    return (_per_frame_us(cpu, frames), sum(cpu.values()) / model_s,
-            (grid_cpu[0] / model_s, grid_cpu[1] / model_s), idle)
+    return Floor(_per_frame_us(cpu, frames), sum(cpu.values()) / model_s,
+                 (grid_cpu[0] / model_s, grid_cpu[1] / model_s),
+                 (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1]))
 
 
 def _model_cores() -> float:
@@ -179,35 +204,33 @@ def _real_time_floor(label: str, needed: float, detail: str) -> Figure:
 def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
     relays = relay_names(load(MICROGRID_SCD.find()))
     steady = 2.0 if quick else 10.0
+    runs = (("full", relays, 1000.0, steady), ("neighbourhood", list(NEIGHBOURHOOD), 4800.0,
+                                               steady / 2))
     with tempfile.TemporaryDirectory(prefix="ied-bench-fleet-") as tmp:
         folder = Path(tmp)
-        floor_us, floor_cores, grid_cores, floor_idle = _floor(relays, 1000.0, steady / 2,
-                                                               folder, progress)
+        floors = {label: _floor(label, names, rate, seconds / 2, folder, progress)
+                  for label, names, rate, seconds in runs}
         model_cores = _model_cores()
-        full, full_us = _fleet("full", relays, 1000.0, steady, folder, progress)
-        hood, hood_us = _fleet("neighbourhood", list(NEIGHBOURHOOD), 4800.0, steady / 2,
-                               folder, progress)
-    floor_detail = (f"floor: {len(relays)} receivers doing recv + C decode only on the same "
-                    f"bridge and SV load (1000/s), machine idle {floor_idle:.0%}; median "
-                    "over relays of CPU seconds / frames counted while the grid ran")
-    cpu = [Figure(f"fleet {label}: CPU per received frame per relay", us, "us/frame",
-                  reference="floor receiver", reference_value=floor_us, ratio=us / floor_us,
-                  target=f"<= {CPU_RATIO_TARGET}x the floor",
-                  met=us / floor_us <= CPU_RATIO_TARGET, detail=floor_detail)
-           for label, us in (("full", full_us), ("neighbourhood", hood_us))]
-    hood_cores = floor_us * 1e-6 * len(NEIGHBOURHOOD) * 4800.0
-    floors = [
-        _real_time_floor("full", floor_cores + sum(grid_cores),
-                         f"measured, CPU per model second at 1000/s: {len(relays)} floor "
-                         f"receivers {floor_cores:.2f} + the grid publisher feeding them "
-                         f"{sum(grid_cores):.2f} ({grid_cores[0]:.2f} in Python and C, "
-                         f"{grid_cores[1]:.2f} in the kernel, which delivers every frame to "
-                         f"its bridge ports in the sender's context; the model alone "
-                         f"{model_cores:.2f})"),
-        _real_time_floor("neighbourhood", hood_cores + model_cores,
-                         f"estimated: {len(NEIGHBOURHOOD)} receivers at 4800 frames/s at the "
-                         f"floor's {floor_us:.1f} us per frame {hood_cores:.2f} + the grid "
-                         f"model alone {model_cores:.2f} (its steps/s needed over those it "
-                         "makes), before SV encoding and sending"),
-    ]
-    return full[:1] + hood[:1] + floors + cpu + full[1:] + hood[1:]
+        fleets = {label: _fleet(label, names, rate, seconds, folder, progress)
+                  for label, names, rate, seconds in runs}
+    real_time, cpu = [], []
+    for label, names, rate, _ in runs:
+        floor = floors[label]
+        real_time.append(_real_time_floor(
+            label, floor.cores,
+            f"measured, CPU per model second at {rate:g}/s: {len(names)} floor receivers "
+            f"{floor.receiver_cores:.2f} + the grid publisher feeding them "
+            f"{sum(floor.grid_cores):.2f} ({floor.grid_cores[0]:.2f} in Python and C, "
+            f"{floor.grid_cores[1]:.2f} in the kernel, which delivers every frame to its "
+            f"bridge ports in the sender's context; the model alone {model_cores:.2f})"))
+        us = fleets[label][1]
+        cpu.append(Figure(
+            f"fleet {label}: CPU per received frame per relay", us, "us/frame",
+            reference="floor receiver", reference_value=floor.per_frame_us,
+            ratio=us / floor.per_frame_us, target=f"<= {CPU_RATIO_TARGET}x the floor",
+            met=us / floor.per_frame_us <= CPU_RATIO_TARGET,
+            detail=f"floor: {len(names)} receivers doing recv + C decode only on the same "
+                   f"bridge and SV load ({rate:g}/s), machine idle {floor.idle:.0%}; median "
+                   "over relays of CPU seconds / frames counted while the grid ran"))
+    full, hood = fleets["full"][0], fleets["neighbourhood"][0]
+    return full[:1] + hood[:1] + real_time + cpu + full[1:] + hood[1:]

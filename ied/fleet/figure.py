@@ -79,10 +79,17 @@ def draw(panels: Sequence[Panel], title: str, png: Path, svg: Path | None = None
             events.append(("IDMT trip", panel.idmt_trip_ms))
         if panel.idmt_breaker_ms is not None:
             events.append(("IDMT breaker open", panel.idmt_breaker_ms))
+        # An instant past the captured current (a slow IDMT trip) is named, not drawn: drawn,
+        # it would squeeze the run into a corner of the axis.
+        end = max((t for t, _ in panel.currents), default=math.inf)
         for label, at in events:
             kind = next((k for k in styles if k in label), "trip")
             colour, style = styles[kind]
-            ax.axvline(at, color=colour, ls=style, lw=1.2, label=f"{label}: {at:.1f} ms")
+            if at > end:
+                ax.plot([], [], color=colour, ls=style, lw=1.2,
+                        label=f"{label}: {at:.1f} ms (after the plot)")
+            else:
+                ax.axvline(at, color=colour, ls=style, lw=1.2, label=f"{label}: {at:.1f} ms")
         ax.set_ylabel("current (A)")
         ax.set_title(panel.relay, loc="left", fontsize=10)
         ax.yaxis.set_major_locator(MaxNLocator(nbins=6, steps=[1, 2, 2.5, 5, 10]))

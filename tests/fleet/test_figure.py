@@ -51,3 +51,14 @@ def test_the_active_pickup_follows_the_relays_group_changes(tmp_path: Path) -> N
     text = svg.read_text()
     assert "active pickup: 62.32 A -&gt; 106.7 A" in text  # the SVG escapes ">"
     assert "pickup 62.32 A" not in text  # one line that moves, not a fixed one
+
+
+def test_an_instant_after_the_captured_current_is_named_but_not_drawn(tmp_path: Path) -> None:
+    pytest.importorskip("matplotlib")
+    currents = [(float(t), 900.0 if t >= 0 else 50.0) for t in range(-100, 400)]
+    late = Panel("R12", currents, 952.14, [("R12 trip GOOSE", 163.0)], 2942.9, 2966.9)
+    png, svg = tmp_path / "late.png", tmp_path / "late.svg"
+    assert draw([late], "L23", png, svg)
+    text = svg.read_text()
+    assert "IDMT trip: 2942.9 ms (after the plot)" in text
+    assert "R12 trip GOOSE: 163.0 ms" in text and "163.0 ms (after" not in text
