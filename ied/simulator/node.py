@@ -12,6 +12,8 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 
+import numpy as np
+
 from ied.data import Data
 from ied.goose.pdu import GooseFrame
 from ied.goose.publisher import GoosePublisher
@@ -124,11 +126,13 @@ class GridNode:
             del self._openings[relay]
             model.open_breaker(relay)
             out.events.append(BreakerOpen(model.time_s, relay))
-        currents = measured.relay_current
+        # One numpy pass for every channel, then Python ints: indexing and rounding numpy
+        # scalars one by one cost more than the model step. np.rint rounds half to even,
+        # as round() does; 9-2LE INT32 channels saturate, never wrap.
+        milliamps = np.clip(np.rint(measured.relay_current * MILLIAMPS_PER_AMP),
+                            -INT32_MAX, INT32_MAX).astype(np.int64).tolist()
         for publisher, indices in self._channels:
-            values = tuple(max(-INT32_MAX, min(INT32_MAX, round(currents[i] * MILLIAMPS_PER_AMP)))
-                           for i in indices)  # 9-2LE INT32 channels saturate, never wrap
-            frame = publisher.sample(values, utc=utc)
+            frame = publisher.sample(tuple(milliamps[i] for i in indices), utc=utc)
             if frame is not None:
                 out.frames.append(frame)
         self._samples += 1

@@ -29,7 +29,8 @@ class _Template(NamedTuple):
     frame: bytes
     smp_cnt_at: int
     sample_at: int
-    layout: struct.Struct
+    layout: struct.Struct  # (value, quality) per channel
+    values: struct.Struct  # value per channel; its pad bytes write quality 0 (good)
 
 
 class SvPublisher:
@@ -65,16 +66,21 @@ class SvPublisher:
     def next_deadline(self) -> float:
         return self._start + self._sent / self.config.smp_rate
 
-    def _patched(self, values: tuple[int, ...], qualities: tuple[int, ...]) -> bytes | None:
-        """The next frame made by patching the template; None when no template fits."""
+    def _patched(self, values: tuple[int, ...], qualities: tuple[int, ...] | None
+                 ) -> bytes | None:
+        """The next frame made by patching the template; None when no template fits.
+        Without `qualities` every channel is good, and only the values are packed."""
         template = self._template
         if template is None or template.channels != len(values):
             return None
         out = bytearray(template.frame)
         struct.pack_into(">H", out, template.smp_cnt_at, self.smp_cnt)
-        template.layout.pack_into(out, template.sample_at,
-                                  *[x for pair in zip(values, qualities, strict=True)
-                                    for x in pair])
+        if qualities is None:
+            template.values.pack_into(out, template.sample_at, *values)
+        else:
+            template.layout.pack_into(out, template.sample_at,
+                                      *[x for pair in zip(values, qualities, strict=True)
+                                        for x in pair])
         return bytes(out)
 
     def _learn(self, frame: bytes, channels: int) -> None:
@@ -91,17 +97,18 @@ class SvPublisher:
                 or frame[sample_at : sample_at + 2] != bytes((0x87, 8 * channels))):
             return
         self._template = _Template(channels, bytes(frame), at + 2, sample_at + 2,
-                                   struct.Struct(">" + "iI" * channels))
+                                   struct.Struct(">" + "iI" * channels),
+                                   struct.Struct(">" + "i4x" * channels))
 
     def sample(self, values: tuple[int, ...], qualities: tuple[int, ...] | None = None,
                utc: float | None = None) -> bytes | None:
         """Add one sample of every channel; returns a frame once noASDU samples are in."""
         c = self.config
-        q = qualities or (QUALITY_GOOD,) * len(values)
-        fast = self._patched(values, q) if c.no_asdu == 1 else None
+        fast = self._patched(values, qualities) if c.no_asdu == 1 else None
         if fast is not None:
             self._sent += 1
             return sign_if_keyed(fast, self.keys, utc, c.sv_id)
+        q = qualities or (QUALITY_GOOD,) * len(values)
         self._pending.append(SvAsdu(
             sv_id=c.sv_id, smp_cnt=self.smp_cnt, conf_rev=c.conf_rev, smp_synch=self.smp_synch,
             samples=tuple(zip(values, q, strict=True)), dat_set=c.dat_set,

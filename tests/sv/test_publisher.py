@@ -98,12 +98,14 @@ def test_frames_after_the_first_equal_a_full_encode(channels: int, dat_set: str 
     publisher = SvPublisher(config, bytes(6))
     for k in range(120):  # wraps smpCnt at 50 twice
         values = tuple(seed_values[(i + k) % 8] for i in range(channels))
-        qualities = tuple((k * 7 + i) % 4 for i in range(channels))
+        # every third sample without qualities (all good), the patch's values-only path
+        qualities = None if k % 3 == 1 else tuple((k * 7 + i) % 4 for i in range(channels))
         count = publisher.smp_cnt
         frame = publisher.sample(values, qualities)
         expected = encode_frame(
             (SvAsdu(sv_id=config.sv_id, smp_cnt=count, conf_rev=1, smp_synch=1,
-                    samples=tuple(zip(values, qualities, strict=True)), dat_set=dat_set),),
+                    samples=tuple(zip(values, qualities or (0,) * channels, strict=True)),
+                    dat_set=dat_set),),
             config.dst_mac, bytes(6), config.appid, 20, 4, False)
         assert frame == expected, k
 
