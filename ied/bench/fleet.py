@@ -186,9 +186,11 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
 
 def _model_cores() -> float:
     """Cores the grid model alone takes at real time: steps it must make per second over
-    the steps per second it makes here."""
+    the steps per second it makes here, at its best of three (the first is cold, and the
+    floor's processes may still be leaving)."""
     grid = load_grid()
-    return grid.model.steps_per_second / steps_per_second(grid, steps=4000)
+    return grid.model.steps_per_second / max(steps_per_second(grid, steps=4000)
+                                             for _ in range(3))
 
 
 def _real_time_floor(label: str, needed: float, detail: str) -> Figure:
