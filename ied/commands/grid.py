@@ -33,7 +33,7 @@ from ied.runtime.log_events import GRID_RUNNING, GRID_STOPPED
 from ied.runtime.pacing import MAX_HOLD, RelayMarks, SimulatorBoard, board_path
 from ied.scl.errors import SclError
 from ied.scl.loader import load
-from ied.simulator.node import FIRST_SAMPLE, GridNode
+from ied.simulator.node import FIRST_SAMPLE, GridNode, GridOutput
 from ied.simulator.wiring import grid_wiring
 
 MAX_LAG = 0.020       # seconds behind schedule before the simulation slows down
@@ -66,10 +66,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 class PacedSamples:
-    """The grid's timer: one sample per call, so the loop reads the relays' frames in
-    between; never more than `marks.lead` samples ahead of the slowest paced relay (the
-    fleet is held until it catches up); slowed down, never skipping a sample, when the host
-    cannot keep the wall clock's pace."""
+    """The grid's timer: the samples due, up to `marks.lead` per call, reading the relays'
+    frames before each; never more than `marks.lead` samples ahead of the slowest paced
+    relay (the fleet is held until it catches up); slowed down, never skipping a sample,
+    when the host cannot keep the wall clock's pace."""
 
     def __init__(self, daemon: Daemon, node: GridNode, marks: RelayMarks,
                  board: SimulatorBoard, duration: float) -> None:
@@ -90,13 +90,20 @@ class PacedSamples:
         return min(max(node.next_sample(), self._retry_at), node.condition.next_deadline())
 
     def fire(self, now: float) -> None:
+        """Every sample that is due and that pacing allows, up to `lead` of them, sent in
+        one batch: behind real time, a relay then wakes once for several samples, and the
+        grid makes one send for them. The bound is pacing's own: sample n waits for n - lead,
+        which no sample of the batch, unsent, can have let through."""
         node, daemon = self.node, self.daemon
-        if node.next_sample() <= now and now >= self._retry_at:
+        batch = GridOutput()
+        for _ in range(self.marks.lead):
+            if node.next_sample() > now or now < self._retry_at:
+                break
             behind = self.marks.laggards(node.samples_sent)
             if behind:
-                self._wait_for(behind, now)
-                daemon.emit(node.poll(now, daemon.utc()))
-                return
+                if not batch.frames:
+                    self._wait_for(behind, now)
+                break
             self._release(now)
             # Every frame the relays sent for the samples they processed is here by now;
             # it counts at this model instant however late the host delivered it.
@@ -110,10 +117,15 @@ class PacedSamples:
                                        lag_ms=round(lag * 1000, 1),
                                        model_time_s=node.model.time_s,
                                        seconds_given_up=round(self.given_up, 3))
-            daemon.emit(node.sample(now, daemon.utc()))
-            self.board.tick(node.model.time_s, daemon.loop.clock())
+            out = node.sample(now, daemon.utc())
+            batch.frames += out.frames
+            batch.events += out.events
             if node.model.time_s >= self.duration:
                 daemon.loop.stop()
+                break
+        if batch.frames or batch.events:
+            daemon.emit(batch)
+            self.board.tick(node.model.time_s, daemon.loop.clock())
         daemon.emit(node.poll(now, daemon.utc()))
 
     def _wait_for(self, behind: list[str], now: float) -> None:
