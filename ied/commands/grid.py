@@ -95,13 +95,12 @@ class PacedSamples:
         grid makes one send for them. The bound is pacing's own: sample n waits for n - lead,
         which no sample of the batch, unsent, can have let through."""
         node, daemon = self.node, self.daemon
-        batch = GridOutput()
-        for _ in range(self.marks.lead):
-            if node.next_sample() > now or now < self._retry_at:
-                break
+        frames: list[bytes] = []
+        made = 0
+        while made < self.marks.lead and node.next_sample() <= now and now >= self._retry_at:
             behind = self.marks.laggards(node.samples_sent)
             if behind:
-                if not batch.frames:
+                if made == 0:
                     self._wait_for(behind, now)
                 break
             self._release(now)
@@ -118,13 +117,14 @@ class PacedSamples:
                                        model_time_s=node.model.time_s,
                                        seconds_given_up=round(self.given_up, 3))
             out = node.sample(now, daemon.utc())
-            batch.frames += out.frames
-            batch.events += out.events
+            made += 1
+            frames += out.frames
+            daemon.emit(GridOutput(events=out.events))  # logged in model-time order
             if node.model.time_s >= self.duration:
                 daemon.loop.stop()
                 break
-        if batch.frames or batch.events:
-            daemon.emit(batch)
+        if made:
+            daemon.emit(GridOutput(frames=frames))
             self.board.tick(node.model.time_s, daemon.loop.clock())
         daemon.emit(node.poll(now, daemon.utc()))
 

@@ -181,11 +181,16 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
                        and r["time"] <= start), running.get("group", 1))
         group = groups[relay].group(int(pickup["group"] if pickup else active))
         ms = [((t - start) * 1000, a) for t, a in view.currents.get(relay, [])]
+        # the active pickup over the captured current: the group at its first sample, then
+        # every change up to its last
         strval = groups[relay].group
-        active_pickups = [(ms[0][0] if ms else 0.0, strval(int(active)).pickup_a)]
-        active_pickups += [((r["time"] - start) * 1000, strval(int(r["group"])).pickup_a)
-                           for r in log if r.get("decision") == "GroupChange"
-                           and r["time"] > start]
+        first_ms, last_ms = (ms[0][0], ms[-1][0]) if ms else (0.0, 0.0)
+        changes = [((r["time"] - start) * 1000, int(r["group"])) for r in log
+                   if r.get("decision") == "GroupChange"]
+        at_first = next((g for t, g in reversed(changes) if t <= first_ms),
+                        int(running.get("group", 1)))
+        active_pickups = [(first_ms, strval(at_first).pickup_a)]
+        active_pickups += [(t, strval(g).pickup_a) for t, g in changes if first_ms < t <= last_ms]
         events = []
         if pickup is not None:
             events.append((f"{relay} pickup", (pickup["time"] - start) * 1000))

@@ -18,7 +18,8 @@ The files live beside the relays' status sockets (a tmpfs volume under compose):
   every frame that sample caused has been sent.
 - `simulator.pace`: u64 sequence (odd while being written), f64 model time of the last
   sample, f64 monotonic time it was sent, f64 sample period (0: stopped); written by the
-  simulator at its start and after every sample.
+  simulator at its start and after every send of samples (one, or a batch behind real
+  time).
 """
 
 from __future__ import annotations
@@ -125,7 +126,7 @@ class SimulatorBoard:
 
     def tick(self, model: float, wall: float) -> None:
         """The simulator is at model time `model` at monotonic `wall`: at its start, then
-        after every sample it sent."""
+        after every send of samples."""
         self._write(model, wall, self.period)
 
     def close(self) -> None:

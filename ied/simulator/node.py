@@ -18,7 +18,7 @@ from ied.data import Data
 from ied.goose.pdu import GooseFrame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
-from ied.grid.model import GridModel
+from ied.grid.model import GridModel, GridModelError
 from ied.runtime.log_events import BreakerOpen, FaultInception, GridEvent, LogRecord, TripReceived
 from ied.security.keys import KeyStore
 from ied.security.streams import requiring, signing_ring
@@ -129,8 +129,10 @@ class GridNode:
         # One numpy pass for every channel, then Python ints: indexing and rounding numpy
         # scalars one by one cost more than the model step. np.rint rounds half to even,
         # as round() does; 9-2LE INT32 channels saturate, never wrap.
-        milliamps = np.clip(np.rint(measured.relay_current * MILLIAMPS_PER_AMP),
-                            -INT32_MAX, INT32_MAX).astype(np.int64).tolist()
+        scaled = measured.relay_current * MILLIAMPS_PER_AMP
+        if not np.isfinite(scaled).all():
+            raise GridModelError(f"the model's currents are not finite at {model.time_s} s")
+        milliamps = np.clip(np.rint(scaled), -INT32_MAX, INT32_MAX).astype(np.int64).tolist()
         for publisher, indices in self._channels:
             frame = publisher.sample(tuple(milliamps[i] for i in indices), utc=utc)
             if frame is not None:

@@ -104,7 +104,7 @@ class SvPublisher:
                utc: float | None = None) -> bytes | None:
         """Add one sample of every channel; returns a frame once noASDU samples are in."""
         c = self.config
-        fast = self._patched(values, qualities) if c.no_asdu == 1 else None
+        fast = self._patched(values, qualities or None) if c.no_asdu == 1 else None
         if fast is not None:
             self._sent += 1
             return sign_if_keyed(fast, self.keys, utc, c.sv_id)

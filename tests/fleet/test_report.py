@@ -1,11 +1,20 @@
-"""The report's verdict on a scenario's `expect`, from what the fleet did, and its list of
-the relays that died while the grid ran."""
+"""The report's verdict on a scenario's `expect`, from what the fleet did, its list of the
+relays that died while the grid ran, and the figure's view of a relay."""
 
 from __future__ import annotations
 
-from ied.fleet.report import expectation_lines, restart_lines
+from collections import Counter
+from pathlib import Path
+
+import yaml
+
+from ied.fleet.report import WireView, expectation_lines, figure_panels, restart_lines
 from ied.fleet.supervisor import Restart
 from ied.grid.scenario import Scenario
+from ied.protection.groups import SettingGroups
+from ied.runtime.log_events import RELAY_RUNNING
+
+SETTINGS = Path(__file__).resolve().parents[2] / "configs" / "settings.yaml"
 
 CASE = Scenario("L12", 0.25, expected_trips={"R12": 1, "R21": 1},
                 expected_breakers=frozenset({"R12", "R21"}))
@@ -36,3 +45,18 @@ def test_the_relays_that_died_are_listed_with_what_the_supervisor_did() -> None:
     assert "| R33 | exit 1 | 2500.0 ms (+349.0) | no: it stays down | 4 |" in lines
     assert "Restarts: R21 1x" in lines
     assert restart_lines([], 2.151) == []
+
+
+def test_the_figures_pickup_follows_the_group_over_the_captured_current_only() -> None:
+    """The group at the capture's first sample (a change before it counts), then each
+    change inside the capture; one after the capture's end is not drawn."""
+    groups = {"R12": SettingGroups.from_dict(yaml.safe_load(SETTINGS.read_text())["relays"]["R12"])}
+    log = [{"event": RELAY_RUNNING, "group": 2, "neighbours": []},
+           {"decision": "GroupChange", "time": 0.0, "group": 5},     # before the capture
+           {"decision": "GroupChange", "time": 0.149, "group": 4},   # inside it
+           {"decision": "GroupChange", "time": 0.9, "group": 1}]     # after its end
+    view = WireView(Counter(), 0, {"R12": [(t / 1000, 10.0) for t in range(50, 400)]}, {}, {})
+    (panel,) = figure_panels({"R12": log, "GRID": []}, "GRID", view, ["R12"], groups, t0=0.1)
+    strval = groups["R12"].group
+    assert [(round(t, 6), a) for t, a in panel.active_pickups] == [
+        (-50.0, strval(5).pickup_a), (49.0, strval(4).pickup_a)]

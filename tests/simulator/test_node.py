@@ -11,6 +11,7 @@ import pytest
 
 from ied.goose.pdu import decode_frame
 from ied.goose.publisher import GoosePublisher
+from ied.grid.model import GridModelError
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import load_grid
 from ied.runtime.log_events import BREAKER_OPEN, BreakerOpen, FaultInception, TripReceived
@@ -160,3 +161,26 @@ def test_with_keys_it_signs_what_it_sends_and_opens_no_breaker_on_an_unsigned_tr
     signed = GoosePublisher(r12, bytes(6), keys=keys.ring(r12.gocb_ref))
     received = node.receive(signed.change(status(True, True), 10.0, 1.7e9), 10.01, 1.7e9)
     assert [type(e) for e in received.events] == [TripReceived]
+
+
+def test_channels_saturate_at_int32_and_a_model_gone_non_finite_is_a_clear_error(
+        scd: SclDocument, monkeypatch: pytest.MonkeyPatch) -> None:
+    node = grid_node(scd)
+    real = node.model.advance
+
+    def huge(steps: int) -> Any:
+        measured = real(steps)
+        return measured._replace(relay_currents=measured.relay_currents * 0 + 3e6)  # 3 MA
+
+    monkeypatch.setattr(node.model, "advance", huge)
+    frames = node.sample(node.next_sample(), 1.7e9).frames
+    assert {value for f in frames for asdu in sv_decode(f).asdus
+            for value, _ in asdu.samples} == {2**31 - 1}  # INT32 saturates, never wraps
+
+    def diverged(steps: int) -> Any:
+        measured = real(steps)
+        return measured._replace(relay_currents=measured.relay_currents * float("nan"))
+
+    monkeypatch.setattr(node.model, "advance", diverged)
+    with pytest.raises(GridModelError, match="not finite"):
+        node.sample(node.next_sample(), 1.7e9)

@@ -1,0 +1,132 @@
+"""`ied grid`'s paced schedule (PacedSamples) on a node and a daemon stand-in, with real
+progress marks and a real simulator board: behind real time it makes the samples that are
+due, up to the lead, sends them in one go and ticks the board once; it never makes sample n
+before every paced relay has processed n - lead."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from ied.commands.grid import PacedSamples
+from ied.runtime.pacing import ProgressMark, RelayMarks, SimulatorBoard, board_path, model_time
+from ied.simulator.node import GridOutput
+
+RATE = 4800
+
+
+@dataclass
+class Model:
+    time_s: float = 0.0
+
+
+@dataclass
+class Condition:
+    def next_deadline(self) -> float:
+        return float("inf")
+
+
+@dataclass
+class Node:
+    """Sample n (from 1, as the grid numbers them) is due at n / RATE and carries smpCnt n."""
+
+    model: Model = field(default_factory=Model)
+    condition: Condition = field(default_factory=Condition)
+    samples_sent: int = 0
+
+    def next_sample(self) -> float:
+        return self.samples_sent / RATE
+
+    def rebase(self, now: float) -> float:
+        return 0.0
+
+    def sample(self, now: float, utc: float) -> GridOutput:
+        self.samples_sent += 1
+        self.model.time_s = self.samples_sent / RATE
+        return GridOutput(frames=[b"sample %d" % self.samples_sent])
+
+    def poll(self, now: float, utc: float) -> GridOutput:
+        return GridOutput()
+
+
+class Loop:
+    stopped = False
+
+    def clock(self) -> float:
+        return 0.0
+
+    def stop(self) -> None:
+        self.stopped = True
+
+
+class Log:
+    def warning(self, *_: Any, **__: Any) -> None: ...
+
+    def info(self, *_: Any, **__: Any) -> None: ...
+
+
+@dataclass
+class Daemon:
+    sends: list[list[bytes]] = field(default_factory=list)
+    loop: Loop = field(default_factory=Loop)
+    log: Log = field(default_factory=Log)
+
+    def emit(self, out: GridOutput) -> None:
+        if out.frames:
+            self.sends.append(list(out.frames))
+
+    def receive_waiting(self, node: Node, now: float) -> bool:
+        return False
+
+    def utc(self) -> float:
+        return 1.7e9
+
+
+@pytest.fixture
+def paced(tmp_path: Path) -> tuple[PacedSamples, Daemon, ProgressMark, SimulatorBoard]:
+    mark = ProgressMark(tmp_path / "R12.pace")
+    marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=4, first_sample=1)
+    board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
+    daemon = Daemon()
+    return PacedSamples(daemon, Node(), marks, board, duration=1.0), daemon, mark, board
+
+
+def test_behind_real_time_the_samples_due_go_in_one_send_up_to_the_lead(
+        paced: tuple[PacedSamples, Daemon, ProgressMark, SimulatorBoard],
+        tmp_path: Path) -> None:
+    schedule, daemon, mark, _ = paced
+    now = 0.1  # 480 samples due
+    schedule.fire(now)  # the relay has processed nothing: samples 1..4 need none
+    assert daemon.sends == [[b"sample %d" % n for n in (1, 2, 3, 4)]]
+    assert model_time(board_path(tmp_path)) == pytest.approx(4 / RATE)  # ticked after them
+    schedule.fire(now)  # sample 5 needs sample 1 processed
+    assert len(daemon.sends) == 1 and schedule.holds == 1
+    mark.write(2)  # processed up to smpCnt 2: samples 5 and 6 may go
+    schedule._retry_at = 0.0  # the hold's poll interval is over
+    schedule.fire(now)
+    assert daemon.sends[1] == [b"sample 5", b"sample 6"]
+
+
+def test_with_lead_1_it_is_lockstep_one_sample_per_send(tmp_path: Path) -> None:
+    mark = ProgressMark(tmp_path / "R12.pace")
+    marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=1, first_sample=1)
+    daemon = Daemon()
+    board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
+    schedule = PacedSamples(daemon, Node(), marks, board, duration=1.0)
+    for n in range(1, 4):
+        schedule._retry_at = 0.0
+        schedule.fire(0.1)
+        mark.write(n)
+    assert daemon.sends == [[b"sample 1"], [b"sample 2"], [b"sample 3"]]
+
+
+def test_the_run_stops_at_its_duration_and_still_sends_what_it_made(tmp_path: Path) -> None:
+    marks = RelayMarks(tmp_path, [], rate=RATE, lead=4, first_sample=1)
+    daemon = Daemon()
+    board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
+    schedule = PacedSamples(daemon, Node(), marks, board, duration=2 / RATE)
+    schedule.fire(0.1)
+    assert daemon.sends == [[b"sample 1", b"sample 2"]] and daemon.loop.stopped
