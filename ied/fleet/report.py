@@ -163,6 +163,11 @@ def _pairs(trips: Mapping[str, int]) -> str:
     return ", ".join(f"{r}: {rule}" for r, rule in sorted(trips.items())) or "none"
 
 
+def _group_at(changes: Sequence[tuple[float, int]], at_ms: float, started_in: int) -> int:
+    """The relay's group at `at_ms`, from its (ms, group) changes in time order."""
+    return next((g for t, g in reversed(changes) if t <= at_ms), started_in)
+
+
 def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
                   relays: Sequence[str], groups: Mapping[str, SettingGroups],
                   t0: float | None) -> list[Panel]:
@@ -177,19 +182,16 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
         log = logs[relay]
         running = next((r for r in log if r.get("event") == RELAY_RUNNING), {})
         pickup = next((r for r in log if r.get("decision") == "Pickup"), None)
-        active = next((r["group"] for r in reversed(log) if r.get("decision") == "GroupChange"
-                       and r["time"] <= start), running.get("group", 1))
-        group = groups[relay].group(int(pickup["group"] if pickup else active))
+        changes = [((r["time"] - start) * 1000, int(r["group"])) for r in log
+                   if r.get("decision") == "GroupChange"]  # (ms from inception, group)
+        started_in = int(running.get("group", 1))
+        strval = groups[relay].group
+        group = strval(int(pickup["group"]) if pickup else _group_at(changes, 0.0, started_in))
         ms = [((t - start) * 1000, a) for t, a in view.currents.get(relay, [])]
         # the active pickup over the captured current: the group at its first sample, then
         # every change up to its last
-        strval = groups[relay].group
         first_ms, last_ms = (ms[0][0], ms[-1][0]) if ms else (0.0, 0.0)
-        changes = [((r["time"] - start) * 1000, int(r["group"])) for r in log
-                   if r.get("decision") == "GroupChange"]
-        at_first = next((g for t, g in reversed(changes) if t <= first_ms),
-                        int(running.get("group", 1)))
-        active_pickups = [(first_ms, strval(at_first).pickup_a)]
+        active_pickups = [(first_ms, strval(_group_at(changes, first_ms, started_in)).pickup_a)]
         active_pickups += [(t, strval(g).pickup_a) for t, g in changes if first_ms < t <= last_ms]
         events = []
         if pickup is not None:
