@@ -7,11 +7,11 @@ Two runs on lab bridges with the SCL's static multicast entries, each beside its
 - a run's floor: one minimal receiver per relay of the run (recv + C decode only,
   ied.bench.floor_receiver) on the same bridge, with the same SV streams at the same rate
   from an unpaced `ied grid`.
-Each gives its real-time factor (model time / wall time), the cores real time needs at its
-floor (receivers and the grid feeding them: at or above the CPUs, the target is out of
-reach), the CPU a relay spends per frame it receives (from /proc over the frames its
-counters show) beside its floor's, the supervision events while the grid ran steady, and
-how idle the machine was.
+Each gives its real-time factor (model time / wall time); the highest real-time factor the
+CPUs allow at its floor (CPUs / the cores the receivers and the grid feeding them take per
+second of model time), and at the relays' own measured cost with the same grid; the CPU a
+relay spends per frame it receives (from /proc over the frames its counters show) beside
+its floor's; the supervision events while the grid ran steady; and how idle the machine was.
 """
 
 from __future__ import annotations
@@ -80,7 +80,9 @@ def _per_frame_us(cpu: dict[str, float], frames: dict[str, int]) -> float:
 
 
 def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: Path,
-           progress: Callable[[str], None]) -> tuple[list[Figure], float]:
+           progress: Callable[[str], None]) -> tuple[list[Figure], float, float]:
+    """The run's figures, its relays' median CPU per frame, and the CPU seconds all its
+    relays took per second of model time."""
     scenario = _scenario(folder, label.replace(" ", "-"), steady_s, fault=True)
     progress(f"fleet: {label}: {len(relays)} relays at {rate:g}/s, {steady_s:g} s steady "
              "then an L12 fault")
@@ -105,7 +107,7 @@ def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: 
                       "fault"),
         Figure(f"fleet {label}: machine idle", run.usage.idle_share * 100, "%",
                detail=f"over the {run.usage.wall_s:.1f} s the grid ran"),
-    ], per_frame
+    ], per_frame, sum(run.usage.cpu_s.values()) / float(stopped["model_time_s"])  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True, slots=True)
@@ -193,14 +195,16 @@ def _model_cores() -> float:
                                              for _ in range(3))
 
 
-def _real_time_floor(label: str, needed: float, detail: str) -> Figure:
+def _allowed(label: str, what: str, cores: float, detail: str) -> Figure:
+    """The highest real-time factor the CPUs allow when a second of model time costs `cores`
+    CPU seconds: below the target, the target is out of reach at that cost."""
     cpus = os.cpu_count() or 1
+    allowed = cpus / cores
     return Figure(
-        f"fleet {label}: cores real time needs at the floor", needed, "cores",
-        reference="CPUs on this machine", reference_value=cpus, ratio=needed / cpus,
-        target=f"< {cpus} (else {RTF_TARGET}x real time is out of reach here)",
-        met=needed < cpus,
-        detail=f"{detail}; before any relay logic or GOOSE")
+        f"fleet {label}: real-time factor the CPUs allow {what}", allowed, "x",
+        reference="CPUs on this machine", reference_value=cpus, ratio=cores / cpus,
+        target=f">= {RTF_TARGET} (else {RTF_TARGET}x real time is out of reach at this cost)",
+        met=allowed >= RTF_TARGET, detail=f"{cores:.2f} CPU seconds per model second: {detail}")
 
 
 def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
@@ -218,13 +222,19 @@ def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
     real_time, cpu = [], []
     for label, names, rate, _ in runs:
         floor = floors[label]
-        real_time.append(_real_time_floor(
-            label, floor.cores,
-            f"measured, CPU per model second at {rate:g}/s: {len(names)} floor receivers "
-            f"{floor.receiver_cores:.2f} + the grid publisher feeding them "
-            f"{sum(floor.grid_cores):.2f} ({floor.grid_cores[0]:.2f} in Python and C, "
-            f"{floor.grid_cores[1]:.2f} in the kernel, which delivers every frame to its "
-            f"bridge ports in the sender's context; the model alone {model_cores:.2f})"))
+        grid = (f"the grid publisher feeding them {sum(floor.grid_cores):.2f} "
+                f"({floor.grid_cores[0]:.2f} in Python and C, {floor.grid_cores[1]:.2f} in "
+                "the kernel, which delivers every frame to its bridge ports in the sender's "
+                f"context; the model alone {model_cores:.2f})")
+        real_time.append(_allowed(
+            label, "at the floor", floor.cores,
+            f"measured at {rate:g}/s: {len(names)} floor receivers (recv + C decode, no relay "
+            f"logic or GOOSE) {floor.receiver_cores:.2f} + {grid}"))
+        relay_cores = fleets[label][2]
+        real_time.append(_allowed(
+            label, "at the relays' cost", relay_cores + sum(floor.grid_cores),
+            f"the {len(names)} relays {relay_cores:.2f}, measured in the fleet run, + {grid}, "
+            "as at the floor"))
         us = fleets[label][1]
         cpu.append(Figure(
             f"fleet {label}: CPU per received frame per relay", us, "us/frame",
