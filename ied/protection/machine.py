@@ -105,6 +105,7 @@ TRANSITIONS: tuple[Transition, ...] = (
 )
 
 INITIAL_STATE = State.IDLE
+SAME_INSTANT_S = 1e-9  # times closer than this are one instant (samples are >= 20 us apart)
 
 
 class RelayMachine:
@@ -320,4 +321,6 @@ class RelayMachine:
 
 
 def _due(deadline: float | None, now: float) -> bool:
-    return deadline is not None and now >= deadline
+    """A deadline that falls on an input's instant is due at that input, whatever the float
+    rounding of the two sums (pickup + window at 3.107 s is not 3.127 to the last bit)."""
+    return deadline is not None and now >= deadline - SAME_INSTANT_S

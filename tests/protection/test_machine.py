@@ -119,6 +119,20 @@ def test_rule_3_when_no_rule_applies_within_the_window(neighbours: tuple[str, ..
     ]
 
 
+@pytest.mark.parametrize("second", [0, 1, 2, 3, 7, 60])
+def test_the_window_ends_at_the_sample_on_its_instant_wherever_the_clock_is(
+        second: int) -> None:
+    """Sample n of a 1000/s clock is n / 1000: the window of a pickup at sample n ends at
+    sample n + 20 however the two float sums round, at 0.1 s or at a minute."""
+    rate, start = 1000, second * 1000 + 107
+    m = machine()
+    m.current(FAULT, start / rate)
+    ends = start + round(WINDOW * rate)
+    for n in range(start + 1, ends):
+        assert m.current(FAULT, n / rate) == []
+    assert [type(e) for e in m.current(FAULT, ends / rate)] == [Trip]
+
+
 def test_late_processing_reports_rule_3_at_its_due_time() -> None:
     m = picked_up()
     events = m.neighbour("R21", True, T0 + 10 * WINDOW)
