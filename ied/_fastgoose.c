@@ -1287,16 +1287,21 @@ static PyObject *rest_taker(PyObject *self, PyObject *args) {
 
 /* ---- The TPACKET_V2 receive ring: RawLink.take_reference (ied/link/raw.py) is the reference
  *
- * ring_recv(ring, slot, slot_size, ring_size[, absorb]) -> (next_slot, frame or None)
+ * ring_recv(ring, slot, slot_size, ring_size[, absorb[, until_ns]]) -> (next_slot, frame or None)
  * The next whole frame the kernel has handed over, with the 802.1Q tag the kernel stripped
- * put back, and its slot handed back; frames longer than a slot are skipped. With `absorb`,
- * every frame is offered to absorb(frame) first, and one it takes (True) is not returned:
- * a relay's at-rest samples go from the ring to its RestTaker without a Python frame between. */
+ * put back, and its slot handed back; frames longer than a slot are skipped. With `absorb`
+ * (None: none), every frame is offered to absorb(frame) first, and one it takes (True) is
+ * not returned: a relay's at-rest samples go from the ring to its RestTaker without a Python
+ * frame between. With `until_ns` (>= 0), a frame the kernel stamped later than that is left
+ * in the ring, and None returned: a relay takes its two rings' frames in arrival order. */
 static PyObject *ring_recv(PyObject *self, PyObject *args) {
     PyObject *ring, *absorb = NULL;
     Py_ssize_t slot, slot_size, ring_size;
-    if (!PyArg_ParseTuple(args, "Onnn|O", &ring, &slot, &slot_size, &ring_size, &absorb))
+    long long until_ns = -1;
+    if (!PyArg_ParseTuple(args, "Onnn|OL", &ring, &slot, &slot_size, &ring_size, &absorb,
+                          &until_ns))
         return NULL;
+    if (absorb == Py_None) absorb = NULL;
     Py_buffer view;
     if (PyObject_GetBuffer(ring, &view, PyBUF_WRITABLE)) return NULL;
     PyObject *frame = NULL;
@@ -1311,6 +1316,10 @@ static PyObject *ring_recv(PyObject *self, PyObject *args) {
         struct tpacket2_hdr *h = (struct tpacket2_hdr *)(base + slot);
         uint32_t status = __atomic_load_n(&h->tp_status, __ATOMIC_ACQUIRE);
         if (!(status & TP_STATUS_USER)) { frame = (Py_INCREF(Py_None), Py_None); break; }
+        if (until_ns >= 0 && (long long)h->tp_sec * 1000000000LL + h->tp_nsec > until_ns) {
+            frame = (Py_INCREF(Py_None), Py_None);  /* arrived later: left for after */
+            break;
+        }
         uint32_t len = h->tp_len, snap = h->tp_snaplen;
         Py_ssize_t start = h->tp_mac;
         int ok = snap == len && start + (Py_ssize_t)snap <= slot_size && snap >= 12;

@@ -12,16 +12,15 @@ are signed or must carry a valid IEC 62351-6 tag (ied.security.streams). Exit co
 configuration, 3 link.
 
 GOOSE and SV arrive on two rings of their own (docs/flood.md): a GOOSE flood fills only the
-GOOSE ring, where the kernel drops what the relay cannot take, and each wake-up takes a
-bounded number of frames from either, so the merging unit's samples, the timers and the
-status socket get their turn whatever arrives.
+GOOSE ring, where the kernel drops what the relay cannot take. Each wake-up takes the two
+rings' frames in the order they arrived, a bounded number of them, and a bounded number of
+GOOSE frames ahead of a sample, so the merging unit's samples, the timers and the status
+socket get their turn whatever arrives.
 """
 
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
-from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -40,10 +39,11 @@ from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.sv.stream import SV_ETHERTYPE
 
-# Frames that need Python taken per wake-up from each ring: enough that a burst of a fault
-# goes through at one wake-up, few enough (about a millisecond of flood) that the other
-# ring, the timers and the status socket wait no longer.
-SV_BUDGET = 256
+# Frames that need Python taken per wake-up from both rings: enough that a burst of a fault
+# goes through at one wake-up, few enough (about a millisecond of flood) that the timers and
+# the status socket wait no longer. Of them, GOOSE frames taken in arrival order ahead of a
+# waiting sample: beyond that (a flood) the samples go first.
+BUDGET = 256
 GOOSE_BUDGET = 128
 
 
@@ -110,26 +110,31 @@ def run(args: argparse.Namespace) -> int:
     taker = node.at_rest_taker()
     gate = node.gate
 
-    def reader(take: Callable[[], bytes | None], budget: int) -> Callable[[float], bool]:
-        """Up to `budget` frames that need Python, at one clock reading; what is left
-        keeps the ring readable, so the loop comes back to it after its other work."""
-        def drain(now: float) -> bool:
-            gate.now, gate.utc = now, daemon.utc()
-            changed = False
-            for _ in range(budget):
-                if (frame := take()) is None:
-                    break
-                changed = on_frame(frame, now, gate.utc) or changed
-            return changed
-        return drain
+    def drain(now: float) -> bool:
+        """Up to BUDGET frames that need Python, at one clock reading, in the order they
+        arrived on the port across the two rings (each frame's kernel stamp): a grid
+        condition sent before a sample is taken before it, whichever ring woke the loop.
+        After GOOSE_BUDGET GOOSE frames the samples go first, so a flood holds a sample back
+        by one batch at most. At-rest samples are taken in C on the way out of the ring and
+        do not count. What is left keeps a ring readable: the loop comes back after its
+        other work."""
+        gate.now, gate.utc = now, daemon.utc()
+        changed = False
+        goose_taken = 0
+        for _ in range(BUDGET):
+            goose_at = goose_link.head_ns() if goose_taken < GOOSE_BUDGET else None
+            frame = sv_link.recv_absorbing(taker, goose_at)  # samples that came before it
+            if frame is None and goose_at is not None:
+                frame, goose_taken = goose_link.recv(0), goose_taken + 1
+            if frame is None:
+                break
+            changed = on_frame(frame, now, gate.utc) or changed
+        return changed
 
-    # Samples first: the loop serves its readers in the order they were added. At-rest
-    # samples are taken in C on the way out of the ring and do not count to the budget.
-    take_sample = partial(sv_link.recv_absorbing, taker) if taker else partial(sv_link.recv, 0)
-    daemon.loop.add_reader(sv_link.fileno(), reader(take_sample, SV_BUDGET))
+    daemon.loop.add_reader(sv_link.fileno(), drain)
     daemon.loop.add_reader(server.sock.fileno(), server.serve)
     return daemon.run(
-        node, reader=reader(partial(goose_link.recv, 0), GOOSE_BUDGET),
+        node, reader=drain,
         running={"iface": args.iface, "neighbours": sorted(wiring.roles.names),
                  "group": node.machine.active_group.number, "status_socket": str(server.path),
                  "authenticated": node.authenticated()},

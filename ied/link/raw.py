@@ -60,7 +60,9 @@ _POLL_FAILED = select.POLLERR | select.POLLHUP | select.POLLNVAL
 
 # struct tpacket2_hdr: tp_status, tp_len, tp_snaplen, tp_mac, (tp_net, tp_sec, tp_nsec),
 # tp_vlan_tci, tp_vlan_tpid, (padding)
-_TPACKET2_HDR = struct.Struct("=IIIH2x8xHH4x")
+_TPACKET2_HDR = struct.Struct("=IIIH2xIIHH4x")
+_TP_TIME = struct.Struct("=II")  # tp_sec, tp_nsec
+_TP_TIME_OFFSET = 16
 _TPACKET_REQ = struct.Struct("=IIII")  # block size, block count, frame size, frame count
 _TPACKET_STATS = struct.Struct("=II")  # tp_packets (passed the filter, drops included), tp_drops
 _STATUS_LOW_BYTE = 0 if sys.byteorder == "little" else 3  # holds TP_STATUS_USER
@@ -268,21 +270,40 @@ class RawLink(Link):
             if now >= deadline or not self._wait((deadline - now) * 1000.0):
                 return None
 
-    def recv_absorbing(self, absorb: Callable[[bytes], bool | None]) -> bytes | None:
+    def recv_absorbing(self, absorb: Callable[[bytes], bool | None] | None,
+                       until_ns: int | None = None) -> bytes | None:
         """The next waiting frame that `absorb` does not take (True: taken; None or False:
-        left; every frame is offered to it first), or None once the ring is empty. In C, a C
-        `absorb` costs no Python frame."""
+        left; every frame is offered to it first), or None once the ring is empty. With
+        `until_ns`, frames the kernel stamped later than that stay in the ring (None): a
+        reader of two rings takes their frames in the order they arrived (`head_ns`). In C,
+        a C `absorb` costs no Python frame."""
         if _ring_recv is None:
-            while (frame := self.take_reference()) is not None:
-                if not absorb(frame):
+            while (until_ns is None or (self.head_ns() or 0) <= until_ns) \
+                    and (frame := self.take_reference()) is not None:
+                if absorb is None or not absorb(frame):
                     return frame
             return None
         try:
             self._slot, frame = _ring_recv(self._ring, self._slot, self._slot_size,
-                                           self._ring_size, absorb)
+                                           self._ring_size, absorb,
+                                           -1 if until_ns is None else until_ns)
         except ValueError:  # the ring is unmapped
             raise LinkError(f"recv on closed link {self.iface!r}") from None
         return frame
+
+    def head_ns(self) -> int | None:
+        """When the kernel took the next waiting frame (ns of its clock), or None when the
+        ring is empty."""
+        ring, slot = self._ring, self._slot
+        try:
+            if not ring[slot + _STATUS_LOW_BYTE] & _TP_STATUS_USER:
+                return None
+        except ValueError:  # the ring is unmapped
+            raise LinkError(f"recv on closed link {self.iface!r}") from None
+        if self._fence is not None:
+            self._fence()
+        seconds, nanoseconds = _TP_TIME.unpack_from(ring, slot + _TP_TIME_OFFSET)
+        return seconds * 1_000_000_000 + nanoseconds
 
     def _take(self) -> bytes | None:
         """The next frame the kernel handed over, or None: in C where built."""
@@ -310,7 +331,7 @@ class RawLink(Link):
                 return None
             if self._fence is not None:
                 self._fence()
-            status, length, snaplen, mac, tci, tpid = _TPACKET2_HDR.unpack_from(ring, slot)
+            status, length, snaplen, mac, _, _, tci, tpid = _TPACKET2_HDR.unpack_from(ring, slot)
             start = slot + mac
             if status & _TP_STATUS_VLAN_VALID:
                 if not status & _TP_STATUS_VLAN_TPID_VALID:

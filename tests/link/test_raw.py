@@ -6,6 +6,7 @@ import struct
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -372,3 +373,80 @@ def test_the_c_ring_reader_takes_what_the_reference_takes(
         assert (ours._slot, bytes(ours._ring)) == (theirs._slot, bytes(theirs._ring))
         if want is None:
             break
+
+
+_TIMED_HDR = struct.Struct("=IIIH2xIIHH4x")  # with tp_sec, tp_nsec
+
+
+def _timed_ring(stamps: list[tuple[int, int]]) -> bytearray:
+    """Ready frames stamped (seconds, nanoseconds) by the kernel, slot after slot."""
+    ring = bytearray(_SLOT * _SLOTS)
+    for i, (seconds, nanoseconds) in enumerate(stamps[:_SLOTS]):
+        data = GROUP + bytes(6) + struct.pack("!H", SV) + bytes([i]) * 40
+        _TIMED_HDR.pack_into(ring, i * _SLOT, 0x01, len(data), len(data), 80, seconds,
+                             nanoseconds, 0, 0)
+        ring[i * _SLOT + 80 : i * _SLOT + 80 + len(data)] = data
+    return ring
+
+
+@given(stamps=st.lists(st.tuples(st.integers(0, 3), st.integers(0, 999_999_999)),
+                       min_size=1, max_size=_SLOTS),
+       until=st.one_of(st.none(), st.integers(0, 4_000_000_000)))
+def test_a_bound_leaves_every_frame_stamped_after_it_in_the_ring(
+        stamps: list[tuple[int, int]], until: int | None) -> None:
+    link = _reader(_timed_ring(stamps))
+    first = stamps[0][0] * 1_000_000_000 + stamps[0][1]
+    assert link.head_ns() == first
+    frame = link.recv_absorbing(None, until)
+    if until is not None and first > until:
+        assert frame is None and link._slot == 0 and link.head_ns() == first  # left
+    else:
+        assert frame is not None and frame[14] == 0 and link._slot == _SLOT
+
+
+@pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
+@given(stamps=st.lists(st.tuples(st.integers(0, 3), st.integers(0, 999_999_999)),
+                       max_size=_SLOTS),
+       until=st.integers(0, 4_000_000_000), taken=st.sets(st.integers(0, _SLOTS - 1)))
+def test_the_c_ring_reader_keeps_the_bound_as_the_reference_does(
+        stamps: list[tuple[int, int]], until: int, taken: set[int]) -> None:
+    ours, theirs = _reader(_timed_ring(stamps)), _reader(_timed_ring(stamps))
+    offered: dict[str, list[int]] = {"C": [], "Python": []}
+
+    def absorb(who: str) -> Callable[[bytes], bool]:
+        def take(frame: bytes) -> bool:
+            offered[who].append(frame[14])
+            return frame[14] in taken
+        return take
+
+    ours_c, theirs_py = absorb("C"), absorb("Python")
+    for _ in range(_SLOTS + 1):
+        got = ours.recv_absorbing(ours_c, until)
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(raw, "_ring_recv", None)
+            want = theirs.recv_absorbing(theirs_py, until)
+        assert got == want and ours._slot == theirs._slot
+        if want is None:
+            break
+    assert offered["C"] == offered["Python"]
+
+
+@pytest.mark.netns
+def test_two_rings_read_by_their_heads_stamps_give_the_wire_order(lab: Lab) -> None:
+    """A relay's reader: the SV ring up to the GOOSE ring's head, then that GOOSE frame."""
+    a, b = lab.add_host("a"), lab.add_host("b")
+    sender = a.socket((GOOSE, SV))
+    goose, sv = b.socket((GOOSE,)), b.socket((SV,))
+    frames = [ethernet(sender.mac, GOOSE if n % 3 == 0 else SV, n.to_bytes(2, "big") * 30)
+              for n in range(30)]
+    sender.send_all(frames)
+    deadline = time.monotonic() + 2.0
+    got: list[bytes] = []
+    while len(got) < len(frames) and time.monotonic() < deadline:
+        goose_at = goose.head_ns()
+        frame = sv.recv_absorbing(None, goose_at)
+        if frame is None and goose_at is not None:
+            frame = goose.recv(0)
+        if frame is not None:
+            got.append(frame)
+    assert got == frames
