@@ -1,6 +1,6 @@
 """`ied grid`: the grid-state publisher, standing in for the paper's OPAL-RT simulator.
 
-    ied grid --scl scl/microgrid.scd --iface eth0 [--scenario FILE] [--rate N] [--keys FILE]
+    ied grid --scl scl/microgrid.scd --iface eth0 [--scenario FILE ...] [--rate N] [--keys FILE]
 
 It runs the grid model at the pace of the wall clock, sends every merging unit's currents as
 Sampled Values and the grid condition as GOOSE, and opens a relay's breaker 24 ms after its
@@ -24,6 +24,7 @@ import yaml
 from ied.commands.common import add_iface_args, load_keys, open_link
 from ied.config_paths import GRID_DESCRIPTION
 from ied.errors import UsageError
+from ied.grid.programme import Programme
 from ied.grid.scenario import Scenario, ScenarioError, load_scenario
 from ied.grid.topology import GridConfigError, load_grid
 from ied.protection.settings import ProtectionSettings
@@ -47,7 +48,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--scl", type=Path, required=True)
     p.add_argument("--ied", default="GRID", help="the grid IED's name in the SCL")
     add_iface_args(p, keys=True)
-    p.add_argument("--scenario", type=Path, default=None, help="scenario YAML")
+    p.add_argument("--scenario", type=Path, action="append", default=None,
+                   help="scenario YAML; given more than once, the scenarios run back to back "
+                        "on one clock, each from its own steady state (ied.grid.programme)")
     p.add_argument("--config", type=Path, default=GRID_DESCRIPTION)
     p.add_argument("--rate", type=float, default=None,
                    help="samples/s (default: the merging units' smpRate from SCL)")
@@ -99,14 +102,17 @@ class PacedSamples:
         made = 0
         while made < self.marks.lead and node.next_sample() <= now and now >= self._retry_at:
             behind = self.marks.laggards(node.samples_sent)
+            if not behind:
+                # Every frame the relays sent for the samples they processed was sent by
+                # now; it counts at this model instant however late the host delivers it,
+                # so a status still on its way through the kernel holds the sample too.
+                daemon.receive_waiting(node, now)
+                behind = self.marks.unheard(node.status_heard)
             if behind:
                 if made == 0:
                     self._wait_for(behind, now)
                 break
             self._release(now)
-            # Every frame the relays sent for the samples they processed is here by now;
-            # it counts at this model instant however late the host delivered it.
-            daemon.receive_waiting(node, now)
             lag = now - node.next_sample()
             if lag > MAX_LAG:
                 self.given_up += node.rebase(now)
@@ -159,8 +165,9 @@ def run(args: argparse.Namespace) -> int:
         config = yaml.safe_load(args.config.read_text())
         protection = ProtectionSettings.from_mapping(config["protection"])
         lead_ms = float((config.get("emulation") or {}).get("max_lead_ms", 0.0))
-        scenario = (load_scenario(args.scenario, grid) if args.scenario
-                    else Scenario("steady state", float("inf")))
+        programme = Programme.back_to_back(
+            [load_scenario(path, grid) for path in args.scenario] if args.scenario
+            else [Scenario("steady state", float("inf"))])
         wiring = grid_wiring(load(args.scl), args.ied)
     except (GridConfigError, ScenarioError, SclError, OSError, KeyError, ValueError) as exc:
         raise UsageError(str(exc)) from None
@@ -174,15 +181,17 @@ def run(args: argparse.Namespace) -> int:
         unknown = sorted(units - {mu.name for mu in wiring.merging_units})
         if unknown:
             raise UsageError(f"unknown merging units: {', '.join(unknown)}")
-    duration = args.duration if args.duration is not None else scenario.duration_s
+    scenario = programme.cells[0]
+    duration = args.duration if args.duration is not None else programme.duration_s
     keys = load_keys(args)
     daemon = Daemon.open(partial(open_link, args), running=GRID_RUNNING, stopped=GRID_STOPPED,
-                         ied=args.ied, scenario=scenario.name)
+                         ied=args.ied, scenario=scenario.name if len(programme.cells) == 1
+                         else f"{len(programme.cells)} scenarios back to back")
     try:
         node = GridNode(wiring, scenario.build_model(grid), daemon.link.mac, sample_rate=rate,
                         clearing=protection.coordination.clearing, start=daemon.loop.clock(),
-                        silent=frozenset(scenario.silenced_relays), simulation=args.simulation,
-                        merging_units=units, keys=keys)
+                        silent=programme.silenced_relays, simulation=args.simulation,
+                        merging_units=units, keys=keys, programme=programme)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     paced = sorted({r for mu in wiring.merging_units

@@ -4,15 +4,19 @@
               [--lines L12,...] [--fleet neighbourhood|full] [--out out/paper]
     ied paper --selectivity [--lines L12,L23,...] [--out out/paper]
 
-The tables replay runs every cell of Tables IV and V (ied/fleet/paper_tables.py) as its own
-`ied fleet` scenario, with its report, figure, capture and logs under DIR/<cell>/. DIR/
-results.json holds one object per cell (table, line, outage, case, r12_ms, si_ms, paper_ms,
-paper_si_ms, rule, breakers_open, cleared, ...) and DIR/report.md both tables laid out as
-the paper's, ours beside theirs.
+The tables replay runs every cell of Tables IV and V (ied/fleet/paper_tables.py) as an
+`ied fleet` scenario. The fleet is started once per set of relays that run (Table IV's; each
+Table V row's, without its failed relay), and its cells run back to back, the grid loading
+each cell's pre-fault state (ied.grid.programme). The run is then cut into one folder per
+cell, DIR/<cell>/, with its report, figure, capture and logs as if it had run alone; the
+whole run's capture and logs stay in DIR/runs/<relays>/. DIR/results.json holds one object
+per cell (table, line, outage, case, r12_ms, si_ms, paper_ms, paper_si_ms, rule,
+breakers_open, cleared, ...) and DIR/report.md both tables laid out as the paper's, ours
+beside theirs.
 
 The selectivity run puts a pole-pole fault in the middle of every line (no outage, fault at
-100 ms, 250 ms) on the whole fleet: DIR/results.json holds one object per line (line, trips,
-breakers_open, cleared, selective) and DIR/report.md the table.
+100 ms, 250 ms), back to back on one whole fleet: DIR/results.json holds one object per
+line (line, trips, breakers_open, cleared, selective) and DIR/report.md the table.
 
 Exit code 1 when a cell or line did not do what the scheme should.
 """
@@ -22,6 +26,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -30,8 +35,9 @@ import yaml
 from ied.config_paths import GRID_DESCRIPTION, MICROGRID_SCD, PAPER_TABLES, RELAY_SETTINGS
 from ied.errors import UsageError
 from ied.fleet import paper_tables
+from ied.fleet.cut import cut_run
 from ied.fleet.report import WrittenReport, write_report
-from ied.fleet.run import run_scenario
+from ied.fleet.run import FleetRun, run_scenario
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import Grid, load_grid
 from ied.relay.settings_files import load_groups
@@ -90,21 +96,31 @@ def _subset(text: str | None, known: list[str], what: str) -> list[str]:
     return chosen
 
 
-def _run_one(args: argparse.Namespace, grid: Grid, wiring: GridWiring, spec: dict[str, Any],
-             out: Path, relays: list[str], watch: list[str],
-             also_watch: list[str]) -> tuple[Scenario, WrittenReport]:
-    """One scenario on the fleet, into its own folder with its report."""
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / "scenario.yaml"
-    path.write_text(yaml.safe_dump(spec, sort_keys=False))
-    scenario = load_scenario(path, grid)
-    fleet = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
-                         scenario=path, relays=relays, rate=None, out=out,
-                         progress=lambda text: None)
+def _run_cells(args: argparse.Namespace, grid: Grid, specs: Sequence[dict[str, Any]],
+               folders: Sequence[Path], relays: list[str],
+               name: str) -> list[tuple[Scenario, FleetRun]]:
+    """The scenarios back to back on one fleet of `relays` (ied.grid.programme), the run
+    cut into one folder per scenario, each with its scenario, capture and logs. The whole
+    run's capture and logs, the rests between cells with them, stay in DIR/runs/<name>/."""
+    paths = []
+    for spec, folder in zip(specs, folders, strict=True):
+        folder.mkdir(parents=True, exist_ok=True)
+        paths.append(folder / "scenario.yaml")
+        paths[-1].write_text(yaml.safe_dump(dict(spec), sort_keys=False))
+    scenarios = [load_scenario(path, grid) for path in paths]
+    whole = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
+                         scenario=paths, relays=relays, rate=None,
+                         out=args.out / "runs" / name,
+                         progress=lambda text: _progress(f"{name}: {text}"))
+    cells = cut_run(whole, "GRID", folders)
+    return list(zip(scenarios, cells, strict=True))
+
+
+def _report(args: argparse.Namespace, wiring: GridWiring, scenario: Scenario, run: FleetRun,
+            out: Path, watch: list[str], also_watch: list[str]) -> WrittenReport:
     shown = [*watch, *also_watch]
-    written = write_report(fleet, wiring, scenario, out, watch,
-                           {r: load_groups(args.settings, r) for r in shown}, also_watch)
-    return scenario, written
+    return write_report(run, wiring, scenario, out, watch,
+                        {r: load_groups(args.settings, r) for r in shown}, also_watch)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -131,40 +147,25 @@ def _tables(args: argparse.Namespace, grid: Grid, wiring: GridWiring,
     rows = _subset(args.lines, list(paper_tables.ROWS), "lines")
     fleet = paper_tables.neighbourhood(grid) if args.fleet == "neighbourhood" else relays
     cells = paper_tables.cells(tables, columns, args.fault, rows)
+    specs = {cell: paper_tables.scenario(cell, grid) for cell in cells}
+    fleets: dict[tuple[str, ...], list[paper_tables.Cell]] = {}
+    for cell in cells:  # one fleet per set of relays that run; its cells back to back
+        fleets.setdefault(tuple(specs[cell].get("silenced_relays", [])), []).append(cell)
     results = []
-    for k, cell in enumerate(cells, start=1):
-        spec = paper_tables.scenario(cell, grid)
-        running = [r for r in fleet if r not in spec.get("silenced_relays", [])]
-        ends = sorted(r.name for r in grid.relays if r.line == cell.line)
-        _progress(f"[{k}/{len(cells)}] {spec['name']}: {len(running)} relays")
-        _, written = _run_one(args, grid, wiring, spec, args.out / cell.slug, running, ends,
-                              [paper_tables.WATCHED])
-        paper_ms, paper_si_ms = paper_tables.paper_values(cell, times)
-        expected = paper_tables.expected_breakers(cell, grid, running)
-        watched = paper_tables.WATCHED
-        result: dict[str, Any] = {
-            "table": cell.table, "line": cell.line, "outage": cell.outage, "case": cell.case,
-            "fault": cell.fault,
-            "r12_ms": (None if watched not in written.trips
-                       else _rounded(written.trip_frames_ms.get(watched))),
-            "si_ms": _rounded(written.idmt_ms.get(watched)),
-            "r12_peak_a": round(written.peak_a.get(watched, 0.0), 2),
-            "r12_pickup_a": written.pickup_a.get(watched),
-            "paper_ms": paper_ms, "paper_si_ms": paper_si_ms,
-            "rule": written.trips.get(watched),
-            "trips": dict(sorted(written.trips.items())),
-            "breakers_open": sorted(written.opened), "expected_open": sorted(expected),
-            "failed_relay": paper_tables.failed_relay(cell, grid),
-            "cleared": written.cleared,
-        }
-        ok, why = paper_tables.judge(cell, result, expected, paper_ms)
-        result.update(as_expected=ok, why=why)
-        results.append(result)
-        _progress(f"[{k}/{len(cells)}] {cell.slug}: "
-                  + ("as expected" if ok else f"NOT as expected ({why})")
-                  + f"; R12 {paper_tables.fmt_ms(result['r12_ms'])} ms; trips "
-                  + f"{_trips(written.trips)}; breakers open "
-                  + (", ".join(sorted(written.opened)) or "none"))
+    k = 0
+    for silenced, group in fleets.items():
+        running = [r for r in fleet if r not in silenced]
+        name = "relays-" + ("all" if not silenced else "without-" + "-".join(silenced))
+        _progress(f"{len(group)} cells back to back on one fleet of {len(running)} relays "
+                  f"({name})")
+        done = _run_cells(args, grid, [specs[c] for c in group],
+                          [args.out / c.slug for c in group], running, name)
+        for cell, (scenario, cell_run) in zip(group, done, strict=True):
+            k += 1
+            result, summary = _table_result(args, grid, wiring, times, cell, scenario,
+                                            cell_run, running)
+            results.append(result)
+            _progress(f"[{k}/{len(cells)}] {cell.slug}: {summary}")
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "results.json").write_text(json.dumps(results, indent=1) + "\n")
     label = (f"R12 and the relays of the lines at {paper_tables.bus_of_adjacent(grid)} "
@@ -176,16 +177,51 @@ def _tables(args: argparse.Namespace, grid: Grid, wiring: GridWiring,
     return 0 if all(r["as_expected"] for r in results) else 1
 
 
+def _table_result(args: argparse.Namespace, grid: Grid, wiring: GridWiring,
+                  times: dict[str, Any], cell: paper_tables.Cell, scenario: Scenario,
+                  run: FleetRun, running: list[str]) -> tuple[dict[str, Any], str]:
+    """One cell's report, its results.json object, and a line for the progress."""
+    ends = sorted(r.name for r in grid.relays if r.line == cell.line)
+    watched = paper_tables.WATCHED
+    written = _report(args, wiring, scenario, run, args.out / cell.slug, ends, [watched])
+    paper_ms, paper_si_ms = paper_tables.paper_values(cell, times)
+    expected = paper_tables.expected_breakers(cell, grid, running)
+    result: dict[str, Any] = {
+        "table": cell.table, "line": cell.line, "outage": cell.outage, "case": cell.case,
+        "fault": cell.fault,
+        "r12_ms": (None if watched not in written.trips
+                   else _rounded(written.trip_frames_ms.get(watched))),
+        "si_ms": _rounded(written.idmt_ms.get(watched)),
+        "r12_peak_a": round(written.peak_a.get(watched, 0.0), 2),
+        "r12_pickup_a": written.pickup_a.get(watched),
+        "paper_ms": paper_ms, "paper_si_ms": paper_si_ms,
+        "rule": written.trips.get(watched),
+        "trips": dict(sorted(written.trips.items())),
+        "breakers_open": sorted(written.opened), "expected_open": sorted(expected),
+        "failed_relay": paper_tables.failed_relay(cell, grid),
+        "cleared": written.cleared,
+    }
+    ok, why = paper_tables.judge(cell, result, expected, paper_ms)
+    result.update(as_expected=ok, why=why)
+    summary = (("as expected" if ok else f"NOT as expected ({why})")
+               + f"; R12 {paper_tables.fmt_ms(result['r12_ms'])} ms; trips "
+               + f"{_trips(written.trips)}; breakers open "
+               + (", ".join(sorted(written.opened)) or "none"))
+    return result, summary
+
+
 def _selectivity(args: argparse.Namespace, grid: Grid, wiring: GridWiring,
                  relays: list[str], lines: list[str]) -> int:
+    ends = {line: sorted(r.name for r in grid.relays if r.line == line) for line in lines}
+    _progress(f"{len(lines)} lines back to back on one fleet of {len(relays)} relays")
+    done = _run_cells(args, grid, [fault_scenario(line, ends[line]) for line in lines],
+                      [args.out / line for line in lines], relays, "selectivity")
     results = []
-    for k, line in enumerate(lines, start=1):
-        ends = sorted(r.name for r in grid.relays if r.line == line)
-        spec = fault_scenario(line, ends)
-        _progress(f"[{k}/{len(lines)}] {spec['name']}: {len(relays)} relays")
-        _, written = _run_one(args, grid, wiring, spec, args.out / line, relays, ends, [])
+    for k, (line, (scenario, run)) in enumerate(zip(lines, done, strict=True), start=1):
+        written = _report(args, wiring, scenario, run, args.out / line, ends[line], [])
         trips, opened, cleared = written.trips, written.opened, written.cleared
-        selective = opened == frozenset(ends) and set(trips) == set(ends) and cleared
+        selective = opened == frozenset(ends[line]) and set(trips) == set(ends[line]) \
+            and cleared
         results.append({"line": line, "trips": dict(sorted(trips.items())),
                         "breakers_open": sorted(opened), "cleared": cleared,
                         "selective": selective})

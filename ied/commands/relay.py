@@ -104,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
         if out is NOTHING:
             return False  # an at-rest sample: only the stream-loss deadline moved, later
         daemon.emit(out)
-        progress.write(node.last_smp_cnt)  # after its frames: the simulator may go on
+        progress.write(node.last_smp_cnt, node.status_sent)  # after its frames
         return True
 
     taker = node.at_rest_taker()

@@ -33,13 +33,18 @@ class Panel:
     active_pickups: Sequence[tuple[float, float]] = field(default_factory=tuple)
 
 
+SAME_INSTANT_MS = 1e-6  # two model times closer than this are the same sample's
+
+
 def idmt_trip_ms(currents: Sequence[tuple[float, float]], pickup_a: float,
                  time_multiplier: float, curve_name: str, until_ms: float | None) -> float | None:
     """When a standard-inverse relay with the same pickup and TMS would trip on this current:
     the samples up to `until_ms` (the breaker opening), the last one held after it, as if
     nothing had cleared the fault. None if it never picks up."""
+    # a sample at the opening's instant was measured with the breaker still closed; the
+    # tolerance keeps that so whether the times come from model steps or rounded logs
     profile = [(t / 1000, abs(a)) for t, a in currents
-               if t >= 0 and (until_ms is None or t <= until_ms)]
+               if t >= -SAME_INSTANT_MS and (until_ms is None or t <= until_ms + SAME_INSTANT_MS)]
     if not profile:
         return None
     timer = OperateTimer(curve(curve_name), pickup_a, time_multiplier, reset_time=0.0)

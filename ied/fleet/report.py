@@ -21,6 +21,7 @@ from ied.fleet.figure import Panel, draw, idmt_trip_ms
 from ied.fleet.impaired_report import comparison_lines, operations, same_decisions, stage_lines
 from ied.fleet.run import FleetRun, read_logs
 from ied.fleet.supervisor import Restart
+from ied.fleet.wire_clock import SampleClock
 from ied.grid.scenario import Scenario
 from ied.link.pcap import PcapReader
 from ied.protection.groups import SettingGroups
@@ -55,8 +56,7 @@ def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireVi
     currents: dict[str, list[tuple[float, float]]] = {r: [] for r in watch}
     trips: dict[str, float] = {}
     pickups: dict[str, float] = {}
-    counted: dict[str, tuple[int, int]] = {}   # svID -> (samples so far, last smpCnt)
-    now = 0.0                                  # model time of the latest sample seen
+    clock = SampleClock()
     with PcapReader(capture) as reader:
         for packet in reader:
             record = decode_packet(packet.index, *packet.l2())
@@ -69,22 +69,17 @@ def wire_view(capture: Path, wiring: GridWiring, watch: Sequence[str]) -> WireVi
             frames[record["protocol"]] += 1
             if record["protocol"] == "sv":
                 for asdu in record["asdus"]:
-                    rate = asdu["smpRate"] or 4800
-                    # a stream's clock starts at its first sample's smpCnt, as a relay's
-                    total, last = counted.get(asdu["svID"], (asdu["smpCnt"], asdu["smpCnt"]))
-                    total += (asdu["smpCnt"] - last) % rate
-                    counted[asdu["svID"]] = (total, asdu["smpCnt"])
-                    now = max(now, total / rate)
+                    at = clock.sample(asdu)
                     for i, sample in enumerate(asdu["samples"]):
                         relay = channel.get((asdu["svID"], i))
                         if relay is not None:
-                            currents[relay].append((total / rate, sample["value"] / 1000))
+                            currents[relay].append((at, sample["value"] / 1000))
             elif record["gocbRef"].endswith("$GO$gcbStatus"):
                 relay = record["gocbRef"].split("PROT/")[0]
                 if record["allData"][0]["value"]:
-                    pickups.setdefault(relay, now)
+                    pickups.setdefault(relay, clock.now)
                 if record["allData"][2]["value"]:
-                    trips.setdefault(relay, now)
+                    trips.setdefault(relay, clock.now)
     return WireView(frames, malformed, currents, trips, pickups)
 
 
@@ -249,9 +244,11 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         + (f" at model time {inception['model_time_s'] * 1000:.2f} ms" if inception else ""),
         f"- Model time {stopped.get('model_time_s')} s in {stopped.get('wall_time_s')} s "
         f"wall time (real-time factor {stopped.get('real_time_factor')}; "
-        f"{stopped.get('seconds_given_up')} s given up to keep pace; "
-        f"{stopped.get('seconds_held')} s held in {stopped.get('holds')} waits for relays "
-        f"{started.get('lead_samples')} sample(s) behind, docs/pacing.md)",
+        + (f"cell {stopped['cell'] + 1} of a programme run back to back, whose grid log "
+           "has the pacing figures)" if "cell" in stopped else
+           f"{stopped.get('seconds_given_up')} s given up to keep pace; "
+           f"{stopped.get('seconds_held')} s held in {stopped.get('holds')} waits for relays "
+           f"{started.get('lead_samples')} sample(s) behind, docs/pacing.md)"),
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
         "",
         *expectation_lines(scenario, trips, breakers),

@@ -262,7 +262,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                     impaired_run)
 
 
-def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
+def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path | Sequence[Path],
                  relays: Sequence[str], rate: float | None, out: Path,
                  progress: Callable[[str], None], kills: Sequence[Kill] = (),
                  restart_after: float = 0.0,
@@ -270,7 +270,8 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
                  keys: Path | None = None) -> FleetRun:
     """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
     settings, configuration and key file (if any), status sockets and progress marks under
-    out/run, and only the merging units some running relay listens to."""
+    out/run, and only the merging units some running relay listens to. Several scenarios
+    run back to back on one fleet (ied.grid.programme)."""
     wiring = grid_wiring(load(scl), "GRID")
     common = ["--scl", str(scl.resolve()), "--iface", "eth0",
               *(["--keys", str(keys.resolve())] if keys is not None else [])]
@@ -282,7 +283,9 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path,
     return run_fleet(
         scl=scl, relays=relays, out=out, progress=progress, kills=kills,
         restart_after=restart_after, impairment=impairment,
-        grid_argv=["grid", *common, "--scenario", str(scenario.resolve()),
+        grid_argv=["grid", *common,
+                   *(arg for path in ([scenario] if isinstance(scenario, Path) else scenario)
+                     for arg in ("--scenario", str(path.resolve()))),
                    "--config", str(config.resolve()),
                    *(["--rate", str(rate)] if rate is not None else []),
                    "--merging-units", ",".join(wiring.units_heard_by(relays)),

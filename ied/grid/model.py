@@ -102,12 +102,13 @@ class GridModel:
     """The grid of `grid`, started at its steady operating point for the given outages.
 
     Line outages open both breakers of the line; a source outage disconnects the
-    converter and its DC-link capacitor.
+    converter and its DC-link capacitor. `start_s` is the model time it starts at: a
+    programme of scenarios puts each one's steady state on the clock where it begins.
     """
 
     def __init__(self, grid: Grid, *, line_outages: Iterable[str] = (),
                  source_outages: Iterable[str] = (),
-                 open_breakers: Iterable[str] = ()) -> None:
+                 open_breakers: Iterable[str] = (), start_s: float = 0.0) -> None:
         self.grid = grid
         self.dt = 1.0 / grid.model.steps_per_second
         # The converters' control law runs every `control_steps` network steps (its own
@@ -134,7 +135,7 @@ class GridModel:
         self._control = self.converters.initial_state(currents, enabled)
         self._ports = self.converters.node
         self._load_state(x)
-        self._step = 0
+        self._step = round(start_s / self.dt)
         self._pending: tuple[int, Fault] | None = None
 
     # --- time -------------------------------------------------------------------------

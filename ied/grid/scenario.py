@@ -50,12 +50,13 @@ class Scenario:
     expected_trips: Mapping[str, int] | None = None   # relay -> rule, for the whole fleet
     expected_breakers: frozenset[str] | None = None
 
-    def build_model(self, grid: Grid) -> GridModel:
-        """A model at its steady state under the outages, with the fault scheduled."""
+    def build_model(self, grid: Grid, start_s: float = 0.0) -> GridModel:
+        """A model at its steady state under the outages from model time `start_s`, with
+        the fault scheduled `fault_inception_s` after it."""
         model = GridModel(grid, line_outages=self.line_outages,
-                          source_outages=self.source_outages)
+                          source_outages=self.source_outages, start_s=start_s)
         if self.fault is not None:
-            model.schedule_fault(self.fault, self.fault_inception_s)
+            model.schedule_fault(self.fault, start_s + self.fault_inception_s)
         return model
 
 

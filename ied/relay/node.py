@@ -205,6 +205,12 @@ class RelayNode:
         """smpCnt of the last sample the protection has run on (None before the first)."""
         return self.gate.last_smp_cnt
 
+    @property
+    def status_sent(self) -> int:
+        """stNum of the last status GOOSE sent (0 before the first): the simulator waits
+        until it has heard it (ied.runtime.pacing)."""
+        return self.publisher.pdu.st_num if self.publisher.pdu else 0
+
     def at_rest_taker(self) -> Callable[[bytes], bool | None] | None:
         """A C callable that takes an at-rest sample (True) at `gate.now`, or leaves the
         frame (None) for `receive`; None where C does not run. For RawLink's

@@ -28,6 +28,8 @@ SUPERVISION = "supervision"    # a frame a relay's subscribers did not accept, a
 FAULT_INCEPTION = "fault inception"
 TRIP_RECEIVED = "trip received"
 BREAKER_OPEN = "breaker open"
+CELL_STARTED = "cell started"  # a programme's scenario begins (ied.grid.programme)
+CELL_ENDED = "cell ended"
 IMPAIRMENT_RUNNING = "impairment running"  # the impairment stage (ied impair)
 IMPAIRMENT_STOPPED = "impairment stopped"
 
@@ -68,6 +70,30 @@ class TripReceived(GridEvent):
 class BreakerOpen(GridEvent):
     name = BREAKER_OPEN
     relay: str
+
+
+@dataclass(frozen=True, slots=True)
+class CellStarted(GridEvent):
+    """A programme's scenario begins: its steady state is loaded, its fault scheduled."""
+
+    name = CELL_STARTED
+    cell: int
+    scenario: str
+    line_outages: tuple[str, ...]
+    source_outages: tuple[str, ...]
+    fault: str | None
+    fault_inception_s: float | None   # model time
+
+
+@dataclass(frozen=True, slots=True)
+class CellEnded(GridEvent):
+    """A programme's scenario is over: what it left open, and its wall time."""
+
+    name = CELL_ENDED
+    cell: int
+    scenario: str
+    breakers_open: tuple[str, ...]
+    wall_time_s: float
 
 
 def decision_record(event: pe.Decision) -> dict[str, Any]:

@@ -29,7 +29,7 @@ import mmap
 import os
 import struct
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 
 SIMULATOR_BOARD = "simulator.pace"
@@ -37,7 +37,7 @@ MAX_HOLD = 2.0      # seconds a relay may hold the fleet, or a silent simulator 
 ATTACH_EVERY = 0.5  # seconds between looks for a new simulator board while attached
 LOOK_EVERY = 0.002  # seconds between looks for one while running on the wall clock
 
-_MARK = struct.Struct("<I")
+_MARK = struct.Struct("<II")  # smpCnt + 1 of the last sample processed; stNum of the status sent
 _SEQ = struct.Struct("<Q")
 _BOARD = struct.Struct("<Qddd")  # sequence, model time, monotonic time sent, sample period
 # The board's fields after the sequence, written on their own: pack_into clears the bytes it
@@ -76,7 +76,8 @@ def _map(path: Path, size: int, *, write: bool) -> mmap.mmap:
 
 
 class ProgressMark:
-    """A relay's side: the last sample it has fully processed."""
+    """A relay's side: the last sample it has fully processed, and the stNum of the last
+    status it sent, which the simulator must have heard before its next sample."""
 
     def __init__(self, path: Path) -> None:
         self.path = path
@@ -85,14 +86,18 @@ class ProgressMark:
             path.unlink()  # a new file: the simulator never reads a previous run's mark
         self._map = _map(path, _MARK.size, write=True)
         self._words = memoryview(self._map).cast("I")
-        self._words[0] = 0
+        self._words[0] = self._words[1] = 0
 
     @property
     def buffer(self) -> mmap.mmap:
-        """The mark's 4 bytes, for a C writer (RelayNode.at_rest_taker)."""
+        """The mark, its sample first, for a C writer of at-rest samples
+        (RelayNode.at_rest_taker), which send no status."""
         return self._map
 
-    def write(self, smp_cnt: int | None) -> None:
+    def write(self, smp_cnt: int | None, status_sent: int = 0) -> None:
+        """The status's stNum before the sample: a simulator that reads the sample finds
+        the status it must wait for (x86 keeps stores in order)."""
+        self._words[1] = status_sent
         if smp_cnt is not None:
             self._words[0] = smp_cnt + 1
 
@@ -279,6 +284,8 @@ class RelayMarks:
             self._maps.append(view)
             self._paths[name] = path
             self._views[name] = memoryview(view).cast("I")
+        # what each relay sent before the simulator listened: not waited for
+        self._status_before = {name: view[1] for name, view in self._views.items()}
         self._behind: list[str] = []
         self._checked_for = -1
 
@@ -296,6 +303,15 @@ class RelayMarks:
                         if processed_index(self._views[name][0], sent, self.rate,
                                            self.first_sample) < need]
         return self._behind
+
+    def unheard(self, heard: Mapping[str, int]) -> list[str]:
+        """The paced relays whose last status sent (its stNum) is not yet among what the
+        simulator heard (`heard`: relay -> highest stNum received): a frame still on its
+        way through the kernel, which the next sample must not overtake. A status sent
+        before the simulator started listening (its marks opened) is not waited for."""
+        before = self._status_before
+        return [name for name, view in self._views.items()
+                if view[1] > max(heard.get(name, 0), before[name])]
 
     def gone(self) -> list[str]:
         """Paced relays whose mark file was removed (the relay stopped)."""

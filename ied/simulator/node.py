@@ -5,6 +5,7 @@ unit; it publishes the grid condition (breakers, sources) as GOOSE on change and
 heartbeat; it listens to every relay's status GOOSE and opens a relay's breaker `clearing`
 model seconds (t_TR + t_CBop + t_Arc, eq. (1)) after that relay's trip arrives. Model time
 advances only by samples, so a late host slows the simulation down but never skips one.
+With a programme (ied.grid.programme) it runs its scenarios back to back on one clock.
 """
 
 from __future__ import annotations
@@ -19,7 +20,16 @@ from ied.goose.pdu import GooseFrame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel, GridModelError
-from ied.runtime.log_events import BreakerOpen, FaultInception, GridEvent, LogRecord, TripReceived
+from ied.grid.programme import Programme
+from ied.runtime.log_events import (
+    BreakerOpen,
+    CellEnded,
+    CellStarted,
+    FaultInception,
+    GridEvent,
+    LogRecord,
+    TripReceived,
+)
 from ied.security.keys import KeyStore
 from ied.security.streams import requiring, signing_ring
 from ied.simulator.wiring import GridWiring
@@ -47,8 +57,10 @@ class GridNode:
                  sample_rate: float, clearing: float, start: float,
                  silent: frozenset[str] = frozenset(), simulation: bool = False,
                  merging_units: frozenset[str] | None = None,
-                 keys: KeyStore | None = None) -> None:
-        """`merging_units` limits the SV streams sent to those named (None: all of them).
+                 keys: KeyStore | None = None, programme: Programme | None = None) -> None:
+        """`model` is the first (or only) scenario's; `programme`, the scenarios to run back
+        to back from it, each cell's start and end logged.
+        `merging_units` limits the SV streams sent to those named (None: all of them).
         `keys` (a key file's): the streams it lists are signed (merging units, the grid
         condition) or must carry a valid tag (the relays' trips), as
         ied.security.streams says."""
@@ -76,7 +88,12 @@ class GridNode:
         self._start = start
         self._samples = 0
         self._openings: dict[str, float] = {}   # relay -> model time its breaker opens
+        self.status_heard: dict[str, int] = {}  # relay -> highest stNum of its status heard
         self._published: tuple[Data, ...] | None = None
+        self.programme = programme
+        self._cell = 0
+        self._resting = False      # between a cell's end and the next one's start
+        self._cell_began = start   # the wall clock at the cell's start
 
     # -- schedule -----------------------------------------------------------------------
 
@@ -110,12 +127,17 @@ class GridNode:
 
     def start(self, now: float, utc: float) -> GridOutput:
         out = GridOutput()
+        if self.programme is not None:
+            self._cell_began = now
+            out.events.append(self._cell_started())
         self._publish(out, now, utc)
         return out
 
     def sample(self, now: float, utc: float) -> GridOutput:
         """Advance the model by one sample period and send the merging units' frames."""
         out = GridOutput()
+        if self.programme is not None:
+            self._next_cell(out, now, utc)
         model = self.model
         fault_before = model.fault
         measured = model.advance(self.steps)
@@ -140,7 +162,47 @@ class GridNode:
         self._samples += 1
         if due:
             self._publish(out, now, utc)
+        if self.programme is not None:
+            self._end_cell(out, now)
         return out
+
+    # -- a programme's cells -------------------------------------------------------------
+
+    def _cell_started(self) -> CellStarted:
+        assert self.programme is not None
+        cell = self.programme.cells[self._cell]
+        start = self.programme.starts[self._cell]
+        return CellStarted(self.model.time_s, self._cell, cell.name, cell.line_outages,
+                           cell.source_outages, None if cell.fault is None else str(cell.fault),
+                           None if cell.fault is None else start + cell.fault_inception_s)
+
+    def _end_cell(self, out: GridOutput, now: float) -> None:
+        """At the cell's end: what it left open, then the rest without its fault."""
+        assert self.programme is not None
+        model = self.model
+        if self._resting or model.time_s < self.programme.end_s(self._cell) - 1e-9:
+            return
+        out.events.append(CellEnded(
+            model.time_s, self._cell, self.programme.cells[self._cell].name,
+            tuple(sorted(r for r, closed in model.breakers.items() if not closed)),
+            round(now - self._cell_began, 6)))
+        model.clear_fault()
+        self._resting = True
+
+    def _next_cell(self, out: GridOutput, now: float, utc: float) -> None:
+        """At the next cell's start: its steady state, every breaker of it closed, on the
+        same clock; the condition is published before the cell's first sample."""
+        programme = self.programme
+        assert programme is not None
+        cell = self._cell + 1
+        if not self._resting or cell >= len(programme.cells) \
+                or self.model.time_s < programme.starts[cell] - 1e-9:
+            return
+        self.model = programme.cells[cell].build_model(self.model.grid, programme.starts[cell])
+        self._openings.clear()
+        self._cell, self._resting, self._cell_began = cell, False, now
+        out.events.append(self._cell_started())
+        self._publish(out, now, utc)
 
     def poll(self, now: float, utc: float) -> GridOutput:
         out = GridOutput()
@@ -155,6 +217,8 @@ class GridNode:
             if event.kind != Kind.ACCEPTED or not isinstance(event.message, GooseFrame):
                 continue
             trip = self._trip_of[event.message.pdu.gocb_ref]
+            heard = self.status_heard.get(trip.relay, 0)
+            self.status_heard[trip.relay] = max(heard, event.message.pdu.st_num)
             values = event.message.pdu.all_data
             if trip.trip_entry >= len(values) or not values[trip.trip_entry].value:
                 continue

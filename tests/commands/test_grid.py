@@ -1,7 +1,8 @@
 """`ied grid`'s paced schedule (PacedSamples) on a node and a daemon stand-in, with real
 progress marks and a real simulator board: behind real time it makes the samples that are
 due, up to the lead, sends them in one go and ticks the board once; it never makes sample n
-before every paced relay has processed n - lead."""
+before every paced relay has processed n - lead, nor before it has heard the last status
+each paced relay sent."""
 
 from __future__ import annotations
 
@@ -36,6 +37,7 @@ class Node:
     model: Model = field(default_factory=Model)
     condition: Condition = field(default_factory=Condition)
     samples_sent: int = 0
+    status_heard: dict[str, int] = field(default_factory=dict)  # relay -> stNum
 
     def next_sample(self) -> float:
         return self.samples_sent / RATE
@@ -130,3 +132,22 @@ def test_the_run_stops_at_its_duration_and_still_sends_what_it_made(tmp_path: Pa
     schedule = PacedSamples(daemon, Node(), marks, board, duration=2 / RATE)
     schedule.fire(0.1)
     assert daemon.sends == [[b"sample 1", b"sample 2"]] and daemon.loop.stopped
+
+
+def test_a_status_sent_but_not_yet_heard_holds_the_next_sample(tmp_path: Path) -> None:
+    """The relay's trip left its socket before its mark, but the kernel has not delivered it
+    to the grid yet: the next sample waits for it, so the trip counts at its own instant."""
+    mark = ProgressMark(tmp_path / "R12.pace")
+    marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=1, first_sample=1)
+    daemon, node = Daemon(), Node()
+    board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
+    schedule = PacedSamples(daemon, node, marks, board, duration=1.0)
+    schedule.fire(0.1)
+    mark.write(1, status_sent=7)   # processed sample 1 and sent status stNum 7
+    schedule._retry_at = 0.0
+    schedule.fire(0.1)
+    assert daemon.sends == [[b"sample 1"]] and schedule.holds == 1
+    node.status_heard["R12"] = 7   # now it has arrived
+    schedule._retry_at = 0.0
+    schedule.fire(0.1)
+    assert daemon.sends == [[b"sample 1"], [b"sample 2"]]

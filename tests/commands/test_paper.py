@@ -1,6 +1,7 @@
-"""`ied paper` live: one cell per row of Tables IV and V on R12's neighbourhood, and
-`--selectivity` on the whole fleet for the line whose far end cannot see its zone-end fault
-(R126 is blind there: R612 and R126 must still clear L612 alone)."""
+"""`ied paper` live: one cell per row of Tables IV and V on R12's neighbourhood, the cells
+of one set of relays back to back on one fleet, and `--selectivity` on the whole fleet for
+the line whose far end cannot see its zone-end fault (R126 is blind there: R612 and R126
+must still clear L612 alone)."""
 
 from __future__ import annotations
 
@@ -54,6 +55,13 @@ def test_one_cell_per_row_of_both_tables(lab_tools: None, tmp_path: Path) -> Non
     cell = tmp_path / "V-L23-none-pole-pole"
     assert (cell / "capture.pcap").stat().st_size > 0
     assert (cell / "currents.png").stat().st_size > 0
+    # Table IV's four cells back to back on one fleet; each Table V row on one of its own
+    grid_log = (tmp_path / "runs" / "relays-all" / "logs" / "GRID.jsonl").read_text()
+    assert [json.loads(line).get("cell") for line in grid_log.splitlines()
+            if '"cell started"' in line] == [0, 1, 2, 3]
+    assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == [
+        "relays-all", "relays-without-R21", "relays-without-R23", "relays-without-R24",
+        "relays-without-R25"]
 
 
 def test_bad_columns_are_bad_input() -> None:

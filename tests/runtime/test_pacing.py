@@ -174,3 +174,15 @@ def test_a_reader_that_asks_often_follows_a_new_simulator_board(tmp_path: Path) 
     assert reader() == 0.25
     second.close()
     reader.close()
+
+
+def test_a_status_sent_is_unheard_until_the_simulator_has_its_stnum(tmp_path: Path) -> None:
+    mark = ProgressMark(tmp_path / "R12.pace")
+    mark.write(None, status_sent=2)                # sent before the simulator listened
+    marks = RelayMarks(tmp_path, ["R12"], rate=1000, lead=1)
+    assert marks.unheard({}) == []                 # not waited for
+    mark.write(5, status_sent=3)
+    assert marks.unheard({}) == ["R12"] and marks.unheard({"R12": 2}) == ["R12"]
+    assert marks.unheard({"R12": 3}) == []
+    marks.close()
+    mark.close()

@@ -12,9 +12,17 @@ import pytest
 from ied.goose.pdu import decode_frame
 from ied.goose.publisher import GoosePublisher
 from ied.grid.model import GridModelError
+from ied.grid.programme import Programme
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import load_grid
-from ied.runtime.log_events import BREAKER_OPEN, BreakerOpen, FaultInception, TripReceived
+from ied.runtime.log_events import (
+    BREAKER_OPEN,
+    BreakerOpen,
+    CellEnded,
+    CellStarted,
+    FaultInception,
+    TripReceived,
+)
 from ied.scl.loader import load
 from ied.scl.model import SclDocument
 from ied.scl.naming import DataSetNames
@@ -184,3 +192,44 @@ def test_channels_saturate_at_int32_and_a_model_gone_non_finite_is_a_clear_error
     monkeypatch.setattr(node.model, "advance", diverged)
     with pytest.raises(GridModelError, match="not finite"):
         node.sample(node.next_sample(), 1.7e9)
+
+
+def test_a_programme_runs_its_cells_on_one_clock_each_from_its_own_steady_state(
+        scd: SclDocument) -> None:
+    grid = load_grid(REPO / "configs" / "microgrid.yaml")
+    l12 = load_scenario(L12, grid)
+    s1_out = Scenario("S1 out, no fault", 0.2, source_outages=("S1",))
+    programme = Programme.back_to_back([l12, s1_out])
+    wiring = grid_wiring(scd, "GRID")
+    node = GridNode(wiring, l12.build_model(grid), bytes.fromhex("020000000001"),
+                    sample_rate=wiring.merging_units[0].stream.smp_rate, clearing=CLEARING,
+                    start=10.0, programme=programme)
+    assert [type(e) for e in node.start(10.0, 1.7e9).events] == [CellStarted]
+    sample_until(node, 0.12)
+    node.receive(trip(scd, "R12"), 10.12, 1.7e9)
+    events = sample_until(node, programme.starts[1])
+    ended = [e for e in events if isinstance(e, CellEnded)]
+    assert [(e.cell, e.breakers_open) for e in ended] == [(0, ("R12",))]
+    assert ended[0].model_time_s == pytest.approx(programme.end_s(0))
+    assert node.model.fault is None                      # the rest is without the fault
+    out = node.sample(node.next_sample(), 1.7e9)
+    started = [e for e in out.events if isinstance(e, CellStarted)]
+    assert [(e.cell, e.source_outages, e.fault) for e in started] == [(1, ("S1",), None)]
+    assert started[0].model_time_s == pytest.approx(programme.starts[1])
+    assert node.model.time_s == pytest.approx(programme.starts[1] + 1 / node.rate)
+    assert node.model.breaker_closed("R12")              # the next cell's steady state
+    condition = decode_frame(out.frames[0])              # published before its samples
+    assert condition.pdu.gocb_ref == node.wiring.condition.gocb_ref
+    values = dict(zip([*node.wiring.breakers, *node.wiring.sources],
+                      (d.value for d in condition.pdu.all_data), strict=True))
+    assert values["R12"] is True and values["S1"] is False
+
+
+def test_it_keeps_the_highest_status_stnum_heard_from_each_relay(scd: SclDocument) -> None:
+    node = grid_node(scd)
+    publisher = GoosePublisher(wiring_of(scd, "R12").status, bytes(6))
+    first = publisher.change(status(True), 10.0, 1.7e9)
+    second = publisher.change(status(False), 10.001, 1.7e9)
+    node.receive(second, 10.002, 1.7e9)
+    node.receive(first, 10.003, 1.7e9)   # an old one changes nothing
+    assert node.status_heard == {"R12": 2}

@@ -1,0 +1,47 @@
+"""Scenarios run back to back on one fleet, as a test set replays its cases on one relay.
+
+Each scenario (a cell of the programme) begins from the grid's steady state under its own
+outages, every other breaker closed, on a whole second of model time and at least `REST_S`
+after the one before it ended. Between two, the fault is gone: a tripped relay releases its
+trip (the seal-in is 50 ms), a picked-up one resets, and a breaker still opening opens,
+before the next cell's pre-fault state is loaded. A whole second, because the merging
+units' smpCnt wraps each second: a cell's capture, cut at its start, counts its own model
+time from 0, as a capture of that scenario alone would.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from ied.grid.scenario import Scenario
+
+REST_S = 0.2  # model seconds without a fault between one cell's end and the next one's start
+
+
+@dataclass(frozen=True, slots=True)
+class Programme:
+    cells: tuple[Scenario, ...]
+    starts: tuple[float, ...]   # model time each cell begins at
+
+    @classmethod
+    def back_to_back(cls, scenarios: Sequence[Scenario]) -> Programme:
+        if not scenarios:
+            raise ValueError("a programme needs at least one scenario")
+        starts = [0.0]
+        for scenario in scenarios[:-1]:
+            starts.append(float(math.ceil(starts[-1] + scenario.duration_s + REST_S - 1e-9)))
+        return cls(tuple(scenarios), tuple(starts))
+
+    def end_s(self, cell: int) -> float:
+        return self.starts[cell] + self.cells[cell].duration_s
+
+    @property
+    def duration_s(self) -> float:
+        return self.end_s(len(self.cells) - 1)
+
+    @property
+    def silenced_relays(self) -> frozenset[str]:
+        """Relays mute in any cell: a programme runs one set of relays throughout."""
+        return frozenset(r for cell in self.cells for r in cell.silenced_relays)
