@@ -1292,7 +1292,7 @@ static PyObject *rest_taker(PyObject *self, PyObject *args) {
  * put back, and its slot handed back; frames longer than a slot are skipped. With `absorb`
  * (None: none), every frame is offered to absorb(frame) first, and one it takes (True) is
  * not returned: a relay's at-rest samples go from the ring to its RestTaker without a Python
- * frame between. With `until_ns` (>= 0), a frame the kernel stamped later than that is left
+ * frame between. With `until_ns` (>= 0), a frame the kernel stamped at or after it is left
  * in the ring, and None returned: a relay takes its two rings' frames in arrival order. */
 static PyObject *ring_recv(PyObject *self, PyObject *args) {
     PyObject *ring, *absorb = NULL;
@@ -1316,8 +1316,8 @@ static PyObject *ring_recv(PyObject *self, PyObject *args) {
         struct tpacket2_hdr *h = (struct tpacket2_hdr *)(base + slot);
         uint32_t status = __atomic_load_n(&h->tp_status, __ATOMIC_ACQUIRE);
         if (!(status & TP_STATUS_USER)) { frame = (Py_INCREF(Py_None), Py_None); break; }
-        if (until_ns >= 0 && (long long)h->tp_sec * 1000000000LL + h->tp_nsec > until_ns) {
-            frame = (Py_INCREF(Py_None), Py_None);  /* arrived later: left for after */
+        if (until_ns >= 0 && (long long)h->tp_sec * 1000000000LL + h->tp_nsec >= until_ns) {
+            frame = (Py_INCREF(Py_None), Py_None);  /* arrived at or after: left for after */
             break;
         }
         uint32_t len = h->tp_len, snap = h->tp_snaplen;

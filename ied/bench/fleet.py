@@ -202,7 +202,7 @@ def _allowed(label: str, what: str, cores: float, detail: str) -> Figure:
     allowed = cpus / cores
     return Figure(
         f"fleet {label}: real-time factor the CPUs allow {what}", allowed, "x",
-        reference="CPUs on this machine", reference_value=cpus, ratio=cores / cpus,
+        reference="CPUs on this machine", reference_value=cpus,
         target=f">= {RTF_TARGET} (else {RTF_TARGET}x real time is out of reach at this cost)",
         met=allowed >= RTF_TARGET, detail=f"{cores:.2f} CPU seconds per model second: {detail}")
 

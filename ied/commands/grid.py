@@ -41,6 +41,7 @@ MAX_LAG = 0.020       # seconds behind schedule before the simulation slows down
 REPORT_EVERY = 1.0    # seconds between "behind real time" warnings
 HOLD_POLL = 0.0002    # seconds between looks at the relays' marks while holding
 GONE_EVERY = 0.05     # seconds between looks for relays that stopped, while holding
+STATUS_WAIT = 0.005   # seconds a sample waits for a relay's status on its way to the grid
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -86,6 +87,9 @@ class PacedSamples:
         self._hold_since: float | None = None
         self._last_warning = -REPORT_EVERY
         self._retry_at = self._gone_at = 0.0
+        self.statuses_given_up = 0
+        self._excused: dict[str, int] = {}   # relay -> stNum no longer waited for
+        self._unheard_since: float | None = None
 
     def next_deadline(self) -> float:
         """The node's deadlines, with the next sample put off while the fleet is held."""
@@ -107,7 +111,7 @@ class PacedSamples:
                 # now; it counts at this model instant however late the host delivers it,
                 # so a status still on its way through the kernel holds the sample too.
                 daemon.receive_waiting(node, now)
-                behind = self.marks.unheard(node.status_heard)
+                behind = self._unheard(now)
             if behind:
                 if made == 0:
                     self._wait_for(behind, now)
@@ -133,6 +137,25 @@ class PacedSamples:
             daemon.emit(GridOutput(frames=frames))
             self.board.tick(node.model.time_s, daemon.loop.clock())
         daemon.emit(node.poll(now, daemon.utc()))
+
+    def _unheard(self, now: float) -> list[str]:
+        """Relays whose last status has not reached the grid yet. One still missing after
+        STATUS_WAIT is given up (lost on an impaired port, or refused by the grid's
+        subscriber) and counted: the fleet is not held for what will not come."""
+        heard = self.node.status_heard
+        if self._excused:
+            heard = {name: max(n, self._excused.get(name, 0)) for name, n in heard.items()}
+        unheard = self.marks.unheard(heard)
+        if not unheard:
+            self._unheard_since = None
+        elif self._unheard_since is None:
+            self._unheard_since = now
+        elif now - self._unheard_since >= STATUS_WAIT:
+            for name in unheard:
+                self._excused[name] = self.marks.status_sent(name)
+            self.statuses_given_up += len(unheard)
+            self._unheard_since, unheard = None, []
+        return unheard
 
     def _wait_for(self, behind: list[str], now: float) -> None:
         """Hold the fleet for relays that have not processed the sample `lead` back."""
@@ -218,5 +241,6 @@ def run(args: argparse.Namespace) -> int:
             "real_time_factor": round(node.model.time_s / wall, 3) if wall else None,
             "seconds_given_up": round(schedule.given_up, 3),
             "seconds_held": round(schedule.held, 3), "holds": schedule.holds,
+            "statuses_given_up": schedule.statuses_given_up,
             "breakers_open": sorted(r for r, closed in node.model.breakers.items()
                                     if not closed)})

@@ -21,6 +21,7 @@ socket get their turn whatever arrives.
 from __future__ import annotations
 
 import argparse
+import time
 from pathlib import Path
 from typing import Any
 
@@ -122,11 +123,17 @@ def run(args: argparse.Namespace) -> int:
         changed = False
         goose_taken = 0
         for _ in range(BUDGET):
-            goose_at = goose_link.head_ns() if goose_taken < GOOSE_BUDGET else None
-            frame = sv_link.recv_absorbing(taker, goose_at)  # samples that came before it
+            in_order = goose_taken < GOOSE_BUDGET
+            # the stamp first: a GOOSE frame that comes after this look is later than it
+            looked = time.clock_gettime_ns(time.CLOCK_REALTIME) if in_order else None
+            goose_at = goose_link.head_ns() if in_order else None
+            # the samples that came before the GOOSE frame waiting, or before the look
+            frame = sv_link.recv_absorbing(taker, goose_at if goose_at is not None else looked)
             if frame is None and goose_at is not None:
                 frame, goose_taken = goose_link.recv(0), goose_taken + 1
             if frame is None:
+                if looked is not None and sv_link.head_ns() is not None:
+                    continue  # samples that came after the look: look again
                 break
             changed = on_frame(frame, now, gate.utc) or changed
         return changed

@@ -28,6 +28,7 @@ from ied.fleet.decisions import Log
 from ied.fleet.lab import LabError
 from ied.fleet.run import FleetRun, read_logs
 from ied.fleet.wire_clock import SampleClock
+from ied.grid.programme import SAME_INSTANT_S
 from ied.link.pcap import PcapReader, PcapWriter
 from ied.render import decode_packet
 from ied.runtime.log_events import (
@@ -61,8 +62,8 @@ def _shifted(record: dict[str, Any], by: float) -> dict[str, Any]:
 
 def _window(starts: Sequence[float], ends: Sequence[float], at: float) -> int | None:
     """The cell whose [start, end] holds `at`; None in a rest between two."""
-    k = bisect.bisect_right(starts, at + 1e-9) - 1
-    return k if k >= 0 and at <= ends[k] + 1e-9 else None
+    k = bisect.bisect_right(starts, at + SAME_INSTANT_S) - 1
+    return k if k >= 0 and at <= ends[k] + SAME_INSTANT_S else None
 
 
 def cell_windows(grid_log: Log) -> list[tuple[float, float]]:
@@ -86,8 +87,8 @@ def cut_logs(logs: dict[str, Log], grid_name: str) -> list[dict[str, Log]]:
     if not started or len(ended) != len(started):
         raise LabError(f"the grid logged {len(started)} cell starts and {len(ended)} cell "
                        "ends: the programme did not run to its end")
-    starts = cell_starts(grid_log)
-    ends = [float(ended[k]["model_time_s"]) for k in range(len(started))]
+    starts = [start for start, _ in cell_windows(grid_log)]
+    ends = [end for _, end in cell_windows(grid_log)]
     walls = [_wall(r) or 0.0 for r in started]
     wall_ends = [_wall(ended[k]) or math.inf for k in range(len(started))]
     cells: list[dict[str, Log]] = [{} for _ in started]
@@ -135,7 +136,8 @@ def cut_logs(logs: dict[str, Log], grid_name: str) -> list[dict[str, Log]]:
 def _group_at_start(whole: Log, cell: Log, start: float) -> Log:
     """The relay's start-up record with the group it held when the cell began."""
     changes = [r for r in whole if r.get("decision") == "GroupChange"
-               and isinstance(r.get("time"), int | float) and r["time"] <= start]
+               and isinstance(r.get("time"), int | float)
+               and r["time"] < start - SAME_INSTANT_S]  # the cell's own change is in its log
     if not changes:
         return cell
     group = changes[-1]["group"]
@@ -176,7 +178,8 @@ def cut_capture(capture: Path, windows: Sequence[tuple[float, float]],
 def cut_run(run: FleetRun, grid_name: str, folders: Sequence[Path]) -> list[FleetRun]:
     """The run's cells, each written to its folder (logs/, capture.pcap) as a run of its
     own. The kernel's drop count is the whole run's: the capture cannot tell whose frames
-    it lost."""
+    it lost. Relay restarts are the whole run's too, and not carried into the cells (the
+    paper's programmes kill no relay)."""
     logs = read_logs(run)
     cells = cut_logs(logs, grid_name)
     if len(cells) != len(folders):

@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ied.grid.programme import SAME_INSTANT_S
 from ied.protection.curves import curve
 from ied.protection.timer import OperateTimer, first_operate_time
 
@@ -33,7 +34,7 @@ class Panel:
     active_pickups: Sequence[tuple[float, float]] = field(default_factory=tuple)
 
 
-SAME_INSTANT_MS = 1e-6  # two model times closer than this are the same sample's
+SAME_INSTANT_MS = SAME_INSTANT_S * 1000
 
 
 def idmt_trip_ms(currents: Sequence[tuple[float, float]], pickup_a: float,

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from ied.grid.scenario import Scenario
 
 REST_S = 0.2  # model seconds without a fault between one cell's end and the next one's start
+SAME_INSTANT_S = 1e-9  # model times closer than this are one instant (samples are >= 20 us apart)
 
 
 @dataclass(frozen=True, slots=True)
@@ -31,7 +32,8 @@ class Programme:
             raise ValueError("a programme needs at least one scenario")
         starts = [0.0]
         for scenario in scenarios[:-1]:
-            starts.append(float(math.ceil(starts[-1] + scenario.duration_s + REST_S - 1e-9)))
+            earliest = starts[-1] + scenario.duration_s + REST_S
+            starts.append(float(math.ceil(earliest - SAME_INSTANT_S)))
         return cls(tuple(scenarios), tuple(starts))
 
     def end_s(self, cell: int) -> float:

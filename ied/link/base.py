@@ -38,12 +38,14 @@ class Link(Protocol):
         for frame in frames:
             self.send(frame)
 
-    def recv_absorbing(self, absorb: Callable[[bytes], bool]) -> bytes | None:
+    def recv_absorbing(self, absorb: Callable[[bytes], bool | None] | None,
+                       until_ns: int | None = None) -> bytes | None:
         """The next waiting frame that `absorb` does not take (every frame is offered to it
         first), or None once none is waiting: a reader's fast path takes what it can
-        without the caller seeing it (RawLink does it in C)."""
+        without the caller seeing it (RawLink does it in C). A link that does not stamp
+        its frames ignores `until_ns` (RawLink leaves frames stamped at or after it)."""
         while (frame := self.recv(0)) is not None:
-            if not absorb(frame):
+            if absorb is None or not absorb(frame):
                 return frame
         return None
 

@@ -274,12 +274,11 @@ class RawLink(Link):
                        until_ns: int | None = None) -> bytes | None:
         """The next waiting frame that `absorb` does not take (True: taken; None or False:
         left; every frame is offered to it first), or None once the ring is empty. With
-        `until_ns`, frames the kernel stamped later than that stay in the ring (None): a
+        `until_ns`, frames the kernel stamped at or after it stay in the ring (None): a
         reader of two rings takes their frames in the order they arrived (`head_ns`). In C,
         a C `absorb` costs no Python frame."""
         if _ring_recv is None:
-            while (until_ns is None or (self.head_ns() or 0) <= until_ns) \
-                    and (frame := self.take_reference()) is not None:
+            while (frame := self.take_reference(until_ns)) is not None:
                 if absorb is None or not absorb(frame):
                     return frame
             return None
@@ -316,10 +315,11 @@ class RawLink(Link):
             raise LinkError(f"recv on closed link {self.iface!r}") from None
         return frame
 
-    def take_reference(self) -> bytes | None:
+    def take_reference(self, until_ns: int | None = None) -> bytes | None:
         """What ring_recv (ied/_fastgoose.c) must do alike: the next whole frame with its
         802.1Q tag put back, its slot handed back; frames longer than a slot (or shorter than
-        two MAC addresses) skipped."""
+        two MAC addresses) skipped; with `until_ns`, None at the first frame (whole or not)
+        the kernel stamped at or after it, left in the ring."""
         ring = self._ring
         while True:
             slot = self._slot
@@ -331,7 +331,10 @@ class RawLink(Link):
                 return None
             if self._fence is not None:
                 self._fence()
-            status, length, snaplen, mac, _, _, tci, tpid = _TPACKET2_HDR.unpack_from(ring, slot)
+            status, length, snaplen, mac, seconds, nanoseconds, tci, tpid = \
+                _TPACKET2_HDR.unpack_from(ring, slot)
+            if until_ns is not None and seconds * 1_000_000_000 + nanoseconds >= until_ns:
+                return None
             start = slot + mac
             if status & _TP_STATUS_VLAN_VALID:
                 if not status & _TP_STATUS_VLAN_TPID_VALID:

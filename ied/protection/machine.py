@@ -213,8 +213,7 @@ class RelayMachine:
             return self._window_end
         if self._state is State.DELAYED:
             return self._delay_end
-        if self._state is State.TRIPPED and self._seal_end is not None \
-                and self._now < self._seal_end:
+        if self._state is State.TRIPPED and not _due(self._seal_end, self._now):
             return self._seal_end
         return None
 
@@ -260,11 +259,13 @@ class RelayMachine:
     # -- engine ------------------------------------------------------------------------
 
     def _advance(self, now: float) -> list[Decision]:
-        """Fire deadlines that passed before `now`, each at its own time."""
+        """Fire deadlines that passed before `now`, each at its own time; one on `now`'s
+        instant is left for the input at `now` (fed first, then due)."""
         if now < self._now:
             raise ValueError(f"{self.name}: time went backwards: {now!r} < {self._now!r}")
         events: list[Decision] = []
-        while (deadline := self.next_deadline()) is not None and deadline < now:
+        while (deadline := self.next_deadline()) is not None \
+                and deadline < now - SAME_INSTANT_S:
             self._now = deadline
             events += self._run()
         self._now = now

@@ -2,10 +2,11 @@
 
 The relays are processes on a shared host; the protection outcome must not depend on which
 of them the scheduler runs first. So the grid-state publisher (the simulator) never sends
-sample n before every paced relay has processed sample n - lead, as co-simulation engines
-bound the lag between federates. With lead 1 the fleet is in lockstep: every frame a relay
-sent because of sample n-1 (a pickup, a trip) is on the wire before sample n exists, so each
-relay sees its neighbours and the grid sees every trip at the same sample whatever the load.
+sample n before every paced relay has processed sample n - lead, nor before it has heard the
+last status each of them sent, as co-simulation engines bound the lag between federates.
+With lead 1 the fleet is in lockstep: every frame a relay sent because of sample n-1 (a
+pickup, a trip) is on the wire before sample n exists, so each relay sees its neighbours and
+the grid sees every trip at the same sample whatever the load.
 
 The simulator's model time is the fleet's time. Relays run their communication
 (retransmissions, TAL, stream loss) on a clock that advances no faster than it
@@ -14,8 +15,10 @@ relay or fell behind, never makes a stream look stale. In real time that clock i
 clock, so TAL and stream loss keep their standard meaning.
 
 The files live beside the relays' status sockets (a tmpfs volume under compose):
-- `<relay>.pace`: u32, the relay's last processed smpCnt + 1 (0: none yet), written after
-  every frame that sample caused has been sent.
+- `<relay>.pace`: two u32, the relay's last processed smpCnt + 1 (0: none yet), written after
+  every frame that sample caused has been sent, and the stNum of the last status GOOSE it
+  sent (0: none), written before it. The order of the two stores is x86's; a port to a
+  weakly ordered CPU would put a fence between them, writer and reader.
 - `simulator.pace`: u64 sequence (odd while being written), f64 model time of the last
   sample, f64 monotonic time it was sent, f64 sample period (0: stopped); written by the
   simulator at its start and after every send of samples (one, or a batch behind real
@@ -306,12 +309,17 @@ class RelayMarks:
 
     def unheard(self, heard: Mapping[str, int]) -> list[str]:
         """The paced relays whose last status sent (its stNum) is not yet among what the
-        simulator heard (`heard`: relay -> highest stNum received): a frame still on its
-        way through the kernel, which the next sample must not overtake. A status sent
-        before the simulator started listening (its marks opened) is not waited for."""
+        simulator heard (`heard`: relay -> highest stNum received, for every relay whose
+        status it subscribes to): a frame still on its way through the kernel, which the
+        next sample must not overtake. A status sent before the simulator started listening
+        (its marks opened) is not waited for."""
         before = self._status_before
         return [name for name, view in self._views.items()
-                if view[1] > max(heard.get(name, 0), before[name])]
+                if name in heard and view[1] > max(heard[name], before[name])]
+
+    def status_sent(self, name: str) -> int:
+        """The stNum of the last status the relay says it sent."""
+        return self._views[name][1]
 
     def gone(self) -> list[str]:
         """Paced relays whose mark file was removed (the relay stopped)."""

@@ -20,7 +20,7 @@ from ied.goose.pdu import GooseFrame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel, GridModelError
-from ied.grid.programme import Programme
+from ied.grid.programme import SAME_INSTANT_S, Programme
 from ied.runtime.log_events import (
     BreakerOpen,
     CellEnded,
@@ -88,12 +88,14 @@ class GridNode:
         self._start = start
         self._samples = 0
         self._openings: dict[str, float] = {}   # relay -> model time its breaker opens
-        self.status_heard: dict[str, int] = {}  # relay -> highest stNum of its status heard
+        # relay -> highest stNum of its status heard, for every relay whose status it hears
+        self.status_heard: dict[str, int] = {t.relay: 0 for t in wiring.trips}
         self._published: tuple[Data, ...] | None = None
         self.programme = programme
         self._cell = 0
         self._resting = False      # between a cell's end and the next one's start
         self._cell_began = start   # the wall clock at the cell's start
+        self._cell_heard: dict[str, int] = {}  # status_heard when the cell began
 
     # -- schedule -----------------------------------------------------------------------
 
@@ -180,14 +182,15 @@ class GridNode:
         """At the cell's end: what it left open, then the rest without its fault."""
         assert self.programme is not None
         model = self.model
-        if self._resting or model.time_s < self.programme.end_s(self._cell) - 1e-9:
+        if self._resting or model.time_s < self.programme.end_s(self._cell) - SAME_INSTANT_S:
             return
         out.events.append(CellEnded(
             model.time_s, self._cell, self.programme.cells[self._cell].name,
             tuple(sorted(r for r, closed in model.breakers.items() if not closed)),
             round(now - self._cell_began, 6)))
-        model.clear_fault()
         self._resting = True
+        if self._cell + 1 < len(self.programme.cells):
+            model.clear_fault()  # the last keeps it, for a run past its end (--duration)
 
     def _next_cell(self, out: GridOutput, now: float, utc: float) -> None:
         """At the next cell's start: its steady state, every breaker of it closed, on the
@@ -196,10 +199,11 @@ class GridNode:
         assert programme is not None
         cell = self._cell + 1
         if not self._resting or cell >= len(programme.cells) \
-                or self.model.time_s < programme.starts[cell] - 1e-9:
+                or self.model.time_s < programme.starts[cell] - SAME_INSTANT_S:
             return
         self.model = programme.cells[cell].build_model(self.model.grid, programme.starts[cell])
         self._openings.clear()
+        self._cell_heard = dict(self.status_heard)
         self._cell, self._resting, self._cell_began = cell, False, now
         out.events.append(self._cell_started())
         self._publish(out, now, utc)
@@ -217,8 +221,10 @@ class GridNode:
             if event.kind != Kind.ACCEPTED or not isinstance(event.message, GooseFrame):
                 continue
             trip = self._trip_of[event.message.pdu.gocb_ref]
-            heard = self.status_heard.get(trip.relay, 0)
-            self.status_heard[trip.relay] = max(heard, event.message.pdu.st_num)
+            st_num = event.message.pdu.st_num
+            self.status_heard[trip.relay] = max(self.status_heard.get(trip.relay, 0), st_num)
+            if st_num <= self._cell_heard.get(trip.relay, 0):
+                continue  # a state from before the cell began: its trip was the last cell's
             values = event.message.pdu.all_data
             if trip.trip_entry >= len(values) or not values[trip.trip_entry].value:
                 continue

@@ -12,7 +12,7 @@ from typing import Any
 
 import pytest
 
-from ied.commands.grid import PacedSamples
+from ied.commands.grid import STATUS_WAIT, PacedSamples
 from ied.runtime.pacing import ProgressMark, RelayMarks, SimulatorBoard, board_path, model_time
 from ied.simulator.node import GridOutput
 
@@ -37,7 +37,7 @@ class Node:
     model: Model = field(default_factory=Model)
     condition: Condition = field(default_factory=Condition)
     samples_sent: int = 0
-    status_heard: dict[str, int] = field(default_factory=dict)  # relay -> stNum
+    status_heard: dict[str, int] = field(default_factory=lambda: {"R12": 0})  # relay -> stNum
 
     def next_sample(self) -> float:
         return self.samples_sent / RATE
@@ -151,3 +151,26 @@ def test_a_status_sent_but_not_yet_heard_holds_the_next_sample(tmp_path: Path) -
     schedule._retry_at = 0.0
     schedule.fire(0.1)
     assert daemon.sends == [[b"sample 1"], [b"sample 2"]]
+
+
+def test_a_status_that_does_not_come_is_given_up_after_a_few_milliseconds(
+        tmp_path: Path) -> None:
+    """Lost on an impaired port or refused by the grid: the fleet goes on, and says so."""
+    mark = ProgressMark(tmp_path / "R12.pace")
+    marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=1, first_sample=1)
+    daemon, node = Daemon(), Node()
+    board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
+    schedule = PacedSamples(daemon, node, marks, board, duration=1.0)
+    schedule.fire(0.1)
+    mark.write(1, status_sent=7)
+    for now in (0.1, 0.1 + STATUS_WAIT / 2):
+        schedule._retry_at = 0.0
+        schedule.fire(now)
+    assert daemon.sends == [[b"sample 1"]]
+    schedule._retry_at = 0.0
+    schedule.fire(0.1 + STATUS_WAIT)
+    assert daemon.sends == [[b"sample 1"], [b"sample 2"]] and schedule.statuses_given_up == 1
+    mark.write(2, status_sent=7)      # no new status: nothing to wait for
+    schedule._retry_at = 0.0
+    schedule.fire(0.1 + STATUS_WAIT)
+    assert daemon.sends[-1] == [b"sample 3"]

@@ -53,7 +53,7 @@ def test_each_cells_logs_are_its_stretch_of_the_run_from_its_own_start() -> None
              {"event": "decision", "decision": "Drop", "time": 0.6, "timestamp": _stamp(2)},
              {"event": "supervision", "kind": "stale",  # in the rest
               "timestamp": "2026-12-22T03:00:02.500000Z"},
-             {"event": "decision", "decision": "GroupChange", "time": 1.001, "group": 3,
+             {"event": "decision", "decision": "GroupChange", "time": 1.0, "group": 3,
               "timestamp": _stamp(3)},
              {"event": "supervision", "kind": "rejected", "timestamp": _stamp(4)},
              {"event": "decision", "decision": "TripDelayed", "time": 1.12, "deadline": 1.15,

@@ -376,40 +376,42 @@ def test_the_c_ring_reader_takes_what_the_reference_takes(
 
 
 _TIMED_HDR = struct.Struct("=IIIH2xIIHH4x")  # with tp_sec, tp_nsec
+_STAMP = st.tuples(st.integers(0, 3), st.integers(0, 999_999_999), st.booleans())
 
 
-def _timed_ring(stamps: list[tuple[int, int]]) -> bytearray:
-    """Ready frames stamped (seconds, nanoseconds) by the kernel, slot after slot."""
+def _timed_ring(stamps: list[tuple[int, int, bool]]) -> bytearray:
+    """Ready frames stamped (seconds, nanoseconds) by the kernel, slot after slot; a
+    truncated one (longer than its slot) is skipped by a reader."""
     ring = bytearray(_SLOT * _SLOTS)
-    for i, (seconds, nanoseconds) in enumerate(stamps[:_SLOTS]):
+    for i, (seconds, nanoseconds, truncated) in enumerate(stamps[:_SLOTS]):
         data = GROUP + bytes(6) + struct.pack("!H", SV) + bytes([i]) * 40
-        _TIMED_HDR.pack_into(ring, i * _SLOT, 0x01, len(data), len(data), 80, seconds,
-                             nanoseconds, 0, 0)
+        _TIMED_HDR.pack_into(ring, i * _SLOT, 0x01, len(data) + (100 if truncated else 0),
+                             len(data), 80, seconds, nanoseconds, 0, 0)
         ring[i * _SLOT + 80 : i * _SLOT + 80 + len(data)] = data
     return ring
 
 
-@given(stamps=st.lists(st.tuples(st.integers(0, 3), st.integers(0, 999_999_999)),
-                       min_size=1, max_size=_SLOTS),
+@given(stamps=st.lists(_STAMP, min_size=1, max_size=_SLOTS),
        until=st.one_of(st.none(), st.integers(0, 4_000_000_000)))
-def test_a_bound_leaves_every_frame_stamped_after_it_in_the_ring(
-        stamps: list[tuple[int, int]], until: int | None) -> None:
+def test_a_bound_leaves_every_frame_stamped_at_or_after_it_in_the_ring(
+        stamps: list[tuple[int, int, bool]], until: int | None) -> None:
     link = _reader(_timed_ring(stamps))
     first = stamps[0][0] * 1_000_000_000 + stamps[0][1]
     assert link.head_ns() == first
-    frame = link.recv_absorbing(None, until)
-    if until is not None and first > until:
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(raw, "_ring_recv", None)
+        frame = link.recv_absorbing(None, until)
+    if until is not None and first >= until:
         assert frame is None and link._slot == 0 and link.head_ns() == first  # left
-    else:
+    elif not stamps[0][2]:
         assert frame is not None and frame[14] == 0 and link._slot == _SLOT
 
 
 @pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
-@given(stamps=st.lists(st.tuples(st.integers(0, 3), st.integers(0, 999_999_999)),
-                       max_size=_SLOTS),
+@given(stamps=st.lists(_STAMP, max_size=_SLOTS),
        until=st.integers(0, 4_000_000_000), taken=st.sets(st.integers(0, _SLOTS - 1)))
 def test_the_c_ring_reader_keeps_the_bound_as_the_reference_does(
-        stamps: list[tuple[int, int]], until: int, taken: set[int]) -> None:
+        stamps: list[tuple[int, int, bool]], until: int, taken: set[int]) -> None:
     ours, theirs = _reader(_timed_ring(stamps)), _reader(_timed_ring(stamps))
     offered: dict[str, list[int]] = {"C": [], "Python": []}
 

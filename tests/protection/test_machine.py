@@ -1,3 +1,5 @@
+import math
+
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -131,6 +133,18 @@ def test_the_window_ends_at_the_sample_on_its_instant_wherever_the_clock_is(
     for n in range(start + 1, ends):
         assert m.current(FAULT, n / rate) == []
     assert [type(e) for e in m.current(FAULT, ends / rate)] == [Trip]
+
+
+@pytest.mark.parametrize("ulps", [-2, -1, 0, 1, 2])
+def test_a_current_gone_on_the_windows_last_instant_drops_wherever_it_rounds(
+        ulps: int) -> None:
+    """The input on the window's end instant is fed before the window is judged, however
+    the end's float sits against the input's time."""
+    m = picked_up(3.107)
+    end = 3.107 + WINDOW
+    for _ in range(abs(ulps)):
+        end = math.nextafter(end, math.inf if ulps > 0 else -math.inf)
+    assert [type(e) for e in m.current(0.0, end)] == [Drop]
 
 
 def test_late_processing_reports_rule_3_at_its_due_time() -> None:

@@ -180,9 +180,10 @@ def test_a_status_sent_is_unheard_until_the_simulator_has_its_stnum(tmp_path: Pa
     mark = ProgressMark(tmp_path / "R12.pace")
     mark.write(None, status_sent=2)                # sent before the simulator listened
     marks = RelayMarks(tmp_path, ["R12"], rate=1000, lead=1)
-    assert marks.unheard({}) == []                 # not waited for
+    assert marks.unheard({"R12": 0}) == []         # not waited for
     mark.write(5, status_sent=3)
-    assert marks.unheard({}) == ["R12"] and marks.unheard({"R12": 2}) == ["R12"]
-    assert marks.unheard({"R12": 3}) == []
+    assert marks.unheard({"R12": 0}) == ["R12"] and marks.unheard({"R12": 2}) == ["R12"]
+    assert marks.unheard({"R12": 3}) == [] and marks.status_sent("R12") == 3
+    assert marks.unheard({}) == []                 # a status the simulator does not hear
     marks.close()
     mark.close()

@@ -232,4 +232,5 @@ def test_it_keeps_the_highest_status_stnum_heard_from_each_relay(scd: SclDocumen
     second = publisher.change(status(False), 10.001, 1.7e9)
     node.receive(second, 10.002, 1.7e9)
     node.receive(first, 10.003, 1.7e9)   # an old one changes nothing
-    assert node.status_heard == {"R12": 2}
+    assert node.status_heard["R12"] == 2
+    assert set(node.status_heard) == {t.relay for t in node.wiring.trips}  # all it hears
