@@ -159,6 +159,18 @@ class Reading:
         return dict(+total)  # as Counter subtraction does: no zero entries
 
 
+def _await_restarts(restarts: Sequence[Restart], procs: dict[str, subprocess.Popen[bytes]],
+                    logs: dict[str, Path]) -> None:
+    """A relay started again before the grid ended is given START_TIMEOUT to come up, so its
+    log says whether it did, whatever the host's load; it is stopped with the others after.
+    One that dies again meanwhile is not waited for."""
+    for name, n in Counter(r.relay for r in restarts if r.restarted).items():
+        def up(name: str = name, lives: int = n + 1) -> bool:
+            return procs[name].poll() is not None or sum(
+                r.get("event") == RELAY_RUNNING for r in read_log(logs[name])) >= lives
+        wait_until(up, f"{name}, started again,", START_TIMEOUT, interval=0.05)
+
+
 def _note_restart(log: Path, restart: Restart) -> None:
     """The runner's line in a restarted relay's log, between its two lives."""
     record = {"ied": restart.relay, "event": RELAY_RESTARTED, "level": "info",
@@ -243,6 +255,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                 tail = logs[grid_name].read_text(errors="replace").strip().splitlines()[-3:]
                 raise LabError(f"the grid publisher failed: {' | '.join(tail)}")
             end = Reading.take(procs, status_socket)
+            _await_restarts(supervisor.restarts, procs, logs)
             usage = end.since(start)
             progress("scenario over; stopping the relays")
             for proc in procs.values():
