@@ -112,12 +112,17 @@ def test_behind_real_time_the_samples_due_go_in_one_send_up_to_the_lead(
     assert daemon.sends[1] == [b"sample 5", b"sample 6"]
 
 
-def test_with_lead_1_it_is_lockstep_one_sample_per_send(tmp_path: Path) -> None:
+def lockstep(tmp_path: Path) -> tuple[PacedSamples, Daemon, Node, ProgressMark]:
+    """Lead 1, one paced relay (R12) whose status the grid hears."""
     mark = ProgressMark(tmp_path / "R12.pace")
     marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=1, first_sample=1)
-    daemon = Daemon()
+    daemon, node = Daemon(), Node()
     board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
-    schedule = PacedSamples(daemon, Node(), marks, board, duration=1.0)
+    return PacedSamples(daemon, node, marks, board, duration=1.0), daemon, node, mark
+
+
+def test_with_lead_1_it_is_lockstep_one_sample_per_send(tmp_path: Path) -> None:
+    schedule, daemon, _, mark = lockstep(tmp_path)
     for n in range(1, 4):
         schedule._retry_at = 0.0
         schedule.fire(0.1)
@@ -137,11 +142,7 @@ def test_the_run_stops_at_its_duration_and_still_sends_what_it_made(tmp_path: Pa
 def test_a_status_sent_but_not_yet_heard_holds_the_next_sample(tmp_path: Path) -> None:
     """The relay's trip left its socket before its mark, but the kernel has not delivered it
     to the grid yet: the next sample waits for it, so the trip counts at its own instant."""
-    mark = ProgressMark(tmp_path / "R12.pace")
-    marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=1, first_sample=1)
-    daemon, node = Daemon(), Node()
-    board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
-    schedule = PacedSamples(daemon, node, marks, board, duration=1.0)
+    schedule, daemon, node, mark = lockstep(tmp_path)
     schedule.fire(0.1)
     mark.write(1, status_sent=7)   # processed sample 1 and sent status stNum 7
     schedule._retry_at = 0.0
@@ -156,11 +157,7 @@ def test_a_status_sent_but_not_yet_heard_holds_the_next_sample(tmp_path: Path) -
 def test_a_status_that_does_not_come_is_given_up_after_a_few_milliseconds(
         tmp_path: Path) -> None:
     """Lost on an impaired port or refused by the grid: the fleet goes on, and says so."""
-    mark = ProgressMark(tmp_path / "R12.pace")
-    marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=1, first_sample=1)
-    daemon, node = Daemon(), Node()
-    board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
-    schedule = PacedSamples(daemon, node, marks, board, duration=1.0)
+    schedule, daemon, _, mark = lockstep(tmp_path)
     schedule.fire(0.1)
     mark.write(1, status_sent=7)
     for now in (0.1, 0.1 + STATUS_WAIT / 2):
