@@ -70,12 +70,8 @@ def cell_windows(grid_log: Log) -> list[tuple[float, float]]:
     """The model time each cell of the programme began and ended at, from the grid's log."""
     ends = {r["cell"]: float(r["model_time_s"]) for r in grid_log
             if r.get("event") == CELL_ENDED}
-    return [(start, ends.get(k, math.inf)) for k, start in enumerate(cell_starts(grid_log))]
-
-
-def cell_starts(grid_log: Log) -> list[float]:
-    """The model time each cell of the programme began at, from the grid's log."""
-    return [float(r["model_time_s"]) for r in grid_log if r.get("event") == CELL_STARTED]
+    starts = [float(r["model_time_s"]) for r in grid_log if r.get("event") == CELL_STARTED]
+    return [(start, ends.get(k, math.inf)) for k, start in enumerate(starts)]
 
 
 def cut_logs(logs: dict[str, Log], grid_name: str) -> list[dict[str, Log]]:
@@ -87,8 +83,8 @@ def cut_logs(logs: dict[str, Log], grid_name: str) -> list[dict[str, Log]]:
     if not started or len(ended) != len(started):
         raise LabError(f"the grid logged {len(started)} cell starts and {len(ended)} cell "
                        "ends: the programme did not run to its end")
-    starts = [start for start, _ in cell_windows(grid_log)]
-    ends = [end for _, end in cell_windows(grid_log)]
+    starts = [float(r["model_time_s"]) for r in started]
+    ends = [float(ended[k]["model_time_s"]) for k in range(len(started))]
     walls = [_wall(r) or 0.0 for r in started]
     wall_ends = [_wall(ended[k]) or math.inf for k in range(len(started))]
     cells: list[dict[str, Log]] = [{} for _ in started]
