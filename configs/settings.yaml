@@ -32,31 +32,13 @@ relays:
     - sGroup: 5
       lower_a: 276.2
       upper_a: 366.2
-      StrVal: 138.62
+      StrVal: 138.1
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 163.4
-      upper_a: 253.4
-      StrVal: 163.4
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 7
-      lower_a: 169.43
-      upper_a: 259.43
-      StrVal: 169.43
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 169.47
-      upper_a: 259.47
-      StrVal: 169.47
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 174.67
-      upper_a: 264.66999999999996
-      StrVal: 174.67
+      lower_a: 50.0
+      upper_a: 140.0
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -152,7 +134,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 497.54
-      floor_a: 184.8
+      floor_a: 116.37
       blind: false
       sGroup: 3
     - lines_out:
@@ -222,7 +204,7 @@ relays:
       - L1314
       sources_out: []
       min_fault_a: 477.83
-      floor_a: 134.23
+      floor_a: 109.64
       blind: false
       sGroup: 3
     - lines_out:
@@ -245,7 +227,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 474.42
-      floor_a: 132.08
+      floor_a: 123.12
       blind: false
       sGroup: 3
     - lines_out:
@@ -316,7 +298,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 444.11
-      floor_a: 152.5
+      floor_a: 118.16
       blind: false
       sGroup: 4
     - lines_out:
@@ -332,7 +314,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 440.85
-      floor_a: 98.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -340,7 +322,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 439.19
-      floor_a: 75.73
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -354,7 +336,7 @@ relays:
       - L47
       sources_out: []
       min_fault_a: 435.58
-      floor_a: 77.8
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -362,7 +344,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 433.89
-      floor_a: 67.43
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -378,7 +360,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 433.43
-      floor_a: 71.87
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -393,7 +375,7 @@ relays:
       - L45
       sources_out: []
       min_fault_a: 432.25
-      floor_a: 74.77
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -409,7 +391,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 431.82
-      floor_a: 74.34
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -417,7 +399,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 431.82
-      floor_a: 74.34
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -463,7 +445,7 @@ relays:
       - L12
       sources_out: []
       min_fault_a: 429.38
-      floor_a: 73.48
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -478,14 +460,14 @@ relays:
       - L23
       sources_out: []
       min_fault_a: 428.67
-      floor_a: 72.27
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 427.95
-      floor_a: 68.7
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -500,14 +482,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 426.79
-      floor_a: 104.14
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 426.13
-      floor_a: 109.4
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -515,7 +497,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 426.13
-      floor_a: 109.4
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -538,7 +520,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 425.63
-      floor_a: 182.18
+      floor_a: 123.08
       blind: false
       sGroup: 4
     - lines_out: []
@@ -559,7 +541,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 419.82
-      floor_a: 86.05
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -598,7 +580,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 413.13
-      floor_a: 116.61
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -606,7 +588,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 413.07
-      floor_a: 88.13
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -614,7 +596,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 412.66
-      floor_a: 81.27
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -622,7 +604,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 412.19
-      floor_a: 92.68
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -638,7 +620,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 409.55
-      floor_a: 87.51
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -661,14 +643,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 406.36
-      floor_a: 92.55
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
       min_fault_a: 405.42
-      floor_a: 88.31
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -684,7 +666,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 405.12
-      floor_a: 109.81
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -692,7 +674,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 404.84
-      floor_a: 100.03
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -700,7 +682,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 401.57
-      floor_a: 120.62
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -708,14 +690,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 400.79
-      floor_a: 81.73
+      floor_a: 67.29
       blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 399.53
-      floor_a: 93.94
+      floor_a: 59.97
       blind: false
       sGroup: 4
     - lines_out:
@@ -731,7 +713,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 397.48
-      floor_a: 94.43
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -739,7 +721,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 396.66
-      floor_a: 98.48
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -754,7 +736,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 395.42
-      floor_a: 102.38
+      floor_a: 51.76
       blind: false
       sGroup: 4
     - lines_out:
@@ -769,7 +751,7 @@ relays:
       - L79
       sources_out: []
       min_fault_a: 394.38
-      floor_a: 114.88
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -777,7 +759,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 390.86
-      floor_a: 123.21
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -785,7 +767,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 389.52
-      floor_a: 95.77
+      floor_a: 52.67
       blind: false
       sGroup: 4
     - lines_out:
@@ -793,7 +775,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 389.04
-      floor_a: 130.63
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -801,7 +783,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 387.41
-      floor_a: 90.57
+      floor_a: 81.72
       blind: false
       sGroup: 4
     - lines_out:
@@ -809,7 +791,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 386.74
-      floor_a: 119.19
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -817,7 +799,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 386.69
-      floor_a: 102.51
+      floor_a: 54.1
       blind: false
       sGroup: 4
     - lines_out:
@@ -825,7 +807,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 385.86
-      floor_a: 106.11
+      floor_a: 68.11
       blind: false
       sGroup: 4
     - lines_out:
@@ -833,7 +815,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 385.24
-      floor_a: 103.32
+      floor_a: 61.95
       blind: false
       sGroup: 4
     - lines_out:
@@ -841,7 +823,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 384.05
-      floor_a: 118.75
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -849,14 +831,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 380.59
-      floor_a: 123.45
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 379.57
-      floor_a: 90.97
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -864,7 +846,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 377.18
-      floor_a: 125.0
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -872,7 +854,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 375.37
-      floor_a: 121.43
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -880,7 +862,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 372.98
-      floor_a: 123.96
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -888,7 +870,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 369.97
-      floor_a: 126.67
+      floor_a: 56.66
       blind: false
       sGroup: 4
     - lines_out:
@@ -896,7 +878,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 369.84
-      floor_a: 114.47
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -904,7 +886,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 367.04
-      floor_a: 100.13
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -912,7 +894,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 365.76
-      floor_a: 130.63
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -920,7 +902,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 361.67
-      floor_a: 137.63
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -928,7 +910,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 361.35
-      floor_a: 138.62
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -936,7 +918,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 359.98
-      floor_a: 113.28
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -944,7 +926,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 357.59
-      floor_a: 115.29
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -952,46 +934,46 @@ relays:
       sources_out:
       - S1
       min_fault_a: 78.68
-      floor_a: 174.67
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 6
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 77.01
-      floor_a: 170.97
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S2
       min_fault_a: 76.34
-      floor_a: 169.47
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S8
       min_fault_a: 76.32
-      floor_a: 169.43
+      floor_a: 50.0
       blind: true
-      sGroup: 7
+      sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S3
       min_fault_a: 75.91
-      floor_a: 168.51
+      floor_a: 50.0
       blind: true
-      sGroup: 7
+      sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 73.61
-      floor_a: 163.4
+      floor_a: 50.0
       blind: true
       sGroup: 6
   R109:
@@ -1019,7 +1001,7 @@ relays:
     - sGroup: 4
       lower_a: 278.67
       upper_a: 318.67
-      StrVal: 268.27
+      StrVal: 218.33
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
@@ -1031,31 +1013,19 @@ relays:
     - sGroup: 6
       lower_a: 198.67
       upper_a: 238.67
-      StrVal: 198.52
+      StrVal: 179.83
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 229.24
-      upper_a: 269.24
-      StrVal: 229.24
+      lower_a: 158.67
+      upper_a: 198.67
+      StrVal: 79.34
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
-      lower_a: 333.85
-      upper_a: 373.85
-      StrVal: 333.85
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 339.88
-      upper_a: 379.88
-      StrVal: 339.88
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 10
-      lower_a: 368.22
-      upper_a: 408.22
-      StrVal: 368.22
+      lower_a: 78.67
+      upper_a: 118.67
+      StrVal: 50.17
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -1119,14 +1089,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 393.94
-      floor_a: 134.89
+      floor_a: 126.25
       blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 390.3
-      floor_a: 127.01
+      floor_a: 117.41
       blind: false
       sGroup: 2
     - lines_out:
@@ -1158,7 +1128,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 344.27
-      floor_a: 53.69
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -1197,7 +1167,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 313.98
-      floor_a: 74.78
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1213,7 +1183,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 310.96
-      floor_a: 57.27
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1252,7 +1222,7 @@ relays:
       - L612
       sources_out: []
       min_fault_a: 308.59
-      floor_a: 70.09
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1276,7 +1246,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 306.77
-      floor_a: 55.56
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1284,7 +1254,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 306.57
-      floor_a: 53.42
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1323,7 +1293,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 304.45
-      floor_a: 56.24
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1355,7 +1325,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 301.57
-      floor_a: 93.82
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1402,7 +1372,7 @@ relays:
       - L78
       sources_out: []
       min_fault_a: 299.01
-      floor_a: 60.75
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1410,7 +1380,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 299.01
-      floor_a: 60.75
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -1441,7 +1411,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 297.53
-      floor_a: 100.02
+      floor_a: 72.77
       blind: false
       sGroup: 4
     - lines_out:
@@ -1449,7 +1419,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 297.12
-      floor_a: 75.82
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1457,7 +1427,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 296.82
-      floor_a: 92.22
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1465,7 +1435,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 296.8
-      floor_a: 66.24
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -1479,7 +1449,7 @@ relays:
       - L1213
       sources_out: []
       min_fault_a: 296.45
-      floor_a: 88.81
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1502,7 +1472,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 295.07
-      floor_a: 77.71
+      floor_a: 56.75
       blind: false
       sGroup: 4
     - lines_out:
@@ -1517,7 +1487,7 @@ relays:
       - L56
       sources_out: []
       min_fault_a: 294.53
-      floor_a: 78.72
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1525,7 +1495,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 294.35
-      floor_a: 71.6
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -1540,7 +1510,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 294.27
-      floor_a: 69.01
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1548,7 +1518,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 294.17
-      floor_a: 65.68
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1564,14 +1534,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 293.72
-      floor_a: 66.8
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 293.17
-      floor_a: 77.44
+      floor_a: 71.09
       blind: false
       sGroup: 4
     - lines_out:
@@ -1587,7 +1557,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 292.94
-      floor_a: 71.89
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1595,7 +1565,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 292.85
-      floor_a: 66.18
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1603,7 +1573,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 292.17
-      floor_a: 101.34
+      floor_a: 64.34
       blind: false
       sGroup: 4
     - lines_out:
@@ -1611,7 +1581,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 292.16
-      floor_a: 101.34
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1635,7 +1605,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 290.99
-      floor_a: 103.75
+      floor_a: 95.63
       blind: false
       sGroup: 4
     - lines_out:
@@ -1656,7 +1626,7 @@ relays:
       - L45
       sources_out: []
       min_fault_a: 289.44
-      floor_a: 97.39
+      floor_a: 69.94
       blind: false
       sGroup: 4
     - lines_out: []
@@ -1670,7 +1640,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 288.43
-      floor_a: 108.15
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1685,14 +1655,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 288.38
-      floor_a: 82.88
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out: []
       min_fault_a: 287.83
-      floor_a: 99.52
+      floor_a: 85.71
       blind: false
       sGroup: 4
     - lines_out:
@@ -1708,14 +1678,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 287.43
-      floor_a: 50.05
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out: []
       min_fault_a: 286.26
-      floor_a: 100.13
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1723,14 +1693,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 286.24
-      floor_a: 70.91
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 286.1
-      floor_a: 93.51
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1738,7 +1708,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 285.98
-      floor_a: 89.56
+      floor_a: 52.9
       blind: false
       sGroup: 4
     - lines_out:
@@ -1746,14 +1716,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 282.32
-      floor_a: 86.93
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 281.62
-      floor_a: 103.23
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1761,7 +1731,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 280.71
-      floor_a: 268.27
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -1769,9 +1739,9 @@ relays:
       sources_out:
       - S6
       min_fault_a: 269.63
-      floor_a: 354.93
-      blind: true
-      sGroup: 10
+      floor_a: 130.75
+      blind: false
+      sGroup: 5
     - lines_out:
       - L79
       sources_out:
@@ -1785,15 +1755,15 @@ relays:
       sources_out:
       - S6
       min_fault_a: 224.67
-      floor_a: 205.39
-      blind: true
-      sGroup: 5
+      floor_a: 167.27
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 209.56
-      floor_a: 198.52
+      floor_a: 179.83
       blind: false
       sGroup: 6
     - lines_out:
@@ -1801,180 +1771,180 @@ relays:
       sources_out:
       - S6
       min_fault_a: 205.75
-      floor_a: 206.13
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S6
       min_fault_a: 203.9
-      floor_a: 219.94
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S6
       min_fault_a: 203.54
-      floor_a: 206.45
-      blind: true
-      sGroup: 5
+      floor_a: 78.68
+      blind: false
+      sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 200.31
-      floor_a: 204.54
-      blind: true
-      sGroup: 5
+      floor_a: 85.83
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S6
       min_fault_a: 188.91
-      floor_a: 195.0
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 187.88
-      floor_a: 211.22
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 185.23
-      floor_a: 229.24
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 177.6
-      floor_a: 226.37
+      floor_a: 167.08
       blind: true
-      sGroup: 7
+      sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
       min_fault_a: 175.11
-      floor_a: 229.87
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 174.93
-      floor_a: 243.93
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 174.71
-      floor_a: 215.98
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 117.66
-      floor_a: 245.34
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S1
       min_fault_a: 78.87
-      floor_a: 175.14
-      blind: true
-      sGroup: 2
+      floor_a: 50.17
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 77.23
-      floor_a: 171.5
+      floor_a: 50.0
       blind: true
-      sGroup: 2
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S2
       min_fault_a: 76.45
-      floor_a: 169.77
+      floor_a: 50.0
       blind: true
-      sGroup: 2
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S8
       min_fault_a: 76.26
-      floor_a: 169.35
+      floor_a: 50.0
       blind: true
-      sGroup: 2
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S3
       min_fault_a: 75.86
-      floor_a: 168.46
+      floor_a: 50.0
       blind: true
-      sGroup: 2
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 75.01
-      floor_a: 166.58
+      floor_a: 50.0
       blind: true
-      sGroup: 2
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
       - S1
       min_fault_a: 51.18
-      floor_a: 347.41
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 8
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 50.07
-      floor_a: 339.88
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
       - S2
       min_fault_a: 49.56
-      floor_a: 336.45
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
       - S8
       min_fault_a: 49.44
-      floor_a: 335.62
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
       - S3
       min_fault_a: 49.18
-      floor_a: 333.85
+      floor_a: 50.0
       blind: true
       sGroup: 8
     - lines_out:
@@ -1982,7 +1952,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 48.63
-      floor_a: 330.12
+      floor_a: 50.0
       blind: true
       sGroup: 8
     - lines_out:
@@ -1990,9 +1960,9 @@ relays:
       sources_out:
       - S6
       min_fault_a: 33.66
-      floor_a: 368.22
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 8
   R1110:
     relay: R1110
     width_a: 75.0
@@ -2034,27 +2004,9 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 164.72
-      upper_a: 239.72
-      StrVal: 164.72
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 167.46
-      upper_a: 242.46
-      StrVal: 167.46
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 169.59
-      upper_a: 244.59
-      StrVal: 169.59
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 10
-      lower_a: 205.23
-      upper_a: 280.23
-      StrVal: 205.23
+      lower_a: 85.39
+      upper_a: 160.39
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -2839,7 +2791,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 410.85
-      floor_a: 102.08
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -2871,7 +2823,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 399.35
-      floor_a: 188.62
+      floor_a: 155.08
       blind: false
       sGroup: 4
     - lines_out:
@@ -2895,7 +2847,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 394.42
-      floor_a: 63.1
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -2918,7 +2870,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 382.69
-      floor_a: 78.04
+      floor_a: 61.15
       blind: false
       sGroup: 5
     - lines_out:
@@ -2926,7 +2878,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 376.66
-      floor_a: 51.42
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -2934,7 +2886,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 309.63
-      floor_a: 83.31
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -2942,54 +2894,54 @@ relays:
       sources_out:
       - S6
       min_fault_a: 152.98
-      floor_a: 205.23
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L611
       sources_out:
       - S1
       min_fault_a: 78.09
-      floor_a: 173.35
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 7
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 76.39
-      floor_a: 169.59
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 7
     - lines_out:
       - L611
       sources_out:
       - S2
       min_fault_a: 75.62
-      floor_a: 167.88
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 7
     - lines_out:
       - L611
       sources_out:
       - S8
       min_fault_a: 75.44
-      floor_a: 167.46
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 7
     - lines_out:
       - L611
       sources_out:
       - S3
       min_fault_a: 75.04
-      floor_a: 166.58
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 7
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 74.2
-      floor_a: 164.72
+      floor_a: 50.0
       blind: true
       sGroup: 7
   R116:
@@ -3005,55 +2957,73 @@ relays:
     - sGroup: 2
       lower_a: 421.64
       upper_a: 471.64
-      StrVal: 306.78
+      StrVal: 210.82
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
       lower_a: 371.64
       upper_a: 421.64
-      StrVal: 323.46
+      StrVal: 202.52
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
       lower_a: 321.64
       upper_a: 371.64
-      StrVal: 308.26
+      StrVal: 160.82
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
       lower_a: 271.64
       upper_a: 321.64
-      StrVal: 271.35
+      StrVal: 197.07
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
       lower_a: 221.64
       upper_a: 271.64
-      StrVal: 162.42
+      StrVal: 210.78
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 240.91
-      upper_a: 290.90999999999997
-      StrVal: 240.91
+      lower_a: 171.64
+      upper_a: 221.64
+      StrVal: 170.19
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
-      lower_a: 274.95
-      upper_a: 324.95
-      StrVal: 274.95
+      lower_a: 71.64
+      upper_a: 121.64
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 327.99
-      upper_a: 377.99
-      StrVal: 327.99
+      lower_a: 90.02
+      upper_a: 140.01999999999998
+      StrVal: 90.02
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 10
-      lower_a: 355.6
-      upper_a: 405.6
-      StrVal: 355.6
+      lower_a: 173.78
+      upper_a: 223.78
+      StrVal: 173.78
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 11
+      lower_a: 251.42
+      upper_a: 301.41999999999996
+      StrVal: 251.42
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 12
+      lower_a: 282.77
+      upper_a: 332.77
+      StrVal: 282.77
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 13
+      lower_a: 347.62
+      upper_a: 397.62
+      StrVal: 347.62
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -3062,7 +3032,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 521.64
-      floor_a: 63.69
+      floor_a: 50.34
       blind: false
       sGroup: 1
     - lines_out:
@@ -3077,14 +3047,14 @@ relays:
       - L1314
       sources_out: []
       min_fault_a: 426.72
-      floor_a: 306.78
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 424.23
-      floor_a: 217.44
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -3100,7 +3070,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 374.62
-      floor_a: 323.46
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -3108,7 +3078,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 365.35
-      floor_a: 267.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -3116,7 +3086,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 363.38
-      floor_a: 234.96
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -3124,7 +3094,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 355.82
-      floor_a: 216.99
+      floor_a: 80.39
       blind: false
       sGroup: 4
     - lines_out:
@@ -3132,15 +3102,15 @@ relays:
       sources_out:
       - S8
       min_fault_a: 349.86
-      floor_a: 355.6
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1314
       sources_out:
       - S1
       min_fault_a: 342.83
-      floor_a: 308.26
+      floor_a: 64.63
       blind: false
       sGroup: 4
     - lines_out:
@@ -3148,7 +3118,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 329.93
-      floor_a: 264.13
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -3156,9 +3126,9 @@ relays:
       sources_out:
       - S3
       min_fault_a: 324.01
-      floor_a: 352.07
-      blind: true
-      sGroup: 10
+      floor_a: 52.49
+      blind: false
+      sGroup: 4
     - lines_out:
       - L613
       sources_out:
@@ -3166,13 +3136,13 @@ relays:
       min_fault_a: 316.73
       floor_a: 282.77
       blind: true
-      sGroup: 2
+      sGroup: 12
     - lines_out:
       - L56
       sources_out:
       - S8
       min_fault_a: 292.61
-      floor_a: 271.35
+      floor_a: 197.07
       blind: false
       sGroup: 5
     - lines_out:
@@ -3182,7 +3152,7 @@ relays:
       min_fault_a: 290.99
       floor_a: 347.62
       blind: true
-      sGroup: 10
+      sGroup: 13
     - lines_out:
       - L1213
       sources_out:
@@ -3196,7 +3166,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 290.12
-      floor_a: 111.9
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -3204,7 +3174,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 288.45
-      floor_a: 87.53
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -3212,7 +3182,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 286.33
-      floor_a: 133.07
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -3220,7 +3190,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 284.93
-      floor_a: 125.45
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -3228,7 +3198,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 282.96
-      floor_a: 102.47
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -3236,7 +3206,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 281.46
-      floor_a: 78.38
+      floor_a: 68.62
       blind: false
       sGroup: 5
     - lines_out: []
@@ -3251,7 +3221,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 274.4
-      floor_a: 112.94
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -3259,7 +3229,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 265.05
-      floor_a: 125.54
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -3267,7 +3237,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 264.25
-      floor_a: 123.71
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -3275,45 +3245,45 @@ relays:
       sources_out:
       - S8
       min_fault_a: 258.23
-      floor_a: 327.99
-      blind: true
-      sGroup: 9
+      floor_a: 210.78
+      blind: false
+      sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S6
       min_fault_a: 257.3
-      floor_a: 162.42
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 256.16
-      floor_a: 266.42
-      blind: true
-      sGroup: 5
+      floor_a: 203.76
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S1
       min_fault_a: 256.11
-      floor_a: 259.67
-      blind: true
-      sGroup: 5
+      floor_a: 155.87
+      blind: false
+      sGroup: 6
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 248.43
-      floor_a: 295.43
-      blind: true
-      sGroup: 2
+      floor_a: 209.72
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 246.0
-      floor_a: 131.91
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -3321,676 +3291,676 @@ relays:
       sources_out:
       - S1
       min_fault_a: 245.18
-      floor_a: 298.29
-      blind: true
-      sGroup: 2
+      floor_a: 171.73
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S8
       min_fault_a: 244.09
-      floor_a: 268.51
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S2
       min_fault_a: 242.77
-      floor_a: 270.03
-      blind: true
-      sGroup: 5
+      floor_a: 197.6
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out: []
       min_fault_a: 240.48
-      floor_a: 250.25
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1213
       sources_out:
       - S8
       min_fault_a: 239.47
-      floor_a: 285.2
-      blind: true
-      sGroup: 2
+      floor_a: 159.98
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S1
       min_fault_a: 239.19
-      floor_a: 251.78
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L612
       sources_out:
       - S8
       min_fault_a: 237.57
-      floor_a: 303.81
+      floor_a: 227.44
       blind: true
-      sGroup: 2
+      sGroup: 1
     - lines_out:
       - L45
       sources_out: []
       min_fault_a: 237.26
-      floor_a: 247.23
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S1
       min_fault_a: 233.07
-      floor_a: 254.24
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S2
       min_fault_a: 232.78
-      floor_a: 306.07
-      blind: true
-      sGroup: 2
+      floor_a: 205.29
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S8
       min_fault_a: 231.73
-      floor_a: 274.95
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1213
       sources_out:
       - S1
       min_fault_a: 230.63
-      floor_a: 257.97
-      blind: true
-      sGroup: 5
+      floor_a: 152.45
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 230.29
-      floor_a: 273.05
-      blind: true
-      sGroup: 8
+      floor_a: 200.73
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S2
       min_fault_a: 230.25
-      floor_a: 256.95
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 229.18
-      floor_a: 274.46
+      floor_a: 226.65
       blind: true
-      sGroup: 8
+      sGroup: 1
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 229.0
-      floor_a: 280.0
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S8
       min_fault_a: 229.0
-      floor_a: 280.0
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 229.0
-      floor_a: 280.0
-      blind: true
-      sGroup: 2
+      floor_a: 160.5
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 228.89
-      floor_a: 255.68
-      blind: true
-      sGroup: 5
+      floor_a: 163.28
+      blind: false
+      sGroup: 6
     - lines_out:
       - L612
       sources_out:
       - S1
       min_fault_a: 228.76
-      floor_a: 277.2
-      blind: true
-      sGroup: 2
+      floor_a: 184.73
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S1
       min_fault_a: 227.07
-      floor_a: 247.78
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S1
       min_fault_a: 226.52
-      floor_a: 243.29
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S8
       min_fault_a: 226.39
-      floor_a: 287.11
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 226.26
-      floor_a: 240.91
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out: []
       min_fault_a: 226.23
-      floor_a: 246.78
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out: []
       min_fault_a: 226.16
-      floor_a: 244.96
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 224.33
-      floor_a: 254.26
-      blind: true
-      sGroup: 5
+      floor_a: 182.25
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S1
       min_fault_a: 224.29
-      floor_a: 250.33
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S1
       min_fault_a: 224.29
-      floor_a: 250.33
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out: []
       min_fault_a: 222.25
-      floor_a: 251.9
-      blind: true
-      sGroup: 5
+      floor_a: 180.61
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S2
       min_fault_a: 221.77
-      floor_a: 263.45
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S3
       min_fault_a: 221.35
-      floor_a: 325.14
+      floor_a: 232.38
       blind: true
-      sGroup: 9
+      sGroup: 1
     - lines_out:
       - L47
       sources_out:
       - S3
       min_fault_a: 218.39
-      floor_a: 269.93
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 217.26
-      floor_a: 250.49
-      blind: true
-      sGroup: 5
+      floor_a: 86.98
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S2
       min_fault_a: 216.77
-      floor_a: 265.41
-      blind: true
-      sGroup: 5
+      floor_a: 157.01
+      blind: false
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S2
       min_fault_a: 216.76
-      floor_a: 284.02
+      floor_a: 224.56
       blind: true
-      sGroup: 2
+      sGroup: 1
     - lines_out:
       - L24
       sources_out:
       - S1
       min_fault_a: 215.76
-      floor_a: 264.02
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L23
       sources_out:
       - S2
       min_fault_a: 215.05
-      floor_a: 252.42
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out: []
       min_fault_a: 212.66
-      floor_a: 260.35
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S2
       min_fault_a: 212.54
-      floor_a: 258.26
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S8
       min_fault_a: 212.12
-      floor_a: 280.35
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 211.25
-      floor_a: 286.33
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S2
       min_fault_a: 210.84
-      floor_a: 289.59
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out: []
       sources_out:
       - S2
       min_fault_a: 210.83
-      floor_a: 261.12
-      blind: true
-      sGroup: 5
+      floor_a: 168.77
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S1
       min_fault_a: 208.54
-      floor_a: 267.87
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 207.66
-      floor_a: 265.7
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S2
       min_fault_a: 206.9
-      floor_a: 265.05
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S2
       min_fault_a: 206.88
-      floor_a: 250.72
-      blind: true
-      sGroup: 5
+      floor_a: 75.51
+      blind: false
+      sGroup: 7
     - lines_out:
       - L47
       sources_out:
       - S8
       min_fault_a: 206.86
-      floor_a: 300.67
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S3
       min_fault_a: 206.72
-      floor_a: 282.71
+      floor_a: 173.78
       blind: true
-      sGroup: 2
+      sGroup: 10
     - lines_out:
       - L612
       sources_out:
       - S3
       min_fault_a: 206.53
-      floor_a: 301.21
+      floor_a: 251.42
       blind: true
-      sGroup: 2
+      sGroup: 11
     - lines_out:
       - L45
       sources_out:
       - S3
       min_fault_a: 205.65
-      floor_a: 292.7
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S2
       min_fault_a: 203.85
-      floor_a: 268.07
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S3
       min_fault_a: 203.17
-      floor_a: 271.97
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 202.61
-      floor_a: 277.58
-      blind: true
-      sGroup: 2
+      floor_a: 170.19
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S2
       min_fault_a: 200.54
-      floor_a: 293.36
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S3
       min_fault_a: 198.86
-      floor_a: 275.88
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S3
       min_fault_a: 198.5
-      floor_a: 262.84
-      blind: true
-      sGroup: 5
+      floor_a: 61.47
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S8
       min_fault_a: 198.4
-      floor_a: 271.61
-      blind: true
-      sGroup: 8
+      floor_a: 60.42
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S1
       min_fault_a: 197.83
-      floor_a: 266.42
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S2
       min_fault_a: 197.24
-      floor_a: 273.54
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L23
       sources_out:
       - S3
       min_fault_a: 195.22
-      floor_a: 288.41
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 194.46
-      floor_a: 263.07
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S3
       min_fault_a: 193.47
-      floor_a: 286.85
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S8
       min_fault_a: 192.9
-      floor_a: 294.94
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S3
       min_fault_a: 190.55
-      floor_a: 290.55
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S8
       min_fault_a: 190.46
-      floor_a: 294.18
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S8
       min_fault_a: 187.11
-      floor_a: 296.5
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S8
       min_fault_a: 186.89
-      floor_a: 300.67
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S2
       min_fault_a: 185.34
-      floor_a: 270.66
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S3
       min_fault_a: 181.77
-      floor_a: 306.53
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S1
       min_fault_a: 180.56
-      floor_a: 277.06
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S1
       min_fault_a: 180.46
-      floor_a: 289.81
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S3
       min_fault_a: 179.32
-      floor_a: 306.46
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S3
       min_fault_a: 178.62
-      floor_a: 284.78
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1011
       sources_out:
       - S1
       min_fault_a: 79.54
-      floor_a: 176.67
+      floor_a: 90.02
       blind: true
-      sGroup: 1
+      sGroup: 9
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 77.92
-      floor_a: 173.05
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S2
       min_fault_a: 77.23
-      floor_a: 171.53
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S8
       min_fault_a: 77.21
-      floor_a: 171.48
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S3
       min_fault_a: 76.8
-      floor_a: 170.56
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 74.5
-      floor_a: 165.4
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L910
       sources_out:
       - S1
       min_fault_a: 51.65
-      floor_a: 350.07
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 8
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 50.56
-      floor_a: 342.65
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 8
     - lines_out:
       - L910
       sources_out:
       - S2
       min_fault_a: 50.11
-      floor_a: 339.64
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 8
     - lines_out:
       - L910
       sources_out:
       - S8
       min_fault_a: 50.1
-      floor_a: 339.55
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 8
     - lines_out:
       - L910
       sources_out:
       - S3
       min_fault_a: 49.83
-      floor_a: 337.72
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 8
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 48.29
-      floor_a: 327.48
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 8
   R12:
     relay: R12
     width_a: 115.0
@@ -4016,28 +3986,34 @@ relays:
     - sGroup: 4
       lower_a: 149.3
       upper_a: 264.3
-      StrVal: 106.7
+      StrVal: 74.65
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 62.32
-      upper_a: 177.32
-      StrVal: 62.32
+      lower_a: 52.27
+      upper_a: 167.27
+      StrVal: 52.27
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
+      lower_a: 67.65
+      upper_a: 182.65
+      StrVal: 67.65
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
       lower_a: 255.61
       upper_a: 370.61
       StrVal: 255.61
       TmMult: 0.025
       curve: standard inverse/IEC
-    - sGroup: 7
+    - sGroup: 8
       lower_a: 966.39
       upper_a: 1081.3899999999999
       StrVal: 966.39
       TmMult: 0.025
       curve: standard inverse/IEC
-    - sGroup: 8
+    - sGroup: 9
       lower_a: 1100.27
       upper_a: 1215.27
       StrVal: 1100.27
@@ -4123,7 +4099,7 @@ relays:
       min_fault_a: 1032.3
       floor_a: 966.39
       blind: true
-      sGroup: 7
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
@@ -4139,7 +4115,7 @@ relays:
       min_fault_a: 1030.46
       floor_a: 1097.91
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L1314
       sources_out:
@@ -4171,7 +4147,7 @@ relays:
       min_fault_a: 1028.42
       floor_a: 1030.32
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L25
       sources_out:
@@ -4218,7 +4194,7 @@ relays:
       min_fault_a: 1025.36
       floor_a: 965.68
       blind: true
-      sGroup: 7
+      sGroup: 8
     - lines_out:
       - L49
       sources_out:
@@ -4258,7 +4234,7 @@ relays:
       min_fault_a: 1023.94
       floor_a: 1036.43
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L79
       sources_out:
@@ -4274,7 +4250,7 @@ relays:
       min_fault_a: 1020.29
       floor_a: 1100.27
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L56
       sources_out:
@@ -4306,7 +4282,7 @@ relays:
       min_fault_a: 1017.42
       floor_a: 1048.66
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L611
       sources_out:
@@ -4424,7 +4400,7 @@ relays:
       min_fault_a: 1012.8
       floor_a: 955.18
       blind: true
-      sGroup: 7
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
@@ -4504,7 +4480,7 @@ relays:
       min_fault_a: 1006.69
       floor_a: 1003.72
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L56
       sources_out:
@@ -4520,7 +4496,7 @@ relays:
       min_fault_a: 1004.37
       floor_a: 957.49
       blind: true
-      sGroup: 7
+      sGroup: 8
     - lines_out:
       - L34
       sources_out:
@@ -4536,7 +4512,7 @@ relays:
       min_fault_a: 970.57
       floor_a: 1074.23
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L611
       sources_out:
@@ -4678,7 +4654,7 @@ relays:
       min_fault_a: 951.57
       floor_a: 1041.12
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L15
       sources_out: []
@@ -4700,7 +4676,7 @@ relays:
       min_fault_a: 928.99
       floor_a: 1079.54
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L611
       sources_out: []
@@ -4790,14 +4766,14 @@ relays:
       min_fault_a: 912.94
       floor_a: 1059.73
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 911.89
       floor_a: 956.52
       blind: true
-      sGroup: 7
+      sGroup: 8
     - lines_out:
       - L79
       sources_out: []
@@ -4824,7 +4800,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 178.76
-      floor_a: 106.7
+      floor_a: 64.42
       blind: false
       sGroup: 4
     - lines_out:
@@ -4832,9 +4808,9 @@ relays:
       sources_out:
       - S1
       min_fault_a: 145.68
-      floor_a: 80.4
+      floor_a: 52.27
       blind: true
-      sGroup: 4
+      sGroup: 5
     - lines_out:
       - L23
       sources_out:
@@ -4842,7 +4818,7 @@ relays:
       min_fault_a: 140.69
       floor_a: 67.65
       blind: true
-      sGroup: 4
+      sGroup: 6
     - lines_out:
       - L611
       sources_out:
@@ -4856,7 +4832,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 117.85
-      floor_a: 55.16
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4864,7 +4840,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 117.27
-      floor_a: 55.95
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4872,7 +4848,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 115.34
-      floor_a: 55.93
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4880,14 +4856,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 114.15
-      floor_a: 59.34
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 113.93
-      floor_a: 59.65
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4895,7 +4871,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 113.87
-      floor_a: 57.68
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4903,31 +4879,31 @@ relays:
       sources_out:
       - S1
       min_fault_a: 113.57
-      floor_a: 62.72
+      floor_a: 50.0
       blind: true
-      sGroup: 4
+      sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S1
       min_fault_a: 112.46
-      floor_a: 63.17
+      floor_a: 50.0
       blind: true
-      sGroup: 4
+      sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S1
       min_fault_a: 112.37
-      floor_a: 64.19
+      floor_a: 50.0
       blind: true
-      sGroup: 4
+      sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S1
       min_fault_a: 110.13
-      floor_a: 59.65
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4935,23 +4911,23 @@ relays:
       sources_out:
       - S1
       min_fault_a: 109.93
-      floor_a: 69.91
+      floor_a: 50.0
       blind: true
-      sGroup: 4
+      sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S1
       min_fault_a: 102.66
-      floor_a: 87.57
+      floor_a: 50.0
       blind: true
-      sGroup: 4
+      sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
       min_fault_a: 97.84
-      floor_a: 62.32
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4959,15 +4935,15 @@ relays:
       sources_out:
       - S1
       min_fault_a: 94.97
-      floor_a: 63.19
+      floor_a: 50.0
       blind: true
-      sGroup: 4
+      sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S1
       min_fault_a: 55.79
-      floor_a: 61.36
+      floor_a: 50.0
       blind: true
       sGroup: 5
     - lines_out:
@@ -4977,7 +4953,7 @@ relays:
       min_fault_a: 6.03
       floor_a: 255.61
       blind: true
-      sGroup: 6
+      sGroup: 7
   R1213:
     relay: R1213
     width_a: 45.0
@@ -5021,31 +4997,7 @@ relays:
     - sGroup: 7
       lower_a: 82.45
       upper_a: 127.45
-      StrVal: 76.87
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 139.69
-      upper_a: 184.69
-      StrVal: 139.69
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 142.91
-      upper_a: 187.91
-      StrVal: 142.91
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 10
-      lower_a: 143.68
-      upper_a: 188.68
-      StrVal: 143.68
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 11
-      lower_a: 143.84
-      upper_a: 188.84
-      StrVal: 143.84
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -5917,7 +5869,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 204.68
-      floor_a: 70.95
+      floor_a: 62.31
       blind: false
       sGroup: 6
     - lines_out:
@@ -5933,7 +5885,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 95.12
-      floor_a: 76.87
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -5941,86 +5893,110 @@ relays:
       sources_out:
       - S1
       min_fault_a: 77.16
-      floor_a: 148.32
+      floor_a: 50.0
       blind: true
-      sGroup: 5
+      sGroup: 7
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 75.54
-      floor_a: 145.19
+      floor_a: 50.0
       blind: true
-      sGroup: 5
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S2
       min_fault_a: 74.83
-      floor_a: 143.84
+      floor_a: 50.0
       blind: true
-      sGroup: 11
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S8
       min_fault_a: 74.75
-      floor_a: 143.68
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S3
       min_fault_a: 74.35
-      floor_a: 142.91
+      floor_a: 50.0
       blind: true
-      sGroup: 9
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 72.68
-      floor_a: 139.69
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 7
   R126:
     relay: R126
     width_a: 15.0
     groups:
     - sGroup: 1
-      lower_a: 158.65
-      upper_a: 173.65
-      StrVal: 104.69
+      lower_a: 174.35
+      upper_a: 189.35
+      StrVal: 87.18
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 128.65
-      upper_a: 143.65
-      StrVal: 128.19
+      lower_a: 159.35
+      upper_a: 174.35
+      StrVal: 79.68
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
-      lower_a: 174.3
-      upper_a: 189.3
-      StrVal: 174.3
+      lower_a: 129.35
+      upper_a: 144.35
+      StrVal: 128.19
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 182.1
-      upper_a: 197.1
-      StrVal: 182.1
+      lower_a: 114.35
+      upper_a: 129.35
+      StrVal: 65.03
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 191.47
-      upper_a: 206.47
-      StrVal: 191.47
+      lower_a: 99.35
+      upper_a: 114.35
+      StrVal: 72.7
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 334.24
-      upper_a: 349.24
-      StrVal: 334.24
+      lower_a: 84.35
+      upper_a: 99.35
+      StrVal: 72.0
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 7
+      lower_a: 69.35
+      upper_a: 84.35
+      StrVal: 57.87
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 54.35
+      upper_a: 69.35
+      StrVal: 50.0
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
+      lower_a: 262.29
+      upper_a: 277.29
+      StrVal: 262.29
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
+      lower_a: 318.69
+      upper_a: 333.69
+      StrVal: 318.69
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -6031,38 +6007,38 @@ relays:
       min_fault_a: 240.27
       floor_a: 262.29
       blind: true
-      sGroup: 6
+      sGroup: 9
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 189.35
-      floor_a: 310.75
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S8
       min_fault_a: 189.13
-      floor_a: 334.24
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S1
       min_fault_a: 186.81
-      floor_a: 314.81
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
     - lines_out:
       - L613
       sources_out:
       - S2
       min_fault_a: 177.52
-      floor_a: 317.9
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 1
     - lines_out:
       - L611
       sources_out:
@@ -6070,38 +6046,38 @@ relays:
       min_fault_a: 175.92
       floor_a: 318.69
       blind: true
-      sGroup: 6
+      sGroup: 10
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 173.65
-      floor_a: 104.69
+      floor_a: 50.0
       blind: false
-      sGroup: 1
+      sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 170.42
-      floor_a: 68.81
+      floor_a: 50.0
       blind: false
-      sGroup: 1
+      sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S3
       min_fault_a: 168.98
-      floor_a: 331.63
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 2
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 142.85
-      floor_a: 230.17
-      blind: true
-      sGroup: 6
+      floor_a: 65.82
+      blind: false
+      sGroup: 3
     - lines_out:
       - L56
       sources_out:
@@ -6109,855 +6085,855 @@ relays:
       min_fault_a: 141.85
       floor_a: 128.19
       blind: false
-      sGroup: 2
+      sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 139.8
-      floor_a: 193.04
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 135.11
-      floor_a: 156.07
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S8
       min_fault_a: 129.55
-      floor_a: 172.63
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S1
       min_fault_a: 126.17
-      floor_a: 157.65
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S2
       min_fault_a: 125.59
-      floor_a: 234.86
-      blind: true
-      sGroup: 6
+      floor_a: 63.87
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S8
       min_fault_a: 123.92
-      floor_a: 209.24
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S2
       min_fault_a: 123.5
-      floor_a: 161.47
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
       min_fault_a: 120.93
-      floor_a: 198.08
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S1
       min_fault_a: 120.82
-      floor_a: 195.36
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S8
       min_fault_a: 117.26
-      floor_a: 246.01
-      blind: true
-      sGroup: 6
+      floor_a: 65.03
+      blind: false
+      sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S1
       min_fault_a: 114.98
-      floor_a: 233.42
-      blind: true
-      sGroup: 6
+      floor_a: 63.69
+      blind: false
+      sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S3
       min_fault_a: 114.93
-      floor_a: 171.17
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S3
       min_fault_a: 110.79
-      floor_a: 207.55
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 109.33
-      floor_a: 110.79
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S8
       min_fault_a: 109.25
-      floor_a: 182.3
-      blind: true
+      floor_a: 69.46
+      blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S6
       min_fault_a: 109.02
-      floor_a: 120.08
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S3
       min_fault_a: 107.68
-      floor_a: 244.1
-      blind: true
-      sGroup: 6
+      floor_a: 72.7
+      blind: false
+      sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S6
       min_fault_a: 107.38
-      floor_a: 127.2
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S6
       min_fault_a: 107.29
-      floor_a: 116.63
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 107.06
-      floor_a: 105.51
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S6
       min_fault_a: 106.89
-      floor_a: 124.96
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 106.61
-      floor_a: 117.77
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 104.1
-      floor_a: 119.79
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 100.95
-      floor_a: 124.82
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L34
       sources_out:
       - S6
       min_fault_a: 100.7
-      floor_a: 124.15
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S6
       min_fault_a: 96.29
-      floor_a: 138.38
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S1
       min_fault_a: 95.94
-      floor_a: 180.6
-      blind: true
-      sGroup: 4
+      floor_a: 61.9
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 95.74
-      floor_a: 181.56
-      blind: true
-      sGroup: 4
+      floor_a: 72.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 93.79
-      floor_a: 127.31
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S8
       min_fault_a: 91.35
-      floor_a: 181.24
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S2
       min_fault_a: 90.8
-      floor_a: 182.1
-      blind: true
-      sGroup: 4
+      floor_a: 69.53
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out: []
       min_fault_a: 90.21
-      floor_a: 175.32
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S1
       min_fault_a: 90.14
-      floor_a: 177.59
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out: []
       min_fault_a: 89.24
-      floor_a: 174.19
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S1
       min_fault_a: 88.18
-      floor_a: 178.52
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S8
       min_fault_a: 86.9
-      floor_a: 183.86
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S1
       min_fault_a: 86.57
-      floor_a: 176.02
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S1
       min_fault_a: 86.51
-      floor_a: 174.3
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S2
       min_fault_a: 86.45
-      floor_a: 177.12
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 86.17
-      floor_a: 182.56
-      blind: true
-      sGroup: 5
+      floor_a: 67.49
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out: []
       min_fault_a: 86.06
-      floor_a: 174.42
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 86.03
-      floor_a: 171.69
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out: []
       min_fault_a: 86.01
-      floor_a: 173.44
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 85.88
-      floor_a: 185.66
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S8
       min_fault_a: 85.88
-      floor_a: 185.66
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 85.88
-      floor_a: 185.66
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S1
       min_fault_a: 85.69
-      floor_a: 177.01
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S1
       min_fault_a: 85.69
-      floor_a: 177.01
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 85.52
-      floor_a: 178.53
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S8
       min_fault_a: 84.92
-      floor_a: 188.3
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out: []
       min_fault_a: 84.54
-      floor_a: 175.93
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S2
       min_fault_a: 83.77
-      floor_a: 179.5
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 83.01
-      floor_a: 175.28
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S1
       min_fault_a: 82.56
-      floor_a: 182.13
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L23
       sources_out:
       - S2
       min_fault_a: 82.13
-      floor_a: 175.53
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L47
       sources_out:
       - S3
       min_fault_a: 82.03
-      floor_a: 181.54
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out: []
       min_fault_a: 81.3
-      floor_a: 178.93
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S2
       min_fault_a: 81.15
-      floor_a: 177.54
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out: []
       sources_out:
       - S2
       min_fault_a: 80.53
-      floor_a: 178.64
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S1
       min_fault_a: 80.09
-      floor_a: 183.32
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S8
       min_fault_a: 79.48
-      floor_a: 185.76
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 79.48
-      floor_a: 180.82
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S2
       min_fault_a: 79.3
-      floor_a: 173.87
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S2
       min_fault_a: 79.15
-      floor_a: 180.04
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 78.95
-      floor_a: 188.45
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S2
       min_fault_a: 78.86
-      floor_a: 188.51
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S1
       min_fault_a: 78.52
-      floor_a: 149.64
-      blind: true
-      sGroup: 3
+      floor_a: 57.87
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S2
       min_fault_a: 77.96
-      floor_a: 180.69
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L45
       sources_out:
       - S3
       min_fault_a: 77.8
-      floor_a: 189.92
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S1
       min_fault_a: 77.67
-      floor_a: 149.36
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S3
       min_fault_a: 77.66
-      floor_a: 182.16
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L47
       sources_out:
       - S8
       min_fault_a: 77.53
-      floor_a: 193.18
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 77.0
-      floor_a: 184.32
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 76.91
-      floor_a: 146.57
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S2
       min_fault_a: 76.24
-      floor_a: 145.3
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S8
       min_fault_a: 76.23
-      floor_a: 145.27
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S3
       min_fault_a: 76.19
-      floor_a: 177.54
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S3
       min_fault_a: 76.17
-      floor_a: 183.72
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 76.07
-      floor_a: 146.28
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S3
       min_fault_a: 75.82
-      floor_a: 144.49
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S1
       min_fault_a: 75.75
-      floor_a: 183.01
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S2
       min_fault_a: 75.73
-      floor_a: 183.05
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S2
       min_fault_a: 75.38
-      floor_a: 144.96
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S8
       min_fault_a: 75.33
-      floor_a: 144.86
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S3
       min_fault_a: 74.93
-      floor_a: 144.09
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S2
       min_fault_a: 74.92
-      floor_a: 190.37
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L23
       sources_out:
       - S3
       min_fault_a: 74.72
-      floor_a: 188.18
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 74.41
-      floor_a: 179.99
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S8
       min_fault_a: 74.32
-      floor_a: 181.8
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S3
       min_fault_a: 74.08
-      floor_a: 187.07
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S3
       min_fault_a: 73.07
-      floor_a: 188.94
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 72.96
-      floor_a: 140.23
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 72.86
-      floor_a: 140.0
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S8
       min_fault_a: 72.14
-      floor_a: 190.98
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S2
       min_fault_a: 71.12
-      floor_a: 182.12
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S8
       min_fault_a: 71.11
-      floor_a: 190.82
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S8
       min_fault_a: 69.92
-      floor_a: 193.18
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S8
       min_fault_a: 69.59
-      floor_a: 191.52
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S1
       min_fault_a: 69.08
-      floor_a: 181.35
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L49
       sources_out:
       - S3
       min_fault_a: 68.48
-      floor_a: 186.95
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L79
       sources_out:
       - S3
       min_fault_a: 68.28
-      floor_a: 194.86
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L79
       sources_out:
       - S1
       min_fault_a: 68.13
-      floor_a: 191.58
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L78
       sources_out:
       - S3
       min_fault_a: 67.27
-      floor_a: 194.33
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S1
       min_fault_a: 54.92
-      floor_a: 198.39
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 53.77
-      floor_a: 194.24
+      floor_a: 50.0
       blind: true
-      sGroup: 6
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S2
       min_fault_a: 53.31
-      floor_a: 192.54
+      floor_a: 50.0
       blind: true
-      sGroup: 6
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S8
       min_fault_a: 53.3
-      floor_a: 192.51
+      floor_a: 50.0
       blind: true
-      sGroup: 6
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S3
       min_fault_a: 53.01
-      floor_a: 191.47
+      floor_a: 50.0
       blind: true
-      sGroup: 5
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 50.84
-      floor_a: 185.51
+      floor_a: 50.0
       blind: true
-      sGroup: 5
+      sGroup: 8
   R1312:
     relay: R1312
     width_a: 90.0
@@ -6995,7 +6971,7 @@ relays:
     - sGroup: 6
       lower_a: 307.7
       upper_a: 397.7
-      StrVal: 189.78
+      StrVal: 153.85
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
@@ -7181,7 +7157,7 @@ relays:
       - L611
       sources_out: []
       min_fault_a: 441.8
-      floor_a: 83.34
+      floor_a: 74.46
       blind: false
       sGroup: 5
     - lines_out:
@@ -7228,7 +7204,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 420.78
-      floor_a: 64.27
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -7252,7 +7228,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 418.54
-      floor_a: 53.04
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -7260,7 +7236,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 414.47
-      floor_a: 89.35
+      floor_a: 74.36
       blind: false
       sGroup: 5
     - lines_out:
@@ -7268,7 +7244,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 414.42
-      floor_a: 83.38
+      floor_a: 55.55
       blind: false
       sGroup: 5
     - lines_out:
@@ -7307,7 +7283,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 401.7
-      floor_a: 100.57
+      floor_a: 76.29
       blind: false
       sGroup: 5
     - lines_out:
@@ -7337,7 +7313,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 400.1
-      floor_a: 63.37
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -7382,7 +7358,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 394.35
-      floor_a: 99.44
+      floor_a: 85.43
       blind: false
       sGroup: 6
     - lines_out:
@@ -7683,7 +7659,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 363.48
-      floor_a: 51.55
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -7747,7 +7723,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 355.53
-      floor_a: 51.92
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -7819,14 +7795,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 342.2
-      floor_a: 165.75
+      floor_a: 128.18
       blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 339.19
-      floor_a: 164.82
+      floor_a: 128.57
       blind: false
       sGroup: 6
     - lines_out:
@@ -7842,7 +7818,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 331.76
-      floor_a: 189.78
+      floor_a: 126.58
       blind: false
       sGroup: 6
     - lines_out:
@@ -7850,7 +7826,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 324.42
-      floor_a: 173.31
+      floor_a: 125.85
       blind: false
       sGroup: 6
     - lines_out:
@@ -7858,7 +7834,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 314.69
-      floor_a: 187.95
+      floor_a: 124.91
       blind: false
       sGroup: 6
     - lines_out:
@@ -7980,9 +7956,9 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 230.86
-      upper_a: 310.86
-      StrVal: 230.86
+      lower_a: 81.72
+      upper_a: 161.72
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -8784,7 +8760,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 437.66
-      floor_a: 106.57
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -8814,7 +8790,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 424.15
-      floor_a: 213.08
+      floor_a: 186.64
       blind: false
       sGroup: 4
     - lines_out:
@@ -8830,7 +8806,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 418.91
-      floor_a: 87.79
+      floor_a: 70.12
       blind: false
       sGroup: 4
     - lines_out:
@@ -8838,7 +8814,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 411.86
-      floor_a: 57.84
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -8846,7 +8822,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 396.55
-      floor_a: 91.61
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -8854,7 +8830,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 392.85
-      floor_a: 63.11
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -8901,7 +8877,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 335.38
-      floor_a: 93.72
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -8909,7 +8885,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 317.22
-      floor_a: 100.04
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -8917,8 +8893,8 @@ relays:
       sources_out:
       - S6
       min_fault_a: 153.18
-      floor_a: 230.86
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 7
   R136:
     relay: R136
@@ -8939,43 +8915,43 @@ relays:
     - sGroup: 3
       lower_a: 245.28
       upper_a: 280.28
-      StrVal: 239.72
+      StrVal: 136.94
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
       lower_a: 210.28
       upper_a: 245.28
-      StrVal: 198.56
+      StrVal: 163.78
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
       lower_a: 175.28
       upper_a: 210.28
-      StrVal: 137.7
+      StrVal: 151.9
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 205.95
-      upper_a: 240.95
-      StrVal: 205.95
+      lower_a: 140.28
+      upper_a: 175.28
+      StrVal: 70.14
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 216.0
-      upper_a: 251.0
-      StrVal: 216.0
+      lower_a: 105.28
+      upper_a: 140.28
+      StrVal: 52.64
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
-      lower_a: 256.71
-      upper_a: 291.71
-      StrVal: 256.71
+      lower_a: 70.28
+      upper_a: 105.28
+      StrVal: 57.73
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 373.18
-      upper_a: 408.18
-      StrVal: 373.18
+      lower_a: 307.5
+      upper_a: 342.5
+      StrVal: 307.5
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -8992,7 +8968,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 344.52
-      floor_a: 69.21
+      floor_a: 50.0
       blind: false
       sGroup: 1
     - lines_out:
@@ -9016,7 +8992,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 289.53
-      floor_a: 77.35
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -9031,21 +9007,21 @@ relays:
       - L611
       sources_out: []
       min_fault_a: 284.71
-      floor_a: 313.51
-      blind: true
-      sGroup: 9
+      floor_a: 140.01
+      blind: false
+      sGroup: 2
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 276.69
-      floor_a: 239.72
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 266.21
-      floor_a: 166.22
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -9053,7 +9029,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 261.58
-      floor_a: 200.71
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -9061,15 +9037,15 @@ relays:
       sources_out:
       - S8
       min_fault_a: 250.67
-      floor_a: 273.5
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S1
       min_fault_a: 249.01
-      floor_a: 166.21
+      floor_a: 66.06
       blind: false
       sGroup: 3
     - lines_out:
@@ -9077,15 +9053,15 @@ relays:
       sources_out:
       - S2
       min_fault_a: 248.52
-      floor_a: 324.21
-      blind: true
-      sGroup: 9
+      floor_a: 136.94
+      blind: false
+      sGroup: 3
     - lines_out:
       - L910
       sources_out:
       - S2
       min_fault_a: 242.83
-      floor_a: 178.31
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -9093,85 +9069,85 @@ relays:
       sources_out:
       - S8
       min_fault_a: 240.56
-      floor_a: 259.07
-      blind: true
-      sGroup: 1
+      floor_a: 88.27
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S2
       min_fault_a: 239.72
-      floor_a: 251.12
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S1
       min_fault_a: 238.59
-      floor_a: 241.29
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S8
       min_fault_a: 237.32
-      floor_a: 346.57
-      blind: true
-      sGroup: 9
+      floor_a: 140.44
+      blind: false
+      sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S8
       min_fault_a: 234.12
-      floor_a: 373.18
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S1
       min_fault_a: 229.26
-      floor_a: 231.0
-      blind: true
-      sGroup: 3
+      floor_a: 163.78
+      blind: false
+      sGroup: 4
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 228.43
-      floor_a: 344.54
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 227.56
-      floor_a: 229.26
-      blind: true
-      sGroup: 3
+      floor_a: 98.15
+      blind: false
+      sGroup: 4
     - lines_out:
       - L612
       sources_out:
       - S1
       min_fault_a: 227.51
-      floor_a: 348.8
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L611
       sources_out:
       - S1
       min_fault_a: 226.77
-      floor_a: 316.8
-      blind: true
-      sGroup: 9
+      floor_a: 119.23
+      blind: false
+      sGroup: 4
     - lines_out:
       - L910
       sources_out:
       - S3
       min_fault_a: 226.18
-      floor_a: 198.56
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -9179,23 +9155,23 @@ relays:
       sources_out:
       - S8
       min_fault_a: 221.74
-      floor_a: 220.12
-      blind: true
-      sGroup: 3
+      floor_a: 146.85
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1011
       sources_out:
       - S3
       min_fault_a: 218.87
-      floor_a: 270.92
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L45
       sources_out:
       - S6
       min_fault_a: 216.87
-      floor_a: 99.89
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -9203,7 +9179,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 215.88
-      floor_a: 115.62
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -9211,7 +9187,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 215.75
-      floor_a: 81.56
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -9219,23 +9195,23 @@ relays:
       sources_out:
       - S2
       min_fault_a: 215.68
-      floor_a: 353.46
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L1213
       sources_out:
       - S2
       min_fault_a: 215.39
-      floor_a: 239.24
-      blind: true
-      sGroup: 3
+      floor_a: 91.67
+      blind: false
+      sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
       min_fault_a: 213.92
-      floor_a: 110.02
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -9243,15 +9219,15 @@ relays:
       sources_out:
       - S3
       min_fault_a: 212.45
-      floor_a: 343.54
-      blind: true
-      sGroup: 9
+      floor_a: 157.01
+      blind: false
+      sGroup: 4
     - lines_out:
       - L23
       sources_out:
       - S6
       min_fault_a: 211.62
-      floor_a: 92.82
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -9259,14 +9235,14 @@ relays:
       sources_out:
       - S6
       min_fault_a: 210.47
-      floor_a: 74.31
+      floor_a: 52.47
       blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 210.27
-      floor_a: 95.22
+      floor_a: 58.31
       blind: false
       sGroup: 5
     - lines_out:
@@ -9274,23 +9250,23 @@ relays:
       sources_out:
       - S3
       min_fault_a: 205.38
-      floor_a: 370.21
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S3
       min_fault_a: 205.31
-      floor_a: 256.71
-      blind: true
-      sGroup: 8
+      floor_a: 77.11
+      blind: false
+      sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 205.19
-      floor_a: 100.53
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -9298,7 +9274,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 198.11
-      floor_a: 110.06
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -9306,22 +9282,22 @@ relays:
       sources_out:
       - S6
       min_fault_a: 197.49
-      floor_a: 108.69
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 194.43
-      floor_a: 216.64
-      blind: true
-      sGroup: 3
+      floor_a: 151.9
+      blind: false
+      sGroup: 5
     - lines_out:
       - L79
       sources_out:
       - S6
       min_fault_a: 194.02
-      floor_a: 137.7
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -9329,590 +9305,590 @@ relays:
       sources_out:
       - S1
       min_fault_a: 193.22
-      floor_a: 211.89
-      blind: true
-      sGroup: 7
+      floor_a: 117.15
+      blind: false
+      sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S8
       min_fault_a: 184.88
-      floor_a: 217.98
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S2
       min_fault_a: 184.07
-      floor_a: 219.18
-      blind: true
-      sGroup: 3
+      floor_a: 147.03
+      blind: false
+      sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 183.67
-      floor_a: 114.86
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L47
       sources_out: []
       min_fault_a: 180.57
-      floor_a: 204.46
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L45
       sources_out:
       - S1
       min_fault_a: 178.65
-      floor_a: 205.95
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L45
       sources_out: []
       min_fault_a: 177.14
-      floor_a: 202.19
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S8
       min_fault_a: 174.99
-      floor_a: 222.86
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 174.14
-      floor_a: 221.31
+      floor_a: 148.58
       blind: true
-      sGroup: 3
+      sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S1
       min_fault_a: 173.95
-      floor_a: 207.8
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 172.92
-      floor_a: 226.64
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S8
       min_fault_a: 172.92
-      floor_a: 226.64
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 172.92
-      floor_a: 226.64
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S2
       min_fault_a: 172.79
-      floor_a: 209.35
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 170.91
-      floor_a: 197.42
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S8
       min_fault_a: 170.66
-      floor_a: 231.97
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S1
       min_fault_a: 169.46
-      floor_a: 202.93
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S1
       min_fault_a: 168.96
-      floor_a: 199.55
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out: []
       min_fault_a: 168.88
-      floor_a: 201.94
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L23
       sources_out: []
       min_fault_a: 168.83
-      floor_a: 200.51
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 167.41
-      floor_a: 207.82
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S1
       min_fault_a: 167.28
-      floor_a: 204.86
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S1
       min_fault_a: 167.28
-      floor_a: 204.86
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out: []
       sources_out: []
       min_fault_a: 165.89
-      floor_a: 205.7
-      blind: true
+      floor_a: 69.94
+      blind: false
       sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S2
       min_fault_a: 165.59
-      floor_a: 214.21
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S3
       min_fault_a: 164.27
-      floor_a: 219.0
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 162.02
-      floor_a: 204.61
-      blind: true
+      floor_a: 65.92
+      blind: false
       sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S1
       min_fault_a: 160.82
-      floor_a: 215.14
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S2
       min_fault_a: 160.39
-      floor_a: 205.97
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S8
       min_fault_a: 159.89
-      floor_a: 226.89
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S2
       min_fault_a: 159.58
-      floor_a: 233.68
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 159.37
-      floor_a: 231.48
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L24
       sources_out: []
       min_fault_a: 158.56
-      floor_a: 212.01
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S2
       min_fault_a: 158.51
-      floor_a: 210.32
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S2
       min_fault_a: 157.22
-      floor_a: 212.47
-      blind: true
-      sGroup: 7
+      floor_a: 61.16
+      blind: false
+      sGroup: 6
     - lines_out:
       - L47
       sources_out:
       - S8
       min_fault_a: 155.37
-      floor_a: 242.11
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S1
       min_fault_a: 155.11
-      floor_a: 217.98
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 154.77
-      floor_a: 216.0
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S2
       min_fault_a: 154.23
-      floor_a: 215.41
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S2
       min_fault_a: 154.05
-      floor_a: 204.48
-      blind: true
+      floor_a: 57.46
+      blind: false
       sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S3
       min_fault_a: 153.48
-      floor_a: 236.07
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S2
       min_fault_a: 151.96
-      floor_a: 217.57
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S3
       min_fault_a: 151.46
-      floor_a: 220.5
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S2
       min_fault_a: 151.26
-      floor_a: 236.61
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 150.04
-      floor_a: 224.73
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S8
       min_fault_a: 149.47
-      floor_a: 220.19
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S3
       min_fault_a: 148.16
-      floor_a: 223.46
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S3
       min_fault_a: 147.72
-      floor_a: 213.41
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S1
       min_fault_a: 147.07
-      floor_a: 216.93
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S2
       min_fault_a: 146.75
-      floor_a: 221.75
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S8
       min_fault_a: 145.86
-      floor_a: 237.79
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L23
       sources_out:
       - S3
       min_fault_a: 145.47
-      floor_a: 232.82
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S8
       min_fault_a: 144.76
-      floor_a: 237.25
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 144.66
-      floor_a: 214.06
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S3
       min_fault_a: 144.14
-      floor_a: 231.55
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S3
       min_fault_a: 141.89
-      floor_a: 234.42
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S8
       min_fault_a: 141.83
-      floor_a: 238.96
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S8
       min_fault_a: 140.71
-      floor_a: 242.11
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S2
       min_fault_a: 137.58
-      floor_a: 219.62
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S3
       min_fault_a: 136.26
-      floor_a: 246.4
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S3
       min_fault_a: 135.25
-      floor_a: 246.25
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
       - S1
       min_fault_a: 134.95
-      floor_a: 234.46
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S1
       min_fault_a: 134.57
-      floor_a: 223.77
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L49
       sources_out:
       - S3
       min_fault_a: 132.71
-      floor_a: 230.12
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S1
       min_fault_a: 78.52
-      floor_a: 149.64
-      blind: true
-      sGroup: 2
+      floor_a: 57.73
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 76.91
-      floor_a: 146.57
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S2
       min_fault_a: 76.24
-      floor_a: 145.3
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S8
       min_fault_a: 76.23
-      floor_a: 145.27
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S3
       min_fault_a: 75.82
-      floor_a: 144.49
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 72.86
-      floor_a: 140.0
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S1
       min_fault_a: 56.91
-      floor_a: 247.76
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 7
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 55.72
-      floor_a: 242.58
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S2
       min_fault_a: 55.24
-      floor_a: 240.46
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S8
       min_fault_a: 55.23
-      floor_a: 240.42
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S3
       min_fault_a: 54.93
-      floor_a: 239.13
+      floor_a: 50.0
       blind: true
-      sGroup: 3
+      sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 52.93
-      floor_a: 231.68
+      floor_a: 50.0
       blind: true
-      sGroup: 3
+      sGroup: 7
   R1413:
     relay: R1413
     width_a: 55.0
@@ -9944,13 +9920,13 @@ relays:
     - sGroup: 5
       lower_a: 287.0
       upper_a: 342.0
-      StrVal: 155.94
+      StrVal: 143.5
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 138.69
-      upper_a: 193.69
-      StrVal: 138.69
+      lower_a: 67.0
+      upper_a: 122.0
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
@@ -9966,6 +9942,12 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
+      lower_a: 428.31
+      upper_a: 483.31
+      StrVal: 428.31
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 10
       lower_a: 487.93
       upper_a: 542.9300000000001
       StrVal: 487.93
@@ -10064,7 +10046,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 485.36
-      floor_a: 193.03
+      floor_a: 100.78
       blind: false
       sGroup: 2
     - lines_out:
@@ -10082,7 +10064,7 @@ relays:
       min_fault_a: 480.9
       floor_a: 487.93
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L56
       sources_out:
@@ -10104,7 +10086,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 471.85
-      floor_a: 302.04
+      floor_a: 228.07
       blind: false
       sGroup: 2
     - lines_out:
@@ -10127,7 +10109,7 @@ relays:
       - L611
       sources_out: []
       min_fault_a: 468.54
-      floor_a: 250.31
+      floor_a: 223.2
       blind: false
       sGroup: 2
     - lines_out:
@@ -10141,7 +10123,7 @@ relays:
       - L1011
       sources_out: []
       min_fault_a: 462.71
-      floor_a: 140.22
+      floor_a: 92.69
       blind: false
       sGroup: 2
     - lines_out:
@@ -10165,7 +10147,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 454.99
-      floor_a: 137.97
+      floor_a: 120.79
       blind: false
       sGroup: 2
     - lines_out: []
@@ -10188,7 +10170,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 442.13
-      floor_a: 250.43
+      floor_a: 167.07
       blind: false
       sGroup: 3
     - lines_out:
@@ -10282,7 +10264,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 425.23
-      floor_a: 159.31
+      floor_a: 102.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10297,7 +10279,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 424.37
-      floor_a: 110.37
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10305,7 +10287,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 422.81
-      floor_a: 268.35
+      floor_a: 222.05
       blind: false
       sGroup: 3
     - lines_out:
@@ -10321,7 +10303,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 417.62
-      floor_a: 85.19
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10336,7 +10318,7 @@ relays:
       - L47
       sources_out: []
       min_fault_a: 415.91
-      floor_a: 87.52
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10359,7 +10341,7 @@ relays:
       - L45
       sources_out: []
       min_fault_a: 411.2
-      floor_a: 84.11
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10375,7 +10357,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 409.24
-      floor_a: 75.85
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10383,7 +10365,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 409.14
-      floor_a: 117.15
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10391,14 +10373,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 408.62
-      floor_a: 80.85
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 407.84
-      floor_a: 123.07
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10406,7 +10388,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 407.84
-      floor_a: 123.07
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out: []
@@ -10420,7 +10402,7 @@ relays:
       - L12
       sources_out: []
       min_fault_a: 407.26
-      floor_a: 82.66
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10428,7 +10410,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 406.8
-      floor_a: 83.63
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10436,7 +10418,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 406.8
-      floor_a: 83.63
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10451,7 +10433,7 @@ relays:
       - L23
       sources_out: []
       min_fault_a: 406.66
-      floor_a: 81.3
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10459,7 +10441,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 406.18
-      floor_a: 190.31
+      floor_a: 103.18
       blind: false
       sGroup: 3
     - lines_out: []
@@ -10476,7 +10458,7 @@ relays:
       min_fault_a: 405.35
       floor_a: 428.31
       blind: true
-      sGroup: 1
+      sGroup: 9
     - lines_out:
       - L612
       sources_out:
@@ -10489,7 +10471,7 @@ relays:
       - L25
       sources_out: []
       min_fault_a: 403.58
-      floor_a: 77.28
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -10497,7 +10479,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 402.3
-      floor_a: 96.79
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out: []
@@ -10511,7 +10493,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 400.3
-      floor_a: 298.67
+      floor_a: 255.05
       blind: false
       sGroup: 3
     - lines_out:
@@ -10534,7 +10516,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 395.4
-      floor_a: 131.17
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10558,7 +10540,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 391.18
-      floor_a: 91.42
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10566,7 +10548,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 391.09
-      floor_a: 104.26
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10574,7 +10556,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 390.6
-      floor_a: 99.13
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10582,7 +10564,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 387.78
-      floor_a: 98.44
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -10597,7 +10579,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 385.84
-      floor_a: 112.53
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10605,7 +10587,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 385.11
-      floor_a: 123.52
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10613,14 +10595,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 383.61
-      floor_a: 104.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
       min_fault_a: 383.43
-      floor_a: 99.34
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10628,7 +10610,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 382.09
-      floor_a: 135.69
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10636,21 +10618,21 @@ relays:
       sources_out:
       - S2
       min_fault_a: 378.8
-      floor_a: 91.94
+      floor_a: 75.71
       blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 377.82
-      floor_a: 105.67
+      floor_a: 68.62
       blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 377.1
-      floor_a: 129.23
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10658,7 +10640,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 375.87
-      floor_a: 106.22
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10666,7 +10648,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 373.79
-      floor_a: 110.78
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10674,7 +10656,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 372.44
-      floor_a: 115.16
+      floor_a: 58.35
       blind: false
       sGroup: 4
     - lines_out: []
@@ -10689,7 +10671,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 370.3
-      floor_a: 138.6
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10697,7 +10679,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 369.16
-      floor_a: 146.94
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10705,7 +10687,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 367.16
-      floor_a: 107.73
+      floor_a: 59.25
       blind: false
       sGroup: 4
     - lines_out:
@@ -10713,7 +10695,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 365.42
-      floor_a: 115.31
+      floor_a: 60.94
       blind: false
       sGroup: 4
     - lines_out:
@@ -10721,7 +10703,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 363.04
-      floor_a: 119.36
+      floor_a: 77.57
       blind: false
       sGroup: 4
     - lines_out:
@@ -10729,7 +10711,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 362.95
-      floor_a: 134.08
+      floor_a: 52.08
       blind: false
       sGroup: 4
     - lines_out:
@@ -10737,7 +10719,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 362.65
-      floor_a: 101.88
+      floor_a: 91.07
       blind: false
       sGroup: 4
     - lines_out:
@@ -10745,7 +10727,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 362.49
-      floor_a: 116.23
+      floor_a: 70.51
       blind: false
       sGroup: 4
     - lines_out:
@@ -10753,7 +10735,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 361.82
-      floor_a: 138.87
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10761,7 +10743,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 360.36
-      floor_a: 133.59
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10769,14 +10751,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 356.91
-      floor_a: 140.61
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 355.19
-      floor_a: 102.34
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10784,7 +10766,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 353.22
-      floor_a: 139.45
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10792,7 +10774,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 351.96
-      floor_a: 136.6
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10800,7 +10782,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 350.45
-      floor_a: 142.49
+      floor_a: 64.69
       blind: false
       sGroup: 4
     - lines_out:
@@ -10808,7 +10790,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 345.21
-      floor_a: 128.77
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10816,7 +10798,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 345.18
-      floor_a: 112.63
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10824,7 +10806,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 345.08
-      floor_a: 146.94
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -10832,7 +10814,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 339.27
-      floor_a: 154.82
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -10840,7 +10822,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 338.82
-      floor_a: 127.42
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -10848,7 +10830,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 338.26
-      floor_a: 155.94
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -10856,7 +10838,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 332.01
-      floor_a: 129.69
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -10864,47 +10846,47 @@ relays:
       sources_out:
       - S1
       min_fault_a: 77.16
-      floor_a: 148.31
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 75.55
-      floor_a: 145.21
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S2
       min_fault_a: 74.89
-      floor_a: 143.94
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S8
       min_fault_a: 74.88
-      floor_a: 143.92
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S3
       min_fault_a: 74.47
-      floor_a: 143.14
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 72.16
-      floor_a: 138.69
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
   R149:
     relay: R149
@@ -10949,31 +10931,25 @@ relays:
     - sGroup: 7
       lower_a: 175.47
       upper_a: 220.47
-      StrVal: 173.69
+      StrVal: 87.74
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
-      lower_a: 142.57
-      upper_a: 187.57
-      StrVal: 142.57
+      lower_a: 130.47
+      upper_a: 175.47
+      StrVal: 65.24
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 143.69
-      upper_a: 188.69
-      StrVal: 143.69
+      lower_a: 50.0
+      upper_a: 95.0
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 10
-      lower_a: 148.24
-      upper_a: 193.24
-      StrVal: 148.24
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 11
-      lower_a: 368.77
-      upper_a: 413.77
-      StrVal: 368.77
+      lower_a: 56.5
+      upper_a: 101.5
+      StrVal: 56.5
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -11311,7 +11287,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 330.29
-      floor_a: 54.88
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -11467,7 +11443,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 324.93
-      floor_a: 65.15
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -11541,7 +11517,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 320.77
-      floor_a: 72.84
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -11563,7 +11539,7 @@ relays:
       - L15
       sources_out: []
       min_fault_a: 318.98
-      floor_a: 57.42
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -11578,7 +11554,7 @@ relays:
       - L23
       sources_out: []
       min_fault_a: 318.42
-      floor_a: 64.71
+      floor_a: 58.92
       blind: false
       sGroup: 4
     - lines_out:
@@ -11586,14 +11562,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 314.99
-      floor_a: 50.9
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 313.9
-      floor_a: 68.32
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -11609,7 +11585,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 305.94
-      floor_a: 140.28
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -11625,7 +11601,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 305.21
-      floor_a: 58.56
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -11633,7 +11609,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 302.96
-      floor_a: 59.23
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -11641,7 +11617,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 302.16
-      floor_a: 66.86
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -11657,7 +11633,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 297.98
-      floor_a: 97.01
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -11665,14 +11641,14 @@ relays:
       sources_out:
       - S6
       min_fault_a: 297.14
-      floor_a: 247.23
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 297.07
-      floor_a: 62.42
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -11680,14 +11656,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 295.57
-      floor_a: 78.84
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 292.96
-      floor_a: 91.86
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -11695,9 +11671,9 @@ relays:
       sources_out:
       - S6
       min_fault_a: 283.8
-      floor_a: 353.83
-      blind: true
-      sGroup: 11
+      floor_a: 162.39
+      blind: false
+      sGroup: 5
     - lines_out:
       - L79
       sources_out:
@@ -11711,7 +11687,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 263.97
-      floor_a: 97.64
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -11719,7 +11695,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 262.01
-      floor_a: 97.95
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -11727,7 +11703,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 259.65
-      floor_a: 131.17
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -11735,14 +11711,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 255.91
-      floor_a: 114.57
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 254.01
-      floor_a: 125.84
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -11766,7 +11742,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 230.13
-      floor_a: 201.2
+      floor_a: 50.73
       blind: false
       sGroup: 6
     - lines_out:
@@ -11774,7 +11750,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 229.85
-      floor_a: 186.27
+      floor_a: 95.2
       blind: false
       sGroup: 6
     - lines_out:
@@ -11782,7 +11758,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 225.6
-      floor_a: 184.13
+      floor_a: 98.34
       blind: false
       sGroup: 6
     - lines_out:
@@ -11790,93 +11766,93 @@ relays:
       sources_out:
       - S6
       min_fault_a: 213.27
-      floor_a: 173.69
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 200.55
-      floor_a: 208.4
+      floor_a: 190.26
       blind: true
-      sGroup: 1
+      sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
       min_fault_a: 197.82
-      floor_a: 212.28
-      blind: true
-      sGroup: 1
+      floor_a: 53.79
+      blind: false
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 197.33
-      floor_a: 228.21
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 197.13
-      floor_a: 197.15
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 186.9
-      floor_a: 232.1
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 186.2
-      floor_a: 203.78
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 151.44
-      floor_a: 240.49
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 132.44
-      floor_a: 230.87
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S1
       min_fault_a: 77.12
-      floor_a: 148.24
+      floor_a: 56.5
       blind: true
       sGroup: 10
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 75.51
-      floor_a: 145.16
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 9
     - lines_out:
       - L1314
       sources_out:
       - S2
       min_fault_a: 74.75
-      floor_a: 143.69
+      floor_a: 50.0
       blind: true
       sGroup: 9
     - lines_out:
@@ -11884,7 +11860,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 74.56
-      floor_a: 143.32
+      floor_a: 50.0
       blind: true
       sGroup: 9
     - lines_out:
@@ -11892,25 +11868,25 @@ relays:
       sources_out:
       - S3
       min_fault_a: 74.17
-      floor_a: 142.57
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 73.39
-      floor_a: 141.07
+      floor_a: 50.0
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 43.23
-      floor_a: 368.77
+      floor_a: 50.0
       blind: true
-      sGroup: 11
+      sGroup: 9
   R15:
     relay: R15
     width_a: 115.0
@@ -11940,9 +11916,9 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 64.19
-      upper_a: 179.19
-      StrVal: 64.19
+      lower_a: 66.9
+      upper_a: 181.9
+      StrVal: 66.9
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
@@ -11952,12 +11928,18 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 1045.9
-      upper_a: 1160.9
-      StrVal: 1045.9
+      lower_a: 87.57
+      upper_a: 202.57
+      StrVal: 87.57
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
+      lower_a: 232.2
+      upper_a: 347.2
+      StrVal: 232.2
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 9
       lower_a: 1095.82
       upper_a: 1210.82
       StrVal: 1095.82
@@ -12146,7 +12128,7 @@ relays:
       min_fault_a: 1068.58
       floor_a: 1079.85
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L78
       sources_out:
@@ -12178,7 +12160,7 @@ relays:
       min_fault_a: 1053.57
       floor_a: 1035.0
       blind: true
-      sGroup: 7
+      sGroup: 9
     - lines_out:
       - L25
       sources_out:
@@ -12226,7 +12208,7 @@ relays:
       min_fault_a: 1037.62
       floor_a: 1046.67
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L79
       sources_out:
@@ -12250,7 +12232,7 @@ relays:
       min_fault_a: 1033.92
       floor_a: 1045.9
       blind: true
-      sGroup: 7
+      sGroup: 9
     - lines_out:
       - L914
       sources_out:
@@ -12337,7 +12319,7 @@ relays:
       min_fault_a: 1027.52
       floor_a: 1085.31
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L24
       sources_out:
@@ -12448,7 +12430,7 @@ relays:
       min_fault_a: 1019.59
       floor_a: 1058.84
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L47
       sources_out:
@@ -12496,7 +12478,7 @@ relays:
       min_fault_a: 1008.43
       floor_a: 1094.65
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L25
       sources_out: []
@@ -12620,7 +12602,7 @@ relays:
       min_fault_a: 978.34
       floor_a: 1071.72
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L34
       sources_out: []
@@ -12641,7 +12623,7 @@ relays:
       min_fault_a: 967.16
       floor_a: 1095.82
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L79
       sources_out: []
@@ -12762,7 +12744,7 @@ relays:
       min_fault_a: 148.96
       floor_a: 87.57
       blind: true
-      sGroup: 4
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
@@ -12770,7 +12752,7 @@ relays:
       min_fault_a: 146.86
       floor_a: 80.4
       blind: true
-      sGroup: 4
+      sGroup: 7
     - lines_out:
       - L79
       sources_out:
@@ -12849,7 +12831,7 @@ relays:
       min_fault_a: 133.72
       floor_a: 65.73
       blind: true
-      sGroup: 6
+      sGroup: 5
     - lines_out:
       - L1314
       sources_out:
@@ -12857,7 +12839,7 @@ relays:
       min_fault_a: 133.33
       floor_a: 66.9
       blind: true
-      sGroup: 6
+      sGroup: 5
     - lines_out:
       - L47
       sources_out:
@@ -12897,7 +12879,7 @@ relays:
       min_fault_a: 6.02
       floor_a: 232.2
       blind: true
-      sGroup: 3
+      sGroup: 8
   R21:
     relay: R21
     width_a: 60.0
@@ -12911,7 +12893,7 @@ relays:
     - sGroup: 2
       lower_a: 452.9
       upper_a: 512.9
-      StrVal: 256.63
+      StrVal: 226.45
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
@@ -12929,31 +12911,19 @@ relays:
     - sGroup: 5
       lower_a: 272.9
       upper_a: 332.9
-      StrVal: 235.52
+      StrVal: 136.45
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
       lower_a: 212.9
       upper_a: 272.9
-      StrVal: 182.96
+      StrVal: 106.45
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
       lower_a: 152.9
       upper_a: 212.9
-      StrVal: 137.05
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 353.17
-      upper_a: 413.17
-      StrVal: 353.17
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 452.02
-      upper_a: 512.02
-      StrVal: 452.02
+      StrVal: 76.45
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -12977,7 +12947,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 512.53
-      floor_a: 111.06
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -12985,7 +12955,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 484.71
-      floor_a: 256.63
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -13201,7 +13171,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 388.39
-      floor_a: 104.18
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13247,7 +13217,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 368.69
-      floor_a: 131.01
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13278,7 +13248,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 355.22
-      floor_a: 116.92
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13293,7 +13263,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 350.84
-      floor_a: 128.81
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13301,7 +13271,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 350.26
-      floor_a: 129.19
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13309,7 +13279,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 350.16
-      floor_a: 124.12
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13317,7 +13287,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 349.81
-      floor_a: 126.2
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13333,7 +13303,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 348.87
-      floor_a: 130.17
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13341,7 +13311,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 348.56
-      floor_a: 133.42
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13349,7 +13319,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 348.17
-      floor_a: 132.16
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13357,7 +13327,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 348.1
-      floor_a: 134.4
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13451,7 +13421,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 343.05
-      floor_a: 140.12
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13459,7 +13429,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 342.98
-      floor_a: 116.43
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13490,7 +13460,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 338.8
-      floor_a: 124.96
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13506,7 +13476,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 336.44
-      floor_a: 155.26
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -13522,23 +13492,23 @@ relays:
       sources_out:
       - S6
       min_fault_a: 320.75
-      floor_a: 452.02
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L15
       sources_out:
       - S3
       min_fault_a: 319.87
-      floor_a: 353.17
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L47
       sources_out:
       - S2
       min_fault_a: 309.99
-      floor_a: 130.64
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -13546,7 +13516,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 308.68
-      floor_a: 127.26
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -13570,7 +13540,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 290.86
-      floor_a: 119.01
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -13586,7 +13556,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 286.22
-      floor_a: 126.06
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -13594,7 +13564,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 280.28
-      floor_a: 235.52
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -13602,7 +13572,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 272.4
-      floor_a: 85.76
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13610,7 +13580,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 267.26
-      floor_a: 142.46
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13618,7 +13588,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 263.73
-      floor_a: 167.38
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13626,7 +13596,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 261.85
-      floor_a: 150.12
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13634,7 +13604,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 261.56
-      floor_a: 149.61
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13642,7 +13612,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 259.51
-      floor_a: 158.17
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13650,7 +13620,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 258.57
-      floor_a: 158.74
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13658,7 +13628,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 256.68
-      floor_a: 182.96
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13666,14 +13636,14 @@ relays:
       sources_out:
       - S6
       min_fault_a: 256.58
-      floor_a: 161.2
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 256.45
-      floor_a: 161.42
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13681,7 +13651,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 255.23
-      floor_a: 162.68
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13689,7 +13659,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 254.74
-      floor_a: 162.13
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13697,7 +13667,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 251.48
-      floor_a: 151.7
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13705,7 +13675,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 251.31
-      floor_a: 165.29
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13713,14 +13683,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 250.21
-      floor_a: 157.55
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 244.57
-      floor_a: 168.4
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13728,7 +13698,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 244.34
-      floor_a: 168.87
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13736,7 +13706,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 242.71
-      floor_a: 174.01
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13744,7 +13714,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 242.64
-      floor_a: 169.84
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13752,7 +13722,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 242.22
-      floor_a: 172.01
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13760,7 +13730,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 242.12
-      floor_a: 175.2
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13768,7 +13738,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 238.68
-      floor_a: 164.74
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13776,7 +13746,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 238.49
-      floor_a: 167.03
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13784,7 +13754,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 238.29
-      floor_a: 180.67
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13792,7 +13762,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 230.56
-      floor_a: 153.35
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13800,7 +13770,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 229.66
-      floor_a: 172.28
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13808,7 +13778,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 227.52
-      floor_a: 165.44
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13816,7 +13786,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 226.63
-      floor_a: 140.62
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13824,7 +13794,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 217.21
-      floor_a: 144.23
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -13832,23 +13802,23 @@ relays:
       sources_out:
       - S3
       min_fault_a: 210.93
-      floor_a: 171.82
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 210.74
-      floor_a: 192.59
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 207.97
-      floor_a: 112.14
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -13856,15 +13826,15 @@ relays:
       sources_out:
       - S6
       min_fault_a: 207.29
-      floor_a: 171.17
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S3
       min_fault_a: 196.27
-      floor_a: 137.05
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -13872,25 +13842,25 @@ relays:
       sources_out:
       - S6
       min_fault_a: 192.15
-      floor_a: 271.15
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 190.14
-      floor_a: 169.2
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S3
       min_fault_a: 181.72
-      floor_a: 276.7
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
   R23:
     relay: R23
     width_a: 80.0
@@ -13928,7 +13898,7 @@ relays:
     - sGroup: 6
       lower_a: 332.21
       upper_a: 412.21
-      StrVal: 299.81
+      StrVal: 166.11
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
@@ -14250,7 +14220,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 532.55
-      floor_a: 112.19
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -14360,7 +14330,7 @@ relays:
       - L78
       sources_out: []
       min_fault_a: 507.52
-      floor_a: 82.91
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -14368,7 +14338,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 507.52
-      floor_a: 82.91
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -14693,7 +14663,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 357.73
-      floor_a: 166.62
+      floor_a: 143.89
       blind: false
       sGroup: 6
     - lines_out:
@@ -14701,7 +14671,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 352.87
-      floor_a: 299.81
+      floor_a: 123.05
       blind: false
       sGroup: 6
     - lines_out:
@@ -14732,7 +14702,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 248.96
-      floor_a: 89.38
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14740,7 +14710,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 246.5
-      floor_a: 104.09
+      floor_a: 54.1
       blind: false
       sGroup: 8
     - lines_out:
@@ -14748,7 +14718,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 245.31
-      floor_a: 97.04
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14756,7 +14726,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 243.87
-      floor_a: 97.81
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14772,7 +14742,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 241.89
-      floor_a: 97.78
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14780,7 +14750,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 241.09
-      floor_a: 101.15
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14788,14 +14758,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 240.2
-      floor_a: 111.47
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 239.92
-      floor_a: 101.45
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14803,7 +14773,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 239.05
-      floor_a: 99.5
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14811,7 +14781,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 232.65
-      floor_a: 104.46
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14819,7 +14789,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 230.41
-      floor_a: 105.89
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14827,7 +14797,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 226.18
-      floor_a: 101.45
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14835,7 +14805,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 225.85
-      floor_a: 104.88
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14851,7 +14821,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 224.8
-      floor_a: 92.9
+      floor_a: 86.04
       blind: false
       sGroup: 8
     - lines_out:
@@ -14867,7 +14837,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 207.59
-      floor_a: 103.15
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -14875,7 +14845,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 189.59
-      floor_a: 107.9
+      floor_a: 50.0
       blind: false
       sGroup: 8
   R24:
@@ -14925,15 +14895,15 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
-      lower_a: 498.8
-      upper_a: 558.8
-      StrVal: 498.8
+      lower_a: 237.97
+      upper_a: 297.97
+      StrVal: 237.97
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 518.1
-      upper_a: 578.1
-      StrVal: 518.1
+      lower_a: 506.96
+      upper_a: 566.96
+      StrVal: 506.96
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 10
@@ -14943,6 +14913,12 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 11
+      lower_a: 545.85
+      upper_a: 605.85
+      StrVal: 545.85
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 12
       lower_a: 594.19
       upper_a: 654.19
       StrVal: 594.19
@@ -15067,7 +15043,7 @@ relays:
       min_fault_a: 506.53
       floor_a: 585.2
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L45
       sources_out:
@@ -15138,7 +15114,7 @@ relays:
       min_fault_a: 498.25
       floor_a: 486.13
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L910
       sources_out:
@@ -15146,7 +15122,7 @@ relays:
       min_fault_a: 497.62
       floor_a: 486.23
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L49
       sources_out:
@@ -15265,7 +15241,7 @@ relays:
       min_fault_a: 477.54
       floor_a: 587.85
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L910
       sources_out:
@@ -15303,7 +15279,7 @@ relays:
       min_fault_a: 476.54
       floor_a: 515.66
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L49
       sources_out:
@@ -15326,7 +15302,7 @@ relays:
       min_fault_a: 473.01
       floor_a: 518.1
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L611
       sources_out:
@@ -15350,7 +15326,7 @@ relays:
       min_fault_a: 469.39
       floor_a: 594.19
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L25
       sources_out:
@@ -15398,7 +15374,7 @@ relays:
       min_fault_a: 462.63
       floor_a: 475.66
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L1314
       sources_out:
@@ -15414,7 +15390,7 @@ relays:
       min_fault_a: 461.44
       floor_a: 578.49
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L49
       sources_out:
@@ -15453,7 +15429,7 @@ relays:
       min_fault_a: 459.26
       floor_a: 476.06
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L1213
       sources_out:
@@ -15490,7 +15466,7 @@ relays:
       min_fault_a: 455.86
       floor_a: 574.81
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L914
       sources_out:
@@ -15595,7 +15571,7 @@ relays:
       min_fault_a: 448.22
       floor_a: 512.25
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L1213
       sources_out: []
@@ -15608,7 +15584,7 @@ relays:
       min_fault_a: 447.28
       floor_a: 498.8
       blind: true
-      sGroup: 8
+      sGroup: 9
     - lines_out:
       - L25
       sources_out:
@@ -15810,7 +15786,7 @@ relays:
       min_fault_a: 281.12
       floor_a: 237.97
       blind: true
-      sGroup: 4
+      sGroup: 8
     - lines_out:
       - L78
       sources_out:
@@ -16889,25 +16865,31 @@ relays:
     - sGroup: 4
       lower_a: 241.5
       upper_a: 281.5
-      StrVal: 225.26
+      StrVal: 120.75
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
       lower_a: 201.5
       upper_a: 241.5
-      StrVal: 181.85
+      StrVal: 100.75
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 144.57
-      upper_a: 184.57
-      StrVal: 144.57
+      lower_a: 121.5
+      upper_a: 161.5
+      StrVal: 60.75
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 160.56
-      upper_a: 200.56
-      StrVal: 160.56
+      lower_a: 81.5
+      upper_a: 121.5
+      StrVal: 50.0
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 8
+      lower_a: 123.19
+      upper_a: 163.19
+      StrVal: 123.19
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -17667,7 +17649,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 265.01
-      floor_a: 225.26
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -17699,7 +17681,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 220.32
-      floor_a: 181.85
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -17707,144 +17689,144 @@ relays:
       sources_out:
       - S3
       min_fault_a: 151.52
-      floor_a: 172.5
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S3
       min_fault_a: 146.81
-      floor_a: 144.57
+      floor_a: 123.19
       blind: true
-      sGroup: 6
+      sGroup: 8
     - lines_out:
       - L79
       sources_out:
       - S3
       min_fault_a: 144.0
-      floor_a: 160.56
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 141.75
-      floor_a: 171.06
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 135.68
-      floor_a: 169.84
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L612
       sources_out:
       - S3
       min_fault_a: 134.8
-      floor_a: 171.68
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S3
       min_fault_a: 134.42
-      floor_a: 204.94
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1213
       sources_out:
       - S3
       min_fault_a: 134.39
-      floor_a: 170.28
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S3
       min_fault_a: 134.19
-      floor_a: 173.74
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L611
       sources_out:
       - S3
       min_fault_a: 130.13
-      floor_a: 182.89
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S3
       min_fault_a: 129.7
-      floor_a: 175.15
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1314
       sources_out:
       - S3
       min_fault_a: 128.93
-      floor_a: 176.27
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S3
       min_fault_a: 126.72
-      floor_a: 166.69
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S3
       min_fault_a: 126.15
-      floor_a: 168.64
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S3
       min_fault_a: 125.85
-      floor_a: 167.44
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S3
       min_fault_a: 121.61
-      floor_a: 185.68
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S3
       min_fault_a: 107.01
-      floor_a: 194.03
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S3
       min_fault_a: 26.45
-      floor_a: 195.59
+      floor_a: 50.0
       blind: true
-      sGroup: 3
+      sGroup: 7
   R34:
     relay: R34
     width_a: 45.0
@@ -17898,9 +17880,9 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 193.15
-      upper_a: 238.15
-      StrVal: 193.15
+      lower_a: 50.0
+      upper_a: 95.0
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 10
@@ -17916,6 +17898,12 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 12
+      lower_a: 250.74
+      upper_a: 295.74
+      StrVal: 250.74
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 13
       lower_a: 259.03
       upper_a: 304.03
       StrVal: 259.03
@@ -18776,7 +18764,7 @@ relays:
       min_fault_a: 224.58
       floor_a: 259.03
       blind: true
-      sGroup: 12
+      sGroup: 13
     - lines_out:
       - L910
       sources_out:
@@ -18853,7 +18841,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 26.08
-      floor_a: 193.15
+      floor_a: 50.0
       blind: true
       sGroup: 9
   R42:
@@ -18893,31 +18881,13 @@ relays:
     - sGroup: 6
       lower_a: 199.85
       upper_a: 254.85
-      StrVal: 194.61
+      StrVal: 99.93
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 210.81
-      upper_a: 265.81
-      StrVal: 210.81
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 301.94
-      upper_a: 356.94
-      StrVal: 301.94
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 310.3
-      upper_a: 365.3
-      StrVal: 310.3
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 10
-      lower_a: 385.04
-      upper_a: 440.04
-      StrVal: 385.04
+      lower_a: 144.85
+      upper_a: 199.85
+      StrVal: 72.43
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -18941,7 +18911,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 472.25
-      floor_a: 119.66
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -18957,7 +18927,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 443.18
-      floor_a: 56.01
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -18965,14 +18935,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 438.58
-      floor_a: 167.61
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 411.92
-      floor_a: 140.85
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -18980,7 +18950,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 393.23
-      floor_a: 198.89
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -18988,7 +18958,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 389.03
-      floor_a: 213.33
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -18996,7 +18966,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 386.64
-      floor_a: 129.22
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -19004,7 +18974,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 379.3
-      floor_a: 147.5
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -19012,7 +18982,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 378.72
-      floor_a: 237.35
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -19051,7 +19021,7 @@ relays:
       - L34
       sources_out: []
       min_fault_a: 357.73
-      floor_a: 209.02
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -19082,28 +19052,28 @@ relays:
       sources_out:
       - S2
       min_fault_a: 346.63
-      floor_a: 51.23
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 344.61
-      floor_a: 86.04
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 343.76
-      floor_a: 71.64
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
       min_fault_a: 343.53
-      floor_a: 95.08
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19111,7 +19081,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 339.49
-      floor_a: 168.92
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19119,7 +19089,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 339.38
-      floor_a: 52.75
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19127,7 +19097,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 338.78
-      floor_a: 68.52
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19135,7 +19105,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 337.89
-      floor_a: 54.65
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19165,21 +19135,21 @@ relays:
     - lines_out: []
       sources_out: []
       min_fault_a: 330.75
-      floor_a: 93.92
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 330.43
-      floor_a: 94.58
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 328.78
-      floor_a: 97.46
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19195,14 +19165,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 327.97
-      floor_a: 114.42
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 327.84
-      floor_a: 101.13
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19216,21 +19186,21 @@ relays:
       - L45
       sources_out: []
       min_fault_a: 326.5
-      floor_a: 84.0
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 322.79
-      floor_a: 101.82
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 320.06
-      floor_a: 117.81
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19238,21 +19208,21 @@ relays:
       sources_out:
       - S1
       min_fault_a: 319.62
-      floor_a: 100.55
+      floor_a: 94.94
       blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 319.39
-      floor_a: 103.49
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 317.42
-      floor_a: 84.35
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19267,7 +19237,7 @@ relays:
       - L914
       sources_out: []
       min_fault_a: 316.57
-      floor_a: 87.71
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -19282,7 +19252,7 @@ relays:
       - L78
       sources_out: []
       min_fault_a: 309.84
-      floor_a: 164.17
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19290,14 +19260,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 309.84
-      floor_a: 164.17
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 309.84
-      floor_a: 164.17
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19305,14 +19275,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 309.15
-      floor_a: 165.09
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 309.14
-      floor_a: 86.4
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19320,7 +19290,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 309.14
-      floor_a: 167.94
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19328,7 +19298,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 309.01
-      floor_a: 172.19
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19336,7 +19306,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 307.82
-      floor_a: 149.12
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19344,15 +19314,15 @@ relays:
       sources_out:
       - S8
       min_fault_a: 307.05
-      floor_a: 300.75
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S8
       min_fault_a: 302.66
-      floor_a: 154.72
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19360,7 +19330,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 301.07
-      floor_a: 191.0
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19368,14 +19338,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 299.96
-      floor_a: 78.33
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 299.02
-      floor_a: 98.64
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19391,7 +19361,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 298.5
-      floor_a: 122.66
+      floor_a: 100.53
       blind: false
       sGroup: 5
     - lines_out:
@@ -19399,7 +19369,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 298.42
-      floor_a: 146.19
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19415,7 +19385,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 297.8
-      floor_a: 175.15
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19423,7 +19393,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 295.23
-      floor_a: 177.48
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19431,7 +19401,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 294.85
-      floor_a: 83.79
+      floor_a: 79.75
       blind: false
       sGroup: 5
     - lines_out:
@@ -19439,7 +19409,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 294.13
-      floor_a: 150.4
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19447,7 +19417,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 287.92
-      floor_a: 150.4
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19455,7 +19425,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 287.25
-      floor_a: 124.94
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19463,7 +19433,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 286.86
-      floor_a: 157.82
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19471,7 +19441,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 286.19
-      floor_a: 161.83
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
@@ -19486,15 +19456,15 @@ relays:
       sources_out:
       - S6
       min_fault_a: 285.69
-      floor_a: 304.71
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S1
       min_fault_a: 285.34
-      floor_a: 106.52
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19502,7 +19472,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 284.11
-      floor_a: 109.67
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19510,7 +19480,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 282.62
-      floor_a: 113.31
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19518,7 +19488,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 278.26
-      floor_a: 113.57
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19526,7 +19496,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 277.12
-      floor_a: 115.2
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19534,7 +19504,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 276.67
-      floor_a: 130.42
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19542,7 +19512,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 276.59
-      floor_a: 96.13
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19550,14 +19520,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 275.49
-      floor_a: 99.35
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 275.22
-      floor_a: 143.73
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19565,7 +19535,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 273.08
-      floor_a: 144.62
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19573,7 +19543,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 272.98
-      floor_a: 147.45
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19581,7 +19551,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 272.78
-      floor_a: 151.63
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19589,7 +19559,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 272.05
-      floor_a: 215.66
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19597,7 +19567,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 270.48
-      floor_a: 179.27
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19605,7 +19575,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 268.64
-      floor_a: 102.68
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19613,7 +19583,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 268.39
-      floor_a: 191.99
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19621,7 +19591,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 264.96
-      floor_a: 98.16
+      floor_a: 53.07
       blind: false
       sGroup: 5
     - lines_out:
@@ -19629,7 +19599,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 264.5
-      floor_a: 170.14
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19637,7 +19607,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 261.66
-      floor_a: 154.48
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19645,7 +19615,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 259.66
-      floor_a: 138.86
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19653,7 +19623,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 259.53
-      floor_a: 156.76
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19661,7 +19631,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 258.03
-      floor_a: 214.55
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19669,7 +19639,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 257.99
-      floor_a: 183.0
+      floor_a: 135.59
       blind: false
       sGroup: 5
     - lines_out:
@@ -19677,7 +19647,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 256.68
-      floor_a: 105.89
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -19685,7 +19655,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 254.28
-      floor_a: 137.36
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -19693,7 +19663,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 253.01
-      floor_a: 141.29
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -19701,39 +19671,39 @@ relays:
       sources_out:
       - S1
       min_fault_a: 251.48
-      floor_a: 219.87
-      blind: true
-      sGroup: 5
+      floor_a: 89.62
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 243.06
-      floor_a: 221.3
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 242.43
-      floor_a: 222.54
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 242.28
-      floor_a: 205.94
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S8
       min_fault_a: 242.19
-      floor_a: 193.53
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -19741,54 +19711,54 @@ relays:
       sources_out:
       - S6
       min_fault_a: 239.8
-      floor_a: 205.54
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 237.98
-      floor_a: 227.87
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 237.62
-      floor_a: 228.35
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 236.4
-      floor_a: 231.57
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 236.38
-      floor_a: 230.63
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 235.77
-      floor_a: 238.06
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S3
       min_fault_a: 235.51
-      floor_a: 175.79
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -19796,7 +19766,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 229.28
-      floor_a: 144.28
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -19804,31 +19774,31 @@ relays:
       sources_out:
       - S6
       min_fault_a: 225.21
-      floor_a: 210.81
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L45
       sources_out:
       - S6
       min_fault_a: 222.31
-      floor_a: 241.72
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S6
       min_fault_a: 209.44
-      floor_a: 301.94
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S3
       min_fault_a: 206.74
-      floor_a: 194.61
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -19836,25 +19806,25 @@ relays:
       sources_out:
       - S6
       min_fault_a: 205.26
-      floor_a: 310.3
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S6
       min_fault_a: 195.1
-      floor_a: 385.04
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 155.52
-      floor_a: 310.41
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
   R43:
     relay: R43
     width_a: 75.0
@@ -19880,43 +19850,25 @@ relays:
     - sGroup: 4
       lower_a: 418.55
       upper_a: 493.55
-      StrVal: 271.13
+      StrVal: 209.28
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
       lower_a: 343.55
       upper_a: 418.55
-      StrVal: 311.41
+      StrVal: 171.78
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
       lower_a: 268.55
       upper_a: 343.55
-      StrVal: 264.67
+      StrVal: 141.61
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 271.51
-      upper_a: 346.51
-      StrVal: 271.51
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 280.17
-      upper_a: 355.17
-      StrVal: 280.17
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 320.57
-      upper_a: 395.57
-      StrVal: 320.57
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 10
-      lower_a: 331.54
-      upper_a: 406.54
-      StrVal: 331.54
+      lower_a: 193.55
+      upper_a: 268.55
+      StrVal: 96.78
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -19956,7 +19908,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 547.55
-      floor_a: 304.84
+      floor_a: 154.63
       blind: false
       sGroup: 3
     - lines_out:
@@ -19996,7 +19948,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 525.46
-      floor_a: 194.19
+      floor_a: 85.39
       blind: false
       sGroup: 3
     - lines_out:
@@ -20004,14 +19956,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 523.22
-      floor_a: 185.72
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S2
       min_fault_a: 520.65
-      floor_a: 188.22
+      floor_a: 134.55
       blind: false
       sGroup: 3
     - lines_out:
@@ -20019,7 +19971,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 519.88
-      floor_a: 188.61
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20027,7 +19979,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 519.63
-      floor_a: 190.08
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20035,7 +19987,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 518.39
-      floor_a: 192.09
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20043,7 +19995,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 515.52
-      floor_a: 205.31
+      floor_a: 50.11
       blind: false
       sGroup: 3
     - lines_out:
@@ -20051,7 +20003,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 512.49
-      floor_a: 201.1
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20067,7 +20019,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 511.27
-      floor_a: 192.89
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20075,7 +20027,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 509.3
-      floor_a: 193.89
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20098,7 +20050,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 507.3
-      floor_a: 183.89
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20106,7 +20058,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 505.93
-      floor_a: 185.76
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20138,7 +20090,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 500.23
-      floor_a: 184.86
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -20169,7 +20121,7 @@ relays:
       - L25
       sources_out: []
       min_fault_a: 494.41
-      floor_a: 231.95
+      floor_a: 84.05
       blind: false
       sGroup: 3
     - lines_out:
@@ -20192,7 +20144,7 @@ relays:
       - L24
       sources_out: []
       min_fault_a: 484.22
-      floor_a: 245.6
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -20216,7 +20168,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 469.9
-      floor_a: 190.78
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -20224,7 +20176,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 469.4
-      floor_a: 189.75
+      floor_a: 75.94
       blind: false
       sGroup: 4
     - lines_out:
@@ -20232,14 +20184,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 454.57
-      floor_a: 226.61
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out: []
       min_fault_a: 447.74
-      floor_a: 209.59
+      floor_a: 61.39
       blind: false
       sGroup: 4
     - lines_out:
@@ -20247,7 +20199,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 444.24
-      floor_a: 208.63
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -20263,7 +20215,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 440.22
-      floor_a: 172.61
+      floor_a: 148.91
       blind: false
       sGroup: 4
     - lines_out:
@@ -20287,7 +20239,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 426.49
-      floor_a: 249.53
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -20295,7 +20247,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 423.27
-      floor_a: 177.33
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -20303,7 +20255,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 421.35
-      floor_a: 271.13
+      floor_a: 79.36
       blind: false
       sGroup: 4
     - lines_out:
@@ -20311,14 +20263,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 417.18
-      floor_a: 239.87
+      floor_a: 61.24
       blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 415.23
-      floor_a: 247.08
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20326,14 +20278,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 415.23
-      floor_a: 247.08
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 415.23
-      floor_a: 247.08
+      floor_a: 102.54
       blind: false
       sGroup: 5
     - lines_out:
@@ -20341,7 +20293,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 414.86
-      floor_a: 251.25
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20349,7 +20301,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 414.55
-      floor_a: 247.55
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20357,27 +20309,27 @@ relays:
       sources_out:
       - S8
       min_fault_a: 413.92
-      floor_a: 249.03
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 413.5
-      floor_a: 204.91
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
       sources_out: []
       min_fault_a: 411.05
-      floor_a: 208.99
+      floor_a: 134.93
       blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 410.59
-      floor_a: 209.33
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20385,21 +20337,21 @@ relays:
       sources_out:
       - S8
       min_fault_a: 409.82
-      floor_a: 261.04
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 409.05
-      floor_a: 212.73
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 408.91
-      floor_a: 210.82
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20407,7 +20359,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 407.11
-      floor_a: 242.13
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20415,21 +20367,21 @@ relays:
       sources_out:
       - S8
       min_fault_a: 403.77
-      floor_a: 252.8
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 403.57
-      floor_a: 221.41
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 401.7
-      floor_a: 197.34
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20437,21 +20389,21 @@ relays:
       sources_out:
       - S8
       min_fault_a: 400.77
-      floor_a: 254.02
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 400.59
-      floor_a: 205.05
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 396.31
-      floor_a: 213.1
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20459,14 +20411,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 395.08
-      floor_a: 311.41
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 392.68
-      floor_a: 213.97
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20474,7 +20426,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 389.6
-      floor_a: 243.76
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20482,7 +20434,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 389.48
-      floor_a: 245.85
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20490,21 +20442,21 @@ relays:
       sources_out:
       - S6
       min_fault_a: 386.17
-      floor_a: 275.98
+      floor_a: 66.38
       blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 381.55
-      floor_a: 203.98
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 381.02
-      floor_a: 205.74
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20512,7 +20464,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 372.69
-      floor_a: 239.87
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20520,7 +20472,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 359.93
-      floor_a: 248.84
+      floor_a: 63.65
       blind: false
       sGroup: 5
     - lines_out:
@@ -20528,21 +20480,21 @@ relays:
       sources_out:
       - S8
       min_fault_a: 358.98
-      floor_a: 254.93
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 357.45
-      floor_a: 211.75
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L45
       sources_out: []
       min_fault_a: 352.89
-      floor_a: 203.83
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20550,7 +20502,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 348.18
-      floor_a: 264.32
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -20558,7 +20510,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 340.8
-      floor_a: 264.21
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20566,14 +20518,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 339.96
-      floor_a: 246.34
+      floor_a: 118.07
       blind: false
       sGroup: 6
     - lines_out:
       - L12
       sources_out: []
       min_fault_a: 338.02
-      floor_a: 220.56
+      floor_a: 141.61
       blind: false
       sGroup: 6
     - lines_out:
@@ -20581,118 +20533,118 @@ relays:
       sources_out:
       - S6
       min_fault_a: 335.75
-      floor_a: 323.2
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 332.09
-      floor_a: 283.2
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 331.77
-      floor_a: 282.95
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 331.53
-      floor_a: 284.87
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 330.25
-      floor_a: 288.24
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 329.82
-      floor_a: 284.38
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 327.89
-      floor_a: 280.17
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 327.41
-      floor_a: 279.53
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 326.27
-      floor_a: 320.57
-      blind: true
-      sGroup: 9
+      floor_a: 73.38
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 322.97
-      floor_a: 274.03
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 318.7
-      floor_a: 271.51
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 318.3
-      floor_a: 271.29
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 314.91
-      floor_a: 325.75
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 310.87
-      floor_a: 372.82
-      blind: true
-      sGroup: 2
+      floor_a: 52.6
+      blind: false
+      sGroup: 6
     - lines_out:
       - L25
       sources_out:
       - S1
       min_fault_a: 304.95
-      floor_a: 230.26
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20700,7 +20652,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 303.0
-      floor_a: 195.26
+      floor_a: 69.17
       blind: false
       sGroup: 6
     - lines_out:
@@ -20708,7 +20660,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 299.03
-      floor_a: 215.55
+      floor_a: 59.02
       blind: false
       sGroup: 6
     - lines_out:
@@ -20716,14 +20668,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 299.03
-      floor_a: 215.55
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 296.48
-      floor_a: 207.33
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20731,7 +20683,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 296.36
-      floor_a: 207.67
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20739,7 +20691,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 295.55
-      floor_a: 209.16
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20747,7 +20699,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 295.38
-      floor_a: 211.09
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20755,7 +20707,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 291.84
-      floor_a: 219.79
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20763,7 +20715,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 287.68
-      floor_a: 211.38
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20771,7 +20723,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 287.47
-      floor_a: 204.63
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20779,7 +20731,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 286.41
-      floor_a: 212.24
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20787,7 +20739,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 279.28
-      floor_a: 207.34
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20795,7 +20747,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 278.86
-      floor_a: 202.02
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20803,7 +20755,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 278.74
-      floor_a: 203.8
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20811,7 +20763,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 274.82
-      floor_a: 205.83
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20819,15 +20771,15 @@ relays:
       sources_out:
       - S6
       min_fault_a: 273.65
-      floor_a: 290.16
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 271.6
-      floor_a: 264.67
+      floor_a: 58.45
       blind: false
       sGroup: 6
     - lines_out:
@@ -20835,7 +20787,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 268.68
-      floor_a: 203.03
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -20843,17 +20795,17 @@ relays:
       sources_out:
       - S6
       min_fault_a: 251.4
-      floor_a: 331.54
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S1
       min_fault_a: 236.3
-      floor_a: 252.17
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
   R45:
     relay: R45
     width_a: 55.0
@@ -20885,13 +20837,13 @@ relays:
     - sGroup: 5
       lower_a: 288.98
       upper_a: 343.98
-      StrVal: 205.59
+      StrVal: 144.49
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
       lower_a: 233.98
       upper_a: 288.98
-      StrVal: 149.48
+      StrVal: 116.99
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -20954,7 +20906,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 452.63
-      floor_a: 58.56
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -21209,7 +21161,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 386.07
-      floor_a: 88.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -21241,7 +21193,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 378.63
-      floor_a: 62.67
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -21445,7 +21397,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 346.69
-      floor_a: 60.24
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -21469,7 +21421,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 346.06
-      floor_a: 64.76
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -21485,7 +21437,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 345.76
-      floor_a: 55.02
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -21532,7 +21484,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 335.57
-      floor_a: 92.61
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21540,7 +21492,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 335.14
-      floor_a: 54.66
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21572,7 +21524,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 333.28
-      floor_a: 78.31
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21596,7 +21548,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 331.55
-      floor_a: 102.39
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
@@ -21619,7 +21571,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 330.79
-      floor_a: 65.81
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21635,7 +21587,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 326.41
-      floor_a: 205.59
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21643,7 +21595,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 317.92
-      floor_a: 78.13
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21651,14 +21603,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 317.74
-      floor_a: 70.7
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 317.27
-      floor_a: 82.79
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21666,7 +21618,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 316.85
-      floor_a: 84.54
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21674,7 +21626,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 314.33
-      floor_a: 98.75
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21682,7 +21634,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 314.09
-      floor_a: 103.79
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21690,7 +21642,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 313.92
-      floor_a: 90.57
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21698,7 +21650,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 313.0
-      floor_a: 108.24
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21706,7 +21658,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 307.62
-      floor_a: 73.71
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21714,7 +21666,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 305.53
-      floor_a: 75.5
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21722,7 +21674,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 304.29
-      floor_a: 135.94
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21730,7 +21682,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 302.77
-      floor_a: 122.74
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21738,7 +21690,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 302.07
-      floor_a: 128.99
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21762,7 +21714,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 297.75
-      floor_a: 138.13
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21778,7 +21730,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 296.55
-      floor_a: 70.68
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21786,7 +21738,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 294.39
-      floor_a: 92.68
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21794,7 +21746,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 290.06
-      floor_a: 109.0
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -21802,7 +21754,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 288.38
-      floor_a: 101.6
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -21810,7 +21762,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 271.66
-      floor_a: 149.48
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -21818,7 +21770,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 266.22
-      floor_a: 114.79
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -21826,7 +21778,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 265.24
-      floor_a: 121.39
+      floor_a: 50.0
       blind: false
       sGroup: 6
   R47:
@@ -22881,18 +22833,24 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 404.94
-      upper_a: 479.94
-      StrVal: 404.94
+      lower_a: 384.68
+      upper_a: 459.68
+      StrVal: 384.68
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 10
-      lower_a: 422.0
-      upper_a: 497.0
-      StrVal: 422.0
+      lower_a: 405.05
+      upper_a: 480.05
+      StrVal: 405.05
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 11
+      lower_a: 422.08
+      upper_a: 497.08
+      StrVal: 422.08
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 12
       lower_a: 425.32
       upper_a: 500.32
       StrVal: 425.32
@@ -23143,7 +23101,7 @@ relays:
       min_fault_a: 370.84
       floor_a: 422.0
       blind: true
-      sGroup: 10
+      sGroup: 11
     - lines_out:
       - L25
       sources_out:
@@ -23320,7 +23278,7 @@ relays:
       min_fault_a: 351.76
       floor_a: 404.94
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L25
       sources_out: []
@@ -23351,7 +23309,7 @@ relays:
       min_fault_a: 349.29
       floor_a: 425.32
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L613
       sources_out: []
@@ -23395,7 +23353,7 @@ relays:
       min_fault_a: 344.88
       floor_a: 425.31
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L612
       sources_out:
@@ -23852,55 +23810,43 @@ relays:
     - sGroup: 3
       lower_a: 495.57
       upper_a: 560.57
-      StrVal: 263.77
+      StrVal: 247.79
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
       lower_a: 430.57
       upper_a: 495.57
-      StrVal: 365.69
+      StrVal: 215.29
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
       lower_a: 365.57
       upper_a: 430.57
-      StrVal: 185.88
+      StrVal: 182.79
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
       lower_a: 300.57
       upper_a: 365.57
-      StrVal: 253.28
+      StrVal: 150.29
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
       lower_a: 235.57
       upper_a: 300.57
-      StrVal: 235.31
+      StrVal: 117.79
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
-      lower_a: 370.32
-      upper_a: 435.32
-      StrVal: 370.32
+      lower_a: 170.57
+      upper_a: 235.57
+      StrVal: 85.29
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 396.32
-      upper_a: 461.32
-      StrVal: 396.32
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 10
-      lower_a: 432.57
-      upper_a: 497.57
-      StrVal: 432.57
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 11
-      lower_a: 485.78
-      upper_a: 550.78
-      StrVal: 485.78
+      lower_a: 105.57
+      upper_a: 170.57
+      StrVal: 52.79
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -23924,7 +23870,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 585.17
-      floor_a: 136.59
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -23932,7 +23878,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 509.72
-      floor_a: 263.77
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -23940,14 +23886,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 455.75
-      floor_a: 365.69
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 422.41
-      floor_a: 68.93
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -23955,7 +23901,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 421.84
-      floor_a: 106.7
+      floor_a: 63.73
       blind: false
       sGroup: 5
     - lines_out:
@@ -23978,7 +23924,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 414.23
-      floor_a: 80.4
+      floor_a: 52.38
       blind: false
       sGroup: 5
     - lines_out:
@@ -24007,7 +23953,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 412.36
-      floor_a: 55.16
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24015,7 +23961,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 411.89
-      floor_a: 55.95
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24043,7 +23989,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 409.76
-      floor_a: 62.72
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24051,7 +23997,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 409.42
-      floor_a: 59.34
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24101,7 +24047,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 407.21
-      floor_a: 55.93
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24117,7 +24063,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 407.05
-      floor_a: 64.19
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24125,7 +24071,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 406.21
-      floor_a: 57.68
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24133,7 +24079,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 405.84
-      floor_a: 69.9
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24148,14 +24094,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 405.37
-      floor_a: 63.17
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 397.4
-      floor_a: 50.8
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24163,7 +24109,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 397.38
-      floor_a: 87.57
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24178,7 +24124,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 391.1
-      floor_a: 59.65
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24186,15 +24132,15 @@ relays:
       sources_out:
       - S6
       min_fault_a: 389.09
-      floor_a: 485.78
-      blind: true
-      sGroup: 11
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S2
       min_fault_a: 388.68
-      floor_a: 146.01
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24202,7 +24148,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 382.19
-      floor_a: 171.97
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24210,7 +24156,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 379.73
-      floor_a: 167.09
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24218,7 +24164,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 375.75
-      floor_a: 155.0
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24226,7 +24172,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 375.68
-      floor_a: 161.5
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24234,7 +24180,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 375.24
-      floor_a: 155.84
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24242,7 +24188,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 373.37
-      floor_a: 162.58
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24250,7 +24196,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 371.67
-      floor_a: 159.47
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24258,14 +24204,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 371.64
-      floor_a: 166.63
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S2
       min_fault_a: 371.63
-      floor_a: 159.8
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24273,7 +24219,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 369.13
-      floor_a: 155.54
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24281,7 +24227,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 368.63
-      floor_a: 145.98
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24289,7 +24235,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 368.61
-      floor_a: 185.88
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24297,7 +24243,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 368.27
-      floor_a: 157.22
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24305,7 +24251,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 366.82
-      floor_a: 161.53
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -24320,7 +24266,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 364.15
-      floor_a: 62.32
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24328,7 +24274,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 350.37
-      floor_a: 181.1
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24336,7 +24282,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 347.92
-      floor_a: 159.18
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24344,7 +24290,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 347.13
-      floor_a: 125.91
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24352,7 +24298,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 346.49
-      floor_a: 126.91
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24360,7 +24306,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 344.72
-      floor_a: 132.39
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24368,7 +24314,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 343.88
-      floor_a: 63.19
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24376,7 +24322,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 342.74
-      floor_a: 123.35
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24384,7 +24330,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 341.94
-      floor_a: 133.62
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24392,7 +24338,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 341.46
-      floor_a: 135.53
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24400,14 +24346,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 341.14
-      floor_a: 131.19
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 340.87
-      floor_a: 131.58
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24415,14 +24361,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 340.87
-      floor_a: 131.58
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 340.87
-      floor_a: 131.58
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24430,7 +24376,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 340.52
-      floor_a: 117.06
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24438,7 +24384,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 340.32
-      floor_a: 127.12
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24446,7 +24392,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 338.15
-      floor_a: 159.81
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24454,7 +24400,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 337.82
-      floor_a: 134.29
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24462,7 +24408,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 337.64
-      floor_a: 128.95
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24470,7 +24416,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 331.18
-      floor_a: 156.95
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24478,7 +24424,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 326.75
-      floor_a: 135.53
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24486,7 +24432,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 323.05
-      floor_a: 166.71
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24494,7 +24440,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 306.91
-      floor_a: 122.97
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24502,7 +24448,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 300.64
-      floor_a: 253.28
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -24517,7 +24463,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 296.98
-      floor_a: 61.36
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24525,23 +24471,23 @@ relays:
       sources_out:
       - S2
       min_fault_a: 292.16
-      floor_a: 271.63
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L24
       sources_out:
       - S3
       min_fault_a: 277.99
-      floor_a: 253.79
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L34
       sources_out:
       - S3
       min_fault_a: 275.73
-      floor_a: 225.99
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24549,7 +24495,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 274.71
-      floor_a: 223.71
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24557,7 +24503,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 274.14
-      floor_a: 224.7
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24565,7 +24511,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 271.12
-      floor_a: 214.87
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24573,7 +24519,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 269.85
-      floor_a: 163.84
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24581,7 +24527,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 269.61
-      floor_a: 228.95
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24589,14 +24535,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 269.38
-      floor_a: 235.31
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 269.37
-      floor_a: 229.34
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24604,7 +24550,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 269.21
-      floor_a: 224.89
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24612,7 +24558,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 269.11
-      floor_a: 230.19
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24620,7 +24566,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 267.83
-      floor_a: 226.71
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24628,7 +24574,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 267.59
-      floor_a: 231.41
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24636,7 +24582,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 263.05
-      floor_a: 230.59
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24644,15 +24590,15 @@ relays:
       sources_out:
       - S3
       min_fault_a: 262.39
-      floor_a: 248.98
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L47
       sources_out:
       - S3
       min_fault_a: 254.64
-      floor_a: 228.25
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24660,7 +24606,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 243.92
-      floor_a: 211.09
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24668,7 +24614,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 243.71
-      floor_a: 127.71
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -24676,168 +24622,168 @@ relays:
       sources_out:
       - S6
       min_fault_a: 213.98
-      floor_a: 349.65
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L79
       sources_out:
       - S6
       min_fault_a: 210.23
-      floor_a: 370.32
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 8
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 209.94
-      floor_a: 355.19
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 209.72
-      floor_a: 355.45
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 208.64
-      floor_a: 359.0
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L47
       sources_out:
       - S6
       min_fault_a: 208.6
-      floor_a: 359.12
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 208.45
-      floor_a: 352.98
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 208.27
-      floor_a: 358.33
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 207.51
-      floor_a: 353.26
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 207.26
-      floor_a: 395.27
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L78
       sources_out:
       - S3
       min_fault_a: 207.04
-      floor_a: 342.88
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 207.01
-      floor_a: 365.3
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 206.88
-      floor_a: 364.85
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 203.97
-      floor_a: 361.31
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 202.35
-      floor_a: 348.69
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 200.19
-      floor_a: 432.57
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L34
       sources_out:
       - S6
       min_fault_a: 190.02
-      floor_a: 396.32
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L45
       sources_out:
       - S6
       min_fault_a: 181.43
-      floor_a: 347.53
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 8
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 168.27
-      floor_a: 227.29
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 9
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 155.59
-      floor_a: 297.31
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 9
     - lines_out:
       - L78
       sources_out:
       - S6
       min_fault_a: 144.17
-      floor_a: 471.49
-      blind: true
-      sGroup: 11
+      floor_a: 50.0
+      blind: false
+      sGroup: 9
   R52:
     relay: R52
     width_a: 55.0
@@ -24863,37 +24809,37 @@ relays:
     - sGroup: 4
       lower_a: 363.8
       upper_a: 418.8
-      StrVal: 227.86
+      StrVal: 181.9
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
       lower_a: 308.8
       upper_a: 363.8
-      StrVal: 270.26
+      StrVal: 154.4
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
       lower_a: 253.8
       upper_a: 308.8
-      StrVal: 160.8
+      StrVal: 135.47
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
       lower_a: 198.8
       upper_a: 253.8
-      StrVal: 192.34
+      StrVal: 99.4
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 8
       lower_a: 143.8
       upper_a: 198.8
-      StrVal: 126.37
+      StrVal: 71.9
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 379.31
-      upper_a: 434.31
-      StrVal: 379.31
+      lower_a: 88.8
+      upper_a: 143.8
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -25051,7 +24997,7 @@ relays:
       - L45
       sources_out: []
       min_fault_a: 480.97
-      floor_a: 129.79
+      floor_a: 113.04
       blind: false
       sGroup: 2
     - lines_out:
@@ -25114,7 +25060,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 477.64
-      floor_a: 56.44
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -25122,7 +25068,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 476.02
-      floor_a: 81.7
+      floor_a: 72.94
       blind: false
       sGroup: 2
     - lines_out:
@@ -25153,7 +25099,7 @@ relays:
       - L47
       sources_out: []
       min_fault_a: 463.5
-      floor_a: 118.68
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25161,28 +25107,28 @@ relays:
       sources_out:
       - S3
       min_fault_a: 460.95
-      floor_a: 50.7
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 456.69
-      floor_a: 95.45
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 456.45
-      floor_a: 110.52
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 454.57
-      floor_a: 112.12
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25198,7 +25144,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 453.75
-      floor_a: 52.89
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25206,7 +25152,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 452.86
-      floor_a: 63.16
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25222,7 +25168,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 452.18
-      floor_a: 77.77
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25230,7 +25176,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 451.36
-      floor_a: 98.39
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25238,7 +25184,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 451.23
-      floor_a: 65.15
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25246,7 +25192,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 450.17
-      floor_a: 112.73
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25254,7 +25200,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 449.68
-      floor_a: 60.09
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25262,7 +25208,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 449.52
-      floor_a: 56.88
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out: []
@@ -25277,21 +25223,21 @@ relays:
       sources_out:
       - S3
       min_fault_a: 448.87
-      floor_a: 66.67
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 447.66
-      floor_a: 125.32
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 447.28
-      floor_a: 112.29
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25299,7 +25245,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 446.89
-      floor_a: 114.92
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25314,14 +25260,14 @@ relays:
       - L49
       sources_out: []
       min_fault_a: 444.38
-      floor_a: 126.15
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 444.16
-      floor_a: 119.02
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25329,34 +25275,34 @@ relays:
       sources_out:
       - S3
       min_fault_a: 443.91
-      floor_a: 66.18
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 443.26
-      floor_a: 139.59
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 443.06
-      floor_a: 128.26
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 442.69
-      floor_a: 115.78
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out: []
       sources_out: []
       min_fault_a: 442.64
-      floor_a: 119.65
+      floor_a: 115.15
       blind: false
       sGroup: 3
     - lines_out:
@@ -25371,7 +25317,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 440.08
-      floor_a: 117.18
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25379,7 +25325,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 439.64
-      floor_a: 127.39
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25387,7 +25333,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 438.71
-      floor_a: 137.28
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25395,14 +25341,14 @@ relays:
       sources_out:
       - S6
       min_fault_a: 438.55
-      floor_a: 180.16
+      floor_a: 130.61
       blind: false
       sGroup: 3
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 437.62
-      floor_a: 175.84
+      floor_a: 95.28
       blind: false
       sGroup: 3
     - lines_out:
@@ -25418,7 +25364,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 436.04
-      floor_a: 133.51
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25426,7 +25372,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 435.9
-      floor_a: 124.41
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25434,7 +25380,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 435.74
-      floor_a: 121.19
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25442,14 +25388,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 434.67
-      floor_a: 130.92
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 434.28
-      floor_a: 125.27
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25457,14 +25403,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 434.28
-      floor_a: 125.27
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 434.28
-      floor_a: 125.27
+      floor_a: 107.67
       blind: false
       sGroup: 3
     - lines_out:
@@ -25472,7 +25418,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 433.58
-      floor_a: 137.28
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -25480,7 +25426,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 430.23
-      floor_a: 283.14
+      floor_a: 191.93
       blind: false
       sGroup: 3
     - lines_out:
@@ -25496,7 +25442,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 420.31
-      floor_a: 119.85
+      floor_a: 103.86
       blind: false
       sGroup: 3
     - lines_out:
@@ -25504,7 +25450,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 418.33
-      floor_a: 191.76
+      floor_a: 96.63
       blind: false
       sGroup: 4
     - lines_out:
@@ -25512,14 +25458,14 @@ relays:
       sources_out:
       - S6
       min_fault_a: 408.59
-      floor_a: 205.78
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 406.79
-      floor_a: 128.74
+      floor_a: 106.67
       blind: false
       sGroup: 4
     - lines_out:
@@ -25535,7 +25481,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 388.93
-      floor_a: 200.84
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25543,7 +25489,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 388.3
-      floor_a: 199.6
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25551,7 +25497,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 387.49
-      floor_a: 183.4
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25559,7 +25505,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 387.19
-      floor_a: 227.86
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25567,7 +25513,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 384.83
-      floor_a: 215.19
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25575,7 +25521,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 384.68
-      floor_a: 190.3
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25583,7 +25529,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 383.98
-      floor_a: 194.26
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25591,14 +25537,14 @@ relays:
       sources_out:
       - S6
       min_fault_a: 383.8
-      floor_a: 191.13
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 383.68
-      floor_a: 193.77
+      floor_a: 70.88
       blind: false
       sGroup: 4
     - lines_out:
@@ -25606,7 +25552,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 382.75
-      floor_a: 215.24
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25614,7 +25560,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 378.83
-      floor_a: 209.61
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25622,7 +25568,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 375.79
-      floor_a: 200.34
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -25630,7 +25576,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 359.66
-      floor_a: 270.26
+      floor_a: 105.56
       blind: false
       sGroup: 5
     - lines_out:
@@ -25638,7 +25584,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 287.38
-      floor_a: 160.8
+      floor_a: 104.65
       blind: false
       sGroup: 6
     - lines_out:
@@ -25654,7 +25600,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 274.94
-      floor_a: 153.04
+      floor_a: 117.29
       blind: false
       sGroup: 6
     - lines_out:
@@ -25662,7 +25608,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 274.92
-      floor_a: 153.04
+      floor_a: 86.37
       blind: false
       sGroup: 6
     - lines_out:
@@ -25670,14 +25616,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 274.17
-      floor_a: 111.68
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 274.09
-      floor_a: 130.62
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -25685,7 +25631,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 233.68
-      floor_a: 94.82
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25693,7 +25639,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 231.67
-      floor_a: 110.31
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25701,7 +25647,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 230.52
-      floor_a: 111.89
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25709,7 +25655,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 228.7
-      floor_a: 192.34
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25717,7 +25663,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 226.63
-      floor_a: 111.85
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25725,14 +25671,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 224.3
-      floor_a: 118.68
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 223.83
-      floor_a: 119.3
+      floor_a: 61.56
       blind: false
       sGroup: 7
     - lines_out:
@@ -25740,7 +25686,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 223.65
-      floor_a: 115.36
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25748,7 +25694,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 223.26
-      floor_a: 125.43
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25756,7 +25702,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 221.08
-      floor_a: 126.33
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25764,7 +25710,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 220.86
-      floor_a: 128.38
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25772,7 +25718,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 218.76
-      floor_a: 177.43
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25780,7 +25726,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 216.31
-      floor_a: 119.29
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25788,7 +25734,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 215.84
-      floor_a: 139.81
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -25796,7 +25742,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 201.42
-      floor_a: 175.14
+      floor_a: 83.01
       blind: false
       sGroup: 7
     - lines_out:
@@ -25804,7 +25750,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 191.66
-      floor_a: 124.64
+      floor_a: 67.91
       blind: false
       sGroup: 8
     - lines_out:
@@ -25812,7 +25758,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 186.19
-      floor_a: 126.37
+      floor_a: 50.0
       blind: false
       sGroup: 8
     - lines_out:
@@ -25820,16 +25766,16 @@ relays:
       sources_out:
       - S1
       min_fault_a: 107.61
-      floor_a: 122.71
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 9
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 101.9
-      floor_a: 379.31
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 9
   R54:
     relay: R54
@@ -25902,6 +25848,12 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 12
+      lower_a: 557.09
+      upper_a: 612.09
+      StrVal: 557.09
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 13
       lower_a: 560.19
       upper_a: 615.19
       StrVal: 560.19
@@ -26003,7 +25955,7 @@ relays:
       min_fault_a: 516.9
       floor_a: 560.19
       blind: true
-      sGroup: 12
+      sGroup: 13
     - lines_out:
       - L78
       sources_out:
@@ -26807,7 +26759,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 225.58
-      floor_a: 60.73
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -26831,7 +26783,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 202.59
-      floor_a: 68.91
+      floor_a: 50.0
       blind: false
       sGroup: 7
     - lines_out:
@@ -26895,18 +26847,24 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 9
-      lower_a: 772.49
-      upper_a: 852.49
-      StrVal: 772.49
+      lower_a: 760.4
+      upper_a: 840.4
+      StrVal: 760.4
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 10
-      lower_a: 816.3
-      upper_a: 896.3
-      StrVal: 816.3
+      lower_a: 793.31
+      upper_a: 873.31
+      StrVal: 793.31
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 11
+      lower_a: 826.13
+      upper_a: 906.13
+      StrVal: 826.13
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 12
       lower_a: 858.7
       upper_a: 938.7
       StrVal: 858.7
@@ -26968,7 +26926,7 @@ relays:
       min_fault_a: 769.71
       floor_a: 839.53
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L49
       sources_out:
@@ -27016,7 +26974,7 @@ relays:
       min_fault_a: 693.36
       floor_a: 858.7
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L612
       sources_out:
@@ -27024,7 +26982,7 @@ relays:
       min_fault_a: 678.85
       floor_a: 858.44
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L1213
       sources_out:
@@ -27216,7 +27174,7 @@ relays:
       min_fault_a: 597.63
       floor_a: 802.78
       blind: true
-      sGroup: 10
+      sGroup: 11
     - lines_out:
       - L34
       sources_out:
@@ -27288,7 +27246,7 @@ relays:
       min_fault_a: 574.89
       floor_a: 803.7
       blind: true
-      sGroup: 10
+      sGroup: 11
     - lines_out:
       - L613
       sources_out:
@@ -27296,7 +27254,7 @@ relays:
       min_fault_a: 571.16
       floor_a: 815.59
       blind: true
-      sGroup: 10
+      sGroup: 11
     - lines_out:
       - L45
       sources_out:
@@ -27374,7 +27332,7 @@ relays:
       min_fault_a: 559.94
       floor_a: 766.36
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L24
       sources_out: []
@@ -27389,7 +27347,7 @@ relays:
       min_fault_a: 559.09
       floor_a: 813.37
       blind: true
-      sGroup: 10
+      sGroup: 11
     - lines_out:
       - L45
       sources_out:
@@ -27474,7 +27432,7 @@ relays:
       min_fault_a: 539.63
       floor_a: 768.95
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L612
       sources_out:
@@ -27482,7 +27440,7 @@ relays:
       min_fault_a: 538.17
       floor_a: 816.3
       blind: true
-      sGroup: 10
+      sGroup: 11
     - lines_out: []
       sources_out:
       - S2
@@ -27564,7 +27522,7 @@ relays:
       min_fault_a: 516.58
       floor_a: 838.5
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out:
       - L34
       sources_out:
@@ -27588,14 +27546,14 @@ relays:
       min_fault_a: 512.75
       floor_a: 836.08
       blind: true
-      sGroup: 11
+      sGroup: 12
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 512.4
       floor_a: 772.49
       blind: true
-      sGroup: 9
+      sGroup: 10
     - lines_out:
       - L23
       sources_out: []
@@ -30819,27 +30777,21 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
-      lower_a: 309.13
-      upper_a: 349.13
-      StrVal: 309.13
+      lower_a: 212.76
+      upper_a: 252.76
+      StrVal: 106.38
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 333.26
-      upper_a: 373.26
-      StrVal: 333.26
+      lower_a: 172.76
+      upper_a: 212.76
+      StrVal: 148.58
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 360.42
-      upper_a: 400.42
-      StrVal: 360.42
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 7
-      lower_a: 438.49
-      upper_a: 478.49
-      StrVal: 438.49
+      lower_a: 132.76
+      upper_a: 172.76
+      StrVal: 66.38
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -31456,7 +31408,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 340.21
-      floor_a: 61.29
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -31583,7 +31535,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 322.36
-      floor_a: 51.47
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -31591,7 +31543,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 319.76
-      floor_a: 61.31
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -31599,7 +31551,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 319.29
-      floor_a: 61.31
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -31607,15 +31559,15 @@ relays:
       sources_out:
       - S6
       min_fault_a: 318.56
-      floor_a: 331.86
-      blind: true
-      sGroup: 5
+      floor_a: 50.0
+      blind: false
+      sGroup: 3
     - lines_out:
       - L79
       sources_out:
       - S3
       min_fault_a: 312.54
-      floor_a: 68.72
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -31623,7 +31575,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 308.53
-      floor_a: 63.69
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -31631,152 +31583,152 @@ relays:
       sources_out:
       - S6
       min_fault_a: 246.62
-      floor_a: 279.87
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 4
     - lines_out:
       - L47
       sources_out:
       - S6
       min_fault_a: 215.46
-      floor_a: 360.42
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 210.69
-      floor_a: 258.19
-      blind: true
-      sGroup: 1
+      floor_a: 148.58
+      blind: false
+      sGroup: 5
     - lines_out:
       - L23
       sources_out:
       - S6
       min_fault_a: 193.21
-      floor_a: 311.91
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 190.08
-      floor_a: 318.65
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 188.4
-      floor_a: 320.36
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 184.38
-      floor_a: 309.13
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 179.07
-      floor_a: 306.24
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 176.21
-      floor_a: 374.06
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 175.91
-      floor_a: 333.26
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 172.62
-      floor_a: 360.41
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 159.81
-      floor_a: 339.28
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 156.36
-      floor_a: 394.15
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S6
       min_fault_a: 155.22
-      floor_a: 356.54
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 152.88
-      floor_a: 343.68
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 151.47
-      floor_a: 394.11
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L78
       sources_out:
       - S6
       min_fault_a: 150.54
-      floor_a: 375.88
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 150.1
-      floor_a: 281.61
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S6
       min_fault_a: 142.97
-      floor_a: 438.49
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
   R74:
     relay: R74
     width_a: 50.0
@@ -31796,19 +31748,25 @@ relays:
     - sGroup: 3
       lower_a: 331.1
       upper_a: 381.1
-      StrVal: 219.92
+      StrVal: 165.55
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
       lower_a: 281.1
       upper_a: 331.1
-      StrVal: 192.86
+      StrVal: 180.91
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
-      lower_a: 303.41
-      upper_a: 353.41
-      StrVal: 303.41
+      lower_a: 231.1
+      upper_a: 281.1
+      StrVal: 115.55
+      TmMult: 0.025
+      curve: standard inverse/IEC
+    - sGroup: 6
+      lower_a: 181.1
+      upper_a: 231.1
+      StrVal: 90.55
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -32303,7 +32261,7 @@ relays:
       - L49
       sources_out: []
       min_fault_a: 401.81
-      floor_a: 51.51
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -32418,7 +32376,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 374.19
-      floor_a: 219.92
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -32426,7 +32384,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 334.91
-      floor_a: 95.17
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -32434,7 +32392,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 334.76
-      floor_a: 95.76
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -32442,7 +32400,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 328.86
-      floor_a: 125.29
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32450,7 +32408,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 327.66
-      floor_a: 127.71
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32458,7 +32416,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 327.38
-      floor_a: 111.45
+      floor_a: 98.46
       blind: false
       sGroup: 4
     - lines_out:
@@ -32466,7 +32424,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 326.37
-      floor_a: 113.8
+      floor_a: 80.29
       blind: false
       sGroup: 4
     - lines_out:
@@ -32474,7 +32432,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 325.7
-      floor_a: 100.98
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32482,7 +32440,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 322.45
-      floor_a: 138.15
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32490,7 +32448,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 322.07
-      floor_a: 118.36
+      floor_a: 52.67
       blind: false
       sGroup: 4
     - lines_out: []
@@ -32505,7 +32463,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 321.3
-      floor_a: 120.52
+      floor_a: 75.13
       blind: false
       sGroup: 4
     - lines_out:
@@ -32513,7 +32471,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 320.21
-      floor_a: 143.51
+      floor_a: 53.46
       blind: false
       sGroup: 4
     - lines_out:
@@ -32521,7 +32479,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 320.09
-      floor_a: 124.22
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32529,7 +32487,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 320.04
-      floor_a: 131.26
+      floor_a: 54.09
       blind: false
       sGroup: 4
     - lines_out:
@@ -32537,7 +32495,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 317.49
-      floor_a: 131.39
+      floor_a: 50.48
       blind: false
       sGroup: 4
     - lines_out:
@@ -32545,7 +32503,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 317.41
-      floor_a: 124.18
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32553,7 +32511,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 314.08
-      floor_a: 143.76
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32561,7 +32519,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 314.03
-      floor_a: 128.01
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32576,7 +32534,7 @@ relays:
       - L78
       sources_out: []
       min_fault_a: 313.61
-      floor_a: 140.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32584,7 +32542,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 313.61
-      floor_a: 140.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -32599,7 +32557,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 313.18
-      floor_a: 145.54
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32607,7 +32565,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 312.69
-      floor_a: 141.88
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32615,7 +32573,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 311.01
-      floor_a: 146.69
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32623,7 +32581,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 310.29
-      floor_a: 135.62
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32631,7 +32589,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 309.7
-      floor_a: 147.69
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32639,7 +32597,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 308.62
-      floor_a: 149.8
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32647,7 +32605,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 307.57
-      floor_a: 145.94
+      floor_a: 66.18
       blind: false
       sGroup: 4
     - lines_out:
@@ -32655,7 +32613,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 307.06
-      floor_a: 153.22
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32663,7 +32621,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 306.51
-      floor_a: 158.47
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32671,7 +32629,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 306.21
-      floor_a: 159.65
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32679,7 +32637,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 305.64
-      floor_a: 124.71
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32687,7 +32645,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 305.43
-      floor_a: 155.91
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32695,7 +32653,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 302.31
-      floor_a: 161.35
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32703,7 +32661,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 299.9
-      floor_a: 155.21
+      floor_a: 51.45
       blind: false
       sGroup: 4
     - lines_out:
@@ -32711,7 +32669,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 299.89
-      floor_a: 165.86
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32719,7 +32677,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 286.32
-      floor_a: 192.86
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -32727,25 +32685,25 @@ relays:
       sources_out:
       - S6
       min_fault_a: 273.22
-      floor_a: 290.37
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 231.92
-      floor_a: 303.41
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out:
       - S6
       min_fault_a: 225.99
-      floor_a: 296.45
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
   R78:
     relay: R78
     width_a: 60.0
@@ -32757,9 +32715,9 @@ relays:
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 2
-      lower_a: 964.51
-      upper_a: 1024.51
-      StrVal: 964.51
+      lower_a: 158.3
+      upper_a: 218.3
+      StrVal: 111.85
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -32926,776 +32884,776 @@ relays:
       - L1011
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L23
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L34
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L45
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L47
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L79
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 111.85
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 71.27
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S2
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 73.31
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S3
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 73.31
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 73.31
+      blind: false
       sGroup: 2
     - lines_out: []
       sources_out: []
       min_fault_a: 212.3
-      floor_a: 964.51
-      blind: true
+      floor_a: 71.27
+      blind: false
       sGroup: 2
   R79:
     relay: R79
@@ -37598,13 +37556,13 @@ relays:
     - sGroup: 2
       lower_a: 315.78
       upper_a: 360.78
-      StrVal: 205.16
+      StrVal: 157.89
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 3
       lower_a: 270.78
       upper_a: 315.78
-      StrVal: 220.17
+      StrVal: 135.39
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 4
@@ -37622,31 +37580,13 @@ relays:
     - sGroup: 6
       lower_a: 135.78
       upper_a: 180.78
-      StrVal: 132.69
+      StrVal: 78.15
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 176.71
-      upper_a: 221.71
-      StrVal: 176.71
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 228.2
-      upper_a: 273.2
-      StrVal: 228.2
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 254.85
-      upper_a: 299.85
-      StrVal: 254.85
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 10
-      lower_a: 472.17
-      upper_a: 517.1700000000001
-      StrVal: 472.17
+      lower_a: 90.78
+      upper_a: 135.78
+      StrVal: 50.0
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -37663,14 +37603,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 443.72
-      floor_a: 56.72
+      floor_a: 50.0
       blind: false
       sGroup: 1
     - lines_out:
       - L47
       sources_out: []
       min_fault_a: 436.58
-      floor_a: 81.03
+      floor_a: 50.0
       blind: false
       sGroup: 1
     - lines_out:
@@ -37678,7 +37618,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 418.51
-      floor_a: 95.45
+      floor_a: 67.49
       blind: false
       sGroup: 1
     - lines_out:
@@ -37686,7 +37626,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 332.99
-      floor_a: 205.16
+      floor_a: 50.0
       blind: false
       sGroup: 2
     - lines_out:
@@ -37694,7 +37634,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 280.4
-      floor_a: 186.93
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -37702,7 +37642,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 280.34
-      floor_a: 205.16
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -37710,7 +37650,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 270.81
-      floor_a: 220.17
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -37718,16 +37658,16 @@ relays:
       sources_out:
       - S6
       min_fault_a: 266.75
-      floor_a: 303.72
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L79
       sources_out: []
       min_fault_a: 266.36
-      floor_a: 242.92
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L45
       sources_out:
@@ -37741,15 +37681,15 @@ relays:
       sources_out:
       - S1
       min_fault_a: 252.38
-      floor_a: 254.85
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 4
     - lines_out:
       - L56
       sources_out:
       - S3
       min_fault_a: 250.51
-      floor_a: 61.16
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -37757,14 +37697,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 250.0
-      floor_a: 67.71
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 249.43
-      floor_a: 75.59
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -37772,7 +37712,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 249.11
-      floor_a: 90.53
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -37780,7 +37720,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 242.68
-      floor_a: 73.36
+      floor_a: 50.22
       blind: false
       sGroup: 4
     - lines_out:
@@ -37795,7 +37735,7 @@ relays:
       - L45
       sources_out: []
       min_fault_a: 238.26
-      floor_a: 93.17
+      floor_a: 58.45
       blind: false
       sGroup: 4
     - lines_out:
@@ -37842,7 +37782,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 229.7
-      floor_a: 62.33
+      floor_a: 52.16
       blind: false
       sGroup: 4
     - lines_out:
@@ -37873,14 +37813,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 228.72
-      floor_a: 62.23
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 228.3
-      floor_a: 73.74
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -37888,7 +37828,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 228.09
-      floor_a: 63.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -37896,7 +37836,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 227.81
-      floor_a: 58.5
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -37904,7 +37844,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 226.7
-      floor_a: 105.11
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -37928,7 +37868,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 224.41
-      floor_a: 69.61
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
@@ -37943,7 +37883,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 223.06
-      floor_a: 78.27
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
@@ -37957,7 +37897,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 221.36
-      floor_a: 119.84
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -37965,7 +37905,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 221.23
-      floor_a: 81.48
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -37973,7 +37913,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 220.47
-      floor_a: 76.83
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -37987,14 +37927,14 @@ relays:
       - L612
       sources_out: []
       min_fault_a: 219.33
-      floor_a: 94.28
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 219.15
-      floor_a: 89.58
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
@@ -38008,7 +37948,7 @@ relays:
       - L23
       sources_out: []
       min_fault_a: 218.94
-      floor_a: 95.91
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38016,7 +37956,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 218.92
-      floor_a: 84.88
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38024,7 +37964,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 217.94
-      floor_a: 87.49
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38032,7 +37972,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 217.32
-      floor_a: 64.51
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38040,7 +37980,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 216.82
-      floor_a: 99.12
+      floor_a: 89.18
       blind: false
       sGroup: 5
     - lines_out:
@@ -38048,7 +37988,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 216.82
-      floor_a: 99.12
+      floor_a: 64.43
       blind: false
       sGroup: 5
     - lines_out:
@@ -38056,7 +37996,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 216.49
-      floor_a: 101.47
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38064,7 +38004,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 216.07
-      floor_a: 96.55
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38079,21 +38019,21 @@ relays:
       - L25
       sources_out: []
       min_fault_a: 216.07
-      floor_a: 98.56
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 216.07
-      floor_a: 100.0
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 215.68
-      floor_a: 89.29
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38101,7 +38041,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 215.02
-      floor_a: 96.42
+      floor_a: 72.86
       blind: false
       sGroup: 5
     - lines_out:
@@ -38109,7 +38049,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 213.61
-      floor_a: 80.78
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38117,7 +38057,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 212.99
-      floor_a: 107.19
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38125,7 +38065,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 212.81
-      floor_a: 94.69
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38133,7 +38073,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 212.66
-      floor_a: 105.52
+      floor_a: 81.39
       blind: false
       sGroup: 5
     - lines_out:
@@ -38141,7 +38081,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 211.23
-      floor_a: 80.99
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38149,14 +38089,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 206.69
-      floor_a: 99.34
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 204.9
-      floor_a: 112.09
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38164,14 +38104,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 204.9
-      floor_a: 112.09
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out: []
       sources_out:
       - S8
       min_fault_a: 204.9
-      floor_a: 112.09
+      floor_a: 99.69
       blind: false
       sGroup: 5
     - lines_out:
@@ -38179,7 +38119,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 204.68
-      floor_a: 111.63
+      floor_a: 82.7
       blind: false
       sGroup: 5
     - lines_out:
@@ -38187,7 +38127,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 202.73
-      floor_a: 118.15
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38195,7 +38135,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 202.68
-      floor_a: 117.36
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38203,7 +38143,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 201.91
-      floor_a: 113.5
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38211,7 +38151,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 201.34
-      floor_a: 98.81
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38219,7 +38159,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 198.66
-      floor_a: 122.57
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38227,7 +38167,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 198.6
-      floor_a: 124.73
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38235,7 +38175,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 198.39
-      floor_a: 73.81
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38243,7 +38183,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 195.79
-      floor_a: 114.92
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38251,14 +38191,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 194.81
-      floor_a: 116.76
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 194.15
-      floor_a: 126.42
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38266,7 +38206,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 193.66
-      floor_a: 99.77
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38274,7 +38214,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 193.36
-      floor_a: 89.65
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38282,7 +38222,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 193.33
-      floor_a: 77.35
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38298,14 +38238,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 191.44
-      floor_a: 134.01
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 191.19
-      floor_a: 100.86
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38313,7 +38253,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 188.6
-      floor_a: 92.62
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38321,7 +38261,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 187.66
-      floor_a: 53.37
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38329,14 +38269,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 187.51
-      floor_a: 107.61
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 186.44
-      floor_a: 103.48
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38344,14 +38284,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 186.36
-      floor_a: 62.93
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 185.79
-      floor_a: 73.84
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38359,7 +38299,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 183.38
-      floor_a: 68.39
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38367,7 +38307,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 182.41
-      floor_a: 110.17
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38375,14 +38315,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 182.35
-      floor_a: 80.23
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 182.35
-      floor_a: 78.97
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -38390,7 +38330,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 178.5
-      floor_a: 85.29
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -38398,15 +38338,15 @@ relays:
       sources_out:
       - S8
       min_fault_a: 175.34
-      floor_a: 154.29
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L1011
       sources_out:
       - S8
       min_fault_a: 173.01
-      floor_a: 129.08
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -38414,7 +38354,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 167.38
-      floor_a: 132.69
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -38422,7 +38362,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 166.78
-      floor_a: 102.41
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -38430,7 +38370,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 163.02
-      floor_a: 108.5
+      floor_a: 50.0
       blind: false
       sGroup: 6
     - lines_out:
@@ -38438,152 +38378,152 @@ relays:
       sources_out:
       - S6
       min_fault_a: 155.57
-      floor_a: 205.53
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 142.15
-      floor_a: 190.31
-      blind: true
-      sGroup: 1
+      floor_a: 78.15
+      blind: false
+      sGroup: 6
     - lines_out:
       - L34
       sources_out:
       - S6
       min_fault_a: 139.15
-      floor_a: 192.15
-      blind: true
-      sGroup: 1
+      floor_a: 64.67
+      blind: false
+      sGroup: 6
     - lines_out:
       - L79
       sources_out:
       - S6
       min_fault_a: 134.0
-      floor_a: 472.17
-      blind: true
-      sGroup: 10
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 127.96
-      floor_a: 211.7
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 127.1
-      floor_a: 210.94
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 126.95
-      floor_a: 215.46
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 126.63
-      floor_a: 200.8
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L23
       sources_out:
       - S6
       min_fault_a: 126.62
-      floor_a: 215.12
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 124.5
-      floor_a: 216.9
-      blind: true
-      sGroup: 3
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 124.49
-      floor_a: 228.2
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 118.28
-      floor_a: 176.23
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 118.12
-      floor_a: 202.51
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 116.14
-      floor_a: 176.71
-      blind: true
+      floor_a: 50.0
+      blind: false
       sGroup: 7
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 116.11
-      floor_a: 200.55
-      blind: true
-      sGroup: 1
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 115.52
-      floor_a: 227.33
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L78
       sources_out:
       - S6
       min_fault_a: 112.46
-      floor_a: 237.16
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 100.21
-      floor_a: 226.99
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 7
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 63.56
-      floor_a: 344.26
+      floor_a: 50.0
       blind: true
-      sGroup: 10
+      sGroup: 7
   R97:
     relay: R97
     width_a: 80.0
@@ -38609,37 +38549,25 @@ relays:
     - sGroup: 4
       lower_a: 410.87
       upper_a: 490.87
-      StrVal: 366.58
+      StrVal: 221.77
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 5
       lower_a: 330.87
       upper_a: 410.87
-      StrVal: 257.43
+      StrVal: 165.44
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 6
-      lower_a: 394.88
-      upper_a: 474.88
-      StrVal: 394.88
+      lower_a: 250.87
+      upper_a: 330.87
+      StrVal: 125.44
       TmMult: 0.025
       curve: standard inverse/IEC
     - sGroup: 7
-      lower_a: 409.85
-      upper_a: 489.85
-      StrVal: 409.85
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 8
-      lower_a: 412.26
-      upper_a: 492.26
-      StrVal: 412.26
-      TmMult: 0.025
-      curve: standard inverse/IEC
-    - sGroup: 9
-      lower_a: 557.25
-      upper_a: 637.25
-      StrVal: 557.25
+      lower_a: 170.87
+      upper_a: 250.87
+      StrVal: 85.44
       TmMult: 0.025
       curve: standard inverse/IEC
     selection:
@@ -38695,7 +38623,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 520.2
-      floor_a: 149.8
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38703,7 +38631,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 518.33
-      floor_a: 131.39
+      floor_a: 77.59
       blind: false
       sGroup: 3
     - lines_out:
@@ -38711,14 +38639,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 513.88
-      floor_a: 155.91
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L78
       sources_out: []
       min_fault_a: 510.32
-      floor_a: 140.11
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38726,7 +38654,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 510.32
-      floor_a: 140.11
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out: []
@@ -38741,7 +38669,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 509.52
-      floor_a: 147.68
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38749,7 +38677,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 508.1
-      floor_a: 146.69
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38757,7 +38685,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 507.08
-      floor_a: 141.88
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38765,7 +38693,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 506.91
-      floor_a: 139.54
+      floor_a: 67.15
       blind: false
       sGroup: 3
     - lines_out:
@@ -38773,14 +38701,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 501.87
-      floor_a: 100.98
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
       - L56
       sources_out: []
       min_fault_a: 500.28
-      floor_a: 216.47
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38788,7 +38716,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 499.02
-      floor_a: 153.22
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38796,7 +38724,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 498.77
-      floor_a: 124.18
+      floor_a: 50.0
       blind: false
       sGroup: 3
     - lines_out:
@@ -38804,7 +38732,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 495.05
-      floor_a: 120.52
+      floor_a: 119.42
       blind: false
       sGroup: 3
     - lines_out:
@@ -38812,7 +38740,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 490.13
-      floor_a: 232.72
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38820,7 +38748,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 489.84
-      floor_a: 192.86
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38828,7 +38756,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 489.14
-      floor_a: 118.36
+      floor_a: 81.66
       blind: false
       sGroup: 4
     - lines_out:
@@ -38836,7 +38764,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 488.66
-      floor_a: 207.92
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38844,7 +38772,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 487.98
-      floor_a: 145.94
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38852,21 +38780,21 @@ relays:
       sources_out:
       - S1
       min_fault_a: 483.71
-      floor_a: 241.91
+      floor_a: 88.86
       blind: false
       sGroup: 4
     - lines_out:
       - L45
       sources_out: []
       min_fault_a: 478.06
-      floor_a: 238.48
+      floor_a: 95.25
       blind: false
       sGroup: 4
     - lines_out:
       - L613
       sources_out: []
       min_fault_a: 477.84
-      floor_a: 247.22
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38874,14 +38802,14 @@ relays:
       sources_out:
       - S8
       min_fault_a: 477.34
-      floor_a: 161.35
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L612
       sources_out: []
       min_fault_a: 475.49
-      floor_a: 240.01
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38889,7 +38817,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 474.23
-      floor_a: 177.32
+      floor_a: 74.88
       blind: false
       sGroup: 4
     - lines_out:
@@ -38897,20 +38825,20 @@ relays:
       sources_out:
       - S3
       min_fault_a: 473.98
-      floor_a: 200.82
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
       sources_out: []
       min_fault_a: 473.19
-      floor_a: 232.79
+      floor_a: 197.07
       blind: false
       sGroup: 4
     - lines_out:
       - L1213
       sources_out: []
       min_fault_a: 473.09
-      floor_a: 234.09
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38918,14 +38846,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 471.61
-      floor_a: 124.71
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
       sources_out:
       - S1
       min_fault_a: 471.19
-      floor_a: 238.98
+      floor_a: 163.86
       blind: false
       sGroup: 4
     - lines_out:
@@ -38933,7 +38861,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 471.11
-      floor_a: 253.62
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38941,21 +38869,21 @@ relays:
       sources_out:
       - S1
       min_fault_a: 470.29
-      floor_a: 246.4
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L23
       sources_out: []
       min_fault_a: 470.17
-      floor_a: 241.73
+      floor_a: 58.24
       blind: false
       sGroup: 4
     - lines_out:
       - L12
       sources_out: []
       min_fault_a: 469.35
-      floor_a: 241.06
+      floor_a: 92.94
       blind: false
       sGroup: 4
     - lines_out:
@@ -38963,7 +38891,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 468.89
-      floor_a: 165.86
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38971,7 +38899,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 467.43
-      floor_a: 181.75
+      floor_a: 83.63
       blind: false
       sGroup: 4
     - lines_out:
@@ -38979,7 +38907,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 467.16
-      floor_a: 215.11
+      floor_a: 77.51
       blind: false
       sGroup: 4
     - lines_out:
@@ -38987,7 +38915,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 466.87
-      floor_a: 240.25
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -38995,7 +38923,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 466.37
-      floor_a: 246.3
+      floor_a: 107.72
       blind: false
       sGroup: 4
     - lines_out:
@@ -39003,7 +38931,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 466.1
-      floor_a: 232.84
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39011,7 +38939,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 466.07
-      floor_a: 243.47
+      floor_a: 68.09
       blind: false
       sGroup: 4
     - lines_out:
@@ -39019,7 +38947,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 466.07
-      floor_a: 243.47
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39027,7 +38955,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 464.06
-      floor_a: 211.48
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out: []
@@ -39049,7 +38977,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 462.51
-      floor_a: 225.27
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39057,14 +38985,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 462.21
-      floor_a: 203.29
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L25
       sources_out: []
       min_fault_a: 462.06
-      floor_a: 245.35
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39072,7 +39000,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 461.93
-      floor_a: 221.2
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39080,7 +39008,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 460.82
-      floor_a: 251.49
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39088,7 +39016,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 460.36
-      floor_a: 227.02
+      floor_a: 129.5
       blind: false
       sGroup: 4
     - lines_out:
@@ -39096,14 +39024,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 460.19
-      floor_a: 229.12
+      floor_a: 60.26
       blind: false
       sGroup: 4
     - lines_out:
       - L15
       sources_out: []
       min_fault_a: 459.91
-      floor_a: 233.87
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39111,7 +39039,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 459.87
-      floor_a: 219.41
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39119,7 +39047,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 459.35
-      floor_a: 197.48
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39127,14 +39055,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 457.05
-      floor_a: 202.14
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L611
       sources_out: []
       min_fault_a: 456.13
-      floor_a: 280.52
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39142,7 +39070,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 455.79
-      floor_a: 219.92
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39150,14 +39078,14 @@ relays:
       sources_out:
       - S3
       min_fault_a: 455.34
-      floor_a: 180.87
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L24
       sources_out: []
       min_fault_a: 454.54
-      floor_a: 221.88
+      floor_a: 126.44
       blind: false
       sGroup: 4
     - lines_out:
@@ -39165,7 +39093,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 454.53
-      floor_a: 206.75
+      floor_a: 102.41
       blind: false
       sGroup: 4
     - lines_out:
@@ -39173,7 +39101,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 452.63
-      floor_a: 128.01
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39181,7 +39109,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 451.7
-      floor_a: 178.97
+      floor_a: 118.55
       blind: false
       sGroup: 4
     - lines_out:
@@ -39189,14 +39117,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 451.05
-      floor_a: 212.85
+      floor_a: 128.97
       blind: false
       sGroup: 4
     - lines_out:
       - L34
       sources_out: []
       min_fault_a: 450.14
-      floor_a: 214.88
+      floor_a: 98.04
       blind: false
       sGroup: 4
     - lines_out:
@@ -39204,7 +39132,7 @@ relays:
       sources_out:
       - S8
       min_fault_a: 449.85
-      floor_a: 135.62
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39212,7 +39140,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 449.81
-      floor_a: 197.93
+      floor_a: 104.87
       blind: false
       sGroup: 4
     - lines_out:
@@ -39220,7 +39148,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 447.7
-      floor_a: 221.05
+      floor_a: 152.64
       blind: false
       sGroup: 4
     - lines_out:
@@ -39228,14 +39156,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 443.1
-      floor_a: 201.81
+      floor_a: 94.14
       blind: false
       sGroup: 4
     - lines_out:
       - L1011
       sources_out: []
       min_fault_a: 443.02
-      floor_a: 248.32
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39243,7 +39171,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 441.69
-      floor_a: 236.44
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39251,7 +39179,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 440.8
-      floor_a: 267.42
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39259,7 +39187,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 438.56
-      floor_a: 225.84
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39267,7 +39195,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 436.27
-      floor_a: 248.3
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39275,14 +39203,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 436.05
-      floor_a: 287.35
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L1314
       sources_out: []
       min_fault_a: 435.59
-      floor_a: 251.61
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39290,7 +39218,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 434.44
-      floor_a: 206.81
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39298,7 +39226,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 430.69
-      floor_a: 307.47
+      floor_a: 151.91
       blind: false
       sGroup: 4
     - lines_out:
@@ -39306,14 +39234,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 427.3
-      floor_a: 235.58
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L49
       sources_out: []
       min_fault_a: 426.87
-      floor_a: 295.91
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39321,14 +39249,14 @@ relays:
       sources_out:
       - S2
       min_fault_a: 426.68
-      floor_a: 271.87
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L910
       sources_out: []
       min_fault_a: 420.33
-      floor_a: 214.24
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39336,7 +39264,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 420.1
-      floor_a: 239.32
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39344,14 +39272,14 @@ relays:
       sources_out:
       - S1
       min_fault_a: 419.08
-      floor_a: 254.2
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
       - L914
       sources_out: []
       min_fault_a: 417.74
-      floor_a: 220.71
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39359,7 +39287,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 416.68
-      floor_a: 366.58
+      floor_a: 101.31
       blind: false
       sGroup: 4
     - lines_out:
@@ -39367,7 +39295,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 416.37
-      floor_a: 216.79
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39375,7 +39303,7 @@ relays:
       sources_out:
       - S6
       min_fault_a: 416.29
-      floor_a: 296.44
+      floor_a: 50.0
       blind: false
       sGroup: 4
     - lines_out:
@@ -39383,7 +39311,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 408.02
-      floor_a: 221.26
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -39391,7 +39319,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 407.68
-      floor_a: 257.43
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -39399,7 +39327,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 401.81
-      floor_a: 201.88
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -39407,7 +39335,7 @@ relays:
       sources_out:
       - S2
       min_fault_a: 401.07
-      floor_a: 208.76
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -39415,7 +39343,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 390.08
-      floor_a: 183.43
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -39423,7 +39351,7 @@ relays:
       sources_out:
       - S3
       min_fault_a: 389.7
-      floor_a: 191.01
+      floor_a: 50.0
       blind: false
       sGroup: 5
     - lines_out:
@@ -39431,23 +39359,23 @@ relays:
       sources_out:
       - S6
       min_fault_a: 388.89
-      floor_a: 382.56
-      blind: true
-      sGroup: 2
+      floor_a: 76.54
+      blind: false
+      sGroup: 5
     - lines_out:
       - L24
       sources_out:
       - S6
       min_fault_a: 385.43
-      floor_a: 364.33
-      blind: true
-      sGroup: 4
+      floor_a: 118.77
+      blind: false
+      sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S1
       min_fault_a: 384.31
-      floor_a: 219.6
+      floor_a: 98.87
       blind: false
       sGroup: 5
     - lines_out:
@@ -39455,7 +39383,7 @@ relays:
       sources_out:
       - S1
       min_fault_a: 381.56
-      floor_a: 226.01
+      floor_a: 83.74
       blind: false
       sGroup: 5
     - lines_out:
@@ -39463,117 +39391,117 @@ relays:
       sources_out:
       - S6
       min_fault_a: 381.2
-      floor_a: 394.28
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L25
       sources_out:
       - S6
       min_fault_a: 380.6
-      floor_a: 410.84
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out: []
       sources_out:
       - S6
       min_fault_a: 380.0
-      floor_a: 390.15
-      blind: true
-      sGroup: 2
+      floor_a: 96.37
+      blind: false
+      sGroup: 5
     - lines_out:
       - L612
       sources_out:
       - S6
       min_fault_a: 378.02
-      floor_a: 394.88
-      blind: true
-      sGroup: 6
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L1213
       sources_out:
       - S6
       min_fault_a: 376.96
-      floor_a: 389.18
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L613
       sources_out:
       - S6
       min_fault_a: 371.83
-      floor_a: 396.7
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L12
       sources_out:
       - S6
       min_fault_a: 352.17
-      floor_a: 377.78
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L611
       sources_out:
       - S6
       min_fault_a: 352.0
-      floor_a: 409.85
-      blind: true
-      sGroup: 7
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L1011
       sources_out:
       - S6
       min_fault_a: 343.85
-      floor_a: 378.56
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L1314
       sources_out:
       - S6
       min_fault_a: 336.17
-      floor_a: 376.09
-      blind: true
-      sGroup: 2
+      floor_a: 50.0
+      blind: false
+      sGroup: 5
     - lines_out:
       - L910
       sources_out:
       - S6
       min_fault_a: 330.16
-      floor_a: 345.41
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L914
       sources_out:
       - S6
       min_fault_a: 324.71
-      floor_a: 346.02
-      blind: true
-      sGroup: 4
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L15
       sources_out:
       - S6
       min_fault_a: 278.62
-      floor_a: 412.26
-      blind: true
-      sGroup: 8
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L49
       sources_out:
       - S6
       min_fault_a: 278.01
-      floor_a: 541.94
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 6
     - lines_out:
       - L56
       sources_out:
       - S6
       min_fault_a: 227.55
-      floor_a: 557.25
-      blind: true
-      sGroup: 9
+      floor_a: 50.0
+      blind: false
+      sGroup: 7

@@ -699,7 +699,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R12PROT/gcbStatus"/>
-						<SettingControl numOfSGs="8" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -709,11 +709,12 @@
 									<Val sGroup="1">843.81</Val>
 									<Val sGroup="2">952.14</Val>
 									<Val sGroup="3">821.78</Val>
-									<Val sGroup="4">106.7</Val>
-									<Val sGroup="5">62.32</Val>
-									<Val sGroup="6">255.61</Val>
-									<Val sGroup="7">966.39</Val>
-									<Val sGroup="8">1100.27</Val>
+									<Val sGroup="4">74.65</Val>
+									<Val sGroup="5">52.27</Val>
+									<Val sGroup="6">67.65</Val>
+									<Val sGroup="7">255.61</Val>
+									<Val sGroup="8">966.39</Val>
+									<Val sGroup="9">1100.27</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -728,6 +729,7 @@
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
 									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -741,6 +743,7 @@
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
 								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -821,7 +824,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R21PROT/gcbStatus"/>
-						<SettingControl numOfSGs="9" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B1" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -829,14 +832,12 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">286.45</Val>
-									<Val sGroup="2">256.63</Val>
+									<Val sGroup="2">226.45</Val>
 									<Val sGroup="3">196.45</Val>
 									<Val sGroup="4">166.45</Val>
-									<Val sGroup="5">235.52</Val>
-									<Val sGroup="6">182.96</Val>
-									<Val sGroup="7">137.05</Val>
-									<Val sGroup="8">353.17</Val>
-									<Val sGroup="9">452.02</Val>
+									<Val sGroup="5">136.45</Val>
+									<Val sGroup="6">106.45</Val>
+									<Val sGroup="7">76.45</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -850,8 +851,6 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -864,8 +863,6 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -942,7 +939,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R15PROT/gcbStatus"/>
-						<SettingControl numOfSGs="8" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -953,10 +950,11 @@
 									<Val sGroup="2">964.77</Val>
 									<Val sGroup="3">850.37</Val>
 									<Val sGroup="4">106.7</Val>
-									<Val sGroup="5">64.19</Val>
+									<Val sGroup="5">66.9</Val>
 									<Val sGroup="6">77.7</Val>
-									<Val sGroup="7">1045.9</Val>
-									<Val sGroup="8">1095.82</Val>
+									<Val sGroup="7">87.57</Val>
+									<Val sGroup="8">232.2</Val>
+									<Val sGroup="9">1095.82</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -971,6 +969,7 @@
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
 									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -984,6 +983,7 @@
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
 								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1064,7 +1064,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R51PROT/gcbStatus"/>
-						<SettingControl numOfSGs="11" actSG="1"/>
+						<SettingControl numOfSGs="9" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B1" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -1073,15 +1073,13 @@
 								<DAI name="f">
 									<Val sGroup="1">312.79</Val>
 									<Val sGroup="2">280.29</Val>
-									<Val sGroup="3">263.77</Val>
-									<Val sGroup="4">365.69</Val>
-									<Val sGroup="5">185.88</Val>
-									<Val sGroup="6">253.28</Val>
-									<Val sGroup="7">235.31</Val>
-									<Val sGroup="8">370.32</Val>
-									<Val sGroup="9">396.32</Val>
-									<Val sGroup="10">432.57</Val>
-									<Val sGroup="11">485.78</Val>
+									<Val sGroup="3">247.79</Val>
+									<Val sGroup="4">215.29</Val>
+									<Val sGroup="5">182.79</Val>
+									<Val sGroup="6">150.29</Val>
+									<Val sGroup="7">117.79</Val>
+									<Val sGroup="8">85.29</Val>
+									<Val sGroup="9">52.79</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1097,8 +1095,6 @@
 									<Val sGroup="7">0.025</Val>
 									<Val sGroup="8">0.025</Val>
 									<Val sGroup="9">0.025</Val>
-									<Val sGroup="10">0.025</Val>
-									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1113,8 +1109,6 @@
 								<Val sGroup="7">standard inverse/IEC</Val>
 								<Val sGroup="8">standard inverse/IEC</Val>
 								<Val sGroup="9">standard inverse/IEC</Val>
-								<Val sGroup="10">standard inverse/IEC</Val>
-								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1203,7 +1197,7 @@
 									<Val sGroup="3">571.62</Val>
 									<Val sGroup="4">426.55</Val>
 									<Val sGroup="5">344.77</Val>
-									<Val sGroup="6">299.81</Val>
+									<Val sGroup="6">166.11</Val>
 									<Val sGroup="7">183.1</Val>
 									<Val sGroup="8">129.16</Val>
 								</DAI>
@@ -1309,7 +1303,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R32PROT/gcbStatus"/>
-						<SettingControl numOfSGs="7" actSG="1"/>
+						<SettingControl numOfSGs="8" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -1319,10 +1313,11 @@
 									<Val sGroup="1">324.67</Val>
 									<Val sGroup="2">189.07</Val>
 									<Val sGroup="3">208.72</Val>
-									<Val sGroup="4">225.26</Val>
-									<Val sGroup="5">181.85</Val>
-									<Val sGroup="6">144.57</Val>
-									<Val sGroup="7">160.56</Val>
+									<Val sGroup="4">120.75</Val>
+									<Val sGroup="5">100.75</Val>
+									<Val sGroup="6">60.75</Val>
+									<Val sGroup="7">50</Val>
+									<Val sGroup="8">123.19</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1336,6 +1331,7 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1348,6 +1344,7 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1428,7 +1425,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R24PROT/gcbStatus"/>
-						<SettingControl numOfSGs="11" actSG="1"/>
+						<SettingControl numOfSGs="12" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -1442,10 +1439,11 @@
 									<Val sGroup="5">219.87</Val>
 									<Val sGroup="6">183</Val>
 									<Val sGroup="7">189.59</Val>
-									<Val sGroup="8">498.8</Val>
-									<Val sGroup="9">518.1</Val>
+									<Val sGroup="8">237.97</Val>
+									<Val sGroup="9">506.96</Val>
 									<Val sGroup="10">530</Val>
-									<Val sGroup="11">594.19</Val>
+									<Val sGroup="11">545.85</Val>
+									<Val sGroup="12">594.19</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1463,6 +1461,7 @@
 									<Val sGroup="9">0.025</Val>
 									<Val sGroup="10">0.025</Val>
 									<Val sGroup="11">0.025</Val>
+									<Val sGroup="12">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1479,6 +1478,7 @@
 								<Val sGroup="9">standard inverse/IEC</Val>
 								<Val sGroup="10">standard inverse/IEC</Val>
 								<Val sGroup="11">standard inverse/IEC</Val>
+								<Val sGroup="12">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1561,7 +1561,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R42PROT/gcbStatus"/>
-						<SettingControl numOfSGs="10" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B2" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -1573,11 +1573,8 @@
 									<Val sGroup="3">253.31</Val>
 									<Val sGroup="4">245.41</Val>
 									<Val sGroup="5">238.49</Val>
-									<Val sGroup="6">194.61</Val>
-									<Val sGroup="7">210.81</Val>
-									<Val sGroup="8">301.94</Val>
-									<Val sGroup="9">310.3</Val>
-									<Val sGroup="10">385.04</Val>
+									<Val sGroup="6">99.93</Val>
+									<Val sGroup="7">72.43</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1591,9 +1588,6 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
-									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1606,9 +1600,6 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
-								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -1818,12 +1809,12 @@
 									<Val sGroup="1">281.95</Val>
 									<Val sGroup="2">299.32</Val>
 									<Val sGroup="3">296.07</Val>
-									<Val sGroup="4">227.86</Val>
-									<Val sGroup="5">270.26</Val>
-									<Val sGroup="6">160.8</Val>
-									<Val sGroup="7">192.34</Val>
-									<Val sGroup="8">126.37</Val>
-									<Val sGroup="9">379.31</Val>
+									<Val sGroup="4">181.9</Val>
+									<Val sGroup="5">154.4</Val>
+									<Val sGroup="6">135.47</Val>
+									<Val sGroup="7">99.4</Val>
+									<Val sGroup="8">71.9</Val>
+									<Val sGroup="9">50</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1933,7 +1924,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R34PROT/gcbStatus"/>
-						<SettingControl numOfSGs="12" actSG="1"/>
+						<SettingControl numOfSGs="13" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -1948,10 +1939,11 @@
 									<Val sGroup="6">185.04</Val>
 									<Val sGroup="7">115.47</Val>
 									<Val sGroup="8">55.34</Val>
-									<Val sGroup="9">193.15</Val>
+									<Val sGroup="9">50</Val>
 									<Val sGroup="10">223.55</Val>
 									<Val sGroup="11">249.97</Val>
-									<Val sGroup="12">259.03</Val>
+									<Val sGroup="12">250.74</Val>
+									<Val sGroup="13">259.03</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1970,6 +1962,7 @@
 									<Val sGroup="10">0.025</Val>
 									<Val sGroup="11">0.025</Val>
 									<Val sGroup="12">0.025</Val>
+									<Val sGroup="13">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -1987,6 +1980,7 @@
 								<Val sGroup="10">standard inverse/IEC</Val>
 								<Val sGroup="11">standard inverse/IEC</Val>
 								<Val sGroup="12">standard inverse/IEC</Val>
+								<Val sGroup="13">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2069,7 +2063,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R43PROT/gcbStatus"/>
-						<SettingControl numOfSGs="10" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B3" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -2079,13 +2073,10 @@
 									<Val sGroup="1">442.42</Val>
 									<Val sGroup="2">400.21</Val>
 									<Val sGroup="3">430.87</Val>
-									<Val sGroup="4">271.13</Val>
-									<Val sGroup="5">311.41</Val>
-									<Val sGroup="6">264.67</Val>
-									<Val sGroup="7">271.51</Val>
-									<Val sGroup="8">280.17</Val>
-									<Val sGroup="9">320.57</Val>
-									<Val sGroup="10">331.54</Val>
+									<Val sGroup="4">209.28</Val>
+									<Val sGroup="5">171.78</Val>
+									<Val sGroup="6">141.61</Val>
+									<Val sGroup="7">96.78</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2099,9 +2090,6 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
-									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2114,9 +2102,6 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
-								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2204,8 +2189,8 @@
 									<Val sGroup="2">226.99</Val>
 									<Val sGroup="3">333.15</Val>
 									<Val sGroup="4">271.87</Val>
-									<Val sGroup="5">205.59</Val>
-									<Val sGroup="6">149.48</Val>
+									<Val sGroup="5">144.49</Val>
+									<Val sGroup="6">116.99</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2309,7 +2294,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R54PROT/gcbStatus"/>
-						<SettingControl numOfSGs="12" actSG="1"/>
+						<SettingControl numOfSGs="13" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -2327,7 +2312,8 @@
 									<Val sGroup="9">486.47</Val>
 									<Val sGroup="10">495.86</Val>
 									<Val sGroup="11">548.41</Val>
-									<Val sGroup="12">560.19</Val>
+									<Val sGroup="12">557.09</Val>
+									<Val sGroup="13">560.19</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2346,6 +2332,7 @@
 									<Val sGroup="10">0.025</Val>
 									<Val sGroup="11">0.025</Val>
 									<Val sGroup="12">0.025</Val>
+									<Val sGroup="13">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2363,6 +2350,7 @@
 								<Val sGroup="10">standard inverse/IEC</Val>
 								<Val sGroup="11">standard inverse/IEC</Val>
 								<Val sGroup="12">standard inverse/IEC</Val>
+								<Val sGroup="13">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2571,7 +2559,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R74PROT/gcbStatus"/>
-						<SettingControl numOfSGs="5" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -2580,9 +2568,10 @@
 								<DAI name="f">
 									<Val sGroup="1">370.29</Val>
 									<Val sGroup="2">300.31</Val>
-									<Val sGroup="3">219.92</Val>
-									<Val sGroup="4">192.86</Val>
-									<Val sGroup="5">303.41</Val>
+									<Val sGroup="3">165.55</Val>
+									<Val sGroup="4">180.91</Val>
+									<Val sGroup="5">115.55</Val>
+									<Val sGroup="6">90.55</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2594,6 +2583,7 @@
 									<Val sGroup="3">0.025</Val>
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
+									<Val sGroup="6">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2604,6 +2594,7 @@
 								<Val sGroup="3">standard inverse/IEC</Val>
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
+								<Val sGroup="6">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2686,7 +2677,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R49PROT/gcbStatus"/>
-						<SettingControl numOfSGs="11" actSG="1"/>
+						<SettingControl numOfSGs="12" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -2701,9 +2692,10 @@
 									<Val sGroup="6">330.46</Val>
 									<Val sGroup="7">244.16</Val>
 									<Val sGroup="8">383.17</Val>
-									<Val sGroup="9">404.94</Val>
-									<Val sGroup="10">422</Val>
-									<Val sGroup="11">425.32</Val>
+									<Val sGroup="9">384.68</Val>
+									<Val sGroup="10">405.05</Val>
+									<Val sGroup="11">422.08</Val>
+									<Val sGroup="12">425.32</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2721,6 +2713,7 @@
 									<Val sGroup="9">0.025</Val>
 									<Val sGroup="10">0.025</Val>
 									<Val sGroup="11">0.025</Val>
+									<Val sGroup="12">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2737,6 +2730,7 @@
 								<Val sGroup="9">standard inverse/IEC</Val>
 								<Val sGroup="10">standard inverse/IEC</Val>
 								<Val sGroup="11">standard inverse/IEC</Val>
+								<Val sGroup="12">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2817,7 +2811,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R94PROT/gcbStatus"/>
-						<SettingControl numOfSGs="10" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B4" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -2825,15 +2819,12 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">202.89</Val>
-									<Val sGroup="2">205.16</Val>
-									<Val sGroup="3">220.17</Val>
+									<Val sGroup="2">157.89</Val>
+									<Val sGroup="3">135.39</Val>
 									<Val sGroup="4">124.9</Val>
 									<Val sGroup="5">139.46</Val>
-									<Val sGroup="6">132.69</Val>
-									<Val sGroup="7">176.71</Val>
-									<Val sGroup="8">228.2</Val>
-									<Val sGroup="9">254.85</Val>
-									<Val sGroup="10">472.17</Val>
+									<Val sGroup="6">78.15</Val>
+									<Val sGroup="7">50</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2847,9 +2838,6 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
-									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2862,9 +2850,6 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
-								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -2947,7 +2932,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R56PROT/gcbStatus"/>
-						<SettingControl numOfSGs="11" actSG="1"/>
+						<SettingControl numOfSGs="12" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -2962,9 +2947,10 @@
 									<Val sGroup="6">314.9</Val>
 									<Val sGroup="7">177.51</Val>
 									<Val sGroup="8">639.83</Val>
-									<Val sGroup="9">772.49</Val>
-									<Val sGroup="10">816.3</Val>
-									<Val sGroup="11">858.7</Val>
+									<Val sGroup="9">760.4</Val>
+									<Val sGroup="10">793.31</Val>
+									<Val sGroup="11">826.13</Val>
+									<Val sGroup="12">858.7</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2982,6 +2968,7 @@
 									<Val sGroup="9">0.025</Val>
 									<Val sGroup="10">0.025</Val>
 									<Val sGroup="11">0.025</Val>
+									<Val sGroup="12">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -2998,6 +2985,7 @@
 								<Val sGroup="9">standard inverse/IEC</Val>
 								<Val sGroup="10">standard inverse/IEC</Val>
 								<Val sGroup="11">standard inverse/IEC</Val>
+								<Val sGroup="12">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3078,7 +3066,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R65PROT/gcbStatus"/>
-						<SettingControl numOfSGs="7" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B5" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -3088,10 +3076,9 @@
 									<Val sGroup="1">277.6</Val>
 									<Val sGroup="2">225.3</Val>
 									<Val sGroup="3">146.38</Val>
-									<Val sGroup="4">309.13</Val>
-									<Val sGroup="5">333.26</Val>
-									<Val sGroup="6">360.42</Val>
-									<Val sGroup="7">438.49</Val>
+									<Val sGroup="4">106.38</Val>
+									<Val sGroup="5">148.58</Val>
+									<Val sGroup="6">66.38</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3104,7 +3091,6 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
-									<Val sGroup="7">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3116,7 +3102,6 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
-								<Val sGroup="7">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3309,7 +3294,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R116PROT/gcbStatus"/>
-						<SettingControl numOfSGs="10" actSG="1"/>
+						<SettingControl numOfSGs="13" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -3317,15 +3302,18 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">235.82</Val>
-									<Val sGroup="2">306.78</Val>
-									<Val sGroup="3">323.46</Val>
-									<Val sGroup="4">308.26</Val>
-									<Val sGroup="5">271.35</Val>
-									<Val sGroup="6">162.42</Val>
-									<Val sGroup="7">240.91</Val>
-									<Val sGroup="8">274.95</Val>
-									<Val sGroup="9">327.99</Val>
-									<Val sGroup="10">355.6</Val>
+									<Val sGroup="2">210.82</Val>
+									<Val sGroup="3">202.52</Val>
+									<Val sGroup="4">160.82</Val>
+									<Val sGroup="5">197.07</Val>
+									<Val sGroup="6">210.78</Val>
+									<Val sGroup="7">170.19</Val>
+									<Val sGroup="8">50</Val>
+									<Val sGroup="9">90.02</Val>
+									<Val sGroup="10">173.78</Val>
+									<Val sGroup="11">251.42</Val>
+									<Val sGroup="12">282.77</Val>
+									<Val sGroup="13">347.62</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3342,6 +3330,9 @@
 									<Val sGroup="8">0.025</Val>
 									<Val sGroup="9">0.025</Val>
 									<Val sGroup="10">0.025</Val>
+									<Val sGroup="11">0.025</Val>
+									<Val sGroup="12">0.025</Val>
+									<Val sGroup="13">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3357,6 +3348,9 @@
 								<Val sGroup="8">standard inverse/IEC</Val>
 								<Val sGroup="9">standard inverse/IEC</Val>
 								<Val sGroup="10">standard inverse/IEC</Val>
+								<Val sGroup="11">standard inverse/IEC</Val>
+								<Val sGroup="12">standard inverse/IEC</Val>
+								<Val sGroup="13">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3552,19 +3546,23 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R126PROT/gcbStatus"/>
-						<SettingControl numOfSGs="6" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B6" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
 						<DOI name="StrVal">
 							<SDI name="setMag">
 								<DAI name="f">
-									<Val sGroup="1">104.69</Val>
-									<Val sGroup="2">128.19</Val>
-									<Val sGroup="3">174.3</Val>
-									<Val sGroup="4">182.1</Val>
-									<Val sGroup="5">191.47</Val>
-									<Val sGroup="6">334.24</Val>
+									<Val sGroup="1">87.18</Val>
+									<Val sGroup="2">79.68</Val>
+									<Val sGroup="3">128.19</Val>
+									<Val sGroup="4">65.03</Val>
+									<Val sGroup="5">72.7</Val>
+									<Val sGroup="6">72</Val>
+									<Val sGroup="7">57.87</Val>
+									<Val sGroup="8">50</Val>
+									<Val sGroup="9">262.29</Val>
+									<Val sGroup="10">318.69</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3577,6 +3575,10 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
+									<Val sGroup="7">0.025</Val>
+									<Val sGroup="8">0.025</Val>
+									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3588,6 +3590,10 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
+								<Val sGroup="7">standard inverse/IEC</Val>
+								<Val sGroup="8">standard inverse/IEC</Val>
+								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -3800,13 +3806,13 @@
 								<DAI name="f">
 									<Val sGroup="1">304.66</Val>
 									<Val sGroup="2">159.33</Val>
-									<Val sGroup="3">239.72</Val>
-									<Val sGroup="4">198.56</Val>
-									<Val sGroup="5">137.7</Val>
-									<Val sGroup="6">205.95</Val>
-									<Val sGroup="7">216</Val>
-									<Val sGroup="8">256.71</Val>
-									<Val sGroup="9">373.18</Val>
+									<Val sGroup="3">136.94</Val>
+									<Val sGroup="4">163.78</Val>
+									<Val sGroup="5">151.9</Val>
+									<Val sGroup="6">70.14</Val>
+									<Val sGroup="7">52.64</Val>
+									<Val sGroup="8">57.73</Val>
+									<Val sGroup="9">307.5</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -3924,7 +3930,7 @@
 							<SDI name="setMag">
 								<DAI name="f">
 									<Val sGroup="1">289.15</Val>
-									<Val sGroup="2">964.51</Val>
+									<Val sGroup="2">111.85</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4238,7 +4244,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R97PROT/gcbStatus"/>
-						<SettingControl numOfSGs="9" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B7" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -4248,12 +4254,10 @@
 									<Val sGroup="1">393.03</Val>
 									<Val sGroup="2">390.91</Val>
 									<Val sGroup="3">245.44</Val>
-									<Val sGroup="4">366.58</Val>
-									<Val sGroup="5">257.43</Val>
-									<Val sGroup="6">394.88</Val>
-									<Val sGroup="7">409.85</Val>
-									<Val sGroup="8">412.26</Val>
-									<Val sGroup="9">557.25</Val>
+									<Val sGroup="4">221.77</Val>
+									<Val sGroup="5">165.44</Val>
+									<Val sGroup="6">125.44</Val>
+									<Val sGroup="7">85.44</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4267,8 +4271,6 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4281,8 +4283,6 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4473,7 +4473,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R109PROT/gcbStatus"/>
-						<SettingControl numOfSGs="10" actSG="1"/>
+						<SettingControl numOfSGs="8" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -4483,13 +4483,11 @@
 									<Val sGroup="1">199.34</Val>
 									<Val sGroup="2">179.34</Val>
 									<Val sGroup="3">159.34</Val>
-									<Val sGroup="4">268.27</Val>
+									<Val sGroup="4">218.33</Val>
 									<Val sGroup="5">217.94</Val>
-									<Val sGroup="6">198.52</Val>
-									<Val sGroup="7">229.24</Val>
-									<Val sGroup="8">333.85</Val>
-									<Val sGroup="9">339.88</Val>
-									<Val sGroup="10">368.22</Val>
+									<Val sGroup="6">179.83</Val>
+									<Val sGroup="7">79.34</Val>
+									<Val sGroup="8">50.17</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4504,8 +4502,6 @@
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
 									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
-									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4519,8 +4515,6 @@
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
 								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
-								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4713,7 +4707,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R149PROT/gcbStatus"/>
-						<SettingControl numOfSGs="11" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B9" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -4726,11 +4720,10 @@
 									<Val sGroup="4">247.44</Val>
 									<Val sGroup="5">248.57</Val>
 									<Val sGroup="6">206.29</Val>
-									<Val sGroup="7">173.69</Val>
-									<Val sGroup="8">142.57</Val>
-									<Val sGroup="9">143.69</Val>
-									<Val sGroup="10">148.24</Val>
-									<Val sGroup="11">368.77</Val>
+									<Val sGroup="7">87.74</Val>
+									<Val sGroup="8">65.24</Val>
+									<Val sGroup="9">50</Val>
+									<Val sGroup="10">56.5</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4747,7 +4740,6 @@
 									<Val sGroup="8">0.025</Val>
 									<Val sGroup="9">0.025</Val>
 									<Val sGroup="10">0.025</Val>
-									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4763,7 +4755,6 @@
 								<Val sGroup="8">standard inverse/IEC</Val>
 								<Val sGroup="9">standard inverse/IEC</Val>
 								<Val sGroup="10">standard inverse/IEC</Val>
-								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4844,7 +4835,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1011PROT/gcbStatus"/>
-						<SettingControl numOfSGs="9" actSG="1"/>
+						<SettingControl numOfSGs="6" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B11" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -4855,11 +4846,8 @@
 									<Val sGroup="2">273.1</Val>
 									<Val sGroup="3">278.39</Val>
 									<Val sGroup="4">271.49</Val>
-									<Val sGroup="5">138.62</Val>
-									<Val sGroup="6">163.4</Val>
-									<Val sGroup="7">169.43</Val>
-									<Val sGroup="8">169.47</Val>
-									<Val sGroup="9">174.67</Val>
+									<Val sGroup="5">138.1</Val>
+									<Val sGroup="6">50</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4872,9 +4860,6 @@
 									<Val sGroup="4">0.025</Val>
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
-									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4886,9 +4871,6 @@
 								<Val sGroup="4">standard inverse/IEC</Val>
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
-								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -4965,7 +4947,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1110PROT/gcbStatus"/>
-						<SettingControl numOfSGs="10" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B10" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -4978,10 +4960,7 @@
 									<Val sGroup="4">256.17</Val>
 									<Val sGroup="5">155.2</Val>
 									<Val sGroup="6">117.7</Val>
-									<Val sGroup="7">164.72</Val>
-									<Val sGroup="8">167.46</Val>
-									<Val sGroup="9">169.59</Val>
-									<Val sGroup="10">205.23</Val>
+									<Val sGroup="7">50</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -4995,9 +4974,6 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
-									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -5010,9 +4986,6 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
-								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -5089,7 +5062,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1213PROT/gcbStatus"/>
-						<SettingControl numOfSGs="11" actSG="1"/>
+						<SettingControl numOfSGs="7" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -5102,11 +5075,7 @@
 									<Val sGroup="4">248.58</Val>
 									<Val sGroup="5">159</Val>
 									<Val sGroup="6">86.23</Val>
-									<Val sGroup="7">76.87</Val>
-									<Val sGroup="8">139.69</Val>
-									<Val sGroup="9">142.91</Val>
-									<Val sGroup="10">143.68</Val>
-									<Val sGroup="11">143.84</Val>
+									<Val sGroup="7">50</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -5120,10 +5089,6 @@
 									<Val sGroup="5">0.025</Val>
 									<Val sGroup="6">0.025</Val>
 									<Val sGroup="7">0.025</Val>
-									<Val sGroup="8">0.025</Val>
-									<Val sGroup="9">0.025</Val>
-									<Val sGroup="10">0.025</Val>
-									<Val sGroup="11">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -5136,10 +5101,6 @@
 								<Val sGroup="5">standard inverse/IEC</Val>
 								<Val sGroup="6">standard inverse/IEC</Val>
 								<Val sGroup="7">standard inverse/IEC</Val>
-								<Val sGroup="8">standard inverse/IEC</Val>
-								<Val sGroup="9">standard inverse/IEC</Val>
-								<Val sGroup="10">standard inverse/IEC</Val>
-								<Val sGroup="11">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>
@@ -5230,7 +5191,7 @@
 									<Val sGroup="3">288.85</Val>
 									<Val sGroup="4">243.85</Val>
 									<Val sGroup="5">198.85</Val>
-									<Val sGroup="6">189.78</Val>
+									<Val sGroup="6">153.85</Val>
 									<Val sGroup="7">108.85</Val>
 								</DAI>
 							</SDI>
@@ -5346,7 +5307,7 @@
 									<Val sGroup="4">266.54</Val>
 									<Val sGroup="5">160.86</Val>
 									<Val sGroup="6">120.86</Val>
-									<Val sGroup="7">230.86</Val>
+									<Val sGroup="7">50</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -5448,7 +5409,7 @@
 							<ExtRef desc="source S8 in service" iedName="GRID" ldInst="STATE" prefix="SRC_S8" lnClass="GGIO" lnInst="1" doName="Ind1" daName="stVal" intAddr="role=grid_condition;sig=source;source=S8" serviceType="GOOSE" srcLDInst="STATE" srcLNClass="LLN0" srcCBName="gcbGrid"/>
 						</Inputs>
 						<GSEControl desc="relay status" name="gcbStatus" datSet="dsStatus" confRev="1" type="GOOSE" appID="R1413PROT/gcbStatus"/>
-						<SettingControl numOfSGs="9" actSG="1"/>
+						<SettingControl numOfSGs="10" actSG="1"/>
 					</LN0>
 					<LN lnClass="LPHD" inst="1" lnType="LPHD_Std"/>
 					<LN desc="directional overcurrent towards B13" lnClass="PTOC" inst="1" lnType="PTOC_Dir">
@@ -5459,11 +5420,12 @@
 									<Val sGroup="2">415.82</Val>
 									<Val sGroup="3">396.88</Val>
 									<Val sGroup="4">243.04</Val>
-									<Val sGroup="5">155.94</Val>
-									<Val sGroup="6">138.69</Val>
+									<Val sGroup="5">143.5</Val>
+									<Val sGroup="6">50</Val>
 									<Val sGroup="7">354.62</Val>
 									<Val sGroup="8">427.75</Val>
-									<Val sGroup="9">487.93</Val>
+									<Val sGroup="9">428.31</Val>
+									<Val sGroup="10">487.93</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -5479,6 +5441,7 @@
 									<Val sGroup="7">0.025</Val>
 									<Val sGroup="8">0.025</Val>
 									<Val sGroup="9">0.025</Val>
+									<Val sGroup="10">0.025</Val>
 								</DAI>
 							</SDI>
 						</DOI>
@@ -5493,6 +5456,7 @@
 								<Val sGroup="7">standard inverse/IEC</Val>
 								<Val sGroup="8">standard inverse/IEC</Val>
 								<Val sGroup="9">standard inverse/IEC</Val>
+								<Val sGroup="10">standard inverse/IEC</Val>
 							</DAI>
 						</DOI>
 						<Inputs>

@@ -61,9 +61,10 @@ MIN_PICKUP_A = 50.0    # and never below this: a relay's lowest setting (5 % of 
 def condition_tables(table: FaultCurrentTable
                      ) -> tuple[dict[GridCondition, float], dict[GridCondition, float]]:
     """The table's cells as conditions: the minimum fault current of each, and the load
-    floor no pickup in it may undercut: the highest of twice the relay's steady load in the
-    condition, 10 % above its peak after the clearing that leads into it, 10 % above its
-    peak for a fault on a remote line (ied.grid.contingency), and MIN_PICKUP_A."""
+    floor no pickup in it may undercut: the highest of twice the relay's steady forward load
+    in the condition (a reverse load cannot pick up a relay that looks forward only), 10 %
+    above its peak after the clearing that leads into it, 10 % above its peak for a fault
+    on a remote line (ied.grid.contingency), and MIN_PICKUP_A."""
     faults, floors = {}, {}
     for i, line in enumerate(table.rows):
         for j, source in enumerate(table.columns):
@@ -75,7 +76,7 @@ def condition_tables(table: FaultCurrentTable
             after = np.nan_to_num(table.recovery_a[i, j], nan=0.0)
             through = np.nan_to_num(table.through_a[i, j], nan=0.0)
             faults[condition] = value
-            floors[condition] = max(MIN_PICKUP_A, LOAD_MARGIN * abs(float(table.load_a[i, j])),
+            floors[condition] = max(MIN_PICKUP_A, LOAD_MARGIN * max(0.0, float(table.load_a[i, j])),
                                     RECOVERY_MARGIN * float(max(after, through)))
     return faults, floors
 

@@ -8,8 +8,10 @@ the two pole currents) from inception until the breakers would have interrupted 
 (t_TR + t_CBop + t_Arc of eq. (1), 24 ms): "the minimum fault current is the fault current
 peak value". Rows are line outages (plus "none"), columns source outages (plus "none"),
 so each cell is a single or a double contingency; the relay's own line out is N/D.
-Beside each value the table keeps the relay's load current in that condition before the
-fault (the floor of the pickup rule, "twice the nominal line load"): a cell whose fault
+Beside each value the table keeps the relay's forward load current in that condition before
+the fault (the floor of the pickup rule, "twice the nominal line load"; negative where the
+load flows out of the line at the relay, which a relay picking up on forward current only
+never sees as load to stay above): a cell whose fault
 current is not well above it is a condition in which the relay has no infeed.
 
 Two more currents come from clearing runs, one per line and source column: a mid-line
@@ -53,7 +55,8 @@ class FaultCurrentTable:
     rows: tuple[str, ...]      # line out: "none", then every line
     columns: tuple[str, ...]   # source out: "none", then every source
     values: NDArray[np.float64]  # (rows, columns) peak amperes; NaN = N/D
-    load_a: NDArray[np.float64]  # (rows, columns) prefault |forward current|; NaN = N/D
+    load_a: NDArray[np.float64]  # (rows, columns) prefault forward current (larger pole),
+    #                            negative when the load flows in reverse; NaN = N/D
     recovery_a: NDArray[np.float64]  # (rows, columns) peak forward current after the row's
     #                                  line was cleared of a fault; NaN = N/D or row "none"
     through_a: NDArray[np.float64]   # (rows, columns) peak forward current for remote faults;
@@ -165,7 +168,7 @@ def _condition_peaks(task: _Condition) -> _Result:
     peaks = dict.fromkeys(task.relays, float("nan"))
     loads = dict.fromkeys(task.relays, float("nan"))
     if live:
-        prefault = np.abs(model.sample().relay_currents).max(axis=1)
+        prefault = model.sample().relay_currents.max(axis=1)
         loads.update((name, float(prefault[model.relay_names.index(name)])) for name in live)
         faults = [zone_end_fault(grid, name, task.kind, task.resistance_ohm) for name in live]
         found = peak_forward_currents(model, faults, live, task.window_s)

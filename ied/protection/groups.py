@@ -21,7 +21,8 @@ raised to the highest floor among its members. A condition whose minimum fault c
 not exceed its floor, or whose floor lies above its group's lower bound, is one in which
 the relay cannot tell its zone's fault from load: it is kept in the map as "blind" and
 selects the most sensitive group whose pickup clears its floor. Where no group does so
-within the tolerance, up to MAX_BLIND_GROUPS groups are added at such floors. The relay
+within the tolerance, up to MAX_BLIND_GROUPS groups are added at such floors, chosen to raise the
+pickups over the floors the least (`blind_pickups`). The relay
 stays quiet on load, and still sees the fault current that rises above its floor.
 
 Currents are setting steps of 0.01 A and time multipliers of 0.005, as a relay takes them:
@@ -40,7 +41,7 @@ from ied.protection.curves import validate_time_multiplier
 
 _SLACK_A = 1e-6  # rounding allowance when bounds read back from a file are checked
 AMPS_STEP = 0.01  # setting step of every current (StrVal, bounds, table values)
-MAX_BLIND_GROUPS = 4  # at most this many groups added for conditions the relay is blind in
+MAX_BLIND_GROUPS = 5  # at most this many groups added for conditions the relay is blind in
 TIME_MULTIPLIER_STEP = 0.005
 
 
@@ -297,10 +298,8 @@ def derive_setting_groups(
     unmet = sorted({floor[c] for c in blind
                     if not any(floor[c] <= g.pickup_a <= floor[c] * (1 + tolerance)
                                for g in groups)})
-    chunks = [unmet[k * len(unmet) // MAX_BLIND_GROUPS:(k + 1) * len(unmet) // MAX_BLIND_GROUPS]
-              for k in range(MAX_BLIND_GROUPS)]
-    for chunk in filter(None, chunks):  # groups as sensitive as the floors allow
-        groups.append(SettingGroup(len(groups) + 1, chunk[-1], chunk[-1] + width_a, chunk[-1],
+    for pickup in blind_pickups(unmet, MAX_BLIND_GROUPS):
+        groups.append(SettingGroup(len(groups) + 1, pickup, pickup + width_a, pickup,
                                    multiplier, curve))
     for c in blind:
         fits = [g for g in groups if g.pickup_a >= floor[c]]
@@ -310,6 +309,35 @@ def derive_setting_groups(
         for c, v in sorted(faults.items(), key=lambda item: (-item[1], str(item[0])))
     )
     return SettingGroups(relay, width_a, tuple(groups), selection)
+
+
+def blind_pickups(floors: list[float], most: int) -> list[float]:
+    """Pickups for the ascending floors no group meets, at most `most` of them: the split
+    of the floors into runs, each run set at its highest floor, that least raises pickups
+    over floors (the sum of pickup / floor - 1). A low floor far from the others keeps a
+    group of its own: a relay that needs 52 A is not set at 844 A because its 844 A
+    conditions are more numerous."""
+    n = len(floors)
+    inverse_sums = [0.0]
+    for value in floors:
+        inverse_sums.append(inverse_sums[-1] + 1.0 / value)
+
+    def excess(i: int, j: int) -> float:  # floors[i..j] set at floors[j]
+        return floors[j] * (inverse_sums[j + 1] - inverse_sums[i]) - (j - i + 1)
+
+    best = {(0, 0): (0.0, 0)}  # (runs, floors covered) -> (excess, where the last run began)
+    for runs in range(1, min(most, n) + 1):
+        for j in range(runs, n + 1):
+            best[runs, j] = min((best[runs - 1, i][0] + excess(i, j - 1), i)
+                                for i in range(runs - 1, j) if (runs - 1, i) in best)
+    if not n:
+        return []
+    runs = min(range(1, min(most, n) + 1), key=lambda k: (best[k, n][0], k))
+    pickups, j = [], n
+    for k in range(runs, 0, -1):
+        pickups.append(floors[j - 1])
+        j = best[k, j][1]
+    return pickups[::-1]
 
 
 def _bins(faults: Mapping[GridCondition, float], tolerance: float, width: float | None,

@@ -81,7 +81,7 @@ def test_table_keeps_the_prefault_load_current(grid: Grid,
                                                r12_table) -> None:  # type: ignore[no-untyped-def]
     table = r12_table["R21"]
     model = GridModel(grid, line_outages=["L25"], source_outages=["S2"])
-    expected = np.abs(model.sample().relay_currents[model.relay_names.index("R21")]).max()
+    expected = model.sample().relay_currents[model.relay_names.index("R21")].max()
     assert table.load_a[table.rows.index("L25"), table.columns.index("S2")] == \
         pytest.approx(expected)
     assert np.isnan(table.load_a[table.rows.index("L12")]).all()
