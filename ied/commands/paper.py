@@ -5,11 +5,11 @@
     ied paper --selectivity [--lines L12,L23,...] [--out out/paper]
 
 The tables replay runs every cell of Tables IV and V (ied/fleet/paper_tables.py) as an
-`ied fleet` scenario. The fleet is started once per set of relays that run (Table IV's; each
-Table V row's, without its failed relay), and its cells run back to back, the grid loading
-each cell's pre-fault state (ied.grid.programme). The run is then cut into one folder per
+`ied fleet` scenario. The fleet is started once and the cells run back to back, the grid
+loading each cell's pre-fault state (ied.grid.programme); a Table V cell's failed relay is
+failed silent in that cell only (ied.relay.silence). The run is then cut into one folder per
 cell, DIR/<cell>/, with its report, figure, capture and logs as if it had run alone; the
-whole run's capture and logs stay in DIR/runs/<relays>/. DIR/results.json holds one object
+whole run's capture and logs stay in DIR/runs/tables/. DIR/results.json holds one object
 per cell (table, line, outage, case, r12_ms, si_ms, paper_ms, paper_si_ms, rule,
 breakers_open, cleared, ...) and DIR/report.md both tables laid out as the paper's, ours
 beside theirs.
@@ -38,6 +38,7 @@ from ied.fleet import paper_tables
 from ied.fleet.cut import cut_run
 from ied.fleet.report import WrittenReport, write_report
 from ied.fleet.run import FleetRun, run_scenario
+from ied.grid.programme import Programme
 from ied.grid.scenario import Scenario, load_scenario
 from ied.grid.topology import Grid, load_grid
 from ied.relay.settings_files import load_groups
@@ -99,17 +100,21 @@ def _subset(text: str | None, known: list[str], what: str) -> list[str]:
 def _run_cells(args: argparse.Namespace, grid: Grid, specs: Sequence[dict[str, Any]],
                folders: Sequence[Path], relays: list[str],
                name: str) -> list[tuple[Scenario, FleetRun]]:
-    """The scenarios back to back on one fleet of `relays` (ied.grid.programme), the run
-    cut into one folder per scenario, each with its scenario, capture and logs. The whole
-    run's capture and logs, the rests between cells with them, stay in DIR/runs/<name>/."""
+    """The scenarios back to back on one fleet of `relays` (ied.grid.programme), each
+    scenario's silenced relays failed silent in its cell, the run cut into one folder per
+    scenario, each with its scenario, capture and logs. The whole run's capture and logs,
+    the rests between cells with them, stay in DIR/runs/<name>/."""
     paths = []
     for spec, folder in zip(specs, folders, strict=True):
         folder.mkdir(parents=True, exist_ok=True)
         paths.append(folder / "scenario.yaml")
         paths[-1].write_text(yaml.safe_dump(dict(spec), sort_keys=False))
     scenarios = [load_scenario(path, grid) for path in paths]
+    programme = Programme.back_to_back(scenarios)
+    running = [r for r in relays if r not in programme.silenced_relays]
     whole = run_scenario(scl=args.scl, settings=args.settings, config=args.config,
-                         scenario=paths, relays=relays, rate=None,
+                         scenario=paths, relays=running, rate=None,
+                         silent={r: programme.silent_windows(r) for r in running},
                          out=args.out / "runs" / name,
                          progress=lambda text: _progress(f"{name}: {text}"))
     cells = cut_run(whole, "GRID", folders)
@@ -148,24 +153,17 @@ def _tables(args: argparse.Namespace, grid: Grid, wiring: GridWiring,
     fleet = paper_tables.neighbourhood(grid) if args.fleet == "neighbourhood" else relays
     cells = paper_tables.cells(tables, columns, args.fault, rows)
     specs = {cell: paper_tables.scenario(cell, grid) for cell in cells}
-    fleets: dict[tuple[str, ...], list[paper_tables.Cell]] = {}
-    for cell in cells:  # one fleet per set of relays that run; its cells back to back
-        fleets.setdefault(tuple(specs[cell].get("silenced_relays", [])), []).append(cell)
+    _progress(f"{len(cells)} cells back to back on one fleet of {len(fleet)} relays, "
+              "each Table V cell's failed relay silent in it")
+    done = _run_cells(args, grid, [specs[c] for c in cells],
+                      [args.out / c.slug for c in cells], fleet, "tables")
     results = []
-    k = 0
-    for silenced, group in fleets.items():
-        running = [r for r in fleet if r not in silenced]
-        name = "relays-" + ("all" if not silenced else "without-" + "-".join(silenced))
-        _progress(f"{len(group)} cells back to back on one fleet of {len(running)} relays "
-                  f"({name})")
-        done = _run_cells(args, grid, [specs[c] for c in group],
-                          [args.out / c.slug for c in group], running, name)
-        for cell, (scenario, cell_run) in zip(group, done, strict=True):
-            k += 1
-            result, summary = _table_result(args, grid, wiring, times, cell, scenario,
-                                            cell_run, running)
-            results.append(result)
-            _progress(f"[{k}/{len(cells)}] {cell.slug}: {summary}")
+    for k, (cell, (scenario, cell_run)) in enumerate(zip(cells, done, strict=True), start=1):
+        running = [r for r in fleet if r not in scenario.silenced_relays]
+        result, summary = _table_result(args, grid, wiring, times, cell, scenario,
+                                        cell_run, running)
+        results.append(result)
+        _progress(f"[{k}/{len(cells)}] {cell.slug}: {summary}")
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "results.json").write_text(json.dumps(results, indent=1) + "\n")
     label = (f"R12 and the relays of the lines at {paper_tables.bus_of_adjacent(grid)} "

@@ -1,14 +1,15 @@
 """`ied relay`: one relay IED as a process, configured from SCL.
 
     ied relay --scl scl/microgrid.scd --ied R12 --iface eth0 [--settings FILE] [--simulation]
-              [--keys FILE]
+              [--keys FILE] [--silent START:END ...]
 
 It publishes its status GOOSE, subscribes to what its ExtRefs name, runs the Fig. 7 machine
 and logs every decision as a JSON line. SIGTERM stops it cleanly. A read-only status query
 is served on a Unix socket (`ied status R12`); beside it, `R12.pace` tells the simulator
 which sample the relay has processed, and the relay's communication runs on the fleet clock
 the simulator publishes there (docs/pacing.md). With `--keys`, the streams the key file lists
-are signed or must carry a valid IEC 62351-6 tag (ied.security.streams). Exit codes: 2
+are signed or must carry a valid IEC 62351-6 tag (ied.security.streams). `--silent 1:2`
+fails the relay silent from model second 1 to 2 (ied.relay.silence). Exit codes: 2
 configuration, 3 link.
 
 GOOSE and SV arrive on two rings of their own (docs/flood.md): a GOOSE flood fills only the
@@ -31,6 +32,7 @@ from ied.goose.stream import GOOSE_ETHERTYPE
 from ied.link.raw import RawLink
 from ied.relay.node import NOTHING, RelayNode
 from ied.relay.settings_files import load_groups, load_protection
+from ied.relay.silence import SilentWindow
 from ied.relay.status import STATUS_DIR, StatusServer, socket_path
 from ied.relay.wiring import relay_wiring
 from ied.runtime.daemon import Daemon
@@ -62,7 +64,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="simulation mode: send and accept simulation frames")
     p.add_argument("--status-socket", type=Path, default=None,
                    help=f"Unix socket for `ied status` (default {STATUS_DIR}/<IED>.sock)")
+    p.add_argument("--silent", type=_window, action="append", default=[],
+                   metavar="START:END",
+                   help="model seconds in which the relay is failed silent (END may be left "
+                        "out: to the end); repeatable")
     p.set_defaults(func=run)
+
+
+def _window(text: str) -> SilentWindow:
+    try:
+        return SilentWindow.parse(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -85,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
     goose_link, sv_link = links["goose"], links["sv"]
     daemon.closing(sv_link.close)
     node = RelayNode(wiring, groups, protection, goose_link.mac, simulation=args.simulation,
-                     keys=keys)
+                     keys=keys, silent=args.silent)
 
     def status() -> dict[str, Any]:
         """The node's status and what each ring's kernel side let through and dropped."""

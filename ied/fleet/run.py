@@ -13,7 +13,7 @@ import subprocess
 import sys
 import time
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
@@ -22,6 +22,7 @@ from ied.fleet.impaired import ImpairmentPlan, ImpairmentStage
 from ied.fleet.lab import Lab, LabError, wait_until
 from ied.fleet.supervisor import Kill, Restart, Supervisor
 from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
+from ied.relay.silence import SilentWindow
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
 from ied.runtime.child_output import LogFollower, ProcessLineError, has_event
@@ -88,10 +89,11 @@ def wait_for_event(path: Path, event: str, proc: subprocess.Popen[bytes],
 
 
 def _wait_until_heard(wirings: dict[str, RelayWiring], sockets: Callable[[str], Path],
-                      timeout: float) -> None:
-    """Until every relay has heard each running neighbour: started one after the other, a
-    relay misses the first bursts of those started before it, and hears their heartbeat."""
-    running = {w.status.gocb_ref for w in wirings.values()}
+                      timeout: float, quiet: Collection[str] = ()) -> None:
+    """Until every relay has heard each running neighbour but the `quiet` ones (silent
+    from the start): started one after the other, a relay misses the first bursts of those
+    started before it, and hears their heartbeat."""
+    running = {w.status.gocb_ref for name, w in wirings.items() if name not in quiet}
     waiting = set(wirings)
 
     def ready() -> bool:
@@ -186,8 +188,10 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
               relay_argv: Callable[[str], list[str]], status_socket: Callable[[str], Path],
               out: Path, progress: Callable[[str], None], grid_name: str = "GRID",
               kills: Sequence[Kill] = (), restart_after: float = 0.0,
-              impairment: ImpairmentPlan | None = None) -> FleetRun:
-    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does).
+              impairment: ImpairmentPlan | None = None,
+              quiet: Collection[str] = ()) -> FleetRun:
+    """Start the relays, then the grid with `grid_argv` (it ends when its scenario does);
+    `quiet` relays are silent from the start, and not waited for to be heard.
     While it runs, a relay that dies is started again and `kills` are carried out
     (ied.fleet.supervisor); the grid keeps its board beside the status sockets. With
     `impairment`, its ports (hosts) reach the bridge through the impairment stage."""
@@ -237,7 +241,7 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
                 wait_for_event(logs[name], RELAY_RUNNING, procs[name])
                 if n % 10 == 0 or n == len(relays):
                     progress(f"{n}/{len(relays)} relays running")
-            _wait_until_heard(wirings, status_socket, START_TIMEOUT)
+            _wait_until_heard(wirings, status_socket, START_TIMEOUT, quiet)
             progress("every relay hears its neighbours")
             files.append(logs[grid_name].open("wb"))
             progress("starting the grid-state publisher; the scenario runs")
@@ -280,11 +284,14 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path | Se
                  progress: Callable[[str], None], kills: Sequence[Kill] = (),
                  restart_after: float = 0.0,
                  impairment: ImpairmentPlan | None = None,
-                 keys: Path | None = None) -> FleetRun:
+                 keys: Path | None = None,
+                 silent: Mapping[str, Sequence[SilentWindow]] | None = None) -> FleetRun:
     """`run_fleet` for `ied fleet`'s command lines: every process from the same SCL,
     settings, configuration and key file (if any), status sockets and progress marks under
     out/run, and only the merging units some running relay listens to. Several scenarios
-    run back to back on one fleet (ied.grid.programme)."""
+    run back to back on one fleet (ied.grid.programme); a relay with `silent` windows is
+    failed silent in them (ied.relay.silence)."""
+    silent = silent or {}
     wiring = grid_wiring(load(scl), "GRID")
     common = ["--scl", str(scl.resolve()), "--iface", "eth0",
               *(["--keys", str(keys.resolve())] if keys is not None else [])]
@@ -296,6 +303,8 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path | Se
     return run_fleet(
         scl=scl, relays=relays, out=out, progress=progress, kills=kills,
         restart_after=restart_after, impairment=impairment,
+        quiet=[name for name, windows in silent.items()
+               if any(w.covers(0.0) for w in windows)],
         grid_argv=["grid", *common,
                    *(arg for path in ([scenario] if isinstance(scenario, Path) else scenario)
                      for arg in ("--scenario", str(path.resolve()))),
@@ -306,5 +315,7 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path | Se
         relay_argv=lambda name: ["relay", *common, "--ied", name,
                                  "--settings", str(settings.resolve()),
                                  "--config", str(config.resolve()),
-                                 "--status-socket", str(socket(name))],
+                                 "--status-socket", str(socket(name)),
+                                 *(arg for w in silent.get(name, ())
+                                   for arg in ("--silent", w.text()))],
         status_socket=socket)

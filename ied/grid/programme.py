@@ -7,6 +7,10 @@ trip (the seal-in is 50 ms), a picked-up one resets, and a breaker still opening
 before the next cell's pre-fault state is loaded. A whole second, because the merging
 units' smpCnt wraps each second: a cell's capture, cut at its start, counts its own model
 time from 0, as a capture of that scenario alone would.
+
+A relay a cell silences (Table V's failed relay) is failed silent from that cell's start to
+the next cell's (`silent_windows`, ied.relay.silence): the fleet runs it throughout, and the
+cells after hear it again. One that every cell silences need not run at all.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ied.grid.scenario import Scenario
+from ied.relay.silence import SilentWindow
 
 REST_S = 0.2  # model seconds without a fault between one cell's end and the next one's start
 SAME_INSTANT_S = 1e-9  # model times closer than this are one instant (samples are >= 20 us apart)
@@ -45,5 +50,19 @@ class Programme:
 
     @property
     def silenced_relays(self) -> frozenset[str]:
-        """Relays mute in any cell: a programme runs one set of relays throughout."""
-        return frozenset(r for cell in self.cells for r in cell.silenced_relays)
+        """Relays silent in every cell: the fleet leaves them out, the grid ignores them."""
+        return frozenset.intersection(*(frozenset(c.silenced_relays) for c in self.cells))
+
+    def silent_windows(self, relay: str) -> tuple[SilentWindow, ...]:
+        """When `relay` is failed silent: from the start of each cell that silences it to
+        the next cell's start (to the end after the last), cells in a row joined."""
+        windows: list[SilentWindow] = []
+        for k, cell in enumerate(self.cells):
+            if relay not in cell.silenced_relays:
+                continue
+            end = self.starts[k + 1] if k + 1 < len(self.cells) else None
+            if windows and windows[-1].end_s == self.starts[k]:
+                windows[-1] = SilentWindow(windows[-1].start_s, end)
+            else:
+                windows.append(SilentWindow(self.starts[k], end))
+        return tuple(windows)

@@ -15,7 +15,7 @@ wall clock slows the protection down with it instead of breaking its selectivity
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from functools import cache, partial
 from typing import Any
@@ -30,9 +30,12 @@ from ied.protection import events as pe
 from ied.protection.groups import GridCondition, SettingGroups
 from ied.protection.machine import RelayMachine, State
 from ied.protection.settings import ProtectionSettings
+from ied.relay.silence import SilentWindow
 from ied.relay.wiring import MILLIAMPS, RelayWiring
 from ied.runtime.log_events import (
     DECISION,
+    RELAY_SILENT,
+    RELAY_SPEAKING,
     SUPERVISION,
     LogRecord,
     decision_record,
@@ -53,15 +56,18 @@ QUALITY_VALIDITY_MASK = 0x3  # 9-2LE quality bits 0-1: 00 good
 
 @dataclass(slots=True)
 class Output:
-    """What one input produced: frames to send, protection decisions, wire events."""
+    """What one input produced: frames to send, protection decisions, wire events, and
+    other lines for the log."""
 
     frames: list[bytes] = field(default_factory=list)
     decisions: list[pe.Decision] = field(default_factory=list)
     wire: list[WireEvent] = field(default_factory=list)
+    notes: list[LogRecord] = field(default_factory=list)
 
     def records(self) -> Iterator[LogRecord]:
-        """What to log once the frames are sent: the decisions, then the wire events
-        (rejected frames at debug level)."""
+        """What to log once the frames are sent: the notes, the decisions, then the wire
+        events (rejected frames at debug level)."""
+        yield from self.notes
         for decision in self.decisions:
             yield LogRecord("info", DECISION, partial(decision_record, decision))
         for wire in self.wire:
@@ -136,9 +142,11 @@ def ethertype(frame: bytes) -> int:
 class RelayNode:
     def __init__(self, wiring: RelayWiring, groups: SettingGroups,
                  settings: ProtectionSettings, src_mac: bytes, *,
-                 simulation: bool = False, keys: KeyStore | None = None) -> None:
+                 simulation: bool = False, keys: KeyStore | None = None,
+                 silent: Sequence[SilentWindow] = ()) -> None:
         """`keys` (a key file's): the streams it lists are signed (the status) or must
-        carry a valid tag (everything subscribed), as ied.security.streams says."""
+        carry a valid tag (everything subscribed), as ied.security.streams says. In the
+        `silent` windows of model time the relay is failed silent (ied.relay.silence)."""
         self.wiring = wiring
         self.machine = RelayMachine(wiring.name, wiring.roles, groups, settings)
         self._neighbours = {n.stream.gocb_ref: n for n in wiring.neighbours}
@@ -161,6 +169,8 @@ class RelayNode:
         self._rest_stream = (mu.dst_mac + mu.appid.to_bytes(2, "big")
                              + mu.conf_rev.to_bytes(4, "big") + mu.sv_id.encode("ascii"))
         self._published: tuple[bool, int, bool, int, int] | None = None
+        self.silent = tuple(silent)
+        self._silenced = False
 
     # -- what the relay shows ---------------------------------------------------------
 
@@ -186,7 +196,8 @@ class RelayNode:
             "condition": m.condition.to_dict(),
             "pickup_a": m.active_group.pickup_a, "current_a": self.gate.current,
             "sample_time_s": self.gate.time,
-            "health": self.health(), "stale_streams": sorted(self._stale),
+            "health": self.health(), "silent": self._silenced,
+            "stale_streams": sorted(self._stale),
             "unheard_streams": self.goose_in.unheard(),
             "neighbours_picked_up": list(m.neighbours_picked_up),
             "stNum": self.publisher.pdu.st_num if self.publisher.pdu else None,
@@ -278,8 +289,10 @@ class RelayNode:
             self._on_goose(event, now, out)
         for event in self.sv_in.poll(now):
             self._on_sv(event, now, out)
-        out.frames += self.publisher.poll(now, utc)
+        retransmitted = self.publisher.poll(now, utc)
         self._publish(out, now, utc)
+        if not self._silenced:
+            out.frames += retransmitted
         return out
 
     # -- internals --------------------------------------------------------------------
@@ -354,10 +367,27 @@ class RelayNode:
             out.decisions += self.machine.grid_condition(condition, self.gate.time,
                                                          open_breakers)
 
+    def _silence(self, out: Output) -> bool:
+        """Whether the sample clock is in a silent window now; its edges go to the log.
+        While one is ahead, every sample comes to Python, so the edge is seen on time."""
+        time_s = self.gate.time
+        silent = any(w.covers(time_s) for w in self.silent)
+        if silent != self._silenced:
+            self._silenced = silent
+            self._published = None  # on leaving: the state goes out at this sample
+            out.notes.append(LogRecord("info", RELAY_SILENT if silent else RELAY_SPEAKING,
+                                       partial(dict, time=time_s)))
+        if silent:
+            out.decisions.clear()  # a failed relay's decisions reach nobody
+        return silent
+
     def _publish(self, out: Output, now: float, utc: float) -> None:
         m = self.machine
         at_rest = m.state is State.IDLE and m.pending_group is None and not self._current_lost
-        self.gate.pickup_a = m.active_group.pickup_a if at_rest else None
+        ahead = any(w.end_s is not None and w.end_s > self.gate.time for w in self.silent)
+        self.gate.pickup_a = m.active_group.pickup_a if at_rest and not ahead else None
+        if self.silent and self._silence(out):
+            return
         key = self._status_key()
         if key != self._published:
             self._published = key

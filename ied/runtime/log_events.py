@@ -21,6 +21,8 @@ from ied.supervision import WireEvent
 RELAY_RUNNING = "relay running"
 RELAY_STOPPED = "relay stopped"
 RELAY_RESTARTED = "relay restarted"  # written by the fleet runner into the relay's log
+RELAY_SILENT = "relay silent"        # a failed-silent window begins (ied.relay.silence)
+RELAY_SPEAKING = "relay speaking"    # and ends
 GRID_RUNNING = "grid running"
 GRID_STOPPED = "grid stopped"
 DECISION = "decision"          # a relay's protection decision; the field `decision` names it

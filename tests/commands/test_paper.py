@@ -1,7 +1,7 @@
-"""`ied paper` live: one cell per row of Tables IV and V on R12's neighbourhood, the cells
-of one set of relays back to back on one fleet, and `--selectivity` on the whole fleet for
-the line whose far end cannot see its zone-end fault (R126 is blind there: R612 and R126
-must still clear L612 alone)."""
+"""`ied paper` live: one cell per row of Tables IV and V on R12's neighbourhood, back to
+back on one fleet started once (Table V's failed relays silent in their cells), and
+`--selectivity` on the whole fleet for the line whose far end cannot see its zone-end fault
+(R126 is blind there: R612 and R126 must still clear L612 alone)."""
 
 from __future__ import annotations
 
@@ -55,14 +55,24 @@ def test_one_cell_per_row_of_both_tables(lab_tools: None, tmp_path: Path) -> Non
     cell = tmp_path / "V-L23-none-pole-pole"
     assert (cell / "capture.pcap").stat().st_size > 0
     assert (cell / "currents.png").stat().st_size > 0
-    # Table IV's four cells back to back on one fleet; each Table V row on one of its own
-    grid_log = (tmp_path / "runs" / "relays-all" / "logs" / "GRID.jsonl").read_text()
-    assert [json.loads(line).get("cell") for line in grid_log.splitlines()
-            if '"cell started"' in line] == [0, 1, 2, 3]
-    assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == [
-        "relays-all", "relays-without-R21", "relays-without-R23", "relays-without-R24",
-        "relays-without-R25"]
-
+    # all eight cells back to back on one fleet started once
+    assert [p.name for p in (tmp_path / "runs").iterdir()] == ["tables"]
+    logs = tmp_path / "runs" / "tables" / "logs"
+    records = [json.loads(line) for line in (logs / "GRID.jsonl").read_text().splitlines()]
+    starts = [r["model_time_s"] for r in records if r.get("event") == "cell started"]
+    assert [r["cell"] for r in records if r.get("event") == "cell started"] == list(range(8))
+    # each Table V cell's failed relay silent in its cell only, and heard in the next
+    for k, r in enumerate(results):
+        if r["table"] != "V":
+            continue
+        failed = r["failed_relay"]
+        assert failed not in r["trips"] and failed not in r["breakers_open"]
+        edges = [(x["event"], x["time"]) for x in map(json.loads, (
+            logs / f"{failed}.jsonl").read_text().splitlines())
+            if x.get("event") in ("relay silent", "relay speaking")]
+        assert ("relay silent", pytest.approx(starts[k])) in edges
+        if k + 1 < len(starts):
+            assert ("relay speaking", pytest.approx(starts[k + 1])) in edges
 
 def test_bad_columns_are_bad_input() -> None:
     done = subprocess.run([sys.executable, "-m", "ied", "paper", "--columns", "S9"],

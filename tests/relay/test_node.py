@@ -16,6 +16,7 @@ from ied.goose.publisher import GoosePublisher
 from ied.protection.events import Pickup, Trip, TripDelayed
 from ied.protection.groups import GridCondition
 from ied.relay.node import HEALTH_ALARM, HEALTH_OK, NOTHING, RelayNode
+from ied.relay.silence import SilentWindow
 from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
 from ied.security.extension import verify
@@ -112,6 +113,44 @@ def test_downstream_fault_with_r23_silent_trips_by_rule_3(r12: tuple[RelayNode, 
     decisions, sent = samples(node, peers, 2 * pickup, 3 * SAMPLE, 0.03)
     assert [d.rule for d in decisions if isinstance(d, Trip)] == [3]
     assert published(sent)[-1] == (True, True)
+
+
+def test_a_failed_silent_relay_sends_and_logs_nothing_and_speaks_again_after(
+        scd: Any) -> None:
+    """Table V's failed relay on one fleet: in its window its machine runs (a fault trips
+    it by rule 3), but no frame and no decision leave it; at the window's first sample after
+    it publishes the state it is in then."""
+    wiring = wiring_of(scd, "R12")
+    node = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"),
+                     silent=[SilentWindow(0.05, 0.2)])
+    peers = Peers(scd, wiring)
+    assert published(node.start(0.0, UTC).frames)  # heard before its window
+    samples(node, peers, 10.0, 0.05, 0.01)
+    pickup = node.machine.active_group.pickup_a
+    out = node.receive(peers.current(2 * pickup), 0.06, UTC)  # the window's first sample
+    assert out.frames == [] and out.decisions == []
+    assert [n.event for n in out.notes] == ["relay silent"]
+    decisions, sent = samples(node, peers, 2 * pickup, 0.05, 0.07)
+    assert node.machine.tripped  # by rule 3: no neighbour picked up
+    assert decisions == [] and sent == []
+    assert node.poll(10.0, UTC).frames == []  # nor a retransmission
+    decisions, sent = samples(node, peers, 0.0, 0.2 - node.gate.time - SAMPLE, 0.2)
+    assert sent == [] and node.status()["silent"]
+    out = node.receive(peers.current(0.0), 0.3, UTC)  # t = 0.2: the window is over
+    assert [n.event for n in out.notes] == ["relay speaking"]
+    assert published(out.frames) == [(False, False)]
+    assert not node.status()["silent"]
+
+
+def test_a_relay_silent_from_the_start_is_never_heard(scd: Any) -> None:
+    wiring = wiring_of(scd, "R12")
+    node = RelayNode(wiring, r12_groups(), PROTECTION, bytes.fromhex("020000000012"),
+                     silent=[SilentWindow(0.0)])
+    peers = Peers(scd, wiring)
+    assert node.start(0.0, UTC).frames == []
+    pickup = node.machine.active_group.pickup_a
+    decisions, sent = samples(node, peers, 2 * pickup, 0.1, 0.01)
+    assert node.machine.tripped and decisions == [] and sent == []
 
 
 def test_the_protection_clock_is_the_sample_clock(r12: tuple[RelayNode, Peers]) -> None:
