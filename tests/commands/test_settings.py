@@ -51,4 +51,4 @@ def test_settings_are_in_setting_steps_and_keep_above_their_floors() -> None:
 
 def test_derive_names_the_conditions_a_relay_is_blind_in(derived: tuple[Path, Path, str]) -> None:
     *_, output = derived
-    assert "R21 cannot tell its zone's fault from load in" in output
+    assert "R12 cannot tell its zone's fault from load in" in output
