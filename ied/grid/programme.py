@@ -20,10 +20,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ied.grid.scenario import Scenario
+from ied.protection.machine import SAME_INSTANT_S
 from ied.relay.silence import SilentWindow
 
 REST_S = 0.2  # model seconds without a fault between one cell's end and the next one's start
-SAME_INSTANT_S = 1e-9  # model times closer than this are one instant (samples are >= 20 us apart)
 
 
 @dataclass(frozen=True, slots=True)

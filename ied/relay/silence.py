@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-SAME_INSTANT_S = 1e-9  # the sample clock's whole seconds are exact; this absorbs the rest
+from ied.protection.machine import SAME_INSTANT_S
 
 
 @dataclass(frozen=True, slots=True)
