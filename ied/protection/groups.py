@@ -317,7 +317,9 @@ def blind_pickups(floors: list[float], most: int) -> list[float]:
     over floors (the sum of pickup / floor - 1). A low floor far from the others keeps a
     group of its own: a relay that needs 52 A is not set at 844 A because its 844 A
     conditions are more numerous."""
-    n = len(floors)
+    if not floors:
+        return []
+    n, most = len(floors), min(most, len(floors))
     inverse_sums = [0.0]
     for value in floors:
         inverse_sums.append(inverse_sums[-1] + 1.0 / value)
@@ -325,18 +327,18 @@ def blind_pickups(floors: list[float], most: int) -> list[float]:
     def excess(i: int, j: int) -> float:  # floors[i..j] set at floors[j]
         return floors[j] * (inverse_sums[j + 1] - inverse_sums[i]) - (j - i + 1)
 
-    best = {(0, 0): (0.0, 0)}  # (runs, floors covered) -> (excess, where the last run began)
-    for runs in range(1, min(most, n) + 1):
+    # best[runs][j]: (least excess of the first j floors in `runs` runs, where the last began)
+    best = [[(math.inf, 0)] * (n + 1) for _ in range(most + 1)]
+    best[0][0] = (0.0, 0)
+    for runs in range(1, most + 1):
         for j in range(runs, n + 1):
-            best[runs, j] = min((best[runs - 1, i][0] + excess(i, j - 1), i)
-                                for i in range(runs - 1, j) if (runs - 1, i) in best)
-    if not n:
-        return []
-    runs = min(range(1, min(most, n) + 1), key=lambda k: (best[k, n][0], k))
+            best[runs][j] = min((best[runs - 1][i][0] + excess(i, j - 1), i)
+                                for i in range(runs - 1, j))
+    runs = min(range(1, most + 1), key=lambda k: (best[k][n][0], k))
     pickups, j = [], n
     for k in range(runs, 0, -1):
         pickups.append(floors[j - 1])
-        j = best[k, j][1]
+        j = best[k][j][1]
     return pickups[::-1]
 
 

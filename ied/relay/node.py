@@ -171,6 +171,9 @@ class RelayNode:
         self._published: tuple[bool, int, bool, int, int] | None = None
         self.silent = tuple(silent)
         self._silenced = False
+        # until the last window's end every sample comes to Python, so an edge is seen
+        self._silent_until = max((w.end_s for w in self.silent if w.end_s is not None),
+                                 default=None)
 
     # -- what the relay shows ---------------------------------------------------------
 
@@ -368,8 +371,7 @@ class RelayNode:
                                                          open_breakers)
 
     def _silence(self, out: Output) -> bool:
-        """Whether the sample clock is in a silent window now; its edges go to the log.
-        While one is ahead, every sample comes to Python, so the edge is seen on time."""
+        """Whether the sample clock is in a silent window now; its edges go to the log."""
         time_s = self.gate.time
         silent = any(w.covers(time_s) for w in self.silent)
         if silent != self._silenced:
@@ -384,8 +386,9 @@ class RelayNode:
     def _publish(self, out: Output, now: float, utc: float) -> None:
         m = self.machine
         at_rest = m.state is State.IDLE and m.pending_group is None and not self._current_lost
-        ahead = any(w.end_s is not None and w.end_s > self.gate.time for w in self.silent)
-        self.gate.pickup_a = m.active_group.pickup_a if at_rest and not ahead else None
+        if self._silent_until is not None and self._silent_until > self.gate.time:
+            at_rest = False
+        self.gate.pickup_a = m.active_group.pickup_a if at_rest else None
         if self.silent and self._silence(out):
             return
         key = self._status_key()
