@@ -102,9 +102,10 @@ protection:
 # n - lead, where lead = max(1, max_lead_ms x samples/s / 1000). At 1000 samples/s that is
 # 1, lockstep: each neighbour's GOOSE and each trip is seen at the same sample whatever the
 # scheduler does. At 4800/s it is 4 samples (0.83 ms), which lets the relays batch frames
-# (real-time factor 0.47 against 0.25 at lead 1 on this 2-vCPU VM) while neighbour and
-# breaker instants move by at most 0.83 ms, well inside the 20 ms neighbour window and the
-# 5 ms t_reset.
+# (real-time factor 0.47 against 0.25 at lead 1 on this 2-vCPU VM). A relay takes a
+# neighbour's status lead samples after the sample it was made on, and the grid counts a
+# trip's clearing from lead - 1 samples after its sample (ied/relay/inbox.py), so their
+# instants do not move with the load at any lead.
 emulation:
   max_lead_ms: 1.0
 

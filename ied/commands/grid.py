@@ -210,19 +210,19 @@ def run(args: argparse.Namespace) -> int:
     daemon = Daemon.open(partial(open_link, args), running=GRID_RUNNING, stopped=GRID_STOPPED,
                          ied=args.ied, scenario=scenario.name if len(programme.cells) == 1
                          else f"{len(programme.cells)} scenarios back to back")
-    try:
-        node = GridNode(wiring, scenario.build_model(grid), daemon.link.mac, sample_rate=rate,
-                        clearing=protection.coordination.clearing, start=daemon.loop.clock(),
-                        silent=programme.silenced_relays, simulation=args.simulation,
-                        merging_units=units, keys=keys, programme=programme)
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
     paced = sorted({r for mu in wiring.merging_units
                     if units is None or mu.name in units for r in mu.relays})
     marks = RelayMarks(args.run_dir, paced, rate=round(rate), lead=lead,
                        first_sample=FIRST_SAMPLE)
     daemon.closing(marks.close)
-    board = SimulatorBoard(board_path(args.run_dir), 1 / rate)
+    try:
+        node = GridNode(wiring, scenario.build_model(grid), daemon.link.mac, sample_rate=rate,
+                        clearing=protection.coordination.clearing, start=daemon.loop.clock(),
+                        silent=programme.silenced_relays, simulation=args.simulation,
+                        merging_units=units, keys=keys, programme=programme, origins=marks)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    board = SimulatorBoard(board_path(args.run_dir), 1 / rate, lead)
     daemon.closing(board.close)
     schedule = PacedSamples(daemon, node, marks, board, duration)
     board.tick(node.model.time_s, daemon.loop.clock())  # from here the relays' clocks follow ours

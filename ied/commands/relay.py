@@ -37,7 +37,14 @@ from ied.relay.status import STATUS_DIR, StatusServer, socket_path
 from ied.relay.wiring import relay_wiring
 from ied.runtime.daemon import Daemon
 from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
-from ied.runtime.pacing import FleetClock, ProgressMark, board_path, mark_path, model_time
+from ied.runtime.pacing import (
+    FleetClock,
+    NeighbourMarks,
+    ProgressMark,
+    board_path,
+    mark_path,
+    model_time,
+)
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.sv.stream import SV_ETHERTYPE
@@ -97,8 +104,11 @@ def run(args: argparse.Namespace) -> int:
                          clock=FleetClock(board_path(status_path.parent)), ied=args.ied)
     goose_link, sv_link = links["goose"], links["sv"]
     daemon.closing(sv_link.close)
+    # on which sample each neighbour's status was made: its mark beside this relay's
+    origins = NeighbourMarks(status_path.parent, board_path(status_path.parent))
+    daemon.closing(origins.close)
     node = RelayNode(wiring, groups, protection, goose_link.mac, simulation=args.simulation,
-                     keys=keys, silent=args.silent)
+                     keys=keys, silent=args.silent, origins=origins)
 
     def status() -> dict[str, Any]:
         """The node's status and what each ring's kernel side let through and dropped."""
@@ -158,4 +168,5 @@ def run(args: argparse.Namespace) -> int:
         running={"iface": args.iface, "neighbours": sorted(wiring.roles.names),
                  "group": node.machine.active_group.number, "status_socket": str(server.path),
                  "authenticated": node.authenticated()},
-        stopped=lambda _: {"counters": node.status()["counters"]})
+        stopped=lambda _: {"counters": node.status()["counters"],
+                           "neighbour_statuses_late": node.inbox.late})

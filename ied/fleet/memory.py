@@ -24,6 +24,7 @@ from ied.protection.settings import ProtectionSettings
 from ied.relay.node import RelayNode
 from ied.relay.wiring import relay_wiring
 from ied.runtime.node import Node, NodeOutput
+from ied.runtime.pacing import origin_in
 from ied.scl.model import SclDocument
 from ied.scl.resolve import resolve_ied
 from ied.security.keys import KeyStore
@@ -31,6 +32,20 @@ from ied.simulator.node import GridNode
 from ied.simulator.wiring import grid_wiring
 
 EPOCH = 1_700_000_000.0  # UTC at model time 0: a fixed instant, so every run is the same
+
+
+@dataclass(slots=True)
+class MemoryOrigins:
+    """The relays' marks on the hub (each node's own, `gate.mark`), read as a relay daemon
+    reads its neighbours' files (ied.runtime.pacing.NeighbourMarks)."""
+
+    marks: dict[str, Any]
+    lead: int
+
+    def locate(self, relay: str, st_num: int) -> tuple[int, int] | None:
+        mark = self.marks.get(relay)
+        origin = origin_in(mark, st_num) if mark is not None else None
+        return None if origin is None else (origin, self.lead)
 
 
 @dataclass(slots=True)
@@ -51,21 +66,28 @@ class MemoryFleet:
     """`relays` (less the scenario's silenced ones, as `ied fleet` leaves them out) and the
     grid node, sending only the merging units some running relay listens to. Each station
     receives what its port on the lab's bridge would: the streams its SCL wiring names.
-    `keys` go to every node, as `ied fleet --keys` hands its key file to every process."""
+    `keys` go to every node, as `ied fleet --keys` hands its key file to every process.
+    The relays take a neighbour's status `lead` samples after the one it was made on, as
+    behind a simulator that leads by `lead` (ied.relay.inbox); delivery here is lockstep,
+    so any lead of 1 or more is kept."""
 
     def __init__(self, doc: SclDocument, relays: Sequence[str],
                  groups: Mapping[str, SettingGroups], protection: ProtectionSettings,
                  grid: Grid, scenario: Scenario, *, rate: float | None = None,
-                 grid_name: str = "GRID", keys: KeyStore | None = None) -> None:
+                 grid_name: str = "GRID", keys: KeyStore | None = None,
+                 lead: int = 1) -> None:
         self.scenario = scenario
         hub = MemoryHub()
         running = [r for r in relays if r not in scenario.silenced_relays]
         self.stations: list[Station] = []
         statuses = []
+        origins = MemoryOrigins({}, lead)
         for name in running:
             wiring = relay_wiring(resolve_ied(doc, name))
             link = hub.link(groups=wiring.multicast_groups())
-            node = RelayNode(wiring, groups[name], protection, link.mac, keys=keys)
+            node = RelayNode(wiring, groups[name], protection, link.mac, keys=keys,
+                             origins=origins)
+            origins.marks[name] = node.gate.mark
             self.stations.append(Station(name, node, link))
             statuses.append(wiring.status.dst_mac)
         wiring = grid_wiring(doc, grid_name)
@@ -75,7 +97,8 @@ class MemoryFleet:
             sample_rate=rate or wiring.merging_units[0].stream.smp_rate,
             clearing=protection.coordination.clearing, start=0.0,
             silent=frozenset(scenario.silenced_relays),
-            merging_units=frozenset(wiring.units_heard_by(running)), keys=keys)
+            merging_units=frozenset(wiring.units_heard_by(running)), keys=keys,
+            origins=origins)
         self.stations.append(Station(grid_name, self.grid, link))
 
     def run(self) -> dict[str, list[dict[str, Any]]]:

@@ -31,6 +31,7 @@ from ied.runtime.log_events import (
     GRID_RUNNING,
     GRID_STOPPED,
     RELAY_RUNNING,
+    RELAY_STOPPED,
     TRIP_RECEIVED,
 )
 from ied.simulator.wiring import GridWiring
@@ -212,6 +213,18 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
     return panels
 
 
+def late_line(logs: Mapping[str, Log]) -> str:
+    """Whether every relay took its neighbours' statuses at their samples (docs/pacing.md,
+    rule 7), from the relays' stopped lines."""
+    late = {name: record["neighbour_statuses_late"] for name, log in sorted(logs.items())
+            for record in log if record.get("event") == RELAY_STOPPED
+            and record.get("neighbour_statuses_late")}
+    if not late:
+        return "- Neighbour statuses: every one taken at its sample (docs/pacing.md)"
+    return ("- Neighbour statuses taken late, at the next sample: "
+            + ", ".join(f"{name} {n}" for name, n in late.items()) + " (docs/pacing.md)")
+
+
 def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Path,
                  fault_line_relays: Sequence[str], groups: Mapping[str, SettingGroups],
                  also_watch: Sequence[str] = (), baseline: FleetRun | None = None
@@ -250,6 +263,7 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
            f"{stopped.get('seconds_held')} s held in {stopped.get('holds')} waits for relays "
            f"{started.get('lead_samples')} sample(s) behind, docs/pacing.md)"),
         f"- Breakers open at the end: {', '.join(stopped.get('breakers_open', [])) or 'none'}",
+        late_line(logs),
         "",
         *expectation_lines(scenario, trips, breakers),
         *restart_lines(run.restarts, t0),

@@ -3,7 +3,9 @@
 It joins the pieces the SCL wiring names: a GOOSE subscriber for the neighbours' status and
 the grid condition, an SV subscriber for its own current, the Fig. 7 machine, and a GOOSE
 publisher for its own status (pickup, direction, trip, active group, health). Every status
-change is published at once; a trip is one of them.
+change is published at once; a trip is one of them. A neighbour's status is taken at a
+sample, the one it belongs to (ied.relay.inbox), so every reaction to it is made while a
+sample is processed.
 
 Two clocks: the communication runs on `now` (monotonic, for retransmissions and TAL) and
 `utc` (POSIX, for GOOSE `t` and the validity of IEC 62351-6 keys); the protection runs
@@ -30,6 +32,7 @@ from ied.protection import events as pe
 from ied.protection.groups import GridCondition, SettingGroups
 from ied.protection.machine import RelayMachine, State
 from ied.protection.settings import ProtectionSettings
+from ied.relay.inbox import NeighbourInbox, StatusOrigins
 from ied.relay.silence import SilentWindow
 from ied.relay.wiring import MILLIAMPS, RelayWiring
 from ied.runtime.log_events import (
@@ -41,6 +44,7 @@ from ied.runtime.log_events import (
     decision_record,
     supervision_record,
 )
+from ied.runtime.pacing import MARK_SIZE, note_origin
 from ied.security.extension import verify
 from ied.security.keys import KeyStore
 from ied.security.streams import requiring, signing_ring, stream_name
@@ -143,10 +147,12 @@ class RelayNode:
     def __init__(self, wiring: RelayWiring, groups: SettingGroups,
                  settings: ProtectionSettings, src_mac: bytes, *,
                  simulation: bool = False, keys: KeyStore | None = None,
-                 silent: Sequence[SilentWindow] = ()) -> None:
+                 silent: Sequence[SilentWindow] = (),
+                 origins: StatusOrigins | None = None) -> None:
         """`keys` (a key file's): the streams it lists are signed (the status) or must
         carry a valid tag (everything subscribed), as ied.security.streams says. In the
-        `silent` windows of model time the relay is failed silent (ied.relay.silence)."""
+        `silent` windows of model time the relay is failed silent (ied.relay.silence).
+        `origins` says on which sample a neighbour's status was made (ied.relay.inbox)."""
         self.wiring = wiring
         self.machine = RelayMachine(wiring.name, wiring.roles, groups, settings)
         self._neighbours = {n.stream.gocb_ref: n for n in wiring.neighbours}
@@ -164,6 +170,12 @@ class RelayNode:
         self._stale: set[str] = set()
         self._current_lost = True
         self.gate = SampleGate(wiring.measurement.channel, wiring.measurement.stream.smp_rate)
+        # the progress mark, also where each status's sample is noted for the neighbours;
+        # a daemon puts its shared-memory file here (ied.runtime.pacing)
+        self.gate.mark = bytearray(MARK_SIZE)
+        self.origins = origins
+        self.inbox = NeighbourInbox()
+        self._heard: dict[str, bool] = {}  # each neighbour's pickup, as last put in the inbox
         mu = wiring.measurement.stream
         self._rest_state = self.sv_in.by_address[(mu.dst_mac, mu.appid)][mu.sv_id]
         self._rest_stream = (mu.dst_mac + mu.appid.to_bytes(2, "big")
@@ -203,6 +215,7 @@ class RelayNode:
             "stale_streams": sorted(self._stale),
             "unheard_streams": self.goose_in.unheard(),
             "neighbours_picked_up": list(m.neighbours_picked_up),
+            "neighbour_statuses_late": self.inbox.late,
             "stNum": self.publisher.pdu.st_num if self.publisher.pdu else None,
             "counters": {"goose": self.goose_in.counts, "sv": self.sv_in.counts},
         }
@@ -323,6 +336,9 @@ class RelayNode:
             if len(asdu.samples) <= gate.channel:
                 continue
             gate.advance(asdu.smp_cnt, asdu.smp_rate)
+            if self.inbox.pending:
+                for name, picked in self.inbox.take(gate.count):
+                    out.decisions += self.machine.neighbour(name, picked, gate.time)
             value, quality = asdu.samples[gate.channel]
             if quality & QUALITY_VALIDITY_MASK:
                 out.decisions += self.machine.poll(gate.time)
@@ -339,8 +355,7 @@ class RelayNode:
                 self._stale.add(event.stream)
                 neighbour = self._neighbours.get(event.stream)
                 if neighbour is not None:
-                    out.decisions += self.machine.neighbour(neighbour.name, False,
-                                                            self.gate.time, healthy=False)
+                    self._hear(neighbour.name, False, None)
             return
         frame = event.message
         assert isinstance(frame, GooseFrame)
@@ -350,9 +365,8 @@ class RelayNode:
         neighbour = self._neighbours.get(ref)
         if neighbour is not None:
             if neighbour.pickup_entry < len(values):
-                picked = bool(values[neighbour.pickup_entry].value)
-                out.decisions += self.machine.neighbour(neighbour.name, picked,
-                                                        self.gate.time)
+                self._hear(neighbour.name, bool(values[neighbour.pickup_entry].value),
+                           frame.pdu.st_num)
             return
         grid = self.wiring.grid
         if (grid is not None and ref == grid.stream.gocb_ref
@@ -370,6 +384,19 @@ class RelayNode:
             out.decisions += self.machine.grid_condition(condition, self.gate.time,
                                                          open_breakers)
 
+    def _hear(self, name: str, picked: bool, st_num: int | None) -> None:
+        """A neighbour's pickup into the inbox, for the sample it belongs to; one that
+        repeats what the inbox last had from it (a retransmission) changes nothing."""
+        if self._heard.get(name) is picked:
+            return
+        self._heard[name] = picked
+        gate = self.gate
+        origin = (self.origins.locate(name, st_num)
+                  if self.origins is not None and st_num is not None else None)
+        self.inbox.put(name, picked,
+                       count=gate.count if gate.last_smp_cnt is not None else None,
+                       last_smp_cnt=gate.last_smp_cnt, rate=gate.clock_rate, origin=origin)
+
     def _silence(self, out: Output) -> bool:
         """Whether the sample clock is in a silent window now; its edges go to the log."""
         time_s = self.gate.time
@@ -385,7 +412,8 @@ class RelayNode:
 
     def _publish(self, out: Output, now: float, utc: float) -> None:
         m = self.machine
-        at_rest = m.state is State.IDLE and m.pending_group is None and not self._current_lost
+        at_rest = (m.state is State.IDLE and m.pending_group is None and not self._current_lost
+                   and not self.inbox.pending)
         if self._silent_until is not None and self._silent_until > self.gate.time:
             at_rest = False
         self.gate.pickup_a = m.active_group.pickup_a if at_rest else None
@@ -395,3 +423,5 @@ class RelayNode:
         if key != self._published:
             self._published = key
             out.frames.append(self.publisher.change(status_data(key), now, utc))
+            if self.gate.last_smp_cnt is not None:  # before it is sent: neighbours look
+                note_origin(self.gate.mark, self.status_sent, self.gate.last_smp_cnt)

@@ -18,11 +18,14 @@ The files live beside the relays' status sockets (a tmpfs volume under compose):
 - `<relay>.pace`: two u32, the relay's last processed smpCnt + 1 (0: none yet), written after
   every frame that sample caused has been sent, and the stNum of the last status GOOSE it
   sent (0: none), written before it. The order of the two stores is x86's; a port to a
-  weakly ordered CPU would put a fence between them, writer and reader.
+  weakly ordered CPU would put a fence between them, writer and reader. Then
+  ORIGIN_SLOTS pairs of u32 (stNum, smpCnt + 1): the sample each of its last statuses was
+  made on, written before the status is sent, so a neighbour that hears one applies it at
+  the same sample whenever its frame arrived (ied.relay.inbox).
 - `simulator.pace`: u64 sequence (odd while being written), f64 model time of the last
-  sample, f64 monotonic time it was sent, f64 sample period (0: stopped); written by the
-  simulator at its start and after every send of samples (one, or a batch behind real
-  time).
+  sample, f64 monotonic time it was sent, f64 sample period (0: stopped), f64 lead in
+  samples; written by the simulator at its start and after every send of samples (one, or
+  a batch behind real time).
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ import struct
 import time
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
+from typing import Any
 
 SIMULATOR_BOARD = "simulator.pace"
 MAX_HOLD = 2.0      # seconds a relay may hold the fleet, or a silent simulator the clocks
@@ -41,11 +45,29 @@ ATTACH_EVERY = 0.5  # seconds between looks for a new simulator board while atta
 LOOK_EVERY = 0.002  # seconds between looks for one while running on the wall clock
 
 _MARK = struct.Struct("<II")  # smpCnt + 1 of the last sample processed; stNum of the status sent
+ORIGIN_SLOTS = 16  # statuses whose sample a mark keeps: a neighbour reads one within a sample
+_ORIGIN = struct.Struct("<II")  # stNum, smpCnt + 1 of the sample it was made on
+MARK_SIZE = _MARK.size + ORIGIN_SLOTS * _ORIGIN.size
 _SEQ = struct.Struct("<Q")
-_BOARD = struct.Struct("<Qddd")  # sequence, model time, monotonic time sent, sample period
+_BOARD = struct.Struct("<Qdddd")  # sequence, model time, monotonic time sent, period, lead
 # The board's fields after the sequence, written on their own: pack_into clears the bytes it
 # packs first, so packing the whole board would show readers a sequence of 0 mid-write.
-_FIELDS = struct.Struct("<ddd")
+_FIELDS = struct.Struct("<dddd")
+
+
+def note_origin(mark: Any, st_num: int, smp_cnt: int) -> None:
+    """Write into a mark (any writable buffer of MARK_SIZE bytes) that status `st_num` was
+    made on the sample `smp_cnt`: one aligned 8-byte store, so a reader sees both or
+    neither."""
+    _ORIGIN.pack_into(mark, _MARK.size + (st_num % ORIGIN_SLOTS) * _ORIGIN.size,
+                      st_num, smp_cnt + 1)
+
+
+def origin_in(mark: Any, st_num: int) -> int | None:
+    """The smpCnt status `st_num` was made on, from a mark; None if the mark no longer (or
+    never) held it."""
+    held, smp = _ORIGIN.unpack_from(mark, _MARK.size + (st_num % ORIGIN_SLOTS) * _ORIGIN.size)
+    return smp - 1 if held == st_num and smp else None
 
 
 def board_path(run_dir: Path) -> Path:
@@ -87,14 +109,15 @@ class ProgressMark:
         path.parent.mkdir(parents=True, exist_ok=True)
         with contextlib.suppress(FileNotFoundError):
             path.unlink()  # a new file: the simulator never reads a previous run's mark
-        self._map = _map(path, _MARK.size, write=True)
+        self._map = _map(path, MARK_SIZE, write=True)
         self._words = memoryview(self._map).cast("I")
         self._words[0] = self._words[1] = 0
 
     @property
     def buffer(self) -> mmap.mmap:
         """The mark, its sample first, for a C writer of at-rest samples
-        (RelayNode.at_rest_taker), which send no status."""
+        (RelayNode.at_rest_taker), which send no status, and for the node, which notes in
+        it the sample each status is made on (`note_origin`)."""
         return self._map
 
     def write(self, smp_cnt: int | None, status_sent: int = 0) -> None:
@@ -115,31 +138,32 @@ class ProgressMark:
 class SimulatorBoard:
     """The simulator's side: the model time of its last sample, and when it was sent."""
 
-    def __init__(self, path: Path, period: float) -> None:
+    def __init__(self, path: Path, period: float, lead: int = 1) -> None:
         self.path = path
         self.period = period
+        self.lead = lead
         path.parent.mkdir(parents=True, exist_ok=True)
         with contextlib.suppress(FileNotFoundError):
             path.unlink()  # a new file: relays attached to an old one see it stopped
         self._map = _map(path, _BOARD.size, write=True)
         self._seq = 0
 
-    def _write(self, model: float, wall: float, period: float) -> None:
+    def _write(self, model: float, wall: float, period: float, lead: int) -> None:
         # seqlock: readers retry while the sequence is odd or changed under them
         self._seq += 1
         _SEQ.pack_into(self._map, 0, self._seq)
-        _FIELDS.pack_into(self._map, _SEQ.size, model, wall, period)
+        _FIELDS.pack_into(self._map, _SEQ.size, model, wall, period, lead)
         self._seq += 1
         _SEQ.pack_into(self._map, 0, self._seq)
 
     def tick(self, model: float, wall: float) -> None:
         """The simulator is at model time `model` at monotonic `wall`: at its start, then
         after every send of samples."""
-        self._write(model, wall, self.period)
+        self._write(model, wall, self.period, self.lead)
 
     def close(self) -> None:
         """Stopped: the relays' clocks follow the wall clock again."""
-        self._write(0.0, 0.0, 0.0)
+        self._write(0.0, 0.0, 0.0, 0)
         with contextlib.suppress(FileNotFoundError):
             self.path.unlink()
         self._map.close()
@@ -197,7 +221,7 @@ class ModelTimeReader:
         if view is None:
             return None
         for _ in range(1000):  # seqlock, as FleetClock reads it
-            seq, model, _sent, period = _BOARD.unpack_from(view)
+            seq, model, _sent, period, _lead = _BOARD.unpack_from(view)
             if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
                 return model if period > 0.0 else None
             os.sched_yield()  # the writer was caught mid-write: let it finish
@@ -214,6 +238,68 @@ def model_time(board: Path) -> float | None:
         return reader()
     finally:
         reader.close()
+
+
+class NeighbourMarks:
+    """A relay's view of its neighbours' marks and the simulator's lead: on which sample a
+    status it heard was made (`locate`, for ied.relay.inbox). Each mark is mapped on first
+    use and mapped again when its relay started anew (a new file); one that is not there
+    (the neighbour not running, no fleet) locates nothing. The file is kept open to see
+    that it was unlinked: an inode number alone may come back for the new file."""
+
+    def __init__(self, run_dir: Path, board: Path) -> None:
+        self.run_dir = run_dir
+        self._board = _BoardMap(board)
+        self._marks: dict[str, tuple[int, mmap.mmap]] = {}
+
+    def _mark(self, relay: str) -> mmap.mmap | None:
+        held = self._marks.get(relay)
+        if held is not None:
+            if os.fstat(held[0]).st_nlink:  # still the relay's file: not unlinked on a stop
+                return held[1]
+            self._forget(relay)
+        try:
+            fd = os.open(self.run_dir / f"{relay}.pace", os.O_RDONLY)
+        except OSError:  # not there (yet, or any more)
+            return None
+        try:
+            view = mmap.mmap(fd, MARK_SIZE, access=mmap.ACCESS_READ)
+        except (OSError, ValueError):  # not yet sized: look again next time
+            os.close(fd)
+            return None
+        self._marks[relay] = (fd, view)
+        return view
+
+    def _forget(self, relay: str) -> None:
+        fd, view = self._marks.pop(relay)
+        view.close()
+        os.close(fd)
+
+    def _lead(self) -> int | None:
+        self._board.refresh()
+        view = self._board.view
+        if view is None:
+            return None
+        for _ in range(1000):  # seqlock, as FleetClock reads it
+            seq, _model, _sent, period, lead = _BOARD.unpack_from(view)
+            if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
+                return int(lead) if period > 0.0 and lead >= 1 else None
+            os.sched_yield()
+        return None
+
+    def locate(self, relay: str, st_num: int) -> tuple[int, int] | None:
+        """(smpCnt the status was made on, the simulator's lead in samples), or None when
+        either is not known: no simulator paces the fleet, or the mark is not there or has
+        moved on past it."""
+        lead = self._lead()
+        mark = self._mark(relay) if lead is not None else None
+        origin = origin_in(mark, st_num) if mark is not None else None
+        return None if origin is None or lead is None else (origin, lead)
+
+    def close(self) -> None:
+        for relay in list(self._marks):
+            self._forget(relay)
+        self._board.close()
 
 
 class FleetClock:
@@ -275,16 +361,16 @@ class RelayMarks:
         self.first_sample = first_sample
         self._paths: dict[str, Path] = {}
         self._views: dict[str, memoryview] = {}
-        self._maps: list[mmap.mmap] = []
+        self._maps: dict[str, mmap.mmap] = {}
         self.missing: list[str] = []
         for name in relays:
             path = run_dir / f"{name}.pace"
             try:
-                view = _map(path, _MARK.size, write=False)
+                view = _map(path, MARK_SIZE, write=False)
             except (OSError, ValueError):
                 self.missing.append(name)
                 continue
-            self._maps.append(view)
+            self._maps[name] = view
             self._paths[name] = path
             self._views[name] = memoryview(view).cast("I")
         # what each relay sent before the simulator listened: not waited for
@@ -317,6 +403,13 @@ class RelayMarks:
         return [name for name, view in self._views.items()
                 if name in heard and view[1] > max(heard[name], before[name])]
 
+    def locate(self, relay: str, st_num: int) -> tuple[int, int] | None:
+        """(smpCnt the relay made status `st_num` on, the lead), or None when its mark does
+        not hold it (ied.relay.inbox.StatusOrigins, for the simulator's trips)."""
+        mark = self._maps.get(relay) if relay in self._views else None
+        origin = origin_in(mark, st_num) if mark is not None else None
+        return None if origin is None else (origin, self.lead)
+
     def status_sent(self, name: str) -> int:
         """The stNum of the last status the relay says it sent."""
         return self._views[name][1]
@@ -335,5 +428,5 @@ class RelayMarks:
 
     def close(self) -> None:
         self.drop(list(self._views))
-        for view in self._maps:
+        for view in self._maps.values():
             view.close()

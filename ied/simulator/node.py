@@ -21,6 +21,7 @@ from ied.goose.publisher import GoosePublisher
 from ied.goose.subscriber import GooseSubscriber
 from ied.grid.model import GridModel, GridModelError
 from ied.grid.programme import SAME_INSTANT_S, Programme
+from ied.relay.inbox import StatusOrigins
 from ied.runtime.log_events import (
     BreakerOpen,
     CellEnded,
@@ -57,14 +58,18 @@ class GridNode:
                  sample_rate: float, clearing: float, start: float,
                  silent: frozenset[str] = frozenset(), simulation: bool = False,
                  merging_units: frozenset[str] | None = None,
-                 keys: KeyStore | None = None, programme: Programme | None = None) -> None:
+                 keys: KeyStore | None = None, programme: Programme | None = None,
+                 origins: StatusOrigins | None = None) -> None:
         """`model` is the first (or only) scenario's; `programme`, the scenarios to run back
         to back from it, each cell's start and end logged.
         `merging_units` limits the SV streams sent to those named (None: all of them).
         `keys` (a key file's): the streams it lists are signed (merging units, the grid
         condition) or must carry a valid tag (the relays' trips), as
-        ied.security.streams says."""
+        ied.security.streams says. `origins` says on which sample a relay made its trip:
+        the breaker's clearing time then counts from `lead` - 1 samples after it, whenever
+        the frame came within the lead (ied.relay.inbox takes the relays' statuses alike)."""
         self.wiring = wiring
+        self.origins = origins
         self.model = model
         self.rate = sample_rate
         self.clearing = clearing
@@ -233,10 +238,23 @@ class GridNode:
                 continue
             if not self.model.breaker_closed(relay):
                 continue
-            opens_at = self.model.time_s + self.clearing
+            opens_at = self._decided_at(relay, st_num) + self.clearing
             self._openings[relay] = opens_at
             out.events.append(TripReceived(self.model.time_s, relay, opens_at))
         return out
+
+    def _decided_at(self, relay: str, st_num: int) -> float:
+        """The model instant a trip counts as heard at: `lead` - 1 samples after the sample
+        the relay made it on, which pacing lets no later sample be made before; the last
+        sample's instant when that is not known or already past. With a lead of 1 both are
+        the last sample."""
+        time_s = self.model.time_s
+        located = self.origins.locate(relay, st_num) if self.origins is not None else None
+        if located is None:
+            return time_s
+        smp_cnt, lead = located
+        back = (round(time_s * self.rate) - smp_cnt) % round(self.rate)
+        return max(time_s, time_s + (lead - 1 - back) / self.rate)
 
     def _publish(self, out: GridOutput, now: float, utc: float) -> None:
         values = self.condition_values()

@@ -93,6 +93,14 @@ def opened(logs: dict[str, list[dict[str, Any]]]) -> set[str]:
     return {r["relay"] for r in logs["GRID"] if r.get("event") == "breaker open"}
 
 
+def instants(logs: dict[str, list[dict[str, Any]]]) -> set[tuple[Any, ...]]:
+    """Every decision of every relay and every breaker opening, at its model instant."""
+    return ({(name, r["decision"], r["time"], r.get("rule")) for name, records in logs.items()
+             for r in records if "decision" in r}
+            | {(r["relay"], r["model_time_s"]) for r in logs["GRID"]
+               if r.get("event") == "breaker open"})
+
+
 def scenario(line: str, kind: str = "pole_pole", **extra: Any) -> dict[str, Any]:
     return {"name": f"{kind} fault on {line}", "duration_ms": 200,
             "fault": {"type": kind, "line": line, "position_pct": 50, "resistance_ohm": 0.01,
@@ -137,7 +145,8 @@ def test_decisions_and_breakers_are_the_same_with_every_core_busy(
         lab_tools: None, tmp_path: Path, config: Path) -> None:
     """The fleet's outcome is a function of the scenario alone (docs/pacing.md): the L23
     fault with R23 healthy, once on the host as it is and once with one busy-loop process
-    per core beside the fleet, gives the same trips, rules and breakers."""
+    per core beside the fleet, gives the same trips, rules and breakers, and every decision
+    and breaker opening at the same model instant, to the sample."""
     case = scenario("L23")
     idle_logs, _ = fleet(lab_tools, tmp_path / "idle", config, case)
     burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
@@ -151,6 +160,7 @@ def test_decisions_and_breakers_are_the_same_with_every_core_busy(
     assert trips(busy_logs) == trips(idle_logs)
     assert opened(busy_logs) == opened(idle_logs)
     assert trips(idle_logs).get("R23") == 1, trips(idle_logs)
+    assert instants(busy_logs) == instants(idle_logs)
 
 
 def test_with_every_stream_authenticated_the_l12_fault_is_decided_the_same(

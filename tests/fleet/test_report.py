@@ -8,11 +8,17 @@ from pathlib import Path
 
 import yaml
 
-from ied.fleet.report import WireView, expectation_lines, figure_panels, restart_lines
+from ied.fleet.report import (
+    WireView,
+    expectation_lines,
+    figure_panels,
+    late_line,
+    restart_lines,
+)
 from ied.fleet.supervisor import Restart
 from ied.grid.scenario import Scenario
 from ied.protection.groups import SettingGroups
-from ied.runtime.log_events import RELAY_RUNNING
+from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
 
 SETTINGS = Path(__file__).resolve().parents[2] / "configs" / "settings.yaml"
 
@@ -60,3 +66,10 @@ def test_the_figures_pickup_follows_the_group_over_the_captured_current_only() -
     strval = groups["R12"].group
     assert [(round(t, 6), a) for t, a in panel.active_pickups] == [
         (-50.0, strval(5).pickup_a), (49.0, strval(4).pickup_a)]
+
+
+def test_the_report_names_the_relays_that_took_a_neighbour_status_late() -> None:
+    on_time = {"R12": [{"event": RELAY_STOPPED, "neighbour_statuses_late": 0}], "GRID": []}
+    assert "every one taken at its sample" in late_line(on_time)
+    late = {**on_time, "R21": [{"event": RELAY_STOPPED, "neighbour_statuses_late": 2}]}
+    assert "taken late, at the next sample: R21 2" in late_line(late)

@@ -77,9 +77,13 @@ def test_own_line_fault_trips_by_rule_1_over_goose(r12: tuple[RelayNode, Peers])
     pickup = node.machine.active_group.pickup_a
     decisions, sent = feed(node, [peers.current(2 * pickup)], 0.010)
     assert published(sent) == [(True, False)]
+    # R21's pickup is taken at R12's next sample (ied.relay.inbox), not when it arrives
     decisions, sent = feed(node, [peers.neighbour("R21", True, 0.0102)], 0.0102)
+    assert decisions == [] and sent == []
+    decisions, sent = feed(node, [peers.current(2 * pickup)], 0.0103)
     trips = [d for d in decisions if isinstance(d, Trip)]
     assert [t.rule for t in trips] == [1]
+    assert trips[0].time == pytest.approx(node.gate.time)
     assert published(sent) == [(True, True)]
 
 
@@ -90,7 +94,8 @@ def test_downstream_fault_with_healthy_r23_leaves_the_trip_to_it(
     pickup = node.machine.active_group.pickup_a
     feed(node, [peers.current(2 * pickup)], 0.010)
     decisions, _ = feed(node, [peers.neighbour("R23", True, 0.0101),
-                               peers.neighbour("R32", True, 0.0101)], 0.0101)
+                               peers.neighbour("R32", True, 0.0101),
+                               peers.current(2 * pickup)], 0.0101)
     assert any(isinstance(d, TripDelayed) for d in decisions)
     # R23 clears L23 within dt: R12's current falls before its delayed trip is due.
     decisions, sent = samples(node, peers, 2 * pickup, PROTECTION.coordination.clearing, 0.02)

@@ -144,13 +144,12 @@ def test_at_rest_samples_in_c_leave_everything_as_the_reference_does(
 
 def test_a_steady_current_below_pickup_is_taken_in_c_and_marked(scd: Any) -> None:
     fast, _, peers = nodes(scd)
-    mark = bytearray(4)
-    fast.gate.mark = mark
+    mark = fast.gate.mark  # the node's own until a daemon puts its file there
     fast.start(0.0, 1.7e9)
     results = [fed(fast, peers.current(10.0), i * SAMPLE) for i in range(50)]
     assert results[0] is not NOTHING          # the first sample starts the stream: Python
     assert all(r is NOTHING for r in results[1:])
-    assert int.from_bytes(mark, "little") == fast.gate.last_smp_cnt + 1
+    assert int.from_bytes(mark[:4], "little") == fast.gate.last_smp_cnt + 1
     assert fast.gate.count == 49 and fast.sv_in.counts["accepted:sample"] == 50
     above = fed(fast, peers.current(3 * PICKUP), 50 * SAMPLE)
     assert above is not NOTHING and [type(d).__name__ for d in above.decisions] == ["Pickup"]

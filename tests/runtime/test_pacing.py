@@ -10,15 +10,20 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from ied.runtime.pacing import (
+    MARK_SIZE,
     MAX_HOLD,
+    ORIGIN_SLOTS,
     FleetClock,
     ModelTimeReader,
+    NeighbourMarks,
     ProgressMark,
     RelayMarks,
     SimulatorBoard,
     board_path,
     mark_path,
     model_time,
+    note_origin,
+    origin_in,
     processed_index,
 )
 
@@ -187,3 +192,33 @@ def test_a_status_sent_is_unheard_until_the_simulator_has_its_stnum(tmp_path: Pa
     assert marks.unheard({}) == []                 # a status the simulator does not hear
     marks.close()
     mark.close()
+
+
+@given(st_num=st.integers(1, 2**32 - 1), smp_cnt=st.integers(0, 4799))
+def test_a_mark_keeps_the_sample_a_status_was_made_on(st_num: int, smp_cnt: int) -> None:
+    mark = bytearray(MARK_SIZE)
+    note_origin(mark, st_num, smp_cnt)
+    assert origin_in(mark, st_num) == smp_cnt
+    assert origin_in(mark, st_num + ORIGIN_SLOTS) is None   # the same slot, another status
+    assert origin_in(mark, st_num + 1) is None               # never noted
+
+
+def test_a_neighbour_locates_a_status_in_its_peer_s_file_and_the_board_s_lead(
+        tmp_path: Path) -> None:
+    neighbours = NeighbourMarks(tmp_path, board_path(tmp_path))
+    mark = ProgressMark(tmp_path / "R21.pace")
+    note_origin(mark.buffer, 7, 123)
+    assert neighbours.locate("R21", 7) is None                # no simulator: no lead
+    board = SimulatorBoard(board_path(tmp_path), period=1 / 4800, lead=4)
+    board.tick(0.0, 100.0)
+    assert neighbours.locate("R21", 7) == (123, 4)
+    assert neighbours.locate("R21", 8) is None and neighbours.locate("R99", 7) is None
+    mark.close()
+    again = ProgressMark(tmp_path / "R21.pace")               # R21 started anew: a new file
+    assert neighbours.locate("R21", 7) is None
+    note_origin(again.buffer, 7, 5)
+    assert neighbours.locate("R21", 7) == (5, 4)
+    board.close()
+    assert neighbours.locate("R21", 7) is None                # the simulator stopped
+    again.close()
+    neighbours.close()

@@ -126,6 +126,29 @@ def test_a_trip_opens_its_breaker_after_the_clearing_time_and_publishes_it(
         (BREAKER_OPEN, {"model_time_s": node.model.time_s, "relay": "R12"})]
 
 
+class Origins:
+    """R12's trips all made on one sample, behind a simulator leading by `lead`."""
+
+    def __init__(self, smp_cnt: int, lead: int) -> None:
+        self.smp_cnt, self.lead = smp_cnt, lead
+
+    def locate(self, relay: str, st_num: int) -> tuple[int, int] | None:
+        return (self.smp_cnt, self.lead) if relay == "R12" else None
+
+
+@pytest.mark.parametrize("heard_after", [0, 1, 3])
+def test_behind_a_lead_a_trip_counts_from_its_sample_however_late_it_came(
+        scd: SclDocument, heard_after: int) -> None:
+    """Made on the sample at 50 ms with a lead of 4: heard 0, 1 or 3 samples later, its
+    breaker opens at the same instant, as if heard 3 samples after its sample."""
+    node = grid_node(scd, origins=Origins(smp_cnt=50, lead=4))  # 1000/s: smpCnt 50
+    node.start(10.0, 1.7e9)
+    sample_until(node, 0.05 + heard_after / node.rate)
+    received = node.receive(trip(scd, "R12"), 10.05, 1.7e9)
+    assert [e.opens_at_s for e in received.events
+            if isinstance(e, TripReceived)] == [pytest.approx(0.05 + 3 / node.rate + CLEARING)]
+
+
 def test_status_without_trip_and_a_silent_relays_trip_change_nothing(
         scd: SclDocument) -> None:
     node = grid_node(scd, silent=frozenset({"R21"}))
