@@ -216,9 +216,11 @@ def figure_panels(logs: Mapping[str, Log], grid_name: str, view: WireView,
 def late_line(logs: Mapping[str, Log]) -> str:
     """Whether every relay took its neighbours' statuses at their samples (docs/pacing.md,
     rule 7), from the relays' stopped lines."""
-    late = {name: record["neighbour_statuses_late"] for name, log in sorted(logs.items())
-            for record in log if record.get("event") == RELAY_STOPPED
-            and record.get("neighbour_statuses_late")}
+    late: dict[str, int] = {}
+    for name, log in sorted(logs.items()):
+        for record in log:  # a relay the fleet restarted stopped more than once: the sum
+            if record.get("event") == RELAY_STOPPED and record.get("neighbour_statuses_late"):
+                late[name] = late.get(name, 0) + record["neighbour_statuses_late"]
     if not late:
         return "- Neighbour statuses: every one taken at its sample (docs/pacing.md)"
     return ("- Neighbour statuses taken late, at the next sample: "

@@ -11,9 +11,15 @@ shipped `emulation.max_lead_ms`), a fixed transfer time in the grid's time.
 
 Where the sample is not known (no simulator paces the fleet, a peer that keeps no mark such
 as a third-party IED, a neighbour gone stale) the status is taken at the next sample. One
-that comes after the sample it was due at (which pacing rules out, short of a host that
-delivers a frame later than the simulator heard it) is also taken at the next sample, and
-counted as `late`.
+that is not due within the next 2 x lead + 1 samples, the most pacing lets a neighbour's
+sample run ahead of this relay's, is also taken at the next sample, and counted as `late`:
+heard after the sample it was due at (which pacing rules out, short of a host that delivers
+a frame later than the simulator heard it), or made long before (a retransmission heard by
+a relay just restarted, whose origin would otherwise wrap to a second later).
+
+Statuses due at the same sample are taken in the order of the neighbours' names, each
+neighbour's in the order heard: frames of one sample from different neighbours reach the
+ring in whatever order the scheduler ran them, and the machine must not see that order.
 """
 
 from __future__ import annotations
@@ -49,7 +55,7 @@ class NeighbourInbox:
             if origin is not None:
                 smp_cnt, lead = origin
                 ahead = (smp_cnt + lead - last_smp_cnt) % rate
-                if 0 < ahead <= rate // 2:
+                if 0 < ahead <= 2 * lead + 1:
                     due = count + ahead
                 else:
                     self.late += 1
@@ -58,9 +64,10 @@ class NeighbourInbox:
         self.pending.append((due, name, picked))
 
     def take(self, count: int) -> list[tuple[str, bool]]:
-        """The statuses due at the sample `count`, in the order heard; they leave the
-        inbox."""
+        """The statuses due at the sample `count`, by neighbour name, each neighbour's in
+        the order heard; they leave the inbox."""
         due = [(name, picked) for at, name, picked in self.pending if at <= count]
         if due:
             self.pending = [entry for entry in self.pending if entry[0] > count]
+            due.sort(key=lambda status: status[0])  # stable: one neighbour's order stays
         return due

@@ -176,6 +176,7 @@ class RelayNode:
         self.origins = origins
         self.inbox = NeighbourInbox()
         self._heard: dict[str, bool] = {}  # each neighbour's pickup, as last put in the inbox
+        self._at_sample = False  # a sample was taken since the last _publish
         mu = wiring.measurement.stream
         self._rest_state = self.sv_in.by_address[(mu.dst_mac, mu.appid)][mu.sv_id]
         self._rest_stream = (mu.dst_mac + mu.appid.to_bytes(2, "big")
@@ -336,6 +337,7 @@ class RelayNode:
             if len(asdu.samples) <= gate.channel:
                 continue
             gate.advance(asdu.smp_cnt, asdu.smp_rate)
+            self._at_sample = True
             if self.inbox.pending:
                 for name, picked in self.inbox.take(gate.count):
                     out.decisions += self.machine.neighbour(name, picked, gate.time)
@@ -411,6 +413,7 @@ class RelayNode:
         return silent
 
     def _publish(self, out: Output, now: float, utc: float) -> None:
+        at_sample, self._at_sample = self._at_sample, False
         m = self.machine
         at_rest = (m.state is State.IDLE and m.pending_group is None and not self._current_lost
                    and not self.inbox.pending)
@@ -423,5 +426,11 @@ class RelayNode:
         if key != self._published:
             self._published = key
             out.frames.append(self.publisher.change(status_data(key), now, utc))
-            if self.gate.last_smp_cnt is not None:  # before it is sent: neighbours look
-                note_origin(self.gate.mark, self.status_sent, self.gate.last_smp_cnt)
+            gate = self.gate
+            if gate.last_smp_cnt is not None and gate.clock_rate is not None:
+                # Before it is sent: neighbours look. One made between samples (on a grid
+                # condition, a timer) belongs to the next: this sample's mark may already
+                # have let the simulator run lead samples past this one.
+                made_on = (gate.last_smp_cnt if at_sample
+                           else (gate.last_smp_cnt + 1) % gate.clock_rate)
+                note_origin(gate.mark, self.status_sent, made_on)

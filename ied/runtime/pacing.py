@@ -19,9 +19,10 @@ The files live beside the relays' status sockets (a tmpfs volume under compose):
   every frame that sample caused has been sent, and the stNum of the last status GOOSE it
   sent (0: none), written before it. The order of the two stores is x86's; a port to a
   weakly ordered CPU would put a fence between them, writer and reader. Then
-  ORIGIN_SLOTS pairs of u32 (stNum, smpCnt + 1): the sample each of its last statuses was
-  made on, written before the status is sent, so a neighbour that hears one applies it at
-  the same sample whenever its frame arrived (ied.relay.inbox).
+  ORIGIN_SLOTS u64 (stNum in the low u32, smpCnt + 1 in the high): the sample each of its
+  last statuses was made on, each slot one 8-byte store, written before the status is
+  sent, so a neighbour that hears one applies it at the same sample whenever its frame
+  arrived (ied.relay.inbox).
 - `simulator.pace`: u64 sequence (odd while being written), f64 model time of the last
   sample, f64 monotonic time it was sent, f64 sample period (0: stopped), f64 lead in
   samples; written by the simulator at its start and after every send of samples (one, or
@@ -46,8 +47,8 @@ LOOK_EVERY = 0.002  # seconds between looks for one while running on the wall cl
 
 _MARK = struct.Struct("<II")  # smpCnt + 1 of the last sample processed; stNum of the status sent
 ORIGIN_SLOTS = 16  # statuses whose sample a mark keeps: a neighbour reads one within a sample
-_ORIGIN = struct.Struct("<II")  # stNum, smpCnt + 1 of the sample it was made on
-MARK_SIZE = _MARK.size + ORIGIN_SLOTS * _ORIGIN.size
+_ORIGIN_SIZE = 8  # u64: stNum | (smpCnt + 1 of the sample it was made on) << 32
+MARK_SIZE = _MARK.size + ORIGIN_SLOTS * _ORIGIN_SIZE
 _SEQ = struct.Struct("<Q")
 _BOARD = struct.Struct("<Qdddd")  # sequence, model time, monotonic time sent, period, lead
 # The board's fields after the sequence, written on their own: pack_into clears the bytes it
@@ -55,19 +56,26 @@ _BOARD = struct.Struct("<Qdddd")  # sequence, model time, monotonic time sent, p
 _FIELDS = struct.Struct("<dddd")
 
 
+def _origin_slot(st_num: int) -> int:
+    """The u64 index of status `st_num`'s slot in a mark."""
+    return (_MARK.size + (st_num % ORIGIN_SLOTS) * _ORIGIN_SIZE) // _ORIGIN_SIZE
+
+
 def note_origin(mark: Any, st_num: int, smp_cnt: int) -> None:
     """Write into a mark (any writable buffer of MARK_SIZE bytes) that status `st_num` was
-    made on the sample `smp_cnt`: one aligned 8-byte store, so a reader sees both or
-    neither."""
-    _ORIGIN.pack_into(mark, _MARK.size + (st_num % ORIGIN_SLOTS) * _ORIGIN.size,
-                      st_num, smp_cnt + 1)
+    made on the sample `smp_cnt`: one aligned 8-byte store through a u64 view (pack_into
+    would clear the bytes first), so a reader sees both or neither."""
+    with memoryview(mark) as view, view.cast("Q") as words:
+        words[_origin_slot(st_num)] = (st_num & 0xFFFFFFFF) | (smp_cnt + 1) << 32
 
 
 def origin_in(mark: Any, st_num: int) -> int | None:
     """The smpCnt status `st_num` was made on, from a mark; None if the mark no longer (or
     never) held it."""
-    held, smp = _ORIGIN.unpack_from(mark, _MARK.size + (st_num % ORIGIN_SLOTS) * _ORIGIN.size)
-    return smp - 1 if held == st_num and smp else None
+    with memoryview(mark) as view, view.cast("Q") as words:
+        word = words[_origin_slot(st_num)]
+    smp = word >> 32
+    return smp - 1 if word & 0xFFFFFFFF == st_num and smp else None
 
 
 def board_path(run_dir: Path) -> Path:

@@ -73,3 +73,6 @@ def test_the_report_names_the_relays_that_took_a_neighbour_status_late() -> None
     assert "every one taken at its sample" in late_line(on_time)
     late = {**on_time, "R21": [{"event": RELAY_STOPPED, "neighbour_statuses_late": 2}]}
     assert "taken late, at the next sample: R21 2" in late_line(late)
+    restarted = {**on_time, "R21": [{"event": RELAY_STOPPED, "neighbour_statuses_late": 2},
+                                    {"event": RELAY_STOPPED, "neighbour_statuses_late": 3}]}
+    assert "taken late, at the next sample: R21 5" in late_line(restarted)

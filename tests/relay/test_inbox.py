@@ -55,6 +55,30 @@ def test_one_neighbour_s_statuses_keep_the_order_they_were_heard_in() -> None:
     assert inbox.take(5004) == [("R21", True), ("R21", False)]
 
 
+def test_an_origin_long_past_is_taken_at_the_next_sample_not_a_wrap_later() -> None:
+    """A relay just restarted hears a retransmission of a status made 0.6 s before: its
+    origin must not wrap to 0.4 s in the future."""
+    inbox = NeighbourInbox()
+    put(inbox, "R21", True, 5000, ((5000 - 600) % RATE, 1))
+    assert inbox.late == 1
+    assert inbox.take(5001) == [("R21", True)]
+
+
+@given(order=st.permutations(["R21", "R23", "R24", "R25"]))
+def test_statuses_due_at_one_sample_come_out_by_neighbour_whatever_the_order_heard(
+        order: list[str]) -> None:
+    """The machine must not see the order the scheduler ran the neighbours in; one
+    neighbour's own statuses keep theirs (its pickup, then its drop)."""
+    inbox = NeighbourInbox()
+    for name in order:
+        put(inbox, name, True, 5000, (0, 1))
+    put(inbox, order[0], False, 5000, (0, 1))
+    taken = inbox.take(5001)
+    assert [name for name, _ in taken] == sorted(name for name, _ in taken)
+    assert [picked for name, picked in taken if name == order[0]] == [True, False]
+    assert len(taken) == 5
+
+
 @given(count=st.integers(0, 10**6), made_back=st.integers(0, 3), lead=st.integers(1, 8))
 def test_due_is_origin_plus_lead_across_the_smpcnt_wrap(count: int, made_back: int,
                                                         lead: int) -> None:

@@ -17,6 +17,7 @@ from ied.protection.events import Pickup, Trip, TripDelayed
 from ied.protection.groups import GridCondition
 from ied.relay.node import HEALTH_ALARM, HEALTH_OK, NOTHING, RelayNode
 from ied.relay.silence import SilentWindow
+from ied.runtime.pacing import origin_in
 from ied.scl.loader import load
 from ied.scl.naming import DataSetNames
 from ied.security.extension import verify
@@ -231,6 +232,32 @@ def test_a_line_is_out_of_service_only_once_both_its_breakers_are_open(
     assert condition({"R52"}, 0.01) == GridCondition()
     assert condition({"R52", "R25"}, 0.02) == GridCondition.of(["L25"])
     assert node.status()["condition"] == {"lines_out": ["L25"], "sources_out": []}
+
+
+def test_a_status_notes_the_sample_it_was_made_on_and_one_between_samples_the_next(
+        r12: tuple[RelayNode, Peers]) -> None:
+    """A pickup is made on its sample; a group change on a grid condition between two
+    samples belongs to the next, since this one's mark may already have let the simulator
+    run on (docs/pacing.md, rule 7)."""
+    node, peers = r12
+    grid = node.wiring.grid
+    assert grid is not None
+    node.start(0.0, 1.7e9)
+    samples(node, peers, 0.0, 3 * SAMPLE, 0.003)
+    rate, last = node.gate.clock_rate, node.gate.last_smp_cnt
+    assert rate is not None and last is not None
+    values = [Data("boolean", True)] * (len(grid.breakers) + len(grid.sources))
+    for entry, _, relay in grid.breakers:
+        if relay in ("R25", "R52"):
+            values[entry] = Data("boolean", False)
+    group = node.machine.active_group.number
+    _, sent = feed(node, [GoosePublisher(grid.stream, bytes(6)).change(
+        tuple(values), 0.0035, 1.7e9)], 0.0035)
+    assert node.machine.active_group.number != group and sent  # a new status, between samples
+    assert origin_in(node.gate.mark, node.status_sent) == (last + 1) % rate
+    samples(node, peers, 2 * node.machine.active_group.pickup_a, SAMPLE, 0.004)
+    assert node.machine.picked_up
+    assert origin_in(node.gate.mark, node.status_sent) == node.gate.last_smp_cnt
 
 
 def test_the_sample_clock_reads_the_first_samples_smpcnt(r12: tuple[RelayNode, Peers]) -> None:
