@@ -24,7 +24,7 @@ from ied.protection.settings import ProtectionSettings
 from ied.relay.node import RelayNode
 from ied.relay.wiring import relay_wiring
 from ied.runtime.node import Node, NodeOutput
-from ied.runtime.pacing import origin_in
+from ied.runtime.pacing import locate_in
 from ied.scl.model import SclDocument
 from ied.scl.resolve import resolve_ied
 from ied.security.keys import KeyStore
@@ -43,9 +43,7 @@ class MemoryOrigins:
     lead: int
 
     def locate(self, relay: str, st_num: int) -> tuple[int, int] | None:
-        mark = self.marks.get(relay)
-        origin = origin_in(mark, st_num) if mark is not None else None
-        return None if origin is None else (origin, self.lead)
+        return locate_in(self.marks.get(relay), st_num, self.lead)
 
 
 @dataclass(slots=True)

@@ -78,6 +78,13 @@ def origin_in(mark: Any, st_num: int) -> int | None:
     return smp - 1 if word & 0xFFFFFFFF == st_num and smp else None
 
 
+def locate_in(mark: Any, st_num: int, lead: int) -> tuple[int, int] | None:
+    """(smpCnt status `st_num` was made on, `lead`), from a mark (None: no mark); None when
+    it does not hold the status (ied.relay.inbox.StatusOrigins)."""
+    origin = origin_in(mark, st_num) if mark is not None else None
+    return None if origin is None else (origin, lead)
+
+
 def board_path(run_dir: Path) -> Path:
     return run_dir / SIMULATOR_BOARD
 
@@ -206,6 +213,20 @@ class _BoardMap:
                 self.words = memoryview(self.view).cast("Q")
                 self.reals = memoryview(self.view).cast("d")
 
+    def read(self) -> tuple[float, float, float, float] | None:
+        """(model time, monotonic time sent, period, lead) of the board now, refreshed
+        first; None while there is none, or a writer that died mid-write left it torn."""
+        self.refresh()
+        view = self.view
+        if view is None:
+            return None
+        for _ in range(1000):  # seqlock, as FleetClock reads it
+            seq, model, sent, period, lead = _BOARD.unpack_from(view)
+            if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
+                return model, sent, period, lead
+            os.sched_yield()  # the writer was caught mid-write: let it finish
+        return None
+
     def close(self) -> None:
         if self.view is not None:
             assert self.words is not None and self.reals is not None
@@ -224,16 +245,8 @@ class ModelTimeReader:
         self._board = _BoardMap(board)
 
     def __call__(self) -> float | None:
-        self._board.refresh()
-        view = self._board.view
-        if view is None:
-            return None
-        for _ in range(1000):  # seqlock, as FleetClock reads it
-            seq, model, _sent, period, _lead = _BOARD.unpack_from(view)
-            if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
-                return model if period > 0.0 else None
-            os.sched_yield()  # the writer was caught mid-write: let it finish
-        return None
+        board = self._board.read()
+        return board[0] if board is not None and board[2] > 0.0 else None
 
     def close(self) -> None:
         self._board.close()
@@ -283,26 +296,14 @@ class NeighbourMarks:
         view.close()
         os.close(fd)
 
-    def _lead(self) -> int | None:
-        self._board.refresh()
-        view = self._board.view
-        if view is None:
-            return None
-        for _ in range(1000):  # seqlock, as FleetClock reads it
-            seq, _model, _sent, period, lead = _BOARD.unpack_from(view)
-            if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
-                return int(lead) if period > 0.0 and lead >= 1 else None
-            os.sched_yield()
-        return None
-
     def locate(self, relay: str, st_num: int) -> tuple[int, int] | None:
         """(smpCnt the status was made on, the simulator's lead in samples), or None when
         either is not known: no simulator paces the fleet, or the mark is not there or has
         moved on past it."""
-        lead = self._lead()
-        mark = self._mark(relay) if lead is not None else None
-        origin = origin_in(mark, st_num) if mark is not None else None
-        return None if origin is None or lead is None else (origin, lead)
+        board = self._board.read()
+        if board is None or board[2] <= 0.0 or board[3] < 1:
+            return None
+        return locate_in(self._mark(relay), st_num, int(board[3]))
 
     def close(self) -> None:
         for relay in list(self._marks):
@@ -414,9 +415,8 @@ class RelayMarks:
     def locate(self, relay: str, st_num: int) -> tuple[int, int] | None:
         """(smpCnt the relay made status `st_num` on, the lead), or None when its mark does
         not hold it (ied.relay.inbox.StatusOrigins, for the simulator's trips)."""
-        mark = self._maps.get(relay) if relay in self._views else None
-        origin = origin_in(mark, st_num) if mark is not None else None
-        return None if origin is None else (origin, self.lead)
+        return locate_in(self._maps.get(relay) if relay in self._views else None, st_num,
+                         self.lead)
 
     def status_sent(self, name: str) -> int:
         """The stNum of the last status the relay says it sent."""
