@@ -291,7 +291,9 @@ def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> Non
     engine.down(project)
     capture.stop()
 
-    assert up.returncode == 0, text["grid"][-2000:]
+    # compose's own words too: a run whose grid log ends cleanly can still exit non-zero
+    assert up.returncode == 0, "\n".join((text["grid"][-2000:], up.stdout[-1500:],
+                                          up.stderr[-1500:]))
     print(f"whole fleet in containers: up to the grid's stop in {took:.0f} s")
     logs = {svc: json_lines(out) for svc, out in text.items()}
     tripped = {r.upper(): next(x["rule"] for x in logs[r] if x.get("decision") == "Trip")
