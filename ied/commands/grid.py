@@ -115,6 +115,7 @@ class PacedSamples:
             if behind:
                 if made == 0:
                     self._wait_for(behind, now)
+                    node.prepare(daemon.utc())  # the model steps while the relays work
                 break
             self._release(now)
             lag = now - node.next_sample()
@@ -124,18 +125,18 @@ class PacedSamples:
                     self._last_warning = now
                     daemon.log.warning("behind real time: slowing the simulation down",
                                        lag_ms=round(lag * 1000, 1),
-                                       model_time_s=node.model.time_s,
+                                       model_time_s=node.time_s,
                                        seconds_given_up=round(self.given_up, 3))
             out = node.sample(now, daemon.utc())
             made += 1
             frames += out.frames
             daemon.emit(GridOutput(events=out.events))  # logged in model-time order
-            if node.model.time_s >= self.duration:
+            if node.time_s >= self.duration:
                 daemon.loop.stop()
                 break
         if made:
             daemon.emit(GridOutput(frames=frames))
-            self.board.tick(node.model.time_s, daemon.loop.clock())
+            self.board.tick(node.time_s, daemon.loop.clock())
         daemon.emit(node.poll(now, daemon.utc()))
 
     def _unheard(self, now: float) -> list[str]:
@@ -171,7 +172,7 @@ class PacedSamples:
             marks.drop(behind)
             self.daemon.log.warning("relays not advancing: no longer paced", relays=behind,
                                     held_s=round(now - self._hold_since, 3),
-                                    model_time_s=self.node.model.time_s)
+                                    model_time_s=self.node.time_s)
             self.held, self._hold_since = self.held + now - self._hold_since, now
         self._retry_at = now + HOLD_POLL
 
@@ -225,7 +226,7 @@ def run(args: argparse.Namespace) -> int:
     board = SimulatorBoard(board_path(args.run_dir), 1 / rate, lead)
     daemon.closing(board.close)
     schedule = PacedSamples(daemon, node, marks, board, duration)
-    board.tick(node.model.time_s, daemon.loop.clock())  # from here the relays' clocks follow ours
+    board.tick(node.time_s, daemon.loop.clock())  # from here the relays' clocks follow ours
     return daemon.run(
         node, timer=schedule,
         running={"iface": args.iface, "rate": rate, "steps_per_sample": node.steps,
@@ -237,8 +238,8 @@ def run(args: argparse.Namespace) -> int:
                  "lead_samples": lead, "paced_relays": marks.paced,
                  "unpaced_relays": marks.missing},
         stopped=lambda wall: {
-            "model_time_s": round(node.model.time_s, 6), "wall_time_s": round(wall, 3),
-            "real_time_factor": round(node.model.time_s / wall, 3) if wall else None,
+            "model_time_s": round(node.time_s, 6), "wall_time_s": round(wall, 3),
+            "real_time_factor": round(node.time_s / wall, 3) if wall else None,
             "seconds_given_up": round(schedule.given_up, 3),
             "seconds_held": round(schedule.held, 3), "holds": schedule.holds,
             "statuses_given_up": schedule.statuses_given_up,

@@ -101,6 +101,8 @@ class GridNode:
         self._resting = False      # between a cell's end and the next one's start
         self._cell_began = start   # the wall clock at the cell's start
         self._cell_heard: dict[str, int] = {}  # status_heard when the cell began
+        self.time_s = model.time_s  # the model instant of the last sample sent
+        self._prepared: GridOutput | None = None      # the next sample, made ahead
 
     # -- schedule -----------------------------------------------------------------------
 
@@ -140,21 +142,21 @@ class GridNode:
         self._publish(out, now, utc)
         return out
 
-    def sample(self, now: float, utc: float) -> GridOutput:
-        """Advance the model by one sample period and send the merging units' frames."""
+    def prepare(self, utc: float) -> None:
+        """Make the next sample's frames ahead of its send: the model step and the merging
+        units' frames, the grid's work on the critical path of a paced fleet, done while it
+        waits for the relays. The step needs nothing they may still send: a trip heard
+        before the send is judged at the send, after the step, as when the step waits for
+        it. The first sample of a programme's next cell is not made ahead: the cell begins
+        once the statuses sent before it are heard (they belong to the last cell)."""
+        if self._prepared is not None or self._cell_due():
+            return
         out = GridOutput()
-        if self.programme is not None:
-            self._next_cell(out, now, utc)
         model = self.model
         fault_before = model.fault
         measured = model.advance(self.steps)
         if fault_before is None and model.fault is not None:
             out.events.append(FaultInception(model.time_s, str(model.fault)))
-        due = [r for r, at in self._openings.items() if at <= model.time_s]
-        for relay in due:
-            del self._openings[relay]
-            model.open_breaker(relay)
-            out.events.append(BreakerOpen(model.time_s, relay))
         # One numpy pass for every channel, then Python ints: indexing and rounding numpy
         # scalars one by one cost more than the model step. np.rint rounds half to even,
         # as round() does; 9-2LE INT32 channels saturate, never wrap.
@@ -166,6 +168,24 @@ class GridNode:
             frame = publisher.sample(tuple(milliamps[i] for i in indices), utc=utc)
             if frame is not None:
                 out.frames.append(frame)
+        self._prepared = out
+
+    def sample(self, now: float, utc: float) -> GridOutput:
+        """Advance the model by one sample period (unless `prepare` did) and send the
+        merging units' frames; breakers whose opening is due open after the step."""
+        opening = self._next_cell(now, utc) if self.programme is not None else None
+        self.prepare(utc)
+        out, self._prepared = self._prepared, None
+        assert out is not None, "no sample made after its cell began"
+        if opening is not None:
+            out.frames[:0], out.events[:0] = opening.frames, opening.events
+        model = self.model
+        self.time_s = model.time_s
+        due = [r for r, at in self._openings.items() if at <= model.time_s]
+        for relay in due:
+            del self._openings[relay]
+            model.open_breaker(relay)
+            out.events.append(BreakerOpen(model.time_s, relay))
         self._samples += 1
         if due:
             self._publish(out, now, utc)
@@ -197,21 +217,28 @@ class GridNode:
         if self._cell + 1 < len(self.programme.cells):
             model.clear_fault()  # the last keeps it, for a run past its end (--duration)
 
-    def _next_cell(self, out: GridOutput, now: float, utc: float) -> None:
+    def _cell_due(self) -> bool:
+        """Whether the next sample is the first of a programme's next cell."""
+        programme, cell = self.programme, self._cell + 1
+        return (programme is not None and self._resting and cell < len(programme.cells)
+                and self.model.time_s >= programme.starts[cell] - SAME_INSTANT_S)
+
+    def _next_cell(self, now: float, utc: float) -> GridOutput | None:
         """At the next cell's start: its steady state, every breaker of it closed, on the
         same clock; the condition is published before the cell's first sample."""
         programme = self.programme
         assert programme is not None
+        if not self._cell_due():
+            return None
         cell = self._cell + 1
-        if not self._resting or cell >= len(programme.cells) \
-                or self.model.time_s < programme.starts[cell] - SAME_INSTANT_S:
-            return
         self.model = programme.cells[cell].build_model(self.model.grid, programme.starts[cell])
         self._openings.clear()
         self._cell_heard = dict(self.status_heard)
         self._cell, self._resting, self._cell_began = cell, False, now
+        out = GridOutput()
         out.events.append(self._cell_started())
         self._publish(out, now, utc)
+        return out
 
     def poll(self, now: float, utc: float) -> GridOutput:
         out = GridOutput()
@@ -240,7 +267,7 @@ class GridNode:
                 continue
             opens_at = self._decided_at(relay, st_num) + self.clearing
             self._openings[relay] = opens_at
-            out.events.append(TripReceived(self.model.time_s, relay, opens_at))
+            out.events.append(TripReceived(self.time_s, relay, opens_at))
         return out
 
     def _decided_at(self, relay: str, st_num: int) -> float:
@@ -248,7 +275,7 @@ class GridNode:
         the relay made it on, which pacing lets no later sample be made before; the last
         sample's instant when that is not known or already past. With a lead of 1 both are
         the last sample."""
-        time_s = self.model.time_s
+        time_s = self.time_s
         located = self.origins.locate(relay, st_num) if self.origins is not None else None
         if located is None:
             return time_s

@@ -20,11 +20,6 @@ RATE = 4800
 
 
 @dataclass
-class Model:
-    time_s: float = 0.0
-
-
-@dataclass
 class Condition:
     def next_deadline(self) -> float:
         return float("inf")
@@ -34,10 +29,11 @@ class Condition:
 class Node:
     """Sample n (from 1, as the grid numbers them) is due at n / RATE and carries smpCnt n."""
 
-    model: Model = field(default_factory=Model)
     condition: Condition = field(default_factory=Condition)
     samples_sent: int = 0
+    time_s: float = 0.0
     status_heard: dict[str, int] = field(default_factory=lambda: {"R12": 0})  # relay -> stNum
+    prepared: list[int] = field(default_factory=list)  # the samples made ahead, in order
 
     def next_sample(self) -> float:
         return self.samples_sent / RATE
@@ -45,9 +41,13 @@ class Node:
     def rebase(self, now: float) -> float:
         return 0.0
 
+    def prepare(self, utc: float) -> None:
+        if self.samples_sent + 1 not in self.prepared:
+            self.prepared.append(self.samples_sent + 1)
+
     def sample(self, now: float, utc: float) -> GridOutput:
         self.samples_sent += 1
-        self.model.time_s = self.samples_sent / RATE
+        self.time_s = self.samples_sent / RATE
         return GridOutput(frames=[b"sample %d" % self.samples_sent])
 
     def poll(self, now: float, utc: float) -> GridOutput:
@@ -128,6 +128,20 @@ def test_with_lead_1_it_is_lockstep_one_sample_per_send(tmp_path: Path) -> None:
         schedule.fire(0.1)
         mark.write(n)
     assert daemon.sends == [[b"sample 1"], [b"sample 2"], [b"sample 3"]]
+
+
+def test_while_it_holds_the_fleet_it_makes_the_next_sample_ahead(tmp_path: Path) -> None:
+    """The model step is off the fleet's critical path: made while the relays work."""
+    schedule, daemon, node, mark = lockstep(tmp_path)
+    schedule.fire(0.1)
+    assert node.prepared == []  # nothing held yet
+    schedule._retry_at = 0.0
+    schedule.fire(0.1)          # held for sample 1
+    assert node.prepared == [2] and daemon.sends == [[b"sample 1"]]
+    mark.write(1)
+    schedule._retry_at = 0.0
+    schedule.fire(0.1)
+    assert daemon.sends == [[b"sample 1"], [b"sample 2"]]
 
 
 def test_the_run_stops_at_its_duration_and_still_sends_what_it_made(tmp_path: Path) -> None:

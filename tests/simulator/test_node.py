@@ -126,6 +126,29 @@ def test_a_trip_opens_its_breaker_after_the_clearing_time_and_publishes_it(
         (BREAKER_OPEN, {"model_time_s": node.model.time_s, "relay": "R12"})]
 
 
+def test_a_sample_made_ahead_is_the_one_made_at_its_send_with_a_trip_heard_between(
+        scd: SclDocument) -> None:
+    """The paced grid steps the model while it waits for the relays: a trip heard after
+    that step counts from the last sample sent, and every frame and event is as if the
+    step had waited for it."""
+    ahead, at_send = grid_node(scd, L12), grid_node(scd, L12)
+    runs: list[list[tuple[list[bytes], list[object]]]] = [[], []]
+    for k, node in enumerate((ahead, at_send)):
+        node.start(10.0, 1.7e9)
+        for n in range(1, 151):
+            if node is ahead:
+                node.prepare(1.7e9)
+                assert node.time_s == pytest.approx((n - 1) / node.rate)
+            if n == 120:
+                heard = node.receive(trip(scd, "R12"), 10.0, 1.7e9).events
+                runs[k].append(([], list(heard)))
+            out = node.sample(node.next_sample(), 1.7e9)
+            runs[k].append((out.frames, out.events))
+    assert runs[0] == runs[1]
+    assert [e for _, events in runs[0] for e in events if isinstance(e, BreakerOpen)] == [
+        BreakerOpen(pytest.approx(0.119 + CLEARING), "R12")]
+
+
 class Origins:
     """R12's trips all made on one sample, behind a simulator leading by `lead`."""
 
