@@ -218,10 +218,11 @@ class GridNode:
             model.clear_fault()  # the last keeps it, for a run past its end (--duration)
 
     def _cell_due(self) -> bool:
-        """Whether the next sample is the first of a programme's next cell."""
+        """Whether the next sample to send is the first of a programme's next cell (judged
+        on the last sample sent: a sample made ahead is still the last cell's)."""
         programme, cell = self.programme, self._cell + 1
         return (programme is not None and self._resting and cell < len(programme.cells)
-                and self.model.time_s >= programme.starts[cell] - SAME_INSTANT_S)
+                and self.time_s >= programme.starts[cell] - SAME_INSTANT_S)
 
     def _next_cell(self, now: float, utc: float) -> GridOutput | None:
         """At the next cell's start: its steady state, every breaker of it closed, on the

@@ -126,27 +126,44 @@ def test_a_trip_opens_its_breaker_after_the_clearing_time_and_publishes_it(
         (BREAKER_OPEN, {"model_time_s": node.model.time_s, "relay": "R12"})]
 
 
-def test_a_sample_made_ahead_is_the_one_made_at_its_send_with_a_trip_heard_between(
+def programme_node(scd: SclDocument) -> GridNode:
+    """The L12 fault, then a cell with S1 out, back to back."""
+    grid = load_grid(REPO / "configs" / "microgrid.yaml")
+    l12 = load_scenario(L12, grid)
+    programme = Programme.back_to_back([l12, Scenario("S1 out, no fault", 0.2,
+                                                      source_outages=("S1",))])
+    wiring = grid_wiring(scd, "GRID")
+    return GridNode(wiring, l12.build_model(grid), bytes.fromhex("020000000001"),
+                    sample_rate=wiring.merging_units[0].stream.smp_rate, clearing=CLEARING,
+                    start=10.0, programme=programme)
+
+
+def test_a_sample_made_ahead_is_the_one_made_at_its_send_with_trips_heard_between(
         scd: SclDocument) -> None:
     """The paced grid steps the model while it waits for the relays: a trip heard after
-    that step counts from the last sample sent, and every frame and event is as if the
-    step had waited for it."""
-    ahead, at_send = grid_node(scd, L12), grid_node(scd, L12)
-    runs: list[list[tuple[list[bytes], list[object]]]] = [[], []]
-    for k, node in enumerate((ahead, at_send)):
-        node.start(10.0, 1.7e9)
-        for n in range(1, 151):
-            if node is ahead:
+    that step counts from the last sample sent, a programme's next cell still begins after
+    the statuses sent before it, and every frame and event is as if the step had waited."""
+    runs: list[list[tuple[list[bytes], list[object]]]] = []
+    for ahead in (True, False):
+        node = programme_node(scd)
+        assert node.programme is not None
+        boundary = round(node.programme.starts[1] * node.rate)
+        # before the last cell's last sample, before the next cell's first, after it
+        trips = {120: "R12", boundary: "R21", boundary + 1: "R25", boundary + 2: "R23"}
+        run = [(node.start(10.0, 1.7e9).frames, [])]
+        for n in range(1, boundary + 100):
+            if ahead:
                 node.prepare(1.7e9)
                 assert node.time_s == pytest.approx((n - 1) / node.rate)
-            if n == 120:
-                heard = node.receive(trip(scd, "R12"), 10.0, 1.7e9).events
-                runs[k].append(([], list(heard)))
+            if n in trips:
+                run.append(([], list(node.receive(trip(scd, trips[n]), 10.0, 1.7e9).events)))
             out = node.sample(node.next_sample(), 1.7e9)
-            runs[k].append((out.frames, out.events))
+            run.append((out.frames, out.events))
+        runs.append(run)
     assert runs[0] == runs[1]
-    assert [e for _, events in runs[0] for e in events if isinstance(e, BreakerOpen)] == [
-        BreakerOpen(pytest.approx(0.119 + CLEARING), "R12")]
+    opened = [e for _, events in runs[0] for e in events if isinstance(e, BreakerOpen)]
+    assert [e.relay for e in opened] == ["R12", "R23"]  # R21's and R25's: the last cell's
+    assert opened[0].model_time_s == pytest.approx(0.119 + CLEARING)
 
 
 class Origins:
@@ -242,14 +259,9 @@ def test_channels_saturate_at_int32_and_a_model_gone_non_finite_is_a_clear_error
 
 def test_a_programme_runs_its_cells_on_one_clock_each_from_its_own_steady_state(
         scd: SclDocument) -> None:
-    grid = load_grid(REPO / "configs" / "microgrid.yaml")
-    l12 = load_scenario(L12, grid)
-    s1_out = Scenario("S1 out, no fault", 0.2, source_outages=("S1",))
-    programme = Programme.back_to_back([l12, s1_out])
-    wiring = grid_wiring(scd, "GRID")
-    node = GridNode(wiring, l12.build_model(grid), bytes.fromhex("020000000001"),
-                    sample_rate=wiring.merging_units[0].stream.smp_rate, clearing=CLEARING,
-                    start=10.0, programme=programme)
+    node = programme_node(scd)
+    programme = node.programme
+    assert programme is not None
     assert [type(e) for e in node.start(10.0, 1.7e9).events] == [CellStarted]
     sample_until(node, 0.12)
     node.receive(trip(scd, "R12"), 10.12, 1.7e9)
