@@ -32,7 +32,12 @@ from ied.bench.model import steps_per_second
 from ied.config_paths import CHECKOUT, GRID_DESCRIPTION, MICROGRID_SCD, RELAY_SETTINGS
 from ied.fleet.lab import Lab, LabError
 from ied.fleet.run import START_TIMEOUT, FleetRun, read_log, run_scenario, wait_for_event
-from ied.fleet.usage import machine_jiffies, session_cpu_seconds, session_cpu_split
+from ied.fleet.usage import (
+    busy_cpu_seconds,
+    machine_jiffies,
+    session_cpu_seconds,
+    session_cpu_split,
+)
 from ied.grid.topology import load_grid
 from ied.relay.wiring import relay_wiring
 from ied.runtime.child_output import LineReader, ProcessLineError, has_event
@@ -117,12 +122,14 @@ class Floor:
     per_frame_us: float          # median over receivers of CPU per received frame
     receiver_cores: float        # CPU seconds per model second, all receivers
     grid_cores: tuple[float, float]  # the grid publisher's: (user, kernel) per model second
+    cores: float                 # the whole machine's busy CPU seconds per model second
     idle: float                  # the machine's idle share meanwhile
 
     @property
-    def cores(self) -> float:
-        """What real time needs at the floor: receivers and the grid feeding them."""
-        return self.receiver_cores + sum(self.grid_cores)
+    def feeding_cores(self) -> float:
+        """What feeding the receivers costs: the grid, and the bridge's forwarding of its
+        frames wherever it ran (charged to no process on a CPU that was idle)."""
+        return self.cores - self.receiver_cores
 
 
 def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: Path,
@@ -142,6 +149,7 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
              f"{seconds:g} s")
     with Lab(name) as lab:
         grid_host = lab.add_host("GRID")
+        lab.forward_on_last_cpu(grid_host)  # as the fleet's runner does
         procs = {}
         for relay, wiring in wirings.items():
             host = lab.add_host(relay)
@@ -183,6 +191,7 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
                     ["model_time_s"])
     return Floor(_per_frame_us(cpu, frames), sum(cpu.values()) / model_s,
                  (grid_cpu[0] / model_s, grid_cpu[1] / model_s),
+                 busy_cpu_seconds(idle0, idle1) / model_s,
                  (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1]))
 
 
@@ -222,17 +231,17 @@ def run(quick: bool, progress: Callable[[str], None]) -> list[Figure]:
     real_time, cpu = [], []
     for label, names, rate, _ in runs:
         floor = floors[label]
-        grid = (f"the grid publisher feeding them {sum(floor.grid_cores):.2f} "
-                f"({floor.grid_cores[0]:.2f} in Python and C, {floor.grid_cores[1]:.2f} in "
-                "the kernel, which delivers every frame to its bridge ports in the sender's "
-                f"context; the model alone {model_cores:.2f})")
+        grid = (f"feeding them {floor.feeding_cores:.2f}: the grid publisher "
+                f"{floor.grid_cores[0]:.2f} in Python and C (the model alone "
+                f"{model_cores:.2f}) and {floor.grid_cores[1]:.2f} in its system calls, the "
+                "rest the bridge forwarding its frames on the last CPU, and whatever else ran")
         real_time.append(_allowed(
             label, "at the floor", floor.cores,
-            f"measured at {rate:g}/s: {len(names)} floor receivers (recv + C decode, no relay "
-            f"logic or GOOSE) {floor.receiver_cores:.2f} + {grid}"))
+            f"the machine's busy CPU at {rate:g}/s: {len(names)} floor receivers (recv + C "
+            f"decode, no relay logic or GOOSE) {floor.receiver_cores:.2f}, {grid}"))
         relay_cores = fleets[label][2]
         real_time.append(_allowed(
-            label, "at the relays' cost", relay_cores + sum(floor.grid_cores),
+            label, "at the relays' cost", relay_cores + floor.feeding_cores,
             f"the {len(names)} relays {relay_cores:.2f}, measured in the fleet run, + {grid}, "
             "as at the floor"))
         us = fleets[label][1]

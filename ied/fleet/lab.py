@@ -43,14 +43,25 @@ _IFNAMSIZ = 15
 _RING = ("-s", "4096", "-B", "16384")
 
 
+def _cpu_mask(cpu: int) -> str:
+    """A sysfs CPU bitmap with one CPU set: comma-separated 32-bit hex words, highest first."""
+    words = []
+    bits = 1 << cpu
+    while True:
+        words.append(f"{bits & 0xFFFFFFFF:08x}")
+        bits >>= 32
+        if not bits:
+            return ",".join(reversed(words))
+
+
 class LabError(LinkFailure):
     """Setting up or tearing down the lab failed, or a process in it did; the message names
     the command and why. The host's network, not the input (exit 3)."""
 
 
-def _run(argv: Sequence[str]) -> str:
+def _run(argv: Sequence[str], stdin: str | None = None) -> str:
     try:
-        done = subprocess.run(argv, capture_output=True, text=True, check=False)
+        done = subprocess.run(argv, input=stdin, capture_output=True, text=True, check=False)
     except OSError as exc:
         raise LabError(f"{argv[0]}: {exc.strerror}") from None
     if done.returncode != 0:
@@ -348,6 +359,22 @@ class Lab:
             self._snooping = True
         entry = ["dev", BRIDGE, "port", host.port, "grp", group, "permanent"]
         _run(["bridge", "-n", self.bridge_netns, "mdb", "add", *entry])
+
+    def forward_on_last_cpu(self, host: Host) -> str | None:
+        """Let the bridge forward this host's frames on the machine's last CPU (RPS on its
+        port) instead of in the sending process's system call; the CPU mask, or None where
+        the kernel has no RPS (the frames then go as before).
+        For a host that sends to many ports (the grid: 14 frames a sample, delivered to 40
+        relays, which the kernel wakes one by one) that delivery was most of its time; the
+        host now goes on with its next sample while another CPU delivers. One CPU, so the
+        host's frames keep the order it sent them in (one backlog queue), as before."""
+        mask = _cpu_mask((os.cpu_count() or 1) - 1)
+        path = f"/sys/class/net/{host.port}/queues/rx-0/rps_cpus"
+        try:
+            _run(["ip", "netns", "exec", self.bridge_netns, "tee", path], stdin=mask)
+        except LabError:
+            return None
+        return mask
 
     def bridge_command(self, argv: Sequence[str]) -> str:
         """Run `ip`, `tc` or `bridge` on the bridge namespace (their `-n` option); its

@@ -207,6 +207,8 @@ def run_fleet(*, scl: Path, relays: Sequence[str], grid_argv: Sequence[str],
         impaired = [] if impairment is None else impairment.ports_of([grid_name, *relays])
         grid_host = lab.add_host(grid_name, impaired=grid_name in impaired)
         hosts = {name: lab.add_host(name, impaired=name in impaired) for name in relays}
+        if lab.forward_on_last_cpu(grid_host) is None:
+            progress("the kernel has no RPS: the grid's frames are forwarded as it sends them")
         for name, wiring in wirings.items():
             for group in wiring.multicast_groups():
                 lab.add_mdb(hosts[name], group)

@@ -52,6 +52,13 @@ def machine_jiffies() -> tuple[int, int]:
     return values[3] + values[4], sum(values[:8])  # idle + iowait; without guest time
 
 
+def busy_cpu_seconds(before: tuple[int, int], after: tuple[int, int]) -> float:
+    """CPU seconds all CPUs were busy between two `machine_jiffies()` readings: every
+    process's, and the kernel's that no process is charged for (frames it forwards on a
+    CPU that was idle)."""
+    return ((after[1] - before[1]) - (after[0] - before[0])) / _TICKS
+
+
 def frames_counted(counters: Mapping[str, Mapping[str, int]]) -> int:
     """Frames a relay's subscribers looked at: each ends accepted or rejected exactly once."""
     return sum(n for counts in counters.values() for key, n in counts.items()

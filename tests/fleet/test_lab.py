@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from ied.fleet.lab import Lab, remove_stale_labs
+from ied.fleet.lab import Lab, _cpu_mask, remove_stale_labs
 from ied.link.base import LinkError
 from ied.link.netns import NETNS_DIR
 from ied.link.pcap import read_pcap
@@ -98,6 +98,32 @@ def test_capture_wait_for_sees_packets_while_running(lab: Lab, tmp_path: Path) -
     assert cap.packet_count() == 3
     assert cap.stop().captured == 3
     assert cap.stop().captured == 3  # stopping twice is harmless
+
+
+def test_a_cpu_mask_is_32_bit_hex_words_highest_first() -> None:
+    assert [_cpu_mask(c) for c in (0, 1, 31)] == ["00000001", "00000002", "80000000"]
+    assert _cpu_mask(33) == "00000002,00000000"
+
+
+def test_a_host_forwarded_on_the_last_cpu_keeps_its_frames_in_the_order_it_sent_them(
+        lab: Lab) -> None:
+    """The grid's condition GOOSE sent before a sample must reach a relay before it: the
+    bridge's work moves to one other CPU, one queue, so GOOSE and SV keep their order."""
+    pub, sub = lab.add_host("pub"), lab.add_host("sub")
+    mask = lab.forward_on_last_cpu(pub)
+    if mask is None:
+        pytest.skip("this kernel has no RPS")
+    shown = subprocess.run(["ip", "netns", "exec", lab.bridge_netns, "cat",
+                            f"/sys/class/net/{pub.port}/queues/rx-0/rps_cpus"],
+                           capture_output=True, text=True, check=True).stdout
+    assert int(shown.replace(",", ""), 16) == 1 << ((os.cpu_count() or 1) - 1)
+    tx, rx = pub.socket(), sub.socket()
+    frames = [frame for n in range(150) for frame in (
+        goose(GOOSE_GROUP, pub.mac, b"%d" % n),
+        SV_GROUP + pub.mac + b"\x88\xba" + (b"%d" % n).ljust(46, b"\x00"))]
+    for frame in frames:
+        tx.send(frame)
+    assert [rx.recv(2.0) for _ in frames] == frames
 
 
 def test_static_multicast_entry_keeps_a_group_to_its_port(lab: Lab) -> None:

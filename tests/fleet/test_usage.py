@@ -1,14 +1,21 @@
-"""What the benches read off a relay and its process: rejected frames of one subscriber kind
-and a process's resident memory."""
+"""What the benches read off a relay, its process and the machine: rejected frames of one
+subscriber kind, a process's resident memory, the CPU the machine was busy."""
 
 from __future__ import annotations
 
 import os
 import subprocess
 import sys
+import textwrap
 from pathlib import Path
 
-from ied.fleet.usage import frames_counted, rejected, rss_kib
+from ied.fleet.usage import (
+    busy_cpu_seconds,
+    frames_counted,
+    machine_jiffies,
+    rejected,
+    rss_kib,
+)
 
 
 def _vm_rss_kib(pid: int | str) -> int:
@@ -36,3 +43,18 @@ def test_rss_is_the_kernels_vm_rss_of_this_process_and_of_another() -> None:
             assert 0 < rss_kib(child.pid) < rss_kib()  # the child holds no 32 MiB
         finally:
             child.communicate(b"")
+
+
+def test_the_machines_busy_cpu_holds_a_process_that_kept_a_cpu_busy() -> None:
+    before = machine_jiffies()
+    child = subprocess.run([sys.executable, "-c", textwrap.dedent("""
+        import time
+        end = time.process_time() + 0.3
+        while time.process_time() < end:
+            pass
+        """)], check=True)
+    after = machine_jiffies()
+    assert child.returncode == 0
+    busy = busy_cpu_seconds(before, after)
+    assert busy >= 0.3 - 0.05  # a tick either side
+    assert busy <= (after[1] - before[1]) / os.sysconf("SC_CLK_TCK")
