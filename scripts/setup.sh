@@ -11,6 +11,7 @@ command -v bridge >/dev/null || need_apt+=(iproute2)
 command -v tshark >/dev/null || need_apt+=(tshark)
 command -v tcpdump >/dev/null || need_apt+=(tcpdump)
 command -v xmllint >/dev/null || need_apt+=(libxml2-utils)
+command -v dot >/dev/null || need_apt+=(graphviz)
 if [ ${#need_apt[@]} -gt 0 ]; then
   echo "setup: installing Debian packages: ${need_apt[*]}"
   export DEBIAN_FRONTEND=noninteractive
