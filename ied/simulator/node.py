@@ -181,7 +181,8 @@ class GridNode:
             out.frames[:0], out.events[:0] = opening.frames, opening.events
         model = self.model
         self.time_s = model.time_s
-        due = [r for r, at in self._openings.items() if at <= model.time_s]
+        # by name: two trips heard in one sample came in the order the host ran their relays
+        due = sorted(r for r, at in self._openings.items() if at <= model.time_s)
         for relay in due:
             del self._openings[relay]
             model.open_breaker(relay)

@@ -126,6 +126,18 @@ def test_a_trip_opens_its_breaker_after_the_clearing_time_and_publishes_it(
         (BREAKER_OPEN, {"model_time_s": node.model.time_s, "relay": "R12"})]
 
 
+@pytest.mark.parametrize("heard", [("R12", "R21"), ("R21", "R12")])
+def test_breakers_due_at_one_sample_open_in_one_order_whatever_order_their_trips_came(
+        scd: SclDocument, heard: tuple[str, str]) -> None:
+    node = grid_node(scd)
+    node.start(10.0, 1.7e9)
+    sample_until(node, 0.05)
+    for relay in heard:  # one sample, the order the host happened to run the two relays
+        node.receive(trip(scd, relay), 10.05, 1.7e9)
+    events = sample_until(node, 0.05 + CLEARING + 1 / node.rate)
+    assert [e.relay for e in events if isinstance(e, BreakerOpen)] == ["R12", "R21"]
+
+
 def programme_node(scd: SclDocument) -> GridNode:
     """The L12 fault, then a cell with S1 out, back to back."""
     grid = load_grid(REPO / "configs" / "microgrid.yaml")
