@@ -115,6 +115,9 @@ def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: 
     ], per_frame, sum(run.usage.cpu_s.values()) / float(stopped["model_time_s"])  # type: ignore[arg-type]
 
 
+Reading = tuple[tuple[int, int], dict[int, tuple[float, float]]]  # jiffies, CPU by session
+
+
 @dataclass(frozen=True, slots=True)
 class Floor:
     """What minimal receivers at a run's relay ports cost, fed by the grid publisher alone."""
@@ -166,7 +169,6 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
                 raise LabError(str(exc)) from None
         log = folder / f"{name}-grid.jsonl"
         with log.open("wb") as err:
-            idle0 = machine_jiffies()
             cpu0 = session_cpu_seconds(p.pid for p in procs.values())
             grid = grid_host.popen(
                 [*me, "ied", "grid", "--scl", str(scl), "--iface", "eth0",
@@ -174,13 +176,26 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
                  "--rate", str(rate), "--merging-units", ",".join(units),
                  "--run-dir", str(folder / f"{name}-run")],
                 cwd=CHECKOUT, stdout=subprocess.DEVNULL, stderr=err)
-            grid_cpu = (0.0, 0.0)
-            while grid.poll() is None:  # its CPU while it lives (a session ends with it)
-                grid_cpu = max(grid_cpu, session_cpu_split([grid.pid])[grid.pid], key=sum)
+            # What the machine, the grid and the receivers spent from the grid's running line
+            # to its stopped line: its samples, not its start-up. One /proc pass per look.
+            sessions = [grid.pid, *(p.pid for p in procs.values())]
+            window: dict[str, Reading] = {}
+            last: Reading | None = None
+            while grid.poll() is None:
+                reading = (machine_jiffies(), session_cpu_split(sessions))
+                if sum(reading[1][grid.pid]):  # its session still lives
+                    last = reading
+                if len(window) < 2:
+                    seen = {r.get("event") for r in read_log(log)}
+                    for event in (GRID_RUNNING, GRID_STOPPED):
+                        if event in seen:
+                            window.setdefault(event, reading)
                 time.sleep(0.05)
             wait_for_event(log, GRID_STOPPED, grid, timeout=seconds * 20 + 60)
             cpu1 = session_cpu_seconds(p.pid for p in procs.values())
-            idle1 = machine_jiffies()
+        begin, end = window.get(GRID_RUNNING), window.get(GRID_STOPPED, last)
+        if begin is None or end is None or begin is end:
+            raise LabError(f"the floor's grid ({log}) was not seen running and stopping")
         frames = {}
         for relay, proc in procs.items():
             proc.terminate()
@@ -189,10 +204,17 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
     cpu = {relay: cpu1[p.pid] - cpu0[p.pid] for relay, p in procs.items()}
     model_s = float(next(r for r in read_log(log) if r.get("event") == GRID_STOPPED)
                     ["model_time_s"])
-    return Floor(_per_frame_us(cpu, frames), sum(cpu.values()) / model_s,
+
+    def spent(sid: int) -> tuple[float, float]:
+        return (end[1][sid][0] - begin[1][sid][0], end[1][sid][1] - begin[1][sid][1])
+
+    receivers = sum(sum(spent(p.pid)) for p in procs.values())
+    grid_cpu = spent(grid.pid)
+    (idle0, total0), (idle1, total1) = begin[0], end[0]
+    return Floor(_per_frame_us(cpu, frames), receivers / model_s,
                  (grid_cpu[0] / model_s, grid_cpu[1] / model_s),
-                 busy_cpu_seconds(idle0, idle1) / model_s,
-                 (idle1[0] - idle0[0]) / max(1, idle1[1] - idle0[1]))
+                 busy_cpu_seconds(begin[0], end[0]) / model_s,
+                 (idle1 - idle0) / max(1, total1 - total0))
 
 
 def _model_cores() -> float:
