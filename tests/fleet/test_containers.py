@@ -291,9 +291,12 @@ def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> Non
     engine.down(project)
     capture.stop()
 
-    # compose's own words too: a run whose grid log ends cleanly can still exit non-zero
-    assert up.returncode == 0, "\n".join((text["grid"][-2000:], up.stdout[-1500:],
-                                          up.stderr[-1500:]))
+    # compose's own words too: a run whose grid log ends cleanly, and whose grid container
+    # exited 0, has exited 2 (twice in about a dozen CI runs); its containers' progress
+    # lines left out, so the reason shows
+    said = [line for line in (up.stdout + up.stderr).splitlines()
+            if not re.match(r"\s*Container \S+\s+(Stopp|Start|Creat|Running|Wait)", line)]
+    assert up.returncode == 0, "\n".join((text["grid"][-1500:], *said[-60:]))
     print(f"whole fleet in containers: up to the grid's stop in {took:.0f} s")
     logs = {svc: json_lines(out) for svc, out in text.items()}
     tripped = {r.upper(): next(x["rule"] for x in logs[r] if x.get("decision") == "Trip")
