@@ -38,7 +38,7 @@ import struct
 import time
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 SIMULATOR_BOARD = "simulator.pace"
 MAX_HOLD = 2.0      # seconds a relay may hold the fleet, or a silent simulator the clocks
@@ -184,6 +184,19 @@ class SimulatorBoard:
         self._map.close()
 
 
+class Board(NamedTuple):
+    """What the simulator's board says (`SimulatorBoard` writes it)."""
+
+    model_s: float    # model time of its last send of samples
+    sent_at: float    # monotonic time of that send
+    period: float     # sample period; 0 once it has stopped
+    lead: float       # samples it may run ahead of the slowest paced relay
+
+    @property
+    def running(self) -> bool:
+        return self.period > 0.0
+
+
 class _BoardMap:
     """The simulator's board, mapped while it exists, and mapped again when a new
     simulator's board replaces it (a new file: a new inode)."""
@@ -213,9 +226,9 @@ class _BoardMap:
                 self.words = memoryview(self.view).cast("Q")
                 self.reals = memoryview(self.view).cast("d")
 
-    def read(self) -> tuple[float, float, float, float] | None:
-        """(model time, monotonic time sent, period, lead) of the board now, refreshed
-        first; None while there is none, or a writer that died mid-write left it torn."""
+    def read(self) -> Board | None:
+        """The board now, refreshed first; None while there is none, or a writer that died
+        mid-write left it torn."""
         self.refresh()
         view = self.view
         if view is None:
@@ -223,7 +236,7 @@ class _BoardMap:
         for _ in range(1000):  # seqlock, as FleetClock reads it
             seq, model, sent, period, lead = _BOARD.unpack_from(view)
             if seq & 1 == 0 and _SEQ.unpack_from(view)[0] == seq:
-                return model, sent, period, lead
+                return Board(model, sent, period, lead)
             os.sched_yield()  # the writer was caught mid-write: let it finish
         return None
 
@@ -246,7 +259,7 @@ class ModelTimeReader:
 
     def __call__(self) -> float | None:
         board = self._board.read()
-        return board[0] if board is not None and board[2] > 0.0 else None
+        return board.model_s if board is not None and board.running else None
 
     def close(self) -> None:
         self._board.close()
@@ -301,9 +314,9 @@ class NeighbourMarks:
         either is not known: no simulator paces the fleet, or the mark is not there or has
         moved on past it."""
         board = self._board.read()
-        if board is None or board[2] <= 0.0 or board[3] < 1:
+        if board is None or not board.running or board.lead < 1:
             return None
-        return locate_in(self._mark(relay), st_num, int(board[3]))
+        return locate_in(self._mark(relay), st_num, int(board.lead))
 
     def close(self) -> None:
         for relay in list(self._marks):
