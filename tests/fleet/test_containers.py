@@ -16,6 +16,7 @@ import shutil
 import subprocess
 import sys
 import time
+import warnings
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -288,15 +289,26 @@ def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> Non
     took = time.monotonic() - started
     text = {svc: engine.compose(project, "logs", "--no-color", "--no-log-prefix", svc).stdout
             for svc in ("grid", *relays)}
+    codes = engine.exit_codes(project)
+    grid_events = engine.podman("events", "--stream=false", "--filter",
+                                f"container={project}-grid-1", "--format",
+                                "{{.Time}} {{.Status}} {{.ContainerExitCode}}", check=False)
     engine.down(project)
     capture.stop()
 
-    # compose's own words too: a run whose grid log ends cleanly, and whose grid container
-    # exited 0, has exited 2 (twice in about a dozen CI runs); its containers' progress
-    # lines left out, so the reason shows
+    # The grid's exit status is the engine's record of its container. compose's own
+    # --exit-code-from is compared with it: compose 2.22 (PyPI's last wheel) behind podman
+    # 4.3 has returned 2 for a grid container that exited 0, with a clean grid log, about
+    # once in six CI runs; that is reported with compose's words and the grid's events,
+    # not taken for the fleet's outcome.
     said = [line for line in (up.stdout + up.stderr).splitlines()
             if not re.match(r"\s*Container \S+\s+(Stopp|Start|Creat|Running|Wait)", line)]
-    assert up.returncode == 0, "\n".join((text["grid"][-1500:], *said[-60:]))
+    assert codes["grid"] == 0, "\n".join((text["grid"][-1500:], *said[-60:]))
+    if up.returncode != codes["grid"]:
+        warnings.warn(f"compose up --exit-code-from grid returned {up.returncode}, but the "
+                      f"grid container exited {codes['grid']}; its events:\n"
+                      f"{grid_events.stdout}{grid_events.stderr}\ncompose said:\n"
+                      + "\n".join(said[-60:]), stacklevel=1)
     print(f"whole fleet in containers: up to the grid's stop in {took:.0f} s")
     logs = {svc: json_lines(out) for svc, out in text.items()}
     tripped = {r.upper(): next(x["rule"] for x in logs[r] if x.get("decision") == "Trip")
