@@ -314,12 +314,14 @@ class Engine:
     def exit_codes(self, project: str, *, file: Path = COMPOSE_FILE,
                    project_dir: Path = REPO) -> dict[str, int | None]:
         """Service -> exit code of its container (None while it runs). `compose wait` blocks
-        until containers stop, but its own exit code is only the last one's."""
+        until containers stop, but its own exit code is only the last one's. podman lists a
+        container whose process has exited as `stopped` until its cleanup has run, then as
+        `exited`; both have the exit code."""
         out = self.compose(project, "ps", "--all", "--format", "json", file=file,
                            project_dir=project_dir).stdout
         rows = [json.loads(line) for line in out.splitlines() if line.strip()]
         flat = [row for item in rows for row in (item if isinstance(item, list) else [item])]
-        return {row["Service"]: row["ExitCode"] if row["State"] == "exited" else None
+        return {row["Service"]: row["ExitCode"] if row["State"] in ("exited", "stopped") else None
                 for row in flat}
 
     def networks(self, project: str) -> dict[str, str]:

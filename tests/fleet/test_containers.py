@@ -8,6 +8,7 @@ later runs reuse both, and the project image's layers while the tree is unchange
 
 from __future__ import annotations
 
+import datetime
 import json
 import os
 import re
@@ -287,28 +288,34 @@ def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> Non
     up = engine.compose(project, "up", "--abort-on-container-exit", "--exit-code-from", "grid",
                         check=False, timeout=900)
     took = time.monotonic() - started
+    returned = datetime.datetime.now(datetime.UTC).isoformat()
+    grid = f"{project}-grid-1"
+    state = engine.podman("inspect", "--format", "{{json .State}}", grid, check=False)
+    events = engine.podman("events", "--stream=false", "--filter", f"container={grid}",
+                           "--format", "{{.Time}} {{.Status}} {{.ContainerExitCode}}",
+                           check=False)
+    died = [line.split()[-1] for line in events.stdout.splitlines() if " died " in line]
     text = {svc: engine.compose(project, "logs", "--no-color", "--no-log-prefix", svc).stdout
             for svc in ("grid", *relays)}
-    codes = engine.exit_codes(project)
-    grid_events = engine.podman("events", "--stream=false", "--filter",
-                                f"container={project}-grid-1", "--format",
-                                "{{.Time}} {{.Status}} {{.ContainerExitCode}}", check=False)
     engine.down(project)
     capture.stop()
 
-    # The grid's exit status is the engine's record of its container. compose's own
-    # --exit-code-from is compared with it: compose 2.22 (PyPI's last wheel) behind podman
-    # 4.3 has returned 2 for a grid container that exited 0, with a clean grid log, about
-    # once in six CI runs; that is reported with compose's words and the grid's events,
-    # not taken for the fleet's outcome.
-    said = [line for line in (up.stdout + up.stderr).splitlines()
-            if not re.match(r"\s*Container \S+\s+(Stopp|Start|Creat|Running|Wait)", line)]
-    assert codes["grid"] == 0, "\n".join((text["grid"][-1500:], *said[-60:]))
-    if up.returncode != codes["grid"]:
-        warnings.warn(f"compose up --exit-code-from grid returned {up.returncode}, but the "
-                      f"grid container exited {codes['grid']}; its events:\n"
-                      f"{grid_events.stdout}{grid_events.stderr}\ncompose said:\n"
-                      + "\n".join(said[-60:]), stacklevel=1)
+    # The grid's exit status is the engine's record of its run: the exit code of the
+    # container's first `died` event. compose's own --exit-code-from is compared with it:
+    # compose 2.22 (PyPI's last wheel) behind podman 4.3 has returned 2 after a grid log
+    # that ended cleanly, about once in six CI runs, and after some runs every container is
+    # attached to again once it exited, which podman's Docker API answers by initialising
+    # it anew (its state `initialized`, a second `died` with code 2 when it is taken down).
+    # Either shows compose's words, the container's state and its events.
+    said = [line for line in up.stderr.splitlines()
+            if not re.match(r"\s*Container \S+\s+Stopp", line)]
+    why = "\n".join((text["grid"][-1500:], *said[-40:], up.stdout[-1500:],
+                     f"compose up returned {up.returncode} at {returned}; the grid's state: "
+                     f"{state.stdout}"
+                     f"{state.stderr}; its events:", events.stdout + events.stderr))
+    assert died[:1] == ["0"], why
+    if up.returncode != 0:
+        warnings.warn(why, stacklevel=1)
     print(f"whole fleet in containers: up to the grid's stop in {took:.0f} s")
     logs = {svc: json_lines(out) for svc, out in text.items()}
     tripped = {r.upper(): next(x["rule"] for x in logs[r] if x.get("decision") == "Trip")
