@@ -324,6 +324,18 @@ class Engine:
         return {row["Service"]: row["ExitCode"] if row["State"] in ("exited", "stopped") else None
                 for row in flat}
 
+    def deaths(self, project: str, service: str) -> tuple[list[int], str]:
+        """The exit codes of every `died` event of the service's container, first first, and
+        the container's events as podman lists them. An attach to an exited container
+        initialises it anew (podman's Docker API), so it can die again when it is taken
+        down: the first death is its run's."""
+        events = self.podman("events", "--stream=false", "--filter",
+                             f"container={project}-{service}-1", "--format",
+                             "{{.Time}} {{.Status}} {{.ContainerExitCode}}", check=False)
+        codes = [int(line.split()[-1]) for line in events.stdout.splitlines()
+                 if " died " in line]
+        return codes, events.stdout + events.stderr
+
     def networks(self, project: str) -> dict[str, str]:
         """The project's networks, name -> bridge interface (in the engine's namespace)."""
         names = self.podman("network", "ls", "--filter", f"label={_PROJECT_LABEL}={project}",

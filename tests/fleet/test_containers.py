@@ -289,12 +289,9 @@ def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> Non
                         check=False, timeout=900)
     took = time.monotonic() - started
     returned = datetime.datetime.now(datetime.UTC).isoformat()
-    grid = f"{project}-grid-1"
-    state = engine.podman("inspect", "--format", "{{json .State}}", grid, check=False)
-    events = engine.podman("events", "--stream=false", "--filter", f"container={grid}",
-                           "--format", "{{.Time}} {{.Status}} {{.ContainerExitCode}}",
-                           check=False)
-    died = [line.split()[-1] for line in events.stdout.splitlines() if " died " in line]
+    state = engine.podman("inspect", "--format", "{{json .State}}", f"{project}-grid-1",
+                          check=False)
+    died, events = engine.deaths(project, "grid")
     text = {svc: engine.compose(project, "logs", "--no-color", "--no-log-prefix", svc).stdout
             for svc in ("grid", *relays)}
     engine.down(project)
@@ -312,8 +309,8 @@ def test_whole_fleet_clears_the_l12_fault(engine: Engine, tmp_path: Path) -> Non
     why = "\n".join((text["grid"][-1500:], *said[-40:], up.stdout[-1500:],
                      f"compose up returned {up.returncode} at {returned}; the grid's state: "
                      f"{state.stdout}"
-                     f"{state.stderr}; its events:", events.stdout + events.stderr))
-    assert died[:1] == ["0"], why
+                     f"{state.stderr}; its events:", events))
+    assert died[:1] == [0], why
     if up.returncode != 0:
         warnings.warn(why, stacklevel=1)
     print(f"whole fleet in containers: up to the grid's stop in {took:.0f} s")
