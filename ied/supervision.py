@@ -218,8 +218,14 @@ class FrameSubscriber:
         decoded = self.decode_fast(frame)
         if decoded is not None:
             self.supervise(decoded, now, events)
-        elif len(frame) < 14:
+        else:
+            self.receive_undecoded(frame, now, utc, events)
+        return events
+
+    def receive_undecoded(self, frame: bytes, now: float, utc: float | None,
+                          events: list[WireEvent]) -> None:
+        """A frame the C decoder declined (or none built): too short, or the reference way."""
+        if len(frame) < 14:
             self._counter.add(events, WireEvent(Kind.REJECTED, Reason.TRUNCATED, None, now))
         else:
             self.receive_l2(frame[0:6], frame[6:12], frame[12:], now, events, utc)
-        return events

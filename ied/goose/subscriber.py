@@ -62,6 +62,7 @@ class GooseStreamState:
     t: float = 0.0
     deadline: float = float("inf")
     stale: bool = False
+    copy: bytes | None = None  # its last accepted frame, where the subscriber keeps it
 
 
 class GooseSubscriber(FrameSubscriber):
@@ -73,12 +74,13 @@ class GooseSubscriber(FrameSubscriber):
         super().__init__(keys)
         self.simulation_mode = simulation_mode
         self._copies: dict[bytes, GooseStreamState] = {}  # last accepted frame -> its stream
-        self._last_frame: dict[tuple[bytes, int, str], bytes] = {}  # stream -> that frame
         for config in streams:
             self.add_stream(config)
 
     def add_stream(self, config: GooseStreamConfig) -> None:
-        self._forget((config.dst_mac, config.appid, config.gocb_ref))  # a new state: no copies
+        old = self.by_address.get((config.dst_mac, config.appid), {}).get(config.gocb_ref)
+        if old is not None and old.copy is not None:  # a new state: its old frame no copy
+            del self._copies[old.copy]
         self._register((config.dst_mac, config.appid), config.gocb_ref, GooseStreamState(config))
         if config.security_required:
             self._require_authentication(config.gocb_ref)
@@ -99,35 +101,35 @@ class GooseSubscriber(FrameSubscriber):
     decode_fast = staticmethod(decode_frame_fast)
 
     def receive(self, frame: bytes, now: float, utc: float | None = None) -> list[WireEvent]:
+        """As FrameSubscriber.receive, and a copy of a stream's last accepted frame is a
+        duplicate without decoding. An accepted frame costs one Python frame here and one in
+        `supervise`: it is often the first work of a process woken from idle, where each
+        costs microseconds (the GOOSE round trip of `ied bench latency`)."""
+        events: list[WireEvent] = []
         whole = type(frame) is bytes  # a bytearray or memoryview may change: no copy kept
-        state = self._copies.get(frame) if whole else None
-        if state is not None:  # the last accepted frame again: what supervise would say
-            events: list[WireEvent] = []
-            self._counter.add(events, WireEvent(
-                Kind.REJECTED, Reason.DUPLICATE, state.config.gocb_ref, now,
-                f"stNum {state.st_num} sqNum {state.sq_num}"))
-            return events
-        events = super().receive(frame, now, utc)
-        for event in events:
-            if event.kind == Kind.ACCEPTED:
-                self._remember(frame if whole else None, event.message)
+        if whole:
+            state = self._copies.get(frame)
+            if state is not None:  # the last accepted frame again: what supervise would say
+                self._counter.add(events, WireEvent(
+                    Kind.REJECTED, Reason.DUPLICATE, state.config.gocb_ref, now,
+                    f"stNum {state.st_num} sqNum {state.sq_num}"))
+                return events
+        decoded = self.decode_fast(frame)
+        if decoded is None:
+            self.receive_undecoded(frame, now, utc, events)
+        else:
+            self.supervise(decoded, now, events)
+        if events and events[-1].kind == Kind.ACCEPTED:  # an accepted event comes last
+            header, pdu = events[-1].message
+            state = self.by_address[(header.dst or b"", header.appid)][pdu.gocb_ref]
+            if state.copy is not None:  # the frame before is no copy of the last now
+                del self._copies[state.copy]
+            if whole and not state.config.security_required:
+                state.copy = frame
+                self._copies[frame] = state
+            else:
+                state.copy = None
         return events
-
-    def _remember(self, frame: bytes | None, message: GooseFrame) -> None:
-        """`frame` is the last accepted one of its stream (unless the stream needs a tag);
-        None (a frame not kept) still forgets the one before, which is no copy now."""
-        header, pdu = message
-        stream = (header.dst or b"", header.appid, pdu.gocb_ref)
-        state = self.by_address[stream[:2]][pdu.gocb_ref]
-        self._forget(stream)
-        if frame is not None and not state.config.security_required:
-            self._last_frame[stream] = frame
-            self._copies[frame] = state
-
-    def _forget(self, stream: tuple[bytes, int, str]) -> None:
-        previous = self._last_frame.pop(stream, None)
-        if previous is not None:
-            del self._copies[previous]
 
     def receive_l2(self, dst: bytes | None, src: bytes | None, rest: bytes, now: float,
                    events: list[WireEvent], utc: float | None = None) -> None:
