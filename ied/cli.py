@@ -38,16 +38,21 @@ COMMAND_MODULES: tuple[str, ...] = (
 )
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
+    """Every command's parser; with `argv` naming a command (its module ied.commands.<name>),
+    that command's alone. Each relay of a fleet is an `ied relay` process: importing the
+    other commands (the benches, the fleet runner, numpy) cost each one 0.35 s of CPU."""
     parser = argparse.ArgumentParser(prog="ied", description=__doc__.splitlines()[0])
     subparsers = parser.add_subparsers(dest="command", required=True)
-    for name in COMMAND_MODULES:
+    named = f"ied.commands.{argv[0]}" if argv else ""
+    for name in (named,) if named in COMMAND_MODULES else COMMAND_MODULES:
         importlib.import_module(name).register(subparsers)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    args = build_parser(argv).parse_args(argv)
     try:
         with sigterm_unwinds():
             find_defaults(args)

@@ -46,10 +46,13 @@ BAD_INPUT: dict[str, tuple[list[str], str]] = {
 ARGPARSE_REFUSES = {"bench"}  # no input of its own to check: argparse's usage, then one line
 
 
-def subcommands() -> set[str]:
-    (action,) = [a for a in ied.cli.build_parser()._actions
-                 if isinstance(a, argparse._SubParsersAction)]
+def subcommands_of(parser: argparse.ArgumentParser) -> set[str]:
+    (action,) = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
     return set(action.choices)
+
+
+def subcommands() -> set[str]:
+    return subcommands_of(ied.cli.build_parser())
 
 
 def test_every_subcommand_has_a_bad_input_case() -> None:
@@ -126,3 +129,19 @@ def test_main_reports_an_ied_error_as_one_line_with_its_code(
     captured = capsys.readouterr()
     assert (captured.out, captured.err) == ("", f"ied probe: {error}\n")
 
+
+
+def test_a_named_command_imports_its_module_alone() -> None:
+    """A fleet starts 40 `ied relay` processes: none of them imports the other commands
+    (benches, the fleet runner, numpy). A fresh interpreter, since this one has them all."""
+    probe = ("import sys, ied.cli; ied.cli.build_parser(['relay']); "
+             "print(sorted(m for m in sys.modules if m.startswith('ied.commands.')))")
+    done = subprocess.run([sys.executable, "-c", probe], cwd=REPO, capture_output=True,
+                          text=True, timeout=120, check=True,
+                          env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert done.stdout.split() == ["['ied.commands.common',", "'ied.commands.relay']"]
+
+
+@pytest.mark.parametrize("argv", [[], ["--help"], ["no-such-command"], ["-h", "relay"]])
+def test_anything_but_a_command_first_builds_every_command(argv: list[str]) -> None:
+    assert subcommands_of(ied.cli.build_parser(argv)) == subcommands()
