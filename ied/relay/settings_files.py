@@ -19,24 +19,32 @@ from ied.protection.settings import ProtectionSettings
 # two spaces in or less (comments and blank lines belong to it); a top-level key is at 0.
 _SECTION_END = re.compile(r"\n {0,2}[^ \n#]")
 _TOP_LEVEL = re.compile(r"\n[^ \n#]")
-_RELAYS = "relays:\n"
+_RELAYS = re.compile(r"^relays:\n", re.MULTILINE)
+_DOCUMENT_MARKER = re.compile(r"^(?:---|\.\.\.)", re.MULTILINE)
+_TWO_SPACES_IN = re.compile(r"(?:[ ]*(?:#[^\n]*)?\n)*  [^ \n#]")  # past blanks and comments
 
 
 def relay_section(text: str, relay: str) -> dict[str, Any] | None:
     """`relay`'s entry under `relays:`, parsed from its lines alone, where the file is laid
-    out as `ied settings derive` writes it (block style, each relay a key two spaces in);
-    None for any other layout, which the caller parses whole. Every relay process reads
-    this file at start: its own part is 1/40 of the work (about 1 s less per relay here)."""
-    start = 0 if text.startswith(_RELAYS) else text.find("\n" + _RELAYS) + 1
-    key = text.find(f"\n  {relay}:\n", start)
-    if (start == 0 and not text.startswith(_RELAYS)) or key < 0:
+    out as `ied settings derive` writes it: one document, block style, one `relays:` at the
+    top level, each relay a key two spaces in, once. None for any other layout, which the
+    caller parses whole. Every relay process reads this file at start: its own part is 1/40
+    of the work (about 1 s less per relay here). What it does not read, it does not check:
+    a relay whose own part is sound starts though another relay's part is broken (that one
+    does not start)."""
+    heads = [m.end() for m in _RELAYS.finditer(text)]
+    keys = [m.start() for m in re.finditer(rf"^  {re.escape(relay)}:\n", text, re.MULTILINE)]
+    if len(heads) != 1 or len(keys) != 1 or _DOCUMENT_MARKER.search(text):
         return None
-    if _TOP_LEVEL.search(text, start + len(_RELAYS) - 1, key):
-        return None  # another top-level key came between: not under relays
-    end = _SECTION_END.search(text, key + 1)
-    lines = text[key + 1:end.start() + 1 if end else len(text)]
+    (body,), (key,) = heads, keys
+    if key < body or not _TWO_SPACES_IN.match(text, body) or _TOP_LEVEL.search(text, body - 1,
+                                                                               key):
+        return None  # relays' keys are not two spaces in, or the key is not under relays
+    end = _SECTION_END.search(text, key)
+    lines = text[key:end.start() + 1 if end else len(text)]
     try:
-        data = yaml.load(_RELAYS + lines, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+        data = yaml.load("relays:\n" + lines, Loader=getattr(yaml, "CSafeLoader",
+                                                             yaml.SafeLoader))
     except yaml.YAMLError:  # e.g. an alias whose anchor is elsewhere: read the whole file
         return None
     if not (isinstance(data, dict) and isinstance(data.get("relays"), dict)

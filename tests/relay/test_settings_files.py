@@ -57,7 +57,8 @@ def test_comments_inside_a_section_belong_to_it(tmp_path: Path) -> None:
 def test_the_same_key_under_another_top_level_key_is_not_taken(tmp_path: Path) -> None:
     _, text = two_relays(tmp_path)
     decoy = "notes:\n  R12:\n    width_a: -1\n"
-    assert relay_section(decoy + text, "R12") == whole(text)["R12"]
+    assert relay_section(decoy + text, "R12") is None  # two such keys: the whole file decides
+    assert relay_section(text.replace("  R12:\n", "  R12x:\n") + decoy, "R12") is None
     assert relay_section(text.replace("relays:\n", "other:\n") + decoy, "R12") is None
 
 
@@ -79,3 +80,14 @@ def test_a_missing_relay_or_file_is_a_usage_error(tmp_path: Path) -> None:
         load_groups(path, "R99")
     with pytest.raises(UsageError, match="no such settings file"):
         load_groups(tmp_path / "none.yaml", "R12")
+
+
+@pytest.mark.parametrize("text", [
+    "relays:\n  R12:\n    width_a: 1\nrelays:\n  R12:\n    width_a: 2\n",  # the last counts
+    "relays:\n  R12:\n    width_a: 1\n  R12:\n    width_a: 2\n",
+    "relays:\n R1:\n  R12:\n   width_a: 1\n",  # relays' keys one space in: R12 is R1's
+    "relays:\n  R12:\n    width_a: 1\n---\nrelays: {}\n",  # two documents
+    "relays:\n  R12:\n    width_a: 1\n...\n",
+], ids=["relays-twice", "key-twice", "one-space-in", "two-documents", "document-end"])
+def test_a_layout_it_cannot_vouch_for_is_left_to_the_whole_parse(text: str) -> None:
+    assert relay_section(text, "R12") is None
