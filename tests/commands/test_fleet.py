@@ -317,11 +317,14 @@ def test_a_relay_killed_before_a_fault_is_backed_up_and_comes_back_without_a_tri
     """R21 killed in steady state and started again only after the fault: its peers find it
     stale at its heartbeat's TAL (2 s), so at the L12 fault R12 trips by rule 3 (its
     opposite adjacent failed, Fig. 7), and bus 2's other infeeds back R21 up by rule 3,
-    which ends the fault. R21 then comes back; nobody trips."""
+    which ends the fault. R21 then comes back; nobody trips. Its restart is due at 2.45 s
+    of model time, after the fault ended (about 2.31 s): a process's start takes wall time
+    while the grid runs on, so a restart due during the fault would come up before or
+    after the clearing as fast as the host is (README, Crashes and restarts)."""
     case = scenario("L12", duration_ms=4000)
     case["fault"]["inception_ms"] = 2150
     logs, report = fleet(lab_tools, tmp_path, config, case, "--kill", "R21@50ms",
-                         "--restart-after", "2100", rate="1000")
+                         "--restart-after", "2400", rate="1000")
     tripped = trips(logs)
     assert tripped.get("R12") == 3, tripped
     assert "R21" not in tripped and set(tripped.values()) == {3}, tripped
@@ -338,9 +341,10 @@ def test_a_relay_killed_during_a_fault_is_backed_up_and_comes_back_without_a_tri
         lab_tools: None, tmp_path: Path, config: Path) -> None:
     """R21 killed 5 ms into the L12 fault, after its pickup GOOSE and before its trip: R12
     still trips by rule 1 (R21's pickup is valid until its TAL), R21's breaker stays closed,
-    and bus 2's other infeeds clear the fault by rule 3. R21 is started again at once."""
+    and bus 2's other infeeds clear the fault by rule 3. R21's restart is due 500 ms of
+    model time later, after the clearing (about 160 ms after inception), as above."""
     logs, report = fleet(lab_tools, tmp_path, config, scenario("L12", duration_ms=2000),
-                         "--kill", "R21@fault+5ms", rate="1000")
+                         "--kill", "R21@fault+5ms", "--restart-after", "500", rate="1000")
     tripped = trips(logs)
     assert tripped.get("R12") == 1, tripped
     assert "R21" not in tripped and {r for r, rule in tripped.items() if rule != 3} == {"R12"}
