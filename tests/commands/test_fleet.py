@@ -317,10 +317,12 @@ def test_a_relay_killed_before_a_fault_is_backed_up_and_comes_back_without_a_tri
     """R21 killed in steady state and started again only after the fault: its peers find it
     stale at its heartbeat's TAL (2 s), so at the L12 fault R12 trips by rule 3 (its
     opposite adjacent failed, Fig. 7), and bus 2's other infeeds back R21 up by rule 3,
-    which ends the fault. R21 then comes back; nobody trips. Its restart is due at 2.45 s
-    of model time, after the fault ended (about 2.31 s): a process's start takes wall time
-    while the grid runs on, so a restart due during the fault would come up before or
-    after the clearing as fast as the host is (README, Crashes and restarts)."""
+    which ends the fault. R21 then comes back; nobody trips. Its restart is due at about
+    2.45 s of model time, after the last backup breaker opened (about 2.31 s), when L12's
+    freewheeling current at R21 has decayed below its pickup and only falls: a process's
+    start takes wall time while the grid runs on, so a restart due during the fault would
+    come up before or after the clearing as fast as the host is (README, Crashes and
+    restarts)."""
     case = scenario("L12", duration_ms=4000)
     case["fault"]["inception_ms"] = 2150
     logs, report = fleet(lab_tools, tmp_path, config, case, "--kill", "R21@50ms",
@@ -342,7 +344,8 @@ def test_a_relay_killed_during_a_fault_is_backed_up_and_comes_back_without_a_tri
     """R21 killed 5 ms into the L12 fault, after its pickup GOOSE and before its trip: R12
     still trips by rule 1 (R21's pickup is valid until its TAL), R21's breaker stays closed,
     and bus 2's other infeeds clear the fault by rule 3. R21's restart is due 500 ms of
-    model time later, after the clearing (about 160 ms after inception), as above."""
+    model time after its death was noticed, well after the clearing (about 134 ms after
+    inception), as above."""
     logs, report = fleet(lab_tools, tmp_path, config, scenario("L12", duration_ms=2000),
                          "--kill", "R21@fault+5ms", "--restart-after", "500", rate="1000")
     tripped = trips(logs)
