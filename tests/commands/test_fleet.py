@@ -318,8 +318,8 @@ def test_a_relay_killed_before_a_fault_is_backed_up_and_comes_back_without_a_tri
     stale at its heartbeat's TAL (2 s), so at the L12 fault R12 trips by rule 3 (its
     opposite adjacent failed, Fig. 7), and bus 2's other infeeds back R21 up by rule 3,
     which ends the fault. R21 then comes back; nobody trips. Its restart is due at about
-    2.45 s of model time, after the last backup breaker opened (about 2.31 s), when L12's
-    freewheeling current at R21 has decayed below its pickup and only falls: a process's
+    2.45 s of model time, after the last backup breaker opened (about 2.31 s), when the
+    current left at R21's end is below its pickup: a process's
     start takes wall time while the grid runs on, so a restart due during the fault would
     come up before or after the clearing as fast as the host is (README, Crashes and
     restarts)."""
