@@ -30,7 +30,7 @@ from ied.grid.topology import GridConfigError, load_grid
 from ied.protection.settings import ProtectionSettings
 from ied.relay.status import STATUS_DIR
 from ied.runtime.daemon import Daemon
-from ied.runtime.log_events import GRID_RUNNING, GRID_STOPPED
+from ied.runtime.log_events import GRID_RUNNING, GRID_STOPPED, RELAYS_PACED_AGAIN
 from ied.runtime.pacing import MAX_HOLD, RelayMarks, SimulatorBoard, board_path
 from ied.scl.errors import SclError
 from ied.scl.loader import load
@@ -40,7 +40,8 @@ from ied.simulator.wiring import grid_wiring
 MAX_LAG = 0.020       # seconds behind schedule before the simulation slows down
 REPORT_EVERY = 1.0    # seconds between "behind real time" warnings
 HOLD_POLL = 0.0002    # seconds between looks at the relays' marks while holding
-GONE_EVERY = 0.05     # seconds between looks for relays that stopped, while holding
+GONE_EVERY = 0.05     # seconds between looks for relays that stopped (while holding) or
+                      # that run again (while any is not paced)
 STATUS_WAIT = 0.005   # seconds a sample waits for a relay's status on its way to the grid
 
 
@@ -86,7 +87,7 @@ class PacedSamples:
         self.holds = 0
         self._hold_since: float | None = None
         self._last_warning = -REPORT_EVERY
-        self._retry_at = self._gone_at = 0.0
+        self._retry_at = self._gone_at = self._rejoin_at = 0.0
         self.statuses_given_up = 0
         self._excused: dict[str, int] = {}   # relay -> stNum no longer waited for
         self._unheard_since: float | None = None
@@ -102,6 +103,8 @@ class PacedSamples:
         grid makes one send for them. The bound is pacing's own: sample n waits for n - lead,
         which no sample of the batch, unsent, can have let through."""
         node, daemon = self.node, self.daemon
+        if self.marks.dropped and now >= self._rejoin_at:
+            self._rejoin(now)
         frames: list[bytes] = []
         made = 0
         while made < self.marks.lead and node.next_sample() <= now and now >= self._retry_at:
@@ -165,7 +168,8 @@ class PacedSamples:
             self._gone_at = now + GONE_EVERY
             if gone := marks.gone():
                 marks.drop(gone)
-                self.daemon.log.info("relays stopped: no longer paced", relays=gone)
+                self.daemon.log.info("relays stopped: no longer paced", relays=gone,
+                                     model_time_s=round(self.node.time_s, 6))
         if self._hold_since is None:
             self._hold_since, self.holds = now, self.holds + 1
         elif now - self._hold_since >= MAX_HOLD:
@@ -175,6 +179,17 @@ class PacedSamples:
                                     model_time_s=self.node.time_s)
             self.held, self._hold_since = self.held + now - self._hold_since, now
         self._retry_at = now + HOLD_POLL
+
+    def _rejoin(self, now: float) -> None:
+        """Pace again the relays no longer paced that run again and have caught up (one
+        the fleet started again, one that hung and runs on): from here their outcome is the
+        scenario's again, not the host's."""
+        self._rejoin_at = now + GONE_EVERY
+        if back := self.marks.rejoined(self.node.samples_sent):
+            for name in back:
+                self._excused.pop(name, None)  # a stNum of its last life: not this one's
+            self.daemon.log.info(RELAYS_PACED_AGAIN, relays=back,
+                                 model_time_s=round(self.node.time_s, 6))
 
     def _release(self, now: float) -> None:
         if self._hold_since is not None:

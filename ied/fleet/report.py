@@ -32,6 +32,7 @@ from ied.runtime.log_events import (
     GRID_STOPPED,
     RELAY_RUNNING,
     RELAY_STOPPED,
+    RELAYS_PACED_AGAIN,
     TRIP_RECEIVED,
 )
 from ied.simulator.wiring import GridWiring
@@ -131,9 +132,11 @@ def expectation_lines(scenario: Scenario, trips: Mapping[str, int],
     return [*lines, ""]
 
 
-def restart_lines(restarts: Sequence[Restart], t0: float | None) -> list[str]:
-    """The relays that died while the grid ran and what the fleet's supervisor did; empty
-    when none did."""
+def restart_lines(restarts: Sequence[Restart], t0: float | None,
+                  paced_again: Sequence[tuple[str, float]] = ()) -> list[str]:
+    """The relays that died while the grid ran, what the fleet's supervisor did, and when
+    the grid paced each one started again (`paced_again`: relay and model time, from its
+    log); empty when none died."""
     if not restarts:
         return []
 
@@ -144,11 +147,15 @@ def restart_lines(restarts: Sequence[Restart], t0: float | None) -> list[str]:
 
     lines = ["## Relays that died (fleet supervisor)", "",
              "Model time, and in brackets from fault inception.", "",
-             "| relay | ended | found gone | started again | restart |", "|---|---|---|---|---|"]
+             "| relay | ended | found gone | started again | paced again | restart |",
+             "|---|---|---|---|---|---|"]
     for r in restarts:
         how = f"{r.how}{' (--kill)' if r.killed else ''}"
         again = at(r.restarted_at_s) if r.restarted else "no: it stays down"
-        lines.append(f"| {r.relay} | {how} | {at(r.died_at_s)} | {again} | {r.attempt} |")
+        paced = next((at(t) for relay, t in paced_again if relay == r.relay
+                      and r.restarted_at_s is not None and t >= r.restarted_at_s), "-")
+        lines.append(f"| {r.relay} | {how} | {at(r.died_at_s)} | {again} | {paced} "
+                     f"| {r.attempt} |")
     counted = Counter(r.relay for r in restarts if r.restarted)
     lines += ["", "Restarts: " + (", ".join(f"{relay} {n}x" for relay, n in
                                             sorted(counted.items())) or "none"), ""]
@@ -268,7 +275,9 @@ def write_report(run: FleetRun, wiring: GridWiring, scenario: Scenario, out: Pat
         late_line(logs),
         "",
         *expectation_lines(scenario, trips, breakers),
-        *restart_lines(run.restarts, t0),
+        *restart_lines(run.restarts, t0,
+                       [(relay, r["model_time_s"]) for r in grid_log
+                        if r.get("event") == RELAYS_PACED_AGAIN for relay in r["relays"]]),
         "## Protection decisions", "",
         "Model time from fault inception: each relay's decision on its merging unit's sample "
         "clock, from its own log.", "",

@@ -25,6 +25,7 @@ RELAY_SILENT = "relay silent"        # a failed-silent window begins (ied.relay.
 RELAY_SPEAKING = "relay speaking"    # and ends
 GRID_RUNNING = "grid running"
 GRID_STOPPED = "grid stopped"
+RELAYS_PACED_AGAIN = "relays running again: paced"  # the grid waits for them again
 DECISION = "decision"          # a relay's protection decision; the field `decision` names it
 SUPERVISION = "supervision"    # a frame a relay's subscribers did not accept, a stream stale
 FAULT_INCEPTION = "fault inception"

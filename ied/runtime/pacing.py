@@ -381,14 +381,18 @@ class RelayMarks:
         self.rate = rate
         self.lead = lead
         self.first_sample = first_sample
+        self._run_dir = run_dir
         self._paths: dict[str, Path] = {}
         self._views: dict[str, memoryview] = {}
         self._maps: dict[str, mmap.mmap] = {}
+        self._inodes: dict[str, int] = {}  # of the mark file mapped
+        self._dropped: dict[str, tuple[int, int] | None] = {}  # -> last look: (inode, mark)
         self.missing: list[str] = []
         for name in relays:
             path = run_dir / f"{name}.pace"
             try:
                 view = _map(path, MARK_SIZE, write=False)
+                self._inodes[name] = os.stat(path).st_ino
             except (OSError, ValueError):
                 self.missing.append(name)
                 continue
@@ -436,16 +440,75 @@ class RelayMarks:
         return self._views[name][1]
 
     def gone(self) -> list[str]:
-        """Paced relays whose mark file was removed (the relay stopped)."""
-        return [name for name, path in self._paths.items() if not path.exists()]
+        """Paced relays whose mark file was removed (the relay stopped), or replaced by a
+        new one (it stopped and was started again before this look): the mark mapped is a
+        dead relay's."""
+        gone = []
+        for name, path in self._paths.items():
+            try:
+                if os.stat(path).st_ino == self._inodes[name]:
+                    continue
+            except OSError:
+                pass
+            gone.append(name)
+        return gone
 
     def drop(self, names: Iterable[str]) -> None:
+        """No longer wait for these relays (stopped, or not advancing); `rejoined` takes
+        each back once it runs again."""
         for name in names:
             view = self._views.pop(name, None)
             if view is not None:
                 view.release()
-            self._paths.pop(name, None)
+            if self._paths.pop(name, None) is not None:
+                self._dropped[name] = None
         self._behind = [n for n in self._behind if n in self._views]
+
+    @property
+    def dropped(self) -> list[str]:
+        return sorted(self._dropped)
+
+    def rejoined(self, sent: int) -> list[str]:
+        """The dropped relays paced again from sample `sent` on: those whose mark (the
+        same file at two looks: a relay started again writes a new one) moved between the
+        last look and this one, and stands at sample `sent - lead` or later, so taking them
+        back holds no sample. A mark that stands still is no relay running, whatever its
+        smpCnt says as the grid's count comes round to it. A relay taken back is waited for
+        from the statuses it sends after this look on."""
+        back = []
+        for name, last in list(self._dropped.items()):
+            path = self._run_dir / f"{name}.pace"
+            try:
+                fd = os.open(path, os.O_RDONLY)
+            except OSError:  # not there (yet): stopped, or not started again
+                self._dropped[name] = None
+                continue
+            try:
+                inode = os.fstat(fd).st_ino
+                view = mmap.mmap(fd, MARK_SIZE, access=mmap.ACCESS_READ)
+            except (OSError, ValueError):  # not yet sized by its writer
+                self._dropped[name] = None
+                continue
+            finally:
+                os.close(fd)
+            words = memoryview(view).cast("I")
+            mark = words[0]
+            self._dropped[name] = (inode, mark)
+            if (last is not None and last[0] == inode and mark not in (0, last[1])
+                    and processed_index(mark, sent, self.rate, self.first_sample)
+                    >= sent - self.lead):
+                old = self._maps.pop(name, None)
+                if old is not None:
+                    old.close()
+                self._maps[name], self._views[name], self._paths[name] = view, words, path
+                self._inodes[name] = inode
+                self._status_before[name] = words[1]
+                del self._dropped[name]
+                back.append(name)
+            else:
+                words.release()
+                view.close()
+        return back
 
     def close(self) -> None:
         self.drop(list(self._views))

@@ -252,6 +252,12 @@ class GridNode:
         the condition is published when the breaker opens, at a sample)."""
         out = GridOutput()
         for event in self.trips_in.receive(frame, now, utc):
+            if event.kind == Kind.RESTART and event.stream in self._trip_of:
+                # a relay started again counts its states from 1: each is news, and this
+                # cell's (the accepted event that follows sets what was heard)
+                relay = self._trip_of[event.stream].relay
+                self.status_heard[relay] = self._cell_heard[relay] = 0
+                continue
             if event.kind != Kind.ACCEPTED or not isinstance(event.message, GooseFrame):
                 continue
             trip = self._trip_of[event.message.pdu.gocb_ref]

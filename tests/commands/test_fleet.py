@@ -31,7 +31,12 @@ from ied.link.pcap import PcapReader
 from ied.relay.wiring import relay_wiring
 from ied.render import decode_packet
 from ied.runtime.child_output import LineReader
-from ied.runtime.log_events import RELAY_RESTARTED, RELAY_RUNNING, RELAY_STOPPED
+from ied.runtime.log_events import (
+    RELAY_RESTARTED,
+    RELAY_RUNNING,
+    RELAY_STOPPED,
+    RELAYS_PACED_AGAIN,
+)
 from ied.scl.loader import load
 from ied.scl.resolve import resolve_ied
 from ied.security.extension import authenticate
@@ -280,11 +285,16 @@ def assert_killed_seen_stale_then_restarted(logs: dict[str, list[dict[str, Any]]
                                             capture: Path) -> float:
     """R21 died once and came back in its configured state with a new stNum sequence; each
     relay subscribed to it found it stale within the TAL of its last frame, then logged
-    its restart. Returns the wall time R21 said it was running again."""
+    its restart; the grid stopped waiting for R21 at its death and waited for it again
+    once it ran. Returns the wall time R21 said it was running again."""
     lives = [r for r in logs["R21"] if r.get("event") == RELAY_RUNNING]
     (note,) = [r for r in logs["R21"] if r.get("event") == RELAY_RESTARTED]
     assert len(lives) == 2 and note["killed"] and note["ended"] == "SIGKILL", lives
     assert lives[1]["group"] == lives[0]["group"]     # the configured group again
+    (stopped,) = [r for r in logs["GRID"] if r.get("event") == "relays stopped: no longer paced"]
+    (again,) = [r for r in logs["GRID"] if r.get("event") == RELAYS_PACED_AGAIN]
+    assert stopped["relays"] == again["relays"] == ["R21"], (stopped, again)
+    assert wall(again) > wall(lives[1]), again
     wire = Wire(capture)
     counters = [(r["stNum"], r["sqNum"]) for _, r in wire.r21]
     (anew,) = [i for i in range(1, len(counters)) if counters[i] < counters[i - 1]]

@@ -46,9 +46,10 @@ def test_a_scenario_without_expectations_adds_nothing() -> None:
 def test_the_relays_that_died_are_listed_with_what_the_supervisor_did() -> None:
     died = [Restart("R21", 0.052, -9, True, 1, True, 2.352),
             Restart("R33", 2.5, 1, False, 4, False, None)]
-    lines = restart_lines(died, 2.151)
-    assert "| R21 | SIGKILL (--kill) | 52.0 ms (-2099.0) | 2352.0 ms (+201.0) | 1 |" in lines
-    assert "| R33 | exit 1 | 2500.0 ms (+349.0) | no: it stays down | 4 |" in lines
+    lines = restart_lines(died, 2.151, [("R21", 0.04), ("R21", 2.4)])
+    assert ("| R21 | SIGKILL (--kill) | 52.0 ms (-2099.0) | 2352.0 ms (+201.0) "
+            "| 2400.0 ms (+249.0) | 1 |") in lines  # the grid's pacing after the restart
+    assert "| R33 | exit 1 | 2500.0 ms (+349.0) | no: it stays down | - | 4 |" in lines
     assert "Restarts: R21 1x" in lines
     assert restart_lines([], 2.151) == []
 

@@ -77,6 +77,67 @@ def test_relays_behind_are_named_until_their_marks_catch_up(tmp_path: Path) -> N
     marks_written["R12"].close()
 
 
+def test_a_relay_started_again_is_paced_again_once_its_new_mark_moves_and_catches_up(
+        tmp_path: Path) -> None:
+    mark = ProgressMark(tmp_path / "R21.pace")
+    marks = RelayMarks(tmp_path, ["R21"], rate=1000, lead=1)
+    mark.write(9, status_sent=3)
+    mark.close()                                   # killed: the runner removes its mark
+    marks.drop(marks.gone())
+    assert marks.dropped == ["R21"] and marks.paced == []
+    assert marks.rejoined(500) == []               # not started again yet
+    again = ProgressMark(tmp_path / "R21.pace")    # started again: a new file, no sample
+    assert marks.rejoined(500) == []
+    again.write(None, status_sent=1)
+    assert marks.rejoined(501) == []               # still no sample
+    again.write(498)                               # a sample, but two behind 501 - 1
+    assert marks.rejoined(501) == []
+    again.write(500)
+    assert marks.rejoined(501) == ["R21"]
+    assert marks.paced == ["R21"] and marks.dropped == []
+    assert marks.laggards(502) == ["R21"]          # waited for again
+    assert marks.unheard({"R21": 0}) == []         # its status from before: not waited for
+    again.write(501, status_sent=2)
+    assert marks.laggards(502) == [] and marks.unheard({"R21": 1}) == ["R21"]
+    marks.close()
+    again.close()
+
+
+def test_a_mark_replaced_before_the_grid_looked_is_a_relay_gone_then_paced_again(
+        tmp_path: Path) -> None:
+    """Killed, its mark removed and a new process's written before the grid's look: the
+    mark mapped is the dead relay's, which will not move."""
+    mark = ProgressMark(tmp_path / "R21.pace")
+    marks = RelayMarks(tmp_path, ["R12", "R21"], rate=1000, lead=1)
+    mark.write(9)
+    assert marks.gone() == []
+    mark.close()
+    again = ProgressMark(tmp_path / "R21.pace")
+    assert marks.gone() == ["R21"]
+    marks.drop(marks.gone())
+    assert marks.rejoined(11) == []
+    again.write(10)
+    assert marks.rejoined(11) == ["R21"] and marks.gone() == []
+    marks.close()
+    again.close()
+
+
+def test_a_mark_that_stands_still_is_not_paced_again_when_the_count_comes_round_to_it(
+        tmp_path: Path) -> None:
+    """A relay that hung: its smpCnt wraps into line with the grid's every second."""
+    mark = ProgressMark(tmp_path / "R12.pace")
+    mark.write(99)
+    marks = RelayMarks(tmp_path, ["R12"], rate=1000, lead=1)
+    assert marks.laggards(2101) == ["R12"]
+    marks.drop(["R12"])                            # not advancing for MAX_HOLD
+    assert marks.rejoined(3099) == []
+    assert marks.rejoined(3100) == []              # sample 3099 carries smpCnt 99: "caught up"
+    mark.write(100)                                # it runs again
+    assert marks.rejoined(3101) == ["R12"]
+    marks.close()
+    mark.close()
+
+
 def test_a_larger_lead_lets_the_simulator_run_ahead(tmp_path: Path) -> None:
     mark = ProgressMark(tmp_path / "R12.pace")
     marks = RelayMarks(tmp_path, ["R12"], rate=1000, lead=3)

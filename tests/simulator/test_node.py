@@ -304,3 +304,27 @@ def test_it_keeps_the_highest_status_stnum_heard_from_each_relay(scd: SclDocumen
     node.receive(first, 10.003, 1.7e9)   # an old one changes nothing
     assert node.status_heard["R12"] == 2
     assert set(node.status_heard) == {t.relay for t in node.wiring.trips}  # all it hears
+
+
+def test_a_relay_started_again_counts_its_states_from_one_and_its_trip_is_heard(
+        scd: SclDocument) -> None:
+    """Its new life's stNum starts again below what the grid heard from the last: the grid
+    waits for those statuses as news (pacing) and takes its trip in the cell it is in."""
+    node = programme_node(scd)
+    programme = node.programme
+    assert programme is not None
+    node.start(10.0, 1.7e9)
+    first_life = GoosePublisher(wiring_of(scd, "R12").status, bytes(6))
+    for n in range(3):
+        node.receive(first_life.change(status(n % 2 == 0), 10.0 + n / 1000, 1.7e9 + n), 10.0,
+                     1.7e9)
+    assert node.status_heard["R12"] == 3
+    sample_until(node, programme.starts[1] + 0.01)        # cell 1: R12's 3 states were before
+    second_life = GoosePublisher(wiring_of(scd, "R12").status, bytes(6))
+    node.receive(second_life.change(status(True), 11.0, 1.7e9 + 10), 11.0, 1.7e9)
+    assert node.status_heard["R12"] == 1
+    received = node.receive(second_life.change(status(True, True), 11.001, 1.7e9 + 11),
+                            11.001, 1.7e9)
+    assert received.events == [TripReceived(node.model.time_s, "R12",
+                                            node.model.time_s + CLEARING)]
+    assert node.status_heard["R12"] == 2
