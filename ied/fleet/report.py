@@ -149,11 +149,15 @@ def restart_lines(restarts: Sequence[Restart], t0: float | None,
              "Model time, and in brackets from fault inception.", "",
              "| relay | ended | found gone | started again | paced again | restart |",
              "|---|---|---|---|---|---|"]
-    for r in restarts:
+    for i, r in enumerate(restarts):
         how = f"{r.how}{' (--kill)' if r.killed else ''}"
         again = at(r.restarted_at_s) if r.restarted else "no: it stays down"
+        # paced in this life: after its start, before the same relay's next death
+        died_next = next((n.died_at_s for n in restarts[i + 1:]
+                          if n.relay == r.relay and n.died_at_s is not None), float("inf"))
         paced = next((at(t) for relay, t in paced_again if relay == r.relay
-                      and r.restarted_at_s is not None and t >= r.restarted_at_s), "-")
+                      and r.restarted_at_s is not None and r.restarted_at_s <= t < died_next),
+                     "-")
         lines.append(f"| {r.relay} | {how} | {at(r.died_at_s)} | {again} | {paced} "
                      f"| {r.attempt} |")
     counted = Counter(r.relay for r in restarts if r.restarted)

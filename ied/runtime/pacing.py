@@ -115,6 +115,16 @@ def _map(path: Path, size: int, *, write: bool) -> mmap.mmap:
         os.close(fd)
 
 
+def _map_mark(path: Path) -> tuple[mmap.mmap, int]:
+    """A relay's mark, read-only, and the inode of the very file mapped (a relay started
+    again writes a new one)."""
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        return mmap.mmap(fd, MARK_SIZE, access=mmap.ACCESS_READ), os.fstat(fd).st_ino
+    finally:
+        os.close(fd)
+
+
 class ProgressMark:
     """A relay's side: the last sample it has fully processed, and the stNum of the last
     status it sent, which the simulator must have heard before its next sample."""
@@ -391,8 +401,7 @@ class RelayMarks:
         for name in relays:
             path = run_dir / f"{name}.pace"
             try:
-                view = _map(path, MARK_SIZE, write=False)
-                self._inodes[name] = os.stat(path).st_ino
+                view, self._inodes[name] = _map_mark(path)
             except (OSError, ValueError):
                 self.missing.append(name)
                 continue
@@ -479,20 +488,14 @@ class RelayMarks:
         for name, last in list(self._dropped.items()):
             path = self._run_dir / f"{name}.pace"
             try:
-                fd = os.open(path, os.O_RDONLY)
-            except OSError:  # not there (yet): stopped, or not started again
+                view, inode = _map_mark(path)
+            except (OSError, ValueError):  # not there (yet), or not yet sized by its writer
                 self._dropped[name] = None
                 continue
-            try:
-                inode = os.fstat(fd).st_ino
-                view = mmap.mmap(fd, MARK_SIZE, access=mmap.ACCESS_READ)
-            except (OSError, ValueError):  # not yet sized by its writer
-                self._dropped[name] = None
-                continue
-            finally:
-                os.close(fd)
             words = memoryview(view).cast("I")
-            mark = words[0]
+            # the status first: the relay writes it before its sample, so a status sent for
+            # a sample read here is not taken for one sent before
+            status, mark = words[1], words[0]
             self._dropped[name] = (inode, mark)
             if (last is not None and last[0] == inode and mark not in (0, last[1])
                     and processed_index(mark, sent, self.rate, self.first_sample)
@@ -502,7 +505,7 @@ class RelayMarks:
                     old.close()
                 self._maps[name], self._views[name], self._paths[name] = view, words, path
                 self._inodes[name] = inode
-                self._status_before[name] = words[1]
+                self._status_before[name] = status
                 del self._dropped[name]
                 back.append(name)
             else:

@@ -12,7 +12,8 @@ from typing import Any
 
 import pytest
 
-from ied.commands.grid import STATUS_WAIT, PacedSamples
+from ied.commands.grid import GONE_EVERY, STATUS_WAIT, PacedSamples
+from ied.runtime.log_events import RELAYS_PACED_AGAIN
 from ied.runtime.pacing import ProgressMark, RelayMarks, SimulatorBoard, board_path, model_time
 from ied.simulator.node import GridOutput
 
@@ -64,10 +65,14 @@ class Loop:
         self.stopped = True
 
 
+@dataclass
 class Log:
+    infos: list[tuple[str, dict[str, Any]]] = field(default_factory=list)
+
     def warning(self, *_: Any, **__: Any) -> None: ...
 
-    def info(self, *_: Any, **__: Any) -> None: ...
+    def info(self, event: str, **fields: Any) -> None:
+        self.infos.append((event, fields))
 
 
 @dataclass
@@ -185,3 +190,40 @@ def test_a_status_that_does_not_come_is_given_up_after_a_few_milliseconds(
     schedule._retry_at = 0.0
     schedule.fire(0.1 + STATUS_WAIT)
     assert daemon.sends[-1] == [b"sample 3"]
+
+
+def test_a_relay_that_stopped_is_waited_for_again_once_its_next_life_runs(
+        tmp_path: Path) -> None:
+    """Dropped at its death, it holds no sample while it is down or starting; once its new
+    mark moves and stands at the sample waited for, it is paced again, its last life's
+    given-up status forgotten."""
+    schedule, daemon, _, mark = lockstep(tmp_path)
+    for n in (1, 2):
+        schedule._retry_at = 0.0
+        schedule.fire(0.1)
+        mark.write(n)
+    mark.close()                                  # R12 stops: its mark goes
+    for _ in range(3):                            # sample 3; held for R12; found gone
+        schedule._retry_at = 0.0
+        schedule.fire(0.1)
+    assert daemon.log.infos[0] == ("relays stopped: no longer paced",
+                                   {"relays": ["R12"], "model_time_s": round(3 / RATE, 6)})
+    assert len(daemon.sends) == 4                 # sample 4 did not wait for it
+    schedule._excused["R12"] = 7                  # a status of its last life, given up
+    again = ProgressMark(tmp_path / "R12.pace")   # started again: a new mark, no sample yet
+    now = 0.1 + GONE_EVERY
+    schedule.fire(now)                            # first look at the new mark; sample 5
+    again.write(5)
+    now += GONE_EVERY
+    schedule.fire(now)                            # it moved and stands at sample 5: paced
+    assert daemon.log.infos[-1] == (RELAYS_PACED_AGAIN,
+                                    {"relays": ["R12"], "model_time_s": round(5 / RATE, 6)})
+    assert "R12" not in schedule._excused and len(daemon.sends) == 6
+    schedule._retry_at = 0.0
+    schedule.fire(now)                            # sample 7 waits for sample 6 again
+    assert len(daemon.sends) == 6 and schedule.holds == 2
+    again.write(6)
+    schedule._retry_at = 0.0
+    schedule.fire(now)
+    assert daemon.sends[-1] == [b"sample 7"]
+    again.close()

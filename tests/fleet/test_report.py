@@ -54,6 +54,14 @@ def test_the_relays_that_died_are_listed_with_what_the_supervisor_did() -> None:
     assert restart_lines([], 2.151) == []
 
 
+def test_a_life_paced_again_is_the_one_after_its_start_and_before_its_next_death() -> None:
+    died = [Restart("R21", 0.1, -9, True, 1, True, 0.1),
+            Restart("R21", 0.3, -9, True, 2, True, 0.35)]
+    lines = restart_lines(died, None, [("R21", 0.4)])
+    assert "| R21 | SIGKILL (--kill) | 100.0 ms | 100.0 ms | - | 1 |" in lines  # died unpaced
+    assert "| R21 | SIGKILL (--kill) | 300.0 ms | 350.0 ms | 400.0 ms | 2 |" in lines
+
+
 def test_the_figures_pickup_follows_the_group_over_the_captured_current_only() -> None:
     """The group at the capture's first sample (a change before it counts), then each
     change inside the capture; one after the capture's end is not drawn."""

@@ -306,19 +306,22 @@ def test_it_keeps_the_highest_status_stnum_heard_from_each_relay(scd: SclDocumen
     assert set(node.status_heard) == {t.relay for t in node.wiring.trips}  # all it hears
 
 
+@pytest.mark.parametrize("states", [1, 3])
 def test_a_relay_started_again_counts_its_states_from_one_and_its_trip_is_heard(
-        scd: SclDocument) -> None:
-    """Its new life's stNum starts again below what the grid heard from the last: the grid
-    waits for those statuses as news (pacing) and takes its trip in the cell it is in."""
+        scd: SclDocument, states: int) -> None:
+    """Its new life's stNum starts again at 1, below or at what the grid heard from the last
+    (a relay that never changed state restarts at the same stNum, its sqNum back to 0): the
+    grid waits for those statuses as news (pacing) and takes its trip in the cell it is in."""
     node = programme_node(scd)
     programme = node.programme
     assert programme is not None
     node.start(10.0, 1.7e9)
     first_life = GoosePublisher(wiring_of(scd, "R12").status, bytes(6))
-    for n in range(3):
+    for n in range(states):
         node.receive(first_life.change(status(n % 2 == 0), 10.0 + n / 1000, 1.7e9 + n), 10.0,
                      1.7e9)
-    assert node.status_heard["R12"] == 3
+    node.receive(first_life.poll(10.5, 1.7e9 + 5)[0], 10.5, 1.7e9)  # a retransmission
+    assert node.status_heard["R12"] == states
     sample_until(node, programme.starts[1] + 0.01)        # cell 1: R12's 3 states were before
     second_life = GoosePublisher(wiring_of(scd, "R12").status, bytes(6))
     node.receive(second_life.change(status(True), 11.0, 1.7e9 + 10), 11.0, 1.7e9)
