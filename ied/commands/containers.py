@@ -5,19 +5,23 @@ without a Docker engine (ied.fleet.containers), then everything taken down again
 
 Exit codes as every command's: 2 for compose arguments it cannot honour, 3 when the host
 cannot run the recipe (not root, podman or compose missing, a step failing), 1 when
-compose itself exits non-zero.
+compose itself exits non-zero; 130 after Ctrl-C and 143 after SIGTERM, each once compose
+has stopped its containers and everything is taken down.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import signal
 import subprocess
 from pathlib import Path
 
 from ied.errors import EXIT_OK, IedError, UsageError
 from ied.fleet.containers import COMPOSE_TIMEOUT, Unavailable, engine
 from ied.runtime.logging import configure
+from ied.runtime.termination import deferred
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -53,15 +57,30 @@ def run(args: argparse.Namespace) -> int:
             eng.compose(args.project, "create")
             args.capture.parent.mkdir(parents=True, exist_ok=True)
             eng.capture(args.project, args.capture.resolve())
-        proc = subprocess.Popen(eng.compose_command(args.project, *compose_args), env=eng.env)
+        # Compose in a process group of its own: `docker compose` is the docker CLI and
+        # compose as its plugin, and the CLI passes no SIGINT on (it expects the terminal's
+        # Ctrl-C to reach its whole group). A stop of ours goes to that group.
+        with deferred():  # a SIGTERM now would leave a compose nobody waits for
+            proc = subprocess.Popen(eng.compose_command(args.project, *compose_args),
+                                    env=eng.env, process_group=0)
         try:
             code = proc.wait()
-        except KeyboardInterrupt:  # compose had the terminal's SIGINT too: it is stopping
-            try:
-                code = proc.wait(COMPOSE_TIMEOUT)
-            except subprocess.TimeoutExpired:
-                proc.terminate()
-                code = proc.wait()
+        except (KeyboardInterrupt, SystemExit):  # Ctrl-C or SIGTERM: compose stops as on
+            _stopped(proc)                       # Ctrl-C, its containers first
+            raise  # 130 or 143, once the engine has taken everything down
     if code != 0:
         raise IedError(f"compose exited with code {code}")
     return EXIT_OK
+
+
+def _stopped(proc: subprocess.Popen[bytes]) -> None:
+    """SIGINT to compose's process group, as a terminal's Ctrl-C, and wait while it stops
+    its containers; SIGKILL to the group after COMPOSE_TIMEOUT."""
+    for signum, wait in ((signal.SIGINT, COMPOSE_TIMEOUT), (signal.SIGKILL, None)):
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signum)
+        try:
+            proc.wait(wait)
+            return
+        except subprocess.TimeoutExpired:
+            continue

@@ -14,6 +14,7 @@ import os
 import re
 import shlex
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -412,3 +413,48 @@ def test_lan_override_and_tap_open_the_fleet_to_outside_tools(
                                 "-e", "goose.gocbRef"], capture_output=True, text=True,
                                check=True)
         assert shown.stdout.split() == [f["gocbRef"] for f in goose]
+
+
+def _processes_naming(text: str) -> list[str]:
+    """Command lines of the live processes that contain `text`."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                argv = (entry / "cmdline").read_bytes().split(b"\0")
+            except OSError:  # gone meanwhile
+                continue
+            line = " ".join(a.decode(errors="replace") for a in argv if a)
+            if text in line:
+                found.append(line)
+    return found
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_ied_containers_stopped_by_a_signal_takes_everything_down(
+        engine: Engine, signum: int) -> None:
+    """`ied containers` of the neighbourhood profile, sent SIGTERM (or SIGINT, as `kill -INT`
+    does: to it alone, not to compose) once the grid runs: it asks compose to stop as Ctrl-C
+    does, then takes the rest down (the project's containers, compose itself, its podman
+    service and lab namespace), and exits 128 + the signal."""
+    project = containers.project_name("iedterm")
+    namespaces = set(NETNS_DIR.iterdir()) if NETNS_DIR.is_dir() else set()
+    proc = subprocess.Popen([sys.executable, "-m", "ied", "containers", "--project", project,
+                             "--", "--profile", "neighbourhood", "up"],
+                            cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    assert proc.stdout is not None
+    try:
+        LineReader(proc.stdout, "ied containers", proc).expect(
+            lambda line: '"grid running"' in line, 600)
+    finally:
+        proc.send_signal(signum)
+        said, _ = proc.communicate(timeout=containers.COMPOSE_TIMEOUT + 180)
+    tail = said.decode(errors="replace")[-3000:]
+    assert proc.returncode == 128 + signum, tail
+    label = f"label=com.docker.compose.project={project}"
+    left = subprocess.run(["podman", "ps", "-aq", "--filter", label], capture_output=True,
+                          text=True, check=True, env=engine.env).stdout.split()
+    assert left == [], tail
+    assert _processes_naming(project) == [], tail          # compose and podman's children
+    now = set(NETNS_DIR.iterdir()) if NETNS_DIR.is_dir() else set()
+    assert now - namespaces == set(), tail
