@@ -57,28 +57,68 @@ def run(args: argparse.Namespace) -> int:
             eng.compose(args.project, "create")
             args.capture.parent.mkdir(parents=True, exist_ok=True)
             eng.capture(args.project, args.capture.resolve())
-        # Compose in a process group of its own: `docker compose` is the docker CLI and
-        # compose as its plugin, and the CLI passes no SIGINT on (it expects the terminal's
-        # Ctrl-C to reach its whole group). A stop of ours goes to that group.
         with deferred():  # a SIGTERM now would leave a compose nobody waits for
             proc = subprocess.Popen(eng.compose_command(args.project, *compose_args),
-                                    env=eng.env, process_group=0)
+                                    env=eng.env)
         try:
             code = proc.wait()
-        except (KeyboardInterrupt, SystemExit):  # Ctrl-C or SIGTERM: compose stops as on
-            _stopped(proc)                       # Ctrl-C, its containers first
-            raise  # 130 or 143, once the engine has taken everything down
+        except KeyboardInterrupt:
+            # A terminal's Ctrl-C reached compose too (our process group, in the
+            # foreground); a SIGINT sent to this process alone did not
+            _stopped(proc, tell=not _terminal_interrupted())
+            raise  # 130, once the engine has taken everything down
+        except SystemExit:  # SIGTERM, to this process alone
+            _stopped(proc, tell=True)
+            raise  # 143, likewise
     if code != 0:
         raise IedError(f"compose exited with code {code}")
     return EXIT_OK
 
 
-def _stopped(proc: subprocess.Popen[bytes]) -> None:
-    """SIGINT to compose's process group, as a terminal's Ctrl-C, and wait while it stops
-    its containers; SIGKILL to the group after COMPOSE_TIMEOUT."""
-    for signum, wait in ((signal.SIGINT, COMPOSE_TIMEOUT), (signal.SIGKILL, None)):
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(proc.pid, signum)
+def _terminal_interrupted() -> bool:
+    """Whether this process is in its controlling terminal's foreground process group,
+    which a Ctrl-C there reaches whole."""
+    try:
+        fd = os.open("/dev/tty", os.O_RDONLY)
+    except OSError:  # no controlling terminal
+        return False
+    try:
+        return os.tcgetpgrp(fd) == os.getpgrp()
+    except OSError:
+        return False
+    finally:
+        os.close(fd)
+
+
+def _tree(pid: int) -> list[int]:
+    """`pid` and its descendants, from /proc."""
+    children: dict[int, list[int]] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text()
+            except OSError:  # gone meanwhile
+                continue
+            parent = int(stat.rsplit(")", 1)[1].split()[1])
+            children.setdefault(parent, []).append(int(entry.name))
+    tree, i = [pid], 0
+    while i < len(tree):
+        tree += children.get(tree[i], [])
+        i += 1
+    return tree
+
+
+def _stopped(proc: subprocess.Popen[bytes], *, tell: bool) -> None:
+    """Wait while compose stops its containers, first telling it with SIGINT, as a
+    terminal's Ctrl-C would, when `tell`: to every process of its tree, since `docker
+    compose` is the docker CLI with compose as its plugin, and the CLI passes no SIGINT on.
+    SIGKILL to the tree after COMPOSE_TIMEOUT."""
+    for signum, wait in ((signal.SIGINT if tell else None, COMPOSE_TIMEOUT),
+                         (signal.SIGKILL, None)):
+        if signum is not None:
+            for pid in _tree(proc.pid):
+                with contextlib.suppress(ProcessLookupError):
+                    os.kill(pid, signum)
         try:
             proc.wait(wait)
             return

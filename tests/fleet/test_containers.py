@@ -11,7 +11,9 @@ from __future__ import annotations
 import datetime
 import json
 import os
+import pty
 import re
+import select
 import shlex
 import shutil
 import signal
@@ -430,18 +432,31 @@ def _processes_naming(text: str) -> list[str]:
     return found
 
 
+UP = ["--", "--profile", "neighbourhood", "up"]  # `ied containers` of the neighbourhood
+
+
+def assert_taken_down(engine: Engine, project: str, pid: int, said: str) -> None:
+    """No container of the project, no process naming it (compose, podman's conmons), and
+    no namespace left of the labs process `pid` made (ied.fleet.lab names them by pid)."""
+    label = f"label=com.docker.compose.project={project}"
+    left = subprocess.run(["podman", "ps", "-aq", "--filter", label], capture_output=True,
+                          text=True, check=True, env=engine.env).stdout.split()
+    assert left == [], said
+    assert _processes_naming(project) == [], said
+    labs = [n.name for n in NETNS_DIR.glob(f"*-{pid}-*")] if NETNS_DIR.is_dir() else []
+    assert labs == [], said
+
+
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
 def test_ied_containers_stopped_by_a_signal_takes_everything_down(
         engine: Engine, signum: int) -> None:
-    """`ied containers` of the neighbourhood profile, sent SIGTERM (or SIGINT, as `kill -INT`
-    does: to it alone, not to compose) once the grid runs: it asks compose to stop as Ctrl-C
-    does, then takes the rest down (the project's containers, compose itself, its podman
-    service and lab namespace), and exits 128 + the signal."""
+    """`ied containers` sent SIGTERM (or SIGINT, as `kill -INT` does: to it alone, not to
+    compose) once the grid runs: it asks compose to stop as Ctrl-C does, then takes the rest
+    down (the project's containers, compose itself, its podman service and lab namespace),
+    and exits 128 + the signal."""
     project = containers.project_name("iedterm")
-    namespaces = set(NETNS_DIR.iterdir()) if NETNS_DIR.is_dir() else set()
     proc = subprocess.Popen([sys.executable, "-m", "ied", "containers", "--project", project,
-                             "--", "--profile", "neighbourhood", "up"],
-                            cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+                             *UP], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     assert proc.stdout is not None
     try:
         LineReader(proc.stdout, "ied containers", proc).expect(
@@ -451,10 +466,43 @@ def test_ied_containers_stopped_by_a_signal_takes_everything_down(
         said, _ = proc.communicate(timeout=containers.COMPOSE_TIMEOUT + 180)
     tail = said.decode(errors="replace")[-3000:]
     assert proc.returncode == 128 + signum, tail
-    label = f"label=com.docker.compose.project={project}"
-    left = subprocess.run(["podman", "ps", "-aq", "--filter", label], capture_output=True,
-                          text=True, check=True, env=engine.env).stdout.split()
-    assert left == [], tail
-    assert _processes_naming(project) == [], tail          # compose and podman's children
-    now = set(NETNS_DIR.iterdir()) if NETNS_DIR.is_dir() else set()
-    assert now - namespaces == set(), tail
+    assert_taken_down(engine, project, proc.pid, tail)
+
+
+def test_ied_containers_on_a_terminal_stops_on_ctrl_c(engine: Engine) -> None:
+    """Ctrl-C typed on its terminal reaches the whole foreground process group, compose with
+    it, and is not sent again (compose takes a second one as "force"): compose stops its
+    containers, then `ied containers` takes the rest down and exits 130."""
+    project = containers.project_name("iedctrlc")
+    pid, terminal = pty.fork()
+    if pid == 0:  # the child, on the terminal's slave side as its controlling terminal
+        try:
+            os.chdir(REPO)
+            os.execv(sys.executable, [sys.executable, "-m", "ied", "containers", "--project",
+                                      project, *UP])
+        finally:
+            os._exit(127)
+    said = b""
+    typed = False
+    deadline = time.monotonic() + 600
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([terminal], [], [], 1.0)
+        try:
+            chunk = os.read(terminal, 65536) if ready else b""
+        except OSError:  # EIO: every process on the terminal has closed it
+            break
+        if ready and not chunk:
+            break
+        said += chunk
+        if not typed and b'"grid running"' in said:
+            os.write(terminal, b"\x03")  # ^C
+            typed, deadline = True, time.monotonic() + containers.COMPOSE_TIMEOUT + 180
+    else:
+        os.kill(pid, signal.SIGTERM)
+    _, status = os.waitpid(pid, 0)
+    os.close(terminal)
+    tail = said.decode(errors="replace")[-3000:]
+    assert typed and os.waitstatus_to_exitcode(status) == 130, tail
+    text = said.decode(errors="replace")
+    assert "Gracefully stopping" in text and "Stopped" in tail, tail  # compose's own stop
+    assert_taken_down(engine, project, pid, tail)
