@@ -6,7 +6,7 @@ without a Docker engine (ied.fleet.containers), then everything taken down again
 Exit codes as every command's: 2 for compose arguments it cannot honour, 3 when the host
 cannot run the recipe (not root, podman or compose missing, a step failing), 1 when
 compose itself exits non-zero; 130 after Ctrl-C and 143 after SIGTERM, each once compose
-has stopped its containers and everything is taken down.
+has stopped its containers and everything is taken down (docs/containers.md, step 8).
 """
 
 from __future__ import annotations
@@ -57,41 +57,68 @@ def run(args: argparse.Namespace) -> int:
             eng.compose(args.project, "create")
             args.capture.parent.mkdir(parents=True, exist_ok=True)
             eng.capture(args.project, args.capture.resolve())
-        with deferred():  # a SIGTERM now would leave a compose nobody waits for
-            proc = subprocess.Popen(eng.compose_command(args.project, *compose_args),
-                                    env=eng.env)
-        try:
-            code = proc.wait()
-        except KeyboardInterrupt:
-            # A terminal's Ctrl-C reached compose too (our process group, in the
-            # foreground); a SIGINT sent to this process alone did not
-            _stopped(proc, tell=not _terminal_interrupted())
-            raise  # 130, once the engine has taken everything down
-        except SystemExit:  # SIGTERM, to this process alone
-            _stopped(proc, tell=True)
-            raise  # 143, likewise
+        code = _compose(eng.compose_command(args.project, *compose_args), eng.env)
+    if code == 128 + signal.SIGINT:  # a Ctrl-C typed on the terminal reached compose
+        raise KeyboardInterrupt
     if code != 0:
         raise IedError(f"compose exited with code {code}")
     return EXIT_OK
 
 
-def _terminal_interrupted() -> bool:
-    """Whether this process is in its controlling terminal's foreground process group,
-    which a Ctrl-C there reaches whole."""
+def _compose(argv: list[str], env: dict[str, str]) -> int:
+    """Run compose to its end as a job of its own, as a shell does: in a process group of
+    its own, given the terminal's foreground while it runs when this process has it. A
+    Ctrl-C typed there then reaches compose alone, once; a signal that reaches this
+    process (SIGTERM, `kill -INT`, `timeout`) was meant for it alone, and compose is told
+    to stop, once (`_stop`). Compose's exit code."""
+    proc: subprocess.Popen[bytes] | None = None
+    terminal = _foreground_terminal()
     try:
-        fd = os.open("/dev/tty", os.O_RDONLY)
-    except OSError:  # no controlling terminal
-        return False
-    try:
-        return os.tcgetpgrp(fd) == os.getpgrp()
-    except OSError:
-        return False
+        with deferred():  # a signal now would leave a compose nobody stops
+            proc = subprocess.Popen(argv, env=env, process_group=0)
+            if terminal is not None:
+                _hand_terminal(terminal, proc.pid)
+        return proc.wait()
+    except (KeyboardInterrupt, SystemExit):
+        if proc is not None:
+            with deferred():  # a second signal waits: compose is stopping
+                _stop(proc)
+        raise  # 130 or 143, once the engine has taken everything down
     finally:
-        os.close(fd)
+        if terminal is not None:
+            _hand_terminal(terminal, os.getpgrp())
+            os.close(terminal)
 
 
-def _tree(pid: int) -> list[int]:
-    """`pid` and its descendants, from /proc."""
+def _foreground_terminal() -> int | None:
+    """A descriptor of the controlling terminal when this process is in its foreground
+    process group; None otherwise (no terminal, a background job, a service)."""
+    try:
+        fd = os.open("/dev/tty", os.O_RDWR | os.O_NOCTTY)
+    except OSError:
+        return None
+    try:
+        if os.tcgetpgrp(fd) == os.getpgrp():
+            return fd
+    except OSError:
+        pass
+    os.close(fd)
+    return None
+
+
+def _hand_terminal(fd: int, group: int) -> None:
+    """Make `group` the terminal's foreground process group. This process may be in the
+    background then, where the kernel would stop it for that with SIGTTOU."""
+    previous = signal.signal(signal.SIGTTOU, signal.SIG_IGN)
+    try:
+        with contextlib.suppress(OSError):  # the group gone already
+            os.tcsetpgrp(fd, group)
+    finally:
+        signal.signal(signal.SIGTTOU, previous)
+
+
+def _descendants(pid: int) -> list[int]:
+    """The processes below `pid`, from /proc."""
     children: dict[int, list[int]] = {}
     for entry in Path("/proc").iterdir():
         if entry.name.isdigit():
@@ -101,26 +128,27 @@ def _tree(pid: int) -> list[int]:
                 continue
             parent = int(stat.rsplit(")", 1)[1].split()[1])
             children.setdefault(parent, []).append(int(entry.name))
-    tree, i = [pid], 0
-    while i < len(tree):
-        tree += children.get(tree[i], [])
+    below, i = list(children.get(pid, [])), 0
+    while i < len(below):
+        below += children.get(below[i], [])
         i += 1
-    return tree
+    return below
 
 
-def _stopped(proc: subprocess.Popen[bytes], *, tell: bool) -> None:
-    """Wait while compose stops its containers, first telling it with SIGINT, as a
-    terminal's Ctrl-C would, when `tell`: to every process of its tree, since `docker
-    compose` is the docker CLI with compose as its plugin, and the CLI passes no SIGINT on.
-    SIGKILL to the tree after COMPOSE_TIMEOUT."""
-    for signum, wait in ((signal.SIGINT if tell else None, COMPOSE_TIMEOUT),
-                         (signal.SIGKILL, None)):
-        if signum is not None:
-            for pid in _tree(proc.pid):
-                with contextlib.suppress(ProcessLookupError):
-                    os.kill(pid, signum)
-        try:
-            proc.wait(wait)
-            return
-        except subprocess.TimeoutExpired:
-            continue
+def _stop(proc: subprocess.Popen[bytes]) -> None:
+    """SIGINT to compose, as a terminal's Ctrl-C, then wait while it stops its containers;
+    SIGKILL to its process group after COMPOSE_TIMEOUT. Under `docker compose` compose is
+    the docker CLI's plugin, below it: the plugin alone is told, since the CLI passes no
+    SIGINT on, or (newer CLIs) tells the plugin itself, and compose takes a second one as
+    "force"."""
+    if proc.poll() is not None:
+        return
+    for pid in _descendants(proc.pid) or [proc.pid]:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGINT)
+    try:
+        proc.wait(COMPOSE_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()

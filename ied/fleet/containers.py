@@ -47,6 +47,7 @@ from ied.fleet.lab import Capture, Lab, LabError, stop_process, wait_until
 from ied.link.netns import NETNS_DIR
 from ied.runtime.child_output import LineReader, ProcessLineError
 from ied.runtime.logging import get_logger
+from ied.runtime.termination import deferred
 
 BASE_IMAGE = "localhost/pybase:bookworm"
 IMAGE = "ied:latest"  # docker-compose.yml's image; podman stores it as localhost/ied:latest
@@ -385,7 +386,13 @@ class Engine:
             raise ContainerError(f"{project}: networks left after down: {sorted(left)}")
 
     def close(self) -> None:
-        """Projects down, captures and service stopped, namespace deleted; safe to repeat."""
+        """Projects down, captures and service stopped, namespace deleted; safe to repeat. A
+        SIGTERM or Ctrl-C meanwhile exits once all of it is done (ied.runtime.termination):
+        cut short, it would leave the podman service, in a session of its own, running."""
+        with deferred():
+            self._close()
+
+    def _close(self) -> None:
         atexit.unregister(self.close)
         problems: list[str] = []
         if self._service is not None and self._service.poll() is None:

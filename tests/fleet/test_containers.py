@@ -21,7 +21,7 @@ import subprocess
 import sys
 import time
 import warnings
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -450,59 +450,79 @@ def assert_taken_down(engine: Engine, project: str, pid: int, said: str) -> None
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
 def test_ied_containers_stopped_by_a_signal_takes_everything_down(
         engine: Engine, signum: int) -> None:
-    """`ied containers` sent SIGTERM (or SIGINT, as `kill -INT` does: to it alone, not to
-    compose) once the grid runs: it asks compose to stop as Ctrl-C does, then takes the rest
-    down (the project's containers, compose itself, its podman service and lab namespace),
-    and exits 128 + the signal."""
+    """`ied containers` with no terminal, sent SIGTERM (or SIGINT, as `kill -INT` sends it:
+    to it alone) once the grid runs: it tells compose to stop, once, as Ctrl-C would, then
+    takes the rest down (the project's containers, compose itself, its podman service and
+    lab namespace), and exits 128 + the signal."""
     project = containers.project_name("iedterm")
     proc = subprocess.Popen([sys.executable, "-m", "ied", "containers", "--project", project,
-                             *UP], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+                             *UP], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            start_new_session=True)
     assert proc.stdout is not None
     try:
         LineReader(proc.stdout, "ied containers", proc).expect(
             lambda line: '"grid running"' in line, 600)
     finally:
         proc.send_signal(signum)
-        said, _ = proc.communicate(timeout=containers.COMPOSE_TIMEOUT + 180)
-    tail = said.decode(errors="replace")[-3000:]
+        try:
+            said, _ = proc.communicate(timeout=containers.COMPOSE_TIMEOUT + 180)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            raise
+    text = said.decode(errors="replace")
+    tail = text[-3000:]
     assert proc.returncode == 128 + signum, tail
+    assert "Gracefully stopping" in text, tail  # compose's own stop, as on Ctrl-C
     assert_taken_down(engine, project, proc.pid, tail)
 
 
+def read_terminal(terminal: int, until: Callable[[bytes], bool], deadline: float) -> bytes:
+    """What the programs on a pseudo-terminal write, until `until` says so, every program
+    has closed it, or the monotonic `deadline`."""
+    said = b""
+    while time.monotonic() < deadline and not until(said):
+        ready, _, _ = select.select([terminal], [], [], 1.0)
+        if not ready:
+            continue
+        try:
+            chunk = os.read(terminal, 65536)
+        except OSError:  # EIO: every process on the terminal has closed it
+            break
+        if not chunk:
+            break
+        said += chunk
+    return said
+
+
 def test_ied_containers_on_a_terminal_stops_on_ctrl_c(engine: Engine) -> None:
-    """Ctrl-C typed on its terminal reaches the whole foreground process group, compose with
-    it, and is not sent again (compose takes a second one as "force"): compose stops its
-    containers, then `ied containers` takes the rest down and exits 130."""
+    """On a terminal, `ied containers` gives compose the foreground, as a shell gives a job:
+    Ctrl-C typed there reaches compose alone, once, and compose stops its containers; then
+    `ied containers` takes the rest down and exits 130."""
     project = containers.project_name("iedctrlc")
     pid, terminal = pty.fork()
-    if pid == 0:  # the child, on the terminal's slave side as its controlling terminal
+    if pid == 0:  # the child, with the pseudo-terminal as its controlling terminal
         try:
             os.chdir(REPO)
             os.execv(sys.executable, [sys.executable, "-m", "ied", "containers", "--project",
                                       project, *UP])
         finally:
             os._exit(127)
-    said = b""
-    typed = False
-    deadline = time.monotonic() + 600
-    while time.monotonic() < deadline:
-        ready, _, _ = select.select([terminal], [], [], 1.0)
-        try:
-            chunk = os.read(terminal, 65536) if ready else b""
-        except OSError:  # EIO: every process on the terminal has closed it
-            break
-        if ready and not chunk:
-            break
-        said += chunk
-        if not typed and b'"grid running"' in said:
+    try:
+        said = read_terminal(terminal, lambda out: b'"grid running"' in out,
+                             time.monotonic() + 600)
+        typed = b'"grid running"' in said
+        if typed:
             os.write(terminal, b"\x03")  # ^C
-            typed, deadline = True, time.monotonic() + containers.COMPOSE_TIMEOUT + 180
-    else:
-        os.kill(pid, signal.SIGTERM)
-    _, status = os.waitpid(pid, 0)
-    os.close(terminal)
-    tail = said.decode(errors="replace")[-3000:]
-    assert typed and os.waitstatus_to_exitcode(status) == 130, tail
+        said += read_terminal(terminal, lambda _: False,
+                              time.monotonic() + containers.COMPOSE_TIMEOUT + 180)
+    finally:
+        ended, status = os.waitpid(pid, os.WNOHANG)
+        if not ended:  # still running: the test failed anyway
+            os.kill(pid, signal.SIGKILL)
+            _, status = os.waitpid(pid, 0)
+        os.close(terminal)
     text = said.decode(errors="replace")
+    tail = text[-3000:]
+    assert typed and os.waitstatus_to_exitcode(status) == 130, tail
     assert "Gracefully stopping" in text and "Stopped" in tail, tail  # compose's own stop
     assert_taken_down(engine, project, pid, tail)
