@@ -93,8 +93,10 @@ def _run(argv: Sequence[str], *, env: dict[str, str] | None = None,
          timeout: float = COMPOSE_TIMEOUT, stdin: Any = subprocess.DEVNULL,
          check: bool = True) -> subprocess.CompletedProcess[str]:
     try:
+        # a process group of its own: a Ctrl-C typed during the clean-up (which waits for
+        # it, `close`) must not cut a `podman rm` short
         done = subprocess.run(argv, env=env, stdin=stdin, capture_output=True, text=True,
-                              timeout=timeout, check=False)
+                              timeout=timeout, check=False, process_group=0)
     except OSError as exc:
         raise ContainerError(f"{argv[0]}: {exc.strerror}") from None
     except subprocess.TimeoutExpired:

@@ -64,6 +64,7 @@ def deferred() -> Iterator[None]:
         yield
     finally:
         _deferring -= 1
-    if not _deferring and _pending is not None:
-        signum, _pending = _pending, None
-        _exit(signum)
+        # also when the block raised: the signal is not lost, nor raised by a later block
+        if not _deferring and _pending is not None:
+            signum, _pending = _pending, None
+            _exit(signum)

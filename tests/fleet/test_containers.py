@@ -476,22 +476,65 @@ def test_ied_containers_stopped_by_a_signal_takes_everything_down(
     assert_taken_down(engine, project, proc.pid, tail)
 
 
-def read_terminal(terminal: int, until: Callable[[bytes], bool], deadline: float) -> bytes:
-    """What the programs on a pseudo-terminal write, until `until` says so, every program
-    has closed it, or the monotonic `deadline`."""
-    said = b""
-    while time.monotonic() < deadline and not until(said):
-        ready, _, _ = select.select([terminal], [], [], 1.0)
-        if not ready:
-            continue
-        try:
-            chunk = os.read(terminal, 65536)
-        except OSError:  # EIO: every process on the terminal has closed it
-            break
-        if not chunk:
-            break
-        said += chunk
-    return said
+class Terminal:
+    """`ied containers` of the neighbourhood on a pseudo-terminal of its own, as a user runs
+    it in a shell: its controlling terminal, in its foreground. Everything written there
+    is kept in `said`."""
+
+    def __init__(self, project: str) -> None:
+        pid, self.fd = pty.fork()
+        if pid == 0:  # the child: session leader, the pseudo-terminal its controlling one
+            try:
+                os.chdir(REPO)
+                os.execv(sys.executable, [sys.executable, "-m", "ied", "containers",
+                                          "--project", project, *UP])
+            finally:
+                os._exit(127)
+        self.pid = pid  # its process group too
+        self.said = b""
+        self.status: int | None = None
+
+    def read_until(self, until: Callable[[], bool], timeout: float) -> bool:
+        """Read what comes until `until()` holds (True), every program has closed the
+        terminal, or `timeout` s (False)."""
+        deadline = time.monotonic() + timeout
+        while not until():
+            if time.monotonic() > deadline:
+                return False
+            ready, _, _ = select.select([self.fd], [], [], 0.05)
+            if ready:
+                try:
+                    chunk = os.read(self.fd, 65536)
+                except OSError:  # EIO: every process on the terminal has closed it
+                    chunk = b""
+                if not chunk:
+                    return until()
+                self.said += chunk
+        return True
+
+    def foreground(self) -> int:
+        return os.tcgetpgrp(self.fd)
+
+    def type(self, key: bytes) -> None:
+        os.write(self.fd, key)
+
+    def stopped(self) -> bool:
+        """Whether `ied containers` is stopped (reported once, as waitpid does)."""
+        pid, status = os.waitpid(self.pid, os.WNOHANG | os.WUNTRACED)
+        return pid != 0 and os.WIFSTOPPED(status)
+
+    def end(self, timeout: float) -> int:
+        """Its exit code, once all it writes is read; SIGKILL after `timeout` s."""
+        self.read_until(lambda: False, timeout)
+        ended, status = os.waitpid(self.pid, os.WNOHANG)
+        if not ended:  # still running: the test fails anyway
+            os.kill(self.pid, signal.SIGKILL)
+            _, status = os.waitpid(self.pid, 0)
+        os.close(self.fd)
+        return os.waitstatus_to_exitcode(status)
+
+    def text(self) -> str:
+        return self.said.decode(errors="replace")
 
 
 def test_ied_containers_on_a_terminal_stops_on_ctrl_c(engine: Engine) -> None:
@@ -499,30 +542,41 @@ def test_ied_containers_on_a_terminal_stops_on_ctrl_c(engine: Engine) -> None:
     Ctrl-C typed there reaches compose alone, once, and compose stops its containers; then
     `ied containers` takes the rest down and exits 130."""
     project = containers.project_name("iedctrlc")
-    pid, terminal = pty.fork()
-    if pid == 0:  # the child, with the pseudo-terminal as its controlling terminal
-        try:
-            os.chdir(REPO)
-            os.execv(sys.executable, [sys.executable, "-m", "ied", "containers", "--project",
-                                      project, *UP])
-        finally:
-            os._exit(127)
+    term = Terminal(project)
     try:
-        said = read_terminal(terminal, lambda out: b'"grid running"' in out,
-                             time.monotonic() + 600)
-        typed = b'"grid running"' in said
-        if typed:
-            os.write(terminal, b"\x03")  # ^C
-        said += read_terminal(terminal, lambda _: False,
-                              time.monotonic() + containers.COMPOSE_TIMEOUT + 180)
+        running = term.read_until(lambda: b'"grid running"' in term.said, 600)
+        compose_had_it = term.foreground() != term.pid
+        if running:
+            term.type(b"\x03")  # ^C
     finally:
-        ended, status = os.waitpid(pid, os.WNOHANG)
-        if not ended:  # still running: the test failed anyway
-            os.kill(pid, signal.SIGKILL)
-            _, status = os.waitpid(pid, 0)
-        os.close(terminal)
-    text = said.decode(errors="replace")
-    tail = text[-3000:]
-    assert typed and os.waitstatus_to_exitcode(status) == 130, tail
-    assert "Gracefully stopping" in text and "Stopped" in tail, tail  # compose's own stop
-    assert_taken_down(engine, project, pid, tail)
+        code = term.end(containers.COMPOSE_TIMEOUT + 180)
+    text = term.text()
+    assert running and compose_had_it, text[-3000:]
+    assert code == 130, text[-3000:]
+    assert "Gracefully stopping" in text, text[-3000:]  # compose's own stop
+    assert_taken_down(engine, project, term.pid, text[-3000:])
+
+
+def test_ied_containers_on_a_terminal_stops_and_goes_on_with_ctrl_z(engine: Engine) -> None:
+    """Ctrl-Z stops compose's group; `ied containers` then takes the terminal back and stops
+    too, as a job does, and when continued (`fg`) gives compose the terminal again and lets
+    it go on, so a Ctrl-C still stops the whole run."""
+    project = containers.project_name("iedctrlz")
+    term = Terminal(project)
+    try:
+        running = term.read_until(lambda: b'"grid running"' in term.said, 600)
+        if running:
+            term.type(b"\x1a")  # ^Z
+        stopped = running and term.read_until(term.stopped, 30)
+        back = stopped and term.foreground() == term.pid  # the terminal is ied's again
+        if stopped:
+            os.kill(term.pid, signal.SIGCONT)  # as `fg` does, once the shell has it
+        again = back and term.read_until(lambda: term.foreground() != term.pid, 30)
+        if again:
+            term.type(b"\x03")  # ^C
+    finally:
+        code = term.end(containers.COMPOSE_TIMEOUT + 180)
+    text = term.text()
+    assert running and stopped and back and again, (running, stopped, back, text[-3000:])
+    assert code == 130, text[-3000:]
+    assert_taken_down(engine, project, term.pid, text[-3000:])

@@ -38,6 +38,18 @@ def test_a_sigterm_during_a_deferred_block_exits_at_its_end() -> None:
     assert done == ["registered"]
 
 
+def test_a_sigterm_during_a_deferred_block_that_fails_still_exits_and_is_not_left() -> None:
+    """A cleanup that raises after the signal came: the exit is the signal's (the error its
+    context), and no later deferred block raises it again."""
+    with pytest.raises(SystemExit) as stopped, sigterm_unwinds(), deferred():
+        os.kill(os.getpid(), signal.SIGTERM)
+        raise RuntimeError("cleanup failed")
+    assert stopped.value.code == 128 + signal.SIGTERM
+    assert isinstance(stopped.value.__context__, RuntimeError)
+    with sigterm_unwinds(), deferred():
+        pass  # nothing pending: nothing raised
+
+
 def test_a_deferred_block_without_a_signal_changes_nothing() -> None:
     with sigterm_unwinds(), deferred(), deferred():
         pass  # nested, as a spawn inside another deferred block would be
