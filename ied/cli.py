@@ -60,11 +60,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     except IedError as exc:  # every deliberate error: one line, its exit code
         print(f"ied {args.command}: {exc}", file=sys.stderr)
         return exc.exit_code
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        _report_cut_short(args.command, exc)
         return 130
+    except SystemExit as exc:  # SIGTERM (ied.runtime.termination)
+        _report_cut_short(args.command, exc)
+        raise
     except BrokenPipeError:  # output piped into e.g. `head`, which stopped reading
         sys.stderr.close()
         return 0
+
+
+def _report_cut_short(command: str, stop: BaseException) -> None:
+    """An error the stop replaced (a clean-up that failed while the signal was held, as
+    ied.runtime.termination.deferred raises it): still said, or a leak would go unseen."""
+    if isinstance(stop.__context__, IedError):
+        print(f"ied {command}: {stop.__context__}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import subprocess
 import sys
 import types
@@ -16,6 +17,7 @@ import pytest
 import ied.cli
 from ied.errors import EXIT_BAD_INPUT, IedError, LinkFailure, UsageError
 from ied.link.base import LinkError
+from ied.runtime.termination import deferred
 from ied.scl.errors import SclError
 
 REPO = Path(__file__).resolve().parents[1]
@@ -129,6 +131,34 @@ def test_main_reports_an_ied_error_as_one_line_with_its_code(
     captured = capsys.readouterr()
     assert (captured.out, captured.err) == ("", f"ied probe: {error}\n")
 
+
+@pytest.mark.parametrize(("signum", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_an_error_a_stop_signal_cut_short_is_still_said(
+        signum: int, code: int, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """A clean-up that fails while a signal is held (deferred): the exit is the signal's,
+    and the failure is still on stderr."""
+    def register(subparsers: argparse._SubParsersAction) -> None:
+        def clean_up(args: argparse.Namespace) -> int:
+            with deferred():
+                os.kill(os.getpid(), signum)
+                raise LinkFailure("networks left after down")
+        subparsers.add_parser("probe").set_defaults(func=clean_up)
+
+    module = types.ModuleType("probe_command")
+    module.register = register  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, module.__name__, module)
+    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", (module.__name__,))
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        try:
+            returned = ied.cli.main(["probe"])
+        except SystemExit as stop:
+            returned = stop.code  # type: ignore[assignment]
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert returned == code
+    assert capsys.readouterr().err == "ied probe: networks left after down\n"
 
 
 def test_a_named_command_imports_its_module_alone() -> None:

@@ -58,145 +58,46 @@ def run(args: argparse.Namespace) -> int:
             eng.compose(args.project, "create")
             args.capture.parent.mkdir(parents=True, exist_ok=True)
             eng.capture(args.project, args.capture.resolve())
-        job = ComposeJob(eng.compose_command(args.project, *compose_args), eng.env,
-                         under_cli=eng.compose_argv[0] == "docker")
-        code = job.run()
-    if code == 128 + signal.SIGINT and job.terminal_given:  # a Ctrl-C typed there
-        raise KeyboardInterrupt
+        code = _compose(eng.compose_command(args.project, *compose_args), eng.env,
+                        under_cli=eng.compose_argv[0] == "docker")
     if code != 0:
         raise IedError(f"compose exited with code {code}")
     return EXIT_OK
 
 
-class ComposeJob:
-    """Compose run to its end as a job of its own, as a shell runs one. With no controlling
-    terminal, in a process group of its own; in the terminal's foreground, in a group of its
-    own that gets the foreground while it runs, so a Ctrl-C typed there reaches compose
-    alone, once, and a Ctrl-Z stops compose and then this process, as a job stops (`fg`
-    resumes both); in the background of a terminal, in this process's group, which `fg`
-    brings back whole. A signal that reaches this process (SIGTERM, `kill -INT`, `timeout`)
-    was meant for it: compose is told to stop, once (`_stop`)."""
-
-    def __init__(self, argv: list[str], env: dict[str, str], *, under_cli: bool) -> None:
-        self.argv, self.env, self.under_cli = argv, env, under_cli
-        self.terminal_given = False  # compose has the terminal's foreground
-        self.own_group = False       # compose runs in a process group of its own
-
-    def run(self) -> int:
-        """Compose's exit code."""
-        proc: subprocess.Popen[bytes] | None = None
-        terminal, background = _controlling_terminal()
-        try:
-            with deferred():  # a signal now would leave a compose nobody stops
-                self.own_group = not background
-                proc = subprocess.Popen(self.argv, env=self.env,
-                                        process_group=0 if self.own_group else None)
-                if terminal is not None and self.own_group:
-                    self.terminal_given = _hand_terminal(terminal, proc.pid)
-                    with contextlib.suppress(ProcessLookupError):  # stopped by a touch of
-                        os.killpg(proc.pid, signal.SIGCONT)        # the terminal before
-            return self._wait(proc, terminal)
-        except (KeyboardInterrupt, SystemExit):
-            if proc is not None:
-                with deferred():  # a second signal waits: compose is stopping
-                    self._stop(proc)
-            raise  # 130 or 143, once the engine has taken everything down
-        finally:
-            if terminal is not None:
-                with deferred():
-                    if self.terminal_given:
-                        _hand_terminal(terminal, os.getpgrp())
-                    os.close(terminal)
-
-    def _wait(self, proc: subprocess.Popen[bytes], terminal: int | None) -> int:
-        """Wait for compose's end. As its job's shell, when the terminal stops compose
-        (Ctrl-Z), take the terminal back and stop too; on resuming, give it back if this
-        process has it, and let compose go on. In this process's group (the background of
-        a terminal) or with no terminal, a stop is the shell's or the sender's business."""
-        while True:
-            _, status = os.waitpid(proc.pid, os.WUNTRACED)
-            if not os.WIFSTOPPED(status):
-                proc.returncode = os.waitstatus_to_exitcode(status)
-                return proc.returncode
-            if terminal is None or not self.own_group:
-                continue
-            if os.WSTOPSIG(status) in (signal.SIGTTIN, signal.SIGTTOU) and \
-                    self.terminal_given and _foreground_is(terminal, proc.pid):
-                with contextlib.suppress(ProcessLookupError):  # stopped before it had the
-                    os.killpg(proc.pid, signal.SIGCONT)        # terminal: it has it now
-                continue
-            if self.terminal_given:
-                _hand_terminal(terminal, os.getpgrp())
-            os.kill(os.getpid(), signal.SIGSTOP)  # here until `fg` or `bg`
-            self.terminal_given = (_foreground_is(terminal, os.getpgrp())
-                                   and _hand_terminal(terminal, proc.pid))
-            with contextlib.suppress(ProcessLookupError):
-                os.killpg(proc.pid, signal.SIGCONT)
-
-    def _stop(self, proc: subprocess.Popen[bytes]) -> None:
-        """SIGINT to compose, as a terminal's Ctrl-C, then wait while it stops its
-        containers; SIGKILL after COMPOSE_TIMEOUT. Under `docker compose`, compose is the
-        plugin the docker CLI runs: it alone is told (the CLI passes no SIGINT on; newer
-        ones tell the plugin themselves, and compose takes a second as "force")."""
-        if proc.poll() is not None:
-            return
-        target = self._compose_pid(proc)
-        with contextlib.suppress(ProcessLookupError):
-            if self.own_group:
-                os.killpg(proc.pid, signal.SIGCONT)  # one stopped by Ctrl-Z hears it too
-            os.kill(target, signal.SIGINT)
-        try:
-            proc.wait(COMPOSE_TIMEOUT)
-        except subprocess.TimeoutExpired:
-            with contextlib.suppress(ProcessLookupError):
-                if self.own_group:
-                    os.killpg(proc.pid, signal.SIGKILL)
-                else:
-                    os.kill(target, signal.SIGKILL)
-                    os.kill(proc.pid, signal.SIGKILL)
-            proc.wait()
-
-    def _compose_pid(self, proc: subprocess.Popen[bytes]) -> int:
-        """The compose process: the docker CLI's child under `docker compose` (looked for
-        for up to a second after the CLI's start), else the one started."""
-        if not self.under_cli:
-            return proc.pid
-        deadline = time.monotonic() + 1.0
-        while not (children := _children(proc.pid)) and time.monotonic() < deadline:
-            time.sleep(0.01)  # the CLI execs its plugin within milliseconds of its start
-        return children[0] if children else proc.pid
-
-
-def _controlling_terminal() -> tuple[int | None, bool]:
-    """A descriptor of the controlling terminal (None: there is none), and whether this
-    process is in its background."""
+def _compose(argv: list[str], env: dict[str, str], *, under_cli: bool) -> int:
+    """Run compose to its end in this process's group, where the terminal's Ctrl-C and
+    Ctrl-Z reach it as they reach this process (an interactive compose command keeps its
+    terminal). A stop signal that reached this process alone (SIGTERM, `kill -INT`) is
+    passed on as compose's own stop, a SIGINT (`_stop`). Compose's exit code."""
+    proc: subprocess.Popen[bytes] | None = None
     try:
-        fd = os.open("/dev/tty", os.O_RDWR | os.O_NOCTTY)
-    except OSError:
-        return None, False
-    background = not _foreground_is(fd, os.getpgrp())
-    return fd, background
+        with deferred():  # a signal now would leave a compose nobody stops
+            proc = subprocess.Popen(argv, env=env)
+        return proc.wait()
+    except (KeyboardInterrupt, SystemExit) as stop:
+        if proc is not None:
+            # A Ctrl-C typed on the terminal reached compose too: told again, compose
+            # would take it as "force"
+            typed = isinstance(stop, KeyboardInterrupt) and _in_terminal_foreground()
+            with deferred():  # a second signal waits: compose is stopping
+                _stop(proc, under_cli=under_cli, tell=not typed)
+        raise  # 130 or 143, once the engine has taken everything down
 
 
-def _foreground_is(fd: int, group: int) -> bool:
+def _in_terminal_foreground() -> bool:
+    """Whether this process is in its controlling terminal's foreground process group,
+    which a Ctrl-C typed there reaches whole."""
     try:
-        return os.tcgetpgrp(fd) == group
-    except OSError:
+        fd = os.open("/dev/tty", os.O_RDONLY | os.O_NOCTTY)
+    except OSError:  # no controlling terminal
         return False
-
-
-def _hand_terminal(fd: int, group: int) -> bool:
-    """Make `group` the terminal's foreground process group; False if it is gone. This
-    process may be in the background then, where the kernel would stop it for that with
-    SIGTTOU."""
-    previous = signal.signal(signal.SIGTTOU, signal.SIG_IGN)
     try:
-        os.tcsetpgrp(fd, group)
-        return True
+        return os.tcgetpgrp(fd) == os.getpgrp()
     except OSError:
         return False
     finally:
-        signal.signal(signal.SIGTTOU, previous)
+        os.close(fd)
 
 
 def _children(pid: int) -> list[int]:
@@ -211,3 +112,29 @@ def _children(pid: int) -> list[int]:
             if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
                 found.append(int(entry.name))
     return found
+
+
+def _stop(proc: subprocess.Popen[bytes], *, under_cli: bool, tell: bool) -> None:
+    """Wait while compose stops its containers, first sending it a SIGINT, as a
+    terminal's Ctrl-C, when `tell`; SIGKILL after COMPOSE_TIMEOUT. Under `docker compose`,
+    compose is the plugin the docker CLI runs (its child, looked for up to a second after
+    the CLI's start): it alone is told, since the CLI passes no SIGINT on, and newer ones
+    tell the plugin themselves, which compose would take as a second, "force"."""
+    if proc.poll() is not None:
+        return
+    targets = [proc.pid]
+    if under_cli:
+        deadline = time.monotonic() + 1.0
+        while not (plugin := _children(proc.pid)) and time.monotonic() < deadline:
+            time.sleep(0.01)  # the CLI execs its plugin within milliseconds of its start
+        targets = plugin or targets
+    if tell:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(targets[0], signal.SIGINT)
+    try:
+        proc.wait(COMPOSE_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        for pid in {*targets, proc.pid}:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+        proc.wait()

@@ -91,12 +91,14 @@ class Unavailable(ContainerError):
 
 def _run(argv: Sequence[str], *, env: dict[str, str] | None = None,
          timeout: float = COMPOSE_TIMEOUT, stdin: Any = subprocess.DEVNULL,
-         check: bool = True) -> subprocess.CompletedProcess[str]:
+         check: bool = True, own_group: bool = False) -> subprocess.CompletedProcess[str]:
+    """`own_group`: in a process group of its own, out of reach of the terminal's Ctrl-C
+    (the clean-up's commands, which a Ctrl-C must not cut short); else the terminal's
+    signals reach it and its children as they reach this process."""
     try:
-        # a process group of its own: a Ctrl-C typed during the clean-up (which waits for
-        # it, `close`) must not cut a `podman rm` short
         done = subprocess.run(argv, env=env, stdin=stdin, capture_output=True, text=True,
-                              timeout=timeout, check=False, process_group=0)
+                              timeout=timeout, check=False,
+                              process_group=0 if own_group else None)
     except OSError as exc:
         raise ContainerError(f"{argv[0]}: {exc.strerror}") from None
     except subprocess.TimeoutExpired:
@@ -227,6 +229,7 @@ class Engine:
         self._projects: dict[str, tuple[Path, Path]] = {}  # -> compose file, project dir
         self._captures: list[Capture] = []
         self._service: subprocess.Popen[bytes] | None = None
+        self._closing = False
         self.env = {**env, "DOCKER_HOST": f"unix://{self.socket}", "COMPOSE_ANSI": "never"}
         atexit.register(self.close)
         try:
@@ -275,7 +278,8 @@ class Engine:
     def podman(self, *args: str, check: bool = True) -> subprocess.CompletedProcess[str]:
         """The podman CLI, in the engine's namespace (network changes never reach the root
         namespace)."""
-        return _run(self._in_netns(["podman", *args]), env=self.env, check=check)
+        return _run(self._in_netns(["podman", *args]), env=self.env, check=check,
+                    own_group=self._closing)
 
     def compose_command(self, project: str, *args: str, file: Path = COMPOSE_FILE,
                         project_dir: Path = REPO) -> list[str]:
@@ -288,7 +292,8 @@ class Engine:
                 project_dir: Path = REPO, check: bool = True,
                 timeout: float = COMPOSE_TIMEOUT) -> subprocess.CompletedProcess[str]:
         argv = self.compose_command(project, *args, file=file, project_dir=project_dir)
-        return _run(argv, env=self.env, timeout=timeout, check=check)
+        return _run(argv, env=self.env, timeout=timeout, check=check,
+                    own_group=self._closing)
 
     def compose_stream(self, project: str, *args: str, file: Path = COMPOSE_FILE,
                        project_dir: Path = REPO) -> subprocess.Popen[str]:
@@ -396,6 +401,7 @@ class Engine:
 
     def _close(self) -> None:
         atexit.unregister(self.close)
+        self._closing = True  # its podman and compose commands out of the Ctrl-C's reach
         problems: list[str] = []
         if self._service is not None and self._service.poll() is None:
             for project in list(self._projects):

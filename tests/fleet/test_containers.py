@@ -8,6 +8,7 @@ later runs reuse both, and the project image's layers while the tree is unchange
 
 from __future__ import annotations
 
+import contextlib
 import datetime
 import json
 import os
@@ -21,7 +22,7 @@ import subprocess
 import sys
 import time
 import warnings
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -417,9 +418,9 @@ def test_lan_override_and_tap_open_the_fleet_to_outside_tools(
         assert shown.stdout.split() == [f["gocbRef"] for f in goose]
 
 
-def _processes_naming(text: str) -> list[str]:
-    """Command lines of the live processes that contain `text`."""
-    found = []
+def _processes_naming(text: str) -> dict[int, str]:
+    """The live processes whose command line contains `text`: pid -> command line."""
+    found = {}
     for entry in Path("/proc").iterdir():
         if entry.name.isdigit():
             try:
@@ -428,7 +429,7 @@ def _processes_naming(text: str) -> list[str]:
                 continue
             line = " ".join(a.decode(errors="replace") for a in argv if a)
             if text in line:
-                found.append(line)
+                found[int(entry.name)] = line
     return found
 
 
@@ -442,7 +443,7 @@ def assert_taken_down(engine: Engine, project: str, pid: int, said: str) -> None
     left = subprocess.run(["podman", "ps", "-aq", "--filter", label], capture_output=True,
                           text=True, check=True, env=engine.env).stdout.split()
     assert left == [], said
-    assert _processes_naming(project) == [], said
+    assert _processes_naming(project) == {}, said
     labs = [n.name for n in NETNS_DIR.glob(f"*-{pid}-*")] if NETNS_DIR.is_dir() else []
     assert labs == [], said
 
@@ -476,107 +477,143 @@ def test_ied_containers_stopped_by_a_signal_takes_everything_down(
     assert_taken_down(engine, project, proc.pid, tail)
 
 
-class Terminal:
-    """`ied containers` of the neighbourhood on a pseudo-terminal of its own, as a user runs
-    it in a shell: its controlling terminal, in its foreground. Everything written there
-    is kept in `said`."""
+class Shell:
+    """An interactive bash on a pseudo-terminal of its own, with job control, as a user
+    types into one. Everything written there is kept in `said`."""
 
-    def __init__(self, project: str) -> None:
+    def __init__(self) -> None:
         pid, self.fd = pty.fork()
-        if pid == 0:  # the child: session leader, the pseudo-terminal its controlling one
+        if pid == 0:  # the child: the pseudo-terminal is its controlling terminal
             try:
                 os.chdir(REPO)
-                os.execv(sys.executable, [sys.executable, "-m", "ied", "containers",
-                                          "--project", project, *UP])
+                os.execve("/bin/bash", ["bash", "--norc", "--noprofile", "-i"],
+                          {**os.environ, "PS1": "$ ", "TERM": "dumb"})
             finally:
                 os._exit(127)
-        self.pid = pid  # its process group too
+        self.pid = pid
         self.said = b""
-        self.status: int | None = None
 
-    def read_until(self, until: Callable[[], bool], timeout: float) -> bool:
-        """Read what comes until `until()` holds (True), every program has closed the
-        terminal, or `timeout` s (False)."""
+    def read_until(self, wanted: bytes, timeout: float) -> bool:
+        """Read until `wanted` has been written, the shell closed the terminal, or
+        `timeout` s."""
         deadline = time.monotonic() + timeout
-        while not until():
+        while wanted not in self.said:
             if time.monotonic() > deadline:
                 return False
             ready, _, _ = select.select([self.fd], [], [], 0.05)
             if ready:
                 try:
                     chunk = os.read(self.fd, 65536)
-                except OSError:  # EIO: every process on the terminal has closed it
+                except OSError:  # EIO: the shell has ended
                     chunk = b""
                 if not chunk:
-                    return until()
+                    return wanted in self.said
                 self.said += chunk
         return True
 
-    def foreground(self) -> int:
-        return os.tcgetpgrp(self.fd)
+    def type(self, keys: bytes) -> None:
+        os.write(self.fd, keys)
 
-    def type(self, key: bytes) -> None:
-        os.write(self.fd, key)
+    def in_foreground(self, pid: int, timeout: float) -> bool:
+        """Whether the process group of `pid` is (within `timeout` s) the terminal's
+        foreground one, which a key typed now reaches."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            with contextlib.suppress(OSError):
+                if os.tcgetpgrp(self.fd) == os.getpgid(pid):
+                    return True
+            self.read_until(b"\0never", 0.05)  # keep reading: a full terminal blocks it
+        return False
 
-    def stopped(self) -> bool:
-        """Whether `ied containers` is stopped (reported once, as waitpid does)."""
-        pid, status = os.waitpid(self.pid, os.WNOHANG | os.WUNTRACED)
-        return pid != 0 and os.WIFSTOPPED(status)
-
-    def end(self, timeout: float) -> int:
-        """Its exit code, once all it writes is read; SIGKILL after `timeout` s."""
-        self.read_until(lambda: False, timeout)
-        ended, status = os.waitpid(self.pid, os.WNOHANG)
-        if not ended:  # still running: the test fails anyway
+    def close(self) -> None:
+        """The shell ends, and the job with it (SIGHUP); SIGKILL if it will not."""
+        with contextlib.suppress(OSError):
+            self.type(b"exit\n")
+        self.read_until(b"\0never", 10)
+        ended, _ = os.waitpid(self.pid, os.WNOHANG)
+        if not ended:
             os.kill(self.pid, signal.SIGKILL)
-            _, status = os.waitpid(self.pid, 0)
+            os.waitpid(self.pid, 0)
         os.close(self.fd)
-        return os.waitstatus_to_exitcode(status)
 
     def text(self) -> str:
-        return self.said.decode(errors="replace")
+        return self.said.decode(errors="replace")[-3000:]
 
 
-def test_ied_containers_on_a_terminal_stops_on_ctrl_c(engine: Engine) -> None:
-    """On a terminal, `ied containers` gives compose the foreground, as a shell gives a job:
-    Ctrl-C typed there reaches compose alone, once, and compose stops its containers; then
-    `ied containers` takes the rest down and exits 130."""
+def containers_job(shell: Shell, project: str) -> int:
+    """`ied containers` of the neighbourhood typed into the shell, its exit code echoed
+    after it; the pid of its process, once the grid runs (0 if it did not)."""
+    shell.type(f"{sys.executable} -m ied containers --project {project} {' '.join(UP)}; "
+               "echo EXIT=$?\n".encode())
+    if not shell.read_until(b'"grid running"', 600):
+        return 0
+    ied = [pid for pid, line in _processes_naming(project).items()
+           if f"ied containers --project {project}" in line]
+    return ied[0] if ied else -1
+
+
+def stop_job(pid: int) -> None:
+    """After a failed step: the job's `ied containers` stopped as SIGTERM stops it (its
+    clean-up runs), so a failing test leaves nothing behind."""
+    if pid <= 0 or not Path(f"/proc/{pid}").exists():
+        return
+    with contextlib.suppress(ProcessLookupError):
+        os.kill(pid, signal.SIGCONT)
+        os.kill(pid, signal.SIGTERM)
+    wait_until(lambda: not Path(f"/proc/{pid}").exists(), f"ied containers ({pid}) to end",
+               timeout=containers.COMPOSE_TIMEOUT + 60, interval=0.1)
+
+
+def test_ied_containers_in_a_shell_stops_on_ctrl_c(engine: Engine) -> None:
+    """Ctrl-C typed into the shell reaches the job, compose with it, once: compose stops
+    its containers, and `ied containers` takes the rest down and exits 130."""
     project = containers.project_name("iedctrlc")
-    term = Terminal(project)
+    shell, pid, ended = Shell(), 0, False
     try:
-        running = term.read_until(lambda: b'"grid running"' in term.said, 600)
-        compose_had_it = term.foreground() != term.pid
+        assert shell.read_until(b"$ ", 30), shell.text()
+        pid = containers_job(shell, project)
+        running = pid > 0 and shell.in_foreground(pid, 30)
         if running:
-            term.type(b"\x03")  # ^C
+            shell.type(b"\x03")  # ^C
+        ended = running and shell.read_until(b"EXIT=", containers.COMPOSE_TIMEOUT + 180)
+        shell.read_until(b"$ ", 10)
     finally:
-        code = term.end(containers.COMPOSE_TIMEOUT + 180)
-    text = term.text()
-    assert running and compose_had_it, text[-3000:]
-    assert code == 130, text[-3000:]
-    assert "Gracefully stopping" in text, text[-3000:]  # compose's own stop
-    assert_taken_down(engine, project, term.pid, text[-3000:])
+        if not ended:
+            stop_job(pid)
+        shell.close()
+    text = shell.said.decode(errors="replace")
+    assert running and ended, shell.text()
+    assert "EXIT=130" in text, shell.text()
+    assert "Gracefully stopping" in text, shell.text()  # compose's own stop
+    assert_taken_down(engine, project, pid, shell.text())
 
 
-def test_ied_containers_on_a_terminal_stops_and_goes_on_with_ctrl_z(engine: Engine) -> None:
-    """Ctrl-Z stops compose's group; `ied containers` then takes the terminal back and stops
-    too, as a job does, and when continued (`fg`) gives compose the terminal again and lets
-    it go on, so a Ctrl-C still stops the whole run."""
+def test_ied_containers_in_a_shell_stops_with_ctrl_z_and_goes_on_with_fg(
+        engine: Engine) -> None:
+    """Ctrl-Z stops the whole job, compose with it, as the shell shows; `fg` lets both go
+    on, and a Ctrl-C then still ends the run whole."""
     project = containers.project_name("iedctrlz")
-    term = Terminal(project)
+    shell, pid, ended = Shell(), 0, False
     try:
-        running = term.read_until(lambda: b'"grid running"' in term.said, 600)
+        assert shell.read_until(b"$ ", 30), shell.text()
+        pid = containers_job(shell, project)
+        running = pid > 0 and shell.in_foreground(pid, 30)
         if running:
-            term.type(b"\x1a")  # ^Z
-        stopped = running and term.read_until(term.stopped, 30)
-        back = stopped and term.foreground() == term.pid  # the terminal is ied's again
+            shell.type(b"\x1a")  # ^Z
+        # stopped, the shell goes on with the line: its echo says so (128 + SIGTSTP)
+        stopped = running and shell.read_until(b"EXIT=%d" % (128 + signal.SIGTSTP), 30)
         if stopped:
-            os.kill(term.pid, signal.SIGCONT)  # as `fg` does, once the shell has it
-        again = back and term.read_until(lambda: term.foreground() != term.pid, 30)
+            shell.type(b"fg; echo FG_EXIT=$?\n")
+        again = stopped and shell.in_foreground(pid, 30)
         if again:
-            term.type(b"\x03")  # ^C
+            shell.type(b"\x03")  # ^C
+        ended = again and shell.read_until(b"FG_EXIT=1", containers.COMPOSE_TIMEOUT + 180)
+        shell.read_until(b"$ ", 10)
     finally:
-        code = term.end(containers.COMPOSE_TIMEOUT + 180)
-    text = term.text()
-    assert running and stopped and back and again, (running, stopped, back, text[-3000:])
-    assert code == 130, text[-3000:]
-    assert_taken_down(engine, project, term.pid, text[-3000:])
+        if not ended:
+            stop_job(pid)
+        shell.close()
+    text = shell.said.decode(errors="replace")
+    assert running and stopped and again and ended, shell.text()
+    assert "Stopped" in text and "FG_EXIT=130" in text, shell.text()
+    assert_taken_down(engine, project, pid, shell.text())
