@@ -72,10 +72,13 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _report_cut_short(command: str, stop: BaseException) -> None:
-    """An error the stop replaced (a clean-up that failed while the signal was held, as
-    ied.runtime.termination.deferred raises it): still said, or a leak would go unseen."""
-    if isinstance(stop.__context__, IedError):
-        print(f"ied {command}: {stop.__context__}", file=sys.stderr)
+    """A clean-up's failure that came with the stop, still said, or a leak would go
+    unseen: an error the stop replaced (one that failed while the signal was held, as
+    ied.runtime.termination.deferred raises it), and the notes a clean-up added to the
+    stop as it unwound (ied.fleet.containers.Engine)."""
+    said = [str(stop.__context__)] if isinstance(stop.__context__, IedError) else []
+    for line in [*said, *getattr(stop, "__notes__", [])]:
+        print(f"ied {command}: {line}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -161,6 +161,24 @@ def test_an_error_a_stop_signal_cut_short_is_still_said(
     assert capsys.readouterr().err == "ied probe: networks left after down\n"
 
 
+def test_a_clean_up_note_on_an_interrupt_is_still_said(
+        monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    """A clean-up that failed as a Ctrl-C unwound it adds a note (Engine.__exit__)."""
+    def register(subparsers: argparse._SubParsersAction) -> None:
+        def interrupted(args: argparse.Namespace) -> int:
+            stop = KeyboardInterrupt()
+            stop.add_note("container cleanup: networks left after down")
+            raise stop
+        subparsers.add_parser("probe").set_defaults(func=interrupted)
+
+    module = types.ModuleType("probe_command")
+    module.register = register  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, module.__name__, module)
+    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", (module.__name__,))
+    assert ied.cli.main(["probe"]) == 130
+    assert capsys.readouterr().err == "ied probe: container cleanup: networks left after down\n"
+
+
 def test_a_named_command_imports_its_module_alone() -> None:
     """A fleet starts 40 `ied relay` processes: none of them imports the other commands
     (benches, the fleet runner, numpy). A fresh interpreter, since this one has them all."""

@@ -493,11 +493,11 @@ class Shell:
         self.pid = pid
         self.said = b""
 
-    def read_until(self, wanted: bytes, timeout: float) -> bool:
-        """Read until `wanted` has been written, the shell closed the terminal, or
-        `timeout` s."""
+    def read_until(self, wanted: re.Pattern[bytes] | None, timeout: float) -> bool:
+        """Read until `wanted` matches what was written (None: never), the shell closed
+        the terminal, or `timeout` s."""
         deadline = time.monotonic() + timeout
-        while wanted not in self.said:
+        while wanted is None or not wanted.search(self.said):
             if time.monotonic() > deadline:
                 return False
             ready, _, _ = select.select([self.fd], [], [], 0.05)
@@ -507,7 +507,7 @@ class Shell:
                 except OSError:  # EIO: the shell has ended
                     chunk = b""
                 if not chunk:
-                    return wanted in self.said
+                    return wanted is not None and bool(wanted.search(self.said))
                 self.said += chunk
         return True
 
@@ -522,68 +522,67 @@ class Shell:
             with contextlib.suppress(OSError):
                 if os.tcgetpgrp(self.fd) == os.getpgid(pid):
                     return True
-            self.read_until(b"\0never", 0.05)  # keep reading: a full terminal blocks it
+            self.read_until(None, 0.05)  # keep reading: a full terminal blocks the job
         return False
 
-    def close(self) -> None:
-        """The shell ends, and the job with it (SIGHUP); SIGKILL if it will not."""
-        with contextlib.suppress(OSError):
-            self.type(b"exit\n")
-        self.read_until(b"\0never", 10)
-        ended, _ = os.waitpid(self.pid, os.WNOHANG)
-        if not ended:
-            os.kill(self.pid, signal.SIGKILL)
-            os.waitpid(self.pid, 0)
-        os.close(self.fd)
+    def close(self, job: int) -> None:
+        """The job's `ied containers` (pid `job`, 0: none) stopped first, as SIGTERM stops
+        it, its clean-up run (a job the shell's end hung up would leave everything
+        behind); then the shell ends, SIGKILL if it will not."""
+        try:
+            if job > 0 and Path(f"/proc/{job}").exists():
+                with contextlib.suppress(ProcessLookupError):
+                    os.killpg(os.getpgid(job), signal.SIGCONT)  # stopped by Ctrl-Z
+                    os.kill(job, signal.SIGTERM)
+                deadline = time.monotonic() + containers.COMPOSE_TIMEOUT + 60
+                while Path(f"/proc/{job}").exists() and time.monotonic() < deadline:
+                    self.read_until(None, 0.1)
+        finally:
+            with contextlib.suppress(OSError):
+                self.type(b"exit\n")
+            self.read_until(None, 10)
+            ended, _ = os.waitpid(self.pid, os.WNOHANG)
+            if not ended:
+                os.kill(self.pid, signal.SIGKILL)
+                os.waitpid(self.pid, 0)
+            os.close(self.fd)
 
     def text(self) -> str:
         return self.said.decode(errors="replace")[-3000:]
 
 
-def containers_job(shell: Shell, project: str) -> int:
+def containers_job(shell: Shell, project: str) -> tuple[int, bool]:
     """`ied containers` of the neighbourhood typed into the shell, its exit code echoed
-    after it; the pid of its process, once the grid runs (0 if it did not)."""
+    after it as EXIT=N: its pid (0 if it did not start) and whether the grid runs."""
     shell.type(f"{sys.executable} -m ied containers --project {project} {' '.join(UP)}; "
                "echo EXIT=$?\n".encode())
-    if not shell.read_until(b'"grid running"', 600):
-        return 0
-    ied = [pid for pid, line in _processes_naming(project).items()
-           if f"ied containers --project {project}" in line]
-    return ied[0] if ied else -1
-
-
-def stop_job(pid: int) -> None:
-    """After a failed step: the job's `ied containers` stopped as SIGTERM stops it (its
-    clean-up runs), so a failing test leaves nothing behind."""
-    if pid <= 0 or not Path(f"/proc/{pid}").exists():
-        return
-    with contextlib.suppress(ProcessLookupError):
-        os.kill(pid, signal.SIGCONT)
-        os.kill(pid, signal.SIGTERM)
-    wait_until(lambda: not Path(f"/proc/{pid}").exists(), f"ied containers ({pid}) to end",
-               timeout=containers.COMPOSE_TIMEOUT + 60, interval=0.1)
+    pid, deadline = 0, time.monotonic() + 30
+    while not pid and time.monotonic() < deadline:
+        pid = next((p for p, line in _processes_naming(project).items()
+                    if f"ied containers --project {project}" in line), 0)
+        shell.read_until(None, 0.05)
+    return pid, pid > 0 and shell.read_until(re.compile(rb'"grid running"'), 600)
 
 
 def test_ied_containers_in_a_shell_stops_on_ctrl_c(engine: Engine) -> None:
     """Ctrl-C typed into the shell reaches the job, compose with it, once: compose stops
     its containers, and `ied containers` takes the rest down and exits 130."""
     project = containers.project_name("iedctrlc")
-    shell, pid, ended = Shell(), 0, False
+    shell, pid = Shell(), 0
     try:
-        assert shell.read_until(b"$ ", 30), shell.text()
-        pid = containers_job(shell, project)
-        running = pid > 0 and shell.in_foreground(pid, 30)
+        assert shell.read_until(re.compile(rb"\$ "), 30), shell.text()
+        pid, running = containers_job(shell, project)
+        running = running and shell.in_foreground(pid, 30)
         if running:
             shell.type(b"\x03")  # ^C
-        ended = running and shell.read_until(b"EXIT=", containers.COMPOSE_TIMEOUT + 180)
-        shell.read_until(b"$ ", 10)
+        # its exit code (a digit: the typed line's echo has "EXIT=$?")
+        ended = running and shell.read_until(re.compile(rb"EXIT=\d+"),
+                                             containers.COMPOSE_TIMEOUT + 180)
     finally:
-        if not ended:
-            stop_job(pid)
-        shell.close()
+        shell.close(pid)
     text = shell.said.decode(errors="replace")
     assert running and ended, shell.text()
-    assert "EXIT=130" in text, shell.text()
+    assert re.search(r"EXIT=(\d+)", text)[1] == "130", shell.text()  # type: ignore[index]
     assert "Gracefully stopping" in text, shell.text()  # compose's own stop
     assert_taken_down(engine, project, pid, shell.text())
 
@@ -593,27 +592,27 @@ def test_ied_containers_in_a_shell_stops_with_ctrl_z_and_goes_on_with_fg(
     """Ctrl-Z stops the whole job, compose with it, as the shell shows; `fg` lets both go
     on, and a Ctrl-C then still ends the run whole."""
     project = containers.project_name("iedctrlz")
-    shell, pid, ended = Shell(), 0, False
+    shell, pid = Shell(), 0
     try:
-        assert shell.read_until(b"$ ", 30), shell.text()
-        pid = containers_job(shell, project)
-        running = pid > 0 and shell.in_foreground(pid, 30)
+        assert shell.read_until(re.compile(rb"\$ "), 30), shell.text()
+        pid, running = containers_job(shell, project)
+        running = running and shell.in_foreground(pid, 30)
         if running:
             shell.type(b"\x1a")  # ^Z
         # stopped, the shell goes on with the line: its echo says so (128 + SIGTSTP)
-        stopped = running and shell.read_until(b"EXIT=%d" % (128 + signal.SIGTSTP), 30)
+        stopped = running and shell.read_until(
+            re.compile(b"EXIT=%d" % (128 + signal.SIGTSTP)), 30)
         if stopped:
             shell.type(b"fg; echo FG_EXIT=$?\n")
         again = stopped and shell.in_foreground(pid, 30)
         if again:
             shell.type(b"\x03")  # ^C
-        ended = again and shell.read_until(b"FG_EXIT=1", containers.COMPOSE_TIMEOUT + 180)
-        shell.read_until(b"$ ", 10)
+        ended = again and shell.read_until(re.compile(rb"FG_EXIT=\d+"),
+                                           containers.COMPOSE_TIMEOUT + 180)
     finally:
-        if not ended:
-            stop_job(pid)
-        shell.close()
+        shell.close(pid)
     text = shell.said.decode(errors="replace")
     assert running and stopped and again and ended, shell.text()
-    assert "Stopped" in text and "FG_EXIT=130" in text, shell.text()
+    assert "Stopped" in text, shell.text()
+    assert re.search(r"FG_EXIT=(\d+)", text)[1] == "130", shell.text()  # type: ignore[index]
     assert_taken_down(engine, project, pid, shell.text())
