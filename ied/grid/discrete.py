@@ -24,7 +24,9 @@ _THETA13 = 5.371920351148152
 def expm(a: NDArray[np.float64]) -> NDArray[np.float64]:
     """Matrix exponential by scaling and squaring with a [13/13] Pade approximant."""
     norm = float(np.linalg.norm(a, 1))
-    squarings = max(0, int(np.ceil(np.log2(norm / _THETA13)))) if norm > 0 else 0
+    # within the bound no scaling; below it norm / theta can underflow (a subnormal
+    # entry) and log2 would give -inf
+    squarings = int(np.ceil(np.log2(norm / _THETA13))) if norm > _THETA13 else 0
     a = a / 2.0**squarings
     b = _PADE13
     ident = np.eye(a.shape[0])

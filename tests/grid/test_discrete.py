@@ -2,7 +2,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
@@ -25,14 +25,19 @@ def test_expm_of_a_nilpotent_matrix_is_its_finite_series() -> None:
     assert np.allclose(expm(n), np.eye(3) + n + n @ n / 2.0, atol=1e-14)
 
 
+SUBNORMAL = np.diag([5e-324, 0.0, 0.0, 0.0, 0.0])  # hypothesis found it: norm / theta -> 0
+
+
 @settings(max_examples=60, deadline=None)
 @given(arrays(np.float64, (5, 5), elements=st.floats(-3, 3)))
+@example(SUBNORMAL)
 def test_expm_inverse_is_expm_of_minus(a: np.ndarray) -> None:
     assert np.allclose(expm(a) @ expm(-a), np.eye(5), atol=1e-9)
 
 
 @settings(max_examples=60, deadline=None)
 @given(arrays(np.float64, (5, 5), elements=st.floats(-3, 3)))
+@example(SUBNORMAL)
 def test_expm_squares_like_the_exponential(a: np.ndarray) -> None:
     half = expm(a)
     assert np.allclose(expm(2 * a), half @ half, rtol=1e-9, atol=1e-9 * np.abs(half).max() ** 2)
