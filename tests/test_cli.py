@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import types
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -111,6 +112,18 @@ def test_a_bad_key_file_is_exit_2_and_one_line(command: str, problem: str,
     assert lines[0].startswith(f"ied {command}: ") and words in lines[0], done.stderr
 
 
+def probe_command(monkeypatch: pytest.MonkeyPatch,
+                  func: Callable[[argparse.Namespace], int]) -> None:
+    """`ied probe` as the only command, running `func`."""
+    def register(subparsers: argparse._SubParsersAction) -> None:
+        subparsers.add_parser("probe").set_defaults(func=func)
+
+    module = types.ModuleType("probe_command")
+    module.register = register  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, module.__name__, module)
+    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", (module.__name__,))
+
+
 @pytest.mark.parametrize("error", [
     IedError("the run failed"), UsageError("bad flag"), LinkFailure("no interface"),
     SclError("no IED 'X'", file="a.scd", line=3), LinkError("eth9: no such device"),
@@ -118,15 +131,10 @@ def test_a_bad_key_file_is_exit_2_and_one_line(command: str, problem: str,
 def test_main_reports_an_ied_error_as_one_line_with_its_code(
         error: IedError, monkeypatch: pytest.MonkeyPatch,
         capsys: pytest.CaptureFixture[str]) -> None:
-    def register(subparsers: argparse._SubParsersAction) -> None:
-        def fail(args: argparse.Namespace) -> int:
-            raise error
-        subparsers.add_parser("probe").set_defaults(func=fail)
+    def fail(args: argparse.Namespace) -> int:
+        raise error
 
-    module = types.ModuleType("probe_command")
-    module.register = register  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, module.__name__, module)
-    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", (module.__name__,))
+    probe_command(monkeypatch, fail)
     assert ied.cli.main(["probe"]) == error.exit_code
     captured = capsys.readouterr()
     assert (captured.out, captured.err) == ("", f"ied probe: {error}\n")
@@ -138,17 +146,12 @@ def test_an_error_a_stop_signal_cut_short_is_still_said(
         capsys: pytest.CaptureFixture[str]) -> None:
     """A clean-up that fails while a signal is held (deferred): the exit is the signal's,
     and the failure is still on stderr."""
-    def register(subparsers: argparse._SubParsersAction) -> None:
-        def clean_up(args: argparse.Namespace) -> int:
-            with deferred():
-                os.kill(os.getpid(), signum)
-                raise LinkFailure("networks left after down")
-        subparsers.add_parser("probe").set_defaults(func=clean_up)
+    def clean_up(args: argparse.Namespace) -> int:
+        with deferred():
+            os.kill(os.getpid(), signum)
+            raise LinkFailure("networks left after down")
 
-    module = types.ModuleType("probe_command")
-    module.register = register  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, module.__name__, module)
-    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", (module.__name__,))
+    probe_command(monkeypatch, clean_up)
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         try:
@@ -164,17 +167,12 @@ def test_an_error_a_stop_signal_cut_short_is_still_said(
 def test_a_clean_up_note_on_an_interrupt_is_still_said(
         monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
     """A clean-up that failed as a Ctrl-C unwound it adds a note (Engine.__exit__)."""
-    def register(subparsers: argparse._SubParsersAction) -> None:
-        def interrupted(args: argparse.Namespace) -> int:
-            stop = KeyboardInterrupt()
-            stop.add_note("container cleanup: networks left after down")
-            raise stop
-        subparsers.add_parser("probe").set_defaults(func=interrupted)
+    def interrupted(args: argparse.Namespace) -> int:
+        stop = KeyboardInterrupt()
+        stop.add_note("container cleanup: networks left after down")
+        raise stop
 
-    module = types.ModuleType("probe_command")
-    module.register = register  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, module.__name__, module)
-    monkeypatch.setattr(ied.cli, "COMMAND_MODULES", (module.__name__,))
+    probe_command(monkeypatch, interrupted)
     assert ied.cli.main(["probe"]) == 130
     assert capsys.readouterr().err == "ied probe: container cleanup: networks left after down\n"
 

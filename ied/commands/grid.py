@@ -103,8 +103,10 @@ class PacedSamples:
         grid makes one send for them. The bound is pacing's own: sample n waits for n - lead,
         which no sample of the batch, unsent, can have let through."""
         node, daemon = self.node, self.daemon
-        if self.marks.dropped and now >= self._rejoin_at:
-            self._rejoin(now)
+        if now >= self._rejoin_at:  # one look per GONE_EVERY, and only for dropped relays
+            self._rejoin_at = now + GONE_EVERY
+            if self.marks.dropped:
+                self._rejoin()
         frames: list[bytes] = []
         made = 0
         while made < self.marks.lead and node.next_sample() <= now and now >= self._retry_at:
@@ -180,11 +182,10 @@ class PacedSamples:
             self.held, self._hold_since = self.held + now - self._hold_since, now
         self._retry_at = now + HOLD_POLL
 
-    def _rejoin(self, now: float) -> None:
+    def _rejoin(self) -> None:
         """Pace again the relays no longer paced that run again and have caught up (one
         the fleet started again, one that hung and runs on): from here their outcome is the
         scenario's again, not the host's."""
-        self._rejoin_at = now + GONE_EVERY
         if back := self.marks.rejoined(self.node.samples_sent):
             for name in back:
                 self._excused.pop(name, None)  # a stNum of its last life: not this one's

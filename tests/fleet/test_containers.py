@@ -552,8 +552,10 @@ class Shell:
 
 
 def containers_job(shell: Shell, project: str) -> tuple[int, bool]:
-    """`ied containers` of the neighbourhood typed into the shell, its exit code echoed
-    after it as EXIT=N: its pid (0 if it did not start) and whether the grid runs."""
+    """`ied containers` of the neighbourhood typed at the shell's prompt, its exit code
+    echoed after it as EXIT=N: its pid (0 if it did not start) and whether the grid runs
+    with the job in the terminal's foreground, where a typed key reaches it."""
+    assert shell.read_until(re.compile(rb"\$ "), 30), shell.text()
     shell.type(f"{sys.executable} -m ied containers --project {project} {' '.join(UP)}; "
                "echo EXIT=$?\n".encode())
     pid, deadline = 0, time.monotonic() + 30
@@ -561,7 +563,8 @@ def containers_job(shell: Shell, project: str) -> tuple[int, bool]:
         pid = next((p for p, line in _processes_naming(project).items()
                     if f"ied containers --project {project}" in line), 0)
         shell.read_until(None, 0.05)
-    return pid, pid > 0 and shell.read_until(re.compile(rb'"grid running"'), 600)
+    return pid, (pid > 0 and shell.read_until(re.compile(rb'"grid running"'), 600)
+                 and shell.in_foreground(pid, 30))
 
 
 def test_ied_containers_in_a_shell_stops_on_ctrl_c(engine: Engine) -> None:
@@ -570,9 +573,7 @@ def test_ied_containers_in_a_shell_stops_on_ctrl_c(engine: Engine) -> None:
     project = containers.project_name("iedctrlc")
     shell, pid = Shell(), 0
     try:
-        assert shell.read_until(re.compile(rb"\$ "), 30), shell.text()
         pid, running = containers_job(shell, project)
-        running = running and shell.in_foreground(pid, 30)
         if running:
             shell.type(b"\x03")  # ^C
         # its exit code (a digit: the typed line's echo has "EXIT=$?")
@@ -594,9 +595,7 @@ def test_ied_containers_in_a_shell_stops_with_ctrl_z_and_goes_on_with_fg(
     project = containers.project_name("iedctrlz")
     shell, pid = Shell(), 0
     try:
-        assert shell.read_until(re.compile(rb"\$ "), 30), shell.text()
         pid, running = containers_job(shell, project)
-        running = running and shell.in_foreground(pid, 30)
         if running:
             shell.type(b"\x1a")  # ^Z
         # stopped, the shell goes on with the line: its echo says so (128 + SIGTSTP)
