@@ -106,8 +106,15 @@ protection:
 # neighbour's status lead samples after the sample it was made on, and the grid counts a
 # trip's clearing from lead - 1 samples after its sample (ied/relay/inbox.py), so their
 # instants do not move with the load at any lead.
+# status_wait_ms: how long a sample waits for a status a relay has sent and the grid has not
+# heard yet. On a healthy network every status comes, but a busy host may run the kernel's
+# delivery of it tens of milliseconds late; giving up after 5 ms (the old value) let a trip
+# reach the grid a sample late beside busy loops now and then, and its breaker opened a
+# sample later. `ied fleet --impair` waits the impairment's delay and jitter plus 20 ms
+# instead: a status lost there is not coming, and the fleet goes on without it.
 emulation:
   max_lead_ms: 1.0
+  status_wait_ms: 200.0
 
 # Addresses for the generated SCD (IEC 61850-8-1 / 9-2 multicast ranges).
 communication:

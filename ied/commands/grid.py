@@ -42,7 +42,8 @@ REPORT_EVERY = 1.0    # seconds between "behind real time" warnings
 HOLD_POLL = 0.0002    # seconds between looks at the relays' marks while holding
 GONE_EVERY = 0.05     # seconds between looks for relays that stopped (while holding) or
                       # that run again (while any is not paced)
-STATUS_WAIT = 0.005   # seconds a sample waits for a relay's status on its way to the grid
+STATUS_WAIT_MS = 200.0  # how long a sample waits for a relay's status on its way to the
+                        # grid, unless emulation.status_wait_ms or --status-wait says
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -67,6 +68,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--lead", type=int, default=None,
                    help="samples the simulator may run ahead of the slowest relay "
                         "(default: emulation.max_lead_ms of --config at the rate, at least 1)")
+    p.add_argument("--status-wait", type=float, default=None, metavar="MS",
+                   help="milliseconds a sample waits for a relay's status that has not "
+                        "reached the grid before the fleet goes on without it (default: "
+                        "emulation.status_wait_ms of --config)")
     p.set_defaults(func=run)
 
 
@@ -77,8 +82,9 @@ class PacedSamples:
     when the host cannot keep the wall clock's pace."""
 
     def __init__(self, daemon: Daemon, node: GridNode, marks: RelayMarks,
-                 board: SimulatorBoard, duration: float) -> None:
+                 board: SimulatorBoard, duration: float, status_wait: float) -> None:
         self.daemon = daemon
+        self.status_wait = status_wait  # seconds
         self.node = node
         self.marks = marks
         self.board = board
@@ -146,7 +152,7 @@ class PacedSamples:
 
     def _unheard(self, now: float) -> list[str]:
         """Relays whose last status has not reached the grid yet. One still missing after
-        STATUS_WAIT is given up (lost on an impaired port, or refused by the grid's
+        `status_wait` is given up (lost on an impaired port, or refused by the grid's
         subscriber) and counted: the fleet is not held for what will not come."""
         heard = self.node.status_heard
         if self._excused:
@@ -156,7 +162,7 @@ class PacedSamples:
             self._unheard_since = None
         elif self._unheard_since is None:
             self._unheard_since = now
-        elif now - self._unheard_since >= STATUS_WAIT:
+        elif now - self._unheard_since >= self.status_wait:
             for name in unheard:
                 self._excused[name] = self.marks.status_sent(name)
             self.statuses_given_up += len(unheard)
@@ -204,7 +210,10 @@ def run(args: argparse.Namespace) -> int:
         grid = load_grid(args.config)
         config = yaml.safe_load(args.config.read_text())
         protection = ProtectionSettings.from_mapping(config["protection"])
-        lead_ms = float((config.get("emulation") or {}).get("max_lead_ms", 0.0))
+        emulation = config.get("emulation") or {}
+        lead_ms = float(emulation.get("max_lead_ms", 0.0))
+        status_wait_ms = (args.status_wait if args.status_wait is not None
+                          else float(emulation.get("status_wait_ms", STATUS_WAIT_MS)))
         programme = Programme.back_to_back(
             [load_scenario(path, grid) for path in args.scenario] if args.scenario
             else [Scenario("steady state", float("inf"))])
@@ -215,6 +224,8 @@ def run(args: argparse.Namespace) -> int:
     lead = args.lead if args.lead is not None else max(1, int(lead_ms * rate / 1000))
     if lead < 1:
         raise UsageError(f"--lead must be 1 sample or more, not {lead}")
+    if status_wait_ms < 0:
+        raise UsageError(f"--status-wait cannot be negative, not {status_wait_ms:g} ms")
     units = None
     if args.merging_units is not None:
         units = frozenset(u.strip() for u in args.merging_units.split(","))
@@ -241,7 +252,7 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     board = SimulatorBoard(board_path(args.run_dir), 1 / rate, lead)
     daemon.closing(board.close)
-    schedule = PacedSamples(daemon, node, marks, board, duration)
+    schedule = PacedSamples(daemon, node, marks, board, duration, status_wait_ms / 1000)
     board.tick(node.time_s, daemon.loop.clock())  # from here the relays' clocks follow ours
     return daemon.run(
         node, timer=schedule,
@@ -251,7 +262,8 @@ def run(args: argparse.Namespace) -> int:
                              "sources": list(scenario.source_outages)},
                  "fault": str(scenario.fault) if scenario.fault else None,
                  "fault_inception_s": scenario.fault_inception_s if scenario.fault else None,
-                 "lead_samples": lead, "paced_relays": marks.paced,
+                 "lead_samples": lead, "status_wait_ms": status_wait_ms,
+                 "paced_relays": marks.paced,
                  "unpaced_relays": marks.missing},
         stopped=lambda wall: {
             "model_time_s": round(node.time_s, 6), "wall_time_s": round(wall, 3),

@@ -24,6 +24,7 @@ from ied.sv.stream import SV_ETHERTYPE
 
 # The stage stands for the network: like the simulator it must not queue behind 40 relays.
 STAGE_NICE = "-15"
+STATUS_MARGIN_MS = 20.0  # the stage's scheduling on a busy host, beyond its delays
 START_TIMEOUT = 60.0  # seconds for its "impairment running", as a relay's in a fleet run
 
 
@@ -38,6 +39,14 @@ class ImpairmentPlan:
 
     def ports_of(self, hosts: Sequence[str]) -> list[str]:
         return [h for h in hosts if self.hosts is None or h in self.hosts]
+
+    def status_wait_ms(self) -> float:
+        """How long the grid waits for a relay's status (`ied grid --status-wait`): the
+        longest the stage holds one on its way (two ports when both directions are
+        impaired), and a margin for the stage's own scheduling. One not there by then was
+        lost, and is not coming."""
+        hops = 2 if self.spec.direction == "both" else 1
+        return hops * (self.spec.delay_ms + self.spec.jitter_ms) + STATUS_MARGIN_MS
 
 
 def _bypass(lab: Lab, src: str, dst: str, ethertype: int) -> None:

@@ -313,6 +313,8 @@ def run_scenario(*, scl: Path, settings: Path, config: Path, scenario: Path | Se
                    "--config", str(config.resolve()),
                    *(["--rate", str(rate)] if rate is not None else []),
                    "--merging-units", ",".join(wiring.units_heard_by(relays)),
+                   *(["--status-wait", f"{impairment.status_wait_ms():g}"]
+                     if impairment is not None else []),
                    "--run-dir", str(run_dir)],
         relay_argv=lambda name: ["relay", *common, "--ied", name,
                                  "--settings", str(settings.resolve()),

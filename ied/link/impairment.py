@@ -3,6 +3,13 @@
 This kernel has no sch_netem, so the lab impairs frames in a forwarder process
 (ied.runtime.forwarder); what happens to each frame is decided here, without sockets or
 clocks, so that a seed gives the same fate to the same frames and tests can check the rates.
+
+A frame's fate is drawn from the seed and the message it carries, not from its place in the
+stream: GOOSE by control block, sqNum and data (not stNum or t, which count and stamp the
+publisher's life: a relay that started a little later has counted other health changes), SV
+by svID and smpCnt, anything else by its bytes; the n-th frame of one message has its own
+draw. So a run's fates do not depend on how many frames the host's timing let in before
+(a heartbeat more or less), and the same scenario meets the same losses run after run.
 The semantics follow netem's where it has them:
 - loss first: a lost frame is neither duplicated nor delayed;
 - a duplicated frame is two copies, each with its own delay and reordering draw;
@@ -16,11 +23,19 @@ from __future__ import annotations
 
 import heapq
 import random
+from collections import Counter
 from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
+from ied.ber import DecodeError
+from ied.goose import pdu as goose_pdu
+from ied.goose.stream import GOOSE_ETHERTYPE
+from ied.sv import pdu as sv_pdu
+from ied.sv.stream import SV_ETHERTYPE
+
 DIRECTIONS = ("both", "to-host", "from-host")
 _RATES = ("loss", "duplicate", "reorder")
+REMEMBERED = 100_000  # messages whose frames the model counts; then it starts again (memory)
 
 
 @dataclass(frozen=True, slots=True)
@@ -84,6 +99,27 @@ def parse_spec(text: str) -> ImpairmentSpec:
     return ImpairmentSpec(**values)
 
 
+def message_key(frame: bytes) -> str:
+    """What makes two frames the same message to the model, whatever their timing: the
+    fields a publisher's schedule and the scenario decide, not those its clock does."""
+    ethertype = _ethertype(frame)
+    try:
+        if ethertype == GOOSE_ETHERTYPE:
+            pdu = goose_pdu.decode_frame(frame).pdu
+            return f"goose {pdu.gocb_ref} {pdu.sq_num} {pdu.all_data!r}"
+        if ethertype == SV_ETHERTYPE:
+            asdus = sv_pdu.decode_frame(frame).asdus
+            return "sv " + " ".join(f"{a.sv_id} {a.smp_cnt}" for a in asdus)
+    except DecodeError:
+        pass
+    return frame.hex()
+
+
+def _ethertype(frame: bytes) -> int:
+    at = 16 if frame[12:14] == b"\x81\x00" else 12  # past one 802.1Q tag
+    return int.from_bytes(frame[at:at + 2], "big")
+
+
 @dataclass(slots=True)
 class ImpairmentCounters:
     """What the model did to the frames it was offered (copies: frames plus duplicates)."""
@@ -116,13 +152,19 @@ class Impairment:
     def __init__(self, spec: ImpairmentSpec, seed: int | str) -> None:
         self.spec = spec
         self.counters = ImpairmentCounters()
-        self._random = random.Random(seed)
+        self._seed = seed
+        self._seen: Counter[str] = Counter()  # message -> frames of it offered so far
         self._queue: list[_Queued] = []
         self._seq = 0
         self._tail = float("-inf")  # when the last in-order copy leaves
 
     def offer(self, frame: bytes, now: float) -> None:
-        spec, draw, counters = self.spec, self._random.random, self.counters
+        key = message_key(frame)
+        if len(self._seen) >= REMEMBERED:
+            self._seen.clear()
+        fate = random.Random(f"{self._seed}/{key}/{self._seen[key]}")
+        self._seen[key] += 1
+        spec, draw, counters = self.spec, fate.random, self.counters
         counters.offered += 1
         if draw() < spec.loss:
             counters.lost += 1
@@ -137,7 +179,7 @@ class Impairment:
                 if self._tail > now:
                     counters.reordered += 1
             else:
-                delay = spec.delay_ms + self._random.uniform(0.0, spec.jitter_ms)
+                delay = spec.delay_ms + fate.uniform(0.0, spec.jitter_ms)
                 at = max(now + delay / 1000.0, self._tail)
                 self._tail = at
             self._seq += 1

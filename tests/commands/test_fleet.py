@@ -32,6 +32,7 @@ from ied.relay.wiring import relay_wiring
 from ied.render import decode_packet
 from ied.runtime.child_output import LineReader
 from ied.runtime.log_events import (
+    GRID_STOPPED,
     RELAY_RESTARTED,
     RELAY_RUNNING,
     RELAY_STOPPED,
@@ -106,6 +107,10 @@ def instants(logs: dict[str, list[dict[str, Any]]]) -> set[tuple[Any, ...]]:
                if r.get("event") == "breaker open"})
 
 
+def given_up(logs: dict[str, list[dict[str, Any]]]) -> int:
+    return next(r["statuses_given_up"] for r in logs["GRID"] if r.get("event") == GRID_STOPPED)
+
+
 def scenario(line: str, kind: str = "pole_pole", **extra: Any) -> dict[str, Any]:
     return {"name": f"{kind} fault on {line}", "duration_ms": 200,
             "fault": {"type": kind, "line": line, "position_pct": 50, "resistance_ohm": 0.01,
@@ -166,6 +171,8 @@ def test_decisions_and_breakers_are_the_same_with_every_core_busy(
     assert opened(busy_logs) == opened(idle_logs)
     assert trips(idle_logs).get("R23") == 1, trips(idle_logs)
     assert instants(busy_logs) == instants(idle_logs)
+    # every status the relays sent reached the grid within the shipped status wait
+    assert [given_up(logs) for logs in (idle_logs, busy_logs)] == [0, 0]
 
 
 def test_with_every_stream_authenticated_the_l12_fault_is_decided_the_same(

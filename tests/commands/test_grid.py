@@ -12,12 +12,13 @@ from typing import Any
 
 import pytest
 
-from ied.commands.grid import GONE_EVERY, STATUS_WAIT, PacedSamples
+from ied.commands.grid import GONE_EVERY, STATUS_WAIT_MS, PacedSamples
 from ied.runtime.log_events import RELAYS_PACED_AGAIN
 from ied.runtime.pacing import ProgressMark, RelayMarks, SimulatorBoard, board_path, model_time
 from ied.simulator.node import GridOutput
 
 RATE = 4800
+STATUS_WAIT = STATUS_WAIT_MS / 1000  # seconds, as the grid runs it with the shipped default
 
 
 @dataclass
@@ -98,7 +99,8 @@ def paced(tmp_path: Path) -> tuple[PacedSamples, Daemon, ProgressMark, Simulator
     marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=4, first_sample=1)
     board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
     daemon = Daemon()
-    return PacedSamples(daemon, Node(), marks, board, duration=1.0), daemon, mark, board
+    schedule = PacedSamples(daemon, Node(), marks, board, duration=1.0, status_wait=STATUS_WAIT)
+    return schedule, daemon, mark, board
 
 
 def test_behind_real_time_the_samples_due_go_in_one_send_up_to_the_lead(
@@ -123,7 +125,8 @@ def lockstep(tmp_path: Path) -> tuple[PacedSamples, Daemon, Node, ProgressMark]:
     marks = RelayMarks(tmp_path, ["R12"], rate=RATE, lead=1, first_sample=1)
     daemon, node = Daemon(), Node()
     board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
-    return PacedSamples(daemon, node, marks, board, duration=1.0), daemon, node, mark
+    schedule = PacedSamples(daemon, node, marks, board, duration=1.0, status_wait=STATUS_WAIT)
+    return schedule, daemon, node, mark
 
 
 def test_with_lead_1_it_is_lockstep_one_sample_per_send(tmp_path: Path) -> None:
@@ -153,7 +156,8 @@ def test_the_run_stops_at_its_duration_and_still_sends_what_it_made(tmp_path: Pa
     marks = RelayMarks(tmp_path, [], rate=RATE, lead=4, first_sample=1)
     daemon = Daemon()
     board = SimulatorBoard(board_path(tmp_path), 1 / RATE)
-    schedule = PacedSamples(daemon, Node(), marks, board, duration=2 / RATE)
+    schedule = PacedSamples(daemon, Node(), marks, board, duration=2 / RATE,
+                            status_wait=STATUS_WAIT)
     schedule.fire(0.1)
     assert daemon.sends == [[b"sample 1", b"sample 2"]] and daemon.loop.stopped
 
@@ -173,7 +177,7 @@ def test_a_status_sent_but_not_yet_heard_holds_the_next_sample(tmp_path: Path) -
     assert daemon.sends == [[b"sample 1"], [b"sample 2"]]
 
 
-def test_a_status_that_does_not_come_is_given_up_after_a_few_milliseconds(
+def test_a_status_that_does_not_come_is_given_up_after_the_status_wait(
         tmp_path: Path) -> None:
     """Lost on an impaired port or refused by the grid: the fleet goes on, and says so."""
     schedule, daemon, _, mark = lockstep(tmp_path)

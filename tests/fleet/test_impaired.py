@@ -16,14 +16,15 @@ from typing import Any
 import pytest
 
 from ied.fleet.decisions import outcome
-from ied.fleet.impaired import ImpairmentStage
+from ied.fleet.impaired import ImpairmentPlan, ImpairmentStage
 from ied.fleet.lab import Host, Lab
 from ied.fleet.run import read_log
 from ied.grid.scenario import load_scenario
 from ied.grid.topology import Grid, load_grid
-from ied.link.impairment import ImpairmentSpec
+from ied.link.impairment import ImpairmentSpec, parse_spec
 from ied.link.raw import RawLink
 from ied.protection.groups import SettingGroups
+from ied.runtime.log_events import GRID_RUNNING
 from ied.scl.model import SclDocument
 
 from .conftest import run as run_in_memory
@@ -117,6 +118,10 @@ def assert_impaired(logs: dict[str, list[dict[str, Any]]], report: str) -> None:
     """The stage did lose, duplicate, reorder and delay, within 5 ms, GOOSE only; and the
     report says so, with what the subscribers counted."""
     stopped = next(r for r in logs["impairment"] if r.get("event") == "impairment stopped")
+    running = next(r for r in logs["GRID"] if r.get("event") == GRID_RUNNING)
+    # the grid waits for a status the stage may hold 5 ms, not the healthy network's 200 ms
+    assert running["status_wait_ms"] == ImpairmentPlan(parse_spec(IMPAIRMENT)).status_wait_ms()
+    assert running["status_wait_ms"] == 25
     ports = stopped["counters"]
     assert set(ports) == set(logs) - {"impairment"}  # every IED that ran, the grid too
     to_host = [by_direction["to-host"] for by_direction in ports.values()]

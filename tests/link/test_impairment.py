@@ -1,13 +1,20 @@
-"""The impairment model: seeded, so reproducible; rates close to the spec over many frames;
-reordering that reorders; delays within their bounds; jitter alone keeps the order."""
+"""The impairment model: seeded, so reproducible; a message's fate its own, whatever came
+before it; rates close to the spec over many frames; reordering that reorders; delays within
+their bounds; jitter alone keeps the order."""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ied.link.impairment import Impairment, ImpairmentSpec, parse_spec
+from ied.data import Data, UtcTime
+from ied.goose import pdu as goose
+from ied.link.impairment import Impairment, ImpairmentSpec, message_key, parse_spec
+from ied.sv import pdu as sv
+from tests.golden import G1_PDU
 
 FRAMES = 20_000
 
@@ -42,6 +49,68 @@ def test_the_same_seed_gives_the_same_fates_and_another_seed_others() -> None:
     first = run(Impairment(spec, "7/R12/to-host"), times)
     assert run(Impairment(spec, "7/R12/to-host"), times) == first
     assert run(Impairment(spec, "7/R12/from-host"), times) != first
+
+
+def status(sq_num: int, tripped: bool, st_num: int = 1, seconds: int = 0) -> bytes:
+    pdu = replace(G1_PDU, st_num=st_num, sq_num=sq_num, t=UtcTime(1_600_000_000 + seconds, 0, 0),
+                  all_data=(Data("boolean", tripped),), num_dat_set_entries=None)
+    return goose.encode_frame(pdu, bytes.fromhex("010ccd010001"), bytes(6), 0x1001, 10)
+
+
+def fates(model: Impairment, frames: list[bytes]) -> dict[bytes, list[float]]:
+    """How long each frame's copies waited (no copy: lost), offered one per ms and drained
+    at every offer and deadline."""
+    left: dict[bytes, list[float]] = {f: [] for f in frames}
+    offered = dict(zip(frames, every_ms(len(frames)), strict=True))
+
+    def leave(at: float) -> None:
+        for f in model.due(at):
+            left[f].append(round(at - offered[f], 9))
+
+    for f, t in offered.items():
+        while model.next_deadline() <= t:
+            leave(model.next_deadline())
+        model.offer(f, t)
+        leave(t)
+    while model.next_deadline() < float("inf"):
+        leave(model.next_deadline())
+    return left
+
+
+def test_a_message_meets_the_same_fate_whatever_came_before_it() -> None:
+    """Run to run a relay's stNum and t differ (it counted other health changes, its clock
+    is the host's) and a heartbeat more or less comes before a trip: the same copies of the
+    trip are lost and doubled. (How long one waits also depends on the copy ahead of it,
+    which jitter never lets it pass.)"""
+    spec = parse_spec("loss=30%,duplicate=10%,reorder=25%,jitter_ms=5")
+    trip = [status(sq, True) for sq in range(8)]
+    late_trip = [status(sq, True, st_num=9, seconds=3) for sq in range(8)]
+    heartbeats = [status(sq, False) for sq in range(40)]
+    first = fates(Impairment(spec, "1/GRID/to-host"), heartbeats[:10] + trip)
+    again = fates(Impairment(spec, "1/GRID/to-host"), heartbeats[:23] + late_trip)
+    copies = [len(first[f]) for f in trip]
+    assert [len(again[f]) for f in late_trip] == copies
+    assert 0 in copies and 1 in copies  # some lost, some not
+    other_seed = fates(Impairment(spec, "2/GRID/to-host"), heartbeats[:10] + trip)
+    assert [len(other_seed[f]) for f in trip] != copies
+
+
+def test_a_message_offered_again_has_a_draw_of_its_own() -> None:
+    model = Impairment(ImpairmentSpec(loss=0.5), seed=3)
+    frame = status(0, True)
+    for n in range(400):
+        model.offer(frame, n / 1000)
+    assert 150 < model.counters.lost < 250
+
+
+def test_the_key_of_a_message_leaves_out_what_the_clock_and_the_life_decide() -> None:
+    assert message_key(status(4, True)) == message_key(status(4, True, st_num=7, seconds=9))
+    assert message_key(status(4, True)) != message_key(status(5, True))
+    assert message_key(status(4, True)) != message_key(status(4, False))
+    asdu = sv.SvAsdu("MU01", 17, 1, 2, ((100, 0),))
+    sample = sv.encode_frame((asdu,), bytes.fromhex("010ccd040001"), bytes(6), 0x4000)
+    assert message_key(sample) == "sv MU01 17"
+    assert message_key(b"\x01" * 30) == (b"\x01" * 30).hex()  # not a message it knows
 
 
 def test_loss_and_duplication_rates_are_close_to_the_spec() -> None:
