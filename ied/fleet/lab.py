@@ -404,7 +404,13 @@ class Lab:
         return cap
 
     def close(self) -> None:
-        """Stop captures and processes, close sockets, delete namespaces; safe to repeat."""
+        """Stop captures and processes, close sockets, delete namespaces; safe to repeat. A
+        Ctrl-C or SIGTERM meanwhile (a user pressing it again while the lab stops) takes
+        effect once all of it is done, not halfway with namespaces left."""
+        with deferred():
+            self._close()
+
+    def _close(self) -> None:
         atexit.unregister(self.close)
         problems: list[str] = []
         for cap in self._captures:

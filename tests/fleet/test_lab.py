@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 import textwrap
@@ -8,10 +9,12 @@ from pathlib import Path
 
 import pytest
 
+from ied.fleet import lab as lab_module
 from ied.fleet.lab import Lab, _cpu_mask, remove_stale_labs
 from ied.link.base import LinkError
 from ied.link.netns import NETNS_DIR
 from ied.link.pcap import read_pcap
+from ied.runtime.termination import sigterm_unwinds
 
 pytestmark = pytest.mark.netns
 
@@ -156,6 +159,27 @@ def test_exit_removes_namespaces_processes_and_sockets() -> None:
     with pytest.raises(LinkError):
         link.recv(0)  # closed with the lab
     lab.close()  # a second close is harmless
+
+
+@pytest.mark.usefixtures("lab_tools")
+def test_a_ctrl_c_while_the_lab_stops_waits_until_every_namespace_is_gone(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Pressed again while the first Ctrl-C's clean-up runs: the second one ends the program
+    after the clean-up, not inside it."""
+    stop = lab_module.stop_process
+
+    def interrupted_stop(proc: subprocess.Popen[bytes]) -> None:
+        signal.raise_signal(signal.SIGINT)
+        stop(proc)
+
+    monkeypatch.setattr(lab_module, "stop_process", interrupted_stop)
+    names: set[str] = set()
+    with pytest.raises(KeyboardInterrupt), sigterm_unwinds(), Lab() as lab:
+        first, second = lab.add_host("a"), lab.add_host("b")
+        procs = [first.popen(["sleep", "600"]), second.popen(["sleep", "600"])]
+        names = set(lab.namespaces)
+    assert all(proc.poll() is not None for proc in procs)
+    assert names and not names & listed_namespaces()
 
 
 @pytest.mark.usefixtures("lab_tools")
