@@ -26,7 +26,11 @@ from ied import _accel
 from ied.fleet.lab import Lab, remove_stale_labs
 from ied.link.netns import root_netns_inode, socket_netns_inode
 
-settings.register_profile("ied", deadline=None)
+# The test command draws the same hypothesis examples every run: a property that fails on
+# a fresh clone fails on every clone (a new example found by chance once broke one CI run in
+# five). `--hypothesis-profile=explore` draws fresh ones, for hunting.
+settings.register_profile("ied", deadline=None, derandomize=True)
+settings.register_profile("explore", deadline=None, max_examples=1000)
 settings.load_profile("ied")
 
 _GUARDED_EVENTS = frozenset({"socket.bind", "socket.sendto", "socket.sendmsg"})
