@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import socket
 import sys
 from collections.abc import Iterator
@@ -32,6 +33,14 @@ from ied.link.netns import root_netns_inode, socket_netns_inode
 settings.register_profile("ied", deadline=None, derandomize=True)
 settings.register_profile("explore", deadline=None, max_examples=1000)
 settings.load_profile("ied")
+
+# A test command started in the background by a script (`cmd &` without job control)
+# inherits SIGINT ignored, and an ignored signal stays ignored in every process started from
+# it: the Ctrl-C tests' shells and `ied` commands would never see one (a chain of fresh-clone
+# runs started so failed all of them). Caught here, SIGINT is the default again in every
+# process the tests start, as in a terminal.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 _GUARDED_EVENTS = frozenset({"socket.bind", "socket.sendto", "socket.sendmsg"})
 _TESTS = Path(__file__).parent
