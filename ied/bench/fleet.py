@@ -34,7 +34,7 @@ from ied.fleet.lab import Lab, LabError
 from ied.fleet.run import START_TIMEOUT, FleetRun, read_log, run_scenario, wait_for_event
 from ied.fleet.usage import (
     busy_cpu_seconds,
-    machine_jiffies,
+    machine_cpu_seconds,
     session_cpu_seconds,
     session_cpu_split,
 )
@@ -115,7 +115,7 @@ def _fleet(label: str, relays: list[str], rate: float, steady_s: float, folder: 
     ], per_frame, sum(run.usage.cpu_s.values()) / float(stopped["model_time_s"])  # type: ignore[arg-type]
 
 
-Reading = tuple[tuple[int, int], dict[int, tuple[float, float]]]  # jiffies, CPU by session
+Reading = tuple[tuple[float, float], dict[int, tuple[float, float]]]  # machine, sessions
 
 
 @dataclass(frozen=True, slots=True)
@@ -182,7 +182,7 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
             window: dict[str, Reading] = {}
             last: Reading | None = None
             while grid.poll() is None:
-                reading = (machine_jiffies(), session_cpu_split(sessions))
+                reading = (machine_cpu_seconds(), session_cpu_split(sessions))
                 if sum(reading[1][grid.pid]):  # its session still lives
                     last = reading
                 if len(window) < 2:
@@ -214,7 +214,7 @@ def _floor(label: str, relays: list[str], rate: float, seconds: float, folder: P
     return Floor(_per_frame_us(cpu, frames), receivers / model_s,
                  (grid_cpu[0] / model_s, grid_cpu[1] / model_s),
                  busy_cpu_seconds(begin[0], end[0]) / model_s,
-                 (idle1 - idle0) / max(1, total1 - total0))
+                 (idle1 - idle0) / max(1e-9, total1 - total0))
 
 
 def _model_cores() -> float:

@@ -21,7 +21,7 @@ from typing import IO, Any
 from ied.fleet.impaired import ImpairmentPlan, ImpairmentStage
 from ied.fleet.lab import Lab, LabError, wait_until
 from ied.fleet.supervisor import Kill, Restart, Supervisor
-from ied.fleet.usage import Usage, frames_counted, machine_jiffies, session_cpu_seconds
+from ied.fleet.usage import Usage, frames_counted, machine_cpu_seconds, session_cpu_seconds
 from ied.relay.silence import SilentWindow
 from ied.relay.status import query
 from ied.relay.wiring import RelayWiring, relay_wiring
@@ -114,7 +114,7 @@ class Reading:
     """One look at the relays' CPU and counters, and the machine's idle time."""
 
     wall: float
-    jiffies: tuple[int, int]                 # machine_jiffies()
+    machine: tuple[float, float]             # machine_cpu_seconds()
     pids: dict[str, int]
     cpu: dict[str, float]
     frames: dict[str, int]                   # where the relay answered
@@ -123,7 +123,7 @@ class Reading:
     @classmethod
     def take(cls, procs: dict[str, subprocess.Popen[bytes]],
              sockets: Callable[[str], Path]) -> Reading:
-        wall, jiffies = time.monotonic(), machine_jiffies()
+        wall, machine = time.monotonic(), machine_cpu_seconds()
         pids = {name: p.pid for name, p in procs.items()}
         cpu = session_cpu_seconds(pids.values())
         frames, goose = {}, {}
@@ -134,7 +134,7 @@ class Reading:
                 continue
             frames[name] = frames_counted(counters)
             goose[name] = Counter(counters["goose"])
-        return cls(wall, jiffies, pids, {name: cpu[pid] for name, pid in pids.items()},
+        return cls(wall, machine, pids, {name: cpu[pid] for name, pid in pids.items()},
                    frames, goose)
 
     def restarted(self, start: Reading, name: str) -> bool:
@@ -143,8 +143,8 @@ class Reading:
         return start.pids.get(name) != self.pids[name]
 
     def since(self, start: Reading) -> Usage:
-        idle = self.jiffies[0] - start.jiffies[0]
-        total = max(1, self.jiffies[1] - start.jiffies[1])
+        idle = self.machine[0] - start.machine[0]
+        total = max(1e-9, self.machine[1] - start.machine[1])
         return Usage(self.wall - start.wall, idle / total,
                      {n: self.cpu[n] - start.cpu[n] for n in self.cpu
                       if not self.restarted(start, n)},

@@ -6,6 +6,7 @@ lab is Linux only too."""
 from __future__ import annotations
 
 import os
+import time
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -13,6 +14,8 @@ from pathlib import Path
 from ied.supervision import Kind
 
 _TICKS = os.sysconf("SC_CLK_TCK")
+_CPUS = os.cpu_count() or 1
+_CPUIDLE_TIMES = sorted(Path("/sys/devices/system/cpu").glob("cpu[0-9]*/cpuidle/state*/time"))
 _PAGE_KIB = os.sysconf("SC_PAGE_SIZE") // 1024
 
 
@@ -46,17 +49,34 @@ def rss_kib(pid: int | None = None) -> int:
     return int(statm.split()[1]) * _PAGE_KIB
 
 
-def machine_jiffies() -> tuple[int, int]:
-    """(idle, total) jiffies of all CPUs since boot: idle share = d(idle) / d(total)."""
+def machine_cpu_seconds() -> tuple[float, float]:
+    """(idle, all) CPU seconds of the machine's CPUs so far: idle share = d(idle) / d(all).
+    Idle is the CPUs' measured residency in their idle states (cpuidle), all the CPUs times
+    the monotonic clock. /proc/stat only samples its counters at the tick on this VM (its
+    haltpoll idle polls before it halts), and a fleet of processes busy for 20 us at a time
+    looked 0.2 to 2 cores busy by chance there, less than the processes' own CPU in some
+    runs; cpuidle gave 0.98-1.06 for the same floor. Without cpuidle, /proc/stat's."""
+    idle_us = 0
+    for state in _CPUIDLE_TIMES:
+        try:
+            idle_us += int(state.read_text())
+        except (OSError, ValueError):  # a CPU gone offline: the whole count is off
+            return _proc_stat_cpu_seconds()
+    if not _CPUIDLE_TIMES:
+        return _proc_stat_cpu_seconds()
+    return idle_us / 1e6, time.monotonic() * _CPUS
+
+
+def _proc_stat_cpu_seconds() -> tuple[float, float]:
     values = [int(v) for v in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
-    return values[3] + values[4], sum(values[:8])  # idle + iowait; without guest time
+    return (values[3] + values[4]) / _TICKS, sum(values[:8]) / _TICKS  # idle + iowait
 
 
-def busy_cpu_seconds(before: tuple[int, int], after: tuple[int, int]) -> float:
-    """CPU seconds all CPUs were busy between two `machine_jiffies()` readings: every
+def busy_cpu_seconds(before: tuple[float, float], after: tuple[float, float]) -> float:
+    """CPU seconds all CPUs were busy between two `machine_cpu_seconds()` readings: every
     process's, and the kernel's that no process is charged for (frames it forwards on a
     CPU that was idle)."""
-    return ((after[1] - before[1]) - (after[0] - before[0])) / _TICKS
+    return (after[1] - before[1]) - (after[0] - before[0])
 
 
 def frames_counted(counters: Mapping[str, Mapping[str, int]]) -> int:

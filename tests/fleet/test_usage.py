@@ -12,7 +12,7 @@ from pathlib import Path
 from ied.fleet.usage import (
     busy_cpu_seconds,
     frames_counted,
-    machine_jiffies,
+    machine_cpu_seconds,
     rejected,
     rss_kib,
 )
@@ -46,15 +46,15 @@ def test_rss_is_the_kernels_vm_rss_of_this_process_and_of_another() -> None:
 
 
 def test_the_machines_busy_cpu_holds_a_process_that_kept_a_cpu_busy() -> None:
-    before = machine_jiffies()
+    before = machine_cpu_seconds()
     child = subprocess.run([sys.executable, "-c", textwrap.dedent("""
         import time
         end = time.process_time() + 0.3
         while time.process_time() < end:
             pass
         """)], check=True)
-    after = machine_jiffies()
+    after = machine_cpu_seconds()
     assert child.returncode == 0
     busy = busy_cpu_seconds(before, after)
     assert busy >= 0.3 - 0.05  # a tick either side
-    assert busy <= (after[1] - before[1]) / os.sysconf("SC_CLK_TCK")
+    assert busy <= after[1] - before[1]
