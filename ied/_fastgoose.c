@@ -1294,24 +1294,14 @@ static PyObject *rest_taker(PyObject *self, PyObject *args) {
  * not returned: a relay's at-rest samples go from the ring to its RestTaker without a Python
  * frame between. With `until_ns` (>= 0), a frame the kernel stamped at or after it is left
  * in the ring, and None returned: a relay takes its two rings' frames in arrival order. */
-static PyObject *ring_recv(PyObject *self, PyObject *args) {
-    PyObject *ring, *absorb = NULL;
-    Py_ssize_t slot, slot_size, ring_size;
-    long long until_ns = -1;
-    if (!PyArg_ParseTuple(args, "Onnn|OL", &ring, &slot, &slot_size, &ring_size, &absorb,
-                          &until_ns))
-        return NULL;
-    if (absorb == Py_None) absorb = NULL;
-    Py_buffer view;
-    if (PyObject_GetBuffer(ring, &view, PyBUF_WRITABLE)) return NULL;
+/* The ring's next frame for the caller, as ring_recv says: *frame a new bytes object, or
+ * None (empty, or the next frame stamped at or after until_ns), or NULL on an error; *slot
+ * moves past every frame handed back. */
+static void ring_take(unsigned char *base, Py_ssize_t *slot_at, Py_ssize_t slot_size,
+                      Py_ssize_t ring_size, PyObject *absorb, long long until_ns,
+                      PyObject **frame_out) {
+    Py_ssize_t slot = *slot_at;
     PyObject *frame = NULL;
-    if (slot_size < (Py_ssize_t)sizeof(struct tpacket2_hdr) || ring_size > view.len ||
-        slot < 0 || slot + slot_size > ring_size) {
-        PyBuffer_Release(&view);
-        PyErr_SetString(PyExc_ValueError, "slot outside the ring");
-        return NULL;
-    }
-    unsigned char *base = view.buf;
     for (;;) {
         struct tpacket2_hdr *h = (struct tpacket2_hdr *)(base + slot);
         uint32_t status = __atomic_load_n(&h->tp_status, __ATOMIC_ACQUIRE);
@@ -1352,10 +1342,206 @@ static PyObject *ring_recv(PyObject *self, PyObject *args) {
         }
         if (ok || frame != NULL) break;  /* a frame, or an error to raise */
     }
+    *slot_at = slot;
+    *frame_out = frame;
+}
+
+static int ring_checked(PyObject *ring, Py_buffer *view, Py_ssize_t slot, Py_ssize_t slot_size,
+                        Py_ssize_t ring_size) {
+    if (PyObject_GetBuffer(ring, view, PyBUF_WRITABLE)) return -1;
+    if (slot_size < (Py_ssize_t)sizeof(struct tpacket2_hdr) || ring_size > view->len ||
+        slot < 0 || slot + slot_size > ring_size) {
+        PyBuffer_Release(view);
+        PyErr_SetString(PyExc_ValueError, "slot outside the ring");
+        return -1;
+    }
+    return 0;
+}
+
+static PyObject *ring_recv(PyObject *self, PyObject *args) {
+    PyObject *ring, *absorb = NULL;
+    Py_ssize_t slot, slot_size, ring_size;
+    long long until_ns = -1;
+    if (!PyArg_ParseTuple(args, "Onnn|OL", &ring, &slot, &slot_size, &ring_size, &absorb,
+                          &until_ns))
+        return NULL;
+    if (absorb == Py_None) absorb = NULL;
+    Py_buffer view;
+    if (ring_checked(ring, &view, slot, slot_size, ring_size)) return NULL;
+    PyObject *frame;
+    ring_take(view.buf, &slot, slot_size, ring_size, absorb, until_ns, &frame);
     PyBuffer_Release(&view);
     if (frame == NULL) return NULL;
-    PyObject *result = Py_BuildValue("(nN)", slot, frame);
-    return result;
+    return Py_BuildValue("(nN)", slot, frame);
+}
+
+/* When the kernel stamped the frame waiting in `slot` of a ring (ns), or -1 when none is. */
+static long long ring_head_ns(const unsigned char *base, Py_ssize_t slot) {
+    const struct tpacket2_hdr *h = (const struct tpacket2_hdr *)(base + slot);
+    if (!(__atomic_load_n(&h->tp_status, __ATOMIC_ACQUIRE) & TP_STATUS_USER)) return -1;
+    return (long long)h->tp_sec * 1000000000LL + h->tp_nsec;
+}
+
+#define RELOOKS 64 /* frames that came after a look: look again this often, then say empty */
+
+/* ring_recv_before(ring, slot, slot_size, ring_size, other, other_slot, other_slot_size,
+ *                  other_ring_size, absorb) -> (next_slot, frame, True or None)
+ * RawLink.recv_before (ied/link/raw.py) is the reference: this ring's next frame `absorb`
+ * does not take that the kernel stamped before the other ring's next frame (before now,
+ * when the other is empty); True when the other ring's frame came first; None when neither
+ * ring has a frame. A relay takes its SV and GOOSE rings in arrival order with it. */
+static PyObject *ring_recv_before(PyObject *self, PyObject *args) {
+    PyObject *ring, *other, *absorb;
+    Py_ssize_t slot, slot_size, ring_size, other_slot, other_slot_size, other_ring_size;
+    if (!PyArg_ParseTuple(args, "OnnnOnnnO", &ring, &slot, &slot_size, &ring_size, &other,
+                          &other_slot, &other_slot_size, &other_ring_size, &absorb))
+        return NULL;
+    if (absorb == Py_None) absorb = NULL;
+    Py_buffer view, other_view;
+    if (ring_checked(ring, &view, slot, slot_size, ring_size)) return NULL;
+    if (ring_checked(other, &other_view, other_slot, other_slot_size, other_ring_size)) {
+        PyBuffer_Release(&view);
+        return NULL;
+    }
+    PyObject *frame = NULL;
+    for (int look = 0; look < RELOOKS; look++) {
+        /* the stamp first: a frame of the other ring that comes after this look is later */
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        long long looked = (long long)ts.tv_sec * 1000000000LL + ts.tv_nsec;
+        long long other_at = ring_head_ns(other_view.buf, other_slot);
+        ring_take(view.buf, &slot, slot_size, ring_size, absorb,
+                  other_at >= 0 ? other_at : looked, &frame);
+        if (frame != Py_None) break;  /* a frame, or an error */
+        if (other_at >= 0) { Py_DECREF(frame); frame = (Py_INCREF(Py_True), Py_True); break; }
+        if (ring_head_ns(view.buf, slot) < 0) break;  /* both empty */
+        Py_CLEAR(frame);  /* frames that came after the look: look again */
+    }
+    PyBuffer_Release(&other_view);
+    PyBuffer_Release(&view);
+    if (frame == NULL) {
+        if (PyErr_Occurred()) return NULL;
+        frame = (Py_INCREF(Py_None), Py_None);  /* still coming after RELOOKS looks */
+    }
+    return Py_BuildValue("(nN)", slot, frame);
+}
+
+/* ---- The fleet clock: FleetClock (ied/runtime/pacing.py) is the reference -----------------
+ *
+ * fleet_clock(board_map, clock, attach_every, look_every, max_hold) -> a callable that
+ * returns FleetClock's value for the same wall readings: `board_map` is the clock's
+ * _BoardMap (refreshed from Python at its look times only), `clock` None for the monotonic
+ * clock or a callable for a test's. A relay reads it at every wake-up: in C, no Python frame. */
+static PyObject *N_refresh, *N_view;
+
+typedef struct {
+    PyObject_HEAD
+    PyObject *board_map, *clock, *view;   /* view: the board's mmap, or NULL */
+    double attach_every, look_every, max_hold;
+    double next_look, wall, simulated, value;
+    int has_simulated;
+} FleetTime;
+
+static void fleet_time_dealloc(FleetTime *c) {
+    Py_XDECREF(c->board_map); Py_XDECREF(c->clock); Py_XDECREF(c->view);
+    Py_TYPE(c)->tp_free((PyObject *)c);
+}
+
+static int fleet_wall(FleetTime *c, double *wall) {
+    if (c->clock == NULL) {
+        struct timespec ts;
+        clock_gettime(CLOCK_MONOTONIC, &ts);
+        *wall = (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+        return 0;
+    }
+    PyObject *t = PyObject_CallNoArgs(c->clock);
+    if (t == NULL) return -1;
+    *wall = PyFloat_AsDouble(t);
+    Py_DECREF(t);
+    return *wall == -1.0 && PyErr_Occurred() ? -1 : 0;
+}
+
+static int fleet_look(FleetTime *c, double wall) {
+    PyObject *done = PyObject_CallMethodNoArgs(c->board_map, N_refresh);
+    if (done == NULL) return -1;
+    Py_DECREF(done);
+    PyObject *view = PyObject_GetAttr(c->board_map, N_view);
+    if (view == NULL) return -1;
+    Py_CLEAR(c->view);
+    if (view != Py_None) c->view = view; else Py_DECREF(view);
+    c->next_look = wall + (c->view != NULL ? c->attach_every : c->look_every);
+    return 0;
+}
+
+static PyObject *fleet_time_call(FleetTime *c, PyObject *args, PyObject *kw) {
+    double wall;
+    if (fleet_wall(c, &wall)) return NULL;
+    if (wall >= c->next_look && fleet_look(c, wall)) return NULL;
+    int simulated_now = 0;
+    double simulated = 0.0;
+    Py_buffer b;
+    if (c->view != NULL && PyObject_GetBuffer(c->view, &b, PyBUF_SIMPLE) == 0) {
+        if (b.len >= 32) {
+            /* The simulator's time now, as FleetClock reads it: a seqlock of u64 sequence,
+             * then f64 model time, monotonic time sent, period. */
+            const uint64_t *words = b.buf;
+            const double *reals = b.buf;
+            double model = 0.0, sent_at = 0.0, period = 0.0;
+            for (int i = 0; i < 1000; i++) {  /* a writer that died mid-write: odd for ever */
+                uint64_t seq = __atomic_load_n(&words[0], __ATOMIC_ACQUIRE);
+                model = reals[1]; sent_at = reals[2]; period = reals[3];
+                __atomic_thread_fence(__ATOMIC_ACQUIRE);
+                if (!(seq & 1) && __atomic_load_n(&words[0], __ATOMIC_RELAXED) == seq) break;
+            }
+            if (period > 0.0 && wall - sent_at <= c->max_hold) {
+                double since = wall - sent_at;
+                simulated = model + (since < 0.0 ? 0.0 : since < period ? since : period);
+                simulated_now = 1;
+            }
+        }
+        PyBuffer_Release(&b);
+    } else if (c->view != NULL) {
+        PyErr_Clear();        /* unmapped under us: no board until the next look */
+        Py_CLEAR(c->view);
+        c->next_look = wall;
+    }
+    double step = wall - c->wall;
+    if (simulated_now && c->has_simulated && simulated - c->simulated < step)
+        step = simulated - c->simulated;
+    if (step > 0.0) c->value += step;
+    c->wall = wall;
+    c->simulated = simulated;
+    c->has_simulated = simulated_now;
+    return PyFloat_FromDouble(c->value);
+}
+
+static PyTypeObject FleetTimeType = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "ied._fastgoose.FleetTime",
+    .tp_basicsize = sizeof(FleetTime),
+    .tp_dealloc = (destructor)fleet_time_dealloc,
+    .tp_call = (ternaryfunc)fleet_time_call,
+    .tp_flags = Py_TPFLAGS_DEFAULT,
+    .tp_doc = "A relay's fleet clock: call it for the time now.",
+};
+
+static PyObject *fleet_clock(PyObject *self, PyObject *args) {
+    PyObject *board_map, *clock;
+    double attach_every, look_every, max_hold;
+    if (!PyArg_ParseTuple(args, "OOddd", &board_map, &clock, &attach_every, &look_every,
+                          &max_hold))
+        return NULL;
+    FleetTime *c = PyObject_New(FleetTime, &FleetTimeType);
+    if (c == NULL) return NULL;
+    c->board_map = Py_NewRef(board_map);
+    c->clock = clock == Py_None ? NULL : Py_NewRef(clock);
+    c->view = NULL;
+    c->attach_every = attach_every; c->look_every = look_every; c->max_hold = max_hold;
+    c->next_look = 0.0;
+    c->has_simulated = 0; c->simulated = 0.0;
+    if (fleet_wall(c, &c->wall)) { Py_DECREF(c); return NULL; }
+    c->value = c->wall;
+    return (PyObject *)c;
 }
 
 /* ---- Sending a batch: RawLink.send in a loop is the reference -----------------------------
@@ -1665,8 +1851,11 @@ static PyMethodDef methods[] = {
     {"decode_sv_frame", decode_sv_frame, METH_O, "An SvFrame, or None to use the reference."},
     {"sv_supervise", sv_supervise, METH_VARARGS, "SvSubscriber.supervise, in C: True."},
     {"ring_recv", ring_recv, METH_VARARGS, "The next frame of a TPACKET_V2 ring."},
+    {"ring_recv_before", ring_recv_before, METH_VARARGS,
+     "A ring's next frame that arrived before another ring's next."},
     {"rest_taker", rest_taker, METH_VARARGS, "A relay's at-rest sample taker, for ring_recv."},
     {"send_many", send_many, METH_VARARGS, "Frames on a packet socket with one sendmmsg."},
+    {"fleet_clock", fleet_clock, METH_VARARGS, "A relay's fleet clock, as FleetClock."},
     {"goose_supervise", goose_supervise, METH_VARARGS,
      "GooseSubscriber.supervise, in C: True, or None to use the reference."},
     {"encode_frame", encode_frame, METH_VARARGS, "A whole frame, or None to use the reference."},
@@ -1722,7 +1911,10 @@ PyMODINIT_FUNC PyInit__fastgoose(void) {
     N_tal = PyUnicode_InternFromString("time_allowed_to_live");
     N_num_entries = PyUnicode_InternFromString("num_entries");
     N_entries = PyUnicode_InternFromString("num_dat_set_entries");
+    N_refresh = PyUnicode_InternFromString("refresh");
+    N_view = PyUnicode_InternFromString("view");
     if (PyType_Ready(&RestTakerType) < 0) return NULL;
+    if (PyType_Ready(&FleetTimeType) < 0) return NULL;
     PyObject *fields = fields_by_type(), *mod = fields ? PyModule_Create(&module) : NULL;
     if (mod == NULL || PyModule_AddObjectRef(mod, "FIELDS", fields)) {
         Py_XDECREF(fields);

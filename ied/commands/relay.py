@@ -22,7 +22,6 @@ socket get their turn whatever arrives.
 from __future__ import annotations
 
 import argparse
-import time
 from pathlib import Path
 from typing import Any
 
@@ -38,10 +37,10 @@ from ied.relay.wiring import relay_wiring
 from ied.runtime.daemon import Daemon
 from ied.runtime.log_events import RELAY_RUNNING, RELAY_STOPPED
 from ied.runtime.pacing import (
-    FleetClock,
     NeighbourMarks,
     ProgressMark,
     board_path,
+    fleet_clock,
     mark_path,
     model_time,
 )
@@ -101,7 +100,7 @@ def run(args: argparse.Namespace) -> int:
 
     # Communication runs on the fleet's clock: the simulator's holds are taken out of it.
     daemon = Daemon.open(open_links, running=RELAY_RUNNING, stopped=RELAY_STOPPED,
-                         clock=FleetClock(board_path(status_path.parent)), ied=args.ied)
+                         clock=fleet_clock(board_path(status_path.parent)), ied=args.ied)
     goose_link, sv_link = links["goose"], links["sv"]
     daemon.closing(sv_link.close)
     # on which sample each neighbour's status was made: its mark beside this relay's
@@ -146,19 +145,16 @@ def run(args: argparse.Namespace) -> int:
         changed = False
         goose_taken = 0
         for _ in range(BUDGET):
-            in_order = goose_taken < GOOSE_BUDGET
-            # the stamp first: a GOOSE frame that comes after this look is later than it
-            looked = time.clock_gettime_ns(time.CLOCK_REALTIME) if in_order else None
-            goose_at = goose_link.head_ns() if in_order else None
-            # the samples that came before the GOOSE frame waiting, or before the look
-            frame = sv_link.recv_absorbing(taker, goose_at if goose_at is not None else looked)
-            if frame is None and goose_at is not None:
-                frame, goose_taken = goose_link.recv(0), goose_taken + 1
-            if frame is None:
-                if looked is not None and sv_link.head_ns() is not None:
-                    continue  # samples that came after the look: look again
+            if goose_taken < GOOSE_BUDGET:
+                # the samples that came before the GOOSE frame waiting, or before now
+                got = sv_link.recv_before(goose_link, taker)
+                if got is True:
+                    got, goose_taken = goose_link.recv(0), goose_taken + 1
+            else:
+                got = sv_link.recv_absorbing(taker)
+            if got is None:
                 break
-            changed = on_frame(frame, now, gate.utc) or changed
+            changed = on_frame(got, now, gate.utc) or changed
         return changed
 
     daemon.loop.add_reader(sv_link.fileno(), drain)

@@ -30,6 +30,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable
+from typing import Literal
 
 from ied._accel import fast
 from ied.link.base import Link, LinkError
@@ -80,6 +81,8 @@ _FENCE_LOCK = threading.Lock()
 # The C ring reader and batch sender where C runs; take_reference below and send in a loop
 # are what they must match.
 _ring_recv = None if fast is None else fast.ring_recv
+_ring_recv_before = None if fast is None else fast.ring_recv_before
+RELOOKS = 64  # recv_before: frames keep coming after its look; looks that often, then None
 _send_many = None if fast is None else fast.send_many
 
 
@@ -289,6 +292,40 @@ class RawLink(Link):
         except ValueError:  # the ring is unmapped
             raise LinkError(f"recv on closed link {self.iface!r}") from None
         return frame
+
+    def recv_before(self, other: RawLink, absorb: Callable[[bytes], bool | None] | None
+                    ) -> bytes | Literal[True] | None:
+        """This ring's next frame `absorb` does not take that the kernel stamped before
+        `other`'s next frame (before now, when `other` is empty); True when `other`'s frame
+        came first; None when neither ring has one. A reader of two rings takes their frames
+        in the order they reached the port with it; in C, an at-rest wake-up costs one call."""
+        if _ring_recv_before is None:
+            return self._recv_before_reference(other, absorb)
+        try:
+            self._slot, got = _ring_recv_before(
+                self._ring, self._slot, self._slot_size, self._ring_size,
+                other._ring, other._slot, other._slot_size, other._ring_size, absorb)
+        except ValueError:  # a ring is unmapped
+            raise LinkError(f"recv on closed link {self.iface!r}") from None
+        return got
+
+    def _recv_before_reference(self, other: RawLink,
+                               absorb: Callable[[bytes], bool | None] | None
+                               ) -> bytes | Literal[True] | None:
+        """What ring_recv_before (ied/_fastgoose.c) must do alike."""
+        for _ in range(RELOOKS):
+            # the stamp first: a frame of `other` that comes after this look is later
+            looked = time.clock_gettime_ns(time.CLOCK_REALTIME)
+            other_at = other.head_ns()
+            frame = self.recv_absorbing(absorb, looked if other_at is None else other_at)
+            if frame is not None:
+                return frame
+            if other_at is not None:
+                return True
+            if self.head_ns() is None:
+                return None
+            # frames that came after the look: look again
+        return None
 
     def head_ns(self) -> int | None:
         """When the kernel took the next waiting frame (ns of its clock), or None when the

@@ -40,6 +40,8 @@ from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any, NamedTuple
 
+from ied._accel import fast
+
 SIMULATOR_BOARD = "simulator.pace"
 MAX_HOLD = 2.0      # seconds a relay may hold the fleet, or a silent simulator the clocks
 ATTACH_EVERY = 0.5  # seconds between looks for a new simulator board while attached
@@ -378,6 +380,14 @@ class FleetClock:
             self._value += step
         self._wall, self._simulated = wall, simulated
         return self._value
+
+
+def fleet_clock(board: Path, clock: Callable[[], float] | None = None) -> Callable[[], float]:
+    """A relay's FleetClock on `board`, in C where built (read at every wake-up, it then
+    costs no Python frame); `clock` stands for the monotonic clock in tests."""
+    if fast is None:
+        return FleetClock(board, clock or time.monotonic)
+    return fast.fleet_clock(_BoardMap(board), clock, ATTACH_EVERY, LOOK_EVERY, MAX_HOLD)
 
 
 class RelayMarks:

@@ -433,6 +433,45 @@ def test_the_c_ring_reader_keeps_the_bound_as_the_reference_does(
     assert offered["C"] == offered["Python"]
 
 
+def _in_order(sv: RawLink, goose: RawLink, taken: set[int], offered: list[int]) -> list[bytes]:
+    """What a relay's reader takes from the two rings, in the order it takes it."""
+    def absorb(frame: bytes) -> bool:
+        offered.append(frame[14])
+        return frame[14] in taken
+
+    got: list[bytes] = []
+    for _ in range(2 * _SLOTS + 1):
+        frame = sv.recv_before(goose, absorb)
+        if frame is True and (frame := goose.recv_absorbing(None)) is None:
+            continue  # its head was a frame longer than its slot, skipped
+        if frame is None:
+            break
+        got.append(frame)
+    return got
+
+
+@pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
+@given(sv_stamps=st.lists(_STAMP, max_size=_SLOTS), goose_stamps=st.lists(_STAMP, max_size=_SLOTS),
+       taken=st.sets(st.integers(0, _SLOTS - 1)))
+def test_the_c_two_ring_reader_takes_what_the_reference_takes_in_its_order(
+        sv_stamps: list[tuple[int, int, bool]], goose_stamps: list[tuple[int, int, bool]],
+        taken: set[int]) -> None:
+    """Samples stamped before the GOOSE ring's head first (the at-rest ones absorbed), then
+    that GOOSE frame; with GOOSE empty, every sample stamped before now."""
+    offered: dict[str, list[int]] = {"C": [], "Python": []}
+    ours = _in_order(_reader(_timed_ring(sv_stamps)), _reader(_timed_ring(goose_stamps)),
+                     taken, offered["C"])
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(raw, "_ring_recv", None)
+        patch.setattr(raw, "_ring_recv_before", None)
+        theirs = _in_order(_reader(_timed_ring(sv_stamps)), _reader(_timed_ring(goose_stamps)),
+                           taken, offered["Python"])
+    assert ours == theirs and offered["C"] == offered["Python"]
+    whole = sum(not truncated for *_, truncated in sv_stamps + goose_stamps)
+    assert len(theirs) == whole - len({i for i in taken if i < len(sv_stamps)
+                                       and not sv_stamps[i][2]})
+
+
 @pytest.mark.netns
 def test_two_rings_read_by_their_heads_stamps_give_the_wire_order(lab: Lab) -> None:
     """A relay's reader: the SV ring up to the GOOSE ring's head, then that GOOSE frame."""
@@ -445,9 +484,8 @@ def test_two_rings_read_by_their_heads_stamps_give_the_wire_order(lab: Lab) -> N
     deadline = time.monotonic() + 2.0
     got: list[bytes] = []
     while len(got) < len(frames) and time.monotonic() < deadline:
-        goose_at = goose.head_ns()
-        frame = sv.recv_absorbing(None, goose_at)
-        if frame is None and goose_at is not None:
+        frame = sv.recv_before(goose, None)
+        if frame is True:
             frame = goose.recv(0)
         if frame is not None:
             got.append(frame)

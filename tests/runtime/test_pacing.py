@@ -3,12 +3,15 @@ that leaves holds out. Files in a temporary folder; clocks are fakes."""
 
 from __future__ import annotations
 
+import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from ied._accel import WHY_PYTHON, fast
 from ied.runtime.pacing import (
     MARK_SIZE,
     MAX_HOLD,
@@ -20,6 +23,7 @@ from ied.runtime.pacing import (
     RelayMarks,
     SimulatorBoard,
     board_path,
+    fleet_clock,
     mark_path,
     model_time,
     note_origin,
@@ -34,6 +38,19 @@ class FakeClock:
 
     def __call__(self) -> float:
         return self.t
+
+
+ClockMaker = Callable[[Path, FakeClock], Callable[[], float]]
+_C_CLOCK = pytest.param(fleet_clock, id="C", marks=pytest.mark.skipif(
+    fast is None, reason=f"C against Python: {WHY_PYTHON}"))
+
+
+@pytest.fixture(params=[pytest.param(FleetClock, id="Python"), _C_CLOCK])
+def make_clock(request: pytest.FixtureRequest) -> ClockMaker:
+    """The fleet clock as the reference (FleetClock) and as a relay runs it (C, where
+    built): every fleet-clock test holds for both."""
+    maker: ClockMaker = request.param
+    return maker
 
 
 @given(rate=st.integers(2, 4800), sent=st.integers(1, 10**6), behind=st.integers(0, 10**6))
@@ -150,10 +167,10 @@ def test_a_larger_lead_lets_the_simulator_run_ahead(tmp_path: Path) -> None:
 
 
 def test_the_fleet_clock_runs_no_faster_than_the_simulators_model_time(
-        tmp_path: Path) -> None:
+        tmp_path: Path, make_clock: ClockMaker) -> None:
     wall = FakeClock()
     board = SimulatorBoard(board_path(tmp_path), period=0.001)
-    clock = FleetClock(board_path(tmp_path), wall)
+    clock = make_clock(board_path(tmp_path), wall)
     start = clock()
     board.tick(0.000, wall.t)
     wall.t += 0.0005
@@ -171,11 +188,12 @@ def test_the_fleet_clock_runs_no_faster_than_the_simulators_model_time(
     assert clock() == pytest.approx(start + 1.00111)
 
 
-def test_a_simulator_silent_for_max_hold_no_longer_stops_the_clock(tmp_path: Path) -> None:
+def test_a_simulator_silent_for_max_hold_no_longer_stops_the_clock(
+        tmp_path: Path, make_clock: ClockMaker) -> None:
     wall = FakeClock()
     board = SimulatorBoard(board_path(tmp_path), period=0.001)
     board.tick(5.0, wall.t)                           # and then it dies
-    clock = FleetClock(board_path(tmp_path), wall)
+    clock = make_clock(board_path(tmp_path), wall)
     start = clock()
     wall.t += MAX_HOLD / 2
     assert clock() == pytest.approx(start + 0.001)
@@ -186,9 +204,9 @@ def test_a_simulator_silent_for_max_hold_no_longer_stops_the_clock(tmp_path: Pat
 
 
 def test_the_fleet_clock_does_not_jump_when_it_finds_a_running_simulator(
-        tmp_path: Path) -> None:
+        tmp_path: Path, make_clock: ClockMaker) -> None:
     wall = FakeClock()
-    clock = FleetClock(board_path(tmp_path), wall)
+    clock = make_clock(board_path(tmp_path), wall)
     start = clock()
     board = SimulatorBoard(board_path(tmp_path), period=0.001)
     board.tick(42.0, wall.t)                          # model time far from the wall's
@@ -197,12 +215,45 @@ def test_the_fleet_clock_does_not_jump_when_it_finds_a_running_simulator(
     board.close()
 
 
-def test_without_a_board_the_fleet_clock_is_the_wall_clock(tmp_path: Path) -> None:
+def test_without_a_board_the_fleet_clock_is_the_wall_clock(
+        tmp_path: Path, make_clock: ClockMaker) -> None:
     wall = FakeClock()
-    clock = FleetClock(board_path(tmp_path), wall)
+    clock = make_clock(board_path(tmp_path), wall)
     start = clock()
     wall.t += 2.0
     assert clock() - start == pytest.approx(2.0)
+
+
+# what happens between two readings of the clock: the wall moves on (seconds); the
+# simulator ticks at a model time; it stops (its board goes); a new one starts
+_CLOCK_STEP = st.one_of(
+    st.tuples(st.just("wall"), st.floats(0.0, 3.0)),
+    st.tuples(st.just("tick"), st.floats(0.0, 100.0)),
+    st.tuples(st.just("stop"), st.none()),
+    st.tuples(st.just("start"), st.floats(0.0001, 0.01)))
+
+
+@pytest.mark.skipif(fast is None, reason=f"C against Python: {WHY_PYTHON}")
+@given(steps=st.lists(_CLOCK_STEP, max_size=40))
+def test_the_c_fleet_clock_reads_what_the_reference_reads(
+        steps: list[tuple[str, float | None]]) -> None:
+    with tempfile.TemporaryDirectory() as folder:
+        path, wall = board_path(Path(folder)), FakeClock()
+        board: SimulatorBoard | None = SimulatorBoard(path, period=0.001)
+        ours, theirs = fleet_clock(path, wall), FleetClock(path, wall)
+        for kind, value in steps:
+            if kind == "wall":
+                wall.t += value or 0.0
+            elif kind == "tick" and board is not None:
+                board.tick(value or 0.0, wall.t)
+            elif kind == "stop" and board is not None:
+                board.close()
+                board = None
+            elif kind == "start" and board is None:
+                board = SimulatorBoard(path, period=value or 0.001)
+            assert ours() == theirs()
+        if board is not None:
+            board.close()
 
 
 def test_a_mark_sits_beside_the_status_socket(tmp_path: Path) -> None:
