@@ -99,6 +99,12 @@ def parse_header(dst: bytes | None, src: bytes | None, rest: bytes) -> Header:
                   reserved1, reserved2, apdu_start, apdu_stop)
 
 
+def frame_ethertype(frame: bytes) -> int:
+    """A whole frame's EtherType, behind one 802.1Q tag if it has one."""
+    offset = 16 if frame[12:14] == b"\x81\x00" else 12
+    return int.from_bytes(frame[offset : offset + 2], "big")
+
+
 def split_ethernet(frame: bytes) -> tuple[bytes, bytes, bytes]:
     """(dst, src, rest) of an Ethernet frame; rest starts at ETHERNET_REST_OFFSET."""
     if len(frame) < 14:

@@ -56,14 +56,9 @@ def machine_cpu_seconds() -> tuple[float, float]:
     haltpoll idle polls before it halts), and a fleet of processes busy for 20 us at a time
     looked 0.2 to 2 cores busy by chance there, less than the processes' own CPU in some
     runs; cpuidle gave 0.98-1.06 for the same floor. Without cpuidle, /proc/stat's."""
-    idle_us = 0
-    for state in _CPUIDLE_TIMES:
-        try:
-            idle_us += int(state.read_text())
-        except (OSError, ValueError):  # a CPU gone offline: the whole count is off
-            return _proc_stat_cpu_seconds()
     if not _CPUIDLE_TIMES:
         return _proc_stat_cpu_seconds()
+    idle_us = sum(int(state.read_text()) for state in _CPUIDLE_TIMES)
     return idle_us / 1e6, time.monotonic() * _CPUS
 
 

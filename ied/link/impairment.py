@@ -28,6 +28,7 @@ from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 from ied.ber import DecodeError
+from ied.ethernet import frame_ethertype
 from ied.goose import pdu as goose_pdu
 from ied.goose.stream import GOOSE_ETHERTYPE
 from ied.sv import pdu as sv_pdu
@@ -102,7 +103,7 @@ def parse_spec(text: str) -> ImpairmentSpec:
 def message_key(frame: bytes) -> str:
     """What makes two frames the same message to the model, whatever their timing: the
     fields a publisher's schedule and the scenario decide, not those its clock does."""
-    ethertype = _ethertype(frame)
+    ethertype = frame_ethertype(frame)
     try:
         if ethertype == GOOSE_ETHERTYPE:
             pdu = goose_pdu.decode_frame(frame).pdu
@@ -113,11 +114,6 @@ def message_key(frame: bytes) -> str:
     except DecodeError:
         pass
     return frame.hex()
-
-
-def _ethertype(frame: bytes) -> int:
-    at = 16 if frame[12:14] == b"\x81\x00" else 12  # past one 802.1Q tag
-    return int.from_bytes(frame[at:at + 2], "big")
 
 
 @dataclass(slots=True)

@@ -24,6 +24,7 @@ from typing import Any
 
 from ied._accel import fast
 from ied.data import Data
+from ied.ethernet import frame_ethertype
 from ied.goose.pdu import GooseFrame
 from ied.goose.publisher import GoosePublisher
 from ied.goose.stream import GOOSE_ETHERTYPE
@@ -136,11 +137,6 @@ def status_data(key: tuple[bool, int, bool, int, int]) -> tuple[Data, ...]:
     pickup, direction, trip, group, health = key
     return (Data("boolean", pickup), Data("integer", direction), Data("boolean", trip),
             Data("integer", group), Data("integer", health))
-
-
-def ethertype(frame: bytes) -> int:
-    offset = 16 if frame[12:14] == b"\x81\x00" else 12
-    return int.from_bytes(frame[offset : offset + 2], "big")
 
 
 class RelayNode:
@@ -281,7 +277,7 @@ class RelayNode:
         here). NOTHING for a frame that is neither SV nor GOOSE."""
         if len(frame) < 18:
             return NOTHING
-        kind = ethertype(frame)
+        kind = frame_ethertype(frame)
         if kind == SV_ETHERTYPE:
             events, handle = self.sv_in.receive(frame, now, utc), self._on_sv
         elif kind == GOOSE_ETHERTYPE:

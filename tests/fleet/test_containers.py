@@ -567,6 +567,21 @@ def containers_job(shell: Shell, project: str) -> tuple[int, bool]:
                  and shell.in_foreground(pid, 30))
 
 
+def interrupted(shell: Shell, label: str) -> bool:
+    """Ctrl-C typed into the shell, then whether the job's exit code, echoed as label=N
+    after it, came within the time compose has to stop (and be killed)."""
+    shell.type(b"\x03")  # ^C
+    # a digit: the typed line's own echo has "label=$?"
+    return shell.read_until(re.compile(rb"%s=\d+" % label.encode()),
+                            containers.COMPOSE_TIMEOUT + 180)
+
+
+def echoed(text: str, label: str) -> str | None:
+    """The exit code the shell echoed as label=N, if it did."""
+    found = re.search(rf"{label}=(\d+)", text)
+    return found[1] if found else None
+
+
 def test_ied_containers_in_a_shell_stops_on_ctrl_c(engine: Engine) -> None:
     """Ctrl-C typed into the shell reaches the job, compose with it, once: compose stops
     its containers, and `ied containers` takes the rest down and exits 130."""
@@ -574,16 +589,12 @@ def test_ied_containers_in_a_shell_stops_on_ctrl_c(engine: Engine) -> None:
     shell, pid = Shell(), 0
     try:
         pid, running = containers_job(shell, project)
-        if running:
-            shell.type(b"\x03")  # ^C
-        # its exit code (a digit: the typed line's echo has "EXIT=$?")
-        ended = running and shell.read_until(re.compile(rb"EXIT=\d+"),
-                                             containers.COMPOSE_TIMEOUT + 180)
+        ended = running and interrupted(shell, "EXIT")
     finally:
         shell.close(pid)
     text = shell.said.decode(errors="replace")
     assert running and ended, shell.text()
-    assert re.search(r"EXIT=(\d+)", text)[1] == "130", shell.text()  # type: ignore[index]
+    assert echoed(text, "EXIT") == "130", shell.text()
     assert "Gracefully stopping" in text, shell.text()  # compose's own stop
     assert_taken_down(engine, project, pid, shell.text())
 
@@ -604,14 +615,11 @@ def test_ied_containers_in_a_shell_stops_with_ctrl_z_and_goes_on_with_fg(
         if stopped:
             shell.type(b"fg; echo FG_EXIT=$?\n")
         again = stopped and shell.in_foreground(pid, 30)
-        if again:
-            shell.type(b"\x03")  # ^C
-        ended = again and shell.read_until(re.compile(rb"FG_EXIT=\d+"),
-                                           containers.COMPOSE_TIMEOUT + 180)
+        ended = again and interrupted(shell, "FG_EXIT")
     finally:
         shell.close(pid)
     text = shell.said.decode(errors="replace")
     assert running and stopped and again and ended, shell.text()
     assert "Stopped" in text, shell.text()
-    assert re.search(r"FG_EXIT=(\d+)", text)[1] == "130", shell.text()  # type: ignore[index]
+    assert echoed(text, "FG_EXIT") == "130", shell.text()
     assert_taken_down(engine, project, pid, shell.text())
